@@ -29,8 +29,17 @@ def error(payload_pos, payload_yaw, goal_pos, goal_yaw) -> np.ndarray:
     if dp.shape[-1:] != (2,):
         raise ValueError(f"payload_pos/goal_pos must be [..., 2], got {dp.shape}")
     dyaw = np.asarray(wrap_angle(np.asarray(payload_yaw, float) - np.asarray(goal_yaw, float)))
-    dp, dyaw = np.broadcast_arrays(dp, dyaw[..., None])
-    return np.concatenate([dp, dyaw[..., :1]], -1)
+    return _cat([dp, dyaw[..., None]])
+
+
+def _cat(parts, what: str = "inputs") -> np.ndarray:
+    """Concatenate on the last axis after broadcasting the leading dimensions only."""
+    try:
+        lead = np.broadcast_shapes(*(p.shape[:-1] for p in parts))
+    except ValueError as exc:
+        raise ValueError(f"{what}: leading dimensions {[p.shape[:-1] for p in parts]} "
+                         f"do not broadcast") from exc
+    return np.concatenate([np.broadcast_to(p, lead + p.shape[-1:]) for p in parts], -1)
 
 
 def _last(x, size: int, name: str) -> np.ndarray:
@@ -55,19 +64,11 @@ def build(payload_pos, payload_yaw, payload_vel, payload_omega, goal_pos, goal_y
     e = error(payload_pos, payload_yaw, goal_pos, goal_yaw).astype(np.float32)
     vel = _last(payload_vel, 2, "payload_vel")
     omega = np.asarray(payload_omega, dtype=np.float32)[..., None]
-    shared = np.concatenate(np.broadcast_arrays(e, vel, omega), -1)          # [..., 6]
+    shared = _cat([e, vel, omega], "payload quantities")                      # [..., 6]
     pos = _last(agent_pos, 2, "agent_pos")
     yaw = np.asarray(agent_yaw, dtype=np.float32)[..., None]
-    cc = _last(c, 3, "c")
-    own = np.concatenate(np.broadcast_arrays(pos, yaw, cc), -1)              # [..., N, 6]
-    shared = shared[..., None, :]                                            # [..., 1, 6]
-    try:
-        lead = np.broadcast_shapes(shared.shape[:-1], own.shape[:-1])
-    except ValueError as exc:
-        raise ValueError(f"payload batch dims {shared.shape[:-2]} do not broadcast with agent "
-                         f"dims {own.shape[:-1]}") from exc
-    return np.concatenate([np.broadcast_to(shared, lead + (6,)),
-                           np.broadcast_to(own, lead + (6,))], -1)
+    own = _cat([pos, yaw, _last(c, 3, "c")], "agent quantities")               # [..., N, 6]
+    return _cat([shared[..., None, :], own], "payload vs agent batch dims")
 
 
 def is_finite_obs(obs) -> np.ndarray:

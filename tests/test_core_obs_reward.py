@@ -1,0 +1,125 @@
+"""Tests for etcc_agent.core.observation and .reward."""
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+from hypothesis.extra import numpy as hnp
+
+from etcc_agent.core import observation as ob, reward
+
+FAST = settings(max_examples=100, deadline=None)
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def world(rng, lead=(), n=3):
+    return dict(payload_pos=rng.normal(size=lead + (2,)), payload_yaw=rng.normal(size=lead),
+                payload_vel=rng.normal(size=lead + (2,)), payload_omega=rng.normal(size=lead),
+                goal_pos=rng.normal(size=lead + (2,)), goal_yaw=rng.normal(size=lead),
+                agent_pos=rng.normal(size=lead + (n, 2)), agent_yaw=rng.normal(size=lead + (n,)),
+                c=rng.normal(size=lead + (n, 3)))
+
+
+def test_layout():
+    assert ob.OBS_LAYOUT == ("e_x", "e_y", "e_yaw", "v_x", "v_y", "w",
+                             "x_i", "y_i", "yaw_i", "c_Fx", "c_Fy", "c_T")
+    assert ob.OBS_DIM == 12
+
+
+def test_error_wraps_yaw():
+    e = ob.error([1.0, 2.0], math.pi - 0.1, [0.5, 3.0], -math.pi + 0.1)
+    np.testing.assert_allclose(e, [0.5, -1.0, -0.2], atol=1e-12)
+    assert ob.error(np.zeros((4, 2)), np.zeros(4), [1.0, 1.0], 0.0).shape == (4, 3)
+
+
+def test_build_columns():
+    w = world(np.random.default_rng(0))
+    o = ob.build(**w)
+    assert o.shape == (3, 12) and o.dtype == np.float32
+    I = ob.OBS_INDEX
+    e = ob.error(w["payload_pos"], w["payload_yaw"], w["goal_pos"], w["goal_yaw"])
+    for i in range(3):
+        np.testing.assert_allclose(o[i, I["e_x"]:I["e_yaw"] + 1], e, rtol=1e-6)
+        np.testing.assert_allclose(o[i, I["v_x"]:I["v_y"] + 1], w["payload_vel"], rtol=1e-6)
+        assert o[i, I["w"]] == pytest.approx(w["payload_omega"], rel=1e-6)
+        np.testing.assert_allclose(o[i, I["x_i"]:I["y_i"] + 1], w["agent_pos"][i], rtol=1e-6)
+        assert o[i, I["yaw_i"]] == pytest.approx(w["agent_yaw"][i], rel=1e-6)
+        np.testing.assert_allclose(o[i, I["c_Fx"]:], w["c"][i], rtol=1e-6)
+
+
+def test_build_batched_equals_loop():
+    w = world(np.random.default_rng(1), lead=(4, 2), n=5)
+    o = ob.build(**w)
+    assert o.shape == (4, 2, 5, 12)
+    for b in np.ndindex(4, 2):
+        np.testing.assert_array_equal(o[b], ob.build(**{k: v[b] for k, v in w.items()}))
+
+
+def test_build_shape_errors():
+    w = world(np.random.default_rng(2))
+    with pytest.raises(ValueError, match="c must have last dimension 3"):
+        ob.build(**{**w, "c": np.zeros((3, 2))})
+    with pytest.raises(ValueError, match="agent_pos"):
+        ob.build(**{**w, "agent_pos": np.zeros((3, 3))})
+    wb = world(np.random.default_rng(2), lead=(4,))
+    with pytest.raises(ValueError, match="broadcast"):
+        ob.build(**{**wb, "agent_pos": np.zeros((5, 3, 2))})
+
+
+def test_finite_checks():
+    o = ob.build(**world(np.random.default_rng(3)))
+    assert ob.is_finite_obs(o).all() and ob.nonfinite_fields(o) == []
+    o[1, ob.OBS_INDEX["c_T"]] = np.nan
+    o[2, ob.OBS_INDEX["v_x"]] = np.inf
+    np.testing.assert_array_equal(ob.is_finite_obs(o), [True, False, False])
+    assert ob.nonfinite_fields(o) == ["v_x", "c_T"]
+
+
+def test_reward_terms():
+    e = np.array([3.0, 4.0, 0.0])
+    gamma = np.array([[0, 1, 1], [1, 0, 0], [1, 0, 0]], bool)
+    agent_pos = np.array([[0.0, 0.0], [2.0, 0.0], [0.0, 0.5]])
+    r = reward.compute(e, gamma, agent_pos, [0.0, 0.0], 0.02, 0.1, 1.2)
+    np.testing.assert_allclose(r, [-5 - 0.04, -5 - 0.02 - 0.1, -5 - 0.02])
+    assert reward.error_term(e) == pytest.approx(-5.0)
+    nbr = np.array([[0, 1, 0], [1, 0, 0], [1, 0, 0]], bool)
+    np.testing.assert_allclose(reward.comm_term(gamma, 0.02, nbr), [-0.02, -0.02, -0.02])
+    # the penalty is strict: exactly delta away is not penalised
+    assert reward.distance_penalty([[1.2, 0.0]], [0.0, 0.0], 0.1, 1.2)[0] == 0.0
+    with pytest.raises(ValueError, match="lambda1"):
+        reward.compute(e, gamma, agent_pos, [0, 0], -1.0, 0.1, 1.2)
+
+
+@FAST
+@given(st.integers(1, 3), st.integers(1, 6), st.integers(0, 2**31 - 1))
+def test_reward_batched_equals_loop(B, n, seed):
+    rng = np.random.default_rng(seed)
+    e = rng.normal(size=(B, 3))
+    gamma = rng.random((B, n, n)) < 0.5
+    ap = rng.normal(size=(B, n, 2))
+    pp = rng.normal(size=(B, 2))
+    r = reward.compute(e, gamma, ap, pp, 0.02, 0.1, 1.2)
+    assert r.shape == (B, n)
+    for b in range(B):
+        np.testing.assert_allclose(r[b], reward.compute(e[b], gamma[b], ap[b], pp[b], 0.02, 0.1, 1.2))
+        assert (r[b] <= reward.error_term(e[b]) + 1e-12).all()
+
+
+@FAST
+@given(hnp.arrays(float, (3,), elements=st.floats(-1e3, 1e3)))
+def test_error_term_is_negative_norm(e):
+    assert reward.error_term(e) == pytest.approx(-math.sqrt(float(e @ e)))
+
+
+def test_core_imports_without_rclpy_or_torch():
+    code = ("import sys; sys.modules['rclpy'] = None; sys.modules['torch'] = None\n"
+            "import etcc_agent.core.geometry, etcc_agent.core.grouping, etcc_agent.core.trigger\n"
+            "import etcc_agent.core.consensus, etcc_agent.core.observation\n"
+            "import etcc_agent.core.reward, etcc_agent.core.metrics\n")
+    env_path = str(ROOT / "src" / "etcc_agent")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={"PYTHONPATH": env_path, "PATH": "/usr/bin:/bin"})
+    assert res.returncode == 0, res.stderr
