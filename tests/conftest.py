@@ -6,6 +6,7 @@ need rclpy or the generated etcc_msgs are marked `ros` and skip with a reason wh
 is not built (run them through `./etcc test`, which sources the workspace).
 """
 import importlib.util
+import os
 import sys
 from pathlib import Path
 
@@ -33,6 +34,9 @@ def pytest_configure(config):
 def pytest_collection_modifyitems(config, items):
     if _have("rclpy") and _have("etcc_msgs"):
         return
+    if os.environ.get("ETCC_REQUIRE_ROS") == "1":
+        raise pytest.UsageError("ETCC_REQUIRE_ROS=1 but rclpy/etcc_msgs do not import: "
+                                "the workspace is not built or not sourced (./etcc setup)")
     skip = pytest.mark.skip(reason="rclpy/etcc_msgs not importable: run through ./etcc test")
     for item in items:
         if "ros" in item.keywords:

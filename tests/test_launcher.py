@@ -1,0 +1,132 @@
+"""The launcher starts processes, streams their output, and stops them on every stop condition."""
+import io
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+from etcc_tools.launcher import LaunchError, Launcher, ProcessSpec, load_launch_file
+
+PY = sys.executable
+SLEEPER = [PY, "-c", "import time, sys\nprint('up', flush=True)\nwhile True: time.sleep(0.1)"]
+IGNORES_SIGINT = [PY, "-c", "import signal, time\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n"
+                  "print('stubborn up', flush=True)\nwhile True: time.sleep(0.1)"]
+CRASHES = [PY, "-c", "import sys\nprint('about to crash', flush=True)\nsys.exit(3)"]
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    # a zombie still answers kill(0); check its state
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
+    except OSError:
+        return False
+
+
+def test_time_limit_stops_everything_and_prefixes_output():
+    out = io.StringIO()
+    la = Launcher([ProcessSpec("a", cmd=SLEEPER), ProcessSpec("bb", cmd=SLEEPER)],
+                  time_limit=1.5, out=out)
+    t0 = time.monotonic()
+    assert la.run(install_signal_handlers=False) == 0
+    assert time.monotonic() - t0 < 10
+    text = out.getvalue()
+    assert "[a   ] up" in text and "[bb  ] up" in text
+    assert "time limit" in text
+    assert all(not _alive(p.popen.pid) for p in la.procs)
+
+
+def test_a_process_that_crashes_on_start_stops_the_rest_and_is_named():
+    out = io.StringIO()
+    la = Launcher([ProcessSpec("ok", cmd=SLEEPER), ProcessSpec("crasher", cmd=CRASHES)],
+                  time_limit=30, out=out)
+    t0 = time.monotonic()
+    assert la.run(install_signal_handlers=False) == 1
+    assert time.monotonic() - t0 < 10, "the failure must stop the launch, not the time limit"
+    assert la.failed == "crasher"
+    assert "crasher failed (exit code 3)" in out.getvalue()
+    assert "[crasher] about to crash" in out.getvalue()
+    assert all(not _alive(p.popen.pid) for p in la.procs)
+
+
+def test_a_process_ignoring_sigint_is_escalated_to_sigterm():
+    out = io.StringIO()
+    la = Launcher([ProcessSpec("stubborn", cmd=IGNORES_SIGINT)], time_limit=1.0, grace=0.5, out=out)
+    assert la.run(install_signal_handlers=False) == 0
+    assert "SIGTERM to stubborn" in out.getvalue()
+    assert la.procs[0].returncode == -signal.SIGTERM
+    assert not _alive(la.procs[0].popen.pid)
+
+
+def test_required_process_finishing_ends_the_launch_with_success():
+    done = [PY, "-c", "import time; time.sleep(0.3); print('episode over')"]
+    la = Launcher([ProcessSpec("sim", cmd=done, required=True), ProcessSpec("agent", cmd=SLEEPER)],
+                  time_limit=30, out=io.StringIO())
+    t0 = time.monotonic()
+    assert la.run(install_signal_handlers=False) == 0
+    assert time.monotonic() - t0 < 10
+    assert la.procs[1].returncode == -signal.SIGINT or la.procs[1].returncode != 0
+
+
+def test_ignored_failure_does_not_stop_the_launch():
+    la = Launcher([ProcessSpec("probe", cmd=CRASHES, on_exit="ignore"), ProcessSpec("s", cmd=SLEEPER)],
+                  time_limit=1.0, out=io.StringIO())
+    assert la.run(install_signal_handlers=False) == 0
+    assert la.failed is None
+
+
+def test_unknown_package_is_a_clear_error_before_anything_starts():
+    la = Launcher([ProcessSpec("s", cmd=SLEEPER), ProcessSpec("x", run=("no_such_pkg", "node"))],
+                  out=io.StringIO())
+    with pytest.raises(LaunchError, match="no_such_pkg"):
+        la.run(install_signal_handlers=False)
+    assert la.procs == []
+
+
+def test_launch_file_validation(tmp_path):
+    f = tmp_path / "bad.yaml"
+    f.write_text("processes:\n  - name: a\n    cmd: [true]\n    colour: red\n")
+    with pytest.raises(LaunchError, match="unknown keys"):
+        load_launch_file(f)
+    f.write_text("processes:\n  - name: a\n    cmd: [true]\n  - name: a\n    cmd: [true]\n")
+    with pytest.raises(LaunchError, match="unique"):
+        load_launch_file(f)
+    f.write_text("processes: []\n")
+    with pytest.raises(LaunchError, match="non-empty"):
+        load_launch_file(f)
+
+
+def test_ctrl_c_to_the_launcher_command_stops_children(tmp_path):
+    """The real command line: SIGINT to `python -m etcc_tools.launcher FILE` stops both children."""
+    f = tmp_path / "l.yaml"
+    pidfile = tmp_path / "pids"
+    child = (f"import os, time\nopen({str(pidfile)!r}, 'a').write(str(os.getpid()) + '\\n')\n"
+             "print('ready', flush=True)\nwhile True: time.sleep(0.1)")
+    f.write_text(textwrap.dedent(f"""\
+        processes:
+          - name: one
+            cmd: [{PY}, -c, {child!r}]
+          - name: two
+            cmd: [{PY}, -c, {child!r}]
+        """))
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    p = subprocess.Popen([PY, "-m", "etcc_tools.launcher", str(f)], stdout=subprocess.PIPE,
+                         stderr=subprocess.STDOUT, env=env)
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline and (not pidfile.exists() or len(pidfile.read_text().split()) < 2):
+        time.sleep(0.05)
+    pids = [int(x) for x in pidfile.read_text().split()]
+    assert len(pids) == 2 and all(_alive(x) for x in pids)
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=20)
+    assert p.returncode == 0, out.decode()
+    assert b"stopping 2 process(es): SIGINT" in out
+    assert not any(_alive(x) for x in pids)
