@@ -11,6 +11,9 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/LinkRequest.msg"
   "msg/AgentTelemetry.msg"
   "msg/MocapStatus.msg"
+  "srv/AddRobot.srv"
+  "srv/RemoveRobot.srv"
+  "srv/ResetEpisode.srv"
   DEPENDENCIES std_msgs geometry_msgs
 )
 

@@ -1,0 +1,87 @@
+"""Topic names, frames and QoS of the etcc graph (ROS-free: names and plain settings only).
+
+The simulator node and the mocap bridge publish *exactly* the same mocap topics, types, frames and
+QoS, so the agents cannot tell which one is running. Every node, the recorder and the analysis take
+their names from here. See docs/topics.md for the table.
+"""
+from __future__ import annotations
+
+import re
+
+WORLD_FRAME = "world"
+PAYLOAD = "payload"               # the payload's rigid-body name (mocap) / body name (sim)
+
+CLOCK = "/clock"
+GOAL = "/etcc/goal"               # geometry_msgs/PoseStamped, reliable + transient local
+ESTOP = "/etcc/estop"             # std_msgs/Bool, reliable + transient local (latched)
+MOCAP_STATUS = "/mocap/status"    # etcc_msgs/MocapStatus
+
+SIM_RESET = "/sim/reset"          # etcc_msgs/srv/ResetEpisode
+SIM_ADD_ROBOT = "/sim/add_robot"  # etcc_msgs/srv/AddRobot
+SIM_REMOVE_ROBOT = "/sim/remove_robot"
+
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
+
+
+def check_name(name: str) -> str:
+    """A robot/body name usable as a ROS name token; ValueError otherwise."""
+    if not isinstance(name, str) or not _NAME.fullmatch(name) or "__" in name:
+        raise ValueError(f"invalid robot/body name {name!r}: letters, digits and single '_' only, "
+                         "starting with a letter")
+    return name
+
+
+def mocap_pose(body: str) -> str:
+    """geometry_msgs/PoseStamped in WORLD_FRAME, best-effort keep-last 1, stamped with the frame time."""
+    return f"/mocap/{check_name(body)}/pose"
+
+
+def mocap_twist(body: str) -> str:
+    """geometry_msgs/TwistStamped: world-frame linear and angular velocity of the body."""
+    return f"/mocap/{check_name(body)}/twist"
+
+
+def cmd_vel(robot: str) -> str:
+    """Twist or TwistStamped (a parameter; TurtleBot3 on Jazzy expects TwistStamped), reliable depth 10."""
+    return f"/{check_name(robot)}/cmd_vel"
+
+
+def contact_wrench(robot: str) -> str:
+    """geometry_msgs/WrenchStamped in WORLD_FRAME: the force the robot applies to the payload and
+    the torque about the payload's centre of mass (torque.z), averaged over the last control
+    period. Published by the simulator (true contact) or the hardware estimator."""
+    return f"/{check_name(robot)}/contact_wrench"
+
+
+def telemetry(robot: str) -> str:
+    """etcc_msgs/AgentTelemetry, one per control period."""
+    return f"/{check_name(robot)}/etcc/telemetry"
+
+
+def pair_key(a: str, b: str) -> str:
+    a, b = sorted((check_name(a), check_name(b)))
+    if a == b:
+        raise ValueError(f"a link needs two different robots, got {a!r} twice")
+    return f"{a}__{b}"
+
+
+def pair_request(a: str, b: str) -> str:
+    """etcc_msgs/LinkRequest for the undirected link {a, b}; both directions share the topic."""
+    return f"/etcc/pair/{pair_key(a, b)}/request"
+
+
+def pair_estimate(a: str, b: str) -> str:
+    """etcc_msgs/Estimate for the undirected link {a, b}; both directions share the topic."""
+    return f"/etcc/pair/{pair_key(a, b)}/estimate"
+
+
+# QoS as plain settings, turned into rclpy QoSProfiles by etcc_agent.qos (ROS side).
+QOS = {
+    "mocap": dict(reliability="best_effort", durability="volatile", depth=1),
+    "wrench": dict(reliability="best_effort", durability="volatile", depth=1),
+    "cmd_vel": dict(reliability="reliable", durability="volatile", depth=10),
+    "latched": dict(reliability="reliable", durability="transient_local", depth=1),
+    "link": dict(reliability="reliable", durability="volatile", depth=100),
+    "telemetry": dict(reliability="reliable", durability="volatile", depth=50),
+    "status": dict(reliability="best_effort", durability="volatile", depth=5),
+}
