@@ -141,6 +141,9 @@ def test_laplacian():
     A = np.array([[0, 1, 1], [1, 0, 0], [1, 0, 1]], bool)    # a self-loop is ignored
     np.testing.assert_array_equal(consensus.laplacian(A), [[2, -1, -1], [-1, 1, 0], [-1, 0, 1]])
     assert consensus.laplacian(np.zeros((4, 3, 3))).shape == (4, 3, 3)
+    # directed: D holds row sums (how many agents i receives from)
+    D = np.array([[0, 1, 1], [0, 0, 0], [0, 1, 0]], bool)
+    np.testing.assert_array_equal(consensus.laplacian(D), [[2, -1, -1], [0, 0, 0], [0, -1, 1]])
 
 
 def test_rounds_for():

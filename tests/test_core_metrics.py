@@ -111,6 +111,7 @@ def test_connectivity_ratio():
     assert metrics.connectivity_ratio(seq) == pytest.approx((2 / 3 + 2 / 3 + 1) / 3)
     assert metrics.connectivity_ratio(np.stack([empty] * 5)) == 0.0       # Nocom -> 0
     assert metrics.connectivity_ratio(np.stack([full] * 5)) == pytest.approx(1.0)
+    assert metrics.connectivity_ratio(np.stack([full, empty])) == pytest.approx(1.0)  # b_i = 1
     batched = metrics.connectivity_ratio(np.stack([seq, np.stack([full] * 4)]))
     np.testing.assert_allclose(batched, [(2 / 3 + 2 / 3 + 1) / 3, 1.0])
 
