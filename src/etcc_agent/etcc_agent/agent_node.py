@@ -1,0 +1,480 @@
+"""agent_node: one etcc agent per robot (paper Algorithm 1, distributed over ROS 2).
+
+    ros2 run etcc_agent agent_node --ros-args -p robot:=tb3_1 -p task:=rotation \
+        -p policy:=policies/rotation_ours -p use_sim_time:=true
+
+Every control period dT (on ROS time, so sim time under /clock):
+  1. wait (briefly) for the mocap frame of this period, then take a snapshot of the payload pose and
+     twist, every tracked robot's pose, the own contact wrench and the goal; any of them stale
+     (older than `stale_after`) or invalid stops the robot (zero cmd_vel) for this period;
+  2. group: the K nearest tracked robots;
+  3. handshake (core.links.Handshake) on the per-pair request topics, using alpha of the previous
+     period;
+  4. dT/dt consensus rounds (1 for etc, 0 for nocom) on the per-pair estimate topics of live links
+     (core.links.RoundBuffer: a late or missing estimate sits the round out);
+  5. the policy on (o_i, c_i), clipped to the robot's limits -> cmd_vel; telemetry.
+
+Safety: zero velocity on stale or invalid input, on invalid policy output, on e-stop (latched
+/etcc/estop, true stops, false releases), on any exception in a step, and on shutdown.
+The heavy lifting lives in the ROS-free core; this node only moves messages and keeps time.
+"""
+from __future__ import annotations
+
+import math
+import re
+import sys
+import time
+import traceback
+
+import numpy as np
+import rclpy
+from geometry_msgs.msg import PoseStamped, Twist, TwistStamped, WrenchStamped
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from std_msgs.msg import Bool
+
+from etcc_agent import topics
+from etcc_agent.controller import ControllerError, load_controller
+from etcc_agent.core import consensus, observation
+from etcc_agent.core.geometry import wrap_angle
+from etcc_agent.core.links import Handshake, RoundBuffer
+from etcc_agent.core.task import TaskError, load_task, task_path
+from etcc_agent.qos import profile
+from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
+
+POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
+STEPPING = ("frame", "handshake", "rounds")
+
+
+def _stamp_s(stamp) -> float:
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def _yaw(q) -> float:
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+class Track:
+    """Latest valid sample of a body: position [2], yaw, stamp [s]."""
+    __slots__ = ("pos", "yaw", "stamp")
+
+    def __init__(self, pos, yaw, stamp):
+        self.pos, self.yaw, self.stamp = pos, yaw, stamp
+
+
+class AgentNode(Node):
+    def __init__(self):
+        super().__init__("etcc_agent")
+        p = self.declare_parameter
+        self.robot = topics.check_name(p("robot", "").value or "_unset_")
+        task_name = p("task", "rotation").value
+        self.task = load_task(task_path(task_name))
+        ctl = self.task.control
+        self.dT = float(p("dT", ctl.dT).value)
+        self.dt = float(p("dt", ctl.dt).value)
+        self.k = float(p("k", ctl.k).value)
+        self.K = int(p("K", self.task.team.K).value)
+        self.v_max = float(p("v_max", 0.21).value)       # TurtleBot3 Burger firmware clamp
+        self.w_max = float(p("w_max", 2.6).value)
+        self.n_mode = p("n_mode", "param").value           # "param" | "tracked"
+        self.n_param = int(p("n_agents", 0).value) or self.task.team.n_default
+        self.stale_after = float(p("stale_after", 0.3).value)
+        self.frame_wait = float(p("frame_wait", 0.05).value)
+        self.hs_timeout = float(p("handshake_timeout", 0.05).value)
+        self.round_timeout = float(p("round_timeout", 0.03).value)
+        self.seed = int(p("seed", 0).value)
+        self.missing = p("missing", "skip").value
+        cmd_type = p("cmd_vel_type", "TwistStamped").value
+        policy_spec = p("policy", "scripted").value
+        if self.n_mode not in ("param", "tracked"):
+            raise ValueError(f"n_mode must be 'param' or 'tracked', got {self.n_mode!r}")
+        if cmd_type not in ("Twist", "TwistStamped"):
+            raise ValueError(f"cmd_vel_type must be Twist or TwistStamped, got {cmd_type!r}")
+        if self.missing not in consensus.MISSING:
+            raise ValueError(f"missing must be one of {consensus.MISSING}")
+        self.controller = load_controller(policy_spec, self.task)
+        self.scheme = p("scheme", self.controller.scheme or "ours").value
+        self.rounds = consensus.rounds_for(self.scheme, self.dT, self.dt)
+        self.get_logger().info(
+            f"{self.robot}: task {self.task.name}, controller {self.controller.name} "
+            f"({self.controller.kind}), scheme {self.scheme}, K={self.K}, {self.rounds} rounds/period, "
+            f"limits {self.v_max} m/s {self.w_max} rad/s, N from {self.n_mode}")
+
+        # ---- state
+        self.tracks: dict[str, Track] = {}
+        self.payload_twist = None   # (vel[2], omega, stamp)
+        self.wrench = None          # (f[2], tau, stamp)
+        self.goal = None            # (pos[2], yaw)
+        self.estop = False
+        self.alpha_prev: float | None = None
+        self.phase = "idle"
+        self.step_k = -1
+        self.bad_inputs = 0
+        self._warned: set[str] = set()
+        self.early_req: dict[int, list] = {}
+        self.early_est: dict[int, list] = {}
+        self.hs: Handshake | None = None
+        self.buf: RoundBuffer | None = None
+        self._overruns = 0
+
+        # ---- ROS interfaces
+        self.wall = Clock(clock_type=ClockType.STEADY_TIME)
+        self.cmd_is_stamped = cmd_type == "TwistStamped"
+        self.cmd_pub = self.create_publisher(TwistStamped if self.cmd_is_stamped else Twist,
+                                             topics.cmd_vel(self.robot), profile("cmd_vel"))
+        self.tel_pub = self.create_publisher(AgentTelemetry, topics.telemetry(self.robot), profile("telemetry"))
+        self.create_subscription(WrenchStamped, topics.contact_wrench(self.robot), self._on_wrench, profile("wrench"))
+        self.create_subscription(TwistStamped, topics.mocap_twist(topics.PAYLOAD), self._on_payload_twist, profile("mocap"))
+        self.create_subscription(PoseStamped, topics.GOAL, self._on_goal, profile("latched"))
+        self.create_subscription(Bool, topics.ESTOP, self._on_estop, profile("latched"))
+        self.pose_subs: dict[str, object] = {}
+        self.pair_pubs: dict[str, tuple] = {}
+        self._subscribe_pose(topics.PAYLOAD)
+        self._subscribe_pose(self.robot)
+        self._discover()
+        self.create_timer(1.0, self._discover, clock=self.wall)
+        self.create_timer(self.dT, self._tick)
+        self.pump = self.create_timer(0.002, self._advance, clock=self.wall)
+        self.pump.cancel()
+        self.create_timer(0.05, self._watchdog, clock=self.wall)
+
+    # ------------------------------------------------------------------ inputs
+    def _warn_once(self, key: str, text: str) -> None:
+        if key not in self._warned:
+            self._warned.add(key)
+            self.get_logger().warning(text)
+
+    def _discover(self) -> None:
+        for name, _types in self.get_topic_names_and_types():
+            m = POSE_RE.match(name)
+            if m and m.group(1) not in self.pose_subs:
+                self._subscribe_pose(m.group(1))
+
+    def _subscribe_pose(self, body: str) -> None:
+        self.pose_subs[body] = self.create_subscription(
+            PoseStamped, topics.mocap_pose(body), lambda m, b=body: self._on_pose(b, m), profile("mocap"))
+        if body not in (topics.PAYLOAD, self.robot):
+            key = topics.pair_key(self.robot, body)
+            req = self.create_publisher(LinkRequest, topics.pair_request(self.robot, body), profile("link"))
+            est = self.create_publisher(Estimate, topics.pair_estimate(self.robot, body), profile("link"))
+            self.create_subscription(LinkRequest, topics.pair_request(self.robot, body), self._on_request, profile("link"))
+            self.create_subscription(Estimate, topics.pair_estimate(self.robot, body), self._on_estimate, profile("link"))
+            self.pair_pubs[body] = (req, est)
+            self.get_logger().info(f"tracking {body} (pair {key})")
+
+    def _on_pose(self, body: str, m: PoseStamped) -> None:
+        p, q = m.pose.position, m.pose.orientation
+        vals = (p.x, p.y, q.x, q.y, q.z, q.w)
+        if not all(math.isfinite(v) and abs(v) < 1e6 for v in vals) or (q.x**2 + q.y**2 + q.z**2 + q.w**2) < 1e-6:
+            self.bad_inputs += 1
+            self._warn_once(f"pose:{body}", f"dropping invalid pose of {body} (non-finite or huge); "
+                            "it will go stale and stop the robot if needed")
+            return
+        self.tracks[body] = Track(np.array([p.x, p.y]), _yaw(q), _stamp_s(m.header.stamp))
+        if self.phase == "frame" and body in (topics.PAYLOAD, self.robot):
+            self._advance()
+
+    def _on_payload_twist(self, m: TwistStamped) -> None:
+        v = (m.twist.linear.x, m.twist.linear.y, m.twist.angular.z)
+        if not all(math.isfinite(x) and abs(x) < 1e3 for x in v):
+            self.bad_inputs += 1
+            self._warn_once("twist", "dropping invalid payload twist (non-finite or huge)")
+            return
+        self.payload_twist = (np.array(v[:2]), v[2], _stamp_s(m.header.stamp))
+
+    def _on_wrench(self, m: WrenchStamped) -> None:
+        v = (m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z)
+        if not all(math.isfinite(x) and abs(x) < 1e4 for x in v):
+            self.bad_inputs += 1
+            self._warn_once("wrench", "dropping invalid contact wrench (non-finite or huge)")
+            return
+        self.wrench = (np.array(v[:2]), v[2], _stamp_s(m.header.stamp))
+
+    def _on_goal(self, m: PoseStamped) -> None:
+        p, q = m.pose.position, m.pose.orientation
+        if not all(math.isfinite(v) for v in (p.x, p.y, q.x, q.y, q.z, q.w)):
+            self._warn_once("goal", "ignoring a non-finite goal")
+            return
+        self.goal = (np.array([p.x, p.y]), _yaw(q))
+
+    def _on_estop(self, m: Bool) -> None:
+        if bool(m.data) != self.estop:
+            self.get_logger().warning(f"e-stop {'ENGAGED' if m.data else 'released'}")
+        self.estop = bool(m.data)
+        if self.estop:
+            self._send_cmd(0.0, 0.0)
+
+    # ------------------------------------------------------------------ link traffic
+    def _on_request(self, m: LinkRequest) -> None:
+        if m.receiver != self.robot or m.sender == self.robot:
+            return
+        if self.hs is not None and m.step == self.hs.step and self.phase in STEPPING:
+            if self.hs.receive(m.sender, m.receiver, m.step, m.on, m.ack):
+                self._send_requests()
+                self._advance()
+        elif m.step > self.step_k:
+            self.early_req.setdefault(m.step, []).append(m)
+        # older steps: dropped (the handshake is over)
+
+    def _on_estimate(self, m: Estimate) -> None:
+        if m.receiver != self.robot or m.sender == self.robot:
+            return
+        if self.buf is not None and m.step == self.buf.step:
+            if self.buf.receive(m.sender, m.receiver, m.step, m.round, m.c):
+                self._advance()
+        elif m.step >= self.step_k:
+            self.early_est.setdefault(m.step, []).append(m)
+
+    def _send_requests(self) -> None:
+        for peer, on, ack in self.hs.outgoing():
+            pubs = self.pair_pubs.get(peer)
+            if pubs is None:
+                continue
+            msg = LinkRequest(sender=self.robot, receiver=peer, step=self.step_k, on=on, ack=ack)
+            msg.header.stamp = self.get_clock().now().to_msg()
+            pubs[0].publish(msg)
+
+    def _send_estimates(self, rnd: int) -> None:
+        for peer in self.buf.live:
+            msg = Estimate(sender=self.robot, receiver=peer, step=self.step_k, round=rnd,
+                           c=[float(x) for x in self.c], n_assumed=self.n_assumed)
+            msg.header.stamp = self.get_clock().now().to_msg()
+            self.pair_pubs[peer][1].publish(msg)
+            self.sent += 1
+
+    # ------------------------------------------------------------------ the control step
+    def _tick(self) -> None:
+        now = self.get_clock().now().nanoseconds * 1e-9
+        if now <= 0.0:
+            return  # sim time not started yet
+        k = int(round(now / self.dT))
+        if k <= self.step_k:
+            return
+        if self.phase != "idle":
+            self._overruns += 1
+            self._warn_once("overrun", f"control step {self.step_k} still running at step {k}: "
+                            "finishing it with what arrived (raise dT or lower the timeouts)")
+            self._finish_rounds(force=True)
+        self.step_k, self.t_k = k, k * self.dT
+        self.t_start = time.perf_counter()
+        self.phase = "frame"
+        self.deadline = time.monotonic() + self.frame_wait
+        self.pump.reset()
+        self._advance()
+
+    def _advance(self) -> None:
+        try:
+            self._advance_inner()
+        except Exception as e:  # never leave the robot driving on a bug
+            self.get_logger().error(f"step {self.step_k} failed, robot stopped: {e}\n{traceback.format_exc()}")
+            self._stop(AgentTelemetry.STATUS_INVALID_OUTPUT, f"exception: {e}")
+
+    def _advance_inner(self) -> None:
+        now_wall = time.monotonic()
+        if self.phase == "frame":
+            fresh = all(b in self.tracks and self.tracks[b].stamp >= self.t_k - 1e-6
+                        for b in (topics.PAYLOAD, self.robot))
+            if not fresh and now_wall < self.deadline:
+                return
+            self._begin_handshake()
+        if self.phase == "handshake":
+            if not self.hs.done and now_wall < self.deadline:
+                return
+            self._begin_rounds()
+        if self.phase == "rounds":
+            self._finish_rounds(force=False)
+
+    def _inputs_problem(self, now: float):
+        """None, or (status, reason) when this period's inputs cannot be used."""
+        S = AgentTelemetry
+        if self.estop:
+            return S.STATUS_ESTOP, "e-stop engaged"
+        if self.goal is None:
+            return S.STATUS_WAITING, "no goal yet"
+        for body in (self.robot, topics.PAYLOAD):
+            tr = self.tracks.get(body)
+            if tr is None:
+                return S.STATUS_WAITING, f"no pose of {body} yet"
+            if now - tr.stamp > self.stale_after:
+                return S.STATUS_STALE_POSE, f"pose of {body} is {now - tr.stamp:.2f} s old"
+        for what, sample in (("payload twist", self.payload_twist), ("contact wrench", self.wrench)):
+            if sample is None:
+                return S.STATUS_WAITING, f"no {what} yet"
+            if now - sample[-1] > self.stale_after:
+                return S.STATUS_STALE_POSE, f"{what} is {now - sample[-1]:.2f} s old"
+        return None
+
+    def _tracked_others(self, now: float) -> dict[str, Track]:
+        return {b: t for b, t in self.tracks.items()
+                if b not in (topics.PAYLOAD, self.robot) and now - t.stamp <= self.stale_after}
+
+    def _begin_handshake(self) -> None:
+        now = self.get_clock().now().nanoseconds * 1e-9
+        self.sent, self.c_reset = 0, np.zeros(3)
+        problem = self._inputs_problem(now)
+        others = self._tracked_others(now)
+        self.n_assumed = (1 + len(others)) if self.n_mode == "tracked" else self.n_param
+        if problem is not None:
+            self._stop(*problem)
+            return
+        me = self.tracks[self.robot]
+        names = sorted(others)
+        if names:
+            d = np.array([np.linalg.norm(others[j].pos - me.pos) for j in names])
+            order = np.lexsort((np.arange(len(names)), d))[: min(self.K, len(names))]
+            group = [names[i] for i in order]
+        else:
+            group = []
+        self.hs = Handshake(self.robot, self.step_k, group, self.scheme, self.alpha_prev, self.seed)
+        for m in self.early_req.pop(self.step_k, []):
+            self.hs.receive(m.sender, m.receiver, m.step, m.on, m.ack)
+        self.early_req = {s: v for s, v in self.early_req.items() if s > self.step_k}
+        f, tau, _ = self.wrench
+        self.c_reset = np.array([f[0], f[1], tau], dtype=float)
+        self.c = self.c_reset.copy()
+        self.phase = "handshake"
+        self.deadline = time.monotonic() + self.hs_timeout
+        self._send_requests()
+
+    def _begin_rounds(self) -> None:
+        live = [j for j in self.hs.live() if j in self.pair_pubs] if self.rounds > 0 else []
+        self.buf = RoundBuffer(self.robot, self.step_k, live, self.rounds)
+        for m in self.early_est.pop(self.step_k, []):
+            self.buf.receive(m.sender, m.receiver, m.step, m.round, m.c)
+        self.early_est = {s: v for s, v in self.early_est.items() if s > self.step_k}
+        self.rounds_got = {j: 0 for j in self.hs.peers}
+        self.phase = "rounds"
+        self.deadline = time.monotonic() + self.round_timeout
+        if live:
+            self._send_estimates(0)
+
+    def _finish_rounds(self, force: bool) -> None:
+        n_group = len(self.hs.group())
+        while self.buf.live and self.buf.current_round < self.rounds:
+            r = self.buf.current_round
+            if not force and not self.buf.complete(r) and time.monotonic() < self.deadline:
+                return
+            self.c, used = self.buf.close_round(self.c, self.k, self.missing, n_group)
+            for j in used:
+                self.rounds_got[j] += 1
+            if self.buf.current_round < self.rounds:
+                self.deadline = time.monotonic() + self.round_timeout
+                self._send_estimates(self.buf.current_round)
+        self._act()
+
+    def _act(self) -> None:
+        now = self.get_clock().now().nanoseconds * 1e-9
+        problem = self._inputs_problem(now)  # e-stop or staleness may have arrived meanwhile
+        if problem is not None:
+            self._stop(*problem)
+            return
+        me, pl = self.tracks[self.robot], self.tracks[topics.PAYLOAD]
+        vel, omega, _ = self.payload_twist
+        obs = observation.build(pl.pos, pl.yaw, vel, omega, self.goal[0], self.goal[1],
+                                me.pos[None], np.array([me.yaw]), self.c[None])[0]
+        if not observation.is_finite_obs(obs):
+            self._stop(AgentTelemetry.STATUS_INVALID_INPUT,
+                       f"non-finite observation fields {observation.nonfinite_fields(obs)}")
+            return
+        action = np.asarray(self.controller.act(obs, self.goal), dtype=float).reshape(-1)
+        if action.shape != (3,) or not np.all(np.isfinite(action)):
+            self._stop(AgentTelemetry.STATUS_INVALID_OUTPUT, f"controller returned {action!r}")
+            return
+        u_policy = action[:2].copy()
+        u = np.array([np.clip(action[0], -self.v_max, self.v_max), np.clip(action[1], -self.w_max, self.w_max)])
+        self.alpha_prev = float(action[2])
+        self._send_cmd(u[0], u[1])
+        self._publish_telemetry(AgentTelemetry.STATUS_OK, u_policy, u, obs[:3])
+        self._end_step()
+
+    def _stop(self, status: int, reason: str) -> None:
+        self._send_cmd(0.0, 0.0)
+        self._warn_once(f"stop:{status}:{reason.split(' ')[0]}", f"{self.robot} stopped: {reason}")
+        if status != AgentTelemetry.STATUS_ESTOP or self.hs is None:
+            self.alpha_prev = None if status == AgentTelemetry.STATUS_WAITING else self.alpha_prev
+        self._publish_telemetry(status, np.zeros(2), np.zeros(2), np.full(3, np.nan))
+        self._end_step()
+
+    def _end_step(self) -> None:
+        self.phase = "idle"
+        self.pump.cancel()
+        self.hs, self.buf = None, None
+
+    def _publish_telemetry(self, status, u_policy, u, error) -> None:
+        m = AgentTelemetry()
+        m.header.stamp = rclpy.time.Time(seconds=max(self.t_k, 0.0)).to_msg()
+        m.header.frame_id = topics.WORLD_FRAME
+        m.robot, m.step, m.status = self.robot, max(self.step_k, 0), int(status)
+        m.controller, m.scheme = self.controller.name, self.scheme
+        m.n_assumed = int(getattr(self, "n_assumed", self.n_param))
+        m.alpha = float(self.alpha_prev) if self.alpha_prev is not None else float("nan")
+        hs = self.hs
+        peers = list(hs.peers) if hs is not None else []
+        m.neighbors = peers
+        m.requested = [bool(hs.peers[j].want) for j in peers]
+        live = set(self.buf.live) if self.buf is not None else set()
+        m.gamma = [j in live for j in peers]
+        got = getattr(self, "rounds_got", {})
+        m.rounds_exchanged = [int(got.get(j, 0)) if j in live else 0 for j in peers]
+        m.messages_sent = int(getattr(self, "sent", 0))
+        m.messages_received = int(sum(got.get(j, 0) for j in live))
+        m.c_reset = [float(x) for x in getattr(self, "c_reset", np.zeros(3))]
+        m.c = [float(x) for x in getattr(self, "c", np.zeros(3))]
+        m.error = [float(x) for x in error]
+        m.u_policy = [float(x) for x in u_policy]
+        m.u = [float(x) for x in u]
+        m.compute_time = float(time.perf_counter() - getattr(self, "t_start", time.perf_counter()))
+        self.tel_pub.publish(m)
+
+    # ------------------------------------------------------------------ safety
+    def _send_cmd(self, v: float, w: float) -> None:
+        if self.cmd_is_stamped:
+            m = TwistStamped()
+            m.header.stamp = self.get_clock().now().to_msg()
+            m.header.frame_id = f"{self.robot}/base_footprint"
+            m.twist.linear.x, m.twist.angular.z = float(v), float(w)
+        else:
+            m = Twist()
+            m.linear.x, m.angular.z = float(v), float(w)
+        self.cmd_pub.publish(m)
+
+    def _watchdog(self) -> None:
+        """Between steps: stop at once when the own pose goes stale (wall-clock check too, so a
+        frozen clock or a dead mocap stream cannot leave the robot driving)."""
+        if self.phase != "idle" or self.step_k < 0:
+            return
+        now = self.get_clock().now().nanoseconds * 1e-9
+        me = self.tracks.get(self.robot)
+        if me is not None and now - me.stamp > self.stale_after:
+            self._send_cmd(0.0, 0.0)
+
+    def stop_robot(self) -> None:
+        for _ in range(3):
+            self._send_cmd(0.0, 0.0)
+
+
+def main(argv=None) -> int:
+    rclpy.init(args=argv if argv is not None else sys.argv)
+    node = None
+    try:
+        node = AgentNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    except (TaskError, ControllerError, ValueError) as e:
+        print(f"agent_node: {e}", file=sys.stderr)
+        return 2
+    finally:
+        if node is not None:
+            try:
+                node.stop_robot()
+                time.sleep(0.05)
+            except Exception:
+                pass
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,181 @@
+"""The distributed side of the trigger and of consensus: what ONE agent does over the network.
+
+The vectorised core (trigger.links, consensus.step_matrix) computes a whole team at once, as the
+trainer does. A robot only has its own view, so this module holds the per-agent state machines the
+agent node drives, free of ROS so they can be tested with simulated message loss and delay:
+
+* ``Handshake``: for control step k, agent i makes gamma_ij symmetric with every peer j by
+  exchanging ``LinkRequest(step, on, ack)`` messages (paper Eq. 7, ``gamma_ij <- 1 if
+  gamma_ji = 1``). Agent i sends to each of its K nearest, and answers anyone who wrote to it:
+
+      on  = (i wants j: alpha_i >= 0 and j in N_i)  or  (j's request said on)
+      ack = i has heard from j for this step
+
+  i takes the link as *live* once its own ``on`` is true and it has received ``on=True, ack=True``
+  from j. Both ends therefore know the link is live only after each has seen the other's request:
+  a link is never live at one end alone unless the closing message is lost or too late, which the
+  estimate rule below absorbs. A peer not heard from before the handshake deadline is off for the
+  step. Random scheme: both ends draw the same coin from ``(seed, step, pair)``.
+
+* ``RoundBuffer``: estimates for consensus round r of step k. A live peer's estimate is used in
+  round r only if it arrives before that round's deadline; a late or missing estimate means *that
+  link sits this round out* (no term, as for an off link: docs/method.md "missing c_j"). Estimates
+  for an old step or round, from a robot that is not live this step, or with non-finite values are
+  dropped and counted, never used.
+"""
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from etcc_agent.core import consensus
+from etcc_agent.core.trigger import check_scheme
+
+
+def random_coin(seed: int, step: int, a: str, b: str) -> bool:
+    """The same fair coin at both ends of link {a, b} for a step (scheme 'random': keep link?)."""
+    lo, hi = sorted((a, b))
+    h = hashlib.blake2b(f"{seed}/{step}/{lo}/{hi}".encode(), digest_size=8).digest()
+    return int.from_bytes(h, "little") & 1 == 1
+
+
+def wants_link(scheme: str, alpha_prev: float | None) -> bool:
+    """Agent i's own link decision for its K nearest, before symmetrisation (paper Eq. 6).
+
+    ours/etc: alpha from the previous control period >= 0 (no alpha yet: on, so that the first
+    period estimates); full/random: always; nocom: never.
+    """
+    check_scheme(scheme)
+    if scheme == "nocom":
+        return False
+    if scheme in ("full", "random"):
+        return True
+    return alpha_prev is None or (math.isfinite(alpha_prev) and alpha_prev >= 0.0)
+
+
+@dataclass
+class PeerState:
+    in_my_group: bool = False      # peer is among my K nearest
+    want: bool = False             # my own decision for this peer
+    heard: bool = False            # I received a request from the peer for this step
+    peer_on: bool = False
+    peer_ack: bool = False
+    last_sent: tuple | None = None  # (on, ack) last sent, to send again only on change
+
+    @property
+    def on(self) -> bool:
+        return self.want or self.peer_on
+
+    @property
+    def live(self) -> bool:
+        return self.on and self.peer_on and self.peer_ack
+
+    @property
+    def resolved(self) -> bool:
+        """Nothing more to wait for from this peer."""
+        if not self.heard:
+            return False
+        if not self.on:
+            return True            # both said off
+        return self.live
+
+
+class Handshake:
+    """Link handshake of one agent for one control step."""
+
+    def __init__(self, me: str, step: int, group: list[str], scheme: str,
+                 alpha_prev: float | None, seed: int = 0):
+        self.me, self.step, self.scheme, self.seed = me, step, scheme, seed
+        want = wants_link(scheme, alpha_prev)
+        self.peers: dict[str, PeerState] = {}
+        for j in group:
+            if j == me:
+                continue
+            keep = want and (scheme != "random" or random_coin(seed, step, me, j))
+            self.peers[j] = PeerState(in_my_group=True, want=keep)
+        self.dropped = 0
+
+    def outgoing(self) -> list[tuple[str, bool, bool]]:
+        """Requests to send now: (peer, on, ack) for each peer whose state changed."""
+        out = []
+        for j, p in self.peers.items():
+            msg = (p.on, p.heard)
+            if p.last_sent != msg:
+                p.last_sent = msg
+                out.append((j, msg[0], msg[1]))
+        return out
+
+    def receive(self, sender: str, receiver: str, step: int, on: bool, ack: bool) -> bool:
+        """Take a request; False (and counted) when it is not for this agent and step."""
+        if receiver != self.me or sender == self.me or step != self.step:
+            self.dropped += 1
+            return False
+        p = self.peers.get(sender)
+        if p is None:  # a robot that has me among its K nearest but not vice versa
+            p = self.peers[sender] = PeerState(in_my_group=False, want=False)
+        p.heard = True
+        # the random scheme keeps only links whose coin both ends drew as heads
+        p.peer_on = bool(on) and (self.scheme != "random" or random_coin(self.seed, step, self.me, sender))
+        p.peer_ack = bool(ack)
+        return True
+
+    @property
+    def done(self) -> bool:
+        return all(p.resolved for p in self.peers.values())
+
+    def live(self) -> list[str]:
+        return sorted(j for j, p in self.peers.items() if p.live)
+
+    def group(self) -> list[str]:
+        return [j for j, p in self.peers.items() if p.in_my_group]
+
+
+@dataclass
+class RoundBuffer:
+    """Estimates received for one control step, keyed by round; see the module docstring."""
+
+    me: str
+    step: int
+    live: list[str]
+    rounds: int
+    received: dict[int, dict[str, np.ndarray]] = field(default_factory=dict)
+    dropped: dict[str, int] = field(default_factory=lambda: {"stale": 0, "not_live": 0,
+                                                             "invalid": 0, "duplicate": 0})
+    current_round: int = 0
+
+    def receive(self, sender: str, receiver: str, step: int, rnd: int, c) -> bool:
+        if receiver != self.me:
+            return False
+        if step != self.step or rnd < self.current_round or rnd >= self.rounds:
+            self.dropped["stale"] += 1
+            return False
+        if sender not in self.live:
+            self.dropped["not_live"] += 1
+            return False
+        c = np.asarray(c, dtype=float)
+        if c.shape != (3,) or not np.all(np.isfinite(c)):
+            self.dropped["invalid"] += 1
+            return False
+        slot = self.received.setdefault(int(rnd), {})
+        if sender in slot:
+            self.dropped["duplicate"] += 1
+            return False
+        slot[sender] = c
+        return True
+
+    def complete(self, rnd: int) -> bool:
+        return len(self.received.get(rnd, {})) == len(self.live)
+
+    def close_round(self, c_i, k: float, missing: str = "skip", n_group: int = 0):
+        """Apply round ``current_round`` with what arrived; returns (new c_i, senders used)."""
+        got = self.received.get(self.current_round, {})
+        senders = sorted(got)
+        n_missing = 0
+        if missing == "zero":
+            n_missing = max(0, n_group - len(senders))
+        c_new = consensus.step_agent(c_i, [got[s] for s in senders], k, n_missing=n_missing)
+        self.current_round += 1
+        return c_new, senders
