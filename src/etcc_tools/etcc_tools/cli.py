@@ -11,6 +11,7 @@ COMMANDS = {
     "demo": ("etcc_tools.demo:main", "the main job: simulator + agents + recorder, rotation and transport"),
     "launch": ("etcc_tools.launcher:main", "start the processes of a launch YAML"),
     "run": ("etcc_tools.runexe:main", "run one executable of a package, like `ros2 run`"),
+    "train": ("etcc_agent.training.train:main", "train a policy with MADDPG (torch; see docs/training.md)"),
 }
 
 

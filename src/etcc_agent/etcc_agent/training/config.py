@@ -1,0 +1,182 @@
+"""Training hyper-parameters: ONE dataclass, named presets, YAML files and ``--set key=value``.
+
+Precedence (later wins): dataclass defaults < preset (``--preset``) < YAML file (``--config``) <
+``--set key=value`` (values parsed as YAML scalars, so ``--set lr_actor=3e-4 --set obs_norm=true``).
+
+Presets
+-------
+``paper``
+    Paper Table I/II wherever the paper gives a value (4 hidden layers of 64 ReLU for actor and
+    critic, tanh actor outputs, gamma 0.99, batch 4096, replay 1e6 transitions); where the paper is
+    silent, the defaults of the MADDPG reference code it cites (openai/maddpg: Adam lr 1e-2,
+    tau 0.01, gradient-norm clip 0.5, one gradient update every 100 environment steps once the
+    buffer holds ``batch * max_episode_len`` transitions). One environment, no observation
+    normalisation, one critic per MADDPG (no twin), Gaussian exploration (the reference code's
+    continuous policy samples from a Gaussian).
+``fast``
+    What fits a 2-core CPU budget: 16 parallel worlds, obs normalisation (running mean/std, frozen
+    into the exported policy), TD3-style twin critics + target-policy smoothing + delayed actor
+    updates, lr 1e-3, batch 512, one gradient update per parallel step (16 worlds), decaying
+    Gaussian exploration. Exploration starts with uniformly random actions.
+``fast_big``
+    ``fast`` with batch 1024 and 2 gradient updates per parallel step: for a machine with more
+    cores/CUDA where gradient updates are cheap relative to physics.
+``smoke``
+    Tiny sizes for the test suite (a few episodes in seconds). Not for results.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any, Mapping
+
+__all__ = ["TrainConfig", "PRESETS", "make_config", "parse_set", "ConfigError"]
+
+
+class ConfigError(ValueError):
+    """An unknown key, a bad value or an unknown preset."""
+
+
+@dataclass
+class TrainConfig:
+    # --- what is trained ------------------------------------------------------------------
+    task: str = "transport"          # task name or YAML path (config/tasks/<task>.yaml)
+    scheme: str = "ours"             # ours | full | nocom | etc | random (passed to BatchEnv)
+    n_agents: int = 0                # 0: the task's agents.n_default (training N)
+    randomization: bool = False      # per-episode payload randomisation (task file ranges)
+    seed: int = 0                    # 0..99; training world seeds are seed*10^7 + episode index
+    # --- budget -----------------------------------------------------------------------------
+    episodes: int = 100_000          # world-episodes to train (each parallel world counts one)
+    max_minutes: float = 0.0         # stop (after a checkpoint) after this wall time; 0: no limit
+    # --- networks ---------------------------------------------------------------------------
+    hidden: int = 64                 # units per hidden layer (Table I)
+    layers: int = 4                  # hidden layers, actor and critic (Table I)
+    twin_critic: bool = False        # TD3 clipped double-Q
+    # --- optimisation -----------------------------------------------------------------------
+    gamma: float = 0.99              # Table I
+    tau: float = 0.01                # soft target update
+    lr_actor: float = 1e-2
+    lr_critic: float = 1e-2
+    grad_clip: float = 0.5           # gradient-norm clip (0: off)
+    batch_size: int = 4096           # Table I
+    buffer_size: int = 1_000_000     # joint (all-agent) transitions kept (Table I)
+    learning_starts: int = 0         # joint transitions before the first update; 0: batch*steps
+    update_every: int = 100          # environment (parallel) steps between update rounds
+    updates_per_round: int = 1       # gradient updates per round
+    policy_delay: int = 1            # actor + target update every this many critic updates
+    target_noise: float = 0.0        # TD3 target-policy smoothing std (action units [-1, 1])
+    target_noise_clip: float = 0.5
+    # --- exploration ------------------------------------------------------------------------
+    n_envs: int = 1                  # parallel worlds per BatchEnv
+    noise: str = "gaussian"          # gaussian | ou
+    noise_std: float = 0.1           # initial std (action units [-1, 1])
+    noise_std_final: float = 0.1     # linearly reached at noise_decay_episodes
+    noise_decay_episodes: int = 1
+    ou_theta: float = 0.15
+    random_episodes: int = 0         # first episodes with uniformly random actions
+    obs_norm: bool = False           # running mean/std input normalisation
+    # --- bookkeeping ------------------------------------------------------------------------
+    device: str = "auto"             # auto | cpu | cuda
+    threads: int = 1                 # torch intra-op threads
+    checkpoint_minutes: float = 5.0
+    checkpoint_replay: bool = True   # store the replay buffer with the checkpoint
+    progress: bool = True            # tqdm bar
+
+    def validate(self) -> "TrainConfig":
+        from ..core.trigger import SCHEMES
+        if self.scheme not in SCHEMES:
+            raise ConfigError(f"scheme: {self.scheme!r} not one of {SCHEMES}")
+        if self.noise not in ("gaussian", "ou"):
+            raise ConfigError(f"noise: {self.noise!r} not gaussian|ou")
+        if self.device not in ("auto", "cpu", "cuda"):
+            raise ConfigError(f"device: {self.device!r} not auto|cpu|cuda")
+        if not 0 <= self.seed < 100:
+            raise ConfigError(f"seed: {self.seed} outside 0..99 (training seed ranges, "
+                              f"docs/training.md)")
+        for k in ("hidden", "layers", "batch_size", "buffer_size", "update_every",
+                  "updates_per_round", "policy_delay", "n_envs", "episodes", "threads"):
+            if getattr(self, k) < 1:
+                raise ConfigError(f"{k}: must be >= 1, got {getattr(self, k)}")
+        if not 0 < self.tau <= 1 or not 0 <= self.gamma <= 1:
+            raise ConfigError("tau must be in (0, 1] and gamma in [0, 1]")
+        return self
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "paper": {},
+    "fast": dict(n_envs=16, obs_norm=True, twin_critic=True, policy_delay=2, target_noise=0.2,
+                 lr_actor=1e-3, lr_critic=1e-3, batch_size=512, buffer_size=300_000,
+                 learning_starts=5_000, update_every=1, updates_per_round=1,
+                 noise_std=0.3, noise_std_final=0.05, noise_decay_episodes=4_000,
+                 random_episodes=32, tau=0.005, grad_clip=1.0),
+    "fast_big": dict(n_envs=16, obs_norm=True, twin_critic=True, policy_delay=2,
+                     target_noise=0.2, lr_actor=1e-3, lr_critic=1e-3, batch_size=1024,
+                     buffer_size=1_000_000, learning_starts=10_000, update_every=1,
+                     updates_per_round=2, noise_std=0.3, noise_std_final=0.05,
+                     noise_decay_episodes=20_000, random_episodes=64, tau=0.005, grad_clip=1.0),
+    "smoke": dict(n_envs=2, batch_size=32, buffer_size=2_000, learning_starts=64, update_every=1,
+                  updates_per_round=1, episodes=4, hidden=16, lr_actor=1e-3, lr_critic=1e-3,
+                  obs_norm=True, twin_critic=True, policy_delay=2, target_noise=0.2,
+                  checkpoint_minutes=0.0, progress=False),
+}
+
+_FIELDS = {f.name: f for f in fields(TrainConfig)}
+
+
+def _coerce(key: str, value: Any) -> Any:
+    if key not in _FIELDS:
+        raise ConfigError(f"unknown training key {key!r} (known: {', '.join(sorted(_FIELDS))})")
+    default = getattr(TrainConfig(), key)
+    if isinstance(default, bool):
+        if isinstance(value, bool):
+            return value
+        raise ConfigError(f"{key}: expected true/false, got {value!r}")
+    if isinstance(default, int):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or int(value) != value:
+            raise ConfigError(f"{key}: expected an integer, got {value!r}")
+        return int(value)
+    if isinstance(default, float):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(f"{key}: expected a number, got {value!r}")
+        return float(value)
+    if not isinstance(value, str):
+        raise ConfigError(f"{key}: expected a string, got {value!r}")
+    return value
+
+
+def parse_set(items) -> dict[str, Any]:
+    """``["a=1", "b=true"]`` -> ``{"a": 1, "b": True}`` (values as YAML scalars)."""
+    import yaml
+    out = {}
+    for it in items or ():
+        if "=" not in it:
+            raise ConfigError(f"--set expects key=value, got {it!r}")
+        k, v = it.split("=", 1)
+        out[k.strip()] = yaml.safe_load(v) if v.strip() else ""
+    return out
+
+
+def make_config(preset: str = "fast", yaml_path: str | Path | None = None,
+                overrides: Mapping[str, Any] | None = None, base: Mapping[str, Any] | None = None
+                ) -> TrainConfig:
+    """Build a validated ``TrainConfig``: base (e.g. a resumed run's config) or defaults + preset,
+    then a YAML file, then ``overrides``."""
+    import yaml
+    values: dict[str, Any] = {}
+    if base is not None:
+        values.update(base)
+    else:
+        if preset not in PRESETS:
+            raise ConfigError(f"unknown preset {preset!r} (known: {', '.join(PRESETS)})")
+        values.update(PRESETS[preset])
+    if yaml_path is not None:
+        raw = yaml.safe_load(Path(yaml_path).read_text()) or {}
+        if not isinstance(raw, Mapping):
+            raise ConfigError(f"{yaml_path}: expected a mapping of training keys")
+        values.update(raw)
+    values.update(overrides or {})
+    return TrainConfig(**{k: _coerce(k, v) for k, v in values.items()}).validate()
