@@ -18,6 +18,7 @@ setup(
     license="BSD-3-Clause",
     entry_points={
         "console_scripts": [
+            "agent_node = etcc_agent.agent_node:main",
 
         ],
     },

@@ -18,6 +18,7 @@ setup(
     license="BSD-3-Clause",
     entry_points={
         "console_scripts": [
+            "sim_node = etcc_sim.sim_node:main",
 
         ],
     },

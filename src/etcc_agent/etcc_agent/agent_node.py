@@ -133,7 +133,13 @@ class AgentNode(Node):
         self._subscribe_pose(self.robot)
         self._discover()
         self.create_timer(1.0, self._discover, clock=self.wall)
-        self.create_timer(self.dT, self._tick)
+        # The step starts when ROS time crosses k*dT: on every /clock message under sim time
+        # (exact, lockstep-safe), else from a wall timer at dT/10.
+        if self.get_parameter("use_sim_time").value:
+            from rosgraph_msgs.msg import Clock as ClockMsg
+            self.create_subscription(ClockMsg, topics.CLOCK, lambda m: self._tick(_stamp_s(m.clock)), 10)
+        else:
+            self.create_timer(self.dT / 10.0, self._tick, clock=self.wall)
         self.pump = self.create_timer(0.002, self._advance, clock=self.wall)
         self.pump.cancel()
         self.create_timer(0.05, self._watchdog, clock=self.wall)
@@ -243,24 +249,32 @@ class AgentNode(Node):
             self.sent += 1
 
     # ------------------------------------------------------------------ the control step
-    def _tick(self) -> None:
-        now = self.get_clock().now().nanoseconds * 1e-9
+    def _tick(self, now: float | None = None) -> None:
+        if now is None:
+            now = self.get_clock().now().nanoseconds * 1e-9
         if now <= 0.0:
             return  # sim time not started yet
-        k = int(round(now / self.dT))
+        k = int(math.floor(now / self.dT + 1e-6))
         if k <= self.step_k:
             return
         if self.phase != "idle":
             self._overruns += 1
             self._warn_once("overrun", f"control step {self.step_k} still running at step {k}: "
                             "finishing it with what arrived (raise dT or lower the timeouts)")
-            self._finish_rounds(force=True)
+            self._force_finish()
         self.step_k, self.t_k = k, k * self.dT
         self.t_start = time.perf_counter()
         self.phase = "frame"
         self.deadline = time.monotonic() + self.frame_wait
         self.pump.reset()
         self._advance()
+
+    def _force_finish(self) -> None:
+        """Close the running step at once with what has arrived (deadlines all passed)."""
+        self.deadline = -math.inf
+        self._advance()
+        if self.phase == "rounds":
+            self._finish_rounds(force=True)
 
     def _advance(self) -> None:
         try:
@@ -277,6 +291,8 @@ class AgentNode(Node):
             if not fresh and now_wall < self.deadline:
                 return
             self._begin_handshake()
+            if self.phase == "idle":
+                return
         if self.phase == "handshake":
             if not self.hs.done and now_wall < self.deadline:
                 return

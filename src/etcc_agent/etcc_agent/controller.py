@@ -1,6 +1,6 @@
 """What drives a robot: a trained policy from policies/, or the scripted pushing controller.
 
-`load_controller(spec, task)`: spec "scripted" gives the scripted controller (the stand-in until
+`load_controller(spec, task)`: spec "idle" never moves (bring-up); "scripted" gives the scripted controller (the stand-in until
 trained policies exist); anything else is a policy directory (`policies/<task>_<scheme>` or a
 path), loaded with numpy only (core.policy) so that a robot needs no torch. Every controller maps
 one agent's observation (core.observation.OBS_LAYOUT) and the goal to (u_v, u_w, alpha), and says
@@ -29,6 +29,20 @@ class ScriptedDriver:
 
     def act(self, obs, goal) -> np.ndarray:
         return np.asarray(self._ctl.act_obs(np.asarray(obs)[None], goal[0], goal[1])[0], dtype=float)
+
+
+class IdleDriver:
+    """Never moves, always asks for links: for bring-up (check mocap, links and consensus on real
+    robots without driving them)."""
+    kind = "idle"
+    scheme = None
+    name = "idle"
+
+    def __init__(self, task):
+        pass
+
+    def act(self, obs, goal) -> np.ndarray:
+        return np.array([0.0, 0.0, 1.0])
 
 
 class PolicyDriver:
@@ -75,4 +89,6 @@ def resolve_policy(spec: str) -> Path:
 def load_controller(spec: str, task):
     if spec == "scripted":
         return ScriptedDriver(task)
+    if spec == "idle":
+        return IdleDriver(task)
     return PolicyDriver(resolve_policy(spec), task)

@@ -1,0 +1,372 @@
+"""sim_node: the pymunk world on ROS 2, impersonating the OptiTrack bridge.
+
+    ros2 run etcc_sim sim_node --ros-args -p task:=rotation -p n_agents:=5 -p mode:=lockstep
+
+Publishes, every control period, exactly what etcc_mocap_bridge publishes (etcc_agent.topics):
+/mocap/<body>/pose (PoseStamped, frame `world`, best-effort keep-last 1, stamped with the frame
+time), /mocap/<body>/twist, /mocap/status; plus each robot's true contact wrench on
+/<robot>/contact_wrench (the topic the hardware estimator publishes), the goal on /etcc/goal
+(latched) and /clock. It drives robot i from /<robot>/cmd_vel (Twist or TwistStamped, a
+parameter) and stops a robot whose last command is older than `cmd_timeout` (sim seconds): like the
+TurtleBot3 firmware's heartbeat, a dead agent leaves its robot stopped.
+
+Modes: `realtime` (wall clock x `rate`), `fast` (as fast as it can), `lockstep` (the world advances
+to step k+1 only once every live agent has published its telemetry for step k, or after
+`lockstep_timeout` wall seconds: deterministic tests). Services: /sim/reset, /sim/add_robot,
+/sim/remove_robot. With `episodes` > 0 the node exits 0 after that many episodes (printing each
+episode's metrics), so a launch can end on it.
+"""
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+
+import numpy as np
+import rclpy
+from geometry_msgs.msg import PoseStamped, Twist, TwistStamped, WrenchStamped
+from rclpy.node import Node
+from rclpy.time import Time
+from rosgraph_msgs.msg import Clock
+
+from etcc_agent import topics
+from etcc_agent.core import metrics
+from etcc_agent.core.task import TaskError, load_task, task_path
+from etcc_agent.qos import profile
+from etcc_msgs.msg import AgentTelemetry, MocapStatus
+from etcc_msgs.srv import AddRobot, RemoveRobot, ResetEpisode
+from etcc_sim.physics import World
+
+
+def _quat(yaw: float):
+    return 0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0)
+
+
+def resize_world(world: World, apos: np.ndarray, ayaw: np.ndarray, avel: np.ndarray) -> None:
+    """Rebuild `world` with a new set of agents, keeping the payload's pose and twist."""
+    pl = world.payload
+    ppos, pyaw = np.array(pl.position), float(pl.angle)
+    pvel, pw = tuple(pl.velocity), float(pl.angular_velocity)
+    world.n = len(apos)
+    world._build(ppos, pyaw, np.asarray(apos, float).reshape(-1, 2), np.asarray(ayaw, float).reshape(-1))
+    world.payload.velocity, world.payload.angular_velocity = pvel, pw
+    for b, v in zip(world.agents, np.asarray(avel, float).reshape(-1, 2)):
+        b.velocity = (float(v[0]), float(v[1]))
+    z = np.zeros
+    world.state = world._make_state(z((world.n, 3)), z(3), z(3), z(2), z((world.n, 2)))
+
+
+class SimNode(Node):
+    def __init__(self):
+        super().__init__("etcc_sim")
+        p = self.declare_parameter
+        self.task = load_task(task_path(p("task", "rotation").value))
+        n = int(p("n_agents", 0).value) or self.task.team.n_default
+        robots = list(p("robots", [""]).value)
+        robots = [r for r in robots if r] or [f"tb3_{i + 1}" for i in range(n)]
+        self.robots = [topics.check_name(r) for r in robots]
+        self.seed = int(p("seed", 0).value)
+        self.mode = p("mode", "lockstep").value
+        self.rate = float(p("rate", 1.0).value)
+        self.cmd_timeout = float(p("cmd_timeout", 0.5).value)
+        self.lockstep_timeout = float(p("lockstep_timeout", 2.0).value)
+        self.start_timeout = float(p("start_timeout", 30.0).value)
+        self.episodes = int(p("episodes", 0).value)
+        self.cmd_type = p("cmd_vel_type", "TwistStamped").value
+        if self.mode not in ("realtime", "fast", "lockstep"):
+            raise ValueError(f"mode must be realtime, fast or lockstep, got {self.mode!r}")
+        if self.cmd_type not in ("Twist", "TwistStamped"):
+            raise ValueError(f"cmd_vel_type must be Twist or TwistStamped, got {self.cmd_type!r}")
+        if len(set(self.robots)) != len(self.robots):
+            raise ValueError(f"robot names must be unique: {self.robots}")
+        self.world = World(self.task, n_agents=len(self.robots), seed=self.seed)
+        self.dT = self.task.control.dT
+
+        self.clock_pub = self.create_publisher(Clock, topics.CLOCK, 10)
+        self.goal_pub = self.create_publisher(PoseStamped, topics.GOAL, profile("latched"))
+        self.status_pub = self.create_publisher(MocapStatus, topics.MOCAP_STATUS, profile("status"))
+        self.pose_pubs, self.twist_pubs, self.wrench_pubs, self.cmd_subs = {}, {}, {}, {}
+        self._body_pubs(topics.PAYLOAD)
+        self.cmd: dict[str, tuple[float, float, float]] = {}   # robot -> (v, w, sim time received)
+        self.telemetry_step: dict[str, int] = {}
+        self.telemetry_seen: dict[str, float] = {}             # robot -> wall time last heard
+        for r in self.robots:
+            self._robot_interfaces(r)
+        self.create_service(ResetEpisode, topics.SIM_RESET, self._srv_reset)
+        self.create_service(AddRobot, topics.SIM_ADD_ROBOT, self._srv_add)
+        self.create_service(RemoveRobot, topics.SIM_REMOVE_ROBOT, self._srv_remove)
+        self.frame = 0
+        self.episode = 0
+        # ROS time = t_base + world.t. It starts at 1 s (0 means "no clock yet" to every node)
+        # and never runs backwards: a reset moves t_base past the old episode's end.
+        self.t_base = float(p("time_offset", 1.0).value)
+        self.history: list[np.ndarray] = []
+        self.get_logger().info(f"task {self.task.name}, robots {self.robots}, mode {self.mode}, seed {self.seed}")
+
+    # ------------------------------------------------------------------ interfaces
+    def _body_pubs(self, body: str) -> None:
+        self.pose_pubs[body] = self.create_publisher(PoseStamped, topics.mocap_pose(body), profile("mocap"))
+        self.twist_pubs[body] = self.create_publisher(TwistStamped, topics.mocap_twist(body), profile("mocap"))
+
+    def _robot_interfaces(self, r: str) -> None:
+        self._body_pubs(r)
+        self.wrench_pubs[r] = self.create_publisher(WrenchStamped, topics.contact_wrench(r), profile("wrench"))
+        cls = TwistStamped if self.cmd_type == "TwistStamped" else Twist
+        self.cmd_subs[r] = self.create_subscription(cls, topics.cmd_vel(r), lambda m, r=r: self._on_cmd(r, m),
+                                                    profile("cmd_vel"))
+        self.create_subscription(AgentTelemetry, topics.telemetry(r), self._on_telemetry, profile("telemetry"))
+
+    def _drop_robot_interfaces(self, r: str) -> None:
+        for d in (self.pose_pubs, self.twist_pubs, self.wrench_pubs):
+            self.destroy_publisher(d.pop(r))
+        self.destroy_subscription(self.cmd_subs.pop(r))
+        self.cmd.pop(r, None)
+        self.telemetry_step.pop(r, None)
+        self.telemetry_seen.pop(r, None)
+
+    def _on_cmd(self, r: str, m) -> None:
+        tw = m.twist if isinstance(m, TwistStamped) else m
+        v, w = tw.linear.x, tw.angular.z
+        if not (math.isfinite(v) and math.isfinite(w)):
+            self.get_logger().warning(f"{r}: non-finite cmd_vel ignored; robot stopped")
+            v, w = 0.0, 0.0
+        self.cmd[r] = (float(v), float(w), self.sim_time())
+
+    def _on_telemetry(self, m: AgentTelemetry) -> None:
+        if m.robot in self.robots:
+            self.telemetry_step[m.robot] = max(self.telemetry_step.get(m.robot, -1), int(m.step))
+            self.telemetry_seen[m.robot] = time.monotonic()
+
+    # ------------------------------------------------------------------ services
+    def _srv_reset(self, req, res):
+        if req.n_agents and req.n_agents != len(self.robots):
+            res.success, res.message = False, "changing N on reset: use add_robot / remove_robot"
+            return res
+        seed = int(req.seed) if req.seed >= 0 else int(self.world.rng.integers(2**31))
+        self._reset(seed)
+        res.success, res.message, res.seed = True, f"episode reset with seed {seed}", seed
+        return res
+
+    def _srv_add(self, req, res):
+        try:
+            name = topics.check_name(req.name)
+        except ValueError as e:
+            res.success, res.message = False, str(e)
+            return res
+        if name in self.robots or name == topics.PAYLOAD:
+            res.success, res.message = False, f"{name} exists already"
+            return res
+        if not all(math.isfinite(x) for x in (req.x, req.y, req.yaw)):
+            res.success, res.message = False, "non-finite pose"
+            return res
+        st = self.world.state
+        if len(self.robots) + 1 > self.task.team.n_max:
+            res.success, res.message = False, f"the task allows at most {self.task.team.n_max} robots"
+            return res
+        apos = np.vstack([st.agent_pos, [[req.x, req.y]]])
+        ayaw = np.append(st.agent_yaw, req.yaw)
+        avel = np.vstack([st.agent_vel, [[0.0, 0.0]]])
+        resize_world(self.world, apos, ayaw, avel)
+        self.robots.append(name)
+        self._robot_interfaces(name)
+        res.success, res.message = True, f"added {name} at ({req.x:.2f}, {req.y:.2f})"
+        self.get_logger().info(res.message)
+        return res
+
+    def _srv_remove(self, req, res):
+        if req.name not in self.robots:
+            res.success, res.message = False, f"no robot {req.name!r}"
+            return res
+        if len(self.robots) - 1 < 1:
+            res.success, res.message = False, "cannot remove the last robot"
+            return res
+        i = self.robots.index(req.name)
+        st = self.world.state
+        keep = [j for j in range(len(self.robots)) if j != i]
+        resize_world(self.world, st.agent_pos[keep], st.agent_yaw[keep], st.agent_vel[keep])
+        self.robots.pop(i)
+        self._drop_robot_interfaces(req.name)
+        res.success, res.message = True, f"removed {req.name}"
+        self.get_logger().info(res.message)
+        return res
+
+    # ------------------------------------------------------------------ publishing
+    def sim_time(self) -> float:
+        return self.t_base + self.world.t
+
+    def global_step(self) -> int:
+        """The control-step index agents compute from ROS time: round(time / dT)."""
+        return int(round(self.sim_time() / self.dT))
+
+    def _stamp(self):
+        return Time(seconds=self.sim_time()).to_msg()
+
+    def _publish_goal(self) -> None:
+        st = self.world.state
+        m = PoseStamped()
+        m.header.stamp, m.header.frame_id = self._stamp(), topics.WORLD_FRAME
+        m.pose.position.x, m.pose.position.y = float(st.goal_pos[0]), float(st.goal_pos[1])
+        m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w = _quat(st.goal_yaw)
+        self.goal_pub.publish(m)
+
+    def _publish_body(self, body, pos, yaw, vel, omega, stamp) -> None:
+        m = PoseStamped()
+        m.header.stamp, m.header.frame_id = stamp, topics.WORLD_FRAME
+        m.pose.position.x, m.pose.position.y = float(pos[0]), float(pos[1])
+        m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w = _quat(yaw)
+        self.pose_pubs[body].publish(m)
+        t = TwistStamped()
+        t.header.stamp, t.header.frame_id = stamp, topics.WORLD_FRAME
+        t.twist.linear.x, t.twist.linear.y, t.twist.angular.z = float(vel[0]), float(vel[1]), float(omega)
+        self.twist_pubs[body].publish(t)
+
+    def publish_frame(self) -> None:
+        st, stamp = self.world.state, self._stamp()
+        self._publish_body(topics.PAYLOAD, st.payload_pos, st.payload_yaw, st.payload_vel, st.payload_omega, stamp)
+        for i, r in enumerate(self.robots):
+            self._publish_body(r, st.agent_pos[i], st.agent_yaw[i], st.agent_vel[i], st.agent_omega[i], stamp)
+            w = WrenchStamped()
+            w.header.stamp, w.header.frame_id = stamp, topics.WORLD_FRAME
+            w.wrench.force.x, w.wrench.force.y = float(st.f[i, 0]), float(st.f[i, 1])
+            w.wrench.torque.z = float(st.tau[i])
+            self.wrench_pubs[r].publish(w)
+        s = MocapStatus()
+        s.header.stamp, s.header.frame_id = stamp, topics.WORLD_FRAME
+        s.frame = self.frame
+        s.bodies = [topics.PAYLOAD, *self.robots]
+        s.tracked = [True] * len(s.bodies)
+        s.rate_hz = float(1.0 / self.dT)
+        self.status_pub.publish(s)
+        c = Clock()
+        c.clock = stamp
+        self.clock_pub.publish(c)
+        self.frame += 1
+
+    # ------------------------------------------------------------------ stepping
+    def _reset(self, seed: int) -> None:
+        if self.world.t > 0:
+            self.t_base = self.dT * (self.global_step() + 1)
+        self.world.reset(seed)
+        if len(self.robots) != self.world.n:
+            raise RuntimeError("internal: robot list and world disagree")
+        self.history = []
+        self.step_k = 0
+        self.cmd.clear()
+        self._publish_goal()
+        self.get_logger().info(f"episode {self.episode} (seed {seed}): goal yaw {self.world.state.goal_yaw:+.3f} rad")
+
+    def commands(self) -> np.ndarray:
+        u = np.zeros((len(self.robots), 2))
+        for i, r in enumerate(self.robots):
+            v, w, t_rx = self.cmd.get(r, (0.0, 0.0, -1e9))
+            if self.sim_time() - t_rx <= self.cmd_timeout + 1e-9:
+                u[i] = v, w
+        return u
+
+    def live_agents(self) -> list[str]:
+        now = time.monotonic()
+        return [r for r in self.robots if now - self.telemetry_seen.get(r, -1e9) < self.lockstep_timeout]
+
+    def spin_for(self, executor, seconds: float) -> None:
+        end = time.monotonic() + seconds
+        while True:
+            left = end - time.monotonic()
+            if left <= 0:
+                break
+            executor.spin_once(timeout_sec=min(left, 0.01))
+
+    def wait_agents(self, executor) -> None:
+        """lockstep: until every live agent reported step k (or the timeout)."""
+        k = self.global_step()
+        t0 = time.monotonic()
+        while rclpy.ok():
+            waiting = [r for r in self.live_agents() if self.telemetry_step.get(r, -1) < k]
+            if not waiting:
+                return
+            if time.monotonic() - t0 > self.lockstep_timeout:
+                self.get_logger().warning(f"step {k}: no telemetry from {waiting} within "
+                                          f"{self.lockstep_timeout} s; going on without them")
+                return
+            executor.spin_once(timeout_sec=0.005)
+
+    def wait_for_start(self, executor) -> None:
+        """Publish frame 0 until every robot's agent answered once (lockstep), or the timeout."""
+        t0 = time.monotonic()
+        while rclpy.ok() and time.monotonic() - t0 < self.start_timeout:
+            missing = [r for r in self.robots if r not in self.telemetry_seen]
+            if not missing:
+                self.get_logger().info("all agents are up")
+                return
+            self._publish_goal()
+            self.publish_frame()
+            self.frame -= 1
+            self.spin_for(executor, 0.2)
+        missing = [r for r in self.robots if r not in self.telemetry_seen]
+        if missing:
+            self.get_logger().warning(f"starting without agents for {missing}")
+
+    def episode_summary(self) -> dict:
+        st = self.world.state
+        e = st.error()
+        yaw_err = np.array([h[2] for h in self.history]) if self.history else np.zeros(1)
+        P = metrics.transport_time(yaw_err, self.dT, 10.0)
+        out = {"episode": self.episode, "task": self.task.name, "robots": list(self.robots),
+               "steps": self.step_k, "t": round(st.t, 3),
+               "error_pos": float(np.hypot(e[0], e[1])), "error_yaw_deg": float(np.degrees(abs(e[2]))),
+               "P": None if not np.isfinite(P) else float(P),
+               "success": bool(self.task.success.check(e))}
+        return out
+
+    def run(self, executor) -> int:
+        self._reset(self.seed)
+        if self.mode == "lockstep":
+            self.wait_for_start(executor)
+        steps = self.task.control.steps
+        t_wall0 = time.monotonic()
+        sim0 = self.world.t
+        while rclpy.ok():
+            self.publish_frame()
+            if self.mode == "lockstep":
+                self.wait_agents(executor)
+            elif self.mode == "realtime":
+                self.spin_for(executor, max(0.0, t_wall0 + (self.world.t - sim0 + self.dT) / self.rate - time.monotonic()))
+            else:
+                executor.spin_once(timeout_sec=0.0)
+            if self.step_k >= steps:
+                summary = self.episode_summary()
+                print("EPISODE " + json.dumps(summary), flush=True)
+                self.episode += 1
+                if self.episodes and self.episode >= self.episodes:
+                    return 0
+                self.seed += 1
+                self._reset(self.seed)
+                t_wall0, sim0 = time.monotonic(), self.world.t
+                continue
+            self.world.step(self.commands())
+            self.history.append(self.world.state.error())
+            self.step_k += 1
+        return 0
+
+
+def main(argv=None) -> int:
+    rclpy.init(args=argv if argv is not None else sys.argv)
+    node = None
+    try:
+        node = SimNode()
+        ex = rclpy.executors.SingleThreadedExecutor()
+        ex.add_node(node)
+        return node.run(ex)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        return 0
+    except (TaskError, ValueError, RuntimeError) as e:
+        print(f"sim_node: {e}", file=sys.stderr)
+        return 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
