@@ -1,0 +1,530 @@
+"""Top-down rigid-body world of the paper's tasks, on pymunk (no rclpy).
+
+``World(task, n_agents, seed)`` holds one pymunk space: a payload (triangle or bar) lying on the
+floor, ``N`` circular agents driven by unicycle velocity commands, and nothing else (no walls).
+``reset(seed) -> WorldState`` draws an initial state; ``step(u) -> WorldState`` advances one
+control period ``dT`` in ``task.physics.substeps`` fixed sub-steps of ``h = dT / substeps``.
+
+Physics choices (reasons beside the values in the task files):
+
+* **Ground friction of the payload** (Coulomb-like, linear and angular). A ``PivotJoint`` and a
+  ``GearJoint`` tie the payload to a *ground probe* body with ``max_bias = 0`` (a pure velocity
+  constraint, no position correction): each sub-step the solver drives the payload's velocity /
+  angular velocity towards 0 with an impulse bounded by ``max_force * h``, which is stiction below
+  the limit and kinetic friction at the limit. ``max_force = mu m g`` (the Coulomb limit of the
+  whole footprint) and ``max_torque = mu m g r_eff`` with ``r_eff`` the footprint's mean distance
+  from its centroid (the friction torque of pure rotation under uniform pressure). The linear and
+  angular limits are independent (a "box" limit surface instead of the coupled ellipsoid of a real
+  footprint): simple, rate-independent and stable. A pinned payload (rotation task) gets a second
+  ``PivotJoint`` with position correction at its pin and no linear friction (the pin holds it).
+* **Ground probe.** The other body of these joints is not the static body but a dynamic body of
+  mass and moment 1e8 (a million times the payload's, so the joints behave as if anchored to the
+  ground to 1e-7) whose velocity is reset to 0 every control period. Constraints apply equal and
+  opposite impulses to their two bodies, so ``probe mass * probe velocity`` after the period is,
+  with its sign, the impulse the ground (friction + pin) applied to the payload. pymunk itself only
+  exposes the *magnitude* of a joint's impulse.
+* **Agents.** Each agent is a dynamic disc tied to a kinematic *control body* by a ``PivotJoint``
+  (``max_bias = 0``, ``max_force = drive_force``) and a ``GearJoint`` (``max_bias = 0``,
+  ``max_force = drive_torque``): the solver makes the disc's velocity and yaw rate track the control
+  body's, with bounded force, so contacts can slow or stop an agent, and agents are never
+  teleported. For a command ``(v, w)`` the control body is placed at the unicycle's instantaneous
+  centre of rotation ``p + (v / w) (-sin th, cos th)`` and spun at ``w``, with the joint's anchor on
+  it at the agent's position: the anchor's velocity is then the unicycle velocity ``v (cos, sin)``
+  of the *turning* heading throughout the period, i.e. the lateral (non-holonomic) velocity is
+  driven to 0 at every sub-step without a Python call per sub-step. Straight motion
+  (``|v / w| > 1000 m``) uses a translating control body.
+* **Contact force and torque** of agent i on the payload: after every sub-step the payload's
+  arbiters give each contact's impulse (``Arbiter.total_impulse``) and contact point; they are
+  summed per agent over the period and divided by ``dT``: ``f_i`` [N] and ``tau_i`` [N m] about the
+  payload's centre of mass (``r x J`` with ``r`` from the centre of mass at that sub-step).
+* Elasticity 0 everywhere (pushing, no bouncing); no gravity (top-down); no damping; sleeping off.
+
+Arrays follow docs/design.md: one world, ``[N, ...]``; SI units; yaw wrapped to (-pi, pi].
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable, Optional
+
+import numpy as np
+import pymunk
+import pymunk.batch
+from pymunk._chipmunk import ffi, lib
+
+from etcc_agent.core.geometry import wrap_angle
+from etcc_agent.core.task import Task, load_task
+
+__all__ = ["World", "WorldState", "PROBE_MASS", "STRAIGHT_RADIUS", "point_polygon_distance"]
+
+#: Mass [kg] and moment [kg m^2] of the ground probe (see module docstring).
+PROBE_MASS = 1e8
+#: Turning radius [m] above which a command is driven as a straight line.
+STRAIGHT_RADIUS = 1e3
+
+_AGENT_TYPE = 1
+_PAYLOAD_TYPE = 2
+
+_AF = pymunk.batch.ArbiterFields
+#: Arbiter record: ints [body A id, body B id, contact count]; floats [J (2), point A1, point B1,
+#: point A2, point B2] (pymunk.batch packing order, checked in _check_layout below).
+_ARB_FIELDS = (_AF.BODY_A_ID | _AF.BODY_B_ID | _AF.TOTAL_IMPULSE | _AF.CONTACT_COUNT
+               | _AF.POINT_A_1 | _AF.POINT_B_1 | _AF.POINT_A_2 | _AF.POINT_B_2)
+
+
+def _check_layout():
+    lay = pymunk.batch.get_arbiter_layout(_ARB_FIELDS)
+    want = {_AF.BODY_A_ID: (0, 1), _AF.BODY_B_ID: (1, 1), _AF.CONTACT_COUNT: (2, 1),
+            _AF.TOTAL_IMPULSE: (0, 2), _AF.POINT_A_1: (2, 2), _AF.POINT_B_1: (4, 2),
+            _AF.POINT_A_2: (6, 2), _AF.POINT_B_2: (8, 2)}
+    if dict(lay.fields) != want or lay.int_stride != 3 or lay.float_stride != 10:
+        raise ImportError(f"unexpected pymunk.batch arbiter layout {lay.fields}; "
+                          f"etcc_sim.physics expects pymunk 7.x's")
+
+
+_check_layout()
+
+
+@dataclass(frozen=True)
+class WorldState:
+    """State after a reset or a control period (docs/design.md, "Physics API").
+
+    Attributes:
+        payload_pos ``[2]`` [m], payload_yaw [rad], payload_vel ``[2]`` [m/s],
+        payload_omega [rad/s]: payload centroid pose and twist.
+        goal_pos ``[2]`` [m], goal_yaw [rad]: desired payload state (with ``track_yaw: false``
+            the goal yaw is the payload's yaw).
+        agent_pos ``[N, 2]`` [m], agent_yaw ``[N]`` [rad], agent_vel ``[N, 2]`` [m/s],
+        agent_omega ``[N]`` [rad/s]: agents.
+        f ``[N, 2]`` [N]: mean contact force agent i applied to the payload over the last period.
+        tau ``[N]`` [N m]: mean contact torque of agent i about the payload's centre of mass.
+        u ``[N, 2]``: the clipped command ``(u_v [m/s], u_w [rad/s])`` of the last period.
+        contact_impulse ``[N, 3]`` [N s, N s, N m s]: the period's agent->payload impulses
+            ``(Jx, Jy, angular)``; ``f = contact_impulse[:, :2] / dT``.
+        other_contact_impulse ``[3]``: impulses on the payload from contacts with no agent
+            (always 0 in the shipped scenes, which have no walls).
+        friction_impulse ``[3]``: ground-friction impulse on the payload over the period.
+        pivot_impulse ``[2]`` [N s]: the pin's reaction on the payload (zero when not pinned).
+        t [s]: simulated time since reset.
+    """
+    payload_pos: np.ndarray
+    payload_yaw: float
+    payload_vel: np.ndarray
+    payload_omega: float
+    goal_pos: np.ndarray
+    goal_yaw: float
+    agent_pos: np.ndarray
+    agent_yaw: np.ndarray
+    agent_vel: np.ndarray
+    agent_omega: np.ndarray
+    f: np.ndarray
+    tau: np.ndarray
+    u: np.ndarray
+    contact_impulse: np.ndarray
+    other_contact_impulse: np.ndarray
+    friction_impulse: np.ndarray
+    pivot_impulse: np.ndarray
+    t: float
+
+    @property
+    def n_agents(self) -> int:
+        return int(self.agent_pos.shape[0])
+
+    def error(self) -> np.ndarray:
+        """``e = [x - x*, y - y*, wrap(yaw - yaw*)]`` ``[3]``."""
+        d = self.payload_pos - self.goal_pos
+        return np.array([d[0], d[1], wrap_angle(self.payload_yaw - self.goal_yaw)])
+
+
+def _wrap(a: float) -> float:
+    """Scalar ``wrap_angle`` without numpy (hot path): (-pi, pi]."""
+    w = math.fmod(a + math.pi, 2 * math.pi)
+    if w < 0:
+        w += 2 * math.pi
+    w -= math.pi
+    return w + 2 * math.pi if w <= -math.pi else w
+
+
+def point_polygon_distance(p, verts) -> float:
+    """Signed distance [m] from point ``p [2]`` to the convex CCW polygon ``verts [V, 2]``
+    (negative inside)."""
+    p = np.asarray(p, float)
+    v = np.asarray(verts, float)
+    a, b = v, np.roll(v, -1, 0)
+    e = b - a
+    t = np.clip(((p - a) * e).sum(1) / (e * e).sum(1), 0.0, 1.0)
+    d = np.linalg.norm(a + t[:, None] * e - p, axis=1).min()
+    inside = np.all(e[:, 0] * (p[1] - a[:, 1]) - e[:, 1] * (p[0] - a[:, 0]) >= 0)
+    return -d if inside else d
+
+
+class World:
+    """One pymunk world of a task.
+
+    Args:
+        task: a ``Task`` or a task name/path for ``load_task``.
+        n_agents: N; must lie in the task's ``n_range`` (default: the task's ``n_default``).
+        seed: seed of the world's generator (initial states, randomisation).
+
+    The world is ready after construction (it calls ``reset(seed)``); ``state`` holds the latest
+    ``WorldState``.
+    """
+
+    def __init__(self, task, n_agents: Optional[int] = None, seed: Optional[int] = None):
+        self.task: Task = task if isinstance(task, Task) else load_task(task)
+        t = self.task
+        self.n = t.team.check_n(t.team.n_default if n_agents is None else n_agents)
+        self.dT = t.control.dT
+        self.substeps = t.physics.substeps
+        self.h = t.h
+        self.rng = np.random.default_rng(seed)
+        self._verts = t.payload.vertices_array
+        self._umax = np.array([t.agent.v_max, t.agent.w_max])
+        self.state: WorldState
+        self.reset(seed)
+
+    # ------------------------------------------------------------------------------------------
+    # episode set-up
+    # ------------------------------------------------------------------------------------------
+    def reset(self, seed: Optional[int] = None) -> WorldState:
+        """Draw a new initial state (and payload parameters when randomisation is on) and rebuild
+        the space. ``seed`` re-seeds the world's generator; None continues its stream.
+
+        Raises:
+            RuntimeError: no non-overlapping placement within ``spawn.max_tries`` draws.
+        """
+        if seed is not None:
+            self.rng = np.random.default_rng(seed)
+        t, rng = self.task, self.rng
+        pl = t.payload
+        # payload parameters of this episode
+        self.mass, self.moment = pl.mass, pl.moment
+        self.ground_mu, self.contact_mu = pl.ground_friction, pl.contact_friction
+        rd = t.randomization
+        if rd.enabled:
+            self.mass *= rng.uniform(*rd.mass_scale)
+            self.moment *= rng.uniform(*rd.moment_scale)
+            self.ground_mu *= rng.uniform(*rd.ground_friction_scale)
+            self.contact_mu *= rng.uniform(*rd.contact_friction_scale)
+        goal_pos = t.goal.pos.sample(rng)
+        goal_yaw = t.goal.yaw.sample(rng) if t.goal.track_yaw else None
+        ppos, pyaw, apos, ayaw = self._spawn()
+        self.goal_pos = goal_pos
+        self._goal_arr = np.array(goal_pos, dtype=float)
+        self._goal_arr.flags.writeable = False
+        self.goal_yaw = goal_yaw
+        self._build(ppos, pyaw, apos, ayaw)
+        self.t = 0.0
+        z = np.zeros
+        self.state = self._make_state(z((self.n, 3)), z(3), z(3), z(2), z((self.n, 2)))
+        return self.state
+
+    def _spawn(self):
+        t, rng, n = self.task, self.rng, self.n
+        sp = t.spawn
+        r = t.agent.radius
+        gap_pa = r + sp.clearance
+        gap_aa = 2 * r + sp.clearance
+        draws = 0
+        while draws < sp.max_tries:
+            ppos = sp.payload_pos.sample(rng)
+            pyaw = sp.payload_yaw.sample(rng)
+            draws += 1
+            c, s = math.cos(pyaw), math.sin(pyaw)
+            world_verts = self._verts @ np.array([[c, s], [-s, c]]) + ppos
+            apos = np.zeros((n, 2))
+            ok = True
+            for i in range(n):
+                for _ in range(200):
+                    if draws >= sp.max_tries:
+                        break
+                    q = sp.agent_pos.sample(rng)
+                    draws += 1
+                    if point_polygon_distance(q, world_verts) < gap_pa:
+                        continue
+                    if i and np.min(np.linalg.norm(apos[:i] - q, axis=1)) < gap_aa:
+                        continue
+                    apos[i] = q
+                    break
+                else:
+                    ok = False      # agent i found no place: draw the payload anew
+                    break
+                if draws >= sp.max_tries:
+                    ok = False
+                    break
+            if ok:
+                ayaw = np.array([sp.agent_yaw.sample(rng) for _ in range(n)])
+                return ppos, pyaw, apos, ayaw
+        raise RuntimeError(f"{t.path}: no non-overlapping spawn of {n} agents within "
+                           f"spawn.max_tries={sp.max_tries} draws")
+
+    def _build(self, ppos, pyaw, apos, ayaw):
+        t = self.task
+        ph, ag, pl = t.physics, t.agent, t.payload
+        space = pymunk.Space()
+        space.gravity = (0.0, 0.0)
+        space.damping = 1.0
+        space.iterations = ph.iterations
+        space.collision_slop = ph.collision_slop
+        # Keep no arbiter of a pair that stopped touching: Chipmunk copies a cached arbiter's old
+        # accumulated impulse into a contact that touches again but skips applying it (first
+        # collision), so Arbiter.total_impulse would then over-report what the payload received
+        # (seen as a momentum imbalance in tests/test_physics.py). Persistence 1 drops the
+        # arbiter after one step without contact; warm starting of continuing contacts is kept.
+        space.collision_persistence = 1
+        self.space = space
+        g = ph.gravity
+
+        # payload
+        body = pymunk.Body(self.mass, self.moment)
+        body.position = (float(ppos[0]), float(ppos[1]))
+        body.angle = float(pyaw)
+        shape = pymunk.Poly(body, [tuple(v) for v in self._verts], radius=0.0)
+        # pymunk multiplies the two shapes' coefficients: agent-agent = fa^2 and
+        # agent-payload = fa * fp; choose fa = sqrt(mu_aa), fp = mu_ap / fa.
+        fa = math.sqrt(ag.friction)
+        shape.friction = self.contact_mu / fa if fa > 0 else 0.0
+        shape.elasticity = 0.0
+        shape.collision_type = _PAYLOAD_TYPE
+        space.add(body, shape)
+        self.payload, self.payload_shape = body, shape
+
+        probe = pymunk.Body(PROBE_MASS, PROBE_MASS)
+        anchor = pl.pin if pl.pin is not None else (0.0, 0.0)
+        probe.position = (float(anchor[0]), float(anchor[1]))
+        space.add(probe)
+        self.probe = probe
+        joints = []
+        if pl.pin is None:
+            lin = pymunk.PivotJoint(body, probe, (0, 0), (0, 0))
+            lin.max_bias = 0.0
+            lin.max_force = self.ground_mu * self.mass * g
+            lin.collide_bodies = False
+            joints.append(lin)
+        else:
+            pin = pymunk.PivotJoint(body, probe, (0, 0), (0, 0))
+            pin.collide_bodies = False
+            joints.append(pin)
+        rot = pymunk.GearJoint(body, probe, 0.0, 1.0)
+        rot.max_bias = 0.0
+        rot.max_force = self.ground_mu * self.mass * g * pl.friction_radius
+        rot.collide_bodies = False
+        joints.append(rot)
+        space.add(*joints)
+
+        # agents
+        self.agents, self.controls, self.drives, self.yaw_drives = [], [], [], []
+        self._shape_index = {}
+        for i in range(self.n):
+            b = pymunk.Body(ag.mass, ag.moment)
+            b.position = (float(apos[i, 0]), float(apos[i, 1]))
+            b.angle = float(ayaw[i])
+            c = pymunk.Circle(b, ag.radius)
+            c.friction = fa
+            c.elasticity = 0.0
+            c.collision_type = _AGENT_TYPE
+            ctl = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+            ctl.position = b.position
+            drive = pymunk.PivotJoint(ctl, b, (0, 0), (0, 0))
+            drive.max_bias = 0.0
+            drive.max_force = ag.drive_force
+            yaw = pymunk.GearJoint(ctl, b, 0.0, 1.0)
+            yaw.max_bias = 0.0
+            yaw.max_force = ag.drive_torque
+            space.add(b, c, ctl, drive, yaw)
+            self.agents.append(b)
+            self.controls.append(ctl)
+            self.drives.append(drive)
+            self.yaw_drives.append(yaw)
+            self._shape_index[c] = i
+        # raw chipmunk handles for the hot loop (pymunk's property setters cost ~0.5 us each)
+        self._space_ptr = space._space
+        self._payload_ptr = body._body
+        self._probe_ptr = probe._body
+        self._probe_home = (float(anchor[0]), float(anchor[1]))
+        self._agent_ptrs = [b._body for b in self.agents]
+        self._ctl_ptrs = [c._body for c in self.controls]
+        self._drive_ptrs = [d._constraint for d in self.drives]
+        self._payload_id = body.id
+        ids = np.array([b.id for b in self.agents], dtype=np.uintp)
+        self._agent_order = np.argsort(ids)
+        self._agent_ids_sorted = ids[self._agent_order]
+        # arbiter records appended after every sub-step (pymunk.batch, no Python per contact)
+        self._arb_buf = pymunk.batch.Buffer()
+        d = ffi.new("pmBatchedData *")
+        d.fields = _ARB_FIELDS.value
+        d.floatArray = self._arb_buf._float_arr
+        d.intArray = self._arb_buf._int_arr
+        self._arb_data = d
+        self._arb_fn = ffi.addressof(lib, "pmSpaceArbiterIteratorFuncBatched")
+        self._marks = np.zeros(self.substeps, dtype=np.int64)
+        self._sub_pos = np.zeros((self.substeps, 2))
+        space.step(1e-9)   # let pymunk run its one-off body checks; moves nothing measurable
+
+    # ------------------------------------------------------------------------------------------
+    # stepping
+    # ------------------------------------------------------------------------------------------
+    def clip(self, u) -> np.ndarray:
+        """Clip commands ``u [N, 2]`` = ``(u_v [m/s], u_w [rad/s])`` to the task's limits.
+
+        Raises:
+            ValueError: wrong shape or a non-finite entry.
+        """
+        u = np.asarray(u, dtype=float)
+        if u.shape != (self.n, 2):
+            raise ValueError(f"u must have shape [{self.n}, 2], got {u.shape}")
+        out = np.minimum(np.maximum(u, -self._umax), self._umax)
+        if not np.isfinite(out).all():     # NaN survives min/max
+            raise ValueError(f"non-finite command u={u.tolist()}")
+        return out
+
+    def _command(self, u: np.ndarray):
+        """Place and spin the control bodies for commands ``u [N, 2]`` (see module docstring)."""
+        L = lib
+        for i, (v, w) in enumerate(u.tolist()):
+            b, ctl, drive = self._agent_ptrs[i], self._ctl_ptrs[i], self._drive_ptrs[i]
+            pos = L.cpBodyGetPosition(b)
+            px, py = pos.x, pos.y
+            th = L.cpBodyGetAngle(b)
+            c, s = math.cos(th), math.sin(th)
+            L.cpBodySetAngle(ctl, 0.0)
+            if abs(w) * STRAIGHT_RADIUS <= abs(v):          # straight: translate
+                L.cpBodySetPosition(ctl, (px, py))
+                L.cpBodySetVelocity(ctl, (v * c, v * s))
+                L.cpBodySetAngularVelocity(ctl, 0.0)
+                L.cpPivotJointSetAnchorA(drive, (0.0, 0.0))
+            else:                                           # turn about the ICR
+                R = v / w
+                cx, cy = px - R * s, py + R * c
+                L.cpBodySetPosition(ctl, (cx, cy))
+                L.cpBodySetVelocity(ctl, (0.0, 0.0))
+                L.cpBodySetAngularVelocity(ctl, w)
+                L.cpPivotJointSetAnchorA(drive, (px - cx, py - cy))
+
+    def step(self, u, substep_hook: Optional[Callable[["World", int], None]] = None) -> WorldState:
+        """Advance one control period ``dT`` with commands ``u [N, 2]`` (clipped).
+
+        Args:
+            u: ``(u_v [m/s], u_w [rad/s])`` per agent; clipped to ``|u_v| <= v_max``,
+                ``|u_w| <= w_max``.
+            substep_hook: optional ``hook(world, k)`` called after sub-step k (tests, figures).
+
+        Returns:
+            The new ``WorldState`` (also ``self.state``).
+        """
+        u = self.clip(u)
+        self._command(u)
+        L = lib
+        pr = self._probe_ptr
+        L.cpBodySetVelocity(pr, (0.0, 0.0))
+        L.cpBodySetAngularVelocity(pr, 0.0)
+        L.cpBodySetPosition(pr, self._probe_home)
+        L.cpBodySetAngle(pr, 0.0)
+        abuf = self._arb_buf
+        abuf.clear()
+        marks = self._marks
+        ppos = self._sub_pos
+        pp = self._payload_ptr
+        space, h = self.space, self.h
+        sp, fn, data = self._space_ptr, self._arb_fn, self._arb_data
+        iarr = abuf._int_arr
+        for k in range(self.substeps):
+            space.step(h)
+            L.cpSpaceEachCachedArbiter(sp, fn, data)
+            marks[k] = iarr.num
+            q = L.cpBodyGetPosition(pp)
+            ppos[k, 0] = q.x
+            ppos[k, 1] = q.y
+            if substep_hook is not None:
+                substep_hook(self, k)
+        self.t += self.dT
+        acc, other = self._contact_sums()
+        pv = L.cpBodyGetVelocity(pr)
+        pw = L.cpBodyGetAngularVelocity(pr)
+        # the probe received minus what the payload received from the ground
+        ground = np.array([-pv.x * PROBE_MASS, -pv.y * PROBE_MASS, -pw * PROBE_MASS])
+        if self.task.payload.pin is None:
+            friction, pivot = ground, np.zeros(2)
+        else:
+            friction, pivot = np.array([0.0, 0.0, ground[2]]), ground[:2].copy()
+        self.state = self._make_state(acc, other, friction, pivot, u)
+        return self.state
+
+    def _contact_sums(self):
+        """Sum the period's arbiter records touching the payload per agent: ``[N, 3]`` and the
+        rest ``[3]`` (impulse x, y and angular impulse about the payload's centre of mass)."""
+        n = self.n
+        acc = np.zeros((n, 3))
+        other = np.zeros(3)
+        nint = self._arb_buf._int_arr.num
+        if nint == 0:
+            return acc, other
+        I = np.frombuffer(self._arb_buf.int_buf(), dtype=np.uintp).reshape(-1, 3)
+        F = np.frombuffer(self._arb_buf.float_buf(), dtype=np.float64).reshape(-1, 10)
+        pid = self._payload_id
+        a_is_p = I[:, 0] == pid
+        sel = a_is_p | (I[:, 1] == pid)
+        if not sel.any():
+            return acc, other
+        # sub-step of each record, for the payload's position at that sub-step
+        sub = np.searchsorted(self._marks // 3, np.arange(len(I)), side="right")
+        I, F, a_is_p, sub = I[sel], F[sel], a_is_p[sel], sub[sel]
+        cnt = I[:, 2].astype(np.float64)
+        # arbiter impulse is what body A received; points on the payload's own surface
+        sign = np.where(a_is_p, 1.0, -1.0)[:, None]
+        J = sign * F[:, 0:2]
+        pa = np.where(a_is_p[:, None], F[:, 2:4], F[:, 4:6])
+        pb = np.where(a_is_p[:, None], F[:, 6:8], F[:, 8:10])
+        two = (cnt >= 2)[:, None]
+        pt = np.where(two, 0.5 * (pa + pb), pa)
+        r = pt - self._sub_pos[sub]
+        ang = r[:, 0] * J[:, 1] - r[:, 1] * J[:, 0]
+        oid = np.where(a_is_p, I[:, 1], I[:, 0])
+        k = np.searchsorted(self._agent_ids_sorted, oid)
+        k = np.minimum(k, n - 1)
+        is_agent = self._agent_ids_sorted[k] == oid
+        agent = self._agent_order[k]
+        vals = np.concatenate([J, ang[:, None]], 1)
+        if is_agent.all():
+            np.add.at(acc, agent, vals)
+        else:
+            np.add.at(acc, agent[is_agent], vals[is_agent])
+            other = vals[~is_agent].sum(0)
+        return acc, other
+
+    def _make_state(self, acc, other, friction, pivot, u) -> WorldState:
+        L = lib
+        rows = []
+        for a in self._agent_ptrs:
+            q = L.cpBodyGetPosition(a)
+            v = L.cpBodyGetVelocity(a)
+            rows.append((q.x, q.y, L.cpBodyGetAngle(a), v.x, v.y, L.cpBodyGetAngularVelocity(a)))
+        A = np.array(rows)
+        ayaw = A[:, 2]
+        ayaw = np.mod(ayaw + math.pi, 2 * math.pi) - math.pi
+        ayaw[ayaw <= -math.pi] += 2 * math.pi
+        pp = self._payload_ptr
+        q = L.cpBodyGetPosition(pp)
+        v = L.cpBodyGetVelocity(pp)
+        pyaw = _wrap(L.cpBodyGetAngle(pp))
+        return WorldState(
+            payload_pos=np.array((q.x, q.y)), payload_yaw=pyaw, payload_vel=np.array((v.x, v.y)),
+            payload_omega=float(L.cpBodyGetAngularVelocity(pp)),
+            goal_pos=self._goal_arr,
+            goal_yaw=pyaw if self.goal_yaw is None else float(self.goal_yaw),
+            agent_pos=A[:, 0:2], agent_yaw=ayaw, agent_vel=A[:, 3:5], agent_omega=A[:, 5],
+            f=acc[:, :2] / self.dT, tau=acc[:, 2] / self.dT, u=u,
+            contact_impulse=acc, other_contact_impulse=other, friction_impulse=friction,
+            pivot_impulse=pivot, t=self.t)
+
+    # ------------------------------------------------------------------------------------------
+    def payload_momentum(self) -> np.ndarray:
+        """``(m vx, m vy, I w)`` of the payload [N s, N s, N m s]."""
+        v = self.payload.velocity
+        return np.array([self.mass * v[0], self.mass * v[1], self.moment * self.payload.angular_velocity])
+
+    def payload_vertices(self) -> np.ndarray:
+        """Payload polygon in the world frame ``[V, 2]`` [m]."""
+        b = self.payload
+        c, s = math.cos(b.angle), math.sin(b.angle)
+        return self._verts @ np.array([[c, s], [-s, c]]) + np.array(b.position)
