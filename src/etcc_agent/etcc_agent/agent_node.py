@@ -63,8 +63,8 @@ class Track:
 
 
 class AgentNode(Node):
-    def __init__(self):
-        super().__init__("etcc_agent")
+    def __init__(self, **node_kwargs):
+        super().__init__("etcc_agent", **node_kwargs)
         p = self.declare_parameter
         self.robot = topics.check_name(p("robot", "").value or "_unset_")
         task_name = p("task", "rotation").value

@@ -1,0 +1,182 @@
+"""The agent node in-process against a fake mocap/sim: it drives from valid input and stops the
+robot on stale poses, invalid input, invalid controller output, e-stop and shutdown."""
+import math
+
+import numpy as np
+import pytest
+
+pytestmark = pytest.mark.ros
+
+
+class FakeController:
+    kind, scheme, name = "test", None, "fake"
+
+    def __init__(self):
+        self.out = np.array([0.1, 0.5, 1.0])
+
+    def act(self, obs, goal):
+        return self.out
+
+
+@pytest.fixture
+def rig():
+    import rclpy
+    from rclpy.parameter import Parameter
+    from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
+    from rosgraph_msgs.msg import Clock
+    from std_msgs.msg import Bool
+    from etcc_agent import topics
+    from etcc_agent.agent_node import AgentNode
+    from etcc_agent.qos import profile
+    from etcc_msgs.msg import AgentTelemetry
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    agent = AgentNode(context=ctx, parameter_overrides=[
+        Parameter("robot", value="tb3_1"), Parameter("policy", value="idle"),
+        Parameter("use_sim_time", value=True), Parameter("n_agents", value=3)])
+    agent.controller = FakeController()
+    world = rclpy.create_node("fake_world", context=ctx)
+    ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
+    ex.add_node(agent)
+    ex.add_node(world)
+
+    class Rig:
+        cmds, tel = [], []
+        t = 1.0
+        pose_ok = {"tb3_1": True, "payload": True}
+        pose_override = {}
+
+        def __init__(self):
+            self.pubs = {b: world.create_publisher(PoseStamped, topics.mocap_pose(b), profile("mocap"))
+                         for b in ("payload", "tb3_1")}
+            self.twist = world.create_publisher(TwistStamped, topics.mocap_twist("payload"), profile("mocap"))
+            self.wrench = world.create_publisher(WrenchStamped, topics.contact_wrench("tb3_1"), profile("wrench"))
+            self.goal = world.create_publisher(PoseStamped, topics.GOAL, profile("latched"))
+            self.estop = world.create_publisher(Bool, topics.ESTOP, profile("latched"))
+            self.clock = world.create_publisher(Clock, topics.CLOCK, 10)
+            world.create_subscription(TwistStamped, topics.cmd_vel("tb3_1"),
+                                      lambda m: self.cmds.append((self.t, m.twist.linear.x, m.twist.angular.z)),
+                                      profile("cmd_vel"))
+            world.create_subscription(AgentTelemetry, topics.telemetry("tb3_1"), self.tel.append,
+                                      profile("telemetry"))
+            g = PoseStamped()
+            g.pose.orientation.w = 1.0
+            self.goal.publish(g)
+
+        def stamp(self):
+            return rclpy.time.Time(seconds=self.t).to_msg()
+
+        def frame(self):
+            for b, pub in self.pubs.items():
+                if not self.pose_ok[b]:
+                    continue
+                m = PoseStamped()
+                m.header.stamp = self.stamp()
+                m.pose.position.x, m.pose.position.y = (2.0, 2.0) if b == "payload" else (1.4, 1.0)
+                m.pose.orientation.z, m.pose.orientation.w = math.sin(0.75), math.cos(0.75)
+                if b in self.pose_override:
+                    m.pose.position.x = self.pose_override[b]
+                pub.publish(m)
+            tw = TwistStamped()
+            tw.header.stamp = self.stamp()
+            self.twist.publish(tw)
+            w = WrenchStamped()
+            w.header.stamp = self.stamp()
+            w.wrench.force.x = 1.5
+            self.wrench.publish(w)
+            c = Clock()
+            c.clock = self.stamp()
+            self.clock.publish(c)
+
+        def run_steps(self, n, wait=0.25):
+            for _ in range(n):
+                self.frame()
+                n0 = len(self.tel)
+                end = __import__("time").monotonic() + wait
+                while __import__("time").monotonic() < end and len(self.tel) == n0:
+                    ex.spin_once(timeout_sec=0.01)
+                for _ in range(5):
+                    ex.spin_once(timeout_sec=0.005)
+                self.t += 0.1
+
+        def last(self):
+            return self.tel[-1]
+
+        def last_cmd(self):
+            return self.cmds[-1][1:]
+
+    r = Rig()
+    r.agent, r.ex, r.AgentTelemetry, r.Bool = agent, ex, AgentTelemetry, Bool
+    # let discovery settle
+    for _ in range(50):
+        ex.spin_once(timeout_sec=0.02)
+    yield r
+    agent.destroy_node()
+    world.destroy_node()
+    rclpy.shutdown(context=ctx)
+
+
+def test_drives_from_valid_input(rig):
+    rig.run_steps(4)
+    ok = [m for m in rig.tel if m.status == rig.AgentTelemetry.STATUS_OK]
+    assert ok, [m.status for m in rig.tel]
+    assert rig.last_cmd() == pytest.approx((0.1, 0.5))
+    m = ok[-1]
+    assert list(m.c_reset) == pytest.approx([1.5, 0.0, 0.0])
+    assert list(m.u) == pytest.approx([0.1, 0.5])
+    assert m.controller == "fake"
+
+
+def test_velocity_is_clipped_to_the_robot_limits(rig):
+    rig.agent.controller.out = np.array([5.0, -9.0, 1.0])
+    rig.run_steps(4)
+    assert rig.last_cmd() == pytest.approx((0.21, -2.6))
+    assert list(rig.last().u_policy) == pytest.approx([5.0, -9.0])
+
+
+def test_stale_own_pose_stops_the_robot(rig):
+    rig.run_steps(3)
+    assert rig.last_cmd() != (0.0, 0.0)
+    rig.pose_ok["tb3_1"] = False
+    rig.run_steps(6)
+    assert rig.last().status == rig.AgentTelemetry.STATUS_STALE_POSE
+    assert rig.last_cmd() == (0.0, 0.0)
+
+
+def test_nan_pose_is_dropped_and_the_robot_stops(rig):
+    rig.run_steps(3)
+    rig.pose_override["payload"] = float("nan")
+    rig.run_steps(6)
+    assert rig.agent.bad_inputs >= 1
+    assert rig.last().status == rig.AgentTelemetry.STATUS_STALE_POSE
+    assert rig.last_cmd() == (0.0, 0.0)
+
+
+def test_invalid_controller_output_stops_the_robot(rig):
+    rig.run_steps(3)
+    rig.agent.controller.out = np.array([np.nan, 0.0, 1.0])
+    rig.run_steps(2)
+    assert rig.last().status == rig.AgentTelemetry.STATUS_INVALID_OUTPUT
+    assert rig.last_cmd() == (0.0, 0.0)
+
+
+def test_estop_stops_and_release_resumes(rig):
+    rig.run_steps(3)
+    rig.estop.publish(rig.Bool(data=True))
+    rig.run_steps(3)
+    assert rig.last().status == rig.AgentTelemetry.STATUS_ESTOP
+    assert rig.last_cmd() == (0.0, 0.0)
+    rig.estop.publish(rig.Bool(data=False))
+    rig.run_steps(3)
+    assert rig.last().status == rig.AgentTelemetry.STATUS_OK
+    assert rig.last_cmd() == pytest.approx((0.1, 0.5))
+
+
+def test_shutdown_sends_zero(rig):
+    rig.run_steps(3)
+    n = len(rig.cmds)
+    rig.agent.stop_robot()
+    for _ in range(20):
+        rig.ex.spin_once(timeout_sec=0.01)
+    assert len(rig.cmds) > n and rig.last_cmd() == (0.0, 0.0)
