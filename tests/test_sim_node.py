@@ -1,0 +1,109 @@
+"""The simulator node publishes the mocap contract (topics, types, frames, QoS, stamps), obeys
+cmd_vel (Twist or TwistStamped), stops a robot whose commands stop, and serves reset/add/remove."""
+import math
+import threading
+import time
+
+import pytest
+
+from rostest_util import spin_until
+
+pytestmark = pytest.mark.ros
+
+
+@pytest.fixture
+def sim():
+    import rclpy
+    from etcc_tools.launcher import Launcher, ProcessSpec
+
+    spec = ProcessSpec("sim", run=("etcc_sim", "sim_node"),
+                       params=dict(task="rotation", n_agents=3, mode="realtime", rate=4.0, seed=3,
+                                   cmd_vel_type="TwistStamped", cmd_timeout=0.5))
+    la = Launcher([spec], time_limit=120, grace=3.0)
+    th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
+    th.start()
+    rclpy.init()
+    node = rclpy.create_node("sim_probe")
+    yield node
+    node.destroy_node()
+    rclpy.try_shutdown()
+    la.request_stop("test done")
+    th.join(20)
+    assert la.failed is None
+
+
+def test_mocap_contract_and_services(sim):
+    from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    from etcc_agent import topics
+    from etcc_agent.qos import profile
+    from etcc_msgs.msg import MocapStatus
+    from etcc_msgs.srv import AddRobot, RemoveRobot, ResetEpisode
+
+    node = sim
+    poses = {b: [] for b in ("payload", "tb3_1", "tb3_2", "tb3_3", "tb3_9")}
+    for b in poses:
+        node.create_subscription(PoseStamped, topics.mocap_pose(b), poses[b].append, profile("mocap"))
+    reliable_got = []
+    node.create_subscription(PoseStamped, topics.mocap_pose("payload"), reliable_got.append,
+                             QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+    wrenches, status, goal = [], [], []
+    node.create_subscription(WrenchStamped, topics.contact_wrench("tb3_1"), wrenches.append, profile("wrench"))
+    node.create_subscription(MocapStatus, topics.MOCAP_STATUS, status.append, profile("status"))
+    assert spin_until(node, lambda: len(poses["tb3_1"]) > 5 and status, 30)
+    # latched goal reaches a late subscriber
+    node.create_subscription(PoseStamped, topics.GOAL, goal.append, profile("latched"))
+    assert spin_until(node, lambda: goal, 10)
+    assert goal[0].header.frame_id == "world"
+
+    p = poses["payload"][-1]
+    assert p.header.frame_id == "world" and math.hypot(p.pose.position.x - 2, p.pose.position.y - 2) < 1e-6
+    stamps = [m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in poses["tb3_1"]]
+    assert all(b > a for a, b in zip(stamps, stamps[1:]))
+    assert all(abs(round(s / 0.1) * 0.1 - s) < 1e-6 for s in stamps), "stamps are frame times k*dT"
+    assert reliable_got == [], "mocap poses must be best-effort (a reliable subscriber gets nothing)"
+    assert wrenches and wrenches[-1].header.frame_id == "world"
+    assert list(status[-1].bodies) == ["payload", "tb3_1", "tb3_2", "tb3_3"]
+
+    # cmd_vel moves the robot; silence stops it (cmd_timeout)
+    cmd = node.create_publisher(TwistStamped, topics.cmd_vel("tb3_1"), profile("cmd_vel"))
+    start = poses["tb3_1"][-1].pose.position
+    t_end = time.monotonic() + 2.0
+    while time.monotonic() < t_end:
+        m = TwistStamped()
+        m.twist.linear.x = 0.2
+        cmd.publish(m)
+        spin_until(node, lambda: False, 0.05)
+    moved = poses["tb3_1"][-1].pose.position
+    assert math.hypot(moved.x - start.x, moved.y - start.y) > 0.05
+    spin_until(node, lambda: False, 1.5)    # > cmd_timeout of sim time at rate 4
+    a = poses["tb3_1"][-1].pose.position
+    spin_until(node, lambda: False, 0.5)
+    b = poses["tb3_1"][-1].pose.position
+    assert math.hypot(b.x - a.x, b.y - a.y) < 1e-3, "robot kept driving after its commands stopped"
+
+    def call(srv_type, srv_name, **kw):
+        cli = node.create_client(srv_type, srv_name)
+        assert cli.wait_for_service(timeout_sec=10)
+        fut = cli.call_async(srv_type.Request(**kw))
+        assert spin_until(node, fut.done, 10)
+        return fut.result()
+
+    r = call(AddRobot, topics.SIM_ADD_ROBOT, name="tb3_9", x=3.0, y=3.5, yaw=0.0)
+    assert r.success, r.message
+    assert spin_until(node, lambda: len(poses["tb3_9"]) > 2, 10)
+    assert not call(AddRobot, topics.SIM_ADD_ROBOT, name="tb3_9", x=0.0, y=0.0, yaw=0.0).success
+    assert not call(AddRobot, topics.SIM_ADD_ROBOT, name="bad name", x=0.0, y=0.0, yaw=0.0).success
+    r = call(RemoveRobot, topics.SIM_REMOVE_ROBOT, name="tb3_2")
+    assert r.success, r.message
+    spin_until(node, lambda: False, 0.5)
+    n2 = len(poses["tb3_2"])
+    spin_until(node, lambda: False, 1.0)
+    assert len(poses["tb3_2"]) == n2, "a removed robot is no longer published"
+    assert list(status[-1].bodies) == ["payload", "tb3_1", "tb3_3", "tb3_9"]
+    r = call(ResetEpisode, topics.SIM_RESET, seed=42, n_agents=0)
+    assert r.success and r.seed == 42
+    t_before = stamps[-1]
+    spin_until(node, lambda: False, 0.5)
+    s = poses["tb3_1"][-1].header.stamp
+    assert s.sec + s.nanosec * 1e-9 > t_before, "time never runs backwards across a reset"
