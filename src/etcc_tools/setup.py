@@ -19,6 +19,7 @@ setup(
     entry_points={
         "console_scripts": [
             "echo = etcc_tools.echo:main",
+            "recorder = etcc_tools.recorder:main",
         ],
     },
 )

@@ -11,6 +11,8 @@ COMMANDS = {
     "demo": ("etcc_tools.demo:main", "the main job: simulator + agents + recorder, rotation and transport"),
     "launch": ("etcc_tools.launcher:main", "start the processes of a launch YAML"),
     "run": ("etcc_tools.runexe:main", "run one executable of a package, like `ros2 run`"),
+    "analyze": ("etcc_tools.analyze:main", "metrics (E, C, P, R_c) and figures of a recorded bag"),
+    "bag-repair": ("etcc_tools.bag:repair_main", "recover a bag whose recorder was killed (no metadata.yaml)"),
     "train": ("etcc_agent.training.train:main", "train a policy with MADDPG (torch; see docs/training.md)"),
 }
 

@@ -1,0 +1,745 @@
+"""`etcc analyze BAG [--out DIR]`: the paper's metrics and figures recomputed from one bag alone.
+
+Reads (ROS-free, through ``etcc_tools.bag.read_bag``) the payload pose ``/mocap/payload/pose``,
+the goal ``/etcc/goal``, every ``/<robot>/etcc/telemetry``, the estimates
+``/etcc/pair/*/estimate``, the robots' ``/mocap/<robot>/pose`` and ``/<robot>/contact_wrench``,
+and writes ``metrics.json``, ``metrics.md`` and the figures (PNG) to ``DIR`` (default
+``BAG/analysis``):
+
+- ``E``: final payload error ``||e(T)||`` (metrics.final_error): the yaw error for a task that
+  tracks yaw (rotation), the position error otherwise (transport). ``e(T)`` is the error of the
+  last payload pose received up to ``dT`` after the last control step's telemetry.
+- ``C``: communication, twice: ``messages`` = the Estimate messages in the bag (each crossed one
+  link in one round), and ``paper`` = Eq. (com) ``sum_k sum_ij gamma_ij(k) dT/dt`` from the
+  telemetry's live links (metrics.comm_cost); ``expected`` = live links times the rounds the
+  scheme runs (metrics.messages) and ``agree`` (messages == paper). Schemes ``etc``/``nocom``
+  send fewer than Eq. (com) counts by design; ``agree_expected`` compares with ``expected``.
+- ``P``: transport time: seconds from the first control step until ``|yaw error|`` stays within
+  ``--tol-deg`` (default: the task's, 10 deg) to the end (metrics.transport_time, sampled once
+  per control period). Only for tasks that track yaw; ``P_position`` is the analogue for the
+  position error within the success radius.
+- ``success``: the task's success criterion on ``e(T)`` (rotation: yaw within tolerance;
+  transport: position within ``position_tol``, 0.1 m).
+- ``R_c``: the appendix's connectivity ratio of the live links per step (metrics.connectivity_ratio).
+
+Figures: ``trajectories.png`` (payload and robots, active links in red), ``communication.png``
+(per agent: live links and messages sent per control step), ``estimates_<robot>.png`` (estimated
+resultant ``N c`` against the true ``sum_j`` contact wrench at that step, and ``N c_reset``, the
+estimate without consensus), ``error.png`` (payload error over time).
+
+The task (rotation/transport: which error, dT, dt, tolerances) comes from ``--task``, else the
+bag's ``etcc.task`` custom data (recorder parameter ``task``), else the telemetry's controller
+name, else the data (a payload that turns without moving: rotation). A bad bag (missing, empty,
+unclosed, truncated, without the needed topics) gives one clear error line and exit status 1.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import re
+import sys
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from etcc_agent import topics as T
+from etcc_agent.core import metrics
+from etcc_agent.core.consensus import period_ratio, rounds_for
+from etcc_agent.core.geometry import wrap_angle
+from etcc_tools.bag import BagError, open_bag
+
+PAYLOAD_POSE = T.mocap_pose(T.PAYLOAD)
+_TELEMETRY = re.compile(r"^/([^/]+)/etcc/telemetry$")
+_WRENCH = re.compile(r"^/([^/]+)/contact_wrench$")
+_MOCAP_POSE = re.compile(r"^/mocap/([^/]+)/pose$")
+_ESTIMATE = re.compile(r"^/etcc/pair/[^/]+/estimate$")
+DEFAULT_TOL_DEG = 10.0
+DEFAULT_RADIUS = 0.1
+NS = 1e-9
+
+
+class AnalysisError(Exception):
+    """The bag cannot give the metrics (the message says which data is missing)."""
+
+
+def natural_key(name: str):
+    return [int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name)]
+
+
+def yaw_of(q) -> float:
+    """Yaw (rotation about +z) of a quaternion with fields x, y, z, w."""
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+# ------------------------------------------------------------------------------------------------
+# loading
+# ------------------------------------------------------------------------------------------------
+@dataclass
+class Telemetry:
+    t: int
+    step: int
+    scheme: str
+    controller: str
+    n_assumed: int
+    neighbors: list
+    gamma: list
+    messages_sent: int
+    messages_received: int
+    c: np.ndarray
+    c_reset: np.ndarray
+    error: np.ndarray
+    status: int
+
+
+@dataclass
+class Run:
+    """Everything the analysis reads from a bag, as arrays (times in ns)."""
+    path: Path
+    topics: dict
+    custom_data: dict
+    payload: np.ndarray = None             # [M, 4]: t, x, y, yaw
+    goal: np.ndarray = None                # [G, 4]: t, x, y, yaw
+    poses: dict = field(default_factory=dict)       # body -> [M, 4]
+    wrench: dict = field(default_factory=dict)      # robot -> [M, 4]: t, fx, fy, tz
+    telemetry: dict = field(default_factory=dict)   # robot -> list[Telemetry] in time order
+    estimates: list = field(default_factory=list)   # (t, sender, receiver, step, round)
+    warnings: list = field(default_factory=list)
+
+
+def _arr(rows, width) -> np.ndarray:
+    a = np.array(rows, dtype=float)
+    return a.reshape(-1, width)
+
+
+def load_run(path) -> Run:
+    """Read the topics the analysis needs; AnalysisError/BagError when they are not there."""
+    with open_bag(path) as bag:
+        if bag.message_count == 0:
+            raise AnalysisError(f"bag {bag.path} has no messages (was anything publishing? "
+                                "check the recorder's summary)")
+        present = sorted(bag.topics)
+        tel_topics = [t for t in present if _TELEMETRY.match(t)]
+        missing = [t for t in (PAYLOAD_POSE, T.GOAL) if t not in bag.topics]
+        if not tel_topics:
+            missing.append("/<robot>/etcc/telemetry")
+        empty = [t for t in (PAYLOAD_POSE, T.GOAL, *tel_topics)
+                 if t in bag.topics and bag.topics[t][1] == 0]
+        if missing or empty:
+            parts = []
+            if missing:
+                parts.append("missing " + ", ".join(missing))
+            if empty:
+                parts.append("no messages on " + ", ".join(empty))
+            raise AnalysisError(f"bag {bag.path} cannot give the metrics: {'; '.join(parts)}. "
+                                f"It has: {', '.join(present) or 'no topics'}")
+        want = [t for t in present if t in (PAYLOAD_POSE, T.GOAL) or _TELEMETRY.match(t)
+                or _WRENCH.match(t) or _MOCAP_POSE.match(t) or _ESTIMATE.match(t)]
+        run = Run(Path(bag.path), dict(bag.topics), dict(bag.custom_data))
+        payload, goal = [], []
+        poses, wrench = defaultdict(list), defaultdict(list)
+        bad = defaultdict(int)
+        for topic, _typ, t, msg in bag.messages(want):
+            try:
+                if topic == PAYLOAD_POSE:
+                    p = msg.pose
+                    payload.append((t, p.position.x, p.position.y, yaw_of(p.orientation)))
+                elif topic == T.GOAL:
+                    p = msg.pose
+                    goal.append((t, p.position.x, p.position.y, yaw_of(p.orientation)))
+                elif m := _TELEMETRY.match(topic):
+                    robot = m.group(1)
+                    nb, g = list(msg.neighbors), [bool(x) for x in msg.gamma]
+                    if len(nb) != len(g):
+                        bad[f"{topic}: neighbors and gamma differ in length"] += 1
+                        g = [False] * len(nb)
+                    run.telemetry.setdefault(robot, []).append(Telemetry(
+                        t=t, step=int(msg.step), scheme=str(msg.scheme),
+                        controller=str(msg.controller), n_assumed=int(msg.n_assumed),
+                        neighbors=nb, gamma=g, messages_sent=int(msg.messages_sent),
+                        messages_received=int(msg.messages_received),
+                        c=np.asarray(msg.c, float).reshape(3),
+                        c_reset=np.asarray(msg.c_reset, float).reshape(3),
+                        error=np.asarray(msg.error, float).reshape(3), status=int(msg.status)))
+                elif m := _WRENCH.match(topic):
+                    w = msg.wrench
+                    wrench[m.group(1)].append((t, w.force.x, w.force.y, w.torque.z))
+                elif m := _MOCAP_POSE.match(topic):
+                    p = msg.pose
+                    poses[m.group(1)].append((t, p.position.x, p.position.y, yaw_of(p.orientation)))
+                elif _ESTIMATE.match(topic):
+                    run.estimates.append((t, str(msg.sender), str(msg.receiver), int(msg.step),
+                                          int(msg.round)))
+            except (AttributeError, ValueError, TypeError) as e:
+                bad[f"{topic}: {e}"] += 1
+    run.payload, run.goal = _arr(payload, 4), _arr(goal, 4)
+    run.poses = {k: _arr(v, 4) for k, v in poses.items()}
+    run.wrench = {k: _arr(v, 4) for k, v in wrench.items()}
+    for what, n in bad.items():
+        run.warnings.append(f"skipped {n} malformed message(s): {what}")
+    return run
+
+
+# ------------------------------------------------------------------------------------------------
+# task
+# ------------------------------------------------------------------------------------------------
+@dataclass
+class TaskInfo:
+    name: str
+    source: str
+    track_yaw: bool
+    dT: float | None = None
+    dt: float | None = None
+    yaw_tol: float = math.radians(DEFAULT_TOL_DEG)
+    position_tol: float | None = DEFAULT_RADIUS
+    vertices: np.ndarray | None = None
+    spec: object = None
+
+
+def _load_task_file(name: str):
+    try:
+        from etcc_agent.core.task import load_task, task_path
+    except ImportError as e:  # pragma: no cover - the task module belongs to the core
+        return None, f"etcc_agent.core.task not importable: {e}"
+    try:
+        return load_task(task_path(name)), None
+    except Exception as e:
+        return None, str(e)
+
+
+def resolve_task(run: Run, task_arg: str | None, warnings: list) -> TaskInfo:
+    controllers = {x.controller for tel in run.telemetry.values() for x in tel}
+    if task_arg:
+        name, source = task_arg, "--task"
+    elif run.custom_data.get("etcc.task"):
+        name, source = run.custom_data["etcc.task"], "bag custom_data etcc.task"
+    elif hits := sorted({n for n in ("rotation", "transport") for c in controllers if n in c}):
+        if len(hits) > 1:
+            raise AnalysisError(f"the telemetry's controllers {sorted(controllers)} name both "
+                                "tasks; give --task")
+        name, source = hits[0], f"telemetry controller {sorted(controllers)}"
+    else:
+        xy = run.payload[:, 1:3]
+        moved = float(np.linalg.norm(xy - xy[0], axis=1).max()) if len(xy) else 0.0
+        turned = float(np.abs(wrap_angle(run.payload[:, 3] - run.payload[0, 3])).max()) \
+            if len(xy) else 0.0
+        e_yaw = [abs(x.error[2]) for tel in run.telemetry.values() for x in tel]
+        if e_yaw and max(e_yaw) < 1e-9:
+            name = "transport"
+        else:
+            name = "rotation" if moved < 0.05 and turned > math.radians(2) else "transport"
+        source = (f"inferred from the data (payload moved {moved:.3f} m, turned "
+                  f"{math.degrees(turned):.1f} deg)")
+        warnings.append(f"task not named in the bag: {source} -> {name}; give --task to be sure")
+    spec, err = _load_task_file(name)
+    if spec is None:
+        if name not in ("rotation", "transport"):
+            raise AnalysisError(f"task {name!r}: {err}")
+        warnings.append(f"task file for {name!r} not loaded ({err}); using the paper's defaults")
+        return TaskInfo(name, source, track_yaw=(name == "rotation"),
+                        position_tol=None if name == "rotation" else DEFAULT_RADIUS)
+    succ = spec.success
+    verts = np.asarray(getattr(spec.payload, "vertices", None) or [], float).reshape(-1, 2)
+    return TaskInfo(spec.name, source, track_yaw=bool(spec.goal.track_yaw),
+                    dT=spec.control.dT, dt=spec.control.dt,
+                    yaw_tol=succ.yaw_tol if succ.yaw_tol is not None else math.radians(DEFAULT_TOL_DEG),
+                    position_tol=succ.position_tol, vertices=verts if len(verts) else None,
+                    spec=spec)
+
+
+# ------------------------------------------------------------------------------------------------
+# analysis
+# ------------------------------------------------------------------------------------------------
+def _hold(series: np.ndarray, t) -> np.ndarray:
+    """Zero-order hold: the last row with time <= t (the first row before the series starts)."""
+    idx = np.searchsorted(series[:, 0], np.asarray(t, float), side="right") - 1
+    return series[np.clip(idx, 0, len(series) - 1)]
+
+
+def _episode_cut(run: Run, warnings: list) -> float:
+    """Time after which the last episode's data lies (-inf for a single episode)."""
+    cut, episodes = -math.inf, 1
+    for robot, tel in run.telemetry.items():
+        steps = np.array([x.step for x in tel])
+        restarts = np.flatnonzero(steps[1:] < steps[:-1]) + 1
+        if len(restarts):
+            episodes = max(episodes, len(restarts) + 1)
+            cut = max(cut, tel[restarts[-1] - 1].t)
+    if episodes > 1:
+        warnings.append(f"the bag holds {episodes} episodes (telemetry steps restart); "
+                        "only the last is analysed")
+    return cut
+
+
+def _finite(x):
+    if x is None:
+        return None
+    if isinstance(x, (bool, np.bool_)):
+        return bool(x)
+    if isinstance(x, (int, np.integer)):
+        return int(x)
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: float | None = None,
+            tol_deg: float | None = None) -> tuple[dict, dict]:
+    """(metrics dict for metrics.json, arrays for the figures)."""
+    warnings = list(run.warnings)
+    info = resolve_task(run, task, warnings)
+    cut = _episode_cut(run, warnings)
+
+    # ---- telemetry per step -----------------------------------------------------------------
+    tel = {r: [x for x in v if x.t > cut] for r, v in run.telemetry.items()}
+    tel = {r: v for r, v in tel.items() if v}
+    robots = sorted(tel, key=natural_key)
+    if not robots:
+        raise AnalysisError("no telemetry in the last episode")
+    idx = {r: i for i, r in enumerate(robots)}
+    N = len(robots)
+    per = {r: {} for r in robots}                 # robot -> step -> Telemetry (last wins)
+    for r in robots:
+        for x in tel[r]:
+            per[r][x.step] = x
+    steps = sorted({s for r in robots for s in per[r]})
+    K = len(steps)
+    kidx = {s: k for k, s in enumerate(steps)}
+    t_step = np.array([min(per[r][s].t for r in robots if s in per[r]) for s in steps], float)
+    gaps = [s for s in range(steps[0], steps[-1] + 1) if s not in kidx]
+    if gaps:
+        warnings.append(f"no telemetry from any robot for {len(gaps)} step(s) between "
+                        f"{steps[0]} and {steps[-1]}")
+    G = np.zeros((K, N, N), bool)
+    unknown = set()
+    for r in robots:
+        i = idx[r]
+        for s, x in per[r].items():
+            for nb, g in zip(x.neighbors, x.gamma):
+                if nb in idx and nb != r:
+                    G[kidx[s], i, idx[nb]] |= g
+                elif g:
+                    unknown.add(nb)
+    if unknown:
+        warnings.append(f"live links to robots without telemetry ignored: {sorted(unknown)}")
+    asym = int((G != np.swapaxes(G, 1, 2)).sum())
+    if asym:
+        warnings.append(f"{asym} directed live link(s) are not matched by the other end "
+                        "(counted as reported)")
+    schemes = sorted({x.scheme for r in robots for x in per[r].values()})
+    scheme = schemes[0] if len(schemes) == 1 else None
+    if len(schemes) > 1:
+        warnings.append(f"agents report different schemes {schemes}")
+    missing_steps = {r: K - len(per[r]) for r in robots if len(per[r]) < K}
+    if missing_steps:
+        warnings.append(f"steps without telemetry per robot: {missing_steps}")
+
+    # ---- periods ------------------------------------------------------------------------------
+    if dT is not None:
+        dT_src = "--dT"
+    elif info.dT is not None:
+        dT, dT_src = info.dT, "task file"
+    elif K > 1:
+        dT, dT_src = round(float(np.median(np.diff(t_step))) * NS, 3), "median telemetry period"
+    if dT is None or not dT > 0:
+        raise AnalysisError("the control period dT is unknown (one step only, no task file): "
+                            "give --dT")
+    if dt is not None:
+        dt_src = "--dt"
+    elif info.dt is not None:
+        dt, dt_src = info.dt, "task file"
+    else:
+        rounds_seen = [x[4] for x in run.estimates if x[0] > cut]
+        if rounds_seen and scheme in ("ours", "full", "random"):
+            dt, dt_src = dT / (max(rounds_seen) + 1), "estimate rounds in the bag"
+        else:
+            dt_src = "unknown"
+    ratio = None
+    if dt is not None:
+        try:
+            ratio = period_ratio(dT, dt)
+        except ValueError as e:
+            raise AnalysisError(str(e)) from None
+
+    # ---- payload error ------------------------------------------------------------------------
+    if cut > -math.inf:
+        pl = run.payload[run.payload[:, 0] > cut]
+        if not len(pl):
+            raise AnalysisError("no payload pose in the last episode")
+    else:
+        pl = run.payload
+    goals = run.goal
+    t_end = t_step[-1] + dT / NS
+    t_samples = t_step + dT / NS                   # the state after each control step
+    pay = _hold(pl, t_samples)
+    if (pl[:, 0] <= t_end).sum() == 0:
+        warnings.append("no payload pose before the end of the episode; the first one is used")
+    gl = _hold(goals, t_samples)
+    in_episode = goals[(goals[:, 0] > cut) & (goals[:, 0] <= t_end)]
+    if len(in_episode) > 1 and np.ptp(in_episode[:, 1:], axis=0).max() > 1e-9:
+        warnings.append("the goal changed during the episode; each sample uses the goal in effect")
+    e = np.column_stack([pay[:, 1] - gl[:, 1], pay[:, 2] - gl[:, 2],
+                         wrap_angle(pay[:, 3] - gl[:, 3])])   # observation.error's convention
+    e_T = e[-1]
+    comps = "yaw" if info.track_yaw else "position"
+    E = float(metrics.final_error(e_T, comps))
+    tol = math.radians(tol_deg) if tol_deg is not None else info.yaw_tol
+    pos_ok = None if info.position_tol is None else bool(metrics.success(e_T[:2], info.position_tol))
+    yaw_ok = bool(abs(e_T[2]) <= tol) if info.track_yaw else None
+    success = all(v for v in (pos_ok, yaw_ok) if v is not None)
+    P = metrics.transport_time(e[:, 2], dT, math.degrees(tol)) if info.track_yaw else None
+    P_pos = None
+    if info.position_tol is not None:
+        # the same rule as metrics.transport_time, on the position error and the success radius
+        inside = np.linalg.norm(e[:, :2], axis=1) <= info.position_tol
+        tail = int(np.cumprod(inside[::-1]).sum())
+        P_pos = dT + (K - tail) * dT if tail else math.nan
+
+    # ---- communication ------------------------------------------------------------------------
+    step_set = set(steps)
+    est = [x for x in run.estimates if x[0] > cut and x[3] in step_set]
+    outside = sum(1 for x in run.estimates if x[0] > cut and x[3] not in step_set)
+    if outside:
+        warnings.append(f"{outside} estimate(s) carry steps outside the telemetry's "
+                        f"{steps[0]}..{steps[-1]} and are not counted")
+    sent_bag = np.zeros((K, N), int)
+    for (_t, snd, _rcv, s, _rd) in est:
+        if snd in idx:
+            sent_bag[kidx[s], idx[snd]] += 1
+    C_msgs = len(est)
+    C_paper = float(metrics.comm_cost(G, dT, dt)) if ratio is not None else None
+    rounds = rounds_for(scheme, dT, dt) if (ratio is not None and scheme) else None
+    C_exp = int(metrics.messages(G, rounds)) if rounds is not None else None
+    tel_sent = int(sum(x.messages_sent for r in robots for x in per[r].values()))
+    agree = None if C_paper is None else bool(C_msgs == int(round(C_paper)))
+    agree_exp = None if C_exp is None else bool(C_msgs == C_exp)
+    if C_paper is None:
+        note = "dt unknown (give --dt or --task): Eq. (com) not evaluated"
+    elif agree:
+        note = "the estimates in the bag match Eq. (com)"
+    elif scheme in ("etc", "nocom") and agree_exp:
+        note = (f"scheme {scheme} runs {rounds} round(s) per period, Eq. (com) counts dT/dt = "
+                f"{ratio}: the bag matches the rounds actually run")
+    else:
+        note = (f"{C_msgs} estimates in the bag vs {C_paper:g} by Eq. (com)"
+                + (f" and {C_exp} expected from the rounds run" if C_exp is not None else "")
+                + ": estimates were lost, or telemetry and estimates disagree")
+    R_c = float(metrics.connectivity_ratio(G))
+    b = G.any(-1) | G.any(-2)                      # [K, N] agent communicates at step k
+
+    # ---- estimates vs true resultant ----------------------------------------------------------
+    have_w = [r for r in robots if r in run.wrench and len(run.wrench[r])]
+    if have_w and len(have_w) < N:
+        warnings.append(f"contact wrench missing for {sorted(set(robots) - set(have_w))}: "
+                        "the true resultant sums the others")
+    if not have_w:
+        warnings.append("no /<robot>/contact_wrench in the bag: no true resultant to compare")
+    t_agent = np.full((K, N), np.nan)
+    est_res = np.full((K, N, 3), np.nan)
+    nocons = np.full((K, N, 3), np.nan)
+    for r in robots:
+        for s, x in per[r].items():
+            k, i = kidx[s], idx[r]
+            t_agent[k, i] = x.t
+            est_res[k, i] = x.c * x.n_assumed
+            nocons[k, i] = x.c_reset * x.n_assumed
+    true_res = np.full((K, N, 3), np.nan)
+    if have_w:
+        for i in range(N):
+            ok = np.isfinite(t_agent[:, i])
+            tot = np.zeros((ok.sum(), 3))
+            for r in have_w:
+                w = run.wrench[r]
+                vals = _hold(w, t_agent[ok, i])[:, 1:]
+                vals[t_agent[ok, i] < w[0, 0]] = 0.0   # no wrench yet: no contact reported
+                tot += vals
+            true_res[ok, i] = tot
+
+    def rmse(a, b_):
+        d = (a - b_)[np.isfinite(a - b_).all(-1)]
+        return [float(v) for v in np.sqrt((d ** 2).mean(0))] if len(d) else None
+
+    per_agent = {}
+    for r in robots:
+        i = idx[r]
+        per_agent[r] = {
+            "steps": len(per[r]), "steps_communicating": int(b[:, i].sum()),
+            "live_links": int(G[:, i].sum()),
+            "estimates_sent_bag": int(sent_bag[:, i].sum()),
+            "messages_sent_telemetry": int(sum(x.messages_sent for x in per[r].values())),
+            "messages_received_telemetry": int(sum(x.messages_received for x in per[r].values())),
+            "estimate_rmse": rmse(est_res[:, i], true_res[:, i]) if have_w else None,
+            "no_consensus_rmse": rmse(nocons[:, i], true_res[:, i]) if have_w else None,
+        }
+
+    t0 = t_step[0]
+    result = {
+        "bag": str(run.path),
+        "task": info.name, "task_source": info.source,
+        "criterion": comps,
+        "scheme": scheme or ",".join(schemes),
+        "robots": robots, "n_agents": N,
+        "steps": K, "first_step": steps[0], "last_step": steps[-1],
+        "dT": dT, "dT_source": dT_src, "dt": dt, "dt_source": dt_src,
+        "duration_s": _finite((t_end - t0) * NS),
+        "E": _finite(E),
+        "final_error": {"x": _finite(e_T[0]), "y": _finite(e_T[1]), "yaw": _finite(e_T[2]),
+                        "position": _finite(np.hypot(e_T[0], e_T[1]))},
+        "success": bool(success),
+        "success_criterion": {"position_tol": info.position_tol,
+                              "yaw_tol_deg": math.degrees(tol) if info.track_yaw else None},
+        "P": _finite(P), "P_tol_deg": math.degrees(tol) if info.track_yaw else None,
+        "P_position": _finite(P_pos),
+        "C": {"messages": C_msgs, "paper": _finite(C_paper), "expected": C_exp,
+              "rounds_per_step": rounds, "dT_over_dt": ratio,
+              "telemetry_messages_sent": tel_sent, "agree": agree, "agree_expected": agree_exp,
+              "note": note},
+        "R_c": _finite(R_c),
+        "per_agent": per_agent,
+        "topics": {k: {"type": t, "count": n} for k, (t, n) in sorted(run.topics.items())},
+        "warnings": warnings,
+    }
+    series = dict(info=info, robots=robots, G=G, b=b, t_step=(t_step - t0) * NS,
+                  t_agent=(t_agent - t0) * NS, e=e, t_e=(t_samples - t0) * NS,
+                  sent=sent_bag, est=est_res, nocons=nocons, true=true_res,
+                  payload=pl, goal=gl[-1], t0=t0, t_end=t_end, P=P, tol=tol,
+                  poses={r: run.poses[r] for r in robots if r in run.poses}, t_abs=t_step)
+    return result, series
+
+
+# ------------------------------------------------------------------------------------------------
+# report
+# ------------------------------------------------------------------------------------------------
+def _fmt(x, unit="", digits=4):
+    if x is None:
+        return "n/a"
+    if isinstance(x, bool):
+        return "yes" if x else "no"
+    if isinstance(x, int):
+        return f"{x}{unit}"
+    return f"{x:.{digits}g}{unit}"
+
+
+def markdown(m: dict) -> str:
+    c = m["C"]
+    lines = [
+        f"# Run analysis: {Path(m['bag']).name}", "",
+        f"Task **{m['task']}** ({m['task_source']}), scheme **{m['scheme']}**, "
+        f"{m['n_agents']} agents ({', '.join(m['robots'])}), {m['steps']} control steps "
+        f"(dT = {m['dT']:g} s [{m['dT_source']}], dt = {_fmt(m['dt'])} s [{m['dt_source']}]).", "",
+        "| metric | value | definition |", "|---|---|---|",
+        f"| E | {_fmt(m['E'])} {'rad' if m['criterion'] == 'yaw' else 'm'} | final "
+        f"{m['criterion']} error of the payload |",
+        f"| success | {_fmt(m['success'])} | position <= {_fmt(m['success_criterion']['position_tol'])} m"
+        f", yaw <= {_fmt(m['success_criterion']['yaw_tol_deg'])} deg |",
+        f"| P | {_fmt(m['P'], ' s')} | time until the yaw error stays within "
+        f"{_fmt(m['P_tol_deg'])} deg |",
+        f"| P_position | {_fmt(m['P_position'], ' s')} | time until the position error stays "
+        "within the success radius |",
+        f"| C (estimates in the bag) | {c['messages']} | Estimate messages sent over live links |",
+        f"| C (Eq. com) | {_fmt(c['paper'])} | sum_k sum_ij gamma_ij(k) dT/dt from telemetry |",
+        f"| C (expected) | {_fmt(c['expected'])} | live links x {_fmt(c['rounds_per_step'])} "
+        "round(s) per step |",
+        f"| agree | {_fmt(c['agree'])} | {c['note']} |",
+        f"| R_c | {_fmt(m['R_c'])} | connectivity ratio (appendix) |", "",
+        "| agent | steps | communicating | live links | estimates sent (bag) | sent (telemetry) "
+        "| RMSE N c vs true [Fx, Fy, T] | RMSE without consensus |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for r, a in m["per_agent"].items():
+        def v3(x):
+            return "n/a" if x is None else "[" + ", ".join(f"{y:.3g}" for y in x) + "]"
+        lines.append(f"| {r} | {a['steps']} | {a['steps_communicating']} | {a['live_links']} | "
+                     f"{a['estimates_sent_bag']} | {a['messages_sent_telemetry']} | "
+                     f"{v3(a['estimate_rmse'])} | {v3(a['no_consensus_rmse'])} |")
+    lines += ["", "Final error: " + ", ".join(f"{k} = {_fmt(v)}" for k, v in m["final_error"].items()),
+              ""]
+    if m["warnings"]:
+        lines += ["## Warnings", ""] + [f"- {w}" for w in m["warnings"]] + [""]
+    lines += ["## Topics", "", "| topic | type | messages |", "|---|---|---|"]
+    lines += [f"| {k} | {v['type']} | {v['count']} |" for k, v in m["topics"].items()]
+    return "\n".join(lines) + "\n"
+
+
+def figures(m: dict, s: dict, out: Path) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+    from matplotlib.patches import Polygon
+
+    robots, G, b = s["robots"], s["G"], s["b"]
+    colors = plt.get_cmap("tab10")
+    written = []
+
+    def save(fig, name):
+        p = out / name
+        fig.savefig(p, dpi=120, bbox_inches="tight")
+        plt.close(fig)
+        written.append(p)
+
+    # trajectories with active links
+    fig, ax = plt.subplots(figsize=(6.5, 6))
+    pl = s["payload"]
+    win = pl[pl[:, 0] <= s["t_end"]]
+    win = win if len(win) else pl
+    ax.plot(win[:, 1], win[:, 2], "k-", lw=2, label="payload")
+    ax.plot(win[0, 1], win[0, 2], "ko", ms=5)
+    info = s["info"]
+    if info.vertices is not None:
+        for row, style in ((win[0], dict(ls="--", ec="0.5")), (win[-1], dict(ls="-", ec="0.2"))):
+            R = np.array([[math.cos(row[3]), -math.sin(row[3])], [math.sin(row[3]), math.cos(row[3])]])
+            ax.add_patch(Polygon(info.vertices @ R.T + row[1:3], closed=True, fill=False, lw=1, **style))
+        if info.track_yaw:
+            g = s["goal"]
+            R = np.array([[math.cos(g[3]), -math.sin(g[3])], [math.sin(g[3]), math.cos(g[3])]])
+            ax.add_patch(Polygon(info.vertices @ R.T + g[1:3], closed=True, fill=False, lw=1,
+                                 ls=":", ec="tab:green"))
+    ax.plot(s["goal"][1], s["goal"][2], "*", color="tab:green", ms=14, label="goal")
+    segs = []
+    for k in range(len(s["t_abs"])):
+        for i in range(len(robots)):
+            for j in range(i + 1, len(robots)):
+                if (G[k, i, j] or G[k, j, i]) and robots[i] in s["poses"] and robots[j] in s["poses"]:
+                    pi = _hold(s["poses"][robots[i]], s["t_abs"][k])[1:3]
+                    pj = _hold(s["poses"][robots[j]], s["t_abs"][k])[1:3]
+                    segs.append([pi, pj])
+    if segs:
+        ax.add_collection(LineCollection(segs, colors="red", alpha=0.25, lw=1, label="active link"))
+    for i, r in enumerate(robots):
+        if r in s["poses"]:
+            p = s["poses"][r]
+            p = p[(p[:, 0] >= s["t0"] - 1) & (p[:, 0] <= s["t_end"])] if len(p) else p
+            if len(p):
+                ax.plot(p[:, 1], p[:, 2], "-", color=colors(i % 10), lw=1, label=r)
+                ax.plot(p[0, 1], p[0, 2], "o", color=colors(i % 10), ms=4)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(f"{m['task']} / {m['scheme']}: trajectories and active links")
+    ax.legend(loc="best", fontsize=8)
+    ax.grid(alpha=0.3)
+    save(fig, "trajectories.png")
+
+    # communication occurrence per agent
+    t = s["t_step"]
+    fig, axes = plt.subplots(len(robots), 1, figsize=(8, 1.4 + 1.1 * len(robots)), sharex=True,
+                             squeeze=False)
+    for i, r in enumerate(robots):
+        ax = axes[i, 0]
+        ax.fill_between(t, 0, 1, where=b[:, i], step="mid", color="red", alpha=0.2,
+                        transform=ax.get_xaxis_transform(), label="communicating")
+        ax.step(t, G[:, i].sum(-1), where="mid", color="k", lw=1, label="live links")
+        ax.bar(t, s["sent"][:, i], width=(t[1] - t[0]) * 0.8 if len(t) > 1 else 0.05,
+               color=colors(i % 10), alpha=0.7, label="estimates sent")
+        ax.set_ylabel(r, rotation=0, ha="right", va="center")
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(loc="upper right", fontsize=7, ncol=3)
+    axes[0, 0].set_title(f"communication occurrence (C = {m['C']['messages']} estimates, "
+                         f"R_c = {_fmt(m['R_c'], digits=3)})")
+    axes[-1, 0].set_xlabel("time [s]")
+    save(fig, "communication.png")
+
+    # estimated vs true resultant force / torque, per agent
+    labels = [r"$F_x$ [N]", r"$F_y$ [N]", r"$T$ [N m]"]
+    for i, r in enumerate(robots):
+        ta = s["t_agent"][:, i]
+        fig, axes = plt.subplots(3, 1, figsize=(8, 6), sharex=True)
+        for d in range(3):
+            ax = axes[d]
+            ax.fill_between(ta, 0, 1, where=b[:, i], step="mid", color="red", alpha=0.15,
+                            transform=ax.get_xaxis_transform())
+            if np.isfinite(s["true"][:, i, d]).any():
+                ax.plot(ta, s["true"][:, i, d], "k-", lw=1.5, label="true (sum of contact wrenches)")
+            ax.plot(ta, s["est"][:, i, d], "-", color="tab:red", lw=1.2, label="estimate N c")
+            ax.plot(ta, s["nocons"][:, i, d], "--", color="tab:blue", lw=1,
+                    label="without consensus N c_reset")
+            ax.set_ylabel(labels[d])
+            ax.grid(alpha=0.3)
+        axes[0].legend(loc="upper right", fontsize=7)
+        axes[0].set_title(f"{r}: estimated and true resultant (red: communicating)")
+        axes[-1].set_xlabel("time [s]")
+        save(fig, f"estimates_{r}.png")
+
+    # payload error
+    fig, axes = plt.subplots(2, 1, figsize=(8, 4.5), sharex=True)
+    te, e = s["t_e"], s["e"]
+    axes[0].plot(te, np.hypot(e[:, 0], e[:, 1]), "k-")
+    if info.position_tol is not None:
+        axes[0].axhline(info.position_tol, color="tab:green", ls="--", lw=1)
+    axes[0].set_ylabel("position error [m]")
+    axes[1].plot(te, np.degrees(np.abs(e[:, 2])), "k-")
+    if info.track_yaw:
+        axes[1].axhline(math.degrees(s["tol"]), color="tab:green", ls="--", lw=1)
+        if s["P"] is not None and math.isfinite(s["P"]):
+            axes[1].axvline(s["P"], color="tab:red", lw=1, label=f"P = {s['P']:.2f} s")
+            axes[1].legend(loc="upper right", fontsize=8)
+    axes[1].set_ylabel("|yaw error| [deg]")
+    axes[1].set_xlabel("time [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[0].set_title(f"payload error (E = {_fmt(m['E'], digits=3)})")
+    save(fig, "error.png")
+    return written
+
+
+def write_report(m: dict, s: dict, out: Path, with_figures: bool = True) -> list[Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "metrics.json").write_text(json.dumps(m, indent=2, allow_nan=False) + "\n")
+    (out / "metrics.md").write_text(markdown(m))
+    files = [out / "metrics.json", out / "metrics.md"]
+    if with_figures:
+        files += figures(m, s, out)
+    return files
+
+
+# ------------------------------------------------------------------------------------------------
+# command line
+# ------------------------------------------------------------------------------------------------
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="etcc analyze", description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("bag", help="bag directory written by the recorder")
+    ap.add_argument("--out", help="output directory (default: BAG/analysis)")
+    ap.add_argument("--task", help="rotation | transport | a task YAML (default: from the bag)")
+    ap.add_argument("--dT", type=float, help="control period [s] (default: the task file's)")
+    ap.add_argument("--dt", type=float, help="consensus period [s] (default: the task file's)")
+    ap.add_argument("--tol-deg", type=float, help="yaw tolerance for P and success [deg] "
+                    "(default: the task's, 10)")
+    ap.add_argument("--no-figures", action="store_true", help="metrics only")
+    ap.add_argument("--json", action="store_true", help="print metrics.json to stdout")
+    a = ap.parse_args(argv)
+    for name in ("dT", "dt", "tol_deg"):
+        v = getattr(a, name)
+        if v is not None and not (math.isfinite(v) and v > 0):
+            ap.error(f"--{name.replace('_', '-')} must be a positive number")
+    try:
+        run = load_run(a.bag)
+        m, s = analyze(run, a.task, a.dT, a.dt, a.tol_deg)
+        out = Path(a.out) if a.out else run.path / "analysis"
+        files = write_report(m, s, out, not a.no_figures)
+    except (BagError, AnalysisError) as e:
+        print(f"etcc analyze: error: {e}", file=sys.stderr)
+        return 1
+    except OSError as e:
+        print(f"etcc analyze: error: cannot write the results: {e}", file=sys.stderr)
+        return 1
+    if a.json:
+        print(json.dumps(m, indent=2))
+    else:
+        c = m["C"]
+        print(f"etcc analyze: {m['task']} / {m['scheme']}, {m['n_agents']} agents, {m['steps']} steps")
+        print(f"  E = {_fmt(m['E'])} ({m['criterion']})   success = {_fmt(m['success'])}   "
+              f"P = {_fmt(m['P'], ' s')}   R_c = {_fmt(m['R_c'])}")
+        print(f"  C = {c['messages']} estimates in the bag, {_fmt(c['paper'])} by Eq. (com) "
+              f"-> agree: {_fmt(c['agree'])} ({c['note']})")
+        for w in m["warnings"]:
+            print(f"  warning: {w}")
+        print(f"  wrote {len(files)} files to {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
