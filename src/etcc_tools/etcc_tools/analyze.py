@@ -225,9 +225,9 @@ def resolve_task(run: Run, task_arg: str | None, warnings: list) -> TaskInfo:
         moved = float(np.linalg.norm(xy - xy[0], axis=1).max()) if len(xy) else 0.0
         turned = float(np.abs(wrap_angle(run.payload[:, 3] - run.payload[0, 3])).max()) \
             if len(xy) else 0.0
-        e_yaw = [abs(x.error[2]) for tel in run.telemetry.values() for x in tel]
-        if e_yaw and max(e_yaw) < 1e-9:
-            name = "transport"
+        errs = np.array([x.error for tel in run.telemetry.values() for x in tel]).reshape(-1, 3)
+        if len(errs) and np.abs(errs[:, :2]).max() > 1e-9 and np.abs(errs[:, 2]).max() < 1e-9:
+            name = "transport"   # agents report e_yaw = 0 where the task does not track yaw
         else:
             name = "rotation" if moved < 0.05 and turned > math.radians(2) else "transport"
         source = (f"inferred from the data (payload moved {moved:.3f} m, turned "
