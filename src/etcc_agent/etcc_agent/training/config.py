@@ -21,6 +21,13 @@ Presets
 ``fast_big``
     ``fast`` with batch 1024 and 2 gradient updates per parallel step: for a machine with more
     cores/CUDA where gradient updates are cheap relative to physics.
+``fast_guided`` (rotation)
+    ``fast`` with temporally correlated (OU) exploration and guided exploration: half of the
+    worlds of the first 1500 episodes are driven by the hand-written pusher of
+    ``training/guide.py`` (from the observations alone) plus OU noise, and the actor loss gets a
+    TD3+BC term (Fujimoto & Gu 2021: ``-Q / mean|Q| + bc_weight * ||(u_v, u_w) - pusher||^2`` on
+    guided samples only; alpha is never imitated). Random exploration almost never turns the bar
+    (it needs two agents pushing the same way), so without it a CPU budget sees no reward signal.
 ``smoke``
     Tiny sizes for the test suite (a few episodes in seconds). Not for results.
 """
@@ -76,6 +83,10 @@ class TrainConfig:
     ou_theta: float = 0.15
     random_episodes: int = 0         # first episodes with uniformly random actions
     obs_norm: bool = False           # running mean/std input normalisation
+    guide_fraction: float = 0.0      # share of worlds driven by the pusher (training/guide.py)
+    guide_episodes: int = 0          # ... during the first this many episodes
+    bc_weight: float = 0.0           # TD3+BC-style term pulling (u_v, u_w) to the pusher's on
+                                     # guided samples (alpha is never imitated); 0: off
     # --- bookkeeping ------------------------------------------------------------------------
     device: str = "auto"             # auto | cpu | cuda
     threads: int = 1                 # torch intra-op threads
@@ -118,6 +129,13 @@ PRESETS: dict[str, dict[str, Any]] = {
                      buffer_size=1_000_000, learning_starts=10_000, update_every=1,
                      updates_per_round=2, noise_std=0.3, noise_std_final=0.05,
                      noise_decay_episodes=20_000, random_episodes=64, tau=0.005, grad_clip=1.0),
+    "fast_guided": dict(n_envs=16, obs_norm=True, twin_critic=True, policy_delay=2,
+                        target_noise=0.2, lr_actor=1e-3, lr_critic=1e-3, batch_size=512,
+                        buffer_size=300_000, learning_starts=5_000, update_every=1,
+                        updates_per_round=1, noise="ou", ou_theta=0.05, noise_std=0.15,
+                        noise_std_final=0.05, noise_decay_episodes=3_000, random_episodes=0,
+                        tau=0.005, grad_clip=1.0, guide_fraction=0.5, guide_episodes=1_500,
+                        bc_weight=1.0),
     "smoke": dict(n_envs=2, batch_size=32, buffer_size=2_000, learning_starts=64, update_every=1,
                   updates_per_round=1, episodes=4, hidden=16, lr_actor=1e-3, lr_critic=1e-3,
                   obs_norm=True, twin_critic=True, policy_delay=2, target_noise=0.2,
@@ -131,6 +149,11 @@ def _coerce(key: str, value: Any) -> Any:
     if key not in _FIELDS:
         raise ConfigError(f"unknown training key {key!r} (known: {', '.join(sorted(_FIELDS))})")
     default = getattr(TrainConfig(), key)
+    if isinstance(value, str) and isinstance(default, (int, float)) and not isinstance(default, bool):
+        try:            # YAML 1.1 reads "3e-4" as a string
+            value = float(value)
+        except ValueError:
+            pass
     if isinstance(default, bool):
         if isinstance(value, bool):
             return value

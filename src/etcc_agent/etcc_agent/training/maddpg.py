@@ -129,31 +129,31 @@ class ReplayBuffer:
         self.act = np.zeros((self.cap, n_agents, ACT_DIM), np.float32)
         self.rew = np.zeros((self.cap, n_agents), np.float32)
         self.nxt = np.zeros((self.cap, n_agents, OBS_DIM), np.float32)
+        self.guided = np.zeros(self.cap, np.float32)      # 1: action from the pusher
         self.ptr, self.size = 0, 0
 
-    def add(self, obs, act, rew, nxt) -> None:
+    def add(self, obs, act, rew, nxt, guided=None) -> None:
         b = obs.shape[0]
         idx = (self.ptr + np.arange(b)) % self.cap
         self.obs[idx], self.act[idx], self.rew[idx], self.nxt[idx] = obs, act, rew, nxt
+        self.guided[idx] = 0.0 if guided is None else guided
         self.ptr = int((self.ptr + b) % self.cap)
         self.size = int(min(self.size + b, self.cap))
 
     def sample(self, batch: int, rng: np.random.Generator):
         idx = rng.integers(0, self.size, size=batch)
-        return self.obs[idx], self.act[idx], self.rew[idx], self.nxt[idx]
+        return self.obs[idx], self.act[idx], self.rew[idx], self.nxt[idx], self.guided[idx]
 
     def state_dict(self) -> dict:
         s = self.size
-        if s < self.cap:   # keep the file small while not full
-            return {"obs": self.obs[:s], "act": self.act[:s], "rew": self.rew[:s],
-                    "nxt": self.nxt[:s], "ptr": self.ptr, "size": s}
-        return {"obs": self.obs, "act": self.act, "rew": self.rew, "nxt": self.nxt,
-                "ptr": self.ptr, "size": s}
+        keys = ("obs", "act", "rew", "nxt", "guided")   # [:s]: small while not full
+        return {**{k: getattr(self, k)[:s] for k in keys}, "ptr": self.ptr, "size": s}
 
     def load_state_dict(self, d: dict) -> None:
         s = int(d["size"])
-        for k in ("obs", "act", "rew", "nxt"):
-            getattr(self, k)[:s] = np.asarray(d[k])[:s]
+        for k in ("obs", "act", "rew", "nxt", "guided"):
+            if k in d:
+                getattr(self, k)[:s] = np.asarray(d[k])[:s]
         self.ptr, self.size = int(d["ptr"]), s
 
 
@@ -192,7 +192,7 @@ class MADDPG:
     # ---------------------------------------------------------------------------------------
     def update(self, batch) -> None:
         cfg = self.cfg
-        obs, act, rew, nxt = (torch.as_tensor(x, device=self.device) for x in batch)
+        obs, act, rew, nxt, guided = (torch.as_tensor(x, device=self.device) for x in batch)
         on, nn_ = self.actor.normalize(obs), self.actor.normalize(nxt)
         with torch.no_grad():
             a2 = self.actor_t(nn_, normalized=True)
@@ -218,7 +218,12 @@ class MADDPG:
         if self.n_updates % cfg.policy_delay == 0:
             own = self.actor(on, normalized=True)
             q_pi, _ = self.critic(self.critic.inputs(on, act, own=own))
-            pi_loss = -q_pi.mean()
+            if cfg.bc_weight > 0:   # TD3+BC on guided samples, motion only (not alpha)
+                lam = 1.0 / q_pi.abs().mean().detach().clamp_min(1e-6)
+                bc = (((own - act)[..., :2] ** 2).sum(-1).mean(-1) * guided).sum()
+                pi_loss = -lam * q_pi.mean() + cfg.bc_weight * bc / guided.sum().clamp_min(1.0)
+            else:
+                pi_loss = -q_pi.mean()
             self.opt_a.zero_grad(set_to_none=True)
             pi_loss.backward()
             if cfg.grad_clip > 0:

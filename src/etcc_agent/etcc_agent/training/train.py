@@ -130,6 +130,7 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
 
     from ..core.task import load_task
     from .envs import make_env
+    from .guide import draw_arms, guided_action_from_obs
     from .maddpg import MADDPG, ReplayBuffer
 
     run_dir = Path(run_dir)
@@ -186,7 +187,8 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
                       "replay": buf.state_dict() if cfg.checkpoint_replay else None,
                       "episode": episode, "env_steps": env_steps, "par_steps": par_steps,
                       "wall_s": wall(), "rng": rng.bit_generator.state,
-                      "torch_rng": torch.get_rng_state(), "config": cfg.to_dict()}, ckpt_path)
+                      "torch_rng": torch.get_rng_state(), "config": cfg.to_dict(),
+                      "env_backend": getattr(env, "backend", type(env).__name__)}, ckpt_path)
 
     bar = tqdm(total=cfg.episodes, initial=min(episode, cfg.episodes), unit="ep",
                disable=not cfg.progress, dynamic_ncols=True, mininterval=2.0)
@@ -199,28 +201,37 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
             t_env += time.time() - t0
             frac = min(1.0, episode / max(1, cfg.noise_decay_episodes))
             sigma = cfg.noise_std + frac * (cfg.noise_std_final - cfg.noise_std)
-            ou = np.zeros((B, N, 3), np.float32)
+            # OU state starts from its stationary distribution (std sigma / sqrt(2 theta))
+            ou = (sigma / math.sqrt(2 * cfg.ou_theta) * rng.standard_normal((B, N, 3))
+                  ).astype(np.float32)
             r1 = np.zeros(B)
             rsum = np.zeros(B)
             links = np.zeros(B)
             avail = np.zeros(B)
             C = np.zeros(B)
             random_phase = episode < cfg.random_episodes
+            n_guided = int(round(B * cfg.guide_fraction)) if episode < cfg.guide_episodes else 0
+            guided = (np.arange(B) < n_guided).astype(np.float32)
+            if n_guided:
+                arms = draw_arms(task, B, N, rng)
             for t in range(T):
-                if random_phase:
-                    a = rng.uniform(-1, 1, (B, N, 3)).astype(np.float32)
+                if cfg.noise == "ou":   # temporally correlated: agents drive, not jitter
+                    ou += -cfg.ou_theta * ou + sigma * rng.standard_normal(ou.shape)
+                    noise = ou
+                if random_phase:        # no policy yet: uniform (gaussian) or the OU process
+                    a = (noise.copy() if cfg.noise == "ou" else rng.uniform(-1, 1, (B, N, 3)))
                 else:
-                    a = agent.act(obs)
-                    if cfg.noise == "ou":
-                        ou += cfg.ou_theta * -ou + sigma * rng.standard_normal(ou.shape)
-                        a = a + ou
-                    else:
-                        a = a + sigma * rng.standard_normal(a.shape)
-                    a = np.clip(a, -1.0, 1.0).astype(np.float32)
+                    a = agent.act(obs) + (noise if cfg.noise == "ou"
+                                          else sigma * rng.standard_normal((B, N, 3)))
+                if n_guided:
+                    g_a = guided_action_from_obs(task, obs[:n_guided], rng, arms[:n_guided])
+                    a[:n_guided] = g_a + (noise[:n_guided] if cfg.noise == "ou" else
+                                          sigma * rng.standard_normal(g_a.shape))
+                a = np.clip(a, -1.0, 1.0).astype(np.float32)
                 t0 = time.time()
                 nxt, rew, info = env.step(a * scale)
                 t_env += time.time() - t0
-                buf.add(obs, a, rew, nxt)
+                buf.add(obs, a, rew, nxt, guided)
                 if cfg.obs_norm:
                     agent.norm.update(obs)
                 e = info["e"]
@@ -310,6 +321,21 @@ def _load_agent_from_run(run_dir: Path):
     return agent, cfg, task, N, ck
 
 
+def training_meta(cfg, ck: dict, run_dir: Path, agent, backend: str = "") -> dict:
+    """Provenance for the manifest from a checkpoint (``--export-only``, also mid-run)."""
+    cmd = run_dir / "command.txt"
+    cmds = [c for c in cmd.read_text().splitlines() if c] if cmd.exists() else []
+    ep = int(ck["episode"])
+    return {"command": " && ".join(cmds), "config": cfg.to_dict(), "episodes": ep,
+            "env_steps": int(ck["env_steps"]), "gradient_updates": int(agent.n_updates),
+            "wall_time_s": round(float(ck["wall_s"]), 1), "seed": cfg.seed,
+            "train_world_seeds": [world_seed(cfg.seed, 0), world_seed(cfg.seed, max(0, ep - 1))],
+            "git_commit": git_commit(Path(__file__).resolve().parents[4]),
+            "env_backend": backend or ck.get("env_backend", "not recorded in the checkpoint"),
+            "device": "cpu",
+            "run_dir": str(run_dir), "exported_from": "checkpoint.pt"}
+
+
 def main(argv=None) -> int:
     from .config import PRESETS, make_config, parse_set
 
@@ -334,11 +360,9 @@ def main(argv=None) -> int:
     if a.export_only:
         if not a.export_to:
             p.error("--export-only needs --export-to")
-        import yaml
         rd = Path(a.export_only)
-        src = yaml.safe_load((rd / "policy" / "manifest.yaml").read_text())
         agent, cfg, task, N, ck = _load_agent_from_run(rd)
-        export_policy(agent, cfg, task, N, Path(a.export_to), src["training"])
+        export_policy(agent, cfg, task, N, Path(a.export_to), training_meta(cfg, ck, rd, agent))
         print(f"exported {rd} (episode {ck['episode']}) -> {a.export_to}")
         return 0
 

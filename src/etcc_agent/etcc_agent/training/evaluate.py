@@ -1,0 +1,458 @@
+"""`etcc evaluate`: the paper's metrics for the shipped policies, a report and figures.
+
+    etcc evaluate [--policies policies] [--runs runs] [--out results] [--trials 1000]
+                  [--rotation-trials M] [--tasks transport rotation] [--update-manifests]
+
+Uses only the torch-free export (``core.policy.load_policy``): what is evaluated is exactly what
+the agent node loads. Trial ``m`` runs on world seed ``10^9 + m`` (``train.EVAL_SEED_BASE``);
+training uses world seeds below 10^9 (run seed s: ``s * 10^7 + episode``), so the sets are
+disjoint. Every scheme and every N sees the same seeds (paired comparison).
+
+Per trial (docs/method.md, core.metrics):
+
+* ``E``: ``||e(T)||`` at the last step: position [m] for transport, |yaw| [rad] (also in degrees)
+  for rotation (Eq. (control) before the mean over trials);
+* ``C``: ``sum_k sum_ij gamma_ij(k) dT/dt`` (Eq. (com));
+* ``success``: the task file's success criterion at the last step (transport: within 0.1 m;
+  rotation: |yaw error| <= 10 deg);
+* ``P``: the time after which the success criterion holds until the end (rotation: the paper's
+  transport time, |yaw error| <= 10 deg; transport: within 0.1 m); trials that never settle are
+  left out of P's mean and counted (``n`` of ``n_total``);
+* ``R_c``: the appendix connectivity ratio (rotation, per trial, then averaged).
+
+Schemes: each scheme's own policy (``policies/<task>_<scheme>``); ``random`` runs the ``ours``
+policy's control actions with every K-nearest link kept with probability 0.5 (the ``random``
+scheme of the env). Rotation: policies trained at N = 5, K = 2 run for N = 3..8.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..core import metrics
+from ..core.consensus import laplacian
+from ..core.policy import PolicyError, load_policy
+from ..core.task import load_task
+from .envs import make_env
+from .train import EVAL_SEED_BASE
+
+#: Paper Table III (transport) and Table IV (R_c, rotation); rotation E/P/C are plotted only.
+PAPER = {
+    "transport": {"full": {"E": 0.05, "C": 400.0}, "nocom": {"E": 0.22, "C": 0.0},
+                  "ours": {"E": 0.05, "C": 150.0}},
+    "rotation_Rc": {"nocom": 0.0, "etc": 0.0, "random": 0.23, "ours": 0.7},
+}
+
+
+def _connected(gamma: np.ndarray) -> np.ndarray:
+    """rank(L) == N - 1 per world, ``[B, N, N] -> bool [B]`` (paper Eq. (rank))."""
+    n = gamma.shape[-1]
+    return np.linalg.matrix_rank(laplacian(gamma)) == n - 1
+
+
+def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int = 100,
+               record: int = 0, seed_base: int = EVAL_SEED_BASE):
+    """Run ``trials`` episodes; returns (per-trial metric dict, recorded episodes).
+
+    ``record`` > 0 keeps the full time series of the first ``record`` trials (figures).
+    """
+    T, dT = task.control.steps, task.control.dT
+    rounds_c = task.control.rounds
+    out = {k: [] for k in ("E", "E_deg", "C", "success", "P", "R_c", "messages")}
+    recs = []
+    done = 0
+    env = None
+    while done < trials:
+        B = min(batch, trials - done)
+        if env is None or env.B != B:
+            env = make_env(task, n_agents, B, scheme)
+        obs = env.reset([seed_base + done + b for b in range(B)])
+        links = np.zeros(B)
+        beta = np.zeros(B)
+        bsum = np.zeros((B, n_agents))
+        ok_hist = np.zeros((B, T), bool)
+        msgs = np.zeros(B)
+        rec = [] if len(recs) < record else None
+        for t in range(T):
+            a = policy.act(obs)
+            obs, _, info = env.step(a)
+            g = np.asarray(info["gamma"], bool)
+            links += g.sum((-2, -1))
+            msgs += g.sum((-2, -1)) * (env_rounds(task, scheme))
+            beta += _connected(g)
+            bsum += g.any(-1) | g.any(-2)
+            ok_hist[:, t] = task.success.check(info["e"])
+            if rec is not None:
+                rec.append({k: np.array(info[k][: record - len(recs)]) for k in
+                            ("payload_pos", "payload_yaw", "agent_pos", "goal_pos", "gamma", "c",
+                             "f", "tau", "e")} | {"alpha": a[: record - len(recs), :, 2].copy()})
+        e_T = info["e"]
+        from .train import error_norm
+        E = error_norm(task, e_T)
+        tail = np.cumprod(ok_hist[:, ::-1], axis=-1).sum(-1)
+        P = np.where(tail > 0, dT + (T - tail) * dT, np.nan)
+        Rc = np.where(bsum > 0, beta[:, None] / np.maximum(bsum, 1), 0.0).mean(-1)
+        out["E"] += E.tolist()
+        out["E_deg"] += np.degrees(np.abs(e_T[:, 2])).tolist()
+        out["C"] += (links * rounds_c).tolist()
+        out["success"] += ok_hist[:, -1].astype(float).tolist()
+        out["P"] += P.tolist()
+        out["R_c"] += Rc.tolist()
+        out["messages"] += msgs.tolist()
+        if rec is not None:
+            nrec = min(B, record - len(recs))
+            for i in range(nrec):
+                recs.append({k: np.stack([r[k][i] for r in rec]) for k in rec[0]})
+        done += B
+    return {k: np.asarray(v) for k, v in out.items()}, recs
+
+
+def env_rounds(task, scheme: str) -> int:
+    from ..core.consensus import rounds_for
+    return rounds_for(scheme, task.control.dT, task.control.dt)
+
+
+def _summ(res: dict) -> dict:
+    s = metrics.summarize(res)
+    return {k: {kk: (round(vv, 6) if isinstance(vv, float) and math.isfinite(vv) else vv)
+                for kk, vv in v.items()} for k, v in s.items()}
+
+
+# ----------------------------------------------------------------------------------------------
+# figures
+# ----------------------------------------------------------------------------------------------
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def fig_training(runs: Path, task: str, out: Path, schemes) -> str | None:
+    plt = _plt()
+    fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
+    any_ = False
+    for s in schemes:
+        p = runs / f"{task}_{s}" / "progress.csv"
+        if not p.exists():
+            continue
+        with open(p, newline="") as fh:
+            rows = list(csv.DictReader(fh))
+        if not rows:
+            continue
+        any_ = True
+        ep = np.array([int(r["episode"]) for r in rows])
+        r1 = np.array([float(r["reward1"]) for r in rows])
+        cr = np.array([float(r["comm_rate"]) for r in rows])
+        w = max(1, len(rows) // 50)
+        k = np.ones(w) / w
+        ax[0].plot(ep[w - 1:], np.convolve(r1, k, "valid"), label=s)
+        ax[1].plot(ep[w - 1:], np.convolve(cr, k, "valid"), label=s)
+    if not any_:
+        plt.close(fig)
+        return None
+    ax[0].set(xlabel="episode", ylabel="sum_t -||e|| (first reward term)", title=f"{task}: training")
+    ax[1].set(xlabel="episode", ylabel="communication rate (links / K-nearest links)",
+              ylim=(-0.05, 1.05))
+    ax[0].legend()
+    fig.tight_layout()
+    f = out / f"{task}_training.png"
+    fig.savefig(f, dpi=80)
+    plt.close(fig)
+    return f.name
+
+
+def fig_trajectory(task, rec: dict, out: Path, name: str) -> str:
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5, 5))
+    pp, ap, g = rec["payload_pos"], rec["agent_pos"], rec["gamma"]
+    T, N = ap.shape[:2]
+    for t in range(0, T, 2):
+        for i in range(N):
+            for j in range(i + 1, N):
+                if g[t, i, j]:
+                    ax.plot([ap[t, i, 0], ap[t, j, 0]], [ap[t, i, 1], ap[t, j, 1]], "r-",
+                            lw=0.6, alpha=0.5)
+    for i in range(N):
+        ax.plot(ap[:, i, 0], ap[:, i, 1], lw=1, label=f"agent {i + 1}")
+    ax.plot(pp[:, 0], pp[:, 1], "b-", lw=2, label="payload")
+    verts = np.asarray(task.payload.vertices_array)
+    for t, ls in ((0, ":"), (T - 1, "-")):
+        c, s = math.cos(rec["payload_yaw"][t]), math.sin(rec["payload_yaw"][t])
+        v = verts @ np.array([[c, s], [-s, c]]) + pp[t]
+        ax.fill(v[:, 0], v[:, 1], color="gray", alpha=0.3, ls=ls, ec="k")
+    ax.plot(*rec["goal_pos"][0], "k*", ms=12, label="goal")
+    ax.set_aspect("equal")
+    ax.set(title=f"{name}: trajectory, red = link active", xlabel="x [m]", ylabel="y [m]")
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    f = out / f"{name}_trajectory.png"
+    fig.savefig(f, dpi=80)
+    plt.close(fig)
+    return f.name
+
+
+def fig_estimates(task, rec: dict, out: Path, name: str) -> str:
+    """Estimated resultant (N c_i) vs true resultant (sum_j [f_j, tau_j]) per agent; the shaded
+    steps are those where agent i exchanged estimates."""
+    plt = _plt()
+    c, f, tau, g = rec["c"], rec["f"], rec["tau"], rec["gamma"]
+    T, N = c.shape[:2]
+    true = np.concatenate([f.sum(1), tau.sum(1)[:, None]], -1)        # [T, 3]
+    comps = ["F_x [N]", "F_y [N]", "T [N m]"] if not task.goal.track_yaw else ["T [N m]"]
+    cidx = [0, 1, 2] if not task.goal.track_yaw else [2]
+    t = np.arange(1, T + 1) * task.control.dT
+    fig, axs = plt.subplots(N, len(cidx), figsize=(4 * len(cidx), 1.6 * N), squeeze=False,
+                            sharex=True)
+    for i in range(N):
+        on = g[:, i].any(-1)
+        for k, (ci, lab) in enumerate(zip(cidx, comps)):
+            ax = axs[i, k]
+            ax.fill_between(t, 0, 1, where=on, color="r", alpha=0.15,
+                            transform=ax.get_xaxis_transform(), lw=0)
+            ax.plot(t, true[:, ci], "k-", lw=1, label="true resultant")
+            ax.plot(t, N * c[:, i, ci], "b-", lw=1, label="estimate N c_i")
+            own = f[:, i, ci] if ci < 2 else tau[:, i]
+            ax.plot(t, N * own, "g:", lw=0.8, label="N x own (no consensus)")
+            if i == 0:
+                ax.set_title(lab)
+            if k == 0:
+                ax.set_ylabel(f"agent {i + 1}")
+    axs[0, 0].legend(fontsize=6)
+    axs[-1, 0].set_xlabel("t [s]")
+    fig.tight_layout()
+    f_ = out / f"{name}_estimates.png"
+    fig.savefig(f_, dpi=70)
+    plt.close(fig)
+    return f_.name
+
+
+def fig_scalability(rot: dict, out: Path) -> str:
+    plt = _plt()
+    fig, ax = plt.subplots(1, 3, figsize=(12, 3.4))
+    for s, per_n in rot.items():
+        ns = sorted(int(n) for n in per_n)
+        E = [per_n[str(n)]["E_deg"]["mean"] for n in ns]
+        P = [per_n[str(n)]["P"]["mean"] for n in ns]
+        C = [per_n[str(n)]["C"]["mean"] for n in ns]
+        ax[0].plot(ns, E, "o-", label=s)
+        ax[1].plot(ns, P, "o-", label=s)
+        ax[2].plot(ns, C, "o-", label=s)
+    ax[0].set(xlabel="N", ylabel="E: |yaw error| at T [deg]")
+    ax[1].set(xlabel="N", ylabel="P: time to stay within 10 deg [s]")
+    ax[2].set(xlabel="N", ylabel="C (Eq. com)")
+    ax[0].legend()
+    fig.tight_layout()
+    f = out / "rotation_scalability.png"
+    fig.savefig(f, dpi=80)
+    plt.close(fig)
+    return f.name
+
+
+# ----------------------------------------------------------------------------------------------
+def _fmt(m: dict, key: str, scale: float = 1.0, digits: int = 3) -> str:
+    v = m[key]
+    if v["n"] == 0:
+        return "n/a"
+    s = f"{v['mean'] * scale:.{digits}f}"
+    if v["n"] < v["n_total"]:
+        s += f" ({v['n']}/{v['n_total']})"
+    return s
+
+
+def _targets(report: dict) -> list[str]:
+    """The targets of docs/training.md, each met or missed and by how much."""
+    lines = []
+    tr = report.get("transport", {})
+    if "ours" in tr:
+        o = tr["ours"]
+        E, S, C = o["E"]["mean"], o["success"]["mean"], o["C"]["mean"]
+        lines.append(f"- transport Ours E <= 0.05 m: E = {E:.3f} m -> "
+                     + ("met" if E <= 0.05 else f"missed by {E - 0.05:.3f} m"))
+        lines.append(f"- transport Ours success >= 95 %: {100 * S:.1f} % -> "
+                     + ("met" if S >= 0.95 else f"missed by {100 * (0.95 - S):.1f} points"))
+        if "full" in tr:
+            Cf = tr["full"]["C"]["mean"]
+            lines.append(f"- transport Ours C <= 0.4 x Full: {C:.0f} vs 0.4 x {Cf:.0f} = "
+                         f"{0.4 * Cf:.0f} -> " + ("met" if C <= 0.4 * Cf else
+                                                  f"missed by {C - 0.4 * Cf:.0f}"))
+        if "nocom" in tr:
+            En = tr["nocom"]["E"]["mean"]
+            lines.append(f"- transport Nocom clearly worse than Ours: E {En:.3f} m vs {E:.3f} m -> "
+                         + ("met" if En > 1.5 * E and En - E > 0.02 else "not met"))
+    rot = report.get("rotation", {})
+    if "ours" in rot:
+        for n, m in sorted(rot["ours"].items(), key=lambda kv: int(kv[0])):
+            S = m["success"]["mean"]
+            line = f"- rotation N={n} Ours within 10 deg in >= 90 %: {100 * S:.1f} % -> " + (
+                "met" if S >= 0.9 else f"missed by {100 * (0.9 - S):.1f} points")
+            if "full" in rot and n in rot["full"]:
+                C, Cf = m["C"]["mean"], rot["full"][n]["C"]["mean"]
+                line += f"; C {C:.0f} vs Full {Cf:.0f} -> " + ("below" if C < Cf else "NOT below")
+            lines.append(line)
+    return lines
+
+
+def write_report(report: dict, out: Path) -> Path:
+    L = ["# etcc evaluation report", "",
+         f"Generated by `{report['command']}` at {report['time']} (git {report['git_commit']}).",
+         f"Trials: transport M = {report['trials']['transport']}, rotation M = "
+         f"{report['trials']['rotation']} per scheme and N; world seeds {EVAL_SEED_BASE} + m "
+         "(training uses seeds below 10^9). Policies: the torch-free exports in "
+         f"`{report['policies']}`.", ""]
+    if report.get("transport"):
+        L += ["## Transport (N = 2, K = 1)", "",
+              "| scheme | episodes trained | E [m] | C | success | P [s] | paper E | paper C |",
+              "|---|---|---|---|---|---|---|---|"]
+        for s, m in report["transport"].items():
+            pe = PAPER["transport"].get(s, {})
+            L.append(f"| {s} | {report['trained'].get('transport_' + s, '?')} | {_fmt(m, 'E')} | "
+                     f"{_fmt(m, 'C', digits=0)} | {_fmt(m, 'success')} | {_fmt(m, 'P', digits=2)} "
+                     f"| {pe.get('E', '-')} | {pe.get('C', '-')} |")
+        L.append("")
+    if report.get("rotation"):
+        L += ["## Rotation (trained N = 5, K = 2; run at N = 3..8)", "",
+              "E = |yaw error| at T [deg]; success = within 10 deg at T; P = time after which the "
+              "yaw error stays within 10 deg (trials that never settle left out, counted as "
+              "n/total); C = Eq. (com); R_c = appendix connectivity ratio. The paper plots these "
+              "(no table) except R_c.", "",
+              "| scheme | N | E [deg] | success | P [s] | C | R_c |", "|---|---|---|---|---|---|---|"]
+        for s, per_n in report["rotation"].items():
+            for n, m in sorted(per_n.items(), key=lambda kv: int(kv[0])):
+                L.append(f"| {s} | {n} | {_fmt(m, 'E_deg', digits=1)} | {_fmt(m, 'success')} | "
+                         f"{_fmt(m, 'P', digits=2)} | {_fmt(m, 'C', digits=0)} | "
+                         f"{_fmt(m, 'R_c', digits=2)} |")
+        L += ["", "R_c at N = 5 beside the paper's Table IV:", "",
+              "| scheme | R_c (ours, N=5) | paper |", "|---|---|---|"]
+        for s in ("nocom", "etc", "random", "ours"):
+            if s in report["rotation"] and "5" in report["rotation"][s]:
+                L.append(f"| {s} | {_fmt(report['rotation'][s]['5'], 'R_c', digits=2)} | "
+                         f"{PAPER['rotation_Rc'][s]} |")
+        L.append("")
+    L += ["## Targets", ""] + _targets(report) + [""]
+    if report.get("figures"):
+        L += ["## Figures", ""] + [f"![{f}]({f})" for f in report["figures"]] + [""]
+    p = out / "evaluation.md"
+    p.write_text("\n".join(L))
+    return p
+
+
+def main(argv=None) -> int:
+    import yaml
+
+    from .train import git_commit
+
+    ap = argparse.ArgumentParser(prog="etcc evaluate", description=__doc__.split("\n")[0])
+    ap.add_argument("--policies", default="policies")
+    ap.add_argument("--runs", default="runs", help="training run folders (for training curves)")
+    ap.add_argument("--out", default="results")
+    ap.add_argument("--trials", type=int, default=1000, help="M per scheme (paper: 1000)")
+    ap.add_argument("--rotation-trials", type=int, help="M per scheme and N (default --trials)")
+    ap.add_argument("--tasks", nargs="+", default=["transport", "rotation"])
+    ap.add_argument("--ns", nargs="+", type=int, default=[3, 4, 5, 6, 7, 8])
+    ap.add_argument("--batch", type=int, default=100, help="worlds stepped together")
+    ap.add_argument("--update-manifests", action="store_true",
+                    help="write the figures into each evaluated policy's manifest.yaml")
+    a = ap.parse_args(argv)
+    pol_dir, out = Path(a.policies), Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    Mt, Mr = a.trials, a.rotation_trials or a.trials
+    report = {"command": "etcc evaluate " + " ".join(argv if argv is not None else sys.argv[1:]),
+              "time": time.strftime("%Y-%m-%d %H:%M:%S"), "git_commit": git_commit(Path.cwd()),
+              "policies": str(pol_dir), "trials": {"transport": Mt, "rotation": Mr},
+              "seeds": [EVAL_SEED_BASE, EVAL_SEED_BASE + max(Mt, Mr) - 1], "trained": {},
+              "figures": []}
+    pols = {}
+    for task_name in a.tasks:
+        for s in ("ours", "full", "nocom", "etc"):
+            d = pol_dir / f"{task_name}_{s}"
+            if d.is_dir():
+                try:
+                    pols[(task_name, s)] = load_policy(d)
+                except PolicyError as exc:
+                    print(f"skipping {d}: {exc}", file=sys.stderr)
+                    continue
+                tr = pols[(task_name, s)].manifest.get("training", {})
+                report["trained"][f"{task_name}_{s}"] = tr.get("episodes", "?")
+    t0 = time.time()
+    if "transport" in a.tasks:
+        task = load_task("transport")
+        res = {}
+        for s in ("full", "nocom", "ours"):
+            if ("transport", s) not in pols:
+                continue
+            r, recs = run_trials(task, pols[("transport", s)], s, task.team.n_default, Mt,
+                                 a.batch, record=1 if s == "ours" else 0)
+            res[s] = _summ(r)
+            print(f"transport {s}: E={res[s]['E']['mean']:.3f} C={res[s]['C']['mean']:.0f} "
+                  f"success={res[s]['success']['mean']:.2f} ({time.time() - t0:.0f} s)",
+                  flush=True)
+            if recs:
+                report["figures"].append(fig_trajectory(task, recs[0], out, "transport_ours"))
+                report["figures"].append(fig_estimates(task, recs[0], out, "transport_ours"))
+        report["transport"] = res
+        f = fig_training(Path(a.runs), "transport", out, ("full", "nocom", "ours"))
+        if f:
+            report["figures"].append(f)
+    if "rotation" in a.tasks:
+        task = load_task("rotation")
+        rot = {}
+        for s in ("full", "nocom", "etc", "ours", "random"):
+            key = ("rotation", "ours" if s == "random" else s)
+            if key not in pols:
+                continue
+            rot[s] = {}
+            for n in a.ns:
+                rec_n = 1 if (s == "ours" and n == task.team.n_default) else 0
+                r, recs = run_trials(task, pols[key], s, n, Mr, a.batch, record=rec_n)
+                rot[s][str(n)] = _summ(r)
+                print(f"rotation {s} N={n}: E={rot[s][str(n)]['E_deg']['mean']:.1f} deg "
+                      f"success={rot[s][str(n)]['success']['mean']:.2f} "
+                      f"C={rot[s][str(n)]['C']['mean']:.0f} ({time.time() - t0:.0f} s)",
+                      flush=True)
+                if recs:
+                    report["figures"].append(fig_trajectory(task, recs[0], out, "rotation_ours"))
+                    report["figures"].append(fig_estimates(task, recs[0], out, "rotation_ours"))
+        report["rotation"] = rot
+        if rot:
+            report["figures"].append(fig_scalability(rot, out))
+        f = fig_training(Path(a.runs), "rotation", out, ("full", "nocom", "etc", "ours"))
+        if f:
+            report["figures"].append(f)
+    report["eval_seconds"] = round(time.time() - t0, 1)
+    (out / "evaluation.json").write_text(json.dumps(report, indent=1, default=float))
+    p = write_report(report, out)
+    print(f"wrote {p} and {out / 'evaluation.json'}")
+    if a.update_manifests:
+        for (task_name, s), pol in pols.items():
+            ev = {"command": report["command"], "time": report["time"],
+                  "seeds": report["seeds"]}
+            if task_name == "transport" and s in report.get("transport", {}):
+                m = report["transport"][s]
+                ev.update({"trials": Mt, **{k: m[k]["mean"] for k in ("E", "C", "success")},
+                           "P": m["P"]["mean"]})
+            elif task_name == "rotation" and s in report.get("rotation", {}):
+                ev.update({"trials_per_N": Mr, "per_N": {
+                    n: {"E_deg": m["E_deg"]["mean"], "success": m["success"]["mean"],
+                        "C": m["C"]["mean"], "P": m["P"]["mean"], "R_c": m["R_c"]["mean"]}
+                    for n, m in report["rotation"][s].items()}})
+            else:
+                continue
+            mp = Path(pol.path) / "manifest.yaml"
+            man = yaml.safe_load(mp.read_text())
+            man["evaluation"] = json.loads(json.dumps(ev, default=float))
+            tmp = mp.with_name("manifest.yaml.tmp")
+            tmp.write_text(yaml.safe_dump(man, sort_keys=False, width=100))
+            tmp.replace(mp)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,164 @@
+"""Training smoke test: the MADDPG loop runs on both tasks, checkpoints and resumes from the same
+episode, writes its CSV, and its export loads with the torch-free core.policy (agreeing with the
+torch actor to 1e-5). Tiny sizes (preset ``smoke``): a few seconds on one core."""
+import csv
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+pytest.importorskip("pymunk")
+
+from etcc_agent.core.observation import OBS_LAYOUT  # noqa: E402
+from etcc_agent.core.policy import PolicyError, load_policy  # noqa: E402
+from etcc_agent.training.config import ConfigError, make_config, parse_set  # noqa: E402
+from etcc_agent.training.train import CSV_FIELDS, train  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def _one_thread():
+    n = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(n)
+
+
+def _rows(run):
+    with open(run / "progress.csv", newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_train_checkpoint_resume_export(tmp_path):
+    run = tmp_path / "transport_ours"
+    cfg = make_config("smoke", overrides={"task": "transport", "scheme": "ours", "episodes": 4})
+    s1 = train(cfg, run, command="test")
+    assert s1["episodes"] == 4 and s1["gradient_updates"] > 0
+    rows = _rows(run)
+    assert [int(r["episode"]) for r in rows] == [0, 1, 2, 3]
+    assert set(rows[0]) == set(CSV_FIELDS)
+    for r in rows:
+        assert float(r["reward1"]) < 0 and 0 <= float(r["comm_rate"]) <= 1
+    ck = torch.load(run / "checkpoint.pt", weights_only=False)
+    assert ck["episode"] == 4 and ck["replay"]["size"] == 4 * 150
+
+    # resume: continues at episode 4 with the same replay and counters
+    cfg2 = make_config(base=cfg.to_dict(), overrides={"episodes": 8})
+    s2 = train(cfg2, run, resume=True, command="test resume")
+    assert s2["episodes"] == 8 and s2["gradient_updates"] > s1["gradient_updates"]
+    assert [int(r["episode"]) for r in _rows(run)] == list(range(8))
+    assert torch.load(run / "checkpoint.pt", weights_only=False)["replay"]["size"] == 8 * 150
+
+    # export -> numpy policy agrees with the torch actor
+    pol = load_policy(run / "policy")
+    man = pol.manifest
+    assert man["task"] == "transport" and man["scheme"] == "ours"
+    assert man["n_agents_trained"] == 2 and man["K_trained"] == 1
+    assert man["training"]["episodes"] == 8
+    assert tuple(man["observation"]["layout"]) == OBS_LAYOUT
+    from etcc_agent.training.maddpg import Actor
+    actor = Actor(cfg.hidden, cfg.layers)
+    sd = ck_sd = torch.load(run / "checkpoint.pt", weights_only=False)["agent"]["actor"]
+    actor.load_state_dict(ck_sd)
+    obs = np.random.default_rng(0).normal(2.0, 1.5, (64, 3, 12)).astype(np.float32)
+    with torch.no_grad():
+        ref = actor(torch.as_tensor(obs)).numpy() * pol.action_scale
+    np.testing.assert_allclose(pol.act(obs), ref, atol=1e-5)
+    assert pol.act(obs[0, 0]).shape == (3,)
+    assert np.all(np.abs(pol.act(obs)[..., 0]) <= 0.4 + 1e-6)
+    assert sd is ck_sd
+
+
+def test_rotation_runs(tmp_path):
+    cfg = make_config("smoke", overrides={"task": "rotation", "scheme": "etc", "episodes": 2})
+    s = train(cfg, tmp_path / "r", command="test")
+    assert s["episodes"] == 2
+    pol = load_policy(tmp_path / "r" / "policy")
+    assert pol.manifest["n_agents_trained"] == 5
+    # a policy trained at N=5 acts for any N
+    for n in (3, 8):
+        assert pol.act(np.zeros((n, 12), np.float32)).shape == (n, 3)
+
+
+def test_policy_errors(tmp_path):
+    cfg = make_config("smoke", overrides={"task": "transport", "scheme": "nocom", "episodes": 2,
+                                          "checkpoint_replay": False})
+    train(cfg, tmp_path / "run", command="test")
+    src = tmp_path / "run" / "policy"
+    import shutil
+
+    import yaml
+
+    def fresh(name):
+        d = tmp_path / name
+        shutil.copytree(src, d)
+        return d
+
+    d = fresh("missing")
+    (d / "actor.npz").unlink()
+    with pytest.raises(PolicyError, match="actor.npz: missing file"):
+        load_policy(d)
+    with pytest.raises(PolicyError, match="missing file"):
+        load_policy(tmp_path / "nowhere")
+
+    d = fresh("trunc")
+    data = (d / "actor.npz").read_bytes()
+    (d / "actor.npz").write_bytes(data[: len(data) // 2])
+    with pytest.raises(PolicyError, match="actor.npz: truncated or corrupt"):
+        load_policy(d)
+
+    d = fresh("shape")
+    man = yaml.safe_load((d / "manifest.yaml").read_text())
+    man["network"]["hidden"] = [32] * 4
+    (d / "manifest.yaml").write_text(yaml.safe_dump(man))
+    with pytest.raises(PolicyError, match="W0 has shape"):
+        load_policy(d)
+
+    d = fresh("layout")
+    man = yaml.safe_load((d / "manifest.yaml").read_text())
+    lay = man["observation"]["layout"]
+    lay[0], lay[1] = lay[1], lay[0]
+    (d / "manifest.yaml").write_text(yaml.safe_dump(man))
+    with pytest.raises(PolicyError, match="manifest.yaml: observation.layout"):
+        load_policy(d)
+
+    d = fresh("nan")
+    with np.load(d / "actor.npz") as z:
+        arr = {k: z[k].copy() for k in z.files}
+    arr["W2"][0, 0] = np.nan
+    np.savez(d / "actor.npz", **arr)
+    with pytest.raises(PolicyError, match="W2 holds non-finite"):
+        load_policy(d)
+
+
+def test_config_overrides():
+    assert parse_set(["lr_actor=0.0003", "obs_norm=false", "scheme=full"]) == {
+        "lr_actor": 3e-4, "obs_norm": False, "scheme": "full"}
+    assert make_config("fast", overrides=parse_set(["lr_actor=3e-4"])).lr_actor == 3e-4
+    cfg = make_config("paper", overrides=parse_set(["batch_size=128"]))
+    assert cfg.batch_size == 128 and cfg.gamma == 0.99 and cfg.hidden == 64 and cfg.layers == 4
+    assert make_config("paper").batch_size == 4096 and make_config("paper").buffer_size == 10**6
+    with pytest.raises(ConfigError, match="unknown training key"):
+        make_config("fast", overrides={"nope": 1})
+    with pytest.raises(ConfigError, match="scheme"):
+        make_config("fast", overrides={"scheme": "bogus"})
+    with pytest.raises(ConfigError, match="unknown preset"):
+        make_config("nope")
+
+
+def test_guided_pusher_turns_the_bar():
+    """The exploration pusher (rotation, observations only) turns the bar towards the goal."""
+    from etcc_agent.core.task import load_task
+    from etcc_agent.training.envs import make_env
+    from etcc_agent.training.guide import draw_arms, guided_action_from_obs
+    task = load_task("rotation")
+    env = make_env(task, 5, 4, "nocom")
+    rng = np.random.default_rng(0)
+    obs = env.reset([10**9 - 1 - b for b in range(4)])
+    arms = draw_arms(task, 4, 5, rng)
+    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
+    e0 = np.abs(obs[:, 0, 2])
+    for _ in range(task.control.steps):
+        obs, _, info = env.step(guided_action_from_obs(task, obs, rng, arms) * scale)
+    assert (np.abs(info["e"][:, 2]) < 0.5 * e0).sum() >= 3
+    with pytest.raises(ValueError, match="rotation task only"):
+        guided_action_from_obs(load_task("transport"), np.zeros((1, 2, 12)), rng, arms[:1, :2])
