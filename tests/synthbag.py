@@ -43,10 +43,16 @@ class Factory:
                                                      torque=V(x=0.0, y=0.0, z=float(tz))))
 
     def telemetry(self, t_ns, robot, step, scheme, neighbors, gamma, c, c_reset, n, sent=0,
-                  received=0, controller="scripted", error=(0.0, 0.0, 0.0)):
+                  received=0, controller="scripted", error=(0.0, 0.0, 0.0), task="", dT=0.0,
+                  dt=0.0):
         A = self.d.new(TELEMETRY)
         k = len(neighbors)
+        # fields that newer AgentTelemetry definitions carry (left empty unless given)
+        newer = dict(task=task, control_period=float(dT), consensus_period=float(dt),
+                     k_nearest=k, gain=0.2)
+        extra = {f: v for f, v in newer.items() if f in A.__dataclass_fields__}
         return A(header=self.header(t_ns), robot=robot, step=step, status=0, controller=controller,
+                 **extra,
                  scheme=scheme, n_assumed=n, alpha=0.5, neighbors=list(neighbors),
                  requested=np.array(gamma, dtype=bool), gamma=np.array(gamma, dtype=bool),
                  rounds_exchanged=np.zeros(k, dtype=np.uint16), messages_sent=sent,
@@ -166,7 +172,8 @@ TRANSPORT_EXPECTED = dict(
 )
 
 
-def write_transport(path, controller="policies/transport_etc_n2") -> Path:
+def write_transport(path, controller="policies/transport_etc_n2", **tel) -> Path:
+    """2 agents, scheme etc; ``tel``: extra telemetry fields (task, dT, dt)."""
     w = SynthWriter(path, {})
     f = w.f
     t0 = 20 * S
@@ -185,6 +192,6 @@ def write_transport(path, controller="policies/transport_etc_n2") -> Path:
             other = ROBOTS2[1 - i]
             w.put(f"/{r}/etcc/telemetry", TELEMETRY, tk + i,
                   f.telemetry(tk, r, k, "etc", [other], [on], [1, 1, 0], [1, 1, 0], 2,
-                              sent=int(on), controller=controller))
+                              sent=int(on), controller=controller, **tel))
     w.close()
     return Path(path)

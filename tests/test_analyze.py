@@ -96,6 +96,17 @@ def test_transport_metrics_and_etc_communication(tmp_path):
     assert any("contact_wrench" in w for w in m["warnings"])
 
 
+def test_task_and_periods_come_from_the_telemetry(tmp_path):
+    if "task" not in sb.Factory().d.new(sb.TELEMETRY).__dataclass_fields__:
+        pytest.skip("this AgentTelemetry definition has no task/control_period fields")
+    bag = sb.write_transport(tmp_path / "bag", controller="scripted", task="transport",
+                             dT=0.1, dt=0.05)
+    m, _ = analyze.analyze(analyze.load_run(bag))
+    assert (m["task"], m["task_source"]) == ("transport", "telemetry task")
+    assert (m["dT"], m["dT_source"], m["dt"], m["dt_source"]) == (0.1, "telemetry", 0.05, "telemetry")
+    assert m["C"]["paper"] == pytest.approx(sb.TRANSPORT_EXPECTED["C_paper"])
+
+
 def test_lost_estimates_are_reported_as_disagreement(tmp_path):
     src = sb.write_rotation(tmp_path / "full")
     # drop one pair topic's estimates by rewriting the bag without it

@@ -27,9 +27,13 @@ Figures: ``trajectories.png`` (payload and robots, active links in red), ``commu
 resultant ``N c`` against the true ``sum_j`` contact wrench at that step, and ``N c_reset``, the
 estimate without consensus), ``error.png`` (payload error over time).
 
-The task (rotation/transport: which error, dT, dt, tolerances) comes from ``--task``, else the
-bag's ``etcc.task`` custom data (recorder parameter ``task``), else the telemetry's controller
-name, else the data (a payload that turns without moving: rotation). A bad bag (missing, empty,
+The task (rotation/transport: which error, tolerances) comes from ``--task``, else the
+telemetry's ``task`` field, else the bag's ``etcc.task`` custom data (recorder parameter
+``task``), else the telemetry's controller name, else the data (a payload that turns without
+moving: rotation). ``dT``/``dt`` come from ``--dT``/``--dt``, else the telemetry's
+``control_period``/``consensus_period``, else the task file, else the data (telemetry period;
+estimate rounds). Bags recorded before those telemetry fields existed are read as well: the
+reader uses the definitions stored in each bag. A bad bag (missing, empty,
 unclosed, truncated, without the needed topics) gives one clear error line and exit status 1.
 """
 from __future__ import annotations
@@ -92,6 +96,9 @@ class Telemetry:
     c_reset: np.ndarray
     error: np.ndarray
     status: int
+    task: str = ""          # fields added to AgentTelemetry later: empty/0 in older bags
+    dT: float = 0.0
+    dt: float = 0.0
 
 
 @dataclass
@@ -110,8 +117,10 @@ class Run:
 
 
 def _arr(rows, width) -> np.ndarray:
-    a = np.array(rows, dtype=float)
-    return a.reshape(-1, width)
+    """Rows as a float array sorted by time (column 0; the recorder drains topic by topic, so
+    receive times of different topics interleave by a few milliseconds)."""
+    a = np.array(rows, dtype=float).reshape(-1, width)
+    return a[np.argsort(a[:, 0], kind="stable")]
 
 
 def load_run(path) -> Run:
@@ -162,7 +171,10 @@ def load_run(path) -> Run:
                         messages_received=int(msg.messages_received),
                         c=np.asarray(msg.c, float).reshape(3),
                         c_reset=np.asarray(msg.c_reset, float).reshape(3),
-                        error=np.asarray(msg.error, float).reshape(3), status=int(msg.status)))
+                        error=np.asarray(msg.error, float).reshape(3), status=int(msg.status),
+                        task=str(getattr(msg, "task", "")),
+                        dT=float(getattr(msg, "control_period", 0.0)),
+                        dt=float(getattr(msg, "consensus_period", 0.0))))
                 elif m := _WRENCH.match(topic):
                     w = msg.wrench
                     wrench[m.group(1)].append((t, w.force.x, w.force.y, w.torque.z))
@@ -177,6 +189,9 @@ def load_run(path) -> Run:
     run.payload, run.goal = _arr(payload, 4), _arr(goal, 4)
     run.poses = {k: _arr(v, 4) for k, v in poses.items()}
     run.wrench = {k: _arr(v, 4) for k, v in wrench.items()}
+    for tel in run.telemetry.values():
+        tel.sort(key=lambda x: x.t)
+    run.estimates.sort(key=lambda x: x[0])
     for what, n in bad.items():
         run.warnings.append(f"skipped {n} malformed message(s): {what}")
     return run
@@ -211,8 +226,17 @@ def _load_task_file(name: str):
 
 def resolve_task(run: Run, task_arg: str | None, warnings: list) -> TaskInfo:
     controllers = {x.controller for tel in run.telemetry.values() for x in tel}
+    tel_tasks = sorted({x.task for tel in run.telemetry.values() for x in tel if x.task})
+    if len(tel_tasks) > 1 and not task_arg:
+        raise AnalysisError(f"the agents report different tasks {tel_tasks}; give --task")
     if task_arg:
         name, source = task_arg, "--task"
+    elif tel_tasks:
+        name, source = tel_tasks[0], "telemetry task"
+        bag_task = run.custom_data.get("etcc.task")
+        if bag_task and bag_task != name:
+            warnings.append(f"the recorder was told task {bag_task!r}, the agents report "
+                            f"{name!r}: using the agents'")
     elif run.custom_data.get("etcc.task"):
         name, source = run.custom_data["etcc.task"], "bag custom_data etcc.task"
     elif hits := sorted({n for n in ("rotation", "transport") for c in controllers if n in c}):
@@ -336,8 +360,15 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         warnings.append(f"steps without telemetry per robot: {missing_steps}")
 
     # ---- periods ------------------------------------------------------------------------------
+    tel_dT = sorted({x.dT for r in robots for x in per[r].values() if x.dT > 0})
+    tel_dt = sorted({x.dt for r in robots for x in per[r].values() if x.dt > 0})
+    for what, vals in (("control periods", tel_dT), ("consensus periods", tel_dt)):
+        if len(vals) > 1:
+            warnings.append(f"agents report different {what} {vals}; using {vals[0]:g}")
     if dT is not None:
         dT_src = "--dT"
+    elif tel_dT:
+        dT, dT_src = tel_dT[0], "telemetry"
     elif info.dT is not None:
         dT, dT_src = info.dT, "task file"
     elif K > 1:
@@ -347,6 +378,8 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
                             "give --dT")
     if dt is not None:
         dt_src = "--dt"
+    elif tel_dt:
+        dt, dt_src = tel_dt[0], "telemetry"
     elif info.dt is not None:
         dt, dt_src = info.dt, "task file"
     else:

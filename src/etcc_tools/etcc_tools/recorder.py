@@ -5,8 +5,9 @@
 
 Discovers topics by scanning the ROS graph every ``rescan_period`` seconds (robots that join later
 are picked up), subscribes to each selected topic with ``raw=True`` and writes the serialised CDR
-as received, stamped with the *receive time* on this node's ROS clock (sim time under ``/clock``
-when ``use_sim_time`` is true). Stops on SIGINT, SIGTERM, SIGHUP or after ``duration``; the bag is
+as received, stamped with the *receive time*: the middleware's reception time (system clock), or,
+when ``use_sim_time`` is true, this node's ROS clock (sim time under ``/clock``) when the message
+is handled. Stops on SIGINT, SIGTERM, SIGHUP or after ``duration``; the bag is
 then closed (``metadata.yaml`` written) and a summary of messages per topic printed. What survives
 a ``kill -9`` is described in ``etcc_tools.bag`` (at most ``flush_period`` of data is lost;
 ``etcc bag-repair`` restores the index).
@@ -50,6 +51,7 @@ import traceback
 
 import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.exceptions import InvalidHandle
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
@@ -160,6 +162,7 @@ class Recorder(Node):
         self.subs: dict[str, tuple] = {}      # topic -> (subscription, type, reliability, durability)
         self.skipped: dict[str, str] = {}     # topic -> why it is not recorded (logged once)
         self._warned_zero_time = False
+        self.dropped: dict[str, int] = {}     # topic -> malformed messages not written
         self.t_start = time.monotonic()
         self.get_logger().info(f"recording to {self.bag.path} (include {self.include!r}"
                                + (f", exclude {self.exclude!r}" if self.exclude else "") + ")")
@@ -243,20 +246,51 @@ class Recorder(Node):
         depth = max(self.queue_depth, int((requested_qos(topic) or {}).get("depth", 1)))
         qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth, reliability=_REL[rel],
                          durability=_DUR[dur])
-        sub = self.create_subscription(cls, topic, lambda data, t=topic: self._on_message(t, data),
-                                       qos, raw=True)
+        sub = self.create_subscription(
+            cls, topic, lambda data, info, t=topic: self._on_message(t, data, info), qos, raw=True)
         self.subs[topic] = (sub, typ, rel, dur)
         self.skipped.pop(topic, None)
         self.get_logger().info(f"recording {topic} [{typ}] ({rel}, {dur})")
 
     # ---- messages ---------------------------------------------------------------------------
-    def _on_message(self, topic: str, data: bytes) -> None:
-        t = self.get_clock().now().nanoseconds
+    def _stamp(self, info) -> int:
+        """Receive time: the middleware's reception time on the system clock; under sim time
+        the ROS clock when the message is handled."""
+        if not self.use_sim_time:
+            t = int(info.get("received_timestamp", 0)) if isinstance(info, dict) else 0
+            if t > 0:
+                return t
+        return self.get_clock().now().nanoseconds
+
+    def drain(self, budget: int = 20000) -> int:
+        """Take every message already waiting on the subscriptions, without the executor's
+        per-message dispatch (which alone cannot keep up with a full graph). Returns the count."""
+        n = 0
+        for topic, (sub, *_rest) in list(self.subs.items()):
+            while n < budget:
+                try:
+                    with sub.handle:
+                        got = sub.handle.take_message(sub.msg_type, True)
+                except InvalidHandle:
+                    break
+                if got is None:
+                    break
+                self._on_message(topic, got[0], got[1])
+                n += 1
+        return n
+
+    def _on_message(self, topic: str, data: bytes, info=None) -> None:
+        t = self._stamp(info)
         if t == 0 and self.use_sim_time and not self._warned_zero_time:
             self._warned_zero_time = True
             self.get_logger().warning("use_sim_time is true but no /clock yet: messages are "
                                       "stamped 0 until the first clock message")
-        self.bag.write(topic, t, data)
+        try:
+            self.bag.write(topic, t, data)
+        except ValueError as e:  # one malformed sample must not end the recording
+            self.dropped[topic] = self.dropped.get(topic, 0) + 1
+            if self.dropped[topic] == 1:
+                self.get_logger().warning(f"dropping malformed messages on {topic}: {e}")
 
     # ---- stop ---------------------------------------------------------------------------------
     def finish(self, reason: str) -> None:
@@ -271,16 +305,19 @@ class Recorder(Node):
         counts = self.bag.counts()
         self.bag.close()
         print(summary(self.bag.path, counts, {t: s[1] for t, s in self.subs.items()},
-                      time.monotonic() - self.t_start, reason), flush=True)
+                      time.monotonic() - self.t_start, reason, self.dropped), flush=True)
 
 
-def summary(path, counts: dict, types: dict, seconds: float, reason: str) -> str:
+def summary(path, counts: dict, types: dict, seconds: float, reason: str,
+            dropped: dict | None = None) -> str:
+    """The exit summary: one line, then messages per topic (and malformed ones dropped)."""
     total = sum(counts.values())
     lines = [f"recorder: {reason}; wrote {total} messages on {len(counts)} topics in "
              f"{seconds:.1f} s to {path}"]
     w = max([len(t) for t in counts] + [5])
     for topic in sorted(counts):
-        lines.append(f"  {topic:<{w}}  {counts[topic]:>8}  {types.get(topic, '')}")
+        extra = f"  ({dropped[topic]} malformed dropped)" if dropped and dropped.get(topic) else ""
+        lines.append(f"  {topic:<{w}}  {counts[topic]:>8}  {types.get(topic, '')}{extra}")
     return "\n".join(lines)
 
 
@@ -305,7 +342,8 @@ def main(argv=None) -> int:
     rc, reason = 0, ""
     try:
         while not stop:
-            executor.spin_once(timeout_sec=0.1)
+            executor.spin_once(timeout_sec=0.1)   # timers (discovery, flush) and one message
+            node.drain()
             if node.duration and time.monotonic() - node.t_start >= node.duration:
                 reason = f"duration of {node.duration:g} s reached"
                 break
