@@ -114,6 +114,15 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
     return {k: np.asarray(v) for k, v in out.items()}, recs
 
 
+def _job(arg):
+    """One (task, scheme, N) evaluation in a worker process."""
+    (task_name, scheme, _ps, n, M, rec), pol_path, batch = arg
+    t0 = time.time()
+    r, recs = run_trials(load_task(task_name), load_policy(pol_path), scheme, n, M, batch,
+                         record=rec)
+    return _summ(r), recs, time.time() - t0
+
+
 def env_rounds(task, scheme: str) -> int:
     from ..core.consensus import rounds_for
     return rounds_for(scheme, task.control.dT, task.control.dt)
@@ -151,7 +160,7 @@ def fig_training(runs: Path, task: str, out: Path, schemes) -> str | None:
         ep = np.array([int(r["episode"]) for r in rows])
         r1 = np.array([float(r["reward1"]) for r in rows])
         cr = np.array([float(r["comm_rate"]) for r in rows])
-        w = max(1, len(rows) // 50)
+        w = max(16, len(rows) // 20)         # >= one batch of parallel worlds
         k = np.ones(w) / w
         ax[0].plot(ep[w - 1:], np.convolve(r1, k, "valid"), label=s)
         ax[1].plot(ep[w - 1:], np.convolve(cr, k, "valid"), label=s)
@@ -358,6 +367,7 @@ def main(argv=None) -> int:
     ap.add_argument("--tasks", nargs="+", default=["transport", "rotation"])
     ap.add_argument("--ns", nargs="+", type=int, default=[3, 4, 5, 6, 7, 8])
     ap.add_argument("--batch", type=int, default=100, help="worlds stepped together")
+    ap.add_argument("--workers", type=int, default=1, help="processes (one job per scheme and N)")
     ap.add_argument("--update-manifests", action="store_true",
                     help="write the figures into each evaluated policy's manifest.yaml")
     a = ap.parse_args(argv)
@@ -382,50 +392,45 @@ def main(argv=None) -> int:
                 tr = pols[(task_name, s)].manifest.get("training", {})
                 report["trained"][f"{task_name}_{s}"] = tr.get("episodes", "?")
     t0 = time.time()
+    jobs = []          # (task, scheme, policy scheme, N, M, record)
     if "transport" in a.tasks:
-        task = load_task("transport")
-        res = {}
-        for s in ("full", "nocom", "ours"):
-            if ("transport", s) not in pols:
-                continue
-            r, recs = run_trials(task, pols[("transport", s)], s, task.team.n_default, Mt,
-                                 a.batch, record=1 if s == "ours" else 0)
-            res[s] = _summ(r)
-            print(f"transport {s}: E={res[s]['E']['mean']:.3f} C={res[s]['C']['mean']:.0f} "
-                  f"success={res[s]['success']['mean']:.2f} ({time.time() - t0:.0f} s)",
-                  flush=True)
-            if recs:
-                report["figures"].append(fig_trajectory(task, recs[0], out, "transport_ours"))
-                report["figures"].append(fig_estimates(task, recs[0], out, "transport_ours"))
-        report["transport"] = res
-        f = fig_training(Path(a.runs), "transport", out, ("full", "nocom", "ours"))
-        if f:
-            report["figures"].append(f)
+        nd = load_task("transport").team.n_default
+        jobs += [("transport", s, s, nd, Mt, int(s == "ours")) for s in ("full", "nocom", "ours")
+                 if ("transport", s) in pols]
     if "rotation" in a.tasks:
-        task = load_task("rotation")
-        rot = {}
+        nd = load_task("rotation").team.n_default
         for s in ("full", "nocom", "etc", "ours", "random"):
-            key = ("rotation", "ours" if s == "random" else s)
-            if key not in pols:
-                continue
-            rot[s] = {}
-            for n in a.ns:
-                rec_n = 1 if (s == "ours" and n == task.team.n_default) else 0
-                r, recs = run_trials(task, pols[key], s, n, Mr, a.batch, record=rec_n)
-                rot[s][str(n)] = _summ(r)
-                print(f"rotation {s} N={n}: E={rot[s][str(n)]['E_deg']['mean']:.1f} deg "
-                      f"success={rot[s][str(n)]['success']['mean']:.2f} "
-                      f"C={rot[s][str(n)]['C']['mean']:.0f} ({time.time() - t0:.0f} s)",
-                      flush=True)
-                if recs:
-                    report["figures"].append(fig_trajectory(task, recs[0], out, "rotation_ours"))
-                    report["figures"].append(fig_estimates(task, recs[0], out, "rotation_ours"))
-        report["rotation"] = rot
-        if rot:
-            report["figures"].append(fig_scalability(rot, out))
-        f = fig_training(Path(a.runs), "rotation", out, ("full", "nocom", "etc", "ours"))
-        if f:
-            report["figures"].append(f)
+            ps = "ours" if s == "random" else s
+            if ("rotation", ps) in pols:
+                jobs += [("rotation", s, ps, n, Mr, int(s == "ours" and n == nd)) for n in a.ns]
+    args = [(j, str(pols[(j[0], j[2])].path), a.batch) for j in jobs]
+    if a.workers > 1:
+        import multiprocessing as mp
+        with mp.get_context("fork").Pool(a.workers) as pool:
+            outs = pool.map(_job, args, chunksize=1)
+    else:
+        outs = [_job(x) for x in args]
+    for (task_name, s, ps, n, M, rec), (summ, recs, secs) in zip(jobs, outs):
+        task = load_task(task_name)
+        if task_name == "transport":
+            report.setdefault("transport", {})[s] = summ
+            print(f"transport {s}: E={summ['E']['mean']:.3f} C={summ['C']['mean']:.0f} "
+                  f"success={summ['success']['mean']:.2f} ({secs:.0f} s)")
+        else:
+            report.setdefault("rotation", {}).setdefault(s, {})[str(n)] = summ
+            print(f"rotation {s} N={n}: E={summ['E_deg']['mean']:.1f} deg "
+                  f"success={summ['success']['mean']:.2f} C={summ['C']['mean']:.0f} ({secs:.0f} s)")
+        if recs:
+            report["figures"].append(fig_trajectory(task, recs[0], out, f"{task_name}_ours"))
+            report["figures"].append(fig_estimates(task, recs[0], out, f"{task_name}_ours"))
+    if report.get("rotation"):
+        report["figures"].append(fig_scalability(report["rotation"], out))
+    for task_name, schemes in (("transport", ("full", "nocom", "ours")),
+                               ("rotation", ("full", "nocom", "etc", "ours"))):
+        if task_name in a.tasks:
+            f = fig_training(Path(a.runs), task_name, out, schemes)
+            if f:
+                report["figures"].append(f)
     report["eval_seconds"] = round(time.time() - t0, 1)
     (out / "evaluation.json").write_text(json.dumps(report, indent=1, default=float))
     p = write_report(report, out)
