@@ -124,6 +124,26 @@ def test_lost_estimates_are_reported_as_disagreement(tmp_path):
     assert m["R_c"] == pytest.approx(sb.ROTATION_EXPECTED["R_c"])  # telemetry still says linked
 
 
+def test_header_stamps_align_the_series_when_receive_times_lag(rotation_bag, tmp_path):
+    """Under sim time the recorder stamps a frame with the previous /clock (the simulator sends
+    /clock after the frame): receive times lag one step. The header stamps are exact."""
+    from etcc_tools.bag import open_bag
+    lagged = tmp_path / "lagged"
+    with open_bag(rotation_bag) as b, BagWriter(lagged, custom_data=b.custom_data) as w:
+        for topic, typ, t, raw in b.messages(deserialize=False):
+            w.add_topic(topic, typ)
+            w.write(topic, t - 100_000_000 if topic == "/mocap/payload/pose" else t, raw)
+    run = analyze.load_run(lagged)
+    assert analyze.choose_time_base(run) == "header"
+    m, _ = analyze.analyze(run, dT=0.1, dt=0.02, tol_deg=10)
+    assert m["time_base"] == "header"
+    assert m["E"] == pytest.approx(sb.ROTATION_EXPECTED["E"]) and m["P"] == pytest.approx(0.6)
+    # on the receive times the state one step later is taken (pose 11: yaw 0.5, outside 10 deg)
+    m2, _ = analyze.analyze(run, dT=0.1, dt=0.02, tol_deg=10, time_base="receive")
+    assert m2["E"] == pytest.approx(0.5) and m2["P"] is None and m2["success"] is False
+    assert m2["C"] == m["C"] and m2["R_c"] == m["R_c"]   # matched by step, not by time
+
+
 def test_task_inferred_from_the_data_when_nothing_names_it(tmp_path):
     bag = sb.write_rotation(tmp_path / "bag", custom={})
     run = analyze.load_run(bag)
@@ -153,6 +173,28 @@ def test_a_second_episode_in_the_bag_is_analysed_alone(tmp_path):
     m, _ = analyze.analyze(analyze.load_run(bag), dT=0.1, dt=0.05)
     assert m["steps"] == 4
     assert m["E"] == pytest.approx(abs(3.3 - 3.0), abs=1e-9)   # episode 2 ends at x = 3.3
+    assert any("2 episodes" in w for w in m["warnings"])
+
+
+def test_a_new_goal_starts_a_new_episode(tmp_path):
+    """The simulator keeps counting steps across episodes and publishes a new goal for each."""
+    bag = tmp_path / "goals"
+    w = sb.SynthWriter(bag, {"etcc.task": "transport"})
+    f = w.f
+    for ep, (t0, goal_x) in enumerate(((sb.S, 3.0), (5 * sb.S, 2.0))):
+        w.put("/etcc/goal", sb.POSE, t0, f.pose(t0, goal_x, 2.5, 0.0))
+        for k in range(4):
+            step = 10 * ep + k
+            tk = t0 + k * sb.S // 10 + 50_000_000
+            w.put("/mocap/payload/pose", sb.POSE, tk + 70_000_000, f.pose(tk + 70_000_000, 2.5, 2.5, 0.0))
+            for r, o in (("tb3_1", "tb3_2"), ("tb3_2", "tb3_1")):
+                w.put(f"/{r}/etcc/telemetry", sb.TELEMETRY, tk,
+                      f.telemetry(tk, r, step, "full", [o], [k < 1], [0, 0, 0], [0, 0, 0], 2))
+    w.close()
+    m, _ = analyze.analyze(analyze.load_run(bag), dT=0.1, dt=0.05)
+    assert (m["steps"], m["first_step"]) == (4, 10)
+    assert m["E"] == pytest.approx(0.5)                        # against the second goal
+    assert m["C"]["paper"] == pytest.approx(2 * 2)             # one step linked, 2 directions
     assert any("2 episodes" in w for w in m["warnings"])
 
 

@@ -8,7 +8,7 @@ and writes ``metrics.json``, ``metrics.md`` and the figures (PNG) to ``DIR`` (de
 
 - ``E``: final payload error ``||e(T)||`` (metrics.final_error): the yaw error for a task that
   tracks yaw (rotation), the position error otherwise (transport). ``e(T)`` is the error of the
-  last payload pose received up to ``dT`` after the last control step's telemetry.
+  last payload pose up to ``dT`` after the last control step (the state that step produced).
 - ``C``: communication, twice: ``messages`` = the Estimate messages in the bag (each crossed one
   link in one round), and ``paper`` = Eq. (com) ``sum_k sum_ij gamma_ij(k) dT/dt`` from the
   telemetry's live links (metrics.comm_cost); ``expected`` = live links times the rounds the
@@ -21,6 +21,12 @@ and writes ``metrics.json``, ``metrics.md`` and the figures (PNG) to ``DIR`` (de
 - ``success``: the task's success criterion on ``e(T)`` (rotation: yaw within tolerance;
   transport: position within ``position_tol``, 0.1 m).
 - ``R_c``: the appendix's connectivity ratio of the live links per step (metrics.connectivity_ratio).
+
+Time base: series are aligned on the messages' header stamps (the publishers' clock: the mocap
+frame time, the agent's step time) when every payload pose and telemetry message has one, else
+on the bag's receive times (``--time-base``). Receive times can lag: under sim time the recorder's
+clock advances with ``/clock``, which the simulator publishes after the frame it stamps. Links,
+estimates and telemetry are matched by their ``step`` field, not by time.
 
 Figures: ``trajectories.png`` (payload and robots, active links in red), ``communication.png``
 (per agent: live links and messages sent per control step), ``estimates_<robot>.png`` (estimated
@@ -44,7 +50,7 @@ import math
 import re
 import sys
 from collections import defaultdict
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -83,7 +89,7 @@ def yaw_of(q) -> float:
 # ------------------------------------------------------------------------------------------------
 @dataclass
 class Telemetry:
-    t: int
+    t: float                # time on the analysis' time base (see with_time_base)
     step: int
     scheme: str
     controller: str
@@ -99,11 +105,18 @@ class Telemetry:
     task: str = ""          # fields added to AgentTelemetry later: empty/0 in older bags
     dT: float = 0.0
     dt: float = 0.0
+    t_log: float = 0.0      # receive time (the bag's log time)
+    t_hdr: float = 0.0      # header stamp (0: none)
 
 
 @dataclass
 class Run:
-    """Everything the analysis reads from a bag, as arrays (times in ns)."""
+    """Everything the analysis reads from a bag (times in ns).
+
+    Arrays hold ``[t, ...]`` rows sorted by ``t``, on the time base ``time_base``: ``"receive"``
+    (the bag's log times) right after ``load_run``; ``with_time_base`` switches to the header
+    stamps. ``raw`` keeps both times: ``[t_log, t_hdr, ...]``.
+    """
     path: Path
     topics: dict
     custom_data: dict
@@ -114,6 +127,8 @@ class Run:
     telemetry: dict = field(default_factory=dict)   # robot -> list[Telemetry] in time order
     estimates: list = field(default_factory=list)   # (t, sender, receiver, step, round)
     warnings: list = field(default_factory=list)
+    raw: dict = field(default_factory=dict)
+    time_base: str = "receive"
 
 
 def _arr(rows, width) -> np.ndarray:
@@ -123,8 +138,56 @@ def _arr(rows, width) -> np.ndarray:
     return a[np.argsort(a[:, 0], kind="stable")]
 
 
+def _stamp_ns(msg) -> int:
+    try:
+        st = msg.header.stamp
+        return int(st.sec) * 1_000_000_000 + int(st.nanosec)
+    except AttributeError:
+        return 0
+
+
+def with_time_base(run: Run, base: str) -> Run:
+    """A copy of ``run`` whose times are ``"receive"`` (log) times or ``"header"`` stamps (a
+    message without a stamp keeps its receive time; the goal without one holds from the start)."""
+    if base not in ("receive", "header"):
+        raise ValueError(f"time base must be receive or header, got {base!r}")
+    hdr = base == "header"
+
+    def pick(t_log, t_hdr, goal=False):
+        if not hdr:
+            return t_log
+        return t_hdr if t_hdr > 0 else (-math.inf if goal else t_log)
+
+    def arr(raw, goal=False):
+        t = np.array([pick(a, b, goal) for a, b in raw[:, :2]]) if len(raw) else np.zeros(0)
+        return _arr(np.column_stack([t, raw[:, 2:]]) if len(raw) else [], raw.shape[1] - 1)
+
+    out = Run(run.path, run.topics, run.custom_data, warnings=list(run.warnings), raw=run.raw,
+              time_base=base)
+    out.payload, out.goal = arr(run.raw["payload"]), arr(run.raw["goal"], goal=True)
+    out.poses = {k: arr(v) for k, v in run.raw["poses"].items()}
+    out.wrench = {k: arr(v) for k, v in run.raw["wrench"].items()}
+    out.telemetry = {r: sorted((replace(x, t=pick(x.t_log, x.t_hdr)) for x in v), key=lambda x: x.t)
+                     for r, v in run.raw["telemetry"].items()}
+    out.estimates = sorted(((pick(a, b), *rest) for a, b, *rest in run.raw["estimates"]),
+                           key=lambda x: x[0])
+    return out
+
+
+def choose_time_base(run: Run, requested: str = "auto") -> str:
+    """``auto``: the header stamps when every payload pose and telemetry message has one (the
+    publishers' clock: exact frame and step times, also in lockstep simulation where receive
+    times lag by a step), else the receive times."""
+    if requested != "auto":
+        return requested
+    stamped = len(run.raw["payload"]) and (run.raw["payload"][:, 1] > 0).all() and all(
+        x.t_hdr > 0 for v in run.raw["telemetry"].values() for x in v)
+    return "header" if stamped else "receive"
+
+
 def load_run(path) -> Run:
-    """Read the topics the analysis needs; AnalysisError/BagError when they are not there."""
+    """Read the topics the analysis needs; AnalysisError/BagError when they are not there.
+    The returned run is on the receive-time base (``with_time_base`` switches)."""
     with open_bag(path) as bag:
         if bag.message_count == 0:
             raise AnalysisError(f"bag {bag.path} has no messages (was anything publishing? "
@@ -147,24 +210,25 @@ def load_run(path) -> Run:
         want = [t for t in present if t in (PAYLOAD_POSE, T.GOAL) or _TELEMETRY.match(t)
                 or _WRENCH.match(t) or _MOCAP_POSE.match(t) or _ESTIMATE.match(t)]
         run = Run(Path(bag.path), dict(bag.topics), dict(bag.custom_data))
-        payload, goal = [], []
-        poses, wrench = defaultdict(list), defaultdict(list)
+        payload, goal, estimates = [], [], []
+        poses, wrench, telemetry = defaultdict(list), defaultdict(list), defaultdict(list)
         bad = defaultdict(int)
         for topic, _typ, t, msg in bag.messages(want):
             try:
+                th = _stamp_ns(msg)
                 if topic == PAYLOAD_POSE:
                     p = msg.pose
-                    payload.append((t, p.position.x, p.position.y, yaw_of(p.orientation)))
+                    payload.append((t, th, p.position.x, p.position.y, yaw_of(p.orientation)))
                 elif topic == T.GOAL:
                     p = msg.pose
-                    goal.append((t, p.position.x, p.position.y, yaw_of(p.orientation)))
+                    goal.append((t, th, p.position.x, p.position.y, yaw_of(p.orientation)))
                 elif m := _TELEMETRY.match(topic):
                     robot = m.group(1)
                     nb, g = list(msg.neighbors), [bool(x) for x in msg.gamma]
                     if len(nb) != len(g):
                         bad[f"{topic}: neighbors and gamma differ in length"] += 1
                         g = [False] * len(nb)
-                    run.telemetry.setdefault(robot, []).append(Telemetry(
+                    telemetry[robot].append(Telemetry(
                         t=t, step=int(msg.step), scheme=str(msg.scheme),
                         controller=str(msg.controller), n_assumed=int(msg.n_assumed),
                         neighbors=nb, gamma=g, messages_sent=int(msg.messages_sent),
@@ -174,27 +238,27 @@ def load_run(path) -> Run:
                         error=np.asarray(msg.error, float).reshape(3), status=int(msg.status),
                         task=str(getattr(msg, "task", "")),
                         dT=float(getattr(msg, "control_period", 0.0)),
-                        dt=float(getattr(msg, "consensus_period", 0.0))))
+                        dt=float(getattr(msg, "consensus_period", 0.0)),
+                        t_log=t, t_hdr=th))
                 elif m := _WRENCH.match(topic):
                     w = msg.wrench
-                    wrench[m.group(1)].append((t, w.force.x, w.force.y, w.torque.z))
+                    wrench[m.group(1)].append((t, th, w.force.x, w.force.y, w.torque.z))
                 elif m := _MOCAP_POSE.match(topic):
                     p = msg.pose
-                    poses[m.group(1)].append((t, p.position.x, p.position.y, yaw_of(p.orientation)))
+                    poses[m.group(1)].append((t, th, p.position.x, p.position.y,
+                                              yaw_of(p.orientation)))
                 elif _ESTIMATE.match(topic):
-                    run.estimates.append((t, str(msg.sender), str(msg.receiver), int(msg.step),
-                                          int(msg.round)))
+                    estimates.append((t, th, str(msg.sender), str(msg.receiver), int(msg.step),
+                                      int(msg.round)))
             except (AttributeError, ValueError, TypeError) as e:
                 bad[f"{topic}: {e}"] += 1
-    run.payload, run.goal = _arr(payload, 4), _arr(goal, 4)
-    run.poses = {k: _arr(v, 4) for k, v in poses.items()}
-    run.wrench = {k: _arr(v, 4) for k, v in wrench.items()}
-    for tel in run.telemetry.values():
-        tel.sort(key=lambda x: x.t)
-    run.estimates.sort(key=lambda x: x[0])
+    run.raw = {"payload": _arr(payload, 5), "goal": _arr(goal, 5),
+               "poses": {k: _arr(v, 5) for k, v in poses.items()},
+               "wrench": {k: _arr(v, 5) for k, v in wrench.items()},
+               "telemetry": dict(telemetry), "estimates": estimates}
     for what, n in bad.items():
         run.warnings.append(f"skipped {n} malformed message(s): {what}")
-    return run
+    return with_time_base(run, "receive")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -283,7 +347,9 @@ def _hold(series: np.ndarray, t) -> np.ndarray:
 
 
 def _episode_cut(run: Run, warnings: list) -> float:
-    """Time after which the last episode's data lies (-inf for a single episode)."""
+    """Time after which the last episode's data lies (-inf for a single episode). A new episode
+    starts where the telemetry steps restart, or where the goal changes once the agents run
+    (the simulator keeps counting steps across episodes and publishes a new goal for each)."""
     cut, episodes = -math.inf, 1
     for robot, tel in run.telemetry.items():
         steps = np.array([x.step for x in tel])
@@ -291,9 +357,17 @@ def _episode_cut(run: Run, warnings: list) -> float:
         if len(restarts):
             episodes = max(episodes, len(restarts) + 1)
             cut = max(cut, tel[restarts[-1] - 1].t)
+    g = run.goal
+    t_first = min(x.t for tel in run.telemetry.values() for x in tel)
+    if len(g) > 1:
+        changed = np.flatnonzero(np.abs(np.diff(g[:, 1:], axis=0)).max(1) > 1e-9) + 1
+        changed = changed[g[changed, 0] > t_first]
+        if len(changed):
+            episodes = max(episodes, len(changed) + 1)
+            cut = max(cut, g[changed[-1], 0] - 1)   # data from the new goal's time on
     if episodes > 1:
-        warnings.append(f"the bag holds {episodes} episodes (telemetry steps restart); "
-                        "only the last is analysed")
+        warnings.append(f"the bag holds {episodes} episodes (telemetry steps restart or the goal "
+                        "changes); only the last is analysed")
     return cut
 
 
@@ -309,8 +383,10 @@ def _finite(x):
 
 
 def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: float | None = None,
-            tol_deg: float | None = None) -> tuple[dict, dict]:
-    """(metrics dict for metrics.json, arrays for the figures)."""
+            tol_deg: float | None = None, time_base: str = "auto") -> tuple[dict, dict]:
+    """(metrics dict for metrics.json, arrays for the figures). ``time_base``: ``auto``,
+    ``header`` or ``receive`` (see ``choose_time_base``)."""
+    run = with_time_base(run, choose_time_base(run, time_base))
     warnings = list(run.warnings)
     info = resolve_task(run, task, warnings)
     cut = _episode_cut(run, warnings)
@@ -515,6 +591,7 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         "robots": robots, "n_agents": N,
         "steps": K, "first_step": steps[0], "last_step": steps[-1],
         "dT": dT, "dT_source": dT_src, "dt": dt, "dt_source": dt_src,
+        "time_base": run.time_base,
         "duration_s": _finite((t_end - t0) * NS),
         "E": _finite(E),
         "final_error": {"x": _finite(e_T[0]), "y": _finite(e_T[1]), "yaw": _finite(e_T[2]),
@@ -560,7 +637,9 @@ def markdown(m: dict) -> str:
         f"# Run analysis: {Path(m['bag']).name}", "",
         f"Task **{m['task']}** ({m['task_source']}), scheme **{m['scheme']}**, "
         f"{m['n_agents']} agents ({', '.join(m['robots'])}), {m['steps']} control steps "
-        f"(dT = {m['dT']:g} s [{m['dT_source']}], dt = {_fmt(m['dt'])} s [{m['dt_source']}]).", "",
+        f"(dT = {m['dT']:g} s [{m['dT_source']}], dt = {_fmt(m['dt'])} s [{m['dt_source']}]; "
+        f"times from the {'header stamps' if m['time_base'] == 'header' else 'receive times'}).",
+        "",
         "| metric | value | definition |", "|---|---|---|",
         f"| E | {_fmt(m['E'])} {'rad' if m['criterion'] == 'yaw' else 'm'} | final "
         f"{m['criterion']} error of the payload |",
@@ -741,6 +820,10 @@ def main(argv=None) -> int:
     ap.add_argument("--dt", type=float, help="consensus period [s] (default: the task file's)")
     ap.add_argument("--tol-deg", type=float, help="yaw tolerance for P and success [deg] "
                     "(default: the task's, 10)")
+    ap.add_argument("--time-base", choices=("auto", "header", "receive"), default="auto",
+                    help="align series on the messages' header stamps or the bag's receive times "
+                         "(default auto: header stamps when every payload pose and telemetry "
+                         "message has one)")
     ap.add_argument("--no-figures", action="store_true", help="metrics only")
     ap.add_argument("--json", action="store_true", help="print metrics.json to stdout")
     a = ap.parse_args(argv)
@@ -750,7 +833,7 @@ def main(argv=None) -> int:
             ap.error(f"--{name.replace('_', '-')} must be a positive number")
     try:
         run = load_run(a.bag)
-        m, s = analyze(run, a.task, a.dT, a.dt, a.tol_deg)
+        m, s = analyze(run, a.task, a.dT, a.dt, a.tol_deg, a.time_base)
         out = Path(a.out) if a.out else run.path / "analysis"
         files = write_report(m, s, out, not a.no_figures)
     except (BagError, AnalysisError) as e:
