@@ -84,6 +84,10 @@ def _check_layout():
 
 _check_layout()
 
+_BF = pymunk.batch.BodyFields
+#: Body record (pymunk.batch packing order): angle, position (2), velocity (2), angular velocity.
+_BODY_FIELDS = _BF.ANGLE | _BF.POSITION | _BF.VELOCITY | _BF.ANGULAR_VELOCITY
+
 
 @dataclass(frozen=True)
 class WorldState:
@@ -357,9 +361,16 @@ class World:
         d.intArray = self._arb_buf._int_arr
         self._arb_data = d
         self._arb_fn = ffi.addressof(lib, "pmSpaceArbiterIteratorFuncBatched")
+        # rows of the agents in pymunk.batch's body records (native iteration order)
+        self._body_buf = pymunk.batch.Buffer()
+        pymunk.batch.get_space_bodies(space, _BF.BODY_ID, self._body_buf)
+        order = list(np.frombuffer(self._body_buf.int_buf(), dtype=np.uintp))
+        self._agent_rows = np.array([order.index(b.id) for b in self.agents], dtype=np.intp)
+        lay = pymunk.batch.get_body_layout(_BODY_FIELDS)
+        if lay.float_stride != 6 or lay[_BF.ANGLE] != (0, 1) or lay[_BF.POSITION] != (1, 2):
+            raise ImportError(f"unexpected pymunk.batch body layout {lay.fields}")
         self._marks = np.zeros(self.substeps, dtype=np.int64)
         self._sub_pos = np.zeros((self.substeps, 2))
-        space.step(1e-9)   # let pymunk run its one-off body checks; moves nothing measurable
 
     # ------------------------------------------------------------------------------------------
     # stepping
@@ -428,8 +439,9 @@ class World:
         space, h = self.space, self.h
         sp, fn, data = self._space_ptr, self._arb_fn, self._arb_data
         iarr = abuf._int_arr
+        step = L.cpSpaceStep   # pymunk's Space.step adds only deferred add/remove bookkeeping
         for k in range(self.substeps):
-            space.step(h)
+            step(sp, h)
             L.cpSpaceEachCachedArbiter(sp, fn, data)
             marks[k] = iarr.num
             q = L.cpBodyGetPosition(pp)
@@ -494,14 +506,12 @@ class World:
 
     def _make_state(self, acc, other, friction, pivot, u) -> WorldState:
         L = lib
-        rows = []
-        for a in self._agent_ptrs:
-            q = L.cpBodyGetPosition(a)
-            v = L.cpBodyGetVelocity(a)
-            rows.append((q.x, q.y, L.cpBodyGetAngle(a), v.x, v.y, L.cpBodyGetAngularVelocity(a)))
-        A = np.array(rows)
-        ayaw = A[:, 2]
-        ayaw = np.mod(ayaw + math.pi, 2 * math.pi) - math.pi
+        buf = self._body_buf
+        buf.clear()
+        pymunk.batch.get_space_bodies(self.space, _BODY_FIELDS, buf)
+        rows = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 6)
+        A = rows[self._agent_rows]          # [N, 6]: angle, x, y, vx, vy, w
+        ayaw = np.mod(A[:, 0] + math.pi, 2 * math.pi) - math.pi
         ayaw[ayaw <= -math.pi] += 2 * math.pi
         pp = self._payload_ptr
         q = L.cpBodyGetPosition(pp)
@@ -512,7 +522,7 @@ class World:
             payload_omega=float(L.cpBodyGetAngularVelocity(pp)),
             goal_pos=self._goal_arr,
             goal_yaw=pyaw if self.goal_yaw is None else float(self.goal_yaw),
-            agent_pos=A[:, 0:2], agent_yaw=ayaw, agent_vel=A[:, 3:5], agent_omega=A[:, 5],
+            agent_pos=A[:, 1:3], agent_yaw=ayaw, agent_vel=A[:, 3:5], agent_omega=A[:, 5],
             f=acc[:, :2] / self.dT, tau=acc[:, 2] / self.dT, u=u,
             contact_impulse=acc, other_contact_impulse=other, friction_impulse=friction,
             pivot_impulse=pivot, t=self.t)
