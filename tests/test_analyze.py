@@ -110,7 +110,7 @@ def test_task_and_periods_come_from_the_telemetry(tmp_path):
 def test_lost_estimates_are_reported_as_disagreement(tmp_path):
     src = sb.write_rotation(tmp_path / "full")
     # drop one pair topic's estimates by rewriting the bag without it
-    from etcc_tools.bag import read_bag, open_bag
+    from etcc_tools.bag import open_bag
     dst = tmp_path / "lossy"
     with open_bag(src) as b, BagWriter(dst, custom_data={"etcc.task": "rotation"}) as w:
         for topic, typ, t, raw in b.messages(deserialize=False):

@@ -21,7 +21,7 @@ import yaml
 
 import synthbag as sb
 from etcc_tools.bag import (SEPARATOR, BagError, BagWriter, MessageDefinitions, bag_info,
-                            open_bag, read_bag, repair_bag)
+                            read_bag, repair_bag)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -167,7 +167,7 @@ def test_writer_bag_reads_back_in_mcap_and_rosbags(tmp_path):
     meta = yaml.safe_load((bag / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
     assert meta["version"] == 9 and meta["storage_identifier"] == "mcap"
     assert meta["relative_file_paths"] == ["bag.mcap"] and meta["message_count"] == 12
-    assert meta["custom_data"] == {"etcc.task": "rotation"}
+    assert meta["custom_data"]["etcc.task"] == "rotation" and "etcc.writer" in meta["custom_data"]
     assert meta["starting_time"]["nanoseconds_since_epoch"] == 1000
     assert meta["duration"]["nanoseconds"] == 2000
     tm = {x["topic_metadata"]["name"]: x for x in meta["topics_with_message_count"]}

@@ -32,7 +32,6 @@ Crash behaviour (what survives what):
 from __future__ import annotations
 
 import atexit
-import json
 import os
 import re
 import struct
@@ -253,7 +252,8 @@ class BagWriter:
         flush_period: seconds between forced chunk flushes (bounds the loss on ``kill -9``);
             0 flushes after every message (slow, for tests).
         fsync: also ``os.fsync`` at every flush (survives power loss, costs disk latency).
-        custom_data: string key/values stored in ``metadata.yaml`` (``custom_data``).
+        custom_data: string key/values stored in ``metadata.yaml`` (``custom_data``), next to
+            ``etcc.writer``.
         definitions: a shared ``MessageDefinitions``.
     """
 
@@ -264,7 +264,10 @@ class BagWriter:
             raise ValueError(f"flush_period must be >= 0 seconds, got {flush_period!r}")
         self.flush_period = float(flush_period)
         self.fsync = bool(fsync)
-        self.custom_data = {str(k): str(v) for k, v in (custom_data or {}).items()}
+        # never empty: rosbags writes `custom_data: null` for none, which rosbag2's yaml-cpp
+        # reader would have to convert to a map
+        self.custom_data = {"etcc.writer": "etcc_tools.bag (rosbags)"}
+        self.custom_data.update({str(k): str(v) for k, v in (custom_data or {}).items()})
         self.definitions = definitions or MessageDefinitions()
         self.topics: dict[str, _Topic] = {}
         self._w = None
