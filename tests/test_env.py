@@ -152,3 +152,25 @@ def test_pettingzoo_episode_truncates():
         obs, rew, term, trunc, infos = env.step({a: np.zeros(3) for a in env.agents})
         steps += 1
     assert steps == 150 and all(trunc.values()) and not any(term.values())
+
+
+def test_batched_step_equals_single_worlds():
+    """finish_batch over B worlds gives exactly what World.step gives for each world alone."""
+    from etcc_sim.physics import World
+    task = load_task("rotation")
+    env = BatchEnv(task, n_envs=3, n_agents=6, seed=5)
+    env.reset(seeds=[10, 11, 12])
+    solo = [World(task, 6, seed=0) for _ in range(3)]
+    for w, s in zip(solo, (10, 11, 12)):
+        w.reset(s)
+    contact = 0.0
+    for _ in range(60):
+        a = _push_actions(env, 1.0)
+        obs, r, d, info = env.step(a)
+        for b, w in enumerate(solo):
+            s = w.step(a[b, :, :2])
+            for k in ("agent_pos", "agent_yaw", "payload_yaw", "f", "tau"):
+                assert np.array_equal(info[k][b], getattr(s, k)), k
+            assert np.array_equal(env.worlds[b].state.f, s.f)
+        contact += np.abs(info["f"]).sum()
+    assert contact > 1.0

@@ -92,10 +92,8 @@ def _time_bare(task, N, B, steps, seed=0) -> float:
                 step(p, h)
         total += time.perf_counter() - t0
         # refresh the state the controller reads (untimed)
-        for b, w in enumerate(worlds):
-            env.states[b] = w._make_state(np.zeros((N, 3)), np.zeros(3), np.zeros(3),
-                                          np.zeros(2), np.zeros((N, 2)))
-        env._st = env._gather(env.states)
+        env._st = env._gather([w._make_state(np.zeros((N, 3)), np.zeros(3), np.zeros(3),
+                                             np.zeros(2), np.zeros((N, 2))) for w in worlds])
     return total
 
 

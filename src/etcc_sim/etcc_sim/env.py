@@ -29,7 +29,7 @@ import numpy as np
 
 from etcc_agent.core import consensus, grouping, observation, reward, trigger
 from etcc_agent.core.task import Task, load_task
-from etcc_sim.physics import World
+from etcc_sim.physics import World, finish_batch
 
 __all__ = ["BatchEnv"]
 
@@ -82,8 +82,7 @@ class BatchEnv:
         self.t = np.zeros(self.B, dtype=np.int64)
         self.c = np.zeros((self.B, self.n, 3))
         self.gamma = np.zeros((self.B, self.n, self.n), dtype=bool)
-        self.states = [w.state for w in self.worlds]
-        self._st = self._gather(self.states)
+        self._st = self._gather([w.state for w in self.worlds])
 
     # ------------------------------------------------------------------------------------------
     def _gather(self, states) -> dict:
@@ -108,21 +107,21 @@ class BatchEnv:
             seeds = [int(s) for s in seeds]
             if len(seeds) != self.B:
                 raise ValueError(f"reset needs {self.B} seeds, got {len(seeds)}")
-        for b, w in enumerate(self.worlds):
-            self.states[b] = w.reset(None if seeds is None else seeds[b])
+        states = [w.reset(None if seeds is None else seeds[b]) for b, w in enumerate(self.worlds)]
         self.t[:] = 0
         self.c[:] = 0.0
         self.gamma[:] = False
-        self._st = self._gather(self.states)
+        self._st = self._gather(states)
         return self._obs(self._st, self.c)
 
     def reset_world(self, b: int, seed: Optional[int] = None) -> np.ndarray:
         """Reset world ``b`` only; returns its observation ``[N, 12]``."""
-        self.states[b] = self.worlds[b].reset(seed)
+        state = self.worlds[b].reset(seed)
         self.t[b] = 0
         self.c[b] = 0.0
         self.gamma[b] = False
-        st = self._gather([self.states[b]])
+        st = self._gather([state])
+        self._st = {k: v.copy() for k, v in self._st.items()}
         for k in _FIELDS:
             self._st[k][b] = st[k][0]
         return self._obs(st, self.c[b:b + 1])[0]
@@ -151,10 +150,12 @@ class BatchEnv:
             fields (``payload_pos`` ...), and with auto-reset ``terminal_obs [B, N, 12]``.
         """
         a = self.clip_action(action)
+        u = np.ascontiguousarray(a[..., :2])
         for b, w in enumerate(self.worlds):
-            self.states[b] = w.step(a[b, :, :2])
+            w._advance(u[b])
+        batch = finish_batch(self.worlds, u)
         self.t += 1
-        st = self._gather(self.states)
+        st = {k: batch[k] for k in _FIELDS}
         nbr = grouping.knn_mask(st["agent_pos"], self.K)
         gamma = trigger.links(self.scheme, a[..., 2], nbr, self.link_rng)
         c = consensus.estimate(st["f"], st["tau"], gamma, self.k, self.rounds)

@@ -55,7 +55,8 @@ from pymunk._chipmunk import ffi, lib
 from etcc_agent.core.geometry import wrap_angle
 from etcc_agent.core.task import Task, load_task
 
-__all__ = ["World", "WorldState", "PROBE_MASS", "STRAIGHT_RADIUS", "point_polygon_distance"]
+__all__ = ["World", "WorldState", "finish_batch", "PROBE_MASS", "STRAIGHT_RADIUS",
+           "point_polygon_distance"]
 
 #: Mass [kg] and moment [kg m^2] of the ground probe (see module docstring).
 PROBE_MASS = 1e8
@@ -184,7 +185,8 @@ class World:
         self.rng = np.random.default_rng(seed)
         self._verts = t.payload.vertices_array
         self._umax = np.array([t.agent.v_max, t.agent.w_max])
-        self.state: WorldState
+        self._state: Optional[WorldState] = None
+        self._pending = None
         self.reset(seed)
 
     # ------------------------------------------------------------------------------------------
@@ -366,6 +368,11 @@ class World:
         pymunk.batch.get_space_bodies(space, _BF.BODY_ID, self._body_buf)
         order = list(np.frombuffer(self._body_buf.int_buf(), dtype=np.uintp))
         self._agent_rows = np.array([order.index(b.id) for b in self.agents], dtype=np.intp)
+        self._payload_row = order.index(body.id)
+        self._probe_row = order.index(probe.id)
+        self._n_bodies = len(order)
+        self._layout_key = (self._n_bodies, self._payload_row, self._probe_row,
+                            tuple(self._agent_rows.tolist()))
         lay = pymunk.batch.get_body_layout(_BODY_FIELDS)
         if lay.float_stride != 6 or lay[_BF.ANGLE] != (0, 1) or lay[_BF.POSITION] != (1, 2):
             raise ImportError(f"unexpected pymunk.batch body layout {lay.fields}")
@@ -424,6 +431,13 @@ class World:
             The new ``WorldState`` (also ``self.state``).
         """
         u = self.clip(u)
+        self._advance(u, substep_hook)
+        finish_batch([self], u[None])
+        return self.state
+
+    def _advance(self, u: np.ndarray, substep_hook=None):
+        """Command, then run the sub-steps, recording arbiters and the payload position after
+        each; the period's results are read by ``finish_batch``."""
         self._command(u)
         L = lib
         pr = self._probe_ptr
@@ -436,96 +450,52 @@ class World:
         marks = self._marks
         ppos = self._sub_pos
         pp = self._payload_ptr
-        space, h = self.space, self.h
+        h = self.h
         sp, fn, data = self._space_ptr, self._arb_fn, self._arb_data
         iarr = abuf._int_arr
         step = L.cpSpaceStep   # pymunk's Space.step adds only deferred add/remove bookkeeping
+        get = L.cpBodyGetPosition
+        each = L.cpSpaceEachCachedArbiter
         for k in range(self.substeps):
             step(sp, h)
-            L.cpSpaceEachCachedArbiter(sp, fn, data)
+            each(sp, fn, data)
             marks[k] = iarr.num
-            q = L.cpBodyGetPosition(pp)
+            q = get(pp)
             ppos[k, 0] = q.x
             ppos[k, 1] = q.y
             if substep_hook is not None:
                 substep_hook(self, k)
         self.t += self.dT
-        acc, other = self._contact_sums()
-        pv = L.cpBodyGetVelocity(pr)
-        pw = L.cpBodyGetAngularVelocity(pr)
-        # the probe received minus what the payload received from the ground
-        ground = np.array([-pv.x * PROBE_MASS, -pv.y * PROBE_MASS, -pw * PROBE_MASS])
-        if self.task.payload.pin is None:
-            friction, pivot = ground, np.zeros(2)
-        else:
-            friction, pivot = np.array([0.0, 0.0, ground[2]]), ground[:2].copy()
-        self.state = self._make_state(acc, other, friction, pivot, u)
-        return self.state
+        self._u = u
 
-    def _contact_sums(self):
-        """Sum the period's arbiter records touching the payload per agent: ``[N, 3]`` and the
-        rest ``[3]`` (impulse x, y and angular impulse about the payload's centre of mass)."""
-        n = self.n
-        acc = np.zeros((n, 3))
-        other = np.zeros(3)
-        nint = self._arb_buf._int_arr.num
-        if nint == 0:
-            return acc, other
-        I = np.frombuffer(self._arb_buf.int_buf(), dtype=np.uintp).reshape(-1, 3)
-        F = np.frombuffer(self._arb_buf.float_buf(), dtype=np.float64).reshape(-1, 10)
-        pid = self._payload_id
-        a_is_p = I[:, 0] == pid
-        sel = a_is_p | (I[:, 1] == pid)
-        if not sel.any():
-            return acc, other
-        # sub-step of each record, for the payload's position at that sub-step
-        sub = np.searchsorted(self._marks // 3, np.arange(len(I)), side="right")
-        I, F, a_is_p, sub = I[sel], F[sel], a_is_p[sel], sub[sel]
-        cnt = I[:, 2].astype(np.float64)
-        # arbiter impulse is what body A received; points on the payload's own surface
-        sign = np.where(a_is_p, 1.0, -1.0)[:, None]
-        J = sign * F[:, 0:2]
-        pa = np.where(a_is_p[:, None], F[:, 2:4], F[:, 4:6])
-        pb = np.where(a_is_p[:, None], F[:, 6:8], F[:, 8:10])
-        two = (cnt >= 2)[:, None]
-        pt = np.where(two, 0.5 * (pa + pb), pa)
-        r = pt - self._sub_pos[sub]
-        ang = r[:, 0] * J[:, 1] - r[:, 1] * J[:, 0]
-        oid = np.where(a_is_p, I[:, 1], I[:, 0])
-        k = np.searchsorted(self._agent_ids_sorted, oid)
-        k = np.minimum(k, n - 1)
-        is_agent = self._agent_ids_sorted[k] == oid
-        agent = self._agent_order[k]
-        vals = np.concatenate([J, ang[:, None]], 1)
-        if is_agent.all():
-            np.add.at(acc, agent, vals)
-        else:
-            np.add.at(acc, agent[is_agent], vals[is_agent])
-            other = vals[~is_agent].sum(0)
-        return acc, other
+    @property
+    def state(self) -> WorldState:
+        """The latest ``WorldState`` (built on first access after a batched step)."""
+        if self._state is None:
+            batch, b = self._pending
+            self._state = _state_from_batch(self, batch, b)
+            self._pending = None
+        return self._state
+
+    @state.setter
+    def state(self, value: WorldState):
+        self._state = value
+        self._pending = None
 
     def _make_state(self, acc, other, friction, pivot, u) -> WorldState:
-        L = lib
+        """A ``WorldState`` of the bodies' current state with the given period quantities."""
+        R = self._read_bodies().copy()[None]
+        batch = _batch_arrays([self], R, acc[None], np.asarray(other, float)[None],
+                              np.asarray(friction, float)[None], np.asarray(pivot, float)[None],
+                              np.asarray(u, float)[None])
+        return _state_from_batch(self, batch, 0)
+
+    def _read_bodies(self) -> np.ndarray:
+        """All bodies' ``[angle, x, y, vx, vy, w]`` rows in native order ``[n_bodies, 6]``."""
         buf = self._body_buf
         buf.clear()
         pymunk.batch.get_space_bodies(self.space, _BODY_FIELDS, buf)
-        rows = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 6)
-        A = rows[self._agent_rows]          # [N, 6]: angle, x, y, vx, vy, w
-        ayaw = np.mod(A[:, 0] + math.pi, 2 * math.pi) - math.pi
-        ayaw[ayaw <= -math.pi] += 2 * math.pi
-        pp = self._payload_ptr
-        q = L.cpBodyGetPosition(pp)
-        v = L.cpBodyGetVelocity(pp)
-        pyaw = _wrap(L.cpBodyGetAngle(pp))
-        return WorldState(
-            payload_pos=np.array((q.x, q.y)), payload_yaw=pyaw, payload_vel=np.array((v.x, v.y)),
-            payload_omega=float(L.cpBodyGetAngularVelocity(pp)),
-            goal_pos=self._goal_arr,
-            goal_yaw=pyaw if self.goal_yaw is None else float(self.goal_yaw),
-            agent_pos=A[:, 1:3], agent_yaw=ayaw, agent_vel=A[:, 3:5], agent_omega=A[:, 5],
-            f=acc[:, :2] / self.dT, tau=acc[:, 2] / self.dT, u=u,
-            contact_impulse=acc, other_contact_impulse=other, friction_impulse=friction,
-            pivot_impulse=pivot, t=self.t)
+        return np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 6)
 
     # ------------------------------------------------------------------------------------------
     def payload_momentum(self) -> np.ndarray:
@@ -538,3 +508,130 @@ class World:
         b = self.payload
         c, s = math.cos(b.angle), math.sin(b.angle)
         return self._verts @ np.array([[c, s], [-s, c]]) + np.array(b.position)
+
+
+# ----------------------------------------------------------------------------------------------
+# finishing a control period, batched over worlds (BatchEnv calls this for all its worlds)
+# ----------------------------------------------------------------------------------------------
+def _wrap_arr(a: np.ndarray) -> np.ndarray:
+    w = np.mod(a + math.pi, 2 * math.pi) - math.pi
+    w[w <= -math.pi] += 2 * math.pi
+    return w
+
+
+def _contact_sums_batch(worlds) -> tuple[np.ndarray, np.ndarray]:
+    """Sum the period's arbiter records that touch each world's payload, per agent.
+
+    Returns ``acc [B, N, 3]`` (impulse x, y and angular impulse about the payload's centre of
+    mass at the record's sub-step) and ``other [B, 3]`` (contacts with no agent).
+    """
+    B, n, K = len(worlds), worlds[0].n, worlds[0].substeps
+    acc = np.zeros((B * n, 3))
+    other = np.zeros((B, 3))
+    Is, Fs, counts = [], [], []
+    for w in worlds:
+        m = w._arb_buf._int_arr.num // 3
+        counts.append(m)
+        if m:
+            Is.append(np.frombuffer(w._arb_buf.int_buf(), dtype=np.uintp))
+            Fs.append(np.frombuffer(w._arb_buf.float_buf(), dtype=np.float64))
+    if not Is:
+        return acc.reshape(B, n, 3), other
+    I = np.concatenate(Is).reshape(-1, 3)
+    F = np.concatenate(Fs).reshape(-1, 10)
+    counts = np.array(counts)
+    offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    wi = np.repeat(np.arange(B), counts)                         # world of each record
+    pids = np.array([w._payload_id for w in worlds], dtype=np.uintp)[wi]
+    a_is_p = I[:, 0] == pids
+    sel = a_is_p | (I[:, 1] == pids)
+    if not sel.any():
+        return acc.reshape(B, n, 3), other
+    # global sub-step index of each record (marks are cumulative record counts per sub-step)
+    marks = (np.stack([w._marks for w in worlds]) // 3 + offsets[:, None]).ravel()
+    sub = np.searchsorted(marks, np.arange(len(I)), side="right")
+    sub_pos = np.concatenate([w._sub_pos for w in worlds])       # [B * K, 2]
+    I, F, a_is_p, sub, wi = I[sel], F[sel], a_is_p[sel], sub[sel], wi[sel]
+    # total_impulse is what body A received; take the points on the payload's own surface
+    J = np.where(a_is_p[:, None], F[:, 0:2], -F[:, 0:2])
+    p1 = np.where(a_is_p[:, None], F[:, 2:4], F[:, 4:6])
+    p2 = np.where(a_is_p[:, None], F[:, 6:8], F[:, 8:10])
+    # a disc touches a convex polygon in one point; two-point records (none in the shipped
+    # scenes) are approximated by the mid-point
+    pt = np.where((I[:, 2] >= 2)[:, None], 0.5 * (p1 + p2), p1)
+    r = pt - sub_pos[np.minimum(sub, B * K - 1)]
+    ang = r[:, 0] * J[:, 1] - r[:, 1] * J[:, 0]
+    vals = np.concatenate([J, ang[:, None]], 1)
+    oid = np.where(a_is_p, I[:, 1], I[:, 0])
+    ids = np.concatenate([w._agent_ids_sorted for w in worlds])  # per world sorted
+    order = np.concatenate([b * n + w._agent_order for b, w in enumerate(worlds)])
+    srt = np.argsort(ids, kind="stable")
+    ids, order = ids[srt], order[srt]
+    k = np.minimum(np.searchsorted(ids, oid), len(ids) - 1)
+    is_agent = ids[k] == oid
+    np.add.at(acc, order[k[is_agent]], vals[is_agent])
+    if not is_agent.all():
+        np.add.at(other, wi[~is_agent], vals[~is_agent])
+    return acc.reshape(B, n, 3), other
+
+
+def _batch_arrays(worlds, R, acc, other, friction, pivot, u) -> dict:
+    """Stacked state arrays of B worlds from their body rows ``R [B, n_bodies, 6]``."""
+    w0 = worlds[0]
+    A = R[:, w0._agent_rows]                                     # [B, N, 6]
+    P = R[:, w0._payload_row]                                    # [B, 6]
+    pyaw = _wrap_arr(P[:, 0].copy())
+    goal_yaw = np.array([pyaw[b] if w.goal_yaw is None else w.goal_yaw
+                         for b, w in enumerate(worlds)], dtype=float)
+    dT = w0.dT
+    return {
+        "payload_pos": P[:, 1:3], "payload_yaw": pyaw, "payload_vel": P[:, 3:5],
+        "payload_omega": P[:, 5], "goal_pos": np.stack([w._goal_arr for w in worlds]),
+        "goal_yaw": goal_yaw, "agent_pos": A[:, :, 1:3], "agent_yaw": _wrap_arr(A[:, :, 0].copy()),
+        "agent_vel": A[:, :, 3:5], "agent_omega": A[:, :, 5],
+        "f": acc[:, :, :2] / dT, "tau": acc[:, :, 2] / dT, "u": u,
+        "contact_impulse": acc, "other_contact_impulse": other, "friction_impulse": friction,
+        "pivot_impulse": pivot, "t": np.array([w.t for w in worlds])}
+
+
+def _state_from_batch(world, batch: dict, b: int) -> WorldState:
+    g = {k: v[b] for k, v in batch.items()}
+    return WorldState(
+        payload_pos=g["payload_pos"], payload_yaw=float(g["payload_yaw"]),
+        payload_vel=g["payload_vel"], payload_omega=float(g["payload_omega"]),
+        goal_pos=g["goal_pos"], goal_yaw=float(g["goal_yaw"]), agent_pos=g["agent_pos"],
+        agent_yaw=g["agent_yaw"], agent_vel=g["agent_vel"], agent_omega=g["agent_omega"],
+        f=g["f"], tau=g["tau"], u=g["u"], contact_impulse=g["contact_impulse"],
+        other_contact_impulse=g["other_contact_impulse"],
+        friction_impulse=g["friction_impulse"], pivot_impulse=g["pivot_impulse"],
+        t=float(g["t"]))
+
+
+def finish_batch(worlds, u) -> dict:
+    """Read the control period that ``World._advance`` just ran in each of ``worlds``.
+
+    All worlds must share task and N. Returns the stacked state arrays (``payload_pos [B, 2]``,
+    ``agent_pos [B, N, 2]``, ``f [B, N, 2]``, ``tau [B, N]``, ... the ``WorldState`` fields with a
+    leading B) and leaves each world's ``state`` to be built from them on first access.
+    """
+    B = len(worlds)
+    w0 = worlds[0]
+    key = w0._layout_key
+    if any(w._layout_key != key for w in worlds):
+        raise ValueError("finish_batch needs worlds built alike (same task and N)")
+    R = np.stack([w._read_bodies() for w in worlds])             # [B, n_bodies, 6]
+    acc, other = _contact_sums_batch(worlds)
+    Q = R[:, w0._probe_row]
+    # the probe received minus what the payload received from the ground
+    ground = -Q[:, 3:6] * PROBE_MASS
+    if w0.task.payload.pin is None:
+        friction, pivot = ground, np.zeros((B, 2))
+    else:
+        friction = np.zeros((B, 3))
+        friction[:, 2] = ground[:, 2]
+        pivot = ground[:, :2].copy()
+    batch = _batch_arrays(worlds, R, acc, other, friction, pivot, np.asarray(u, float))
+    for b, w in enumerate(worlds):
+        w._state = None
+        w._pending = (batch, b)
+    return batch
