@@ -145,3 +145,22 @@ def test_round_buffer_drops_bad_estimates():
     c, used = b.close_round(np.zeros(3), 0.5)
     assert used == ["b"] and np.allclose(c, [0.5, 1, 1.5])
     assert not b.receive("b", "a", 9, 0, [1, 2, 3])          # round 0 is closed: stale
+
+
+def test_quiet_peers_are_not_waited_for_but_answered():
+    h = Handshake("a", 1, ["b", "c"], "ours", 1.0, quiet={"c"})
+    h.outgoing()
+    h.receive("b", "a", 1, True, True)
+    assert h.done, "a quiet peer does not hold the handshake"
+    assert h.live() == ["b"]
+    h.receive("c", "a", 1, True, False)     # c comes back
+    assert not h.done and ("c", True, True) in h.outgoing()
+    h.receive("c", "a", 1, True, True)
+    assert h.done and h.live() == ["b", "c"]
+
+
+def test_closed_reply_ends_the_wait_without_a_live_link():
+    h = Handshake("a", 1, ["b"], "ours", 1.0)
+    h.outgoing()
+    h.receive("b", "a", 1, False, True)     # b closed its step: "off, I heard you"
+    assert h.done and h.live() == []

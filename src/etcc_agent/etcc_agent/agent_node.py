@@ -116,6 +116,8 @@ class AgentNode(Node):
         self.hs: Handshake | None = None
         self.buf: RoundBuffer | None = None
         self._overruns = 0
+        self.silent_steps: dict[str, int] = {}   # peer -> consecutive steps it did not answer
+        self.quiet_after = int(p("quiet_after", 3).value)
 
         # ---- ROS interfaces
         self.wall = Clock(clock_type=ClockType.STEADY_TIME)
@@ -214,13 +216,17 @@ class AgentNode(Node):
     def _on_request(self, m: LinkRequest) -> None:
         if m.receiver != self.robot or m.sender == self.robot:
             return
-        if self.hs is not None and m.step == self.hs.step and self.phase in STEPPING:
-            if self.hs.receive(m.sender, m.receiver, m.step, m.on, m.ack):
-                self._send_requests()
-                self._advance()
-        elif m.step > self.step_k:
-            self.early_req.setdefault(m.step, []).append(m)
-        # older steps: dropped (the handshake is over)
+        if self.hs is not None and m.step == self.hs.step:
+            if self.phase == "handshake":
+                if self.hs.receive(m.sender, m.receiver, m.step, m.on, m.ack):
+                    self._send_requests()
+                    self._advance()
+            elif self.buf is not None and m.sender not in self.buf.live:
+                self._reply_closed(m.sender, m.step)   # closed: the link is off this step
+        elif m.step > self.step_k or (m.step == self.step_k and self.phase == "frame"):
+            self.early_req.setdefault(m.step, []).append(m)   # my step k has not begun yet
+        elif m.on and not m.ack:
+            self._reply_closed(m.sender, m.step)       # a step I have finished (or skipped)
 
     def _on_estimate(self, m: Estimate) -> None:
         if m.receiver != self.robot or m.sender == self.robot:
@@ -237,6 +243,13 @@ class AgentNode(Node):
             if pubs is None:
                 continue
             msg = LinkRequest(sender=self.robot, receiver=peer, step=self.step_k, on=on, ack=ack)
+            msg.header.stamp = self.get_clock().now().to_msg()
+            pubs[0].publish(msg)
+
+    def _reply_closed(self, peer: str, step: int) -> None:
+        pubs = self.pair_pubs.get(peer)
+        if pubs is not None:
+            msg = LinkRequest(sender=self.robot, receiver=peer, step=step, on=False, ack=True)
             msg.header.stamp = self.get_clock().now().to_msg()
             pubs[0].publish(msg)
 
@@ -341,7 +354,8 @@ class AgentNode(Node):
             group = [names[i] for i in order]
         else:
             group = []
-        self.hs = Handshake(self.robot, self.step_k, group, self.scheme, self.alpha_prev, self.seed)
+        quiet = {j for j in group if self.silent_steps.get(j, 0) >= self.quiet_after}
+        self.hs = Handshake(self.robot, self.step_k, group, self.scheme, self.alpha_prev, self.seed, quiet)
         for m in self.early_req.pop(self.step_k, []):
             self.hs.receive(m.sender, m.receiver, m.step, m.on, m.ack)
         self.early_req = {s: v for s, v in self.early_req.items() if s > self.step_k}
@@ -353,6 +367,8 @@ class AgentNode(Node):
         self._send_requests()
 
     def _begin_rounds(self) -> None:
+        for j, ps in self.hs.peers.items():
+            self.silent_steps[j] = 0 if ps.heard else self.silent_steps.get(j, 0) + 1
         live = [j for j in self.hs.live() if j in self.pair_pubs] if self.rounds > 0 else []
         self.buf = RoundBuffer(self.robot, self.step_k, live, self.rounds)
         for m in self.early_est.pop(self.step_k, []):
@@ -422,6 +438,8 @@ class AgentNode(Node):
         m.header.frame_id = topics.WORLD_FRAME
         m.robot, m.step, m.status = self.robot, max(self.step_k, 0), int(status)
         m.controller, m.scheme = self.controller.name, self.scheme
+        m.task, m.control_period, m.consensus_period = self.task.name, self.dT, self.dt
+        m.k_nearest, m.gain = self.K, self.k
         m.n_assumed = int(getattr(self, "n_assumed", self.n_param))
         m.alpha = float(self.alpha_prev) if self.alpha_prev is not None else float("nan")
         hs = self.hs

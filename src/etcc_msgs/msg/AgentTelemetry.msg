@@ -15,10 +15,16 @@ uint32 step
 uint8 status
 string controller               # policy directory name, or "scripted"
 string scheme                   # ours | full | nocom | etc | random
+string task                     # task name (config/tasks/<task>.yaml)
+float64 control_period          # dT [s]
+float64 consensus_period        # dt [s]; rounds per period = dT/dt (1 for etc, 0 for nocom)
+uint16 k_nearest                # K
+float64 gain                    # consensus gain k
 uint16 n_assumed                # N used to scale c
 float64 alpha                   # communication input that decided this period's requests
-string[] neighbors              # the K nearest robots this period
-bool[] requested                # per neighbour: this agent asked for the link
+string[] neighbors              # peers this period: the K nearest first, then robots that had
+                                # this agent among their K nearest and asked
+bool[] requested                # per neighbour: this agent's own decision (alpha >= 0 and K nearest)
 bool[] gamma                    # per neighbour: the link was live (handshake completed)
 uint16[] rounds_exchanged       # per neighbour: rounds in which an estimate arrived in time
 uint32 messages_sent            # estimates this agent sent this period

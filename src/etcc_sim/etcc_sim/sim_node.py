@@ -72,6 +72,8 @@ class SimNode(Node):
         self.cmd_timeout = float(p("cmd_timeout", 0.5).value)
         self.lockstep_timeout = float(p("lockstep_timeout", 2.0).value)
         self.start_timeout = float(p("start_timeout", 30.0).value)
+        self.settle = float(p("settle", 1.0).value)   # wall s after all agents are up, before frame 0
+        self.wait_recorder = bool(p("wait_for_recorder", False).value)
         self.episodes = int(p("episodes", 0).value)
         self.cmd_type = p("cmd_vel_type", "TwistStamped").value
         if self.mode not in ("realtime", "fast", "lockstep"):
@@ -89,6 +91,7 @@ class SimNode(Node):
         self.pose_pubs, self.twist_pubs, self.wrench_pubs, self.cmd_subs = {}, {}, {}, {}
         self._body_pubs(topics.PAYLOAD)
         self.cmd: dict[str, tuple[float, float, float]] = {}   # robot -> (v, w, sim time received)
+        self.timed_out: set[str] = set()
         self.telemetry_step: dict[str, int] = {}
         self.telemetry_seen: dict[str, float] = {}             # robot -> wall time last heard
         for r in self.robots:
@@ -257,11 +260,17 @@ class SimNode(Node):
         self.get_logger().info(f"episode {self.episode} (seed {seed}): goal yaw {self.world.state.goal_yaw:+.3f} rad")
 
     def commands(self) -> np.ndarray:
+        """The commands for the next period; a robot whose last cmd_vel is older than
+        `cmd_timeout` gets zero (and one log line when it happens)."""
         u = np.zeros((len(self.robots), 2))
         for i, r in enumerate(self.robots):
             v, w, t_rx = self.cmd.get(r, (0.0, 0.0, -1e9))
             if self.sim_time() - t_rx <= self.cmd_timeout + 1e-9:
                 u[i] = v, w
+                self.timed_out.discard(r)
+            elif r in self.cmd and r not in self.timed_out:
+                self.timed_out.add(r)
+                self.get_logger().warning(f"{r}: no cmd_vel for {self.sim_time() - t_rx:.2f} s: robot stopped")
         return u
 
     def live_agents(self) -> list[str]:
@@ -291,20 +300,32 @@ class SimNode(Node):
             executor.spin_once(timeout_sec=0.005)
 
     def wait_for_start(self, executor) -> None:
-        """Publish frame 0 until every robot's agent answered once (lockstep), or the timeout."""
+        """lockstep: before the first frame, wait until every robot's agent is on the graph (it
+        publishes telemetry), then `settle` more seconds so that late joiners (a recorder
+        rescanning the graph) subscribe to everything before the first control step."""
+        def not_ready():
+            out = [r for r in self.robots if self.count_publishers(topics.telemetry(r)) == 0]
+            # every agent has found every other robot: both ends publish on each pair topic
+            out += [f"{a}<->{b}" for i, a in enumerate(self.robots) for b in self.robots[i + 1:]
+                    if self.count_publishers(topics.pair_estimate(a, b)) < 2]
+            if self.wait_recorder:  # a recorder listens too: 2 agents + recorder on each pair
+                out += [f"recorder on {a}<->{b}" for i, a in enumerate(self.robots) for b in self.robots[i + 1:]
+                        if self.count_subscribers(topics.pair_estimate(a, b)) < 3]
+                out += [f"recorder on {r}" for r in self.robots
+                        if self.count_subscribers(topics.telemetry(r)) < 2]
+            return out
+
         t0 = time.monotonic()
         while rclpy.ok() and time.monotonic() - t0 < self.start_timeout:
-            missing = [r for r in self.robots if r not in self.telemetry_seen]
-            if not missing:
-                self.get_logger().info("all agents are up")
-                return
-            self._publish_goal()
-            self.publish_frame()
-            self.frame -= 1
-            self.spin_for(executor, 0.2)
-        missing = [r for r in self.robots if r not in self.telemetry_seen]
-        if missing:
-            self.get_logger().warning(f"starting without agents for {missing}")
+            if not not_ready():
+                self.get_logger().info("all agents are up and know each other")
+                break
+            self.spin_for(executor, 0.1)
+        else:
+            self.get_logger().warning(f"starting although not ready: {not_ready()}")
+        self.spin_for(executor, self.settle)
+        for r in self.robots:   # they count as live from now on (so that step 0 waits for them)
+            self.telemetry_seen.setdefault(r, time.monotonic())
 
     def episode_summary(self) -> dict:
         st = self.world.state

@@ -30,6 +30,7 @@ class EpisodeConfig:
     time_limit: float = 300.0
     domain_id: int | None = None
     episodes: int = 1
+    agent_exit: str = "stop_on_failure"   # "ignore": an agent dying does not stop the episode
 
     def robot_names(self) -> list[str]:
         return self.robots or [f"tb3_{i + 1}" for i in range(self.n_agents)]
@@ -38,6 +39,9 @@ class EpisodeConfig:
 def specs_for(cfg: EpisodeConfig) -> list[ProcessSpec]:
     robots = cfg.robot_names()
     sim = dict(task=cfg.task, robots=robots, seed=cfg.seed, mode=cfg.mode, episodes=cfg.episodes)
+    if cfg.mode == "lockstep":
+        sim["lockstep_timeout"] = 4.0   # longer than one agent step can take (timeouts below)
+        sim["wait_for_recorder"] = cfg.record is not None
     sim.update(cfg.sim_params)
     specs = [ProcessSpec("sim", run=("etcc_sim", "sim_node"), params=sim, required=True)]
     for r in robots:
@@ -45,8 +49,13 @@ def specs_for(cfg: EpisodeConfig) -> list[ProcessSpec]:
                       n_agents=len(robots))
         if cfg.scheme:
             params["scheme"] = cfg.scheme
+        if cfg.mode == "lockstep":
+            # sim time stands still while agents talk: wait for every message rather than time
+            # out on a loaded machine (the timeouts bind only when messages are lost)
+            params.update(handshake_timeout=1.0, round_timeout=1.0, frame_wait=1.0)
         params.update(cfg.agent_params)
-        specs.append(ProcessSpec(f"agent_{r}", run=("etcc_agent", "agent_node"), params=params))
+        specs.append(ProcessSpec(f"agent_{r}", run=("etcc_agent", "agent_node"), params=params,
+                                 on_exit=cfg.agent_exit))
     if cfg.record is not None:
         specs.append(ProcessSpec("recorder", run=("etcc_tools", "recorder"),
                                  params={"output": str(cfg.record), "use_sim_time": True}))

@@ -14,8 +14,10 @@ agent node drives, free of ROS so they can be tested with simulated message loss
   i takes the link as *live* once its own ``on`` is true and it has received ``on=True, ack=True``
   from j. Both ends therefore know the link is live only after each has seen the other's request:
   a link is never live at one end alone unless the closing message is lost or too late, which the
-  estimate rule below absorbs. A peer not heard from before the handshake deadline is off for the
-  step. Random scheme: both ends draw the same coin from ``(seed, step, pair)``.
+  estimate rule below absorbs. An agent that has closed its handshake (it is in its rounds)
+  answers a late request with ``on=False, ack=True``: "closed, off", which ends the asker's wait. A peer not heard from before the handshake deadline is off for the
+  step; a peer that stayed silent for several steps (its agent died, its robot is still tracked)
+  is `quiet`: the handshake no longer waits for it, but answers it as soon as it speaks again. Random scheme: both ends draw the same coin from ``(seed, step, pair)``.
 
 * ``RoundBuffer``: estimates for consensus round r of step k. A live peer's estimate is used in
   round r only if it arrives before that round's deadline; a late or missing estimate means *that
@@ -64,6 +66,7 @@ class PeerState:
     peer_on: bool = False
     peer_ack: bool = False
     last_sent: tuple | None = None  # (on, ack) last sent, to send again only on change
+    quiet: bool = False            # silent in recent steps: do not wait for it (still answer it)
 
     @property
     def on(self) -> bool:
@@ -77,9 +80,11 @@ class PeerState:
     def resolved(self) -> bool:
         """Nothing more to wait for from this peer."""
         if not self.heard:
-            return False
+            return self.quiet
         if not self.on:
             return True            # both said off
+        if self.peer_ack and not self.peer_on:
+            return True            # it heard my "on" and still says off: it closed the step
         return self.live
 
 
@@ -87,7 +92,7 @@ class Handshake:
     """Link handshake of one agent for one control step."""
 
     def __init__(self, me: str, step: int, group: list[str], scheme: str,
-                 alpha_prev: float | None, seed: int = 0):
+                 alpha_prev: float | None, seed: int = 0, quiet: frozenset | set = frozenset()):
         self.me, self.step, self.scheme, self.seed = me, step, scheme, seed
         want = wants_link(scheme, alpha_prev)
         self.peers: dict[str, PeerState] = {}
@@ -95,7 +100,7 @@ class Handshake:
             if j == me:
                 continue
             keep = want and (scheme != "random" or random_coin(seed, step, me, j))
-            self.peers[j] = PeerState(in_my_group=True, want=keep)
+            self.peers[j] = PeerState(in_my_group=True, want=keep, quiet=j in quiet)
         self.dropped = 0
 
     def outgoing(self) -> list[tuple[str, bool, bool]]:
