@@ -172,8 +172,10 @@ TRANSPORT_EXPECTED = dict(
 )
 
 
-def write_transport(path, controller="policies/transport_etc_n2", **tel) -> Path:
-    """2 agents, scheme etc; ``tel``: extra telemetry fields (task, dT, dt)."""
+def write_transport(path, controller="policies/transport_etc_n2", extra_steps=0, **tel) -> Path:
+    """2 agents, scheme etc; ``tel``: extra telemetry fields (task, dT, dt). ``extra_steps``
+    linked steps follow with telemetry and estimates: the first has the last pose after it, the
+    next ones have none (the agents' reaction to the final frame, never applied)."""
     w = SynthWriter(path, {})
     f = w.f
     t0 = 20 * S
@@ -182,7 +184,7 @@ def write_transport(path, controller="policies/transport_etc_n2", **tel) -> Path
     for j, (x, y) in enumerate(TR_POS):
         t = t0 + j * dT + 20_000_000
         w.put("/mocap/payload/pose", POSE, t, f.pose(t, x, y, 0.3 * j))
-    for k, on in enumerate(TR_LINKS):
+    for k, on in enumerate(TR_LINKS + [True] * extra_steps):
         tk = t0 + k * dT + 50_000_000
         if on:
             for s_, r_ in (("tb3_1", "tb3_2"), ("tb3_2", "tb3_1")):

@@ -94,6 +94,19 @@ def test_transport_metrics_and_etc_communication(tmp_path):
     # etc sends one round where Eq. (com) counts dT/dt: they differ, and the note says why
     assert c["agree"] is False and c["agree_expected"] is True and "etc" in c["note"]
     assert any("contact_wrench" in w for w in m["warnings"])
+    assert m["unapplied_steps"] == 0 and m["C"]["after_last_step"] == 0
+
+
+def test_steps_after_the_last_frame_are_not_control_steps(tmp_path):
+    """The agents answer the simulator's final frame with one more step that is never applied:
+    it has no later payload pose and does not count (its estimates are reported apart)."""
+    bag = sb.write_transport(tmp_path / "bag", extra_steps=3)
+    m, _ = analyze.analyze(analyze.load_run(bag), dT=0.1, dt=0.05)
+    # steps 0..6 applied (the pose at 0.72 s follows step 6 at 0.65 s); steps 7, 8 not
+    assert (m["steps"], m["last_step"], m["unapplied_steps"]) == (7, 6, 2)
+    assert m["C"]["messages"] == 6 + 2 and m["C"]["after_last_step"] == 4
+    assert m["E"] == pytest.approx(sb.TRANSPORT_EXPECTED["E"]) and m["warnings"] == [
+        w for w in m["warnings"] if "contact_wrench" in w]
 
 
 def test_task_and_periods_come_from_the_telemetry(tmp_path):
@@ -165,7 +178,7 @@ def test_a_second_episode_in_the_bag_is_analysed_alone(tmp_path):
         for k in range(4):
             tk = t0 + k * sb.S // 10 + 50_000_000
             w.put("/mocap/payload/pose", sb.POSE, tk + 70_000_000,
-                  f.pose(tk, 2.0 + ep + 0.1 * k, 2.5, 0.0))
+                  f.pose(tk + 70_000_000, 2.0 + ep + 0.1 * k, 2.5, 0.0))
             for r, o in (("tb3_1", "tb3_2"), ("tb3_2", "tb3_1")):
                 w.put(f"/{r}/etcc/telemetry", sb.TELEMETRY, tk,
                       f.telemetry(tk, r, k, "full", [o], [True], [0, 0, 0], [0, 0, 0], 2))

@@ -404,36 +404,11 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         for x in tel[r]:
             per[r][x.step] = x
     steps = sorted({s for r in robots for s in per[r]})
-    K = len(steps)
-    kidx = {s: k for k, s in enumerate(steps)}
     t_step = np.array([min(per[r][s].t for r in robots if s in per[r]) for s in steps], float)
-    gaps = [s for s in range(steps[0], steps[-1] + 1) if s not in kidx]
-    if gaps:
-        warnings.append(f"no telemetry from any robot for {len(gaps)} step(s) between "
-                        f"{steps[0]} and {steps[-1]}")
-    G = np.zeros((K, N, N), bool)
-    unknown = set()
-    for r in robots:
-        i = idx[r]
-        for s, x in per[r].items():
-            for nb, g in zip(x.neighbors, x.gamma):
-                if nb in idx and nb != r:
-                    G[kidx[s], i, idx[nb]] |= g
-                elif g:
-                    unknown.add(nb)
-    if unknown:
-        warnings.append(f"live links to robots without telemetry ignored: {sorted(unknown)}")
-    asym = int((G != np.swapaxes(G, 1, 2)).sum())
-    if asym:
-        warnings.append(f"{asym} directed live link(s) are not matched by the other end "
-                        "(counted as reported)")
     schemes = sorted({x.scheme for r in robots for x in per[r].values()})
     scheme = schemes[0] if len(schemes) == 1 else None
     if len(schemes) > 1:
         warnings.append(f"agents report different schemes {schemes}")
-    missing_steps = {r: K - len(per[r]) for r in robots if len(per[r]) < K}
-    if missing_steps:
-        warnings.append(f"steps without telemetry per robot: {missing_steps}")
 
     # ---- periods ------------------------------------------------------------------------------
     tel_dT = sorted({x.dT for r in robots for x in per[r].values() if x.dT > 0})
@@ -447,7 +422,7 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         dT, dT_src = tel_dT[0], "telemetry"
     elif info.dT is not None:
         dT, dT_src = info.dT, "task file"
-    elif K > 1:
+    elif len(steps) > 1:
         dT, dT_src = round(float(np.median(np.diff(t_step))) * NS, 3), "median telemetry period"
     if dT is None or not dT > 0:
         raise AnalysisError("the control period dT is unknown (one step only, no task file): "
@@ -471,13 +446,51 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         except ValueError as e:
             raise AnalysisError(str(e)) from None
 
-    # ---- payload error ------------------------------------------------------------------------
+    # ---- the episode's control steps ------------------------------------------------------------
     if cut > -math.inf:
         pl = run.payload[run.payload[:, 0] > cut]
         if not len(pl):
             raise AnalysisError("no payload pose in the last episode")
     else:
         pl = run.payload
+    # a step counts once the state after it exists: the agents' reaction to the final frame
+    # (telemetry without a later payload pose) was never applied
+    applied = t_step + dT / NS <= pl[-1, 0] + 0.5 * dT / NS
+    unapplied = int(np.cumprod(~applied[::-1]).sum())
+    if unapplied == len(steps):
+        warnings.append("no payload pose after any control step; the last pose is used")
+        unapplied = 0
+    all_steps = set(steps)
+    if unapplied:
+        steps, t_step = steps[:-unapplied], t_step[:-unapplied]
+        per = {r: {s: x for s, x in v.items() if s <= steps[-1]} for r, v in per.items()}
+    K = len(steps)
+    kidx = {s: k for k, s in enumerate(steps)}
+    gaps = [s for s in range(steps[0], steps[-1] + 1) if s not in kidx]
+    if gaps:
+        warnings.append(f"no telemetry from any robot for {len(gaps)} step(s) between "
+                        f"{steps[0]} and {steps[-1]}")
+    G = np.zeros((K, N, N), bool)
+    unknown = set()
+    for r in robots:
+        i = idx[r]
+        for s, x in per[r].items():
+            for nb, g in zip(x.neighbors, x.gamma):
+                if nb in idx and nb != r:
+                    G[kidx[s], i, idx[nb]] |= g
+                elif g:
+                    unknown.add(nb)
+    if unknown:
+        warnings.append(f"live links to robots without telemetry ignored: {sorted(unknown)}")
+    asym = int((G != np.swapaxes(G, 1, 2)).sum())
+    if asym:
+        warnings.append(f"{asym} directed live link(s) are not matched by the other end "
+                        "(counted as reported)")
+    missing_steps = {r: K - len(per[r]) for r in robots if len(per[r]) < K}
+    if missing_steps:
+        warnings.append(f"steps without telemetry per robot: {missing_steps}")
+
+    # ---- payload error ------------------------------------------------------------------------
     goals = run.goal
     t_end = t_step[-1] + dT / NS
     t_samples = t_step + dT / NS                   # the state after each control step
@@ -508,7 +521,8 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
     # ---- communication ------------------------------------------------------------------------
     step_set = set(steps)
     est = [x for x in run.estimates if x[0] > cut and x[3] in step_set]
-    outside = sum(1 for x in run.estimates if x[0] > cut and x[3] not in step_set)
+    after_end = sum(1 for x in run.estimates if x[0] > cut and x[3] in all_steps - step_set)
+    outside = sum(1 for x in run.estimates if x[0] > cut and x[3] not in all_steps)
     if outside:
         warnings.append(f"{outside} estimate(s) carry steps outside the telemetry's "
                         f"{steps[0]}..{steps[-1]} and are not counted")
@@ -590,6 +604,7 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         "scheme": scheme or ",".join(schemes),
         "robots": robots, "n_agents": N,
         "steps": K, "first_step": steps[0], "last_step": steps[-1],
+        "unapplied_steps": unapplied,
         "dT": dT, "dT_source": dT_src, "dt": dt, "dt_source": dt_src,
         "time_base": run.time_base,
         "duration_s": _finite((t_end - t0) * NS),
@@ -604,7 +619,7 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         "C": {"messages": C_msgs, "paper": _finite(C_paper), "expected": C_exp,
               "rounds_per_step": rounds, "dT_over_dt": ratio,
               "telemetry_messages_sent": tel_sent, "agree": agree, "agree_expected": agree_exp,
-              "note": note},
+              "after_last_step": after_end, "note": note},
         "R_c": _finite(R_c),
         "per_agent": per_agent,
         "topics": {k: {"type": t, "count": n} for k, (t, n) in sorted(run.topics.items())},
