@@ -689,6 +689,20 @@ def markdown(m: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _shade(ax, t, mask, **kw) -> None:
+    """Shade the periods of the steps where ``mask`` holds (each step covers +-half a period)."""
+    t, mask = np.asarray(t, float), np.asarray(mask, bool)
+    ok = np.isfinite(t)
+    t, mask = t[ok], mask[ok]
+    if not mask.any():
+        return
+    half = 0.5 * (float(np.median(np.diff(t))) if len(t) > 1 else 0.1)
+    edges = np.flatnonzero(np.diff(np.r_[0, mask.astype(int), 0]))
+    for a, b in zip(edges[::2], edges[1::2]):
+        ax.axvspan(t[a] - half, t[b - 1] + half, lw=0, **kw)
+        kw.pop("label", None)
+
+
 def figures(m: dict, s: dict, out: Path) -> list[Path]:
     import matplotlib
 
@@ -726,7 +740,8 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
                                  ls=":", ec="tab:green"))
     ax.plot(s["goal"][1], s["goal"][2], "*", color="tab:green", ms=14, label="goal")
     segs = []
-    for k in range(len(s["t_abs"])):
+    every = max(1, math.ceil(len(s["t_abs"]) / 60))   # at most ~60 steps drawn
+    for k in range(0, len(s["t_abs"]), every):
         for i in range(len(robots)):
             for j in range(i + 1, len(robots)):
                 if (G[k, i, j] or G[k, j, i]) and robots[i] in s["poses"] and robots[j] in s["poses"]:
@@ -734,7 +749,9 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
                     pj = _hold(s["poses"][robots[j]], s["t_abs"][k])[1:3]
                     segs.append([pi, pj])
     if segs:
-        ax.add_collection(LineCollection(segs, colors="red", alpha=0.25, lw=1, label="active link"))
+        ax.add_collection(LineCollection(
+            segs, colors="red", alpha=0.3, lw=1,
+            label="active link" + (f" (every {every}th step)" if every > 1 else "")))
     for i, r in enumerate(robots):
         if r in s["poses"]:
             p = s["poses"][r]
@@ -756,11 +773,11 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
                              squeeze=False)
     for i, r in enumerate(robots):
         ax = axes[i, 0]
-        ax.fill_between(t, 0, 1, where=b[:, i], step="mid", color="red", alpha=0.2,
-                        transform=ax.get_xaxis_transform(), label="communicating")
-        ax.step(t, G[:, i].sum(-1), where="mid", color="k", lw=1, label="live links")
-        ax.bar(t, s["sent"][:, i], width=(t[1] - t[0]) * 0.8 if len(t) > 1 else 0.05,
-               color=colors(i % 10), alpha=0.7, label="estimates sent")
+        _shade(ax, t, b[:, i], color="red", alpha=0.25, label="communicating")
+        ax.step(t, s["sent"][:, i], where="mid", color=colors(i % 10), lw=1.5,
+                label="estimates sent")
+        ax.step(t, G[:, i].sum(-1), where="mid", color="k", lw=1, ls="--", label="live links")
+        ax.set_ylim(bottom=0)
         ax.set_ylabel(r, rotation=0, ha="right", va="center")
         ax.grid(alpha=0.3)
     axes[0, 0].legend(loc="upper right", fontsize=7, ncol=3)
@@ -776,8 +793,7 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
         fig, axes = plt.subplots(3, 1, figsize=(8, 6), sharex=True)
         for d in range(3):
             ax = axes[d]
-            ax.fill_between(ta, 0, 1, where=b[:, i], step="mid", color="red", alpha=0.15,
-                            transform=ax.get_xaxis_transform())
+            _shade(ax, ta, b[:, i], color="red", alpha=0.15)
             if np.isfinite(s["true"][:, i, d]).any():
                 ax.plot(ta, s["true"][:, i, d], "k-", lw=1.5, label="true (sum of contact wrenches)")
             ax.plot(ta, s["est"][:, i, d], "-", color="tab:red", lw=1.2, label="estimate N c")
