@@ -33,10 +33,14 @@ Physics choices (reasons beside the values in the task files):
   of the *turning* heading throughout the period, i.e. the lateral (non-holonomic) velocity is
   driven to 0 at every sub-step without a Python call per sub-step. Straight motion
   (``|v / w| > 1000 m``) uses a translating control body.
-* **Contact force and torque** of agent i on the payload: after every sub-step the payload's
-  arbiters give each contact's impulse (``Arbiter.total_impulse``) and contact point; they are
-  summed per agent over the period and divided by ``dT``: ``f_i`` [N] and ``tau_i`` [N m] about the
-  payload's centre of mass (``r x J`` with ``r`` from the centre of mass at that sub-step).
+* **Contact force and torque** of agent i on the payload: after every sub-step the space's
+  arbiter records (``pymunk.batch``: bodies, ``total_impulse``, contact points; no Python call per
+  contact) are appended to a buffer; at the end of the period those touching the payload are
+  summed per agent and divided by ``dT``: ``f_i`` [N] and ``tau_i`` [N m] about the payload's
+  centre of mass (``r x J``, ``r`` from the centre of mass at that sub-step to the contact point on
+  the payload's surface, where pymunk applied the impulse). ``collision_persistence = 1`` keeps
+  Chipmunk from re-using a stale arbiter, whose ``total_impulse`` would over-report (see
+  ``_build``). ``finish_batch`` does this bookkeeping for many worlds in one numpy pass.
 * Elasticity 0 everywhere (pushing, no bouncing); no gravity (top-down); no damping; sleeping off.
 
 Arrays follow docs/design.md: one world, ``[N, ...]``; SI units; yaw wrapped to (-pi, pi].
