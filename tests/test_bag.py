@@ -275,6 +275,12 @@ def test_kill_9_keeps_the_flushed_messages_and_bag_repair_restores_the_bag(tmp_p
     from etcc_tools.bag import repair_main
     assert repair_main([str(bag), "--out", str(tmp_path / "again")]) == 0
     assert repair_main([str(bag), "--out", str(tmp_path / "again")]) == 1
+    junk = tmp_path / "junk"
+    junk.mkdir()
+    (junk / "junk.mcap").write_bytes(os.urandom(100))
+    with pytest.raises(BagError, match="not an MCAP file"):
+        repair_bag(junk)
+    assert not (tmp_path / "junk-repaired").exists()
 
 
 # ---- the recorder, a real ROS graph ---------------------------------------------------------

@@ -26,7 +26,9 @@ Time base: series are aligned on the messages' header stamps (the publishers' cl
 frame time, the agent's step time) when every payload pose and telemetry message has one, else
 on the bag's receive times (``--time-base``). Receive times can lag: under sim time the recorder's
 clock advances with ``/clock``, which the simulator publishes after the frame it stamps. Links,
-estimates and telemetry are matched by their ``step`` field, not by time.
+estimates and telemetry are matched by their ``step`` field, not by time. A control step
+counts once the state after it is in the bag: the agents' reaction to a simulator's final frame
+is not one (``unapplied_steps``; its estimates are ``C.after_last_step``).
 
 Figures: ``trajectories.png`` (payload and robots, active links in red), ``communication.png``
 (per agent: live links and messages sent per control step), ``estimates_<robot>.png`` (estimated
@@ -388,6 +390,11 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
     ``header`` or ``receive`` (see ``choose_time_base``)."""
     run = with_time_base(run, choose_time_base(run, time_base))
     warnings = list(run.warnings)
+    for what, rows in (("payload pose", run.payload), ("goal", run.goal)):
+        if not len(rows) or not np.isfinite(rows[:, 1:]).all(axis=1).any():
+            raise AnalysisError(f"bag {run.path}: no readable {what} message")
+    if not any(run.telemetry.values()):
+        raise AnalysisError(f"bag {run.path}: no readable telemetry message")
     info = resolve_task(run, task, warnings)
     cut = _episode_cut(run, warnings)
 
@@ -532,7 +539,12 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
             sent_bag[kidx[s], idx[snd]] += 1
     C_msgs = len(est)
     C_paper = float(metrics.comm_cost(G, dT, dt)) if ratio is not None else None
-    rounds = rounds_for(scheme, dT, dt) if (ratio is not None and scheme) else None
+    rounds = None
+    if ratio is not None and scheme:
+        try:
+            rounds = rounds_for(scheme, dT, dt)
+        except ValueError as e:   # a scheme this version does not know
+            warnings.append(f"expected message count not evaluated: {e}")
     C_exp = int(metrics.messages(G, rounds)) if rounds is not None else None
     tel_sent = int(sum(x.messages_sent for r in robots for x in per[r].values()))
     agree = None if C_paper is None else bool(C_msgs == int(round(C_paper)))

@@ -559,6 +559,10 @@ def repair_bag(src: str | Path, dst: str | Path | None = None) -> RepairReport:
         raise BagError(f"nothing to repair at {src}: no .mcap file")
     if len(files) > 1:
         raise BagError(f"{src} holds {len(files)} .mcap files; repair them one at a time")
+    with open(files[0], "rb") as f:
+        if f.read(len(_MCAP_MAGIC)) != _MCAP_MAGIC:
+            raise BagError(f"{files[0]} is not an MCAP file (no MCAP magic at its start): "
+                           "nothing can be recovered")
     bag_dir = src if src.is_dir() else src.parent
     dst = Path(dst) if dst is not None else bag_dir.with_name(bag_dir.name + "-repaired")
     report = RepairReport(src=files[0], dst=dst)
