@@ -61,6 +61,13 @@ def test_step_follows_algorithm_1(scheme):
         c = consensus.estimate(info["f"], info["tau"], g, task.control.k, rounds)
         assert np.allclose(info["c"], c)
         assert np.allclose(obs[..., 9:], c, atol=1e-4 * (1 + np.abs(c)))
+        # the env's fast observation is bit-identical to the core's builder
+        ref = observation.build(info["payload_pos"], info["payload_yaw"], info["payload_vel"],
+                                info["payload_omega"], info["goal_pos"], info["goal_yaw"],
+                                info["agent_pos"], info["agent_yaw"], info["c"])
+        assert np.array_equal(obs, ref)
+        assert np.array_equal(info["e"], observation.error(
+            info["payload_pos"], info["payload_yaw"], info["goal_pos"], info["goal_yaw"]))
         # consensus keeps the sum: sum_i c_i = resultant [F, T]
         ft = np.concatenate([info["f"], info["tau"][..., None]], -1)
         assert np.allclose(info["c"].sum(1), ft.sum(1))

@@ -1,6 +1,6 @@
 """Throughput of ``BatchEnv`` against bare pymunk stepping of the same scenes (one core).
 
-    python -m etcc_sim.bench                    # N = 2 (transport), 5, 8 (rotation); B = 1, 16
+    python -m etcc_sim.bench                    # N = 2 (transport), 5, 8 (rotation); B = 1, 16, 64
     python -m etcc_sim.bench --steps 200 --repeats 5
 
 Writes ``benchmarks/env_bench.json`` and ``.md``. Not a test: numbers depend on the machine and its
@@ -141,7 +141,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=200)
-    ap.add_argument("--batches", type=int, nargs="*", default=[1, 16])
+    ap.add_argument("--batches", type=int, nargs="*", default=[1, 16, 64])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--out", help="output stem (default benchmarks/env_bench)")
     ap.add_argument("--pin", action="store_true",

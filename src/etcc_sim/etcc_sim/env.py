@@ -28,6 +28,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from etcc_agent.core import consensus, grouping, observation, reward, trigger
+from etcc_agent.core.geometry import wrap_angle
 from etcc_agent.core.task import Task, load_task
 from etcc_sim.physics import World, finish_batch
 
@@ -35,6 +36,21 @@ __all__ = ["BatchEnv"]
 
 _FIELDS = ("payload_pos", "payload_yaw", "payload_vel", "payload_omega", "goal_pos", "goal_yaw",
            "agent_pos", "agent_yaw", "agent_vel", "f", "tau")
+
+
+def _fast_obs(e, st, c) -> np.ndarray:
+    """``observation.build`` for the stacked arrays of one step, without its broadcasting
+    machinery (it dominated a step at small B). Bit-identical to ``observation.build``
+    (tests/test_env.py checks it); ``e [B, 3]`` is ``observation.error`` of the state."""
+    B, N = c.shape[:2]
+    obs = np.empty((B, N, 12), dtype=np.float32)
+    obs[..., 0:3] = e.astype(np.float32)[:, None, :]
+    obs[..., 3:5] = st["payload_vel"].astype(np.float32)[:, None, :]
+    obs[..., 5] = st["payload_omega"].astype(np.float32)[:, None]
+    obs[..., 6:8] = st["agent_pos"]
+    obs[..., 8] = st["agent_yaw"]
+    obs[..., 9:12] = c
+    return obs
 
 
 class BatchEnv:
@@ -159,11 +175,13 @@ class BatchEnv:
         nbr = grouping.knn_mask(st["agent_pos"], self.K)
         gamma = trigger.links(self.scheme, a[..., 2], nbr, self.link_rng)
         c = consensus.estimate(st["f"], st["tau"], gamma, self.k, self.rounds)
-        e = observation.error(st["payload_pos"], st["payload_yaw"], st["goal_pos"], st["goal_yaw"])
+        e = np.empty((self.B, 3))
+        e[:, :2] = st["payload_pos"] - st["goal_pos"]
+        e[:, 2] = wrap_angle(st["payload_yaw"] - st["goal_yaw"])
         rw = self.task.reward
         r = reward.compute(e, gamma, st["agent_pos"], st["payload_pos"], rw.lambda1, rw.lambda2,
                            rw.delta)
-        obs = self._obs(st, c)
+        obs = _fast_obs(e, st, c)
         done = self.t >= self.steps
         self.c, self.gamma, self._st = c, gamma, st
         info = dict(st, e=e, gamma=gamma, nbr=nbr, c=c, u=a[..., :2], alpha=a[..., 2],
