@@ -228,6 +228,13 @@ def run_fuzz(count: int, seed: int = 0, corpus: Optional[List[Case]] = None) -> 
     }
 
 
+def _loadavg():
+    try:
+        return round(os.getloadavg()[0], 2)
+    except (AttributeError, OSError):
+        return None
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--count", type=int, default=100_000)
@@ -240,7 +247,10 @@ def main(argv=None) -> int:
     testdata = find_testdata(args.testdata)
     real = real_corpus(testdata)
     corpus = real + synthetic_corpus()
+    load_before = _loadavg()
     summary = run_fuzz(args.count, args.seed, corpus)
+    # throughput is only comparable on an otherwise idle machine: say how busy this one was
+    summary["load_average_1min"] = {"before": load_before, "after": _loadavg()}
     summary["real_packets"] = len(real)
     summary["testdata"] = str(testdata) if testdata else None
     summary["command"] = "python -m etcc_mocap_bridge.fuzz " + " ".join(
@@ -255,7 +265,8 @@ def main(argv=None) -> int:
     print(f"  {summary['packets_per_s']:.0f} cases/s (mutation included), decode median "
           f"{summary['median_packet_us']} us, p99.9 {summary['p999_packet_us']} us, slowest "
           f"{summary['slowest_packet_ms']} ms (retimed {summary['slowest_packet_retimed_ms']} ms)")
-    print(f"  crashes: {summary['crashes']}")
+    print(f"  crashes: {summary['crashes']}   (load average {summary['load_average_1min']}, "
+          f"{os.cpu_count()} CPUs)")
 
     out = args.out
     if out is None:

@@ -1302,8 +1302,11 @@ def yup_to_zup(pos: Sequence[float], quat: Sequence[float]) -> Tuple[Vec3, Quat]
     the ground-plane axes follow the square). REP-103: z up, x forward, y left. The mapping
     (x, y, z) -> (x, -z, y) is the rotation R = Rx(+90 deg) (det +1, a proper rotation; a mere
     swap of y and z would be a reflection and turn right-handed poses into left-handed ones). It
-    keeps x, sends the up axis y to z, and z to -y. It is also what Motive does when it is set to
-    stream Z-up, so a converted Y-up stream equals a Z-up stream.
+    keeps x, sends the up axis y to z, and z to -y; it is the Z-up right-handed convention
+    OptiTrack documents for its C3D export (export x = +x, y = -z, z = +y). Any other proper
+    rotation about z differs only in where the arena's x axis points (mocap_optitrack for ROS 1
+    uses (-x, z, y), ours turned by 180 degrees); whether Motive's own "Up Axis: Z" streaming
+    option uses exactly this mapping is not verified (docs/natnet.md).
 
     The orientation is converted consistently: the body frame is re-expressed with the same R
     (a body modelled in Motive with its local y up gets its local z up), q' = r * q * r^-1 with
