@@ -58,13 +58,21 @@ def test_rotation_episode_five_agents(tmp_path):
     assert live_total > 0, "no link was ever live: the test would prove nothing"
     assert asym == 0, f"{asym} directed live links without their reverse"
     # every estimate i -> j has its j -> i in the same step and round
-    assert all(est_pairs[(k, r, j, i)] == c for (k, r, i, j), c in est_pairs.items())
+    unmatched = [(k, r, i, j, c, est_pairs[(k, r, j, i)]) for (k, r, i, j), c in list(est_pairs.items())
+                 if est_pairs[(k, r, j, i)] != c]
+    assert not unmatched, f"(step, round, i, j, n i->j, n j->i): {unmatched[:20]}"
     sent = sum(m.messages_sent for v in tel.values() for m in v.values())
-    assert n_est == sent, f"{n_est} estimates in the bag, {sent} in the telemetry"
+    by_sender = collections.Counter()
+    for (k, _r, i, _j), c in est_pairs.items():
+        by_sender[(k, i)] += c
+    diff = [(k, i, m.messages_sent, by_sender[(k, i)]) for k, v in tel.items() for i, m in v.items()
+            if m.messages_sent != by_sender[(k, i)]]
+    assert n_est == sent, f"{n_est} estimates in the bag, {sent} in the telemetry; (step, robot, telemetry, bag): {diff[:20]}"
 
     m, _ = analyze.analyze(analyze.load_run(bag))
     assert m["success"] and m["E"] <= math.radians(10)
-    assert m["C"]["messages"] == n_est
+    in_range = sum(c for (k, _r, _i, _j), c in est_pairs.items() if m["first_step"] <= k <= m["last_step"])
+    assert m["C"]["messages"] == in_range > 0
 
 
 def test_killing_one_agent_leaves_the_others_running_and_its_robot_stopped(tmp_path):
