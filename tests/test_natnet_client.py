@@ -274,3 +274,26 @@ def test_no_server_and_a_forced_version():
     finally:
         tx.close()
         client.close()
+
+
+@pytest.mark.parametrize("up_axis", ["y", "z"])
+def test_emulator_markers_agree_with_its_model(up_axis):
+    """With stream_markers, each labelled marker is pose + rotation(offset) in the streamed axes,
+    offsets as announced in MODELDEF (not mirrored in x as Motive 2.1's are)."""
+    emu = NatNetEmulator(BODIES, Poses(), version=(4, 1), up_axis=up_axis, stream_markers=True)
+    frame = emu.build_frame(now=0.0)
+    desc = emu.model_definitions().rigid_bodies[0]
+    rb = frame.rigid_body(1)
+    markers = [m for m in frame.labeled_markers if m.model_id == 1]
+    assert [m.marker_id for m in markers] == [1, 2]
+    for m, d in zip(markers, desc.markers):
+        x, y, z, w = rb.quat
+        R = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+             [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+             [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+        want = [rb.pos[i] + sum(R[i][j] * d.offset[j] for j in range(3)) for i in range(3)]
+        assert m.pos == pytest.approx(want, abs=1e-9)
+    # and converted back to Z-up the rigid body is where the pose source put it
+    pos, quat = emu.pose_source()[1]
+    got = nn.yup_to_zup(rb.pos, rb.quat) if up_axis == "y" else (rb.pos, rb.quat)
+    assert got[0] == pytest.approx(pos) and got[1] == pytest.approx(quat)

@@ -286,6 +286,20 @@ class NatNetClient:
             self.counters["keepalive_sent"] += 1
             self._next_keepalive = now + self.keepalive_interval
 
+    def _next_timer(self) -> float:
+        """When :meth:`_tick` next has something to do (silence, CONNECT, MODELDEF, KEEPALIVE)."""
+        events = []
+        if not self._silent:
+            last = self.last_frame_time if self.last_frame_time is not None else self._opened_at
+            events.append(last + self.silence_timeout + 1e-3)
+        if self.server_info is None or self._silent:
+            events.append(self._next_connect)
+        if self.connected and (self.models is None or self._modeldef_wanted):
+            events.append(self._next_modeldef)
+        if not self.multicast and self.server_info is not None:
+            events.append(self._next_keepalive)
+        return min(events) if events else float("inf")
+
     # ------------------------------------------------------------------ receiving
 
     def poll(self, timeout: float = 0.0) -> List[nn.FrameOfData]:
@@ -299,12 +313,10 @@ class NatNetClient:
         deadline = self.clock() + max(0.0, timeout)
         handled = 0
         while True:
-            self._tick(self.clock())
-            wait = max(0.0, deadline - self.clock())
-            if self._silent is False and self.last_frame_time is not None:
-                # wake up in time to notice silence
-                wait = min(wait, max(0.0, self.last_frame_time + self.silence_timeout
-                                     - self.clock()) + 1e-3)
+            now = self.clock()
+            self._tick(now)
+            # sleep until the deadline or the next timer, whichever comes first
+            wait = max(0.0, min(deadline, self._next_timer()) - now)
             try:
                 ready, _, _ = select.select(socks, [], [], wait)
             except (OSError, ValueError) as exc:
