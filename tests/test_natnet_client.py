@@ -297,3 +297,26 @@ def test_emulator_markers_agree_with_its_model(up_axis):
     pos, quat = emu.pose_source()[1]
     got = nn.yup_to_zup(rb.pos, rb.quat) if up_axis == "y" else (rb.pos, rb.quat)
     assert got[0] == pytest.approx(pos) and got[1] == pytest.approx(quat)
+
+
+def test_streamed_but_undefined_body_is_not_requested_forever():
+    emu, client = make((3, 0), modeldef_interval=0.02)
+    try:
+        assert run_until(lambda: client.models is not None and client.counters["frames"], emu, client)
+        # a body appears in the frames but never in MODELDEF (bodies list unchanged)
+        emu.pose_source.poses[9] = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
+        real_build = emu.build_frame
+
+        def with_extra(now=None):
+            f = real_build(now)
+            extra = nn.RigidBodyData(9, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
+            return nn.FrameOfData(f.frame_number, rigid_bodies=f.rigid_bodies + (extra,),
+                                  stamp_transmit=f.stamp_transmit)
+        emu.build_frame = with_extra
+        requests = client.counters["modeldef_requests"]
+        assert run_until(lambda: client.counters["modeldefs"] >= 2, emu, client)
+        run_until(lambda: False, emu, client, timeout=0.3)
+        assert client.counters["modeldef_requests"] == requests + 1
+        assert client.poses()[9].name is None
+    finally:
+        close(client, emu)

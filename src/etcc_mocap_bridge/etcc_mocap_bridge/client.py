@@ -129,6 +129,8 @@ class NatNetClient:
         self._modeldef_wanted = False
         self._silent = False
         self._error_logs: collections.Counter = collections.Counter()
+        self._awaiting_names: set = set()  # unnamed ids seen since the last MODELDEF request
+        self._undefined_ids: set = set()   # ids a MODELDEF answered without naming them
 
     # ------------------------------------------------------------------ sockets
 
@@ -410,6 +412,7 @@ class NatNetClient:
                           f"multicast {info.multicast_group}" if info.multicast else "unicast")
             if previous is not None:  # restarted with another bitstream: forget what we knew
                 self.models, self.rigid_body_names, self.last_frame = None, {}, None
+                self._undefined_ids.clear()
         self.version = version
         if self.multicast and info.multicast is not None:
             if not info.multicast:
@@ -432,6 +435,12 @@ class NatNetClient:
         self.rigid_body_names = models.rigid_body_names()
         self._modeldef_wanted = False
         self.log.info("model definitions: rigid bodies %s", self.rigid_body_names)
+        still = self._awaiting_names - set(self.rigid_body_names)
+        if still:  # streamed but not defined: do not ask again for them until the models change
+            self._undefined_ids |= still
+            self.log.warning("rigid bodies %s are streamed but not in the model definitions",
+                             sorted(still))
+        self._awaiting_names.clear()
         if self.on_model_definitions:
             self.on_model_definitions(models)
 
@@ -456,11 +465,15 @@ class NatNetClient:
             if self.on_silence:
                 self.on_silence(False)
         if frame.tracked_models_changed:
+            self._undefined_ids.clear()
             self._want_modeldef(now, "tracked models changed")
         unknown = [rb.id for rb in frame.rigid_bodies if rb.id not in self.rigid_body_names]
         if unknown:
             self.counters["frames_with_unknown_bodies"] += 1
-            self._want_modeldef(now, f"unknown rigid body ids {unknown}")
+            new = set(unknown) - self._undefined_ids
+            if new:
+                self._awaiting_names |= new
+                self._want_modeldef(now, f"unknown rigid body ids {sorted(new)}")
         if self.on_frame:
             self.on_frame(frame)
         return frame
