@@ -130,3 +130,15 @@ def test_ctrl_c_to_the_launcher_command_stops_children(tmp_path):
     assert p.returncode == 0, out.decode()
     assert b"stopping 2 process(es): SIGINT" in out
     assert not any(_alive(x) for x in pids)
+
+
+@pytest.mark.ros
+def test_shipped_launch_files_parse_and_name_real_executables():
+    from etcc_tools.launcher import find_executable
+    files = sorted((Path(__file__).resolve().parents[1] / "launch").glob("*.yaml"))
+    assert files
+    for f in files:
+        specs, limit, env = load_launch_file(f)
+        for s in specs:
+            if s.run:
+                assert Path(find_executable(*s.run)).is_file(), (f, s.name)
