@@ -235,6 +235,21 @@ class MADDPG:
                     for p, pt in zip(net.parameters(), tgt.parameters()):
                         pt.mul_(1.0 - cfg.tau).add_(p, alpha=cfg.tau)
 
+    def bc_update(self, obs: np.ndarray, act: np.ndarray) -> float:
+        """One actor-only behaviour-cloning step towards ``act[..., :2]`` (alpha untouched);
+        the target actor is copied afterwards by the caller (``sync_targets``)."""
+        o = torch.as_tensor(obs, device=self.device)
+        a = torch.as_tensor(act, device=self.device)
+        loss = ((self.actor(o)[..., :2] - a[..., :2]) ** 2).sum(-1).mean()
+        self.opt_a.zero_grad(set_to_none=True)
+        loss.backward()
+        self.opt_a.step()
+        return float(loss.detach())
+
+    def sync_targets(self) -> None:
+        self.actor_t.load_state_dict(self.actor.state_dict())
+        self.critic_t.load_state_dict(self.critic.state_dict())
+
     # ---------------------------------------------------------------------------------------
     def state_dict(self) -> dict:
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),

@@ -211,6 +211,8 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
             C = np.zeros(B)
             random_phase = episode < cfg.random_episodes
             n_guided = int(round(B * cfg.guide_fraction)) if episode < cfg.guide_episodes else 0
+            if episode < cfg.guide_all_episodes:
+                n_guided = B
             guided = (np.arange(B) < n_guided).astype(np.float32)
             if n_guided:
                 arms = draw_arms(task, B, N, rng)
@@ -252,6 +254,16 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
                         agent.update(buf.sample(cfg.batch_size, rng))
                         n_upd_session += 1
                     t_upd += time.time() - t0
+            if (cfg.bc_pretrain_steps > 0 and episode < cfg.guide_all_episodes
+                    <= episode + B):      # warm start: behaviour cloning of the pusher's motion
+                agent.sync_norm()
+                gidx = np.flatnonzero(buf.guided[:buf.size] > 0)
+                for _ in range(cfg.bc_pretrain_steps):
+                    j = gidx[rng.integers(0, gidx.size, cfg.batch_size)]
+                    bc_loss = agent.bc_update(buf.obs[j], buf.act[j])
+                agent.actor_t.load_state_dict(agent.actor.state_dict())
+                print(f"behaviour cloning: {cfg.bc_pretrain_steps} steps on {gidx.size} "
+                      f"guided transitions, final loss {bc_loss:.4f}", file=sys.stderr)
             C = links * task.control.rounds                  # paper Eq. (com), one trial each
             err = error_norm(task, info["e"])
             succ = task.success.check(info["e"])
