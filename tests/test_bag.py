@@ -454,32 +454,64 @@ def _std(cls, k):
 
 @pytest.mark.ros
 def test_recorder_closes_the_bag_on_sigterm_and_after_its_duration(tmp_path):
+    """Also: on sim time with no /clock yet the recorder still discovers topics (its rescans run
+    on wall-clock time: a simulator may wait for the recorder before its first /clock), and once
+    /clock runs it stamps with sim time."""
+    import rclpy
+    from rosgraph_msgs.msg import Clock
+    from rostest_util import fill_message
+
+    from etcc_agent.qos import profile
+    from etcc_msgs.msg import AgentTelemetry
     from etcc_tools.launcher import find_executable
 
     exe = find_executable("etcc_tools", "recorder")
-    a = subprocess.Popen([exe, "--ros-args", "-p", f"output:={tmp_path / 'term'}"],
+    a = subprocess.Popen([exe, "--ros-args", "-p", f"output:={tmp_path / 'term'}",
+                          "-p", "use_sim_time:=true", "-p", "rescan_period:=0.2"],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     b = subprocess.Popen([exe, "--ros-args", "-p", f"output:={tmp_path / 'dur'}",
-                          "-p", "duration:=1.5"],
+                          "-p", "duration:=1.5", "-p", "exclude:=."],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    rclpy.init()
+    node = rclpy.create_node("recorder_sim_time_test")
     try:
         deadline = time.monotonic() + 30
         while not (tmp_path / "term").exists() and time.monotonic() < deadline:
             time.sleep(0.05)
+        time.sleep(0.5)
+        # a topic that appears after the recorder started, while sim time stands at 0
+        pub = node.create_publisher(AgentTelemetry, "/tb3_7/etcc/telemetry", profile("telemetry"))
+        clock = node.create_publisher(Clock, "/clock", 10)
+        _wait(lambda: any(x.node_name == "recorder" for x in
+                          node.get_subscriptions_info_by_topic("/tb3_7/etcc/telemetry")),
+              20, node, "the recorder to find a topic before any /clock")
+        _wait(lambda: pub.get_subscription_count() >= 1, 10, node, "the DDS match")
+        for _ in range(5):
+            c = Clock()
+            c.clock.sec = 123
+            clock.publish(c)
+            rclpy.spin_once(node, timeout_sec=0.05)
         time.sleep(0.3)
+        for k in range(3):
+            pub.publish(fill_message(AgentTelemetry, seed=k))
+        time.sleep(0.5)
         a.send_signal(signal.SIGTERM)
         out_a, _ = a.communicate(timeout=20)
         out_b, _ = b.communicate(timeout=30)
     finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
         for p in (a, b):
             if p.poll() is None:
                 p.kill()
     assert a.returncode == 0 and "stopped by SIGTERM" in out_a, out_a
     assert b.returncode == 0 and "duration of 1.5 s reached" in out_b, out_b
-    for name in ("term", "dur"):
-        meta = yaml.safe_load((tmp_path / name / "metadata.yaml").read_text())
-        assert meta["rosbag2_bagfile_information"]["message_count"] == 0
-        mcap_contents(tmp_path / name)
+    _channels, counts, payloads = mcap_contents(tmp_path / "term")
+    assert counts == {"/tb3_7/etcc/telemetry": 3}, out_a
+    assert all(t == 123 * 10**9 for t, _ in payloads["/tb3_7/etcc/telemetry"])  # sim time
+    meta = yaml.safe_load((tmp_path / "dur" / "metadata.yaml").read_text())
+    assert meta["rosbag2_bagfile_information"]["message_count"] == 0
+    mcap_contents(tmp_path / "dur")
     # an existing output is refused with a clear message (exit status 2)
     p = subprocess.run([exe, "--ros-args", "-p", f"output:={tmp_path / 'term'}"],
                        capture_output=True, text=True, timeout=30)

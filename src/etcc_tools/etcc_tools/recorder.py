@@ -8,7 +8,9 @@ are picked up), subscribes to each selected topic with ``raw=True`` and writes t
 as received, stamped with the *receive time*: the middleware's reception time (system clock), or,
 when ``use_sim_time`` is true, this node's ROS clock (sim time under ``/clock``) when the message
 is handled. Stops on SIGINT, SIGTERM, SIGHUP or after ``duration``; the bag is
-then closed (``metadata.yaml`` written) and a summary of messages per topic printed. What survives
+then closed (``metadata.yaml`` written) and a summary of messages per topic printed; before
+closing, it keeps taking messages until the graph has been quiet for 0.25 s (at most 2 s), since
+the nodes stopped at the same moment may still be delivering. What survives
 a ``kill -9`` is described in ``etcc_tools.bag`` (at most ``flush_period`` of data is lost;
 ``etcc bag-repair`` restores the index).
 
@@ -37,7 +39,7 @@ Parameters:
     exclude (string): topics matching this expression are not recorded; default none.
     record_clock (bool, false): also record ``/clock``.
     duration (double, 0): stop after this many wall-clock seconds; 0 records until stopped.
-    rescan_period (double, 0.5 s), flush_period (double, 1.0 s), queue_depth (int, 1000).
+    rescan_period (double, 0.25 s), flush_period (double, 1.0 s), queue_depth (int, 1000).
     task (string, ""): task name stored in the bag's custom data (``etcc.task``) for analysis.
 """
 from __future__ import annotations
@@ -138,7 +140,7 @@ class Recorder(Node):
         self.exclude = p("exclude", "").value
         self.record_clock = bool(p("record_clock", False).value)
         self.duration = float(p("duration", 0.0).value)
-        rescan = float(p("rescan_period", 0.5).value)
+        rescan = float(p("rescan_period", 0.25).value)
         flush = float(p("flush_period", 1.0).value)
         self.queue_depth = int(p("queue_depth", 1000).value)
         task = p("task", "").value
@@ -166,10 +168,22 @@ class Recorder(Node):
         self.t_start = time.monotonic()
         self.get_logger().info(f"recording to {self.bag.path} (include {self.include!r}"
                                + (f", exclude {self.exclude!r}" if self.exclude else "") + ")")
-        self.scan()
-        self.create_timer(rescan, self.scan)
-        if flush > 0:
-            self.create_timer(flush, self.bag.flush)
+        # discovery and flushing run on wall-clock time, from tick(): a ROS timer would run on
+        # sim time under use_sim_time and stand still until the first /clock (a simulator that
+        # waits for the recorder before its first frame would then wait forever)
+        self.rescan_period, self.flush_period = rescan, flush
+        self._next_scan = self._next_flush = time.monotonic()
+        self.tick()
+
+    def tick(self) -> None:
+        """Rescan the graph and flush the bag when their (wall-clock) periods are due."""
+        now = time.monotonic()
+        if now >= self._next_scan:
+            self.scan()
+            self._next_scan = time.monotonic() + self.rescan_period
+        if self.flush_period > 0 and now >= self._next_flush:
+            self.bag.flush()
+            self._next_flush = now + self.flush_period
 
     # ---- discovery --------------------------------------------------------------------------
     def _skip(self, topic: str, why: str) -> None:
@@ -279,6 +293,21 @@ class Recorder(Node):
                 n += 1
         return n
 
+    def drain_until_quiet(self, executor, quiet: float = 0.25, limit: float = 2.0) -> None:
+        """On stop: keep taking messages until none arrived for ``quiet`` seconds (at most
+        ``limit``), so that what the middleware already delivered, and what the other nodes
+        stopped at the same moment still send, lands in the bag."""
+        t0 = last = time.monotonic()
+        written = sum(self.bag.counts().values())
+        while time.monotonic() - t0 < limit:
+            executor.spin_once(timeout_sec=0.02)
+            self.drain()
+            now_written = sum(self.bag.counts().values())
+            if now_written != written:
+                written, last = now_written, time.monotonic()
+            elif time.monotonic() - last >= quiet:
+                break
+
     def _on_message(self, topic: str, data: bytes, info=None) -> None:
         t = self._stamp(info)
         if t == 0 and self.use_sim_time and not self._warned_zero_time:
@@ -342,12 +371,14 @@ def main(argv=None) -> int:
     rc, reason = 0, ""
     try:
         while not stop:
-            executor.spin_once(timeout_sec=0.1)   # timers (discovery, flush) and one message
+            executor.spin_once(timeout_sec=0.05)  # /clock (sim time) and one message
             node.drain()
+            node.tick()
             if node.duration and time.monotonic() - node.t_start >= node.duration:
                 reason = f"duration of {node.duration:g} s reached"
                 break
         reason = reason or f"stopped by {stop[0]}"
+        node.drain_until_quiet(executor)
     except (KeyboardInterrupt, ExternalShutdownException):
         reason = "interrupted"
     except (BagError, OSError) as e:
