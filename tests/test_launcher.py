@@ -142,3 +142,26 @@ def test_shipped_launch_files_parse_and_name_real_executables():
         for s in specs:
             if s.run:
                 assert Path(find_executable(*s.run)).is_file(), (f, s.name)
+
+
+def test_add_starts_a_process_while_running_and_stops_it_with_the_rest():
+    import threading
+    out = io.StringIO()
+    la = Launcher([ProcessSpec("a", cmd=SLEEPER)], time_limit=60, out=out)
+    th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
+    th.start()
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline and "[a   ] up" not in out.getvalue():
+        time.sleep(0.05)
+    added = la.add(ProcessSpec("late_joiner", cmd=SLEEPER))
+    with pytest.raises(LaunchError, match="exists"):
+        la.add(ProcessSpec("late_joiner", cmd=SLEEPER))
+    while time.monotonic() < deadline and "[late_joiner] up" not in out.getvalue():
+        time.sleep(0.05)
+    assert "[late_joiner] up" in out.getvalue() and _alive(added.popen.pid)
+    la.request_stop("test done")
+    th.join(30)
+    assert not th.is_alive() and la.failed is None
+    assert all(not _alive(p.popen.pid) for p in la.procs) and added in la.procs
+    with pytest.raises(LaunchError, match="stopping"):
+        la.add(ProcessSpec("too_late", cmd=SLEEPER))

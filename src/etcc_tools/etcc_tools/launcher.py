@@ -11,7 +11,8 @@ streams their output, and stops them all cleanly:
   episode).
 
 Stopping is SIGINT to every process group, then SIGTERM after `grace` seconds, then SIGKILL, so a
-node that ignores SIGINT still goes. A launch file is YAML:
+node that ignores SIGINT still goes. `Launcher.add(spec)` starts one more process while the
+launch runs (a robot joining); it is supervised and stopped like the others. A launch file is YAML:
 
     time_limit: 60            # seconds, optional
     env: {ROS_DOMAIN_ID: "7"} # added to every process, optional
@@ -188,24 +189,40 @@ class Launcher:
             self.log_dir.mkdir(parents=True, exist_ok=True)
         argvs = [(s, self.argv_for(s)) for s in self.specs]  # resolve all before starting any
         for spec, argv in argvs:
-            env = dict(os.environ)
-            env.update(self.env)
-            env.update({str(k): str(v) for k, v in spec.env.items()})
-            env.setdefault("PYTHONUNBUFFERED", "1")
-            env.setdefault("RCUTILS_COLORIZED_OUTPUT", "0")
-            try:
-                popen = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                         stdin=subprocess.DEVNULL, env=env, start_new_session=True)
-            except OSError as e:
+            self._start_one(spec, argv)
+
+    def add(self, spec: ProcessSpec) -> _Proc:
+        """Start one more process while running (a robot joining); supervised like the others."""
+        if self._stop.is_set():
+            raise LaunchError(f"cannot add {spec.name!r}: the launch is stopping")
+        if any(s.name == spec.name for s in self.specs):
+            raise LaunchError(f"cannot add {spec.name!r}: a process of that name exists")
+        argv = self.argv_for(spec)
+        self.specs.append(spec)
+        self.width = max(self.width, len(spec.name))
+        return self._start_one(spec, argv, added=True)
+
+    def _start_one(self, spec: ProcessSpec, argv: list[str], added: bool = False) -> _Proc:
+        env = dict(os.environ)
+        env.update(self.env)
+        env.update({str(k): str(v) for k, v in spec.env.items()})
+        env.setdefault("PYTHONUNBUFFERED", "1")
+        env.setdefault("RCUTILS_COLORIZED_OUTPUT", "0")
+        try:
+            popen = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                     stdin=subprocess.DEVNULL, env=env, start_new_session=True)
+        except OSError as e:
+            self.say("launch", f"cannot start {spec.name!r}: {e}")
+            if not added:   # at start-up: nothing half-started is left running
                 self.failed = spec.name
-                self.say("launch", f"cannot start {spec.name!r}: {e}")
                 self.stop_all(f"{spec.name} could not start")
-                raise LaunchError(f"cannot start {spec.name!r}: {e}") from None
-            proc = _Proc(spec, argv, popen)
-            proc.reader = threading.Thread(target=self._pump, args=(proc,), daemon=True)
-            proc.reader.start()
-            self.procs.append(proc)
-            self.say("launch", f"started {spec.name} (pid {popen.pid}): {' '.join(argv)}")
+            raise LaunchError(f"cannot start {spec.name!r}: {e}") from None
+        proc = _Proc(spec, argv, popen)
+        proc.reader = threading.Thread(target=self._pump, args=(proc,), daemon=True)
+        proc.reader.start()
+        self.procs.append(proc)
+        self.say("launch", f"started {spec.name} (pid {popen.pid}): {' '.join(argv)}")
+        return proc
 
     # ---- stop ----------------------------------------------------------------------------
     def request_stop(self, reason: str) -> None:
