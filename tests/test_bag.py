@@ -363,6 +363,10 @@ def test_recorder_records_every_etcc_topic_with_its_qos(tmp_path):
                            node.get_subscriptions_info_by_topic(t)) for t in topics)
 
         _wait(lambda: subscribed(list(contract)), 30, node, "the recorder's subscriptions")
+        # the graph shows the recorder's readers before every writer has matched them (DDS
+        # discovery per process pair): wait for the match itself
+        _wait(lambda: all(p.get_subscription_count() >= 1 for p in pubs.values()), 20, node,
+              "every publisher to match the recorder")
         # a robot joins after the recorder started
         late = node.create_publisher(msg_type("etcc_msgs/msg/AgentTelemetry"),
                                      "/tb3_9/etcc/telemetry", profile("telemetry"))
@@ -370,7 +374,8 @@ def test_recorder_records_every_etcc_topic_with_its_qos(tmp_path):
                                                       seed=900 + k) for k in range(5)]
         contract["/tb3_9/etcc/telemetry"] = ("etcc_msgs/msg/AgentTelemetry", "telemetry")
         pubs["/tb3_9/etcc/telemetry"] = late
-        _wait(lambda: subscribed(["/tb3_9/etcc/telemetry"]), 20, node, "the late robot")
+        _wait(lambda: subscribed(["/tb3_9/etcc/telemetry"]) and late.get_subscription_count() >= 1,
+              20, node, "the late robot")
         for k in range(5):
             for topic, pub in pubs.items():
                 if topic in ("/etcc/goal", "/etcc/estop") and k == 0:
