@@ -367,6 +367,8 @@ def main(argv=None) -> int:
     ap.add_argument("--tasks", nargs="+", default=["transport", "rotation"])
     ap.add_argument("--ns", nargs="+", type=int, default=[3, 4, 5, 6, 7, 8])
     ap.add_argument("--batch", type=int, default=100, help="worlds stepped together")
+    ap.add_argument("--merge", action="store_true",
+                    help="keep the results of tasks not evaluated now from OUT/evaluation.json")
     ap.add_argument("--workers", type=int, default=1, help="processes (one job per scheme and N)")
     ap.add_argument("--update-manifests", action="store_true",
                     help="write the figures into each evaluated policy's manifest.yaml")
@@ -432,6 +434,19 @@ def main(argv=None) -> int:
             if f:
                 report["figures"].append(f)
     report["eval_seconds"] = round(time.time() - t0, 1)
+    old_p = out / "evaluation.json"
+    if a.merge and old_p.exists():     # keep the other task's results of an earlier run
+        old = json.loads(old_p.read_text())
+        for k in ("transport", "rotation"):
+            if k not in a.tasks and k in old:
+                report[k] = old[k]
+                report["trials"][k] = old["trials"][k]
+                report["trained"].update({n: v for n, v in old.get("trained", {}).items()
+                                          if n.startswith(k)})
+                report["figures"] = [f for f in old.get("figures", [])
+                                     if f.startswith(k)] + report["figures"]
+                report.setdefault("earlier", {})[k] = {x: old.get(x) for x in
+                                                       ("command", "time", "git_commit")}
     (out / "evaluation.json").write_text(json.dumps(report, indent=1, default=float))
     p = write_report(report, out)
     print(f"wrote {p} and {out / 'evaluation.json'}")
