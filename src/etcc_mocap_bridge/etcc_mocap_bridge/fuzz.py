@@ -218,7 +218,8 @@ def run_fuzz(count: int, seed: int = 0, corpus: Optional[List[Case]] = None) -> 
         "crash_examples": crashes,
         "by_mutation": {op: dict(sorted(c.items())) for op, c in sorted(per_op.items())},
         "elapsed_s": round(elapsed, 3),
-        "packets_per_s": round(count / elapsed, 1) if elapsed > 0 else None,
+        "packets_per_s": round(count / elapsed, 1) if elapsed > 0 else None,  # mutation included
+        "decode_packets_per_s": round(count / sum(times), 1) if times and sum(times) > 0 else None,
         "median_packet_us": round(times[len(times) // 2] * 1e6, 1) if times else None,
         "p999_packet_us": round(times[min(len(times) - 1, int(len(times) * 0.999))] * 1e6, 1)
         if times else None,
@@ -262,7 +263,9 @@ def main(argv=None) -> int:
           f"{summary['corpus_size']} packets ({len(real)} real)")
     for k, v in summary["outcomes"].items():
         print(f"  {k:28s} {v:8d}")
-    print(f"  {summary['packets_per_s']:.0f} cases/s (mutation included), decode median "
+    print(f"  {summary['packets_per_s']:.0f} cases/s (mutation included), decoding alone "
+          f"{summary['decode_packets_per_s']:.0f} packets/s")
+    print(f"  decode median "
           f"{summary['median_packet_us']} us, p99.9 {summary['p999_packet_us']} us, slowest "
           f"{summary['slowest_packet_ms']} ms (retimed {summary['slowest_packet_retimed_ms']} ms)")
     print(f"  crashes: {summary['crashes']}   (load average {summary['load_average_1min']}, "
