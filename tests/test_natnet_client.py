@@ -100,6 +100,9 @@ def test_unicast_handshake_models_and_frames(version, up_axis):
         assert emu.counters["cmd_KeepAlive"] >= 1 and len(emu.clients) == 1
         numbers = [f.frame_number for f in got]
         assert numbers == sorted(numbers)
+        status = client.status()
+        assert status["connected"] and status["natnet_version"] == version
+        assert 0 < status["frame_rate_hz"] < 2000 and status["counters"]["frames"] >= 5
     finally:
         close(client, emu)
 

@@ -130,6 +130,7 @@ class NatNetClient:
         self._silent = False
         self._error_logs: collections.Counter = collections.Counter()
         self._awaiting_names: set = set()  # unnamed ids seen since the last MODELDEF request
+        self._receipts: collections.deque = collections.deque(maxlen=4096)  # frame receipt times
         self._undefined_ids: set = set()   # ids a MODELDEF answered without naming them
 
     # ------------------------------------------------------------------ sockets
@@ -222,6 +223,14 @@ class NatNetClient:
         now = self.clock() if now is None else now
         return now - (self.last_frame_time if self.last_frame_time is not None else self._opened_at)
 
+    def frame_rate_hz(self, window: float = 1.0, now: Optional[float] = None) -> float:
+        """Frames received per second over the last ``window`` seconds (drops lower it)."""
+        now = self.clock() if now is None else now
+        times = [t for t in self._receipts if now - t <= window]
+        if len(times) < 2 or times[-1] <= times[0]:
+            return 0.0
+        return (len(times) - 1) / (times[-1] - times[0])
+
     def status(self) -> dict:
         """A summary for diagnostics (the bridge node's status message)."""
         return {
@@ -231,6 +240,7 @@ class NatNetClient:
             "silent": self.silent,
             "seconds_since_last_frame": self.seconds_since_last_frame(),
             "last_frame_number": self.last_frame.frame_number if self.last_frame else None,
+            "frame_rate_hz": self.frame_rate_hz(),
             "rigid_bodies": dict(self.rigid_body_names),
             "counters": dict(self.counters),
         }
@@ -459,6 +469,7 @@ class NatNetClient:
         self.counters["frames"] += 1
         self.counters["frames_on_" + where + "_socket"] += 1
         self.last_frame, self.last_frame_time = frame, now
+        self._receipts.append(now)
         if self._silent:
             self._silent = False
             self.log.info("NatNet frames are back")
