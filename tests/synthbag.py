@@ -20,6 +20,42 @@ ESTIMATE = "etcc_msgs/msg/Estimate"
 TWIST = "geometry_msgs/msg/Twist"
 
 
+_NP = {"bool": np.bool_, "byte": np.uint8, "char": np.uint8, "octet": np.uint8,
+       "float32": np.float32, "float64": np.float64, "int8": np.int8, "uint8": np.uint8,
+       "int16": np.int16, "uint16": np.uint16, "int32": np.int32, "uint32": np.uint32,
+       "int64": np.int64, "uint64": np.uint64}
+
+
+def default_message(store, typename: str, **values):
+    """A rosbags message of ``typename`` with every field at its default, then ``values`` (names
+    the definition does not have are ignored, so builders survive added or removed fields)."""
+    from rosbags.interfaces import Nodetype
+
+    def base_default(name):
+        return "" if name in ("string", "wstring") else (False if name == "bool" else
+                                                         _NP[name](0).item())
+
+    def value(desc):
+        kind, args = desc
+        if kind == Nodetype.BASE:
+            return base_default(args[0])
+        if kind == Nodetype.NAME:
+            return default_message(store, args)
+        (sub_kind, sub), n = args
+        if kind == Nodetype.SEQUENCE:
+            n = 0
+        if sub_kind == Nodetype.BASE and sub[0] in _NP:
+            return np.zeros(n, dtype=_NP[sub[0]])
+        if sub_kind == Nodetype.BASE:
+            return [base_default(sub[0])] * n
+        return [default_message(store, sub) for _ in range(n)]
+
+    fields = dict(store.fielddefs[typename][1])
+    kw = {f: value(d) for f, d in fields.items()}
+    kw.update({k: v for k, v in values.items() if k in fields})
+    return store.types[typename](**kw)
+
+
 class Factory:
     """Builds and serialises messages; ``writer.put(topic, type, t_ns, msg)`` writes one."""
 
@@ -45,20 +81,18 @@ class Factory:
     def telemetry(self, t_ns, robot, step, scheme, neighbors, gamma, c, c_reset, n, sent=0,
                   received=0, controller="scripted", error=(0.0, 0.0, 0.0), task="", dT=0.0,
                   dt=0.0):
-        A = self.d.new(TELEMETRY)
+        self.d.new(TELEMETRY)
         k = len(neighbors)
-        # fields that newer AgentTelemetry definitions carry (left empty unless given)
-        newer = dict(task=task, control_period=float(dT), consensus_period=float(dt),
-                     k_nearest=k, gain=0.2)
-        extra = {f: v for f, v in newer.items() if f in A.__dataclass_fields__}
-        return A(header=self.header(t_ns), robot=robot, step=step, status=0, controller=controller,
-                 **extra,
-                 scheme=scheme, n_assumed=n, alpha=0.5, neighbors=list(neighbors),
-                 requested=np.array(gamma, dtype=bool), gamma=np.array(gamma, dtype=bool),
-                 rounds_exchanged=np.zeros(k, dtype=np.uint16), messages_sent=sent,
-                 messages_received=received, c_reset=np.array(c_reset, float),
-                 c=np.array(c, float), error=np.array(error, float),
-                 u_policy=np.zeros(2), u=np.zeros(2), compute_time=0.001)
+        return default_message(
+            self.d.store, TELEMETRY, header=self.header(t_ns), robot=robot, step=step, status=0,
+            controller=controller, scheme=scheme, n_assumed=n, alpha=0.5,
+            neighbors=list(neighbors), requested=np.array(gamma, dtype=bool),
+            gamma=np.array(gamma, dtype=bool), rounds_exchanged=np.zeros(k, dtype=np.uint16),
+            messages_sent=sent, messages_received=received, c_reset=np.array(c_reset, float),
+            c=np.array(c, float), error=np.array(error, float), compute_time=0.001,
+            # fields of newer AgentTelemetry definitions (ignored by older ones)
+            task=task, control_period=float(dT), consensus_period=float(dt), k_nearest=k,
+            n_nearest=k, gain=0.2, tracked=list(neighbors))
 
     def estimate(self, t_ns, sender, receiver, step, rnd, c, n):
         E = self.d.new(ESTIMATE)
