@@ -1,7 +1,6 @@
 """Decode the real Motive 2.1 / NatNet 3.0 packets and check the values published with them
 (shared/testdata/natnet-v3/README.md), plus the whole captured session (traffic.pcapng)."""
 import collections
-import math
 
 import numpy as np
 import pytest

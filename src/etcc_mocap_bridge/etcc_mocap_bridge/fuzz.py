@@ -88,7 +88,8 @@ def _rich_modeldef(version) -> nn.ModelDefinitions:
                                  tuple(float(i) for i in range(12)), 1, 2, ("Fx", "Fy", "Fz")),
         nn.DeviceDescription(2, "nidaq", "SN2", 1, 2, ("ai0", "ai1")),
         nn.CameraDescription("cam1", (1.0, 2.0, 3.0), (0.0, 0.0, 0.0, 1.0)),
-        nn.AssetDescription("asset", 1, 9, (rbd,), (nn.MarkerDescription("am", 3, (0.1, 0.2, 0.3), 0.01, 4),)),
+        nn.AssetDescription("asset", 1, 9, (rbd,),
+                            (nn.MarkerDescription("am", 3, (0.1, 0.2, 0.3), 0.01, 4),)),
     ]
     if version >= (4, 1):
         models.append(nn.UnknownDescription(99, b"future"))
@@ -100,7 +101,8 @@ def synthetic_corpus() -> List[Case]:
     for v in nn.SUPPORTED_VERSIONS:
         sized, four = v >= (4, 1), v[0] == 4
         cases.append((nn.encode_frame(_rich_frame(sized, four), v), v))
-        cases.append((nn.encode_frame(nn.FrameOfData(1, rigid_bodies=_rich_frame(False, False).rigid_bodies), v), v))
+        bodies_only = nn.FrameOfData(1, rigid_bodies=_rich_frame(False, False).rigid_bodies)
+        cases.append((nn.encode_frame(bodies_only, v), v))
         cases.append((nn.encode_model_definitions(_rich_modeldef(v), v), v))
     info = nn.ServerInfo("Motive", (3, 1, 0, 0), (4, 1, 0, 0), 10_000_000, 1511, True, "239.255.42.99")
     for raw in (nn.encode_server_info(info), nn.encode_connect(requested_version=(4, 1, 0, 0)),
