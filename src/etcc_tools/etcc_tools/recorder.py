@@ -53,7 +53,8 @@ import traceback
 
 import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
-from rclpy.exceptions import InvalidHandle
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.exceptions import InvalidHandle, ParameterException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
@@ -135,14 +136,21 @@ class Recorder(Node):
     def __init__(self):
         super().__init__("recorder")
         p = self.declare_parameter
+
+        def num(name, default):  # `duration:=2` and `duration:=2.0` alike
+            v = p(name, default, ParameterDescriptor(dynamic_typing=True)).value
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise ValueError(f"parameter {name} must be a number, got {v!r}")
+            return v
+
         output = p("output", "").value or time.strftime("bags/etcc_%Y%m%d_%H%M%S")
         self.include = p("include", DEFAULT_INCLUDE).value
         self.exclude = p("exclude", "").value
         self.record_clock = bool(p("record_clock", False).value)
-        self.duration = float(p("duration", 0.0).value)
-        rescan = float(p("rescan_period", 0.25).value)
-        flush = float(p("flush_period", 1.0).value)
-        self.queue_depth = int(p("queue_depth", 1000).value)
+        self.duration = float(num("duration", 0.0))
+        rescan = float(num("rescan_period", 0.25))
+        flush = float(num("flush_period", 1.0))
+        self.queue_depth = int(num("queue_depth", 1000))
         task = p("task", "").value
         for name, rx in (("include", self.include), ("exclude", self.exclude)):
             try:
@@ -362,7 +370,7 @@ def main(argv=None) -> int:
         signal.signal(s, on_signal)
     try:
         node = Recorder()
-    except (BagError, ValueError) as e:
+    except (BagError, ValueError, ParameterException) as e:
         print(f"recorder: error: {e}", file=sys.stderr, flush=True)
         rclpy.try_shutdown()
         return 2
