@@ -22,12 +22,12 @@ Presets
     ``fast`` with batch 1024 and 2 gradient updates per parallel step: for a machine with more
     cores/CUDA where gradient updates are cheap relative to physics.
 ``fast_guided`` (rotation)
-    ``fast`` with temporally correlated (OU) exploration and guided exploration: every world of
-    the first 96 episodes and a quarter of the worlds up to episode 1500 are driven by the hand-written pusher of
+    ``fast`` with small temporally correlated (OU, stationary std 0.16 -> 0.06) exploration and
+    guided exploration: every world of the first 128 episodes and a quarter of the worlds up to episode 1500 are driven by the hand-written pusher of
     ``training/guide.py`` (from the observations alone) plus OU noise, and the actor loss gets a
     TD3+BC term (Fujimoto & Gu 2021: ``-Q / mean|Q| + bc_weight * ||(u_v, u_w) - pusher||^2`` on
-    guided samples only; alpha is never imitated). After the first 96 episodes the actor gets
-    3000 behaviour-cloning steps (actor only, (u_v, u_w) only) on the pusher's samples, a cheap
+    guided samples only; alpha is never imitated). After the first 128 episodes the actor gets
+    5000 behaviour-cloning steps (actor only, (u_v, u_w) only) on the pusher's samples, a cheap
     warm start before the TD3 updates take over. Random exploration almost never turns the bar
     (it needs two agents pushing the same way), so without it a CPU budget sees no reward signal.
 ``smoke``
@@ -87,6 +87,7 @@ class TrainConfig:
     obs_norm: bool = False           # running mean/std input normalisation
     guide_fraction: float = 0.0      # share of worlds driven by the pusher (training/guide.py)
     guide_episodes: int = 0          # ... during the first this many episodes
+    guide_noise: float = 0.05        # Gaussian std added to the pusher's actions
     guide_all_episodes: int = 0      # first episodes with every world driven by the pusher
     bc_pretrain_steps: int = 0       # actor-only behaviour-cloning steps on those (u_v, u_w)
     bc_weight: float = 0.0           # TD3+BC-style term pulling (u_v, u_w) to the pusher's on
@@ -136,10 +137,11 @@ PRESETS: dict[str, dict[str, Any]] = {
     "fast_guided": dict(n_envs=16, obs_norm=True, twin_critic=True, policy_delay=2,
                         target_noise=0.2, lr_actor=1e-3, lr_critic=1e-3, batch_size=512,
                         buffer_size=300_000, learning_starts=5_000, update_every=1,
-                        updates_per_round=1, noise="ou", ou_theta=0.05, noise_std=0.15,
-                        noise_std_final=0.05, noise_decay_episodes=3_000, random_episodes=0,
+                        updates_per_round=1, noise="ou", ou_theta=0.05, noise_std=0.05,
+                        noise_std_final=0.02, noise_decay_episodes=3_000, random_episodes=0,
                         tau=0.005, grad_clip=1.0, guide_fraction=0.25, guide_episodes=1_500,
-                        guide_all_episodes=96, bc_pretrain_steps=3_000, bc_weight=1.0),
+                        guide_noise=0.05, guide_all_episodes=128, bc_pretrain_steps=5_000,
+                        bc_weight=2.5),
     "smoke": dict(n_envs=2, batch_size=32, buffer_size=2_000, learning_starts=64, update_every=1,
                   updates_per_round=1, episodes=4, hidden=16, lr_actor=1e-3, lr_critic=1e-3,
                   obs_norm=True, twin_critic=True, policy_delay=2, target_noise=0.2,

@@ -227,8 +227,7 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
                                           else sigma * rng.standard_normal((B, N, 3)))
                 if n_guided:
                     g_a = guided_action_from_obs(task, obs[:n_guided], rng, arms[:n_guided])
-                    a[:n_guided] = g_a + (noise[:n_guided] if cfg.noise == "ou" else
-                                          sigma * rng.standard_normal(g_a.shape))
+                    a[:n_guided] = g_a + cfg.guide_noise * rng.standard_normal(g_a.shape)
                 a = np.clip(a, -1.0, 1.0).astype(np.float32)
                 t0 = time.time()
                 nxt, rew, info = env.step(a * scale)
