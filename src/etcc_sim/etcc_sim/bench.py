@@ -3,9 +3,9 @@
     python -m etcc_sim.bench                    # N = 2 (transport), 5, 8 (rotation); B = 1, 16, 64
     python -m etcc_sim.bench --steps 200 --repeats 5
 
-Writes ``benchmarks/env_bench.json`` and ``.md``. Not a test: numbers depend on the machine and its
-load (the load average is recorded; each figure is the best of ``--repeats`` runs, which filters
-out interference from other processes).
+Writes ``benchmarks/env_bench.json`` and ``.md``. Not a test: numbers depend on the machine. Times
+are this process's CPU time (``time.process_time``), so other processes on a shared machine do not
+inflate them (the load average is recorded anyway); each figure is the best of ``--repeats`` runs.
 
 Three ways of advancing B worlds by one control period (``dT``, ``substeps`` physics steps), all
 driven by the scripted controller so that agents move and push (the controller's own time is not
@@ -13,6 +13,7 @@ counted):
 
 * ``bare``: only ``cpSpaceStep`` x substeps per world, with the commands set beforehand
   (untimed): the floor pymunk itself imposes on this scene;
+* ``bare_commands``: the same plus setting the commands (``World._command``, timed);
 * ``env_noconsensus``: ``BatchEnv.step`` with the consensus rounds switched off (physics,
   contact bookkeeping, grouping, links, observation, reward);
 * ``env``: ``BatchEnv.step`` with scheme ``ours`` and its ``dT/dt`` consensus rounds.
@@ -42,6 +43,10 @@ from etcc_sim.env import BatchEnv  # noqa: E402
 ROOT = Path(__file__).resolve().parents[3]
 SCENES = ((2, "transport"), (5, "rotation"), (8, "rotation"))
 
+#: CPU time of this process (ns resolution): unlike wall time it does not count the time other
+#: processes hold the core, so figures stay comparable on a shared, loaded machine.
+_clock = time.process_time
+
 
 def _pin_one_core() -> str:
     try:
@@ -66,13 +71,13 @@ def _time_env(task, N, B, steps, run_consensus, seed=0) -> float:
     total = 0.0
     for _ in range(steps):
         a = _actions(ctl, env.state, B, N)
-        t0 = time.perf_counter()
+        t0 = _clock()
         env.step(a)
-        total += time.perf_counter() - t0
+        total += _clock() - t0
     return total
 
 
-def _time_bare(task, N, B, steps, seed=0) -> float:
+def _time_bare(task, N, B, steps, seed=0, with_commands=False) -> float:
     from pymunk._chipmunk import lib
     env = BatchEnv(task, n_envs=B, n_agents=N, scheme="nocom", seed=seed)
     env.reset(seeds=list(range(seed, seed + B)))
@@ -83,14 +88,18 @@ def _time_bare(task, N, B, steps, seed=0) -> float:
     total = 0.0
     for _ in range(steps):
         a = _actions(ctl, env.state, B, N)
-        for b, w in enumerate(worlds):
-            w._command(w.clip(a[b, :, :2]))
+        u = [w.clip(a[b, :, :2]) for b, w in enumerate(worlds)]
+        if not with_commands:
+            for w, ub in zip(worlds, u):
+                w._command(ub)
         sp = [w._space_ptr for w in worlds]
-        t0 = time.perf_counter()
-        for p in sp:
+        t0 = _clock()
+        for w, p, ub in zip(worlds, sp, u):
+            if with_commands:
+                w._command(ub)
             for _k in range(sub):
                 step(p, h)
-        total += time.perf_counter() - t0
+        total += _clock() - t0
         # refresh the state the controller reads (untimed)
         env._st = env._gather([w._make_state(np.zeros((N, 3)), np.zeros(3), np.zeros(3),
                                              np.zeros(2), np.zeros((N, 2))) for w in worlds])
@@ -105,13 +114,16 @@ def run(steps: int, batches, repeats: int) -> dict:
         for B in batches:
             row = {"task": task_name, "N": N, "B": B}
             for name, fn in (("bare", lambda: _time_bare(task, N, B, steps)),
+                             ("bare_commands", lambda: _time_bare(task, N, B, steps, True)),
                              ("env_noconsensus", lambda: _time_env(task, N, B, steps, False)),
                              ("env", lambda: _time_env(task, N, B, steps, True))):
                 best = min(fn() for _ in range(repeats))
                 row[name] = B * steps / best
             row["env_over_bare_time"] = row["bare"] / row["env"]
+            row["env_over_bare_commands_time"] = row["bare_commands"] / row["env"]
             res["rows"].append(row)
             print(f"{task_name:9s} N={N} B={B:2d}: bare {row['bare']:8.0f}  "
+                  f"bare+commands {row['bare_commands']:8.0f}  "
                   f"env(no consensus) {row['env_noconsensus']:8.0f}  env {row['env']:8.0f} "
                   f"world-steps/s  (env takes {row['env_over_bare_time']:.2f}x bare)", flush=True)
     return res
@@ -123,16 +135,20 @@ def _markdown(res: dict) -> str:
              f"load average before/after: {res['load_before']} / {res['load_after']}  ",
              f"Python {res['python']}, pymunk {res['pymunk']}, numpy {res['numpy']}; "
              f"best of {res['repeats']} runs of {res['steps']} control steps.", "",
-             "World control steps per second (B worlds x steps / s); one control step is one "
-             "dT = 0.1 s of 10 physics sub-steps. `bare`: cpSpaceStep only; `env (no consensus)`: "
+             "World control steps per CPU second (B worlds x steps / process CPU time); one "
+             "control step is one "
+             "dT = 0.1 s of 10 physics sub-steps. `bare`: cpSpaceStep only; `bare + commands`: "
+             "plus placing the agents' control bodies for the period's commands "
+             "(`World._command`, the least a velocity-driven scene needs); `env (no consensus)`: "
              "BatchEnv.step without the consensus rounds; `env`: BatchEnv.step, scheme ours "
              "(2 rounds for transport, 5 for rotation).", "",
-             "| task | N | B | bare pymunk | env (no consensus) | env | env time / bare time |",
-             "|---|---|---|---|---|---|---|"]
+             "| task | N | B | bare pymunk | bare + commands | env (no consensus) | env "
+             "| env time / bare | env time / (bare + commands) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in res["rows"]:
         lines.append(f"| {r['task']} | {r['N']} | {r['B']} | {r['bare']:.0f} | "
-                     f"{r['env_noconsensus']:.0f} | {r['env']:.0f} | "
-                     f"{r['env_over_bare_time']:.2f} |")
+                     f"{r['bare_commands']:.0f} | {r['env_noconsensus']:.0f} | {r['env']:.0f} | "
+                     f"{r['env_over_bare_time']:.2f} | {r['env_over_bare_commands_time']:.2f} |")
     lines.append("")
     return "\n".join(lines)
 

@@ -377,6 +377,13 @@ class World:
         self._n_bodies = len(order)
         self._layout_key = (self._n_bodies, self._payload_row, self._probe_row,
                             tuple(self._agent_rows.tolist()))
+        self._body_buf.clear()
+        d = ffi.new("pmBatchedData *")
+        d.fields = _BODY_FIELDS.value
+        d.floatArray = self._body_buf._float_arr
+        d.intArray = self._body_buf._int_arr
+        self._body_data = d
+        self._body_fn = ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched")
         lay = pymunk.batch.get_body_layout(_BODY_FIELDS)
         if lay.float_stride != 6 or lay[_BF.ANGLE] != (0, 1) or lay[_BF.POSITION] != (1, 2):
             raise ImportError(f"unexpected pymunk.batch body layout {lay.fields}")
@@ -403,25 +410,29 @@ class World:
     def _command(self, u: np.ndarray):
         """Place and spin the control bodies for commands ``u [N, 2]`` (see module docstring)."""
         L = lib
-        for i, (v, w) in enumerate(u.tolist()):
-            b, ctl, drive = self._agent_ptrs[i], self._ctl_ptrs[i], self._drive_ptrs[i]
-            pos = L.cpBodyGetPosition(b)
+        getp, geta = L.cpBodyGetPosition, L.cpBodyGetAngle
+        setp, seta, setv, setw = (L.cpBodySetPosition, L.cpBodySetAngle, L.cpBodySetVelocity,
+                                  L.cpBodySetAngularVelocity)
+        anchor = L.cpPivotJointSetAnchorA
+        cos, sin = math.cos, math.sin
+        for (v, w), b, ctl, drive in zip(u.tolist(), self._agent_ptrs, self._ctl_ptrs,
+                                         self._drive_ptrs):
+            pos = getp(b)
             px, py = pos.x, pos.y
-            th = L.cpBodyGetAngle(b)
-            c, s = math.cos(th), math.sin(th)
-            L.cpBodySetAngle(ctl, 0.0)
+            th = geta(b)
+            c, s = cos(th), sin(th)
+            seta(ctl, 0.0)
             if abs(w) * STRAIGHT_RADIUS <= abs(v):          # straight: translate
-                L.cpBodySetPosition(ctl, (px, py))
-                L.cpBodySetVelocity(ctl, (v * c, v * s))
-                L.cpBodySetAngularVelocity(ctl, 0.0)
-                L.cpPivotJointSetAnchorA(drive, (0.0, 0.0))
+                setp(ctl, (px, py))
+                setv(ctl, (v * c, v * s))
+                setw(ctl, 0.0)
+                anchor(drive, (0.0, 0.0))
             else:                                           # turn about the ICR
                 R = v / w
-                cx, cy = px - R * s, py + R * c
-                L.cpBodySetPosition(ctl, (cx, cy))
-                L.cpBodySetVelocity(ctl, (0.0, 0.0))
-                L.cpBodySetAngularVelocity(ctl, w)
-                L.cpPivotJointSetAnchorA(drive, (px - cx, py - cy))
+                setp(ctl, (px - R * s, py + R * c))
+                setv(ctl, (0.0, 0.0))
+                setw(ctl, w)
+                anchor(drive, (R * s, -R * c))
 
     def step(self, u, substep_hook: Optional[Callable[["World", int], None]] = None) -> WorldState:
         """Advance one control period ``dT`` with commands ``u [N, 2]`` (clipped).
@@ -451,24 +462,22 @@ class World:
         L.cpBodySetAngle(pr, 0.0)
         abuf = self._arb_buf
         abuf.clear()
-        marks = self._marks
-        ppos = self._sub_pos
-        pp = self._payload_ptr
         h = self.h
-        sp, fn, data = self._space_ptr, self._arb_fn, self._arb_data
+        sp, fn, data, pp = self._space_ptr, self._arb_fn, self._arb_data, self._payload_ptr
         iarr = abuf._int_arr
         step = L.cpSpaceStep   # pymunk's Space.step adds only deferred add/remove bookkeeping
         get = L.cpBodyGetPosition
         each = L.cpSpaceEachCachedArbiter
+        marks, pos = [], []
         for k in range(self.substeps):
             step(sp, h)
             each(sp, fn, data)
-            marks[k] = iarr.num
-            q = get(pp)
-            ppos[k, 0] = q.x
-            ppos[k, 1] = q.y
+            marks.append(iarr.num)
+            pos.append(get(pp))
             if substep_hook is not None:
                 substep_hook(self, k)
+        self._marks[:] = marks
+        self._sub_pos[:] = [(q.x, q.y) for q in pos]
         self.t += self.dT
         self._u = u
 
@@ -495,10 +504,12 @@ class World:
         return _state_from_batch(self, batch, 0)
 
     def _read_bodies(self) -> np.ndarray:
-        """All bodies' ``[angle, x, y, vx, vy, w]`` rows in native order ``[n_bodies, 6]``."""
+        """All bodies' ``[angle, x, y, vx, vy, w]`` rows in native order ``[n_bodies, 6]``
+        (a view of a reused buffer: copy it to keep it)."""
         buf = self._body_buf
         buf.clear()
-        pymunk.batch.get_space_bodies(self.space, _BODY_FIELDS, buf)
+        # what pymunk.batch.get_space_bodies does, with its request struct made once
+        lib.cpSpaceEachBody(self._space_ptr, self._body_fn, self._body_data)
         return np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 6)
 
     # ------------------------------------------------------------------------------------------
