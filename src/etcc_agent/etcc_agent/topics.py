@@ -16,6 +16,8 @@ GOAL = "/etcc/goal"               # geometry_msgs/PoseStamped, reliable + transi
 ESTOP = "/etcc/estop"             # std_msgs/Bool, reliable + transient local (latched)
 MOCAP_STATUS = "/mocap/status"    # etcc_msgs/MocapStatus
 
+RECORDER_MATCHED = "/recorder/matched"  # std_msgs/String, JSON {topic: matched publishers}, ~4 Hz
+
 SIM_RESET = "/sim/reset"          # etcc_msgs/srv/ResetEpisode
 SIM_ADD_ROBOT = "/sim/add_robot"  # etcc_msgs/srv/AddRobot
 SIM_REMOVE_ROBOT = "/sim/remove_robot"

@@ -74,6 +74,16 @@ class SimNode(Node):
         self.start_timeout = float(p("start_timeout", 30.0).value)
         self.settle = float(p("settle", 1.0).value)   # wall s after all agents are up, before frame 0
         self.wait_recorder = bool(p("wait_for_recorder", False).value)
+        self.recorder_matched: dict[str, int] = {}
+        if self.wait_recorder:
+            from std_msgs.msg import String
+
+            def on_matched(m):
+                try:
+                    self.recorder_matched = {str(k): int(v) for k, v in json.loads(m.data).items()}
+                except (ValueError, TypeError, AttributeError):
+                    self.get_logger().warning("ignoring a malformed recorder status")
+            self.create_subscription(String, topics.RECORDER_MATCHED, on_matched, 10)
         self.episodes = int(p("episodes", 0).value)
         self.cmd_type = p("cmd_vel_type", "TwistStamped").value
         if self.mode not in ("realtime", "fast", "lockstep"):
@@ -308,11 +318,12 @@ class SimNode(Node):
             # every agent has found every other robot: both ends publish on each pair topic
             out += [f"{a}<->{b}" for i, a in enumerate(self.robots) for b in self.robots[i + 1:]
                     if self.count_publishers(topics.pair_estimate(a, b)) < 2]
-            if self.wait_recorder:  # a recorder listens too: 2 agents + recorder on each pair
+            if self.wait_recorder:  # the recorder's subscriptions matched every agent publisher
+                m = self.recorder_matched
                 out += [f"recorder on {a}<->{b}" for i, a in enumerate(self.robots) for b in self.robots[i + 1:]
-                        if self.count_subscribers(topics.pair_estimate(a, b)) < 3]
+                        if m.get(topics.pair_estimate(a, b), 0) < 2 or m.get(topics.pair_request(a, b), 0) < 2]
                 out += [f"recorder on {r}" for r in self.robots
-                        if self.count_subscribers(topics.telemetry(r)) < 2]
+                        if m.get(topics.telemetry(r), 0) < 1 or m.get(topics.cmd_vel(r), 0) < 1]
             return out
 
         t0 = time.monotonic()
@@ -371,7 +382,11 @@ class SimNode(Node):
 
 
 def main(argv=None) -> int:
-    rclpy.init(args=argv if argv is not None else sys.argv)
+    try:
+        rclpy.init(args=argv if argv is not None else sys.argv)
+    except Exception as e:  # an unreadable or malformed --params-file, bad --ros-args
+        print(f"sim_node: cannot start ROS: {' '.join(str(e).split())}", file=sys.stderr)
+        return 2
     node = None
     try:
         node = SimNode()
@@ -380,8 +395,8 @@ def main(argv=None) -> int:
         return node.run(ex)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         return 0
-    except (TaskError, ValueError, RuntimeError) as e:
-        print(f"sim_node: {e}", file=sys.stderr)
+    except (TaskError, ValueError, RuntimeError, rclpy.exceptions.ParameterException) as e:
+        print(f"sim_node: {' '.join(str(e).split())}", file=sys.stderr)
         return 2
     finally:
         if node is not None:

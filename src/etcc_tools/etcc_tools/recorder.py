@@ -44,6 +44,7 @@ Parameters:
 """
 from __future__ import annotations
 
+import json
 import re
 import signal
 import socket
@@ -59,7 +60,9 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
-from etcc_agent.topics import CLOCK, QOS
+from std_msgs.msg import String
+
+from etcc_agent.topics import CLOCK, QOS, RECORDER_MATCHED
 from etcc_tools.bag import BagError, BagWriter
 from etcc_tools.rosutil import msg_type
 
@@ -180,7 +183,10 @@ class Recorder(Node):
         # sim time under use_sim_time and stand still until the first /clock (a simulator that
         # waits for the recorder before its first frame would then wait forever)
         self.rescan_period, self.flush_period = rescan, flush
-        self._next_scan = self._next_flush = time.monotonic()
+        self._next_scan = self._next_flush = self._next_matched = time.monotonic()
+        # how many publishers each recorded topic's subscription has actually matched (DDS
+        # level, not the graph): a simulator that waits for the recorder waits on this
+        self.matched_pub = self.create_publisher(String, RECORDER_MATCHED, 10)
         self.tick()
 
     def tick(self) -> None:
@@ -192,6 +198,10 @@ class Recorder(Node):
         if self.flush_period > 0 and now >= self._next_flush:
             self.bag.flush()
             self._next_flush = now + self.flush_period
+        if now >= self._next_matched:
+            counts = {t: v[0].get_publisher_count() for t, v in self.subs.items()}
+            self.matched_pub.publish(String(data=json.dumps(counts, sort_keys=True)))
+            self._next_matched = now + 0.25
 
     # ---- discovery --------------------------------------------------------------------------
     def _skip(self, topic: str, why: str) -> None:
