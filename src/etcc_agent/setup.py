@@ -1,6 +1,11 @@
+from glob import glob
+
 from setuptools import find_packages, setup
 
 package_name = "etcc_agent"
+# the task files live at the repository root (one per task, read by training, sim and agents);
+# install them so that an installed workspace finds them (core.task.task_path)
+task_files = sorted(glob("../../config/tasks/*.yaml"))
 
 setup(
     name=package_name,
@@ -9,6 +14,7 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
+        ("share/" + package_name + "/config/tasks", task_files),
     ],
     install_requires=["setuptools"],
     zip_safe=True,
@@ -19,7 +25,7 @@ setup(
     entry_points={
         "console_scripts": [
             "agent_node = etcc_agent.agent_node:main",
-
+            "cmd_watchdog = etcc_agent.cmd_watchdog:main",
         ],
     },
 )

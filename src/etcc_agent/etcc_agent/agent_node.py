@@ -25,6 +25,7 @@ import re
 import sys
 import time
 import traceback
+from collections import Counter
 
 import numpy as np
 import rclpy
@@ -44,6 +45,10 @@ from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
 
 POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
 STEPPING = ("frame", "handshake", "rounds")
+MAX_POS = 1e6      # |position| [m] beyond which a pose (or goal) is rejected as corrupt
+MAX_TWIST = 1e3    # |velocity| [m/s, rad/s]
+MAX_WRENCH = 1e4   # |force| [N], |torque| [N m]; also bounds an estimate c (a mean of wrenches)
+EARLY_STEPS = 50   # link messages for at most this many steps ahead are kept for later
 
 
 def _stamp_s(stamp) -> float:
@@ -66,7 +71,10 @@ class AgentNode(Node):
     def __init__(self, **node_kwargs):
         super().__init__("etcc_agent", **node_kwargs)
         p = self.declare_parameter
-        self.robot = topics.check_name(p("robot", "").value or "_unset_")
+        robot = p("robot", "").value
+        if not robot:
+            raise ValueError("parameter 'robot' is required (e.g. -p robot:=tb3_1)")
+        self.robot = topics.check_name(robot)
         task_name = p("task", "rotation").value
         self.task = load_task(task_path(task_name))
         ctl = self.task.control
@@ -117,6 +125,9 @@ class AgentNode(Node):
         self.buf: RoundBuffer | None = None
         self._overruns = 0
         self.silent_steps: dict[str, int] = {}   # peer -> consecutive steps it did not answer
+        self.tracked_now: set[str] = set()      # robots with a fresh pose when this step began
+        self.dropped = Counter()                # reason -> link messages dropped (lifetime)
+        self.est_dropped_since = 0              # estimates dropped since the last telemetry
         self.quiet_after = int(p("quiet_after", 3).value)
 
         # ---- ROS interfaces
@@ -165,15 +176,17 @@ class AgentNode(Node):
             key = topics.pair_key(self.robot, body)
             req = self.create_publisher(LinkRequest, topics.pair_request(self.robot, body), profile("link"))
             est = self.create_publisher(Estimate, topics.pair_estimate(self.robot, body), profile("link"))
-            self.create_subscription(LinkRequest, topics.pair_request(self.robot, body), self._on_request, profile("link"))
-            self.create_subscription(Estimate, topics.pair_estimate(self.robot, body), self._on_estimate, profile("link"))
+            self.create_subscription(LinkRequest, topics.pair_request(self.robot, body),
+                                     lambda m, b=body: self._on_request(m, b), profile("link"))
+            self.create_subscription(Estimate, topics.pair_estimate(self.robot, body),
+                                     lambda m, b=body: self._on_estimate(m, b), profile("link"))
             self.pair_pubs[body] = (req, est)
             self.get_logger().info(f"tracking {body} (pair {key})")
 
     def _on_pose(self, body: str, m: PoseStamped) -> None:
         p, q = m.pose.position, m.pose.orientation
         vals = (p.x, p.y, q.x, q.y, q.z, q.w)
-        if not all(math.isfinite(v) and abs(v) < 1e6 for v in vals) or (q.x**2 + q.y**2 + q.z**2 + q.w**2) < 1e-6:
+        if not all(math.isfinite(v) and abs(v) < MAX_POS for v in vals) or (q.x**2 + q.y**2 + q.z**2 + q.w**2) < 1e-6:
             self.bad_inputs += 1
             self._warn_once(f"pose:{body}", f"dropping invalid pose of {body} (non-finite or huge); "
                             "it will go stale and stop the robot if needed")
@@ -184,7 +197,7 @@ class AgentNode(Node):
 
     def _on_payload_twist(self, m: TwistStamped) -> None:
         v = (m.twist.linear.x, m.twist.linear.y, m.twist.angular.z)
-        if not all(math.isfinite(x) and abs(x) < 1e3 for x in v):
+        if not all(math.isfinite(x) and abs(x) < MAX_TWIST for x in v):
             self.bad_inputs += 1
             self._warn_once("twist", "dropping invalid payload twist (non-finite or huge)")
             return
@@ -192,7 +205,7 @@ class AgentNode(Node):
 
     def _on_wrench(self, m: WrenchStamped) -> None:
         v = (m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z)
-        if not all(math.isfinite(x) and abs(x) < 1e4 for x in v):
+        if not all(math.isfinite(x) and abs(x) < MAX_WRENCH for x in v):
             self.bad_inputs += 1
             self._warn_once("wrench", "dropping invalid contact wrench (non-finite or huge)")
             return
@@ -200,8 +213,11 @@ class AgentNode(Node):
 
     def _on_goal(self, m: PoseStamped) -> None:
         p, q = m.pose.position, m.pose.orientation
-        if not all(math.isfinite(v) for v in (p.x, p.y, q.x, q.y, q.z, q.w)):
-            self._warn_once("goal", "ignoring a non-finite goal")
+        if (not all(math.isfinite(v) and abs(v) < MAX_POS for v in (p.x, p.y, q.x, q.y, q.z, q.w))
+                or (q.x**2 + q.y**2 + q.z**2 + q.w**2) < 1e-6):
+            self.bad_inputs += 1
+            self._warn_once("goal", "ignoring an invalid goal (non-finite, huge or zero quaternion); "
+                            "the previous goal stays in effect")
             return
         self.goal = (np.array([p.x, p.y]), _yaw(q))
 
@@ -213,12 +229,35 @@ class AgentNode(Node):
             self._send_cmd(0.0, 0.0)
 
     # ------------------------------------------------------------------ link traffic
-    def _on_request(self, m: LinkRequest) -> None:
-        if m.receiver != self.robot or m.sender == self.robot:
+    def _drop(self, what: str, reason: str, sender: str, text: str) -> None:
+        """Count a link message that is not used, and say so once per (kind, reason, sender)."""
+        self.dropped[f"{what}:{reason}"] += 1
+        if what == "estimate":
+            self.est_dropped_since += 1
+        self._warn_once(f"drop:{what}:{reason}:{sender}", f"{self.robot}: dropping {what} from {sender!r}: {text}")
+
+    def _foreign(self, what: str, m, partner: str) -> bool:
+        """True (and logged) when a message on the pair topic {me, partner} is not partner -> me."""
+        if m.sender == self.robot and m.receiver == partner:
+            return True     # my own message, echoed on the shared pair topic
+        if m.receiver != self.robot or m.sender != partner:
+            self._drop(what, "unknown_sender", m.sender,
+                       f"{m.sender!r} -> {m.receiver!r} on the pair topic of {self.robot} and {partner} "
+                       "(only the other end may write to me there): ignored")
+            return True
+        return False
+
+    def _on_request(self, m: LinkRequest, partner: str) -> None:
+        if self._foreign("request", m, partner):
+            return
+        if m.step > self.step_k + EARLY_STEPS:
+            self._drop("request", "future", m.sender, f"step {m.step} is far ahead of mine ({self.step_k}): ignored")
             return
         if self.hs is not None and m.step == self.hs.step:
             if self.phase == "handshake":
-                if self.hs.receive(m.sender, m.receiver, m.step, m.on, m.ack):
+                if m.sender not in self.tracked_now:
+                    self._untracked_request(m)
+                elif self.hs.receive(m.sender, m.receiver, m.step, m.on, m.ack):
                     self._send_requests()
                     self._advance()
             elif self.buf is not None and m.sender not in self.buf.live:
@@ -228,14 +267,46 @@ class AgentNode(Node):
         elif m.on and not m.ack:
             self._reply_closed(m.sender, m.step)       # a step I have finished (or skipped)
 
-    def _on_estimate(self, m: Estimate) -> None:
-        if m.receiver != self.robot or m.sender == self.robot:
+    def _untracked_request(self, m: LinkRequest) -> None:
+        """A request from a robot whose pose this agent does not have fresh: no link; answer
+        'closed, off' so that the asker need not wait for its deadline."""
+        self._drop("request", "untracked", m.sender,
+                   f"{m.sender} is not tracked by this agent (no fresh pose): link off, answered 'off'")
+        self._reply_closed(m.sender, m.step)
+
+    def _on_estimate(self, m: Estimate, partner: str) -> None:
+        if self._foreign("estimate", m, partner):
+            return
+        c = np.asarray(m.c, dtype=float)
+        if c.shape != (3,) or not np.all(np.isfinite(c)) or np.any(np.abs(c) >= MAX_WRENCH):
+            self._drop("estimate", "invalid", m.sender,
+                       f"non-finite or huge c {c.tolist()} (step {m.step}, round {m.round}): that link "
+                       "sits the round out")
             return
         if self.buf is not None and m.step == self.buf.step:
-            if self.buf.receive(m.sender, m.receiver, m.step, m.round, m.c):
+            if self._buf_receive(m):
                 self._advance()
-        elif m.step >= self.step_k:
+        elif m.step > self.step_k + EARLY_STEPS:
+            self._drop("estimate", "future", m.sender, f"step {m.step} is far ahead of mine ({self.step_k}): ignored")
+        elif m.step > self.step_k or (m.step == self.step_k and self.phase in ("frame", "handshake")):
             self.early_est.setdefault(m.step, []).append(m)
+        else:
+            self._drop("estimate", "late", m.sender,
+                       f"step {m.step} round {m.round} arrived after that step's rounds closed "
+                       f"(now step {self.step_k}): that link sat the round out")
+
+    def _buf_receive(self, m: Estimate) -> bool:
+        """Hand an estimate of the running step to the RoundBuffer; log why when it is not taken."""
+        before = dict(self.buf.dropped)
+        if self.buf.receive(m.sender, m.receiver, m.step, m.round, m.c):
+            return True
+        why = next((k for k, v in self.buf.dropped.items() if v != before.get(k)), "unused")
+        text = {"stale": f"round {m.round} of step {m.step} is closed or out of range: it sits the round out",
+                "not_live": f"{m.sender} is not a live neighbour in step {m.step}: ignored",
+                "duplicate": f"a second estimate for round {m.round} of step {m.step}: ignored",
+                }.get(why, f"not usable in step {m.step} round {m.round}")
+        self._drop("estimate", why, m.sender, text)
+        return False
 
     def _send_requests(self) -> None:
         for peer, on, ack in self.hs.outgoing():
@@ -342,6 +413,7 @@ class AgentNode(Node):
         self.sent, self.c_reset = 0, np.zeros(3)
         problem = self._inputs_problem(now)
         others = self._tracked_others(now)
+        self.tracked_now = set(others)
         self.n_assumed = (1 + len(others)) if self.n_mode == "tracked" else self.n_param
         if problem is not None:
             self._stop(*problem)
@@ -357,7 +429,10 @@ class AgentNode(Node):
         quiet = {j for j in group if self.silent_steps.get(j, 0) >= self.quiet_after}
         self.hs = Handshake(self.robot, self.step_k, group, self.scheme, self.alpha_prev, self.seed, quiet)
         for m in self.early_req.pop(self.step_k, []):
-            self.hs.receive(m.sender, m.receiver, m.step, m.on, m.ack)
+            if m.sender in others:
+                self.hs.receive(m.sender, m.receiver, m.step, m.on, m.ack)
+            else:
+                self._untracked_request(m)
         self.early_req = {s: v for s, v in self.early_req.items() if s > self.step_k}
         f, tau, _ = self.wrench
         self.c_reset = np.array([f[0], f[1], tau], dtype=float)
@@ -372,7 +447,7 @@ class AgentNode(Node):
         live = [j for j in self.hs.live() if j in self.pair_pubs] if self.rounds > 0 else []
         self.buf = RoundBuffer(self.robot, self.step_k, live, self.rounds)
         for m in self.early_est.pop(self.step_k, []):
-            self.buf.receive(m.sender, m.receiver, m.step, m.round, m.c)
+            self._buf_receive(m)
         self.early_est = {s: v for s, v in self.early_est.items() if s > self.step_k}
         self.rounds_got = {j: 0 for j in self.hs.peers}
         self.phase = "rounds"
@@ -402,13 +477,15 @@ class AgentNode(Node):
             return
         me, pl = self.tracks[self.robot], self.tracks[topics.PAYLOAD]
         vel, omega, _ = self.payload_twist
-        obs = observation.build(pl.pos, pl.yaw, vel, omega, self.goal[0], self.goal[1],
+        # a task that does not track yaw (transport) has e_yaw = 0, as in training
+        goal = (self.goal[0], self.goal[1] if self.task.goal.track_yaw else pl.yaw)
+        obs = observation.build(pl.pos, pl.yaw, vel, omega, goal[0], goal[1],
                                 me.pos[None], np.array([me.yaw]), self.c[None])[0]
         if not observation.is_finite_obs(obs):
             self._stop(AgentTelemetry.STATUS_INVALID_INPUT,
                        f"non-finite observation fields {observation.nonfinite_fields(obs)}")
             return
-        action = np.asarray(self.controller.act(obs, self.goal), dtype=float).reshape(-1)
+        action = np.asarray(self.controller.act(obs, goal), dtype=float).reshape(-1)
         if action.shape != (3,) or not np.all(np.isfinite(action)):
             self._stop(AgentTelemetry.STATUS_INVALID_OUTPUT, f"controller returned {action!r}")
             return
@@ -445,6 +522,9 @@ class AgentNode(Node):
         hs = self.hs
         peers = list(hs.peers) if hs is not None else []
         m.neighbors = peers
+        m.n_nearest = len(hs.group()) if hs is not None else 0
+        m.tracked = sorted(self.tracked_now)
+        m.estimates_dropped, self.est_dropped_since = self.est_dropped_since, 0
         m.requested = [bool(hs.peers[j].want) for j in peers]
         live = set(self.buf.live) if self.buf is not None else set()
         m.gamma = [j in live for j in peers]
@@ -487,16 +567,24 @@ class AgentNode(Node):
             self._send_cmd(0.0, 0.0)
 
 
+def _one_line(e: Exception) -> str:
+    return " ".join(str(e).split())
+
+
 def main(argv=None) -> int:
-    rclpy.init(args=argv if argv is not None else sys.argv)
+    try:
+        rclpy.init(args=argv if argv is not None else sys.argv)
+    except Exception as e:  # an unreadable or malformed --params-file, bad --ros-args
+        print(f"agent_node: cannot start ROS: {_one_line(e)}", file=sys.stderr)
+        return 2
     node = None
     try:
         node = AgentNode()
         rclpy.spin(node)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
-    except (TaskError, ControllerError, ValueError) as e:
-        print(f"agent_node: {e}", file=sys.stderr)
+    except (TaskError, ControllerError, ValueError, rclpy.exceptions.ParameterException) as e:
+        print(f"agent_node: {_one_line(e)}", file=sys.stderr)
         return 2
     finally:
         if node is not None:
