@@ -342,7 +342,8 @@ class SimNode(Node):
         st = self.world.state
         e = st.error()
         yaw_err = np.array([h[2] for h in self.history]) if self.history else np.zeros(1)
-        P = metrics.transport_time(yaw_err, self.dT, 10.0)
+        # P (time to within 10 deg) is defined for a task that tracks yaw (rotation)
+        P = metrics.transport_time(yaw_err, self.dT, 10.0) if self.task.goal.track_yaw else float("nan")
         out = {"episode": self.episode, "task": self.task.name, "robots": list(self.robots),
                "steps": self.step_k, "t": round(st.t, 3),
                "error_pos": float(np.hypot(e[0], e[1])), "error_yaw_deg": float(np.degrees(abs(e[2]))),

@@ -61,7 +61,8 @@ def main(argv=None) -> int:
         rc_all |= int(arc != 0)
     print("\n=== summary ===")
     for task, n, policy, s, d in results:
-        print(f"{task:9s} N={n} {policy:18s} success={s['success']} position error {s['error_pos']:.3f} m, "
-              f"yaw error {s['error_yaw_deg']:.1f} deg, P={s['P']} s -> {d}")
+        err = (f"yaw error {s['error_yaw_deg']:.1f} deg, P = {s['P']} s" if task == "rotation"
+               else f"position error {s['error_pos']:.3f} m")
+        print(f"{task:9s} N={n} {policy:18s} success={s['success']}, {err} -> {d}")
     print(f"bags, metrics and figures: {out}")
     return rc_all
