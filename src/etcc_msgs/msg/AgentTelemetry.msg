@@ -35,3 +35,8 @@ float64[3] error                # payload error [e_x, e_y, e_yaw]
 float64[2] u_policy             # (u_v, u_w) from the policy before clipping to the robot limits
 float64[2] u                    # (u_v, u_w) commanded
 float64 compute_time            # seconds spent in this period's computation (wall clock)
+string[] tracked                # robots with a fresh pose when this period began (the grouping
+                                # candidates, this robot excluded); n_mode tracked: N = 1 + len
+uint16 n_nearest                # the first n_nearest entries of `neighbors` are its K nearest
+uint32 estimates_dropped        # estimates dropped since the previous telemetry (late, stale
+                                # round, not live, duplicate, invalid, unknown sender)

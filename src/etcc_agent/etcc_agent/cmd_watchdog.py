@@ -1,0 +1,136 @@
+"""cmd_watchdog: stops a robot whose agent died, hangs or cannot be heard (docs/safety.md).
+
+    ros2 run etcc_agent cmd_watchdog --ros-args -p robot:=tb3_1
+
+A TurtleBot3 keeps executing its last cmd_vel for as long as turtlebot3_node runs (there is no
+command timeout on the robot: shared/notes/hardware-facts.md), so an agent killed with SIGKILL
+would leave its robot driving. The watchdog runs beside turtlebot3_node (on the robot) and:
+
+- watches the agent's heartbeat, /<robot>/etcc/telemetry: the agent publishes it once every
+  control period, also while it holds the robot stopped, so silence means the agent process died,
+  hangs, or its network is gone;
+- once armed (after the first telemetry), when the last telemetry is older than `timeout`
+  (0.5 s, the TurtleBot3 firmware's own heartbeat limit), publishes zero on /<robot>/cmd_vel
+  `zero_count` times, one per check period (reliable QoS, like the agent's commands), logs one line,
+  and stays quiet until the telemetry resumes (then it re-arms; a teleop may drive meanwhile);
+- while the e-stop (/etcc/estop, latched) is engaged, publishes zero every check period, so the
+  e-stop holds even when the agent hangs.
+
+The agent keeps publishing straight to /<robot>/cmd_vel (no relay, no added latency); the watchdog
+only speaks when the agent is silent. Ages are measured on the node's clock (sim time under a
+simulator, where the world does not move while the clock stands still), checked from a wall-clock
+timer every `check_period`.
+"""
+from __future__ import annotations
+
+import sys
+
+import rclpy
+from geometry_msgs.msg import Twist, TwistStamped
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from std_msgs.msg import Bool
+
+from etcc_agent import topics
+from etcc_agent.qos import profile
+from etcc_msgs.msg import AgentTelemetry
+
+
+class CmdWatchdog(Node):
+    def __init__(self, **node_kwargs):
+        super().__init__("etcc_cmd_watchdog", **node_kwargs)
+        p = self.declare_parameter
+        name = p("robot", "").value
+        if not name:
+            raise ValueError("parameter 'robot' is required (e.g. -p robot:=tb3_1)")
+        self.robot = topics.check_name(name)
+        self.timeout = float(p("timeout", 0.5).value)
+        self.check_period = float(p("check_period", 0.05).value)
+        self.zero_count = int(p("zero_count", 5).value)
+        cmd_type = p("cmd_vel_type", "TwistStamped").value
+        if cmd_type not in ("Twist", "TwistStamped"):
+            raise ValueError(f"cmd_vel_type must be Twist or TwistStamped, got {cmd_type!r}")
+        if not (self.timeout > 0 and self.check_period > 0 and self.zero_count >= 1):
+            raise ValueError("timeout and check_period must be > 0, zero_count >= 1")
+        self.stamped = cmd_type == "TwistStamped"
+        self.pub = self.create_publisher(TwistStamped if self.stamped else Twist,
+                                         topics.cmd_vel(self.robot), profile("cmd_vel"))
+        self.create_subscription(AgentTelemetry, topics.telemetry(self.robot), self._on_telemetry,
+                                 profile("telemetry"))
+        self.create_subscription(Bool, topics.ESTOP, self._on_estop, profile("latched"))
+        self.last_heard: float | None = None   # node-clock seconds of the last telemetry
+        self.tripped = False
+        self.zeros_left = 0
+        self.estop = False
+        self.trips = 0
+        self.create_timer(self.check_period, self._check, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.get_logger().info(f"watching {topics.telemetry(self.robot)}: zero {topics.cmd_vel(self.robot)} "
+                               f"after {self.timeout} s of silence")
+
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _on_telemetry(self, m: AgentTelemetry) -> None:
+        if m.robot and m.robot != self.robot:
+            return
+        if self.tripped:
+            self.get_logger().info(f"telemetry from {self.robot} resumed: watchdog re-armed")
+        elif self.last_heard is None:
+            self.get_logger().info(f"agent of {self.robot} is up: watchdog armed")
+        self.last_heard = self._now()
+        self.tripped, self.zeros_left = False, 0
+
+    def _on_estop(self, m: Bool) -> None:
+        self.estop = bool(m.data)
+        if self.estop:
+            self.send_zero()
+
+    def send_zero(self) -> None:
+        if self.stamped:
+            m = TwistStamped()
+            m.header.stamp = self.get_clock().now().to_msg()
+            m.header.frame_id = f"{self.robot}/base_footprint"
+        else:
+            m = Twist()
+        self.pub.publish(m)
+
+    def _check(self) -> None:
+        if self.estop:
+            self.send_zero()
+        if self.last_heard is None:
+            return
+        age = self._now() - self.last_heard
+        if not self.tripped and age > self.timeout:
+            self.tripped, self.zeros_left = True, self.zero_count
+            self.trips += 1
+            self.get_logger().warning(f"no telemetry from the agent of {self.robot} for {age:.2f} s: "
+                                      "robot stopped (zero cmd_vel)")
+        if self.zeros_left > 0:
+            self.send_zero()
+            self.zeros_left -= 1
+
+
+def main(argv=None) -> int:
+    try:
+        rclpy.init(args=argv if argv is not None else sys.argv)
+    except Exception as e:  # an unreadable --params-file and the like
+        print(f"cmd_watchdog: cannot start ROS: {' '.join(str(e).split())}", file=sys.stderr)
+        return 2
+    node = None
+    try:
+        node = CmdWatchdog()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    except (ValueError, rclpy.exceptions.ParameterException) as e:
+        print(f"cmd_watchdog: {' '.join(str(e).split())}", file=sys.stderr)
+        return 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
