@@ -18,7 +18,9 @@ setup(
     license="BSD-3-Clause",
     entry_points={
         "console_scripts": [
-
+            "bridge_node = etcc_mocap_bridge.bridge_node:main",
+            "natnet_emulator = etcc_mocap_bridge.emulator_node:main",
+            "wrench_estimator = etcc_mocap_bridge.wrench_node:main",
         ],
     },
 )

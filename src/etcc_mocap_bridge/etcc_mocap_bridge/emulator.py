@@ -67,6 +67,7 @@ class NatNetEmulator:
                  mean_error: float = 2e-4, stream_markers: bool = False,
                  unicast_timeout: Optional[float] = None,
                  clock: Callable[[], float] = time.monotonic,
+                 frame_time: Optional[Callable[[], float]] = None,
                  logger: Optional[logging.Logger] = None):
         self.version = nn.normalize_version(version)
         if up_axis not in ("y", "z"):
@@ -89,6 +90,7 @@ class NatNetEmulator:
         self.stream_markers = bool(stream_markers)
         self.unicast_timeout = unicast_timeout
         self.clock = clock
+        self.frame_time = frame_time
         self.log = logger or logging.getLogger("etcc_mocap_bridge.emulator")
         self.counters: collections.Counter = collections.Counter()
         self.clients: Dict[Tuple[str, int], float] = {}  # unicast client address -> last heard
@@ -226,15 +228,22 @@ class NatNetEmulator:
             self.frame_number += 1
             params = 0x02 if self._models_changed else 0
             self._models_changed = False
-        stamp = self.ticks(now)
+        if self.frame_time is not None:
+            # stamps from another clock (the simulator's): the poses were true at ts, so ts is
+            # the timestamp and the mid-exposure stamp; transmission follows 4 ms later
+            ts = float(self.frame_time())
+            timestamp = ts
+            stamp = int(round(ts * self.clock_frequency)) + int(0.004 * self.clock_frequency)
+        else:
+            timestamp, stamp = now - self._t0, self.ticks(now)
         prec = None
         if self.version >= (4, 1):
-            wall = time.time()
+            wall = time.time() if self.frame_time is None else timestamp
             prec = (int(wall), int((wall % 1.0) * 2 ** 32))
         return nn.FrameOfData(
             frame_number=self.frame_number, markersets=tuple(markersets),
             rigid_bodies=tuple(rbs), labeled_markers=tuple(labeled),
-            timestamp=now - self._t0,
+            timestamp=timestamp,
             stamp_camera_mid_exposure=stamp - int(0.004 * self.clock_frequency),
             stamp_data_received=stamp - int(0.001 * self.clock_frequency), stamp_transmit=stamp,
             precision_timestamp_secs=prec and prec[0], precision_timestamp_frac_secs=prec and prec[1],
@@ -266,6 +275,14 @@ class NatNetEmulator:
         for a in self._targets():
             self._sendto(self._data, raw, a)
         self.counters["frames_sent"] += 1
+        return frame
+
+    def push_frame(self) -> nn.FrameOfData:
+        """Send a frame now (new data arrived) and restart the rate timer from here, as a
+        stream that is driven by its source rather than by its own clock."""
+        with self._lock:
+            frame = self.send_frame(self.build_frame())
+            self._next_frame = self.clock() + 1.0 / self.rate_hz
         return frame
 
     def send_model_definitions(self, addr=None) -> None:

@@ -8,3 +8,6 @@ string[] bodies
 bool[] tracked
 float32 rate_hz                 # measured frame rate
 uint32 bad_packets              # malformed packets counted since start
+bool silent                     # the mocap server sent no frame for its silence timeout (bridge);
+                                # then every body is untracked and no pose is published
+float32 seconds_since_frame     # age of the newest frame when this status was sent (bridge)
