@@ -14,12 +14,15 @@ Modes: `realtime` (wall clock x `rate`), `fast` (as fast as it can), `lockstep` 
 to step k+1 only once every live agent has published its telemetry for step k, or after
 `lockstep_timeout` wall seconds: deterministic tests). Services: /sim/reset, /sim/add_robot,
 /sim/remove_robot. With `episodes` > 0 the node exits 0 after that many episodes (printing each
-episode's metrics), so a launch can end on it.
+episode's metrics), so a launch can end on it. With `truth_prefix` (e.g. /sim/truth) the mocap
+topics and true contact wrenches go under that prefix instead, and etcc_mocap_bridge's NatNet
+emulator, bridge and wrench estimator publish the contract topics (the hardware path, closed loop).
 """
 from __future__ import annotations
 
 import json
 import math
+import re
 import sys
 import time
 
@@ -86,6 +89,13 @@ class SimNode(Node):
             self.create_subscription(String, topics.RECORDER_MATCHED, on_matched, 10)
         self.episodes = int(p("episodes", 0).value)
         self.cmd_type = p("cmd_vel_type", "TwistStamped").value
+        # "" (default): publish the mocap contract topics. A prefix such as "/sim/truth" publishes
+        # poses, twists, status and true contact wrenches under it instead (<prefix>/mocap/...,
+        # <prefix>/<robot>/contact_wrench), so that a NatNet emulator + bridge_node + wrench
+        # estimator stand in for them (the hardware path in closed loop, etcc_mocap_bridge).
+        self.truth_prefix = str(p("truth_prefix", "").value).rstrip("/")
+        if self.truth_prefix and not re.fullmatch(r"(/[A-Za-z][A-Za-z0-9_]*)+", self.truth_prefix):
+            raise ValueError(f"truth_prefix must be empty or like /sim/truth, got {self.truth_prefix!r}")
         if self.mode not in ("realtime", "fast", "lockstep"):
             raise ValueError(f"mode must be realtime, fast or lockstep, got {self.mode!r}")
         if self.cmd_type not in ("Twist", "TwistStamped"):
@@ -97,7 +107,8 @@ class SimNode(Node):
 
         self.clock_pub = self.create_publisher(Clock, topics.CLOCK, 10)
         self.goal_pub = self.create_publisher(PoseStamped, topics.GOAL, profile("latched"))
-        self.status_pub = self.create_publisher(MocapStatus, topics.MOCAP_STATUS, profile("status"))
+        self.status_pub = self.create_publisher(MocapStatus, self.truth_prefix + topics.MOCAP_STATUS,
+                                                profile("status"))
         self.pose_pubs, self.twist_pubs, self.wrench_pubs, self.cmd_subs = {}, {}, {}, {}
         self._body_pubs(topics.PAYLOAD)
         self.cmd: dict[str, tuple[float, float, float]] = {}   # robot -> (v, w, sim time received)
@@ -119,12 +130,14 @@ class SimNode(Node):
 
     # ------------------------------------------------------------------ interfaces
     def _body_pubs(self, body: str) -> None:
-        self.pose_pubs[body] = self.create_publisher(PoseStamped, topics.mocap_pose(body), profile("mocap"))
-        self.twist_pubs[body] = self.create_publisher(TwistStamped, topics.mocap_twist(body), profile("mocap"))
+        pre = self.truth_prefix
+        self.pose_pubs[body] = self.create_publisher(PoseStamped, pre + topics.mocap_pose(body), profile("mocap"))
+        self.twist_pubs[body] = self.create_publisher(TwistStamped, pre + topics.mocap_twist(body), profile("mocap"))
 
     def _robot_interfaces(self, r: str) -> None:
         self._body_pubs(r)
-        self.wrench_pubs[r] = self.create_publisher(WrenchStamped, topics.contact_wrench(r), profile("wrench"))
+        self.wrench_pubs[r] = self.create_publisher(WrenchStamped, self.truth_prefix + topics.contact_wrench(r),
+                                                    profile("wrench"))
         cls = TwistStamped if self.cmd_type == "TwistStamped" else Twist
         self.cmd_subs[r] = self.create_subscription(cls, topics.cmd_vel(r), lambda m, r=r: self._on_cmd(r, m),
                                                     profile("cmd_vel"))

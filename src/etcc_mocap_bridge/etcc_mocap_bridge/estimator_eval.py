@@ -1,0 +1,265 @@
+"""How good is the force-sensor-free contact wrench estimate, and what does its error do to a policy?
+
+    python -m etcc_mocap_bridge.estimator_eval [--episodes 50] [--policy-episodes 100]
+        [--out benchmarks/wrench_estimator]
+
+ROS-free. Episodes run in ``etcc_sim.physics.World``; after every control period the estimator
+(``wrench_estimator.WrenchEstimator``) gets what the hardware would have: the poses of the payload
+and every robot at the end of the period as float32 (what NatNet carries) at the control rate (10
+Hz, as the paper streamed), optionally with Gaussian mocap noise, and the commands of the period.
+Its output is compared with the simulator's true contact wrench of the same period.
+
+1. **Error** (scripted controller, which does not look at f/tau, so the episode is the same
+   whatever is fed): per robot and period, RMSE of f (vector, N) and tau (N m) against the truth,
+   beside the RMSE of an estimator that always says 0 (the scale of the signal); RMSE of the team
+   sums (what consensus drives every c_i towards, times N); sign agreement of tau where the true
+   |tau| >= 0.5 N m, and the rate of false torques (|tau_est| >= 0.5 where |tau_true| < 0.1).
+   Seeds 0..episodes-1; the estimator was tuned on seeds 1000..1009.
+2. **Effect on trained policies** (every ``policies/<task>_<scheme>`` present): the same episodes
+   (seeds 10^9 + m, as ``etcc evaluate``) with the policy observing c computed from the true f/tau,
+   and from the estimate; E, success and C side by side. The loop follows
+   ``etcc_agent.training.envs.CoreBatchEnv`` (step, K-nearest, trigger, consensus, observation);
+   everything but f/tau (poses, velocities) is the truth in both, so the difference is the
+   estimator's alone.
+
+Writes ``<out>.json`` and ``<out>.md``.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from etcc_agent.core import consensus, grouping, observation, trigger
+from etcc_agent.core.scripted import ScriptedController
+from etcc_agent.core.task import load_task, task_path
+from etcc_mocap_bridge.wrench_estimator import EstimatorParams, WrenchEstimator
+
+EVAL_SEED_BASE = 1_000_000_000          # = etcc_agent.training.train.EVAL_SEED_BASE
+NOISE = {"none": (0.0, 0.0), "0.2mm/0.05deg": (2e-4, math.radians(0.05)),
+         "0.5mm/0.2deg": (5e-4, math.radians(0.2))}
+TASKS = (("rotation", 5), ("transport", 2))
+
+
+def _measure(st, n, rng, noise):
+    sp, sy = noise
+    P = np.r_[st.payload_pos, st.payload_yaw]
+    A = np.c_[st.agent_pos, st.agent_yaw]
+    if sp or sy:
+        P = P + rng.normal(0, 1, 3) * [sp, sp, sy]
+        A = A + rng.normal(0, 1, (n, 3)) * [sp, sp, sy]
+    return np.float32(P).astype(float), np.float32(A).astype(float)
+
+
+def error_norm(task, e) -> float:
+    """||e(T)||: |yaw| for the rotation task, position for transport (as etcc evaluate)."""
+    if task.goal.track_yaw and task.success.position_tol is None:
+        return float(abs(e[2]))
+    if not task.goal.track_yaw:
+        return float(np.hypot(e[0], e[1]))
+    return float(np.linalg.norm(e))
+
+
+def run_episode(task, n, seed, *, policy=None, scheme="ours", feed="true", noise=(0.0, 0.0),
+                params: EstimatorParams | None = None):
+    """One episode. ``feed``: what the agents' consensus starts from, the simulator's true f/tau
+    ("true") or the estimate ("estimated"). Returns a dict of the period-wise true and estimated
+    wrenches and the episode's metrics."""
+    from etcc_sim.physics import World
+    world = World(task, n, seed=seed)
+    st = world.reset(seed)
+    est = WrenchEstimator(task, n, params)
+    meas_rng = np.random.default_rng([seed, 0xE57])
+    link_rng = np.random.default_rng([seed, 0x5EED])
+    est.update(st.t, *_measure(st, n, meas_rng, noise), np.zeros((n, 2)))
+    ctl = ScriptedController(task) if policy is None else None
+    rounds = consensus.rounds_for(scheme, task.control.dT, task.control.dt)
+    c = np.zeros((n, 3))
+    links = 0
+    true_w, est_w = [], []
+    ok_T = False
+    for _ in range(task.control.steps):
+        if policy is None:
+            a = ctl.act(st.payload_pos, st.payload_yaw, st.goal_pos, st.goal_yaw, st.agent_pos,
+                        st.agent_yaw)
+        else:
+            obs = observation.build(st.payload_pos, st.payload_yaw, st.payload_vel,
+                                    st.payload_omega, st.goal_pos, st.goal_yaw, st.agent_pos,
+                                    st.agent_yaw, c)
+            a = np.asarray(policy.act(obs), float)
+        u = world.clip(a[:, :2])
+        st = world.step(u)
+        f_e, tau_e, _ = est.update(st.t, *_measure(st, n, meas_rng, noise), u)
+        true_w.append(np.c_[st.f, st.tau])
+        est_w.append(np.c_[f_e, tau_e])
+        if policy is not None:
+            f, tau = (st.f, st.tau) if feed == "true" else (f_e, tau_e)
+            nbr = grouping.knn_mask(st.agent_pos, task.team.K)
+            gamma = trigger.links(scheme, a[:, 2], nbr, link_rng)
+            links += int(gamma.sum())
+            c = consensus.estimate(f, tau, gamma, task.control.k, rounds)
+    e = st.error()
+    ok_T = bool(task.success.check(e[None])[0])
+    return {"true": np.array(true_w), "est": np.array(est_w), "E": error_norm(task, e),
+            "success": ok_T, "C": links * task.control.rounds}
+
+
+def error_stats(true_w: np.ndarray, est_w: np.ndarray) -> dict:
+    """``true_w``, ``est_w``: ``[periods, N, 3]`` (fx, fy, tau)."""
+    T = true_w.reshape(-1, 3)
+    E = est_w.reshape(-1, 3)
+    d = E - T
+    act = np.abs(T[:, 2]) >= 0.5
+    quiet = np.abs(T[:, 2]) < 0.1
+    ST, SE = true_w.sum(1), est_w.sum(1)
+    ds = SE - ST
+    contact_true = np.linalg.norm(T[:, :2], axis=1) > 0.5
+    contact_est = np.linalg.norm(E[:, :2], axis=1) > 0.5
+    r = lambda x: round(float(x), 4)  # noqa: E731
+    return {
+        "samples": int(len(T)),
+        "rmse_f": r(np.sqrt((d[:, :2] ** 2).sum(1).mean())),
+        "rmse_f_zero": r(np.sqrt((T[:, :2] ** 2).sum(1).mean())),
+        "rmse_tau": r(np.sqrt((d[:, 2] ** 2).mean())),
+        "rmse_tau_zero": r(np.sqrt((T[:, 2] ** 2).mean())),
+        "rmse_f_pushing": r(np.sqrt((d[contact_true, :2] ** 2).sum(1).mean())) if contact_true.any() else None,
+        "rmse_team_f": r(np.sqrt((ds[:, :2] ** 2).sum(1).mean())),
+        "rmse_team_f_zero": r(np.sqrt((ST[:, :2] ** 2).sum(1).mean())),
+        "rmse_team_tau": r(np.sqrt((ds[:, 2] ** 2).mean())),
+        "rmse_team_tau_zero": r(np.sqrt((ST[:, 2] ** 2).mean())),
+        "tau_sign_agreement": r((np.sign(E[act, 2]) == np.sign(T[act, 2])).mean()) if act.any() else None,
+        "tau_sign_samples": int(act.sum()),
+        "false_torque_rate": r((np.abs(E[quiet, 2]) >= 0.5).mean()) if quiet.any() else None,
+        "pushing_detected": r((contact_est & contact_true).sum() / max(contact_true.sum(), 1)),
+        "pushing_false": r((contact_est & ~contact_true).sum() / max((~contact_true).sum(), 1)),
+    }
+
+
+def policy_dirs(root: Path):
+    out = []
+    for d in sorted(root.glob("*_*")):
+        if (d / "manifest.yaml").is_file() and (d / "actor.npz").is_file():
+            out.append(d)
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--episodes", type=int, default=50, help="scripted episodes per task and noise")
+    ap.add_argument("--policy-episodes", type=int, default=100, help="episodes per policy and feed")
+    ap.add_argument("--policies", default=None, help="policies directory (default: the repo's)")
+    ap.add_argument("--out", default=None, help="output prefix (default benchmarks/wrench_estimator)")
+    args = ap.parse_args(argv)
+    root = Path(os.environ.get("ETCC_ROOT") or Path(__file__).resolve().parents[3])
+    out = Path(args.out) if args.out else root / "benchmarks" / "wrench_estimator"
+    pol_root = Path(args.policies) if args.policies else root / "policies"
+    t0 = time.time()
+    load0 = os.getloadavg()
+    report = {"command": "python -m etcc_mocap_bridge.estimator_eval " + " ".join(argv or sys.argv[1:]),
+              "params": EstimatorParams().__dict__, "errors": {}, "policies": {}}
+    for tn, n in TASKS:
+        task = load_task(task_path(tn))
+        for nk, noise in NOISE.items():
+            T, E = [], []
+            for s in range(args.episodes):
+                r = run_episode(task, n, s, noise=noise)
+                T.append(r["true"])
+                E.append(r["est"])
+            stats = error_stats(np.concatenate(T), np.concatenate(E))
+            report["errors"][f"{tn}/N={n}/{nk}"] = stats
+            print(f"{tn} N={n} noise {nk}: {stats}", flush=True)
+    from etcc_agent.core.policy import load_policy
+    for d in policy_dirs(pol_root):
+        pol = load_policy(d)
+        man = pol.manifest
+        task = load_task(task_path(man["task"]))
+        n = int(man.get("n_agents_trained") or task.team.n_default)
+        scheme = man.get("scheme", "ours")
+        row = {"task": task.name, "scheme": scheme, "N": n, "episodes": args.policy_episodes}
+        for feed, noise in (("true", (0.0, 0.0)), ("estimated", (0.0, 0.0)),
+                            ("estimated 0.2mm/0.05deg", NOISE["0.2mm/0.05deg"])):
+            res = [run_episode(task, n, EVAL_SEED_BASE + m, policy=pol, scheme=scheme,
+                               feed="true" if feed == "true" else "estimated", noise=noise)
+                   for m in range(args.policy_episodes)]
+            Es = np.array([x["E"] for x in res])
+            row[feed] = {"E": round(float(Es.mean()), 4),
+                         "E_deg": round(float(np.degrees(Es.mean())), 3) if task.name == "rotation" else None,
+                         "success": round(float(np.mean([x["success"] for x in res])), 4),
+                         "C": round(float(np.mean([x["C"] for x in res])), 2)}
+            if feed != "true":
+                row[feed]["error"] = error_stats(np.concatenate([x["true"] for x in res]),
+                                                 np.concatenate([x["est"] for x in res]))
+        report["policies"][d.name] = row
+        print(f"policy {d.name}: {row}", flush=True)
+    report["wall_s"] = round(time.time() - t0, 1)
+    report["machine"] = {"platform": platform.platform(), "cpus": os.cpu_count(),
+                         "loadavg_before": [round(x, 2) for x in load0],
+                         "loadavg_after": [round(x, 2) for x in os.getloadavg()]}
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.with_suffix(".json").write_text(json.dumps(report, indent=1) + "\n")
+    out.with_suffix(".md").write_text(markdown(report, args))
+    print(f"wrote {out.with_suffix('.json')} and {out.with_suffix('.md')}")
+    return 0
+
+
+def markdown(rep: dict, args) -> str:
+    L = ["# Contact wrench estimator: error against the simulator's true wrench, and its effect on "
+         "the trained policies", "",
+         f"Command: `{rep['command']}` ({rep['wall_s']} s; load average before/after "
+         f"{rep['machine']['loadavg_before']} / {rep['machine']['loadavg_after']})", "",
+         "Model: `src/etcc_mocap_bridge/etcc_mocap_bridge/wrench_estimator.py` (module docstring). "
+         "Inputs per control period: float32 poses of the payload and the robots at 10 Hz (+ "
+         "Gaussian mocap noise per column: position sigma / yaw sigma), the period's commands, the "
+         "task file's payload geometry, mass, moment and friction. Truth: `World.step`'s f_i, tau_i "
+         "(mean over the period, pymunk contact impulses).", "",
+         f"## 1. Error (scripted controller, seeds 0..{args.episodes - 1}; tuned on seeds "
+         "1000..1009)", "",
+         "Per robot and period; `zero` is the RMSE of an estimate that is always 0 (the size of the "
+         "signal). Team: the sum over robots (consensus drives every c_i to it / N). Sign: "
+         "tau_est has the sign of tau_true where |tau_true| >= 0.5 N m; false: |tau_est| >= 0.5 "
+         "N m where |tau_true| < 0.1 N m.", "",
+         "| task | noise | RMSE f [N] (zero) | RMSE f while pushing | RMSE tau [N m] (zero) | team RMSE f (zero) "
+         "| team RMSE tau (zero) | tau sign agrees | false torque |",
+         "|---|---|---|---|---|---|---|---|---|"]
+    for k, s in rep["errors"].items():
+        tn, nn, nk = k.split("/")
+        L.append(f"| {tn} {nn} | {nk} | {s['rmse_f']:.2f} ({s['rmse_f_zero']:.2f}) | "
+                 f"{s['rmse_f_pushing']:.2f} | {s['rmse_tau']:.2f} ({s['rmse_tau_zero']:.2f}) | "
+                 f"{s['rmse_team_f']:.2f} ({s['rmse_team_f_zero']:.2f}) | {s['rmse_team_tau']:.2f} "
+                 f"({s['rmse_team_tau_zero']:.2f}) | {100 * s['tau_sign_agreement']:.1f} % "
+                 f"(n={s['tau_sign_samples']}) | {100 * s['false_torque_rate']:.1f} % |")
+    L += ["", f"## 2. Effect on the trained policies ({args.policy_episodes} episodes each, seeds "
+          "10^9 + m as `etcc evaluate`)", ""]
+    if not rep["policies"]:
+        L.append("No trained policy was found in policies/: only the error figures above.")
+    else:
+        L += ["The policy's consensus starts from the true f/tau, or from the estimate (noise-free "
+              "float32 mocap, and with 0.2 mm / 0.05 deg noise). E: final error (rotation |yaw| "
+              "[rad], transport position [m]), mean over episodes; success: the task file's "
+              "criterion at the last step; C: links x dT/dt, mean.", "",
+              "| policy | N | E true | E estimated | E est. + noise | success true | success est. | "
+              "success est. + noise | C true | C est. | RMSE tau of the estimate in these episodes |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for name, r in rep["policies"].items():
+            a, b, c = r["true"], r["estimated"], r["estimated 0.2mm/0.05deg"]
+            L.append(f"| {name} | {r['N']} | {a['E']:.3f} | {b['E']:.3f} | {c['E']:.3f} | "
+                     f"{100 * a['success']:.0f} % | {100 * b['success']:.0f} % | "
+                     f"{100 * c['success']:.0f} % | {a['C']:.0f} | {b['C']:.0f} | "
+                     f"{b['error']['rmse_tau']:.2f} (zero {b['error']['rmse_tau_zero']:.2f}) |")
+        missing = [t for t, _ in TASKS if not any(r["task"] == t for r in rep["policies"].values())]
+        if missing:
+            L += ["", f"No trained policy for {missing} in policies/ when this ran: for them only the "
+                  "error figures (scripted controller) above."]
+    L += ["", "Estimator parameters: `" + json.dumps(rep["params"]) + "`", ""]
+    return "\n".join(L)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
