@@ -21,6 +21,7 @@ setup(
             "bridge_node = etcc_mocap_bridge.bridge_node:main",
             "natnet_emulator = etcc_mocap_bridge.emulator_node:main",
             "wrench_estimator = etcc_mocap_bridge.wrench_node:main",
+            "goal_publisher = etcc_mocap_bridge.goal_node:main",
         ],
     },
 )
