@@ -29,6 +29,7 @@ payload: {rigid_body: Payload_Bar}
 robots:
   - {name: tb3_1, rigid_body: TB3_one}
   - {name: tb3_2, id: 12, cmd_vel_type: Twist}
+  - {name: tb3_3, rigid_body: TB3_three}
 """
 V_PAYLOAD, W_PAYLOAD = (0.1, -0.05), 0.2
 
@@ -49,7 +50,8 @@ class Source:
         out = {7: ((1.0 + V_PAYLOAD[0] * t, 2.0 + V_PAYLOAD[1] * t, 0.05),
                    (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))),
                11: ((0.5, 1.0, 0.0), (0.0, 0.0, 0.0, 1.0)),
-               12: ((3.0, 1.5, 0.0), (0.0, 0.0, math.sin(0.5), math.cos(0.5)))}
+               12: ((3.0, 1.5, 0.0), (0.0, 0.0, math.sin(0.5), math.cos(0.5))),
+               13: ((2.0, 0.5, 0.0), (0.0, 0.0, 0.0, 1.0))}
         with self.lock:
             for bid in self.hide:
                 out.pop(bid, None)
@@ -109,7 +111,7 @@ def test_contract_tracking_loss_and_garbage(rig):
 
     node, ex = rig.node, rig.ex
     clock = rclpy_clock(node)
-    poses = {b: [] for b in ("payload", "tb3_1", "tb3_2")}
+    poses = {b: [] for b in ("payload", "tb3_1", "tb3_2", "tb3_3")}
     twists, status, reliable = [], [], []
     for b in poses:
         node.create_subscription(PoseStamped, topics.mocap_pose(b),
@@ -132,22 +134,29 @@ def test_contract_tracking_loss_and_garbage(rig):
             assert _t(m.header.stamp) <= rx + 0.01, "stamp in the future"
     st = [_t(m.header.stamp) for _rx, m in poses["payload"]]
     assert all(b > a for a, b in zip(st, st[1:])), "stamps must increase"
-    gaps = np.diff(st[-15:])
-    assert np.allclose(gaps, 0.02, atol=0.005), f"stamps follow the server's frame clock: {gaps}"
+    gaps = np.diff(st[-15:])   # the emulator's frame clock is its send time: jitter under load
+    assert abs(np.median(gaps) - 0.02) < 0.003, f"stamps follow the server's frame clock: {gaps}"
     tw = twists[-1]
     assert tw.header.frame_id == "world"
     assert tw.twist.linear.x == pytest.approx(V_PAYLOAD[0], abs=2e-3)
     assert tw.twist.linear.y == pytest.approx(V_PAYLOAD[1], abs=2e-3)
     assert tw.twist.angular.z == pytest.approx(W_PAYLOAD, abs=2e-3)
     s = status[-1]
-    assert list(s.bodies) == ["payload", "tb3_1", "tb3_2"] and list(s.tracked) == [True] * 3
+    # tb3_3's rigid body is not defined in Motive yet: flagged, not published
+    assert list(s.bodies) == ["payload", "tb3_1", "tb3_2", "tb3_3"]
+    assert list(s.tracked) == [True, True, True, False] and poses["tb3_3"] == []
     assert 25 < s.rate_hz < 80 and not s.silent and s.bad_packets == 0
     assert reliable == [], "mocap poses must be best effort (a reliable subscriber gets nothing)"
+
+    # the model set changes (a rigid body added in Motive): the bridge asks again and finds it
+    rig.emu.set_bodies(BODIES + [EmulatedBody(13, "TB3_three")])
+    assert spin_until(node, lambda: len(poses["tb3_3"]) > 5, 15, ex), "new rigid body never published"
+    assert list(status[-1].tracked) == [True] * 4
 
     # tracking lost: flagged in the status, its pose no longer published; back when found again
     with rig.src.lock:
         rig.src.hide.add(12)
-    assert spin_until(node, lambda: status and list(status[-1].tracked) == [True, True, False], 10, ex)
+    assert spin_until(node, lambda: status and list(status[-1].tracked) == [True, True, False, True], 10, ex)
     spin_until(node, lambda: False, 0.3, ex)
     n2, n1 = len(poses["tb3_2"]), len(poses["tb3_1"])
     spin_until(node, lambda: False, 1.0, ex)
@@ -248,7 +257,7 @@ def test_silent_server_is_reported_and_the_agent_stops(rig):
         t_stop = clock()
         assert spin_until(node, lambda: status and status[-1].silent, 10, ex), "silence not reported"
         s = status[-1]
-        assert list(s.tracked) == [False, False, False] and s.seconds_since_frame >= 0.5
+        assert list(s.tracked) == [False] * 4 and s.seconds_since_frame >= 0.5
         stale = lambda: tel and tel[-1].status == AgentTelemetry.STATUS_STALE_POSE  # noqa: E731
         assert spin_until(node, stale, 10, ex), f"agent status {[m.status for m in tel[-5:]]}"
         t_stale = clock()
@@ -259,8 +268,74 @@ def test_silent_server_is_reported_and_the_agent_stops(rig):
 
         rig.emu.start()                     # the stream comes back: so does the agent
         assert spin_until(node, lambda: status and not status[-1].silent
-                          and list(status[-1].tracked) == [True] * 3, 15, ex)
+                          and list(status[-1].tracked) == [True, True, True, False], 15, ex)
         assert spin_until(node, ok, 15, ex)
     finally:
         ex.remove_node(agent)
         agent.destroy_node()
+
+
+def _multicast_works(group: str) -> bool:
+    rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    try:
+        rx.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        rx.bind((group, 0))
+        rx.setsockopt(socket.IPPROTO_IP, socket.IP_ADD_MEMBERSHIP,
+                      socket.inet_aton(group) + socket.inet_aton("127.0.0.1"))
+        tx.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_IF, socket.inet_aton("127.0.0.1"))
+        tx.sendto(b"probe", (group, rx.getsockname()[1]))
+        rx.settimeout(0.5)
+        return rx.recv(16) == b"probe"
+    except OSError:
+        return False
+    finally:
+        rx.close()
+        tx.close()
+
+
+def test_multicast_natnet_3_0_z_up(tmp_path):
+    """Motive's default transmission (multicast), an old bitstream (3.0) and a Z-up stream."""
+    import rclpy
+    from geometry_msgs.msg import PoseStamped
+    from etcc_agent import topics
+    from etcc_agent.qos import profile
+    from etcc_mocap_bridge.loop import free_udp_port
+    from etcc_tools.launcher import Launcher, ProcessSpec
+
+    group = "239.255.42.%d" % random.randint(100, 250)
+    if not _multicast_works(group):
+        pytest.skip("this machine does not deliver IPv4 multicast on the loopback interface")
+    port = free_udp_port()
+    emu = NatNetEmulator(BODIES, lambda: {7: ((1.5, -0.5, 0.0), (0.0, 0.0, math.sin(0.2), math.cos(0.2)))},
+                         version=(3, 0), rate_hz=50.0, command_port=0, up_axis="z", multicast=True,
+                         multicast_group=group, data_port=port)
+    emu.start()
+    y = tmp_path / "robots.yaml"
+    y.write_text(ROBOTS_YAML.replace("{up_axis: y, multicast: false}",
+                                     f"{{up_axis: z, multicast: true, multicast_group: '{group}', "
+                                     f"data_port: {port}, local_address: 127.0.0.1}}"))
+    la = Launcher([ProcessSpec("bridge", run=("etcc_mocap_bridge", "bridge_node"),
+                               params=dict(robots=str(y), command_port=emu.command_address[1]))],
+                  time_limit=60, grace=3.0)
+    th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
+    th.start()
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    node = rclpy.create_node("mcast_probe", context=ctx)
+    got = []
+    node.create_subscription(PoseStamped, topics.mocap_pose("payload"), got.append, profile("mocap"))
+    ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    try:
+        assert spin_until(node, lambda: len(got) > 5, 30, ex), "no poses over multicast"
+        p, q = got[-1].pose.position, got[-1].pose.orientation
+        assert (p.x, p.y, p.z) == (float(np.float32(1.5)), -0.5, 0.0)
+        assert (q.z, q.w) == (float(np.float32(math.sin(0.2))), float(np.float32(math.cos(0.2))))
+    finally:
+        node.destroy_node()
+        ex.shutdown()
+        rclpy.try_shutdown(context=ctx)
+        la.request_stop("test done")
+        th.join(20)
+        emu.close()
