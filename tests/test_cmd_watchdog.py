@@ -1,0 +1,113 @@
+"""cmd_watchdog (issue 7, docs/safety.md): a robot without a command timeout (TurtleBot3) must end
+stopped when its agent dies.
+
+In-process: the watchdog stays quiet while telemetry flows and before it ever heard the agent,
+publishes zero once the telemetry stops, re-arms when it resumes, and holds zero during an e-stop.
+Real processes: simulator in real time with its command timeout disabled (a TurtleBot3), agents,
+and a watchdog for every robot but the last; the agents are killed with SIGKILL one after another.
+The watched robots end stopped; the unwatched one keeps its last command (the hazard).
+"""
+import time
+
+import pytest
+
+pytestmark = pytest.mark.ros
+
+
+@pytest.fixture
+def wd():
+    import rclpy
+    from geometry_msgs.msg import TwistStamped
+    from rclpy.parameter import Parameter
+    from std_msgs.msg import Bool
+    from etcc_agent import topics
+    from etcc_agent.cmd_watchdog import CmdWatchdog
+    from etcc_agent.qos import profile
+    from etcc_msgs.msg import AgentTelemetry
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    node = CmdWatchdog(context=ctx, parameter_overrides=[Parameter("robot", value="tb3_1"),
+                                                         Parameter("timeout", value=0.5)])
+    peer = rclpy.create_node("fake_agent", context=ctx)
+    ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    ex.add_node(peer)
+
+    class R:
+        cmds = []
+        tel = peer.create_publisher(AgentTelemetry, topics.telemetry("tb3_1"), profile("telemetry"))
+        estop = peer.create_publisher(Bool, topics.ESTOP, profile("latched"))
+        Bool_ = Bool
+
+        def spin(self, seconds, telemetry=False):
+            end = time.monotonic() + seconds
+            nxt = 0.0
+            while time.monotonic() < end:
+                if telemetry and time.monotonic() >= nxt:
+                    self.tel.publish(AgentTelemetry(robot="tb3_1"))
+                    nxt = time.monotonic() + 0.1
+                ex.spin_once(timeout_sec=0.01)
+
+    r = R()
+    r.node = node
+    peer.create_subscription(TwistStamped, topics.cmd_vel("tb3_1"),
+                             lambda m: r.cmds.append((time.monotonic(), m.twist.linear.x, m.twist.angular.z)),
+                             profile("cmd_vel"))
+    r.spin(1.0)
+    yield r
+    node.destroy_node()
+    peer.destroy_node()
+    rclpy.shutdown(context=ctx)
+
+
+def test_quiet_before_armed_and_while_telemetry_flows(wd):
+    wd.spin(1.5)
+    assert wd.cmds == [] and not wd.node.tripped, "tripped before the agent was ever heard"
+    wd.spin(2.0, telemetry=True)
+    assert wd.cmds == [] and wd.node.last_heard is not None
+
+
+def test_zero_after_telemetry_stops_then_rearms(wd):
+    wd.spin(1.0, telemetry=True)
+    t_last = time.monotonic()
+    wd.spin(1.5)
+    zeros = [c for c in wd.cmds if c[1:] == (0.0, 0.0)]
+    assert zeros and len(zeros) == wd.node.zero_count, wd.cmds
+    assert 0.45 < zeros[0][0] - t_last < 1.0, zeros[0][0] - t_last
+    assert wd.node.trips == 1
+    wd.spin(1.0, telemetry=True)                 # the agent is back: re-armed, quiet
+    n = len(wd.cmds)
+    wd.spin(0.3, telemetry=True)
+    assert len(wd.cmds) == n and not wd.node.tripped
+    wd.spin(1.5)                                 # and silent again: trips again
+    assert wd.node.trips == 2
+
+
+def test_estop_holds_zero_even_with_the_agent_alive(wd):
+    wd.spin(0.5, telemetry=True)
+    wd.estop.publish(wd.Bool_(data=True))
+    wd.spin(1.0, telemetry=True)
+    assert len([c for c in wd.cmds if c[1:] == (0.0, 0.0)]) >= 10
+    wd.estop.publish(wd.Bool_(data=False))
+    wd.spin(0.3, telemetry=True)
+    n = len(wd.cmds)
+    wd.spin(0.5, telemetry=True)
+    assert len(wd.cmds) == n
+
+
+@pytest.mark.slow
+def test_sigkilled_agents_robot_ends_stopped(tmp_path):
+    from etcc_tools import safety
+    r = safety.measure_crash(tmp_path, watchdog=True, n_agents=3)
+    print(r)
+    guarded = [s for s in r["samples"] if s["watchdog"]]
+    control = [s for s in r["samples"] if not s["watchdog"]]
+    assert len(guarded) == 2 and len(control) == 1, r["samples"]
+    for s in guarded:
+        assert s["kill_to_zero_cmd_wall_s"] is not None and s["kill_to_zero_cmd_wall_s"] < 2.0, s
+        assert s["last_cmd_in_force"] == [0.0, 0.0], s
+        assert s["kill_to_rest_sim_s"] is not None and not s["moving_3s_after"], s
+    # the control: nothing stops a robot whose agent died when it has neither a timeout nor a watchdog
+    assert control[0]["kill_to_zero_cmd_wall_s"] is None
+    assert control[0]["last_cmd_in_force"] != [0.0, 0.0], control[0]
