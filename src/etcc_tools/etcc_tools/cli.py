@@ -17,6 +17,7 @@ COMMANDS = {
     "reliability": ("etcc_tools.reliability:main", "safety figures + packet loss vs E/C/success: benchmarks/reliability.md"),
     "train": ("etcc_agent.training.train:main", "train a policy with MADDPG (torch; see docs/training.md)"),
     "evaluate": ("etcc_agent.training.evaluate:main", "evaluate the shipped policies: report + figures in results/"),
+    "estimator-eval": ("etcc_mocap_bridge.estimator_eval:main", "contact-wrench estimator error vs the simulator, and its effect on the policies"),
 }
 
 
