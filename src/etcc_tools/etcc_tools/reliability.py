@@ -89,8 +89,13 @@ def markdown(doc: dict) -> str:
             row("agent SIGKILLed -> robot at rest, cmd_watchdog 0.5 s, no timeout on the robot (sim time)",
                 cw["kill_to_rest_sim_s"], "all stopped" if cw["all_stopped"] else "NOT all stopped")
             L += ["", f"Control (same run, a robot without the watchdog, its agent killed too): "
-                  f"last command still in force for {cw['control_left_driving'] or 'none'}"
-                  + (" - without a watchdog a TurtleBot3 keeps driving." if cw["control_left_driving"] else ".")]
+                  f"last command still in force 3 s after the kill for {cw['control_left_driving'] or 'none'}, "
+                  f"still moving: {cw.get('control_moving_3s_after') or 'none (blocked by the payload or a robot)'}"
+                  + (": without a watchdog a TurtleBot3 keeps executing it." if cw["control_left_driving"] else ".")]
+        for key in ("crash_sim_timeout", "crash_watchdog"):
+            if s.get(key) and s[key].get("not_moving_at_kill"):
+                L += ["", f"{key}: {s[key]['not_moving_at_kill']} stood still when killed; left out of "
+                      "the time-to-rest figure (they ended stopped too)."]
         for key in ("stale_pose", "estop", "crash_sim_timeout", "crash_watchdog"):
             if s.get(key) and s[key].get("error"):
                 L += ["", f"**{key}: measurement failed:** {s[key]['error']}"]

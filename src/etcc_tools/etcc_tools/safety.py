@@ -252,13 +252,14 @@ def measure_crash(out_dir, watchdog: bool, n_agents: int = 3, log=None) -> dict:
             pr.spin_until(lambda: pr.moving(r, time.monotonic() - 0.3) and pr.cmd[r]
                           and (pr.cmd[r][-1][1] != 0 or pr.cmd[r][-1][2] != 0), 10)
             last = pr.cmd[r][-1] if pr.cmd[r] else (0, 0.0, 0.0)
+            moving = pr.moving(r, time.monotonic() - 0.3)
             t0, s0 = time.monotonic(), pr.sim_t
             _kill(run, r)
             pr.spin(3.0)
             t_zero = pr.first_zero_cmd_after(r, t0)
             rest = pr.at_rest_since(r, s0)
             samples.append({
-                "robot": r, "watchdog": watchdog and r in guarded,
+                "robot": r, "watchdog": watchdog and r in guarded, "moving_at_kill": moving,
                 "last_cmd_before_kill": [round(last[1], 3), round(last[2], 3)],
                 "kill_to_zero_cmd_wall_s": None if t_zero is None else round(t_zero - t0, 4),
                 "kill_to_rest_sim_s": None if rest is None else round(rest - s0, 4),
@@ -268,14 +269,17 @@ def measure_crash(out_dir, watchdog: bool, n_agents: int = 3, log=None) -> dict:
         _stop(run, pr)
     stopped = [s for s in samples if s["watchdog"] or not watchdog]
     control = [s for s in samples if watchdog and not s["watchdog"]]
+    timed = [s for s in stopped if s["moving_at_kill"]]   # a robot at rest already proves nothing
     return {"what": "agent SIGKILLed -> its robot at rest",
             "setup": (f"sim realtime x1, rotation, {n_agents} agents, scripted; "
                       + ("sim cmd_timeout disabled (a TurtleBot3), cmd_watchdog timeout 0.5 s on "
                          f"{guarded}, none on {robots[-1]} (control)" if watchdog
                          else "sim cmd_timeout 0.5 s (sim time)")),
             "samples": samples,
-            "kill_to_rest_sim_s": _stats([s["kill_to_rest_sim_s"] for s in stopped]),
+            "kill_to_rest_sim_s": _stats([s["kill_to_rest_sim_s"] for s in timed]),
             "kill_to_zero_cmd_wall_s": _stats([s["kill_to_zero_cmd_wall_s"] for s in stopped]),
+            "not_moving_at_kill": [s["robot"] for s in stopped if not s["moving_at_kill"]],
             "all_stopped": all(s["kill_to_rest_sim_s"] is not None and not s["moving_3s_after"] for s in stopped),
             "control_left_driving": [s["robot"] for s in control
-                                     if s["last_cmd_in_force"] and any(abs(x) > 0 for x in s["last_cmd_in_force"])]}
+                                     if s["last_cmd_in_force"] and any(abs(x) > 0 for x in s["last_cmd_in_force"])],
+            "control_moving_3s_after": [s["robot"] for s in control if s["moving_3s_after"]]}
