@@ -68,12 +68,15 @@ def error_norm(task, e) -> float:
 
 
 def run_episode(task, n, seed, *, policy=None, scheme="ours", feed="true", noise=(0.0, 0.0),
-                params: EstimatorParams | None = None):
+                params: EstimatorParams | None = None, randomized: bool = False):
     """One episode. ``feed``: what the agents' consensus starts from, the simulator's true f/tau
-    ("true") or the estimate ("estimated"). Returns a dict of the period-wise true and estimated
-    wrenches and the episode's metrics."""
+    ("true"), the estimate ("estimated") or nothing ("zero": c from zero wrenches, a control that
+    shows how much the policy uses f/tau at all). ``randomized``: the world draws the payload's
+    mass, moment and frictions per episode (task file ranges) while the estimator keeps the
+    nominal values. Returns a dict of the period-wise true and estimated wrenches and the episode's
+    metrics."""
     from etcc_sim.physics import World
-    world = World(task, n, seed=seed)
+    world = World(task.with_randomization(True) if randomized else task, n, seed=seed)
     st = world.reset(seed)
     est = WrenchEstimator(task, n, params)
     meas_rng = np.random.default_rng([seed, 0xE57])
@@ -100,7 +103,8 @@ def run_episode(task, n, seed, *, policy=None, scheme="ours", feed="true", noise
         true_w.append(np.c_[st.f, st.tau])
         est_w.append(np.c_[f_e, tau_e])
         if policy is not None:
-            f, tau = (st.f, st.tau) if feed == "true" else (f_e, tau_e)
+            f, tau = {"true": (st.f, st.tau), "estimated": (f_e, tau_e),
+                      "zero": (0 * st.f, 0 * st.tau)}[feed]
             nbr = grouping.knn_mask(st.agent_pos, task.team.K)
             gamma = trigger.links(scheme, a[:, 2], nbr, link_rng)
             links += int(gamma.sum())
@@ -175,6 +179,14 @@ def main(argv=None) -> int:
             stats = error_stats(np.concatenate(T), np.concatenate(E))
             report["errors"][f"{tn}/N={n}/{nk}"] = stats
             print(f"{tn} N={n} noise {nk}: {stats}", flush=True)
+        T, E = [], []
+        for s in range(args.episodes):
+            r = run_episode(task, n, s, randomized=True)
+            T.append(r["true"])
+            E.append(r["est"])
+        stats = error_stats(np.concatenate(T), np.concatenate(E))
+        report["errors"][f"{tn}/N={n}/none, payload randomised"] = stats
+        print(f"{tn} N={n} randomised payload: {stats}", flush=True)
     from etcc_agent.core.policy import load_policy
     for d in policy_dirs(pol_root):
         pol = load_policy(d)
@@ -183,17 +195,23 @@ def main(argv=None) -> int:
         n = int(man.get("n_agents_trained") or task.team.n_default)
         scheme = man.get("scheme", "ours")
         row = {"task": task.name, "scheme": scheme, "N": n, "episodes": args.policy_episodes}
+        E_true = None
         for feed, noise in (("true", (0.0, 0.0)), ("estimated", (0.0, 0.0)),
-                            ("estimated 0.2mm/0.05deg", NOISE["0.2mm/0.05deg"])):
+                            ("estimated 0.2mm/0.05deg", NOISE["0.2mm/0.05deg"]), ("zero", (0.0, 0.0))):
             res = [run_episode(task, n, EVAL_SEED_BASE + m, policy=pol, scheme=scheme,
-                               feed="true" if feed == "true" else "estimated", noise=noise)
+                               feed=feed.split(" ")[0], noise=noise)
                    for m in range(args.policy_episodes)]
             Es = np.array([x["E"] for x in res])
+            if E_true is None:
+                E_true = Es
+            dE = Es - E_true
             row[feed] = {"E": round(float(Es.mean()), 4),
+                         "dE": round(float(dE.mean()), 4),
+                         "dE_2se": round(float(2 * dE.std(ddof=1) / math.sqrt(len(dE))), 4) if len(dE) > 1 else None,
                          "E_deg": round(float(np.degrees(Es.mean())), 3) if task.name == "rotation" else None,
                          "success": round(float(np.mean([x["success"] for x in res])), 4),
                          "C": round(float(np.mean([x["C"] for x in res])), 2)}
-            if feed != "true":
+            if feed.startswith("estimated"):
                 row[feed]["error"] = error_stats(np.concatenate([x["true"] for x in res]),
                                                  np.concatenate([x["est"] for x in res]))
         report["policies"][d.name] = row
@@ -225,11 +243,13 @@ def markdown(rep: dict, args) -> str:
          "signal). Team: the sum over robots (consensus drives every c_i to it / N). Sign: "
          "tau_est has the sign of tau_true where |tau_true| >= 0.5 N m; false: |tau_est| >= 0.5 "
          "N m where |tau_true| < 0.1 N m.", "",
+         "`payload randomised`: the world draws mass and moment (+-20 %) and frictions (+-30 %) per "
+         "episode, the estimator keeps the task file's nominal values.", "",
          "| task | noise | RMSE f [N] (zero) | RMSE f while pushing | RMSE tau [N m] (zero) | team RMSE f (zero) "
          "| team RMSE tau (zero) | tau sign agrees | false torque |",
          "|---|---|---|---|---|---|---|---|---|"]
     for k, s in rep["errors"].items():
-        tn, nn, nk = k.split("/")
+        tn, nn, nk = k.split("/", 2)
         L.append(f"| {tn} {nn} | {nk} | {s['rmse_f']:.2f} ({s['rmse_f_zero']:.2f}) | "
                  f"{s['rmse_f_pushing']:.2f} | {s['rmse_tau']:.2f} ({s['rmse_tau_zero']:.2f}) | "
                  f"{s['rmse_team_f']:.2f} ({s['rmse_team_f_zero']:.2f}) | {s['rmse_team_tau']:.2f} "
@@ -240,18 +260,23 @@ def markdown(rep: dict, args) -> str:
     if not rep["policies"]:
         L.append("No trained policy was found in policies/: only the error figures above.")
     else:
-        L += ["The policy's consensus starts from the true f/tau, or from the estimate (noise-free "
-              "float32 mocap, and with 0.2 mm / 0.05 deg noise). E: final error (rotation |yaw| "
-              "[rad], transport position [m]), mean over episodes; success: the task file's "
-              "criterion at the last step; C: links x dT/dt, mean.", "",
-              "| policy | N | E true | E estimated | E est. + noise | success true | success est. | "
-              "success est. + noise | C true | C est. | RMSE tau of the estimate in these episodes |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
+        L += ["The policy's consensus starts from the true f/tau, from the estimate (noise-free "
+              "float32 mocap, and with 0.2 mm / 0.05 deg noise), or from zero (a control: how much "
+              "the policy uses f/tau at all). Same seeds in every column. E: final error (rotation "
+              "|yaw| [rad], transport position [m]), mean over episodes, with the paired "
+              "difference to `true` +- 2 standard errors; success: the task file's criterion at the "
+              "last step; C: links x dT/dt, mean.", "",
+              "| policy | N | E true | E estimated (diff) | E est. + noise (diff) | E zero (diff) | "
+              "success true / est. / est.+noise / zero | C true / est. / zero | RMSE tau of the "
+              "estimate in these episodes |",
+              "|---|---|---|---|---|---|---|---|---|"]
         for name, r in rep["policies"].items():
-            a, b, c = r["true"], r["estimated"], r["estimated 0.2mm/0.05deg"]
-            L.append(f"| {name} | {r['N']} | {a['E']:.3f} | {b['E']:.3f} | {c['E']:.3f} | "
-                     f"{100 * a['success']:.0f} % | {100 * b['success']:.0f} % | "
-                     f"{100 * c['success']:.0f} % | {a['C']:.0f} | {b['C']:.0f} | "
+            a, b, c, z = r["true"], r["estimated"], r["estimated 0.2mm/0.05deg"], r["zero"]
+            d = lambda x: f"{x['E']:.3f} ({x['dE']:+.3f} +- {x['dE_2se']:.3f})"  # noqa: E731
+            L.append(f"| {name} | {r['N']} | {a['E']:.3f} | {d(b)} | {d(c)} | {d(z)} | "
+                     f"{100 * a['success']:.0f} / {100 * b['success']:.0f} / "
+                     f"{100 * c['success']:.0f} / {100 * z['success']:.0f} % | "
+                     f"{a['C']:.0f} / {b['C']:.0f} / {z['C']:.0f} | "
                      f"{b['error']['rmse_tau']:.2f} (zero {b['error']['rmse_tau_zero']:.2f}) |")
         missing = [t for t, _ in TASKS if not any(r["task"] == t for r in rep["policies"].values())]
         if missing:
