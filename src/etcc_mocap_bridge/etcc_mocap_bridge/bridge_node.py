@@ -208,9 +208,16 @@ class BridgeNode(Node):
                 v.reset()
 
     def spin(self, executor) -> None:
+        errors = 0
         while rclpy.ok():
             for frame in self.client.poll(0.02):
-                self.on_frame(frame)
+                try:
+                    self.on_frame(frame)
+                except Exception as e:  # noqa: BLE001 - a bug on one frame must not stop the stream
+                    errors += 1
+                    if errors <= 3 or errors % 1000 == 0:
+                        self.get_logger().error(f"frame {frame.frame_number} not published "
+                                                f"({errors} so far): {e!r}")
             self.idle()
             executor.spin_once(timeout_sec=0.0)
 
