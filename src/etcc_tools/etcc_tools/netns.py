@@ -298,7 +298,9 @@ def hub_main(argv: list[str]) -> int:
     ap.add_argument("--delay", type=float, default=0.0)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--stats", required=True)
+    ap.add_argument("--max-seconds", type=float, default=3600.0, help="exit after this long (a bound)")
     a = ap.parse_args(argv)
+    parent, t_start = os.getppid(), time.monotonic()
     rng = random.Random(a.seed)
     ports = []
     for spec in a.ports:
@@ -370,6 +372,8 @@ def hub_main(argv: list[str]) -> int:
         if now - last_stats > 1.0:
             write_stats()
             last_stats = now
+            if os.getppid() != parent or now - t_start > a.max_seconds:
+                break       # the process that made the network is gone, or the time bound passed
     write_stats()
     return 0
 
