@@ -157,7 +157,10 @@ def policy_dirs(root: Path):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--episodes", type=int, default=50, help="scripted episodes per task and noise")
-    ap.add_argument("--policy-episodes", type=int, default=100, help="episodes per policy and feed")
+    ap.add_argument("--policy-episodes", type=int, default=100,
+                    help="episodes per transport policy and feed")
+    ap.add_argument("--rotation-policy-episodes", type=int, default=50,
+                    help="episodes per rotation policy and feed (N = 5, 200 steps: slower)")
     ap.add_argument("--policies", default=None, help="policies directory (default: the repo's)")
     ap.add_argument("--out", default=None, help="output prefix (default benchmarks/wrench_estimator)")
     args = ap.parse_args(argv)
@@ -194,13 +197,16 @@ def main(argv=None) -> int:
         task = load_task(task_path(man["task"]))
         n = int(man.get("n_agents_trained") or task.team.n_default)
         scheme = man.get("scheme", "ours")
-        row = {"task": task.name, "scheme": scheme, "N": n, "episodes": args.policy_episodes}
+        M = args.rotation_policy_episodes if task.name == "rotation" else args.policy_episodes
+        import hashlib
+        row = {"task": task.name, "scheme": scheme, "N": n, "episodes": M,
+               "actor_sha256": hashlib.sha256((d / "actor.npz").read_bytes()).hexdigest()[:16]}
         E_true = None
         for feed, noise in (("true", (0.0, 0.0)), ("estimated", (0.0, 0.0)),
                             ("estimated 0.2mm/0.05deg", NOISE["0.2mm/0.05deg"]), ("zero", (0.0, 0.0))):
             res = [run_episode(task, n, EVAL_SEED_BASE + m, policy=pol, scheme=scheme,
                                feed=feed.split(" ")[0], noise=noise)
-                   for m in range(args.policy_episodes)]
+                   for m in range(M)]
             Es = np.array([x["E"] for x in res])
             if E_true is None:
                 E_true = Es
@@ -255,15 +261,16 @@ def markdown(rep: dict, args) -> str:
                  f"{s['rmse_team_f']:.2f} ({s['rmse_team_f_zero']:.2f}) | {s['rmse_team_tau']:.2f} "
                  f"({s['rmse_team_tau_zero']:.2f}) | {100 * s['tau_sign_agreement']:.1f} % "
                  f"(n={s['tau_sign_samples']}) | {100 * s['false_torque_rate']:.1f} % |")
-    L += ["", f"## 2. Effect on the trained policies ({args.policy_episodes} episodes each, seeds "
-          "10^9 + m as `etcc evaluate`)", ""]
+    L += ["", f"## 2. Effect on the trained policies ({args.policy_episodes} episodes per transport "
+          f"policy, {args.rotation_policy_episodes} per rotation policy, seeds 10^9 + m as "
+          "`etcc evaluate`)", ""]
     if not rep["policies"]:
         L.append("No trained policy was found in policies/: only the error figures above.")
     else:
         L += ["The policy's consensus starts from the true f/tau, from the estimate (noise-free "
               "float32 mocap, and with 0.2 mm / 0.05 deg noise), or from zero (a control: how much "
               "the policy uses f/tau at all). Same seeds in every column. E: final error (rotation "
-              "|yaw| [rad], transport position [m]), mean over episodes, with the paired "
+              "|yaw| in degrees, transport position in metres), mean over episodes, with the paired "
               "difference to `true` +- 2 standard errors; success: the task file's criterion at the "
               "last step; C: links x dT/dt, mean.", "",
               "| policy | N | E true | E estimated (diff) | E est. + noise (diff) | E zero (diff) | "
@@ -272,12 +279,17 @@ def markdown(rep: dict, args) -> str:
               "|---|---|---|---|---|---|---|---|---|"]
         for name, r in rep["policies"].items():
             a, b, c, z = r["true"], r["estimated"], r["estimated 0.2mm/0.05deg"], r["zero"]
-            d = lambda x: f"{x['E']:.3f} ({x['dE']:+.3f} +- {x['dE_2se']:.3f})"  # noqa: E731
-            L.append(f"| {name} | {r['N']} | {a['E']:.3f} | {d(b)} | {d(c)} | {d(z)} | "
+            k = 180 / math.pi if r["task"] == "rotation" else 1.0   # rotation in degrees
+            u = " deg" if r["task"] == "rotation" else " m"
+            d = lambda x: (f"{k * x['E']:.3f}{u} ({k * x['dE']:+.3f} +- "  # noqa: E731
+                           f"{k * (x['dE_2se'] or 0):.3f})")
+            L.append(f"| {name} | {r['N']} | {k * a['E']:.3f}{u} | {d(b)} | {d(c)} | {d(z)} | "
                      f"{100 * a['success']:.0f} / {100 * b['success']:.0f} / "
                      f"{100 * c['success']:.0f} / {100 * z['success']:.0f} % | "
                      f"{a['C']:.0f} / {b['C']:.0f} / {z['C']:.0f} | "
                      f"{b['error']['rmse_tau']:.2f} (zero {b['error']['rmse_tau_zero']:.2f}) |")
+        L += ["", "Policies (sha256 of actor.npz): " + ", ".join(
+            f"{k} `{v['actor_sha256']}`" for k, v in rep["policies"].items())]
         missing = [t for t, _ in TASKS if not any(r["task"] == t for r in rep["policies"].values())]
         if missing:
             L += ["", f"No trained policy for {missing} in policies/ when this ran: for them only the "
