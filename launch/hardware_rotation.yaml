@@ -6,7 +6,7 @@
 # (per robot, from config/robots/lab_example.yaml). Swap `policy: scripted` for a policies/ name
 # (e.g. rotation_ours) to run a trained policy; `policy: idle` never moves (bring-up).
 # Before the first run: edit config/robots/lab_example.yaml (addresses, rigid-body names, ids), start
-# turtlebot3_node on every robot with namespace:=tb3_i, and the cmd_vel watchdog (docs/bringup.md).
+# turtlebot3_node on every robot with namespace:=tb3_i, and the cmd_vel watchdog (docs/safety.md).
 # ROS_DOMAIN_ID: set the same one here (env:) and on the robots; remove out/hardware_rotation_bag
 # before a second run (the recorder refuses to overwrite).
 time_limit: 120
