@@ -162,3 +162,17 @@ def test_guided_pusher_turns_the_bar():
     assert (np.abs(info["e"][:, 2]) < 0.5 * e0).sum() >= 3
     with pytest.raises(ValueError, match="rotation task only"):
         guided_action_from_obs(load_task("transport"), np.zeros((1, 2, 12)), rng, arms[:1, :2])
+
+
+def test_guided_warm_start_runs(tmp_path):
+    """fast_guided's code paths at smoke size: pusher worlds, BC warm start, TD3+BC term."""
+    cfg = make_config("smoke", overrides={
+        "task": "rotation", "scheme": "ours", "episodes": 4, "noise": "ou", "guide_fraction": 0.5,
+        "guide_episodes": 4, "guide_all_episodes": 2, "bc_pretrain_steps": 20, "bc_weight": 2.5})
+    s = train(cfg, tmp_path / "g", command="test")
+    assert s["episodes"] == 4 and s["gradient_updates"] > 0
+    ck = torch.load(tmp_path / "g" / "checkpoint.pt", weights_only=False)
+    g = ck["replay"]["guided"]
+    assert g[: 2 * 200].all()                      # first batch: every world guided
+    assert 0 < g[2 * 200:].mean() < 1              # then one of the two worlds
+    load_policy(tmp_path / "g" / "policy")
