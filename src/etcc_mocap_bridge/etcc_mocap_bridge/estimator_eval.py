@@ -169,7 +169,9 @@ def main(argv=None) -> int:
     pol_root = Path(args.policies) if args.policies else root / "policies"
     t0 = time.time()
     load0 = os.getloadavg()
-    report = {"command": "python -m etcc_mocap_bridge.estimator_eval " + " ".join(argv or sys.argv[1:]),
+    args_text = " ".join(argv if argv is not None else sys.argv[1:])
+    report = {"command": ("./etcc estimator-eval " + args_text).strip()
+              + "  (= python -m etcc_mocap_bridge.estimator_eval)",
               "params": EstimatorParams().__dict__, "errors": {}, "policies": {}}
     for tn, n in TASKS:
         task = load_task(task_path(tn))
