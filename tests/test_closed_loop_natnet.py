@@ -100,7 +100,13 @@ def test_rotation_through_natnet_reaches_the_goal(tmp_path):
             got = np.array(bridged[b][st])
             assert np.array_equal(got, want), f"{b} at {st}: bridge {got} != float32(sim) {want}"
             compared += 1
-        assert not set(bridged[b]) - set(truth[b]), f"{b}: the bridge stamped frames the sim never had"
+        # the bridge invents no frame: every stamp is a simulator frame time (a multiple of dT in
+        # the episode's range). The probe's best-effort copy of the truth may miss a frame under
+        # load, so this is checked against the frame grid, not against what the probe received.
+        lo, hi = 1.0, 1.0 + 200 * 0.1   # sim time starts at 1 s (sim_node time_offset), 200 steps
+        invented = [st for st in bridged[b]
+                    if abs(st / 0.1 - round(st / 0.1)) > 1e-6 or not (lo - 1e-9 <= st <= hi + 1e-9)]
+        assert not invented, f"{b}: the bridge stamped frames the sim never had: {invented[:10]}"
     assert status and list(status[-1].bodies) == ["payload"] + ROBOTS
     assert status[-1].bad_packets == 0
 
