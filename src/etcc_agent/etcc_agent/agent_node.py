@@ -37,11 +37,11 @@ from std_msgs.msg import Bool
 from etcc_agent import topics
 from etcc_agent.controller import ControllerError, load_controller
 from etcc_agent.core import consensus, observation
-from etcc_agent.core.geometry import wrap_angle
 from etcc_agent.core.links import Handshake, RoundBuffer
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
+from etcc_agent.rosnode import run_node
 
 POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
 STEPPING = ("frame", "handshake", "rounds")
@@ -567,36 +567,14 @@ class AgentNode(Node):
             self._send_cmd(0.0, 0.0)
 
 
-def _one_line(e: Exception) -> str:
-    return " ".join(str(e).split())
+def _stop_robot(node) -> None:
+    node.stop_robot()
+    time.sleep(0.05)
 
 
 def main(argv=None) -> int:
-    try:
-        rclpy.init(args=argv if argv is not None else sys.argv)
-    except Exception as e:  # an unreadable or malformed --params-file, bad --ros-args
-        print(f"agent_node: cannot start ROS: {_one_line(e)}", file=sys.stderr)
-        return 2
-    node = None
-    try:
-        node = AgentNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    except (TaskError, ControllerError, ValueError, rclpy.exceptions.ParameterException) as e:
-        print(f"agent_node: {_one_line(e)}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            try:
-                node.stop_robot()
-                time.sleep(0.05)
-            except Exception:
-                pass
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
-
+    return run_node("agent_node", AgentNode, (TaskError, ControllerError, ValueError),
+                    cleanup=_stop_robot, argv=argv)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import sys
 
-import rclpy
 from geometry_msgs.msg import Twist, TwistStamped
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
@@ -34,6 +33,7 @@ from std_msgs.msg import Bool
 from etcc_agent import topics
 from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry
+from etcc_agent.rosnode import run_node
 
 
 class CmdWatchdog(Node):
@@ -111,26 +111,7 @@ class CmdWatchdog(Node):
 
 
 def main(argv=None) -> int:
-    try:
-        rclpy.init(args=argv if argv is not None else sys.argv)
-    except Exception as e:  # an unreadable --params-file and the like
-        print(f"cmd_watchdog: cannot start ROS: {' '.join(str(e).split())}", file=sys.stderr)
-        return 2
-    node = None
-    try:
-        node = CmdWatchdog()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    except (ValueError, rclpy.exceptions.ParameterException) as e:
-        print(f"cmd_watchdog: {' '.join(str(e).split())}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
-
+    return run_node("cmd_watchdog", CmdWatchdog, (ValueError,), argv=argv)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -43,6 +43,7 @@ from etcc_mocap_bridge.client import NatNetClient
 from etcc_mocap_bridge.robots import RobotsError, load_robots, resolve_ids, robots_path
 from etcc_mocap_bridge.tracking import STAMP_SOURCES, ClockMapper, FrameProcessor
 from etcc_msgs.msg import MocapStatus
+from etcc_agent.rosnode import run_node
 
 
 class _RosLogHandler(logging.Handler):
@@ -222,34 +223,22 @@ class BridgeNode(Node):
             executor.spin_once(timeout_sec=0.0)
 
 
-def main(argv=None) -> int:
-    try:
-        rclpy.init(args=argv if argv is not None else sys.argv)
-    except Exception as e:  # a malformed --params-file or --ros-args
-        print(f"bridge_node: cannot start ROS: {str(e).splitlines()[0]}", file=sys.stderr)
-        return 2
-    node = None
-    try:
-        node = BridgeNode()
-        node.open()
-        ex = rclpy.executors.SingleThreadedExecutor()
-        ex.add_node(node)
-        node.spin(ex)
-        return 0
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        return 0
-    except (RobotsError, ValueError, OSError, rclpy.exceptions.ParameterException) as e:
-        print(f"bridge_node: {e}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            try:
-                node.close()
-            except OSError:
-                pass
-            node.destroy_node()
-        rclpy.try_shutdown()
+def _make():
+    node = BridgeNode()
+    node.open()
+    return node
 
+
+def _spin(node) -> int:
+    ex = rclpy.executors.SingleThreadedExecutor()
+    ex.add_node(node)
+    node.spin(ex)
+    return 0
+
+
+def main(argv=None) -> int:
+    return run_node("bridge_node", _make, (RobotsError, ValueError, OSError), spin=_spin,
+                    cleanup=lambda node: node.close(), argv=argv)
 
 if __name__ == "__main__":
     sys.exit(main())

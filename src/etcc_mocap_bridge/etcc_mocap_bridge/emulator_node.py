@@ -27,7 +27,6 @@ import sys
 import threading
 import time
 
-import rclpy
 from geometry_msgs.msg import PoseStamped
 from rclpy.node import Node
 
@@ -36,6 +35,7 @@ from etcc_agent.qos import profile
 from etcc_mocap_bridge import natnet as nn
 from etcc_mocap_bridge.emulator import EmulatedBody, NatNetEmulator
 from etcc_mocap_bridge.robots import RobotsError, load_robots, robots_path
+from etcc_agent.rosnode import run_node
 
 
 def _stamp_s(st) -> float:
@@ -128,30 +128,19 @@ class EmulatorNode(Node):
         self.emu.close()
 
 
-def main(argv=None) -> int:
-    try:
-        rclpy.init(args=argv if argv is not None else sys.argv)
-    except Exception as e:
-        print(f"natnet_emulator: cannot start ROS: {str(e).splitlines()[0]}", file=sys.stderr)
-        return 2
-    node = None
-    try:
-        node = EmulatorNode()
-        node.start()
-        rclpy.spin(node)
-        return 0
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        return 0
-    except (RobotsError, ValueError, OSError, nn.NatNetError,
-            rclpy.exceptions.ParameterException) as e:
-        print(f"natnet_emulator: {e}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            node.stop()
-            node.destroy_node()
-        rclpy.try_shutdown()
+def _make():
+    node = EmulatorNode()
+    node.start()
+    return node
 
+
+def _stop(node) -> None:
+    node.stop()
+
+
+def main(argv=None) -> int:
+    return run_node("natnet_emulator", _make, (RobotsError, ValueError, OSError, nn.NatNetError),
+                    cleanup=_stop, argv=argv)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -13,13 +13,13 @@ import math
 import sys
 
 import numpy as np
-import rclpy
 from geometry_msgs.msg import PoseStamped
 from rclpy.node import Node
 
 from etcc_agent import topics
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.qos import profile
+from etcc_agent.rosnode import run_node
 
 
 class GoalNode(Node):
@@ -46,26 +46,7 @@ class GoalNode(Node):
 
 
 def main(argv=None) -> int:
-    try:
-        rclpy.init(args=argv if argv is not None else sys.argv)
-    except Exception as e:
-        print(f"goal_publisher: cannot start ROS: {str(e).splitlines()[0]}", file=sys.stderr)
-        return 2
-    node = None
-    try:
-        node = GoalNode()
-        rclpy.spin(node)
-        return 0
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        return 0
-    except (TaskError, ValueError, rclpy.exceptions.ParameterException) as e:
-        print(f"goal_publisher: {e}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-
+    return run_node("goal_publisher", GoalNode, (TaskError, ValueError), argv=argv)
 
 if __name__ == "__main__":
     sys.exit(main())

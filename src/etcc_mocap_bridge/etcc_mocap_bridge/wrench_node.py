@@ -29,6 +29,7 @@ from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.qos import profile
 from etcc_mocap_bridge.robots import RobotsError, load_robots, robots_path
 from etcc_mocap_bridge.wrench_estimator import EstimatorParams, WrenchEstimator
+from etcc_agent.rosnode import run_node
 
 
 def _stamp_s(st) -> float:
@@ -134,26 +135,7 @@ class WrenchNode(Node):
 
 
 def main(argv=None) -> int:
-    try:
-        rclpy.init(args=argv if argv is not None else sys.argv)
-    except Exception as e:
-        print(f"wrench_estimator: cannot start ROS: {str(e).splitlines()[0]}", file=sys.stderr)
-        return 2
-    node = None
-    try:
-        node = WrenchNode()
-        rclpy.spin(node)
-        return 0
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        return 0
-    except (RobotsError, TaskError, ValueError, rclpy.exceptions.ParameterException) as e:
-        print(f"wrench_estimator: {e}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-
+    return run_node("wrench_estimator", WrenchNode, (RobotsError, TaskError, ValueError), argv=argv)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -40,6 +40,7 @@ from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry, MocapStatus
 from etcc_msgs.srv import AddRobot, RemoveRobot, ResetEpisode
 from etcc_sim.physics import World
+from etcc_agent.rosnode import run_node
 
 
 def _quat(yaw: float):
@@ -395,28 +396,14 @@ class SimNode(Node):
         return 0
 
 
-def main(argv=None) -> int:
-    try:
-        rclpy.init(args=argv if argv is not None else sys.argv)
-    except Exception as e:  # an unreadable or malformed --params-file, bad --ros-args
-        print(f"sim_node: cannot start ROS: {' '.join(str(e).split())}", file=sys.stderr)
-        return 2
-    node = None
-    try:
-        node = SimNode()
-        ex = rclpy.executors.SingleThreadedExecutor()
-        ex.add_node(node)
-        return node.run(ex)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        return 0
-    except (TaskError, ValueError, RuntimeError, rclpy.exceptions.ParameterException) as e:
-        print(f"sim_node: {' '.join(str(e).split())}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+def _run(node) -> int:
+    ex = rclpy.executors.SingleThreadedExecutor()
+    ex.add_node(node)
+    return node.run(ex)
 
+
+def main(argv=None) -> int:
+    return run_node("sim_node", SimNode, (TaskError, ValueError, RuntimeError), spin=_run, argv=argv)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -105,7 +105,7 @@ def sim_rtf(seconds: float) -> dict:
     th.join(30)
     node.destroy_node()
     rclpy.shutdown(context=ctx)
-    (w0, s0), (w1, s1) = samples[1], samples[-1]
+    w0, w1 = samples[1][0], samples[-1][0]
     # a reset moves sim time forward by one period: count steps from clock messages instead
     n_steps = len(samples) - 2
     return {"wall_s": w1 - w0, "sim_s": n_steps * 0.1, "rtf": n_steps * 0.1 / (w1 - w0)}

@@ -20,7 +20,6 @@ it (unicycle go-to: turn towards, drive when roughly facing), then pushes.
 """
 from __future__ import annotations
 
-import math
 
 import numpy as np
 

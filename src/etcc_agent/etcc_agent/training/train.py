@@ -317,7 +317,6 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
 def _load_agent_from_run(run_dir: Path):
     """(agent, cfg, task, N, summary) from a run directory's checkpoint (for --export-only)."""
     import torch
-    import yaml
 
     from ..core.task import load_task
     from .config import make_config
