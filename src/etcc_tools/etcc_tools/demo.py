@@ -61,7 +61,8 @@ def main(argv=None) -> int:
         rc_all |= int(arc != 0)
     print("\n=== summary ===")
     for task, n, policy, s, d in results:
-        err = (f"yaw error {s['error_yaw_deg']:.1f} deg, P = {s['P']} s" if task == "rotation"
+        P = "n/a (never within 10 deg)" if s["P"] is None else f"{s['P']:.1f} s"
+        err = (f"yaw error {s['error_yaw_deg']:.1f} deg, P = {P}" if task == "rotation"
                else f"position error {s['error_pos']:.3f} m")
         print(f"{task:9s} N={n} {policy:18s} success={s['success']}, {err} -> {d}")
     print(f"bags, metrics and figures: {out}")
