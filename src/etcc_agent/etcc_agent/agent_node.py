@@ -44,7 +44,6 @@ from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
 from etcc_agent.rosnode import run_node
 
 POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
-STEPPING = ("frame", "handshake", "rounds")
 MAX_POS = 1e6      # |position| [m] beyond which a pose (or goal) is rejected as corrupt
 MAX_TWIST = 1e3    # |velocity| [m/s, rad/s]
 MAX_WRENCH = 1e4   # |force| [N], |torque| [N m]; also bounds an estimate c (a mean of wrenches)
@@ -123,7 +122,6 @@ class AgentNode(Node):
         self.early_est: dict[int, list] = {}
         self.hs: Handshake | None = None
         self.buf: RoundBuffer | None = None
-        self._overruns = 0
         self.silent_steps: dict[str, int] = {}   # peer -> consecutive steps it did not answer
         self.tracked_now: set[str] = set()      # robots with a fresh pose when this step began
         self.dropped = Counter()                # reason -> link messages dropped (lifetime)
@@ -342,7 +340,6 @@ class AgentNode(Node):
         if k <= self.step_k:
             return
         if self.phase != "idle":
-            self._overruns += 1
             self._warn_once("overrun", f"control step {self.step_k} still running at step {k}: "
                             "finishing it with what arrived (raise dT or lower the timeouts)")
             self._force_finish()
@@ -499,8 +496,8 @@ class AgentNode(Node):
     def _stop(self, status: int, reason: str) -> None:
         self._send_cmd(0.0, 0.0)
         self._warn_once(f"stop:{status}:{reason.split(' ')[0]}", f"{self.robot} stopped: {reason}")
-        if status != AgentTelemetry.STATUS_ESTOP or self.hs is None:
-            self.alpha_prev = None if status == AgentTelemetry.STATUS_WAITING else self.alpha_prev
+        if status == AgentTelemetry.STATUS_WAITING:
+            self.alpha_prev = None   # not started yet: the first real period asks for links
         self._publish_telemetry(status, np.zeros(2), np.zeros(2), np.full(3, np.nan))
         self._end_step()
 
