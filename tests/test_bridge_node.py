@@ -39,13 +39,17 @@ class Source:
     after the Y-up round trip the wire applies, so received poses can be matched exactly."""
 
     def __init__(self):
-        self.t0 = time.monotonic()
+        self.t0 = self.sampled_at = time.monotonic()
         self.hide = set()
         self.served = set()
         self.lock = threading.Lock()
 
     def __call__(self):
-        t = time.monotonic() - self.t0
+        # the emulator stamps each frame with the moment its poses were sampled (frame_time):
+        # a thread preempted between the emulator's clock read and this one under load must
+        # not turn into a velocity error the bridge is blamed for
+        self.sampled_at = time.monotonic()
+        t = self.sampled_at - self.t0
         yaw = 0.3 + W_PAYLOAD * t
         out = {7: ((1.0 + V_PAYLOAD[0] * t, 2.0 + V_PAYLOAD[1] * t, 0.05),
                    (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))),
@@ -68,7 +72,8 @@ def rig(tmp_path):
     from etcc_tools.launcher import Launcher, ProcessSpec
 
     src = Source()
-    emu = NatNetEmulator(BODIES, src, version=(4, 1), rate_hz=50.0, command_port=0, up_axis="y")
+    emu = NatNetEmulator(BODIES, src, version=(4, 1), rate_hz=50.0, command_port=0, up_axis="y",
+                         frame_time=lambda: src.sampled_at)
     emu.start()
     yaml_path = tmp_path / "robots.yaml"
     yaml_path.write_text(ROBOTS_YAML)
@@ -134,7 +139,7 @@ def test_contract_tracking_loss_and_garbage(rig):
             assert _t(m.header.stamp) <= rx + 0.01, "stamp in the future"
     st = [_t(m.header.stamp) for _rx, m in poses["payload"]]
     assert all(b > a for a, b in zip(st, st[1:])), "stamps must increase"
-    gaps = np.diff(st[-15:])   # the emulator's frame clock is its send time: jitter under load
+    gaps = np.diff(st[-15:])   # the frame clock is the sampling time: jitter under load
     assert abs(np.median(gaps) - 0.02) < 0.003, f"stamps follow the server's frame clock: {gaps}"
     tw = twists[-1]
     assert tw.header.frame_id == "world"
