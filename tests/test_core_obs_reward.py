@@ -123,3 +123,72 @@ def test_core_imports_without_rclpy_or_torch():
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          env={"PYTHONPATH": env_path, "PATH": "/usr/bin:/bin"})
     assert res.returncode == 0, res.stderr
+
+
+# ---- the egocentric policy input (observation.policy_input, layout "ego") ---------------------
+def _rotate_world(w, phi, centre):
+    """The same scene rotated by phi about centre: positions, velocities, yaws, forces."""
+    c, s = math.cos(phi), math.sin(phi)
+    R = np.array([[c, -s], [s, c]])
+    out = dict(w)
+    for k in ("payload_pos", "goal_pos", "agent_pos"):
+        out[k] = (np.asarray(w[k]) - centre) @ R.T + centre
+    out["payload_vel"] = np.asarray(w["payload_vel"]) @ R.T
+    for k in ("payload_yaw", "goal_yaw", "agent_yaw"):
+        out[k] = ob.wrap_angle(np.asarray(w[k]) + phi)
+    cc = np.array(w["c"], dtype=float)
+    cc[..., :2] = cc[..., :2] @ R.T
+    out["c"] = cc
+    return out
+
+
+def test_ego_columns_are_the_scene_seen_from_the_agent():
+    rng = np.random.default_rng(3)
+    w = world(rng, lead=(4,), n=3)
+    o = ob.build(**w)
+    x = ob.policy_input(o, w["goal_pos"], w["goal_yaw"], "ego")
+    assert x.shape == o.shape and x.dtype == np.float32
+    assert ob.EGO_LAYOUT == ("e_fwd", "e_left", "e_yaw", "v_fwd", "v_left", "w",
+                             "p_fwd", "p_left", "yaw_rel", "c_Ffwd", "c_Fleft", "c_T")
+    yaw = w["agent_yaw"]
+    fwd = np.stack([np.cos(yaw), np.sin(yaw)], -1)
+    left = np.stack([-np.sin(yaw), np.cos(yaw)], -1)
+    rel = w["payload_pos"][:, None, :] - w["agent_pos"]
+    np.testing.assert_allclose(x[..., 6], (rel * fwd).sum(-1), atol=1e-5)   # payload ahead
+    np.testing.assert_allclose(x[..., 7], (rel * left).sum(-1), atol=1e-5)  # ... and to the left
+    np.testing.assert_allclose(x[..., 8], ob.wrap_angle(w["payload_yaw"][:, None] - yaw), atol=1e-5)
+    e = (w["payload_pos"] - w["goal_pos"])[:, None, :]
+    np.testing.assert_allclose(x[..., 0], (e * fwd).sum(-1), atol=1e-5)
+    np.testing.assert_allclose(x[..., 9], (w["c"][..., :2] * fwd).sum(-1), atol=1e-5)
+    np.testing.assert_array_equal(x[..., [2, 5, 11]], o[..., [2, 5, 11]])   # scalars unchanged
+    # the world layout is the observation itself; one agent's row works alone
+    np.testing.assert_array_equal(ob.policy_input(o, layout="world"), o)
+    np.testing.assert_allclose(ob.policy_input(o[1, 2], w["goal_pos"][1], w["goal_yaw"][1], "ego"),
+                               x[1, 2], atol=1e-6)
+
+
+@FAST
+@given(st.integers(0, 2**31 - 1), st.floats(-math.pi, math.pi))
+def test_ego_input_is_invariant_to_rotating_the_scene(seed, phi):
+    """A rotated (and shifted) scene gives the same ego input, the world input does not: the
+    property that lets one push rule serve every heading."""
+    rng = np.random.default_rng(seed)
+    w = world(rng, lead=(3,), n=4)
+    w2 = _rotate_world(w, phi, rng.normal(size=2))
+    x1 = ob.policy_input(ob.build(**w), w["goal_pos"], w["goal_yaw"], "ego")
+    x2 = ob.policy_input(ob.build(**w2), w2["goal_pos"], w2["goal_yaw"], "ego")
+    d = x1 - x2
+    d[..., [2, 8]] = ob.wrap_angle(d[..., [2, 8]])
+    np.testing.assert_allclose(d, 0.0, atol=2e-4)
+
+
+def test_ego_input_needs_the_goal_and_a_known_layout():
+    o = np.zeros((2, 12), np.float32)
+    with pytest.raises(ValueError, match="needs the goal"):
+        ob.policy_input(o, layout="ego")
+    with pytest.raises(ValueError, match="unknown observation layout"):
+        ob.policy_input(o, np.zeros(2), 0.0, "polar")
+    with pytest.raises(ValueError, match="last dimension 12"):
+        ob.policy_input(np.zeros((2, 11)), np.zeros(2), 0.0, "ego")
+    assert ob.layout_name(list(ob.EGO_LAYOUT)) == "ego" and ob.layout_name(ob.OBS_LAYOUT) == "world"
+    assert ob.layout_name(ob.OBS_LAYOUT[::-1]) is None

@@ -176,3 +176,58 @@ def test_guided_warm_start_runs(tmp_path):
     assert g[: 2 * 200].all()                      # first batch: every world guided
     assert 0 < g[2 * 200:].mean() < 1              # then one of the two worlds
     load_policy(tmp_path / "g" / "policy")
+
+
+def test_ego_policy_export_and_inference(tmp_path):
+    """obs_layout=ego: the manifest names the layout, the numpy policy re-expresses the world
+    observation itself (given the goal) and agrees with the torch actor on that input; the
+    transport guide 'scripted' drives the first episodes."""
+    from etcc_agent.core import observation as ob
+    from etcc_agent.training.maddpg import Actor
+    cfg = make_config("smoke", overrides={
+        "task": "transport", "scheme": "ours", "episodes": 4, "obs_layout": "ego",
+        "guide": "scripted", "guide_fraction": 0.5, "guide_episodes": 4, "guide_all_episodes": 2,
+        "bc_pretrain_steps": 10, "bc_weight": 2.5})
+    train(cfg, tmp_path / "e", command="test")
+    pol = load_policy(tmp_path / "e" / "policy")
+    assert pol.layout == "ego" and pol.manifest["observation"]["name"] == "ego"
+    assert tuple(pol.manifest["observation"]["layout"]) == ob.EGO_LAYOUT
+    ck = torch.load(tmp_path / "e" / "checkpoint.pt", weights_only=False)
+    assert ck["replay"]["guided"][: 2 * 150].all()
+    actor = Actor(cfg.hidden, cfg.layers)
+    actor.load_state_dict(ck["agent"]["actor"])
+    rng = np.random.default_rng(1)
+    obs = rng.normal(2.0, 1.0, (8, 2, 12)).astype(np.float32)
+    gp, gy = rng.uniform(2, 3, (8, 2)), rng.uniform(-3, 3, 8)
+    with torch.no_grad():
+        ref = actor(torch.as_tensor(ob.policy_input(obs, gp, gy, "ego"))).numpy() * pol.action_scale
+    np.testing.assert_allclose(pol.act(obs, gp, gy), ref, atol=1e-5)
+    with pytest.raises(ValueError, match="needs the goal"):
+        pol.act(obs)
+    # the controller the agent node uses passes its goal
+    from etcc_agent.controller import PolicyDriver
+    from etcc_agent.core.task import load_task
+    drv = PolicyDriver(tmp_path / "e" / "policy", load_task("transport"))
+    np.testing.assert_allclose(drv.act(obs[0, 1], (gp[0], gy[0])), ref[0, 1], atol=1e-5)
+
+
+def test_scripted_guide_moves_the_transport_payload():
+    from etcc_agent.core.task import load_task
+    from etcc_agent.training.envs import make_env
+    from etcc_agent.training.guide import GUIDES
+    task = load_task("transport")
+    env = make_env(task, 2, 8, "full")
+    rng = np.random.default_rng(0)
+    env.reset([10**9 - 100 - b for b in range(8)])
+    st = env.state()
+    e0 = np.linalg.norm(st["e"][:, :2], axis=-1)
+    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
+    for _ in range(task.control.steps):
+        a = GUIDES["scripted"](task, st, rng)
+        assert a.shape == (8, 2, 3) and np.all(np.abs(a) <= 1)
+        _, _, st = env.step(a * scale)
+    assert np.mean(np.linalg.norm(st["e"][:, :2], axis=-1)) < 0.8 * e0.mean()
+    with pytest.raises(ConfigError, match="guide"):
+        make_config("fast", overrides={"guide": "nope"})
+    with pytest.raises(ConfigError, match="obs_layout"):
+        make_config("fast", overrides={"obs_layout": "polar"})

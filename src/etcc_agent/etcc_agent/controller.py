@@ -62,7 +62,8 @@ class PolicyDriver:
         self.scheme = man.get("scheme")
 
     def act(self, obs, goal) -> np.ndarray:
-        return np.asarray(self._pol.act(np.asarray(obs, dtype=np.float32)), dtype=float).reshape(-1)
+        return np.asarray(self._pol.act(np.asarray(obs, dtype=np.float32), goal[0], goal[1]),
+                          dtype=float).reshape(-1)
 
 
 def policy_dirs() -> list[Path]:

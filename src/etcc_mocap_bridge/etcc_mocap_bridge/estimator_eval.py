@@ -96,7 +96,7 @@ def run_episode(task, n, seed, *, policy=None, scheme="ours", feed="true", noise
             obs = observation.build(st.payload_pos, st.payload_yaw, st.payload_vel,
                                     st.payload_omega, st.goal_pos, st.goal_yaw, st.agent_pos,
                                     st.agent_yaw, c)
-            a = np.asarray(policy.act(obs), float)
+            a = np.asarray(policy.act(obs, st.goal_pos, st.goal_yaw), float)
         u = world.clip(a[:, :2])
         st = world.step(u)
         f_e, tau_e, _ = est.update(st.t, *_measure(st, n, meas_rng, noise), u)

@@ -3,6 +3,18 @@
 ``OBS_LAYOUT`` fixes the column order (docs/design.md). Positions and velocities are in the world
 frame; ``e = [x - x*, y - y*, wrap(theta - theta*)]``.
 
+Policy inputs (``LAYOUTS``): a policy reads either this world-frame vector as it is (layout
+``world``, the paper's o_i) or its egocentric re-expression ``policy_input(obs, goal, "ego")``
+(layout ``ego``, ``EGO_LAYOUT``): the same information, rotated into agent i's body frame
+(forward, left), with the payload's centroid and yaw *relative to the agent*. Nothing is added
+that agent i does not observe (it observes x and theta, paper Sec. III): the world vector holds
+``e = x - x*`` and ``e_yaw = theta - theta*``, so with the goal (which every agent is given)
+``x = e + x*`` and ``theta = e_yaw + theta*`` exactly (transport: the reported goal yaw follows the
+payload's, so theta is the goal yaw). Why: in the world layout an agent sees its own position and
+the payload's error but not where the payload *is*, so a transport agent cannot know which way to
+drive to reach it (docs/training.md, "observation layouts"). The estimate's force part is rotated
+as well (the consensus itself runs in the world frame, where sums of forces mean something).
+
 Non-finite inputs are *not* rejected here: ``build`` is called every step for B worlds in
 training, so validation is left to the caller via ``is_finite_obs`` / ``nonfinite_fields``
 (the ROS node checks and logs; the trainer may drop or reset a world).
@@ -17,6 +29,62 @@ OBS_LAYOUT = ("e_x", "e_y", "e_yaw", "v_x", "v_y", "w",
               "x_i", "y_i", "yaw_i", "c_Fx", "c_Fy", "c_T")
 OBS_DIM = len(OBS_LAYOUT)
 OBS_INDEX = {name: i for i, name in enumerate(OBS_LAYOUT)}
+EGO_LAYOUT = ("e_fwd", "e_left", "e_yaw", "v_fwd", "v_left", "w",
+              "p_fwd", "p_left", "yaw_rel", "c_Ffwd", "c_Fleft", "c_T")
+LAYOUTS = {"world": OBS_LAYOUT, "ego": EGO_LAYOUT}
+
+
+def layout_name(columns) -> str | None:
+    """``"world"`` / ``"ego"`` for a column list that is one of ``LAYOUTS``, else None."""
+    cols = tuple(columns or ())
+    for name, lay in LAYOUTS.items():
+        if cols == lay:
+            return name
+    return None
+
+
+def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np.ndarray:
+    """The actor's input for ``layout`` from world observations ``obs [..., N, 12]`` (or one
+    ``[12]``) and the goal (``goal_pos [..., 2]``, ``goal_yaw [...]``, shared by the N agents).
+
+    ``world``: ``obs`` unchanged (the goal is not needed). ``ego`` (``EGO_LAYOUT``), with ``R_i``
+    the rotation by ``-yaw_i``: ``R_i e_xy``, ``e_yaw``, ``R_i v``, ``w``, ``R_i (x - x_i)`` (payload
+    centroid seen from the agent), ``wrap(theta - yaw_i)``, ``R_i c_F``, ``c_T``. float32.
+    """
+    x = np.asarray(obs, dtype=np.float32)
+    if x.shape[-1:] != (OBS_DIM,):
+        raise ValueError(f"obs must have last dimension {OBS_DIM}, got shape {x.shape}")
+    if layout == "world":
+        return x
+    if layout != "ego":
+        raise ValueError(f"unknown observation layout {layout!r} (known: {sorted(LAYOUTS)})")
+    if goal_pos is None or goal_yaw is None:
+        raise ValueError("the 'ego' observation layout needs the goal (goal_pos, goal_yaw)")
+    single = x.ndim == 1
+    if single:
+        x = x[None]
+    gp = np.asarray(goal_pos, dtype=np.float64)[..., None, :]          # [..., 1, 2]
+    gy = np.asarray(goal_yaw, dtype=np.float64)[..., None]             # [..., 1]
+    xd = x.astype(np.float64)
+    yaw = xd[..., 8]
+    c, s = np.cos(yaw), np.sin(yaw)
+
+    def rot(vx, vy):             # world -> agent body frame (forward, left)
+        return c * vx + s * vy, -s * vx + c * vy
+
+    ppos = xd[..., 0:2] + gp                                           # payload centroid
+    pyaw = xd[..., 2] + gy
+    out = np.empty(np.broadcast_shapes(xd.shape, gp.shape[:-1] + (OBS_DIM,)), np.float64)
+    out[..., 0], out[..., 1] = rot(xd[..., 0], xd[..., 1])
+    out[..., 2] = xd[..., 2]
+    out[..., 3], out[..., 4] = rot(xd[..., 3], xd[..., 4])
+    out[..., 5] = xd[..., 5]
+    out[..., 6], out[..., 7] = rot(ppos[..., 0] - xd[..., 6], ppos[..., 1] - xd[..., 7])
+    out[..., 8] = wrap_angle(pyaw - yaw)
+    out[..., 9], out[..., 10] = rot(xd[..., 9], xd[..., 10])
+    out[..., 11] = xd[..., 11]
+    out = out.astype(np.float32)
+    return out[0] if single else out
 
 
 def error(payload_pos, payload_yaw, goal_pos, goal_yaw) -> np.ndarray:

@@ -9,16 +9,20 @@ format: etcc-policy-1
 task: rotation            scheme: ours
 n_agents_trained: 5       K_trained: 2
 observation: {layout: [e_x, ..., c_T], mean: [12 floats], std: [12 floats], clip: 10.0}
+                          # layout: observation.OBS_LAYOUT ("world") or EGO_LAYOUT ("ego")
 action: {layout: [u_v, u_w, alpha], scale: [v_max, w_max, 1.0]}
 network: {hidden: [64, 64, 64, 64], activation: relu, output_activation: tanh}
 training: {...}   evaluation: {...}     # provenance, not needed for inference
 ```
 
-``Policy.act(obs[..., 12]) -> [..., 3]``: ``x = clip((obs - mean) / std, -clip, clip)``, the MLP,
+``Policy.act(obs[..., 12], goal_pos, goal_yaw) -> [..., 3]``: ``obs`` is always the world-frame
+observation (``OBS_LAYOUT``, what the env and the agent node build); a policy whose manifest names
+the ``ego`` layout re-expresses it first with ``observation.policy_input`` (which needs the goal).
+Then ``x = clip((input - mean) / std, -clip, clip)``, the MLP,
 ``tanh``, times ``scale``. ``load_policy`` raises ``PolicyError`` (a ``ValueError``) naming the file
 and the problem for: a missing or unreadable file, a truncated/corrupt npz, a missing array, array
-shapes that disagree with the manifest, an observation layout that differs from
-``observation.OBS_LAYOUT``, and non-finite weights or normalisation.
+shapes that disagree with the manifest, an observation layout that is none of
+``observation.LAYOUTS``, and non-finite weights or normalisation.
 """
 from __future__ import annotations
 
@@ -29,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .observation import OBS_DIM, OBS_LAYOUT
+from .observation import LAYOUTS, OBS_DIM, layout_name, policy_input
 
 __all__ = ["Policy", "PolicyError", "load_policy", "save_policy", "ACTION_LAYOUT", "FORMAT"]
 
@@ -53,6 +57,11 @@ class Policy:
     path: str
 
     @property
+    def layout(self) -> str:
+        """``world`` or ``ego`` (``observation.LAYOUTS``)."""
+        return layout_name(self.manifest["observation"]["layout"])
+
+    @property
     def task(self) -> str:
         return str(self.manifest.get("task"))
 
@@ -60,12 +69,14 @@ class Policy:
     def scheme(self) -> str:
         return str(self.manifest.get("scheme"))
 
-    def act(self, obs) -> np.ndarray:
-        """``obs [..., 12]`` (``OBS_LAYOUT``) -> ``[..., 3]`` = ``(u_v, u_w, alpha)`` scaled to the
-        task's limits (alpha in [-1, 1]). Computed in float32."""
+    def act(self, obs, goal_pos=None, goal_yaw=None) -> np.ndarray:
+        """``obs [..., 12]`` (world ``OBS_LAYOUT``) -> ``[..., 3]`` = ``(u_v, u_w, alpha)`` scaled
+        to the task's limits (alpha in [-1, 1]). The goal (``goal_pos [..., 2]``, ``goal_yaw
+        [...]`` without the agent axis) is needed by ``ego`` policies only. Computed in float32."""
         x = np.asarray(obs, dtype=np.float32)
         if x.shape[-1:] != (OBS_DIM,):
             raise ValueError(f"obs must have last dimension {OBS_DIM}, got shape {x.shape}")
+        x = policy_input(x, goal_pos, goal_yaw, self.layout)
         x = np.clip((x - self.obs_mean) / self.obs_std, -self.obs_clip, self.obs_clip)
         last = len(self.weights) - 1
         for i, (W, b) in enumerate(self.weights):
@@ -112,9 +123,9 @@ def load_policy(path) -> Policy:
     if man.get("format") != FORMAT:
         _fail(man_path, f"format: expected {FORMAT!r}, got {man.get('format')!r}")
     layout = tuple((man.get("observation") or {}).get("layout") or ())
-    if layout != OBS_LAYOUT:
-        _fail(man_path, f"observation.layout {list(layout)} does not match "
-                        f"core.observation.OBS_LAYOUT {list(OBS_LAYOUT)}")
+    if layout_name(layout) is None:
+        _fail(man_path, f"observation.layout {list(layout)} matches none of the known layouts "
+                        + "; ".join(f"{k}: {list(v)}" for k, v in LAYOUTS.items()))
     alay = tuple((man.get("action") or {}).get("layout") or ())
     if alay != ACTION_LAYOUT:
         _fail(man_path, f"action.layout {list(alay)} does not match {list(ACTION_LAYOUT)}")

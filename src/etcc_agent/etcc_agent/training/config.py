@@ -30,6 +30,12 @@ Presets
     5000 behaviour-cloning steps (actor only, (u_v, u_w) only) on the pusher's samples, a cheap
     warm start before the TD3 updates take over. Random exploration almost never turns the bar
     (it needs two agents pushing the same way), so without it a CPU budget sees no reward signal.
+``fast_ego``, ``fast_guided_ego``
+    ``fast`` / ``fast_guided`` with the egocentric actor input (``obs_layout: ego``,
+    ``core.observation.policy_input``): the world observation re-expressed in the agent's body
+    frame, with the payload's centroid and yaw relative to the agent. Same information, no new
+    sensor; the world layout hides where the payload is from a transport agent. Guided
+    exploration works for both tasks (the pusher reads the env's state).
 ``smoke``
     Tiny sizes for the test suite (a few episodes in seconds). Not for results.
 """
@@ -55,6 +61,7 @@ class TrainConfig:
     n_agents: int = 0                # 0: the task's agents.n_default (training N)
     randomization: bool = False      # per-episode payload randomisation (task file ranges)
     seed: int = 0                    # 0..99; training world seeds are seed*10^7 + episode index
+    obs_layout: str = "world"        # actor input: world (paper's o_i) | ego (observation.LAYOUTS)
     # --- budget -----------------------------------------------------------------------------
     episodes: int = 100_000          # world-episodes to train (each parallel world counts one)
     max_minutes: float = 0.0         # stop (after a checkpoint) after this wall time; 0: no limit
@@ -85,6 +92,7 @@ class TrainConfig:
     ou_theta: float = 0.15
     random_episodes: int = 0         # first episodes with uniformly random actions
     obs_norm: bool = False           # running mean/std input normalisation
+    guide: str = "pusher"            # pusher | scripted (training/guide.py GUIDES)
     guide_fraction: float = 0.0      # share of worlds driven by the pusher (training/guide.py)
     guide_episodes: int = 0          # ... during the first this many episodes
     guide_noise: float = 0.05        # Gaussian std added to the pusher's actions
@@ -103,6 +111,12 @@ class TrainConfig:
         from ..core.trigger import SCHEMES
         if self.scheme not in SCHEMES:
             raise ConfigError(f"scheme: {self.scheme!r} not one of {SCHEMES}")
+        from ..core.observation import LAYOUTS
+        if self.obs_layout not in LAYOUTS:
+            raise ConfigError(f"obs_layout: {self.obs_layout!r} not one of {sorted(LAYOUTS)}")
+        from .guide import GUIDES
+        if self.guide not in GUIDES:
+            raise ConfigError(f"guide: {self.guide!r} not one of {sorted(GUIDES)}")
         if self.noise not in ("gaussian", "ou"):
             raise ConfigError(f"noise: {self.noise!r} not gaussian|ou")
         if self.device not in ("auto", "cpu", "cuda"):
@@ -142,11 +156,17 @@ PRESETS: dict[str, dict[str, Any]] = {
                         tau=0.005, grad_clip=1.0, guide_fraction=0.25, guide_episodes=1_500,
                         guide_noise=0.05, guide_all_episodes=128, bc_pretrain_steps=5_000,
                         bc_weight=2.5),
+    # the same variants with the egocentric actor input (observation.policy_input, layout "ego")
+    "fast_ego": dict(obs_layout="ego"),            # filled in below from "fast"
+    "fast_guided_ego": dict(obs_layout="ego"),     # ... from "fast_guided"
     "smoke": dict(n_envs=2, batch_size=32, buffer_size=2_000, learning_starts=64, update_every=1,
                   updates_per_round=1, episodes=4, hidden=16, lr_actor=1e-3, lr_critic=1e-3,
                   obs_norm=True, twin_critic=True, policy_delay=2, target_noise=0.2,
                   checkpoint_minutes=0.0, progress=False),
 }
+
+PRESETS["fast_ego"] = {**PRESETS["fast"], **PRESETS["fast_ego"]}
+PRESETS["fast_guided_ego"] = {**PRESETS["fast_guided"], **PRESETS["fast_guided_ego"]}
 
 _FIELDS = {f.name: f for f in fields(TrainConfig)}
 

@@ -9,7 +9,13 @@ where ``action = [u_v, u_w, alpha]`` is already scaled to the task's limits and 
 least ``e [B, 3]`` (error after the step), ``gamma [B, N, N]`` (the symmetric links that carried
 estimates this period), ``nbr [B, N, N]`` (the K-nearest mask), ``f [B, N, 2]``, ``tau [B, N]``
 (each agent's measured contact force/torque), ``c [B, N, 3]`` (the estimates after consensus),
-``payload_pos [B, 2]``, ``payload_yaw [B]``, ``agent_pos [B, N, 2]``, ``goal_pos [B, 2]``.
+``payload_pos [B, 2]``, ``payload_yaw [B]``, ``agent_pos [B, N, 2]``, ``goal_pos [B, 2]``, and
+
+    state() -> dict of the current state (``payload_pos``, ``payload_yaw``, ``goal_pos``,
+               ``goal_yaw``, ``agent_pos``, ``agent_yaw``, ...) and ``e [B, 3]``
+
+which the trainer uses for the goal of ``ego`` policy inputs and for the pusher's privileged
+state (guided exploration).
 
 ``etcc_sim.env.BatchEnv`` is used when it is importable (the simulator package's batched env).
 Otherwise ``CoreBatchEnv`` below is used: ``etcc_sim.physics.World`` per world plus the core
@@ -58,6 +64,11 @@ class CoreBatchEnv:
         return observation.build(st["payload_pos"], st["payload_yaw"], st["payload_vel"],
                                  st["payload_omega"], st["goal_pos"], st["goal_yaw"],
                                  st["agent_pos"], st["agent_yaw"], c)
+
+    def state(self) -> dict:
+        st = self._gather()
+        return dict(st, e=observation.error(st["payload_pos"], st["payload_yaw"],
+                                            st["goal_pos"], st["goal_yaw"]))
 
     def reset(self, seeds):
         seeds = [int(s) for s in seeds]
@@ -118,6 +129,11 @@ class _BatchEnvAdapter:
     def __init__(self, cls, task, n_agents, n_envs, scheme):
         self.env = cls(task, n_agents=n_agents, n_envs=n_envs, scheme=scheme)
         self.n, self.B = n_agents, n_envs
+
+    def state(self) -> dict:
+        st = {k: np.asarray(v) for k, v in self.env._st.items()}
+        return dict(st, e=observation.error(st["payload_pos"], st["payload_yaw"],
+                                            st["goal_pos"], st["goal_yaw"]))
 
     def reset(self, seeds):
         out = self.env.reset(seeds=list(seeds))

@@ -80,9 +80,11 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
         ok_hist = np.zeros((B, T), bool)
         msgs = np.zeros(B)
         rec = [] if len(recs) < record else None
+        st = env.state()
         for t in range(T):
-            a = policy.act(obs)
+            a = policy.act(obs, st["goal_pos"], st["goal_yaw"])
             obs, _, info = env.step(a)
+            st = info
             g = np.asarray(info["gamma"], bool)
             links += g.sum((-2, -1))
             msgs += g.sum((-2, -1)) * (env_rounds(task, scheme))

@@ -96,6 +96,27 @@ def guided_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.n
     return np.stack([uv, uw, alpha], -1).astype(np.float32)
 
 
+def scripted_action(task, info: dict, rng: np.random.Generator, arms=None, _cache={}) -> np.ndarray:
+    """The guide ``scripted``: ``core.scripted.ScriptedController`` (the deployable scripted
+    baseline, 36 % transport success against this pusher's 7 %, ``etcc scripted-eval``) on the
+    privileged state, scaled to [-1, 1]; ``alpha`` uniform in [-1, 1] as for the pusher."""
+    from ..core.scripted import ScriptedController
+    ctl = _cache.get(id(task))
+    if ctl is None:
+        ctl = _cache[id(task)] = ScriptedController(task)
+    yaw_goal = info["payload_yaw"] if not task.goal.track_yaw else info.get("goal_yaw")
+    a = np.asarray(ctl.act(info["payload_pos"], info["payload_yaw"], info["goal_pos"], yaw_goal,
+                           info["agent_pos"], info["agent_yaw"]), dtype=float)
+    B, N = a.shape[:2]
+    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
+    out = np.clip(a / scale, -1.0, 1.0)
+    out[..., 2] = rng.uniform(-1, 1, (B, N))
+    return out.astype(np.float32)
+
+
+GUIDES = {"pusher": guided_action, "scripted": scripted_action}
+
+
 def draw_arms(task, B: int, N: int, rng: np.random.Generator) -> np.ndarray:
     """Arm lengths ``[B, N]`` on the bar (rotation); the half is chosen from the agent's side."""
     L = float(np.abs(task.payload.vertices_array[:, 0]).max())

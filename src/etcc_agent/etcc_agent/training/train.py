@@ -35,6 +35,7 @@ import numpy as np
 
 TRAIN_SEED_STRIDE = 10_000_000
 EVAL_SEED_BASE = 1_000_000_000
+GUIDE_KEYS = ("payload_pos", "payload_yaw", "goal_pos", "goal_yaw", "agent_pos", "agent_yaw", "e")
 CSV_FIELDS = ("episode", "env_steps", "updates", "wall_s", "reward1", "reward", "error",
               "comm_rate", "C", "success")
 
@@ -93,7 +94,7 @@ def _truncate_csv(path: Path, episode: int) -> None:
 
 def export_policy(agent, cfg, task, n_agents: int, out_dir: Path, training: dict) -> Path:
     """Write the actor to ``out_dir`` in the torch-free format of ``core.policy``."""
-    from ..core.observation import OBS_LAYOUT
+    from ..core.observation import LAYOUTS
     from ..core.policy import ACTION_LAYOUT, save_policy
     from .maddpg import OBS_CLIP
 
@@ -103,14 +104,15 @@ def export_policy(agent, cfg, task, n_agents: int, out_dir: Path, training: dict
         "task": task.name, "scheme": cfg.scheme,
         "n_agents_trained": int(n_agents), "K_trained": int(task.team.K),
         "task_file": str(Path(task.path).name),
-        "observation": {"layout": list(OBS_LAYOUT), "mean": [float(x) for x in mean],
+        "observation": {"name": cfg.obs_layout, "layout": list(LAYOUTS[cfg.obs_layout]),
+                        "mean": [float(x) for x in mean],
                         "std": [float(x) for x in std], "clip": float(OBS_CLIP)},
         "action": {"layout": list(ACTION_LAYOUT),
                    "scale": [float(task.agent.v_max), float(task.agent.w_max), 1.0],
                    "note": "actor outputs tanh in [-1, 1]; multiplied by scale; alpha >= 0 "
                            "triggers communication"},
         "network": {"type": "mlp", "hidden": [cfg.hidden] * cfg.layers, "activation": "relu",
-                    "output_activation": "tanh", "inputs": len(OBS_LAYOUT),
+                    "output_activation": "tanh", "inputs": len(LAYOUTS[cfg.obs_layout]),
                     "outputs": len(ACTION_LAYOUT)},
         "training": training,
     }
@@ -130,7 +132,8 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
 
     from ..core.task import load_task
     from .envs import make_env
-    from .guide import draw_arms, guided_action_from_obs
+    from ..core.observation import policy_input
+    from .guide import GUIDES, draw_arms
     from .maddpg import MADDPG, ReplayBuffer
 
     run_dir = Path(run_dir)
@@ -197,7 +200,9 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
         while episode < cfg.episodes:
             # ---- one batch of B episodes ------------------------------------------------
             t0 = time.time()
-            obs = env.reset([world_seed(cfg.seed, episode + b) for b in range(B)])
+            raw = env.reset([world_seed(cfg.seed, episode + b) for b in range(B)])
+            st = env.state()
+            obs = policy_input(raw, st["goal_pos"], st["goal_yaw"], cfg.obs_layout)
             t_env += time.time() - t0
             frac = min(1.0, episode / max(1, cfg.noise_decay_episodes))
             sigma = cfg.noise_std + frac * (cfg.noise_std_final - cfg.noise_std)
@@ -225,12 +230,15 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
                 else:
                     a = agent.act(obs) + (noise if cfg.noise == "ou"
                                           else sigma * rng.standard_normal((B, N, 3)))
-                if n_guided:
-                    g_a = guided_action_from_obs(task, obs[:n_guided], rng, arms[:n_guided])
+                if n_guided:     # the pusher reads the (privileged) state, see training/guide.py
+                    g_a = GUIDES[cfg.guide](task, {k: np.asarray(st[k])[:n_guided] for k in GUIDE_KEYS},
+                                        rng, arms[:n_guided])
                     a[:n_guided] = g_a + cfg.guide_noise * rng.standard_normal(g_a.shape)
                 a = np.clip(a, -1.0, 1.0).astype(np.float32)
                 t0 = time.time()
                 nxt, rew, info = env.step(a * scale)
+                nxt = policy_input(nxt, info["goal_pos"], info["goal_yaw"], cfg.obs_layout)
+                st = info
                 t_env += time.time() - t0
                 buf.add(obs, a, rew, nxt, guided)
                 if cfg.obs_norm:
