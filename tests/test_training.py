@@ -231,3 +231,42 @@ def test_scripted_guide_moves_the_transport_payload():
         make_config("fast", overrides={"guide": "nope"})
     with pytest.raises(ConfigError, match="obs_layout"):
         make_config("fast", overrides={"obs_layout": "polar"})
+
+
+def test_evaluate_report_with_variants(tmp_path):
+    """`etcc evaluate` at toy size: policies of smoke runs, one shipped and one variant, give the
+    markdown + JSON report with the scheme table, the variant beside the shipped policy, the
+    provenance of each, the targets and the figures; manifests get their figures."""
+    import json
+    import shutil
+
+    import yaml
+
+    from etcc_agent.training.evaluate import main as evaluate
+    pol = tmp_path / "policies"
+    for scheme, layout in (("ours", "ego"), ("nocom", "world")):
+        cfg = make_config("smoke", overrides={"task": "transport", "scheme": scheme,
+                                              "episodes": 2, "obs_layout": layout})
+        train(cfg, tmp_path / f"run_{scheme}", command=f"test {scheme}", preset="smoke")
+        shutil.copytree(tmp_path / f"run_{scheme}" / "policy", pol / f"transport_{scheme}")
+    shutil.copytree(pol / "transport_nocom", pol / "variants" / "transport_ours_world")
+    man = yaml.safe_load((pol / "variants" / "transport_ours_world" / "manifest.yaml").read_text())
+    man["scheme"] = "ours"
+    (pol / "variants" / "transport_ours_world" / "manifest.yaml").write_text(yaml.safe_dump(man))
+    out = tmp_path / "results"
+    assert evaluate(["--policies", str(pol), "--out", str(out), "--trials", "3", "--tasks",
+                     "transport", "--runs", str(tmp_path), "--update-manifests"]) == 0
+    rep = json.loads((out / "evaluation.json").read_text())
+    assert set(rep["transport"]) == {"ours", "nocom"}
+    assert rep["transport"]["ours"]["success"]["n"] == 3
+    assert rep["provenance"]["transport_ours"]["variant"] == "smoke, obs ego, no guide"
+    assert rep["variants"]["transport_ours_world"]["variant"] == "smoke, obs world, no guide"
+    md = (out / "evaluation.md").read_text()
+    for needle in ("## Transport (N = 2, K = 1)", "## Variants", "variants/transport_ours_world",
+                   "transport_ours (shipped)", "## Policies", "## Targets",
+                   "transport Ours E <= 0.05 m", "transport_ours_trajectory.png"):
+        assert needle in md, needle
+    for f in rep["figures"]:
+        assert (out / f).stat().st_size > 1000
+    ev = yaml.safe_load((pol / "transport_ours" / "manifest.yaml").read_text())["evaluation"]
+    assert ev["trials"] == 3 and 0 <= ev["success"] <= 1

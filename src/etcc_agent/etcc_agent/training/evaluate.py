@@ -2,6 +2,12 @@
 
     etcc evaluate [--policies policies] [--runs runs] [--out results] [--trials 1000]
                   [--rotation-trials M] [--tasks transport rotation] [--update-manifests]
+                  [--variants DIR ...]
+
+Variants: earlier or alternative training variants (another preset, observation layout or guide)
+are kept as policy directories under ``policies/variants/`` and evaluated on the same seeds (the
+task's training N only), so that each improvement stands beside the configuration it improves on
+in the report's "Variants" table.
 
 Uses only the torch-free export (``core.policy.load_policy``): what is evaluated is exactly what
 the agent node loads. Trial ``m`` runs on world seed ``10^9 + m`` (``train.EVAL_SEED_BASE``);
@@ -146,12 +152,17 @@ def _plt():
     return plt
 
 
-def fig_training(runs: Path, task: str, out: Path, schemes) -> str | None:
+def fig_training(runs: Path, task: str, out: Path, schemes, run_dirs=None) -> str | None:
+    """Training curves of each scheme's run: ``run_dirs[scheme]`` (the policy manifest's
+    ``training.run_dir``) when that folder still exists, else ``runs/<task>_<scheme>``."""
     plt = _plt()
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
     any_ = False
     for s in schemes:
         p = runs / f"{task}_{s}" / "progress.csv"
+        rd = (run_dirs or {}).get(s)
+        if rd and (Path(rd) / "progress.csv").exists():
+            p = Path(rd) / "progress.csv"
         if not p.exists():
             continue
         with open(p, newline="") as fh:
@@ -162,7 +173,7 @@ def fig_training(runs: Path, task: str, out: Path, schemes) -> str | None:
         ep = np.array([int(r["episode"]) for r in rows])
         r1 = np.array([float(r["reward1"]) for r in rows])
         cr = np.array([float(r["comm_rate"]) for r in rows])
-        w = max(16, len(rows) // 20)         # >= one batch of parallel worlds
+        w = min(len(rows), max(16, len(rows) // 20))   # >= one batch of parallel worlds
         k = np.ones(w) / w
         ax[0].plot(ep[w - 1:], np.convolve(r1, k, "valid"), label=s)
         ax[1].plot(ep[w - 1:], np.convolve(cr, k, "valid"), label=s)
@@ -278,6 +289,24 @@ def _fmt(m: dict, key: str, scale: float = 1.0, digits: int = 3) -> str:
     return s
 
 
+def variant_label(manifest: dict) -> str:
+    """``preset, obs <layout>, guide <g>|no guide`` from a policy manifest's provenance."""
+    tr = manifest.get("training") or {}
+    cfg = tr.get("config") or {}
+    layout = (manifest.get("observation") or {}).get("name") or cfg.get("obs_layout", "world")
+    guided = (cfg.get("guide_fraction", 0) or 0) > 0 or (cfg.get("guide_all_episodes", 0) or 0) > 0
+    g = f"guide {cfg.get('guide', 'pusher')}" if guided else "no guide"
+    return f"{tr.get('preset') or '?'}, obs {layout}, {g}"
+
+
+def _prov(pol) -> dict:
+    tr = pol.manifest.get("training") or {}
+    return {"variant": variant_label(pol.manifest), "episodes": tr.get("episodes", "?"),
+            "wall_min": round(float(tr.get("wall_time_s", 0.0)) / 60, 1),
+            "updates": tr.get("gradient_updates", "?"), "run_dir": tr.get("run_dir"),
+            "command": tr.get("command", "")}
+
+
 def _targets(report: dict) -> list[str]:
     """The targets of docs/training.md, each met or missed and by how much."""
     lines = []
@@ -347,6 +376,39 @@ def write_report(report: dict, out: Path) -> Path:
                 L.append(f"| {s} | {_fmt(report['rotation'][s]['5'], 'R_c', digits=2)} | "
                          f"{PAPER['rotation_Rc'][s]} |")
         L.append("")
+    if report.get("variants"):
+        L += ["## Variants", "",
+              "Each training variant on the same seeds at the task's training N (transport N = 2; "
+              "rotation N = 5), beside the shipped policy of the same task and scheme. E: metres "
+              "(transport), degrees (rotation).", "",
+              "| policy | task | scheme | variant | episodes | wall [min] | E | success | C |",
+              "|---|---|---|---|---|---|---|---|---|"]
+        rows = []
+        for name, v in report["variants"].items():
+            rows.append((v["task"], v["scheme"], f"variants/{name}", v))
+        for key, pv in report.get("provenance", {}).items():
+            t, sch = key.split("_", 1)
+            if any(r[0] == t and r[1] == sch for r in rows):
+                nd = "2" if t == "transport" else "5"
+                m = report.get(t, {}).get(sch)
+                m = m if t == "transport" else (m or {}).get(nd)
+                if m:
+                    rows.append((t, sch, f"{key} (shipped)", dict(pv, summary=m)))
+        for t, sch, name, v in sorted(rows, key=lambda r: (r[0], r[1], r[2])):
+            m = v["summary"]
+            ek, dg = ("E", 3) if t == "transport" else ("E_deg", 1)
+            L.append(f"| {name} | {t} | {sch} | {v['variant']} | {v['episodes']} | "
+                     f"{v['wall_min']} | {_fmt(m, ek, digits=dg)} | {_fmt(m, 'success')} | "
+                     f"{_fmt(m, 'C', digits=0)} |")
+        L.append("")
+    if report.get("provenance"):
+        L += ["## Policies", "", "| policy | variant | episodes | gradient updates | wall [min] |",
+              "|---|---|---|---|---|"]
+        for key, pv in report["provenance"].items():
+            L.append(f"| {key} | {pv['variant']} | {pv['episodes']} | {pv['updates']} | "
+                     f"{pv['wall_min']} |")
+        L += ["", "The exact training command of each is in its `manifest.yaml` "
+              "(`training.command`).", ""]
     L += ["## Targets", ""] + _targets(report) + [""]
     if report.get("figures"):
         L += ["## Figures", ""] + [f"![{f}]({f})" for f in report["figures"]] + [""]
@@ -372,6 +434,8 @@ def main(argv=None) -> int:
     ap.add_argument("--merge", action="store_true",
                     help="keep the results of tasks not evaluated now from OUT/evaluation.json")
     ap.add_argument("--workers", type=int, default=1, help="processes (one job per scheme and N)")
+    ap.add_argument("--variants", nargs="*", metavar="DIR",
+                    help="extra policy directories to compare (default: POLICIES/variants/*)")
     ap.add_argument("--update-manifests", action="store_true",
                     help="write the figures into each evaluated policy's manifest.yaml")
     a = ap.parse_args(argv)
@@ -382,7 +446,7 @@ def main(argv=None) -> int:
               "time": time.strftime("%Y-%m-%d %H:%M:%S"), "git_commit": git_commit(Path.cwd()),
               "policies": str(pol_dir), "trials": {"transport": Mt, "rotation": Mr},
               "seeds": [EVAL_SEED_BASE, EVAL_SEED_BASE + max(Mt, Mr) - 1], "trained": {},
-              "figures": []}
+              "provenance": {}, "figures": []}
     pols = {}
     for task_name in a.tasks:
         for s in ("ours", "full", "nocom", "etc"):
@@ -395,6 +459,18 @@ def main(argv=None) -> int:
                     continue
                 tr = pols[(task_name, s)].manifest.get("training", {})
                 report["trained"][f"{task_name}_{s}"] = tr.get("episodes", "?")
+                report["provenance"][f"{task_name}_{s}"] = _prov(pols[(task_name, s)])
+    var_dirs = ([Path(v) for v in a.variants] if a.variants is not None else
+                sorted(d for d in (pol_dir / "variants").glob("*") if d.is_dir()))
+    variants = {}
+    for d in var_dirs:
+        try:
+            vp = load_policy(d)
+        except PolicyError as exc:
+            print(f"skipping variant {d}: {exc}", file=sys.stderr)
+            continue
+        if vp.task in a.tasks:
+            variants[d.name] = vp
     t0 = time.time()
     jobs = []          # (task, scheme, policy scheme, N, M, record)
     if "transport" in a.tasks:
@@ -408,12 +484,26 @@ def main(argv=None) -> int:
             if ("rotation", ps) in pols:
                 jobs += [("rotation", s, ps, n, Mr, int(s == "ours" and n == nd)) for n in a.ns]
     args = [(j, str(pols[(j[0], j[2])].path), a.batch) for j in jobs]
+    vjobs = []
+    for name, vp in variants.items():
+        n_tr = int(vp.manifest.get("n_agents_trained") or load_task(vp.task).team.n_default)
+        vjobs.append(name)
+        args.append(((vp.task, vp.scheme, vp.scheme, n_tr, Mt if vp.task == "transport" else Mr,
+                      0), str(vp.path), a.batch))
     if a.workers > 1:
         import multiprocessing as mp
         with mp.get_context("fork").Pool(a.workers) as pool:
             outs = pool.map(_job, args, chunksize=1)
     else:
         outs = [_job(x) for x in args]
+    for name, (summ, _recs, secs) in zip(vjobs, outs[len(jobs):]):
+        vp = variants[name]
+        report.setdefault("variants", {})[name] = dict(_prov(vp), task=vp.task, scheme=vp.scheme,
+                                                       summary=summ)
+        ek = "E" if vp.task == "transport" else "E_deg"
+        print(f"variant {name}: {ek}={summ[ek]['mean']:.3f} success={summ['success']['mean']:.2f} "
+              f"C={summ['C']['mean']:.0f} ({secs:.0f} s)")
+    outs = outs[:len(jobs)]
     for (task_name, s, ps, n, M, rec), (summ, recs, secs) in zip(jobs, outs):
         task = load_task(task_name)
         if task_name == "transport":
@@ -432,7 +522,9 @@ def main(argv=None) -> int:
     for task_name, schemes in (("transport", ("full", "nocom", "ours")),
                                ("rotation", ("full", "nocom", "etc", "ours"))):
         if task_name in a.tasks:
-            f = fig_training(Path(a.runs), task_name, out, schemes)
+            rds = {s: (report["provenance"].get(f"{task_name}_{s}") or {}).get("run_dir")
+                   for s in schemes}
+            f = fig_training(Path(a.runs), task_name, out, schemes, rds)
             if f:
                 report["figures"].append(f)
     report["eval_seconds"] = round(time.time() - t0, 1)
@@ -445,6 +537,10 @@ def main(argv=None) -> int:
                 report["trials"][k] = old["trials"][k]
                 report["trained"].update({n: v for n, v in old.get("trained", {}).items()
                                           if n.startswith(k)})
+                report["provenance"].update({n: v for n, v in old.get("provenance", {}).items()
+                                             if n.startswith(k)})
+                report.setdefault("variants", {}).update(
+                    {n: v for n, v in old.get("variants", {}).items() if v.get("task") == k})
                 report["figures"] = [f for f in old.get("figures", [])
                                      if f.startswith(k)] + report["figures"]
                 report.setdefault("earlier", {})[k] = {x: old.get(x) for x in
