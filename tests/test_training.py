@@ -270,3 +270,42 @@ def test_evaluate_report_with_variants(tmp_path):
         assert (out / f).stat().st_size > 1000
     ev = yaml.safe_load((pol / "transport_ours" / "manifest.yaml").read_text())["evaluation"]
     assert ev["trials"] == 3 and 0 <= ev["success"] <= 1
+
+
+def test_sigterm_stops_after_a_batch_with_checkpoint_and_export(tmp_path):
+    """kill (SIGTERM) mid-run: the trainer finishes its batch of episodes, checkpoints, exports
+    and exits 0 with stopped_by SIGTERM (resume from such a checkpoint: test above)."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    import yaml
+    root = Path(__file__).resolve().parents[1]
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(root / "src" / p) for p in ("etcc_agent", "etcc_sim")]
+        + [os.environ.get("PYTHONPATH", "")]), OMP_NUM_THREADS="1")
+    run = tmp_path / "sig"
+    cmd = [sys.executable, "-m", "etcc_agent.training.train", "--task", "transport", "--scheme",
+           "ours", "--preset", "smoke", "--set", "episodes=100000", "--run-dir", str(run)]
+    p = subprocess.Popen(cmd, env=env, cwd=root, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         text=True)
+    try:
+        t0 = time.time()
+        while time.time() - t0 < 120 and not (
+                (run / "progress.csv").exists() and len(_rows(run)) >= 4):
+            time.sleep(0.2)
+        p.send_signal(signal.SIGTERM)
+        out, _ = p.communicate(timeout=120)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert p.returncode == 0, out
+    assert "SIGTERM: stopping after episode" in out
+    summ = yaml.safe_load((run / "summary.yaml").read_text())
+    assert summ["stopped_by"] == "SIGTERM" and summ["episodes"] >= 4
+    ck = torch.load(run / "checkpoint.pt", weights_only=False)
+    assert ck["episode"] == summ["episodes"] == len(_rows(run))
+    assert load_policy(run / "policy").manifest["training"]["episodes"] == summ["episodes"]

@@ -26,8 +26,10 @@ import csv
 import math
 import os
 import shlex
+import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -196,8 +198,22 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
     bar = tqdm(total=cfg.episodes, initial=min(episode, cfg.episodes), unit="ep",
                disable=not cfg.progress, dynamic_ncols=True, mininterval=2.0)
     stopped = "episodes"
+    # SIGTERM / SIGINT (kill, Ctrl-C, a session ending): finish the current batch of episodes,
+    # then checkpoint and export as at the end (main thread only; tests call train() directly)
+    signals = {}
+
+    def _stop(signum, _frame):
+        signals["got"] = signal.Signals(signum).name
+
+    if threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            signals[sig] = signal.signal(sig, _stop)
     try:
         while episode < cfg.episodes:
+            if "got" in signals:
+                stopped = signals["got"]
+                print(f"{stopped}: stopping after episode {episode}", file=sys.stderr)
+                break
             # ---- one batch of B episodes ------------------------------------------------
             t0 = time.time()
             raw = env.reset([world_seed(cfg.seed, episode + b) for b in range(B)])
@@ -298,6 +314,9 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
     finally:
         bar.close()
         fcsv.close()
+        for sig, old in signals.items():
+            if sig != "got":
+                signal.signal(sig, old)
     checkpoint()
     dt = max(1e-9, time.time() - t_start)
     summary = {"episodes": int(episode), "env_steps": int(env_steps),
