@@ -309,3 +309,15 @@ def test_sigterm_stops_after_a_batch_with_checkpoint_and_export(tmp_path):
     ck = torch.load(run / "checkpoint.pt", weights_only=False)
     assert ck["episode"] == summ["episodes"] == len(_rows(run))
     assert load_policy(run / "policy").manifest["training"]["episodes"] == summ["episodes"]
+
+
+def test_export_only_carries_the_provenance(tmp_path):
+    from etcc_agent.training.train import main
+    run, out = tmp_path / "run", tmp_path / "exported"
+    assert main(["--task", "transport", "--scheme", "nocom", "--preset", "smoke", "--set",
+                 "episodes=2", "--run-dir", str(run)]) == 0
+    assert main(["--export-only", str(run), "--export-to", str(out)]) == 0
+    tr = load_policy(out).manifest["training"]
+    assert tr["preset"] == "smoke" and tr["episodes"] == 2
+    assert tr["command"].startswith("etcc train --task transport --scheme nocom --preset smoke")
+    assert tr["exported_from"] == "checkpoint.pt"

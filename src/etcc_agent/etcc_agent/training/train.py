@@ -363,7 +363,11 @@ def training_meta(cfg, ck: dict, run_dir: Path, agent, backend: str = "") -> dic
     cmd = run_dir / "command.txt"
     cmds = [c for c in cmd.read_text().splitlines() if c] if cmd.exists() else []
     ep = int(ck["episode"])
-    return {"command": " && ".join(cmds), "config": cfg.to_dict(), "episodes": ep,
+    first = shlex.split(cmds[0]) if cmds else []
+    preset = first[first.index("--preset") + 1] if "--preset" in first[:-1] else (
+        "fast" if first else "")                     # fast: the --preset default
+    return {"command": " && ".join(cmds), "preset": preset, "config": cfg.to_dict(),
+            "episodes": ep,
             "env_steps": int(ck["env_steps"]), "gradient_updates": int(agent.n_updates),
             "wall_time_s": round(float(ck["wall_s"]), 1), "seed": cfg.seed,
             "train_world_seeds": [world_seed(cfg.seed, 0), world_seed(cfg.seed, max(0, ep - 1))],
