@@ -5,6 +5,7 @@ n_agents_trained: 5
 K_trained: 2
 task_file: rotation.yaml
 observation:
+  name: world
   layout:
   - e_x
   - e_y
@@ -19,31 +20,31 @@ observation:
   - c_Fy
   - c_T
   mean:
-  - 3.2290636831078245e-09
-  - 3.390441538630995e-10
-  - 0.02792658470571041
-  - -8.404675178041998e-09
-  - -1.3423077094287805e-09
-  - 0.0003086564829573035
-  - 1.9328817129135132
-  - 2.0208559036254883
-  - 0.030082006007432938
-  - 1.784210205078125
-  - 0.11525902152061462
-  - -0.013383427634835243
+  - 6.07107208949742e-09
+  - -2.820480793364055e-10
+  - 0.0023711826652288437
+  - -3.21382884749255e-08
+  - 1.5540694286997336e-09
+  - 0.0004037306644022465
+  - 1.9983793497085571
+  - 1.9995168447494507
+  - -0.06809524446725845
+  - 0.7923735976219177
+  - -0.02721511945128441
+  - 0.00281527079641819
   std:
-  - 0.010008154436945915
-  - 0.010008154436945915
-  - 1.2723253965377808
-  - 0.010008163750171661
-  - 0.010008156299591064
-  - 0.09925046563148499
-  - 0.4659089744091034
-  - 0.6644430756568909
-  - 1.3436334133148193
-  - 3.5354268550872803
-  - 2.9574551582336426
-  - 2.738612651824951
+  - 0.010005608201026917
+  - 0.010005605407059193
+  - 0.9466777443885803
+  - 0.010005765594542027
+  - 0.010005632415413857
+  - 0.13165372610092163
+  - 0.532943844795227
+  - 0.6775904297828674
+  - 1.8107640743255615
+  - 2.569606304168701
+  - 3.3637032508850098
+  - 2.7724645137786865
   clip: 10.0
 action:
   layout:
@@ -67,8 +68,9 @@ network:
   inputs: 12
   outputs: 3
 training:
-  command: etcc train --task rotation --scheme etc --preset fast_guided --run-dir runs/rotation_etc --set
-    max_minutes=32 --set checkpoint_minutes=4 --set episodes=1000000 --set batch_size=256
+  command: etcc train --task rotation --scheme etc --preset fast_guided --set guide=scripted --set guide_episodes=1000000
+    --set batch_size=256 --run-dir runs/rotation_etc_bc --set max_minutes=37 --set checkpoint_minutes=4
+    --set episodes=1000000
   preset: fast_guided
   config:
     task: rotation
@@ -76,8 +78,9 @@ training:
     n_agents: 0
     randomization: false
     seed: 0
+    obs_layout: world
     episodes: 1000000
-    max_minutes: 32.0
+    max_minutes: 37.0
     hidden: 64
     layers: 4
     twin_critic: true
@@ -102,8 +105,9 @@ training:
     ou_theta: 0.05
     random_episodes: 0
     obs_norm: true
+    guide: scripted
     guide_fraction: 0.25
-    guide_episodes: 1500
+    guide_episodes: 1000000
     guide_noise: 0.05
     guide_all_episodes: 128
     bc_pretrain_steps: 5000
@@ -113,59 +117,59 @@ training:
     checkpoint_minutes: 4.0
     checkpoint_replay: true
     progress: true
-  episodes: 1504
-  env_steps: 300800
-  gradient_updates: 18488
-  wall_time_s: 1992.7
+  episodes: 3184
+  env_steps: 636800
+  gradient_updates: 39488
+  wall_time_s: 2223.1
   seed: 0
   train_world_seeds:
   - 0
-  - 1503
-  git_commit: f287a083229f05bb9a3b7d28e08c55db6fd6773c
+  - 3183
+  git_commit: ef39d927f242fd2a5c3a9a53a49a26bb43a07caa
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/rotation_etc
+  run_dir: runs/rotation_etc_bc
 evaluation:
-  command: etcc evaluate --tasks rotation --trials 100 --workers 2 --update-manifests --merge
-  time: '2026-12-12 13:10:19'
+  command: etcc evaluate --workers 2 --update-manifests
+  time: '2026-12-12 16:11:07'
   seeds:
   - 1000000000
-  - 1000000099
-  trials_per_N: 100
+  - 1000000999
+  trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 60.867629
-      success: 0.17
-      C: 0.0
-      P: 15.758824
-      R_c: 0.0
+      E_deg: 4.550353
+      success: 0.954
+      C: 165.66
+      P: 12.02673
+      R_c: 0.262
     '4':
-      E_deg: 36.892302
-      success: 0.44
-      C: 0.0
-      P: 15.579545
-      R_c: 0.0
+      E_deg: 2.746565
+      success: 0.987
+      C: 223.75
+      P: 11.029281
+      R_c: 0.003762
     '5':
-      E_deg: 19.701783
-      success: 0.68
-      C: 0.0
-      P: 14.413235
-      R_c: 0.0
+      E_deg: 1.851952
+      success: 0.998
+      C: 248.03
+      P: 10.253206
+      R_c: 0.005131
     '6':
-      E_deg: 9.507756
-      success: 0.83
-      C: 0.0
-      P: 13.792771
+      E_deg: 1.657702
+      success: 0.999
+      C: 257.97
+      P: 9.688889
       R_c: 0.0
     '7':
-      E_deg: 5.330392
-      success: 0.94
-      C: 0.0
-      P: 12.935106
+      E_deg: 1.599869
+      success: 1.0
+      C: 271.31
+      P: 9.3317
       R_c: 0.0
     '8':
-      E_deg: 6.767513
-      success: 0.89
-      C: 0.0
-      P: 12.596629
+      E_deg: 1.669696
+      success: 1.0
+      C: 279.5
+      P: 8.9954
       R_c: 0.0

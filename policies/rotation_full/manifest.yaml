@@ -5,6 +5,7 @@ n_agents_trained: 5
 K_trained: 2
 task_file: rotation.yaml
 observation:
+  name: world
   layout:
   - e_x
   - e_y
@@ -19,31 +20,31 @@ observation:
   - c_Fy
   - c_T
   mean:
-  - 3.90464238719801e-09
-  - 7.933144141603066e-10
-  - 0.02280617319047451
-  - -1.2022747242212972e-08
-  - -4.015629162523737e-09
-  - 0.00023891155433375388
-  - 1.9206974506378174
-  - 2.0219521522521973
-  - 0.034460242837667465
-  - 1.8658297061920166
-  - 0.13233904540538788
-  - -0.019887123256921768
+  - 5.9692877307782055e-09
+  - 4.2075862238810657e-10
+  - 0.018607845529913902
+  - -3.1272119116465547e-08
+  - -2.7707092176143533e-09
+  - 0.0012517403811216354
+  - 1.9926204681396484
+  - 2.0017266273498535
+  - 0.01759723573923111
+  - 0.8304643034934998
+  - -0.030314629897475243
+  - 0.012437171302735806
   std:
-  - 0.010008198209106922
-  - 0.010008198209106922
-  - 1.268877387046814
-  - 0.010008219629526138
-  - 0.010008204728364944
-  - 0.09829723834991455
-  - 0.4685162305831909
-  - 0.6546880006790161
-  - 1.3565149307250977
-  - 1.8044037818908691
-  - 2.030264139175415
-  - 1.5815945863723755
+  - 0.01000531017780304
+  - 0.010005306452512741
+  - 0.9635448455810547
+  - 0.010005470365285873
+  - 0.010005337186157703
+  - 0.13113640248775482
+  - 0.5170007944107056
+  - 0.6811290979385376
+  - 1.8179593086242676
+  - 1.397927165031433
+  - 1.7851054668426514
+  - 1.6161926984786987
   clip: 10.0
 action:
   layout:
@@ -67,8 +68,9 @@ network:
   inputs: 12
   outputs: 3
 training:
-  command: etcc train --task rotation --scheme full --preset fast_guided --run-dir runs/rotation_full
-    --set max_minutes=32 --set checkpoint_minutes=4 --set episodes=1000000 --set batch_size=256
+  command: etcc train --task rotation --scheme full --preset fast_guided --set guide=scripted --set guide_episodes=1000000
+    --set batch_size=256 --run-dir runs/rotation_full_bc --set max_minutes=52 --set checkpoint_minutes=4
+    --set episodes=1000000
   preset: fast_guided
   config:
     task: rotation
@@ -76,8 +78,9 @@ training:
     n_agents: 0
     randomization: false
     seed: 0
+    obs_layout: world
     episodes: 1000000
-    max_minutes: 32.0
+    max_minutes: 52.0
     hidden: 64
     layers: 4
     twin_critic: true
@@ -102,8 +105,9 @@ training:
     ou_theta: 0.05
     random_episodes: 0
     obs_norm: true
+    guide: scripted
     guide_fraction: 0.25
-    guide_episodes: 1500
+    guide_episodes: 1000000
     guide_noise: 0.05
     guide_all_episodes: 128
     bc_pretrain_steps: 5000
@@ -113,59 +117,59 @@ training:
     checkpoint_minutes: 4.0
     checkpoint_replay: true
     progress: true
-  episodes: 1488
-  env_steps: 297600
-  gradient_updates: 18288
-  wall_time_s: 1981.6
+  episodes: 3552
+  env_steps: 710400
+  gradient_updates: 44088
+  wall_time_s: 3131.6
   seed: 0
   train_world_seeds:
   - 0
-  - 1487
-  git_commit: f287a083229f05bb9a3b7d28e08c55db6fd6773c
+  - 3551
+  git_commit: ef39d927f242fd2a5c3a9a53a49a26bb43a07caa
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/rotation_full
+  run_dir: runs/rotation_full_bc
 evaluation:
-  command: etcc evaluate --tasks rotation --trials 100 --workers 2 --update-manifests --merge
-  time: '2026-12-12 13:10:19'
+  command: etcc evaluate --workers 2 --update-manifests
+  time: '2026-12-12 16:11:07'
   seeds:
   - 1000000000
-  - 1000000099
-  trials_per_N: 100
+  - 1000000999
+  trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 44.913262
-      success: 0.25
+      E_deg: 4.558496
+      success: 0.935
       C: 6000.0
-      P: 15.172
+      P: 12.142781
       R_c: 1.0
     '4':
-      E_deg: 30.446966
-      success: 0.41
-      C: 9934.1
-      P: 14.882927
+      E_deg: 2.499421
+      success: 0.987
+      C: 9989.5
+      P: 10.93536
       R_c: 1.0
     '5':
-      E_deg: 18.620859
-      success: 0.57
-      C: 12647.2
-      P: 14.45614
+      E_deg: 2.306324
+      success: 0.992
+      C: 12606.39
+      P: 10.022379
       R_c: 1.0
     '6':
-      E_deg: 12.40379
-      success: 0.71
-      C: 15006.6
-      P: 13.595775
-      R_c: 0.8807
+      E_deg: 2.097477
+      success: 0.991
+      C: 14692.9
+      P: 9.556206
+      R_c: 0.661715
     '7':
-      E_deg: 7.530242
-      success: 0.83
-      C: 17766.9
-      P: 13.03253
-      R_c: 0.79625
+      E_deg: 1.915661
+      success: 0.996
+      C: 17129.46
+      P: 9.198795
+      R_c: 0.42793
     '8':
-      E_deg: 6.736208
-      success: 0.83
-      C: 20242.5
-      P: 13.254217
-      R_c: 0.75125
+      E_deg: 1.742867
+      success: 0.994
+      C: 19795.98
+      P: 8.796781
+      R_c: 0.284105

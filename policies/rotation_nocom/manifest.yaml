@@ -5,6 +5,7 @@ n_agents_trained: 5
 K_trained: 2
 task_file: rotation.yaml
 observation:
+  name: world
   layout:
   - e_x
   - e_y
@@ -19,31 +20,31 @@ observation:
   - c_Fy
   - c_T
   mean:
-  - 3.6489129495720363e-09
-  - 2.0915605358773348e-10
-  - 0.024432998150587082
-  - -1.1734405447327845e-08
-  - -8.256816896867747e-10
-  - 0.0009568784735165536
-  - 1.9103631973266602
-  - 2.0107312202453613
-  - 0.05505898967385292
-  - 1.6654821634292603
-  - 0.07135215401649475
-  - 0.00684352545067668
+  - 5.715289574936833e-09
+  - -7.531621437628644e-10
+  - 0.02267014980316162
+  - -3.003085780051151e-08
+  - 4.85509232817094e-09
+  - 0.0004791520186699927
+  - 1.994283676147461
+  - 2.004818916320801
+  - 0.00870920717716217
+  - 0.7810935378074646
+  - 0.03775198385119438
+  - -0.0030761854723095894
   std:
-  - 0.010008154436945915
-  - 0.010008154436945915
-  - 1.3181308507919312
-  - 0.01000816747546196
-  - 0.01000815536826849
-  - 0.09235042333602905
-  - 0.44564560055732727
-  - 0.6799890398979187
-  - 1.3679593801498413
-  - 3.731907367706299
-  - 3.1438238620758057
-  - 2.919203281402588
+  - 0.010004815645515919
+  - 0.01000481192022562
+  - 0.9385082721710205
+  - 0.010004965588450432
+  - 0.010004837065935135
+  - 0.13256222009658813
+  - 0.5370500683784485
+  - 0.6749805212020874
+  - 1.800136685371399
+  - 2.7786343097686768
+  - 3.6530091762542725
+  - 2.9946863651275635
   clip: 10.0
 action:
   layout:
@@ -67,8 +68,9 @@ network:
   inputs: 12
   outputs: 3
 training:
-  command: etcc train --task rotation --scheme nocom --preset fast_guided --run-dir runs/rotation_nocom
-    --set max_minutes=32 --set checkpoint_minutes=4 --set episodes=1000000 --set batch_size=256
+  command: etcc train --task rotation --scheme nocom --preset fast_guided --set guide=scripted --set guide_episodes=1000000
+    --set batch_size=256 --run-dir runs/rotation_nocom_bc --set max_minutes=62 --set checkpoint_minutes=4
+    --set episodes=1000000
   preset: fast_guided
   config:
     task: rotation
@@ -76,8 +78,9 @@ training:
     n_agents: 0
     randomization: false
     seed: 0
+    obs_layout: world
     episodes: 1000000
-    max_minutes: 32.0
+    max_minutes: 62.0
     hidden: 64
     layers: 4
     twin_critic: true
@@ -102,8 +105,9 @@ training:
     ou_theta: 0.05
     random_episodes: 0
     obs_norm: true
+    guide: scripted
     guide_fraction: 0.25
-    guide_episodes: 1500
+    guide_episodes: 1000000
     guide_noise: 0.05
     guide_all_episodes: 128
     bc_pretrain_steps: 5000
@@ -113,59 +117,59 @@ training:
     checkpoint_minutes: 4.0
     checkpoint_replay: true
     progress: true
-  episodes: 1504
-  env_steps: 300800
-  gradient_updates: 18488
-  wall_time_s: 1962.1
+  episodes: 4320
+  env_steps: 864000
+  gradient_updates: 53688
+  wall_time_s: 3728.6
   seed: 0
   train_world_seeds:
   - 0
-  - 1503
-  git_commit: f287a083229f05bb9a3b7d28e08c55db6fd6773c
+  - 4319
+  git_commit: ef39d927f242fd2a5c3a9a53a49a26bb43a07caa
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/rotation_nocom
+  run_dir: runs/rotation_nocom_bc
 evaluation:
-  command: etcc evaluate --tasks rotation --trials 100 --workers 2 --update-manifests --merge
-  time: '2026-12-12 13:10:19'
+  command: etcc evaluate --workers 2 --update-manifests
+  time: '2026-12-12 16:11:07'
   seeds:
   - 1000000000
-  - 1000000099
-  trials_per_N: 100
+  - 1000000999
+  trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 70.459227
-      success: 0.12
+      E_deg: 4.898186
+      success: 0.932
       C: 0.0
-      P: 15.016667
+      P: 11.972639
       R_c: 0.0
     '4':
-      E_deg: 54.612304
-      success: 0.28
+      E_deg: 2.991271
+      success: 0.985
       C: 0.0
-      P: 14.114286
+      P: 10.951777
       R_c: 0.0
     '5':
-      E_deg: 36.465948
-      success: 0.47
+      E_deg: 2.53084
+      success: 0.995
       C: 0.0
-      P: 13.67234
+      P: 10.161407
       R_c: 0.0
     '6':
-      E_deg: 18.685283
-      success: 0.65
+      E_deg: 2.151585
+      success: 0.997
       C: 0.0
-      P: 13.632308
+      P: 9.616349
       R_c: 0.0
     '7':
-      E_deg: 13.069169
-      success: 0.75
+      E_deg: 2.074332
+      success: 0.998
       C: 0.0
-      P: 13.492
+      P: 9.232565
       R_c: 0.0
     '8':
-      E_deg: 6.618947
-      success: 0.91
+      E_deg: 1.966236
+      success: 0.997
       C: 0.0
-      P: 13.76044
+      P: 8.919057
       R_c: 0.0

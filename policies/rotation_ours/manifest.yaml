@@ -5,6 +5,7 @@ n_agents_trained: 5
 K_trained: 2
 task_file: rotation.yaml
 observation:
+  name: world
   layout:
   - e_x
   - e_y
@@ -19,31 +20,31 @@ observation:
   - c_Fy
   - c_T
   mean:
-  - 3.079475563438905e-09
-  - -1.4748356702565246e-10
-  - 0.010499187745153904
-  - -7.575996718856004e-09
-  - 1.0698291141864047e-09
-  - 9.929017687682062e-05
-  - 1.952728509902954
-  - 1.9999641180038452
-  - 0.000280670152278617
-  - 1.7704180479049683
-  - 0.026087872684001923
-  - -0.002923706779256463
+  - 6.08508265997898e-09
+  - 1.3144921262586706e-10
+  - 0.011417193338274956
+  - -3.2411033856760696e-08
+  - -1.0371082881377447e-09
+  - -2.888020026148297e-05
+  - 2.0089354515075684
+  - 1.9999476671218872
+  - -0.016834266483783722
+  - 0.7630524039268494
+  - -0.03644273802638054
+  - -0.021508995443582535
   std:
-  - 0.010008198209106922
-  - 0.010008198209106922
-  - 1.2454596757888794
-  - 0.010008205659687519
-  - 0.01000820193439722
-  - 0.10181087255477905
-  - 0.46981069445610046
-  - 0.6665088534355164
-  - 1.3310999870300293
-  - 3.3752353191375732
-  - 2.902616262435913
-  - 2.652407646179199
+  - 0.010004662908613682
+  - 0.010004659183323383
+  - 0.9345273375511169
+  - 0.010004830546677113
+  - 0.010004696436226368
+  - 0.1323115974664688
+  - 0.5385908484458923
+  - 0.6724215745925903
+  - 1.8185120820999146
+  - 2.416041612625122
+  - 3.272728204727173
+  - 2.6901607513427734
   clip: 10.0
 action:
   layout:
@@ -67,8 +68,9 @@ network:
   inputs: 12
   outputs: 3
 training:
-  command: etcc train --task rotation --scheme ours --preset fast_guided --run-dir runs/rotation_ours
-    --set max_minutes=32 --set checkpoint_minutes=4 --set episodes=1000000 --set batch_size=256
+  command: etcc train --task rotation --scheme ours --preset fast_guided --set guide=scripted --set guide_episodes=1000000
+    --set batch_size=256 --run-dir runs/rotation_ours_bc --set max_minutes=65 --set checkpoint_minutes=4
+    --set episodes=1000000
   preset: fast_guided
   config:
     task: rotation
@@ -76,8 +78,9 @@ training:
     n_agents: 0
     randomization: false
     seed: 0
+    obs_layout: world
     episodes: 1000000
-    max_minutes: 32.0
+    max_minutes: 65.0
     hidden: 64
     layers: 4
     twin_critic: true
@@ -102,8 +105,9 @@ training:
     ou_theta: 0.05
     random_episodes: 0
     obs_norm: true
+    guide: scripted
     guide_fraction: 0.25
-    guide_episodes: 1500
+    guide_episodes: 1000000
     guide_noise: 0.05
     guide_all_episodes: 128
     bc_pretrain_steps: 5000
@@ -113,59 +117,59 @@ training:
     checkpoint_minutes: 4.0
     checkpoint_replay: true
     progress: true
-  episodes: 1488
-  env_steps: 297600
-  gradient_updates: 18288
-  wall_time_s: 1971.2
+  episodes: 4608
+  env_steps: 921600
+  gradient_updates: 57288
+  wall_time_s: 3912.0
   seed: 0
   train_world_seeds:
   - 0
-  - 1487
-  git_commit: f287a083229f05bb9a3b7d28e08c55db6fd6773c
+  - 4607
+  git_commit: ef39d927f242fd2a5c3a9a53a49a26bb43a07caa
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/rotation_ours
+  run_dir: runs/rotation_ours_bc
 evaluation:
-  command: etcc evaluate --tasks rotation --trials 100 --workers 2 --update-manifests --merge
-  time: '2026-12-12 13:10:19'
+  command: etcc evaluate --workers 2 --update-manifests
+  time: '2026-12-12 16:11:07'
   seeds:
   - 1000000000
-  - 1000000099
-  trials_per_N: 100
+  - 1000000999
+  trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 51.518462
-      success: 0.31
-      C: 1126.4
-      P: 15.041935
-      R_c: 0.61
+      E_deg: 2.914309
+      success: 0.954
+      C: 0.0
+      P: 11.999266
+      R_c: 0.0
     '4':
-      E_deg: 30.933244
-      success: 0.44
-      C: 2026.4
-      P: 13.872727
-      R_c: 0.384043
+      E_deg: 1.577193
+      success: 0.996
+      C: 0.0
+      P: 10.844177
+      R_c: 0.0
     '5':
-      E_deg: 17.722505
-      success: 0.66
-      C: 2787.8
-      P: 13.363636
-      R_c: 0.288171
+      E_deg: 1.231179
+      success: 1.0
+      C: 0.0
+      P: 10.0533
+      R_c: 0.0
     '6':
-      E_deg: 9.215133
-      success: 0.82
-      C: 3373.8
-      P: 13.242683
-      R_c: 0.184319
+      E_deg: 1.129248
+      success: 1.0
+      C: 0.0
+      P: 9.4908
+      R_c: 0.0
     '7':
-      E_deg: 5.821688
-      success: 0.92
-      C: 3757.0
-      P: 12.313043
-      R_c: 0.138911
+      E_deg: 1.023913
+      success: 1.0
+      C: 0.0
+      P: 9.135
+      R_c: 0.0
     '8':
-      E_deg: 5.515383
-      success: 0.92
-      C: 4040.7
-      P: 11.980435
-      R_c: 0.122175
+      E_deg: 0.941362
+      success: 1.0
+      C: 0.0
+      P: 8.8242
+      R_c: 0.0
