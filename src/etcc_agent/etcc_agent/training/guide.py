@@ -98,8 +98,9 @@ def guided_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.n
 
 def scripted_action(task, info: dict, rng: np.random.Generator, arms=None, _cache={}) -> np.ndarray:
     """The guide ``scripted``: ``core.scripted.ScriptedController`` (the deployable scripted
-    baseline, 36 % transport success against this pusher's 7 %, ``etcc scripted-eval``) on the
-    privileged state, scaled to [-1, 1]; ``alpha`` uniform in [-1, 1] as for the pusher."""
+    baseline: 32 % transport success, benchmarks/scripted_transport.md; the pusher above was
+    written for the pinned bar and moves the transport payload much less) on the privileged
+    state, scaled to [-1, 1]; ``alpha`` uniform in [-1, 1] as for the pusher."""
     from ..core.scripted import ScriptedController
     ctl = _cache.get(id(task))
     if ctl is None:
