@@ -24,7 +24,7 @@ Presets
 ``fast_guided`` (rotation)
     ``fast`` with small temporally correlated (OU, stationary std 0.16 -> 0.06) exploration and
     guided exploration: every world of the first 128 episodes and a quarter of the worlds up to episode 1500 are driven by the hand-written pusher of
-    ``training/guide.py`` (from the observations alone) plus OU noise, and the actor loss gets a
+    ``training/guide.py`` (``guide``; it reads the env's state) plus OU noise, and the actor loss gets a
     TD3+BC term (Fujimoto & Gu 2021: ``-Q / mean|Q| + bc_weight * ||(u_v, u_w) - pusher||^2`` on
     guided samples only; alpha is never imitated). After the first 128 episodes the actor gets
     5000 behaviour-cloning steps (actor only, (u_v, u_w) only) on the pusher's samples, a cheap
