@@ -146,22 +146,23 @@ def test_config_overrides():
 
 
 def test_guided_pusher_turns_the_bar():
-    """The exploration pusher (rotation, observations only) turns the bar towards the goal."""
+    """The exploration pusher (rotation), on the env state as the trainer feeds it, turns the bar
+    towards the goal."""
     from etcc_agent.core.task import load_task
     from etcc_agent.training.envs import make_env
-    from etcc_agent.training.guide import draw_arms, guided_action_from_obs
+    from etcc_agent.training.guide import GUIDES, draw_arms
     task = load_task("rotation")
     env = make_env(task, 5, 4, "nocom")
     rng = np.random.default_rng(0)
     obs = env.reset([10**9 - 1 - b for b in range(4)])
+    st = env.state()
     arms = draw_arms(task, 4, 5, rng)
     scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
     e0 = np.abs(obs[:, 0, 2])
+    np.testing.assert_allclose(np.abs(st["e"][:, 2]), e0, atol=1e-6)
     for _ in range(task.control.steps):
-        obs, _, info = env.step(guided_action_from_obs(task, obs, rng, arms) * scale)
-    assert (np.abs(info["e"][:, 2]) < 0.5 * e0).sum() >= 3
-    with pytest.raises(ValueError, match="rotation task only"):
-        guided_action_from_obs(load_task("transport"), np.zeros((1, 2, 12)), rng, arms[:1, :2])
+        obs, _, st = env.step(GUIDES["pusher"](task, st, rng, arms) * scale)
+    assert (np.abs(st["e"][:, 2]) < 0.5 * e0).sum() >= 3
 
 
 def test_guided_warm_start_runs(tmp_path):

@@ -55,11 +55,7 @@ class Policy:
     action_scale: np.ndarray
     manifest: dict
     path: str
-
-    @property
-    def layout(self) -> str:
-        """``world`` or ``ego`` (``observation.LAYOUTS``)."""
-        return layout_name(self.manifest["observation"]["layout"])
+    layout: str = "world"   # the manifest's observation layout: world | ego (observation.LAYOUTS)
 
     @property
     def task(self) -> str:
@@ -123,7 +119,8 @@ def load_policy(path) -> Policy:
     if man.get("format") != FORMAT:
         _fail(man_path, f"format: expected {FORMAT!r}, got {man.get('format')!r}")
     layout = tuple((man.get("observation") or {}).get("layout") or ())
-    if layout_name(layout) is None:
+    lay_name = layout_name(layout)
+    if lay_name is None:
         _fail(man_path, f"observation.layout {list(layout)} matches none of the known layouts "
                         + "; ".join(f"{k}: {list(v)}" for k, v in LAYOUTS.items()))
     alay = tuple((man.get("action") or {}).get("layout") or ())
@@ -162,7 +159,7 @@ def load_policy(path) -> Policy:
     if extra:
         _fail(npz_path, f"unexpected arrays {extra} for manifest network {sizes}")
     return Policy(weights=tuple(weights), obs_mean=mean, obs_std=std, obs_clip=clip,
-                  action_scale=scale, manifest=man, path=str(d))
+                  action_scale=scale, manifest=man, path=str(d), layout=lay_name)
 
 
 def save_policy(path, weights: dict, manifest: dict) -> None:

@@ -66,9 +66,7 @@ class CoreBatchEnv:
                                  st["agent_pos"], st["agent_yaw"], c)
 
     def state(self) -> dict:
-        st = self._gather()
-        return dict(st, e=observation.error(st["payload_pos"], st["payload_yaw"],
-                                            st["goal_pos"], st["goal_yaw"]))
+        return _with_error(self._gather())
 
     def reset(self, seeds):
         seeds = [int(s) for s in seeds]
@@ -103,6 +101,12 @@ class CoreBatchEnv:
         return self._obs(st, c), r.astype(np.float32), info
 
 
+def _with_error(st: dict) -> dict:
+    """``st`` plus its error vector ``e [B, 3]`` (``observation.error``), for ``state()``."""
+    return dict(st, e=observation.error(st["payload_pos"], st["payload_yaw"], st["goal_pos"],
+                                        st["goal_yaw"]))
+
+
 def env_backend() -> str:
     """Which implementation ``make_env`` returns (for manifests and logs)."""
     try:
@@ -131,9 +135,7 @@ class _BatchEnvAdapter:
         self.n, self.B = n_agents, n_envs
 
     def state(self) -> dict:
-        st = {k: np.asarray(v) for k, v in self.env._st.items()}
-        return dict(st, e=observation.error(st["payload_pos"], st["payload_yaw"],
-                                            st["goal_pos"], st["goal_yaw"]))
+        return _with_error({k: np.asarray(v) for k, v in self.env.state.items()})
 
     def reset(self, seeds):
         out = self.env.reset(seeds=list(seeds))

@@ -301,7 +301,8 @@ def variant_label(manifest: dict) -> str:
 
 def _prov(pol) -> dict:
     tr = pol.manifest.get("training") or {}
-    return {"variant": variant_label(pol.manifest), "episodes": tr.get("episodes", "?"),
+    return {"variant": variant_label(pol.manifest), "n_trained": pol.manifest.get("n_agents_trained"),
+            "episodes": tr.get("episodes", "?"),
             "wall_min": round(float(tr.get("wall_time_s", 0.0)) / 60, 1),
             "updates": tr.get("gradient_updates", "?"), "run_dir": tr.get("run_dir"),
             "command": tr.get("command", "")}
@@ -389,7 +390,7 @@ def write_report(report: dict, out: Path) -> Path:
         for key, pv in report.get("provenance", {}).items():
             t, sch = key.split("_", 1)
             if any(r[0] == t and r[1] == sch for r in rows):
-                nd = "2" if t == "transport" else "5"
+                nd = str(pv.get("n_trained") or load_task(t).team.n_default)
                 m = report.get(t, {}).get(sch)
                 m = m if t == "transport" else (m or {}).get(nd)
                 if m:

@@ -96,15 +96,13 @@ def guided_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.n
     return np.stack([uv, uw, alpha], -1).astype(np.float32)
 
 
-def scripted_action(task, info: dict, rng: np.random.Generator, arms=None, _cache={}) -> np.ndarray:
+def scripted_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.ndarray:
     """The guide ``scripted``: ``core.scripted.ScriptedController`` (the deployable scripted
     baseline: 32 % transport success, benchmarks/scripted_transport.md; the pusher above was
     written for the pinned bar and moves the transport payload much less) on the privileged
     state, scaled to [-1, 1]; ``alpha`` uniform in [-1, 1] as for the pusher."""
     from ..core.scripted import ScriptedController
-    ctl = _cache.get(id(task))
-    if ctl is None:
-        ctl = _cache[id(task)] = ScriptedController(task)
+    ctl = ScriptedController(task)   # stateless; building it costs microseconds, a step milliseconds
     yaw_goal = info["payload_yaw"] if not task.goal.track_yaw else info.get("goal_yaw")
     a = np.asarray(ctl.act(info["payload_pos"], info["payload_yaw"], info["goal_pos"], yaw_goal,
                            info["agent_pos"], info["agent_yaw"]), dtype=float)
@@ -125,22 +123,3 @@ def draw_arms(task, B: int, N: int, rng: np.random.Generator) -> np.ndarray:
     sign = rng.choice([-1.0, 1.0], (B, N))
     return mag * sign
 
-
-def guided_action_from_obs(task, obs: np.ndarray, rng: np.random.Generator, arms) -> np.ndarray:
-    """``guided_action`` computed from the observations alone (rotation task only).
-
-    The pinned bar's centre is the task's pin, and its yaw equals ``e_yaw`` up to the goal's 0 or
-    pi: the pusher is invariant under yaw -> yaw + pi (the bar's symmetry), so nothing beyond
-    ``o_i`` and the task file is needed.
-    """
-    if not (task.goal.track_yaw and task.payload.pin is not None):
-        raise ValueError("guided exploration from observations is implemented for the pinned "
-                         "rotation task only")
-    obs = np.asarray(obs)
-    B = obs.shape[0]
-    info = {"payload_pos": np.broadcast_to(np.asarray(task.payload.pin, float), (B, 2)),
-            "payload_yaw": obs[:, 0, 2].astype(float),
-            "goal_pos": np.broadcast_to(np.asarray(task.payload.pin, float), (B, 2)),
-            "agent_pos": obs[..., 6:8].astype(float), "agent_yaw": obs[..., 8].astype(float),
-            "e": obs[:, 0, 0:3].astype(float)}
-    return guided_action(task, info, rng, arms)
