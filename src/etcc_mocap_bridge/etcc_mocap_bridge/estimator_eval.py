@@ -173,23 +173,19 @@ def main(argv=None) -> int:
     report = {"command": ("./etcc estimator-eval " + args_text).strip()
               + "  (= python -m etcc_mocap_bridge.estimator_eval)",
               "params": EstimatorParams().__dict__, "errors": {}, "policies": {}}
+    def collect(task, n, **kw):
+        """error_stats over args.episodes scripted episodes run with ``run_episode(**kw)``."""
+        runs = [run_episode(task, n, s, **kw) for s in range(args.episodes)]
+        return error_stats(np.concatenate([r["true"] for r in runs]),
+                           np.concatenate([r["est"] for r in runs]))
+
     for tn, n in TASKS:
         task = load_task(task_path(tn))
         for nk, noise in NOISE.items():
-            T, E = [], []
-            for s in range(args.episodes):
-                r = run_episode(task, n, s, noise=noise)
-                T.append(r["true"])
-                E.append(r["est"])
-            stats = error_stats(np.concatenate(T), np.concatenate(E))
+            stats = collect(task, n, noise=noise)
             report["errors"][f"{tn}/N={n}/{nk}"] = stats
             print(f"{tn} N={n} noise {nk}: {stats}", flush=True)
-        T, E = [], []
-        for s in range(args.episodes):
-            r = run_episode(task, n, s, randomized=True)
-            T.append(r["true"])
-            E.append(r["est"])
-        stats = error_stats(np.concatenate(T), np.concatenate(E))
+        stats = collect(task, n, randomized=True)
         report["errors"][f"{tn}/N={n}/none, payload randomised"] = stats
         print(f"{tn} N={n} randomised payload: {stats}", flush=True)
     from etcc_agent.core.policy import load_policy
