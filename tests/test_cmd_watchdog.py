@@ -46,7 +46,8 @@ def wd():
             while time.monotonic() < end:
                 if telemetry and time.monotonic() >= nxt:
                     self.tel.publish(AgentTelemetry(robot="tb3_1"))
-                    nxt = time.monotonic() + 0.1
+                    self.last_pub = time.monotonic()
+                    nxt = self.last_pub + 0.1
                 ex.spin_once(timeout_sec=0.01)
 
     r = R()
@@ -70,7 +71,7 @@ def test_quiet_before_armed_and_while_telemetry_flows(wd):
 
 def test_zero_after_telemetry_stops_then_rearms(wd):
     wd.spin(1.0, telemetry=True)
-    t_last = time.monotonic()
+    t_last = wd.last_pub     # the last telemetry sent: up to 0.1 s before the spin ended
     wd.spin(1.5)
     zeros = [c for c in wd.cmds if c[1:] == (0.0, 0.0)]
     assert zeros and len(zeros) == wd.node.zero_count, wd.cmds

@@ -63,14 +63,19 @@ def test_robots_leave_and_join_while_running(tmp_path):
             rclpy.spin_once(node, timeout_sec=0.05)
         return pred()
 
-    def call(srv_type, srv_name, **kw):
+    def call(srv_type, srv_name, done_already, **kw):
+        """One service call; a response lost on a freshly matched client (a known DDS race,
+        e.g. ros2/rclcpp#2760) is retried, and a retry answered with ``done_already`` (the
+        first request did land) counts as that request's success."""
         cli = node.create_client(srv_type, srv_name)
         assert cli.wait_for_service(timeout_sec=30)
-        fut = cli.call_async(srv_type.Request(**kw))
-        assert spin_until(fut.done, 60), f"{srv_name} did not answer"
-        res = fut.result()
-        assert res.success, res.message
-        return res
+        for attempt in range(3):
+            fut = cli.call_async(srv_type.Request(**kw))
+            if spin_until(fut.done, 20):
+                res = fut.result()
+                assert res.success or (attempt > 0 and done_already in res.message), res.message
+                return res
+        raise AssertionError(f"{srv_name} did not answer 3 requests in 60 s")
 
     removed, k_removed, k_added = ["tb3_4", "tb3_5"], None, None
     try:
@@ -80,10 +85,10 @@ def test_robots_leave_and_join_while_running(tmp_path):
             victim = next(p for p in run.launcher.procs if p.spec.name == f"agent_{r}")
             os.killpg(victim.popen.pid, signal.SIGKILL)
         for r in removed:
-            call(RemoveRobot, topics.SIM_REMOVE_ROBOT, name=r)
+            call(RemoveRobot, topics.SIM_REMOVE_ROBOT, "no robot", name=r)
         k_removed = max(last_step.values())
         assert spin_until(lambda: max(last_step.values()) >= 80, 300), last_step
-        call(AddRobot, topics.SIM_ADD_ROBOT, name="tb3_6", x=3.0, y=1.0, yaw=math.pi / 2)
+        call(AddRobot, topics.SIM_ADD_ROBOT, "exists already", name="tb3_6", x=3.0, y=1.0, yaw=math.pi / 2)
         k_added = max(last_step.values())
         params = dict(next(s for s in run.launcher.specs if s.name == "agent_tb3_1").params, robot="tb3_6")
         run.launcher.add(ProcessSpec("agent_tb3_6", run=("etcc_agent", "agent_node"), params=params,
