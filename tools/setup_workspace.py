@@ -166,7 +166,18 @@ STEPS = [("checks", step_checks), ("venv", step_venv), ("pip", step_pip),
          ("cmake-fix", step_cmake_fix), ("colcon", step_colcon)]
 
 
-def main() -> int:
+USAGE = "usage: ./etcc setup   (no options; -h: this help)"
+
+
+def main(argv=None) -> int:
+    argv = list(argv or [])
+    if argv and argv[0] in ("-h", "--help"):
+        print(USAGE + "\n\n" + __doc__.strip())
+        return 0
+    if argv:
+        print(f"etcc setup: error: unknown argument(s) {' '.join(argv)} (./etcc setup -h)",
+              file=sys.stderr)
+        return 2
     t0 = time.monotonic()
     for name, fn in STEPS:
         t = time.monotonic()
@@ -186,4 +197,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))

@@ -1,8 +1,21 @@
 """The `etcc` command line. Each sub-command is a module's `main(argv) -> int`, imported lazily
-so that `etcc launch` does not import torch and `etcc train` does not import rclpy."""
+so that `etcc launch` does not import torch and `etcc train` does not import rclpy.
+
+What every command gets from here (whatever its module does):
+
+* its argparse ``prog`` is ``etcc <command>`` (``sys.argv[0]`` is set before the call, so a parser
+  without an explicit ``prog`` names itself that way too);
+* a wrong invocation is ONE line, ``etcc <command>: error: <what> (etcc <command> -h: options)``,
+  exit status 2 (argparse's usage block is left out);
+* an exception that escapes the command (a missing file, a bad YAML, ...) is one line
+  ``etcc <command>: error: <exception>`` and exit status 1; ``ETCC_TRACEBACK=1`` shows the
+  traceback instead. Ctrl-C is one line and exit status 130.
+"""
 from __future__ import annotations
 
+import argparse
 import importlib
+import os
 import sys
 
 # name -> (module:function, one-line help)
@@ -29,6 +42,55 @@ def usage() -> str:
     return "\n".join(lines)
 
 
+def _one_line_error(self, message):
+    """argparse's error(), as one line naming the command and the problem."""
+    self.exit(2, f"{self.prog}: error: {message} ({self.prog} -h: options)\n")
+
+
+#: exceptions whose message already names the thing and the problem
+_SELF_EXPLAINING = {"ValueError", "ConfigError", "TaskError", "PolicyError", "BagError",
+                    "AnalysisError", "LaunchError", "ControllerError", "RobotsError"}
+
+
+def _describe(exc: BaseException) -> str:
+    lines = str(exc).strip().splitlines()
+    text = lines[0] if lines else ""
+    if isinstance(exc, FileNotFoundError) and exc.filename:
+        return f"no such file: {exc.filename}"
+    if isinstance(exc, OSError) and exc.filename:
+        return f"{exc.filename}: {exc.strerror or text}"
+    if type(exc).__name__ in _SELF_EXPLAINING and text:
+        return text
+    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+
+
+def run_command(name: str, rest: list[str]) -> int:
+    """Run one sub-command with etcc's conventions (module docstring)."""
+    prog = f"etcc {name}"
+    argv0, error0 = sys.argv, argparse.ArgumentParser.error
+    sys.argv = [prog, *rest]
+    argparse.ArgumentParser.error = _one_line_error
+    mod, fn = COMMANDS[name][0].split(":")
+    try:
+        return int(getattr(importlib.import_module(mod), fn)(rest) or 0)
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return 130
+    except SystemExit as e:      # argparse: -h (0) or a bad invocation (2)
+        if e.code is None or isinstance(e.code, int):
+            return int(e.code or 0)
+        print(e.code, file=sys.stderr)
+        return 1
+    except Exception as exc:  # the safety net: one line, not a traceback
+        if os.environ.get("ETCC_TRACEBACK"):
+            raise
+        print(f"{prog}: error: {_describe(exc)} (ETCC_TRACEBACK=1 for the traceback)",
+              file=sys.stderr)
+        return 1
+    finally:
+        sys.argv, argparse.ArgumentParser.error = argv0, error0
+
+
 def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv or argv[0] in ("help", "-h", "--help"):
@@ -36,10 +98,9 @@ def main(argv=None) -> int:
         return 0
     name, rest = argv[0], argv[1:]
     if name not in COMMANDS:
-        print(f"etcc: unknown command {name!r}\n\n{usage()}", file=sys.stderr)
+        print(f"etcc: unknown command {name!r} (./etcc help lists them)", file=sys.stderr)
         return 2
-    mod, fn = COMMANDS[name][0].split(":")
-    return int(getattr(importlib.import_module(mod), fn)(rest) or 0)
+    return run_command(name, rest)
 
 
 if __name__ == "__main__":
