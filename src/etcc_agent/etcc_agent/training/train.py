@@ -5,6 +5,13 @@
     etcc train --resume runs/transport_ours [--set max_minutes=30 ...]
     etcc train --export-only runs/transport_ours --export-to policies/transport_ours
 
+Nothing is overwritten without a flag: a run dir that holds a run needs ``--resume`` (continue)
+or ``--force`` (start over: its files are deleted first); ``--resume`` needs the dir's
+``checkpoint.pt``; ``--export-to`` a directory holding a policy needs ``--force``. Everything is
+checked (task file, N, keys, values) before the run dir is created; a problem is one line and
+exit status 2. Progress lines (stderr) read the run's ``progress.csv`` and give an ETA counting
+both ``episodes`` and ``max_minutes``; the end is a short summary (``summary.yaml`` has it all).
+
 A run directory holds ``config.yaml`` (the resolved ``TrainConfig``), ``command.txt``,
 ``progress.csv`` (one row per world-episode), ``checkpoint.pt`` (networks, optimisers,
 normaliser, counters, RNG states and optionally the replay buffer; written to a temporary file and
@@ -23,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import math
 import os
 import shlex
@@ -377,57 +385,311 @@ def training_meta(cfg, ck: dict, run_dir: Path, agent, backend: str = "") -> dic
             "run_dir": str(run_dir), "exported_from": "checkpoint.pt"}
 
 
+# ---- command line (etcc train): validation, run-dir protection, progress, summary ------------
+RUN_FILES = ("checkpoint.pt", "progress.csv", "config.yaml", "summary.yaml", "command.txt",
+             "policy")
+
+
+class UsageError(Exception):
+    """A wrong invocation or a bad file: one line naming the thing and the problem (exit 2)."""
+
+
+def _one_line(exc) -> str:
+    return " ".join(str(exc).split())
+
+
+def check_task(cfg):
+    """Load the run's task file and check its N before anything is created (UsageError)."""
+    from ..core.task import TASK_NAMES, TaskError, load_task
+    try:
+        task = load_task(cfg.task)
+    except TaskError as e:
+        msg = _one_line(e)
+        if msg.startswith(f"task {cfg.task!r} not found"):
+            msg = (f"--task {cfg.task!r}: no such task (known: {', '.join(TASK_NAMES)}, or the "
+                   "path of a task YAML)")
+        raise UsageError(msg) from None
+    try:
+        task.team.check_n(cfg.n_agents or task.team.n_default)
+    except ValueError as e:
+        raise UsageError(f"n_agents: {_one_line(e)}") from None
+    return task
+
+
+def _holds_a_run(d: Path) -> list[str]:
+    return [f for f in RUN_FILES if (d / f).exists()]
+
+
+def check_export_target(dst: Path, force: bool) -> None:
+    """``--export-to DIR`` must not replace a policy there (a shipped one!) without --force."""
+    if dst.exists() and not dst.is_dir():
+        raise UsageError(f"--export-to {dst}: exists and is not a directory")
+    have = [f for f in ("manifest.yaml", "actor.npz") if (dst / f).exists()]
+    if have and not force:
+        raise UsageError(f"--export-to {dst}: holds a policy ({', '.join(have)}); add --force to "
+                         "replace it, or export elsewhere")
+
+
+def fmt_minutes(s: float) -> str:
+    return f"{s / 60:.1f} min" if s >= 60 else f"{s:.0f} s"
+
+
+def eta_text(episode: int, episodes: int, wall_s: float, max_minutes: float,
+             episodes_per_s: float) -> str:
+    """The remaining time of a run: by its episode budget or by ``max_minutes`` (which counts the
+    run's total wall time), whichever stops it first; names the limit."""
+    by_ep = (episodes - episode) / episodes_per_s if episodes_per_s > 0 else math.inf
+    by_time = 60 * max_minutes - wall_s if max_minutes > 0 else math.inf
+    if not math.isfinite(min(by_ep, by_time)):
+        return "ETA unknown (no episode finished yet)"
+    if by_time < by_ep:
+        return f"ETA {fmt_minutes(max(0.0, by_time))} (max_minutes={max_minutes:g} stops it)"
+    return f"ETA {fmt_minutes(max(0.0, by_ep))} (episodes={episodes} stops it)"
+
+
+class ProgressReporter(threading.Thread):
+    """Progress of a run read from its ``progress.csv`` (flushed after each batch of worlds):
+    episode, wall time and an ETA that counts both the episode budget and ``max_minutes``.
+    A line every ``interval`` seconds (on a terminal the line is rewritten in place)."""
+
+    def __init__(self, csv_path: Path, cfg, interval: float | None = None, out=None,
+                 resumed: bool = False):
+        super().__init__(daemon=True)
+        self.resumed = resumed
+        self.path, self.cfg, self.out = Path(csv_path), cfg, out or sys.stderr
+        self.tty = bool(getattr(self.out, "isatty", lambda: False)())
+        self.interval = interval if interval is not None else (2.0 if self.tty else 30.0)
+        self.stop_event = threading.Event()
+        self.t0 = time.time()
+        self.first = None            # (episode, time) of the first row this session saw
+        self.last = None             # (episode, env_steps, wall_s)
+        self._pos = 0
+        self.printed = 0
+
+    def _read(self) -> None:
+        try:
+            if self.path.stat().st_size < self._pos:   # truncated (a resume drops rows)
+                self._pos = 0
+            with open(self.path, newline="") as fh:
+                fh.seek(self._pos)
+                chunk = fh.read()
+        except OSError:
+            return
+        seen = None
+        lines = chunk.split("\n")
+        if lines and lines[-1] != "":      # a partial last line: read it next time
+            chunk = chunk[: len(chunk) - len(lines[-1])]
+            lines = lines[:-1]
+        self._pos += len(chunk.encode())
+        for ln in lines:
+            parts = ln.split(",")
+            if len(parts) < 4 or not parts[0].isdigit():
+                continue
+            try:
+                ep, steps, wall = int(parts[0]) + 1, int(parts[1]), float(parts[3])
+            except ValueError:
+                continue
+            self.last = seen = (ep, steps, wall)
+        if self.first is None and seen is not None:   # the rate counts from here on
+            self.first = (seen[0], time.time())
+
+    def line(self) -> str:
+        cfg = self.cfg
+        if self.last is None:
+            return (f"etcc train: running, {fmt_minutes(time.time() - self.t0)} in; the first "
+                    f"progress comes after the first batch of {cfg.n_envs} episode(s)")
+        ep, steps, wall = self.last
+        e0, t0 = self.first
+        rate = (ep - e0) / (time.time() - t0) if ep > e0 and time.time() > t0 else 0.0
+        if rate == 0 and not self.resumed and ep > 0:   # one batch seen: from the start
+            rate = ep / max(1e-9, time.time() - self.t0)
+        limit = f" of {cfg.max_minutes:g}" if cfg.max_minutes > 0 else ""
+        return (f"etcc train: episode {ep} of {cfg.episodes}, {steps} env steps, "
+                f"{wall / 60:.1f}{limit} min, {eta_text(ep, cfg.episodes, wall, cfg.max_minutes, rate)}")
+
+    def emit(self) -> None:
+        self._read()
+        text = self.line()
+        if self.tty:
+            self.out.write("\r" + text[:200].ljust(100))
+        else:
+            self.out.write(text + "\n")
+        self.out.flush()
+        self.printed += 1
+
+    def run(self) -> None:
+        while not self.stop_event.wait(self.interval):
+            self.emit()
+
+    def stop(self) -> None:
+        self.stop_event.set()
+        self.join(5)
+        if self.tty and self.printed:
+            self.out.write("\n")
+            self.out.flush()
+
+
+def summary_text(summary: dict, run_dir: Path, export_to=None) -> str:
+    """``train()``'s summary dict as a few readable lines (any key may be missing)."""
+    g = summary.get
+    stop = {"episodes": "the episode budget", "max_minutes": "max_minutes"}.get(
+        g("stopped_by"), g("stopped_by") or "?")
+    lines = [f"etcc train: done, stopped by {stop}: {g('episodes', '?')} episodes, "
+             f"{g('env_steps', '?')} env steps, {g('gradient_updates', '?')} gradient updates, "
+             f"{fmt_minutes(float(g('wall_time_s', 0) or 0))} of run wall time"]
+    s = g("session") or {}
+    if s:
+        lines.append(f"  this session: {fmt_minutes(float(s.get('seconds', 0) or 0))}, "
+                     f"{s.get('env_steps_per_s', '?')} env steps/s, "
+                     f"{s.get('updates_per_s', '?')} gradient updates/s (env alone "
+                     f"{s.get('env_only_steps_per_s', '?')} steps/s, updates alone "
+                     f"{s.get('update_only_per_s', '?')}/s)")
+    lines.append(f"  run: {run_dir} (progress.csv, checkpoint.pt, summary.yaml); policy: "
+                 f"{Path(run_dir) / 'policy'}" + (f", copied to {export_to}" if export_to else ""))
+    lines.append(f"  continue: etcc train --resume {run_dir} --set max_minutes=...")
+    return "\n".join(lines)
+
+
+def _config_message(e) -> str:
+    """A ConfigError as one line; an unknown key gets the nearest known ones, not all 45."""
+    import difflib
+    import re
+
+    from .config import TrainConfig
+    msg = _one_line(e)
+    m = re.match(r"unknown training key '([^']*)'", msg)
+    if not m:
+        return msg
+    known = [f.name for f in dataclasses.fields(TrainConfig)]
+    near = difflib.get_close_matches(m.group(1), known, n=3, cutoff=0.6)
+    return (f"unknown training key {m.group(1)!r} (--set / --config)"
+            + (f"; did you mean {' or '.join(near)}?" if near else "")
+            + " Keys: TrainConfig in etcc_agent/training/config.py")
+
+
 def main(argv=None) -> int:
-    from .config import PRESETS, make_config, parse_set
+    argv = list(sys.argv[1:] if argv is None else argv)
+    try:
+        return _main(argv)
+    except UsageError as e:
+        print(f"etcc train: error: {e}", file=sys.stderr)
+        return 2
+
+
+def _main(argv) -> int:
+    import yaml
+
+    from .config import PRESETS, ConfigError, make_config, parse_set
 
     p = argparse.ArgumentParser(prog="etcc train", description=__doc__.split("\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--task", help="transport | rotation | path to a task YAML")
     p.add_argument("--scheme", help="ours | full | nocom | etc | random")
-    p.add_argument("--preset", default="fast", choices=sorted(PRESETS))
+    p.add_argument("--preset", choices=sorted(PRESETS), help="default fast")
     p.add_argument("--config", help="YAML file of TrainConfig keys (over the preset)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override one TrainConfig key (repeatable)")
     p.add_argument("--seed", type=int)
     p.add_argument("--device", choices=["auto", "cpu", "cuda"])
-    p.add_argument("--run-dir", help="default runs/<task>_<scheme>_s<seed>")
-    p.add_argument("--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR")
-    p.add_argument("--export-to", metavar="DIR", help="also copy the exported policy to DIR")
+    p.add_argument("--run-dir", help="default runs/<task>_<scheme>_s<seed>; must not hold a run "
+                                     "(see --resume, --force)")
+    p.add_argument("--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR (needs its "
+                                                       "checkpoint.pt)")
+    p.add_argument("--force", action="store_true",
+                   help="start over in a run dir that holds a run (deletes its progress.csv, "
+                        "replaces its checkpoint), or replace the policy at --export-to")
+    p.add_argument("--export-to", metavar="DIR", help="also copy the exported policy to DIR "
+                                                      "(a policy there needs --force)")
     p.add_argument("--export-only", metavar="RUN_DIR",
                    help="export RUN_DIR's last checkpoint (needs --export-to) and exit")
+    p.add_argument("--quiet", action="store_true", help="no progress lines")
     a = p.parse_args(argv)
-    command = "etcc train " + " ".join(shlex.quote(x) for x in (argv if argv is not None
-                                                                 else sys.argv[1:]))
+    command = "etcc train " + " ".join(shlex.quote(x) for x in argv)
+    if a.export_to:
+        check_export_target(Path(a.export_to), a.force)
     if a.export_only:
         if not a.export_to:
             p.error("--export-only needs --export-to")
         rd = Path(a.export_only)
+        if not (rd / "checkpoint.pt").is_file():
+            raise UsageError(f"--export-only {rd}: no checkpoint.pt there (not a run dir, or the "
+                             "run wrote no checkpoint yet)")
         agent, cfg, task, N, ck = _load_agent_from_run(rd)
         export_policy(agent, cfg, task, N, Path(a.export_to), training_meta(cfg, ck, rd, agent))
-        print(f"exported {rd} (episode {ck['episode']}) -> {a.export_to}")
+        print(f"etcc train: exported {rd} (episode {ck['episode']}) -> {a.export_to}")
         return 0
 
-    overrides = parse_set(a.set)
-    for k in ("task", "scheme", "seed", "device"):
-        if getattr(a, k) is not None:
-            overrides[k] = getattr(a, k)
-    if a.resume:
-        import yaml
-        rd = Path(a.resume)
-        base = yaml.safe_load((rd / "config.yaml").read_text())
-        cfg = make_config(base=base, yaml_path=a.config, overrides=overrides)
-        preset = ""
-        resume = True
-    else:
-        cfg = make_config(a.preset, a.config, overrides)
-        rd = Path(a.run_dir or f"runs/{Path(cfg.task).stem}_{cfg.scheme}_s{cfg.seed}")
-        preset = a.preset
-        resume = False
+    try:
+        overrides = parse_set(a.set)
+        for k in ("task", "scheme", "seed", "device"):
+            if getattr(a, k) is not None:
+                overrides[k] = getattr(a, k)
+        if a.resume:
+            rd = Path(a.resume)
+            if a.run_dir and Path(a.run_dir) != rd:
+                raise UsageError(f"--run-dir {a.run_dir} and --resume {rd} name different run dirs")
+            if a.preset:
+                raise UsageError(f"--preset {a.preset} does not apply to --resume (the run's "
+                                 "config.yaml is continued; --set changes single keys)")
+            if not (rd / "config.yaml").is_file():
+                raise UsageError(f"--resume {rd}: no config.yaml there (not a run dir)")
+            if not (rd / "checkpoint.pt").is_file():
+                raise UsageError(f"--resume {rd}: no checkpoint.pt there, nothing to continue "
+                                 f"(start over with --run-dir {rd} --force)")
+            base = yaml.safe_load((rd / "config.yaml").read_text())
+            if not isinstance(base, dict):
+                raise UsageError(f"{rd / 'config.yaml'}: expected a mapping of training keys")
+            for k in ("task", "scheme", "n_agents", "obs_layout", "hidden", "layers"):
+                if k in overrides and k in base and overrides[k] != base[k]:
+                    raise UsageError(f"--resume {rd}: the run has {k}={base[k]!r}; it cannot "
+                                     f"continue with {k}={overrides[k]!r}")
+            cfg = make_config(base=base, yaml_path=a.config, overrides=overrides)
+            preset, resume = "", True
+        else:
+            preset = a.preset or "fast"
+            cfg = make_config(preset, a.config, overrides)
+            rd = Path(a.run_dir or f"runs/{Path(cfg.task).stem}_{cfg.scheme}_s{cfg.seed}")
+            resume = False
+    except ConfigError as e:
+        raise UsageError(_config_message(e)) from None
+    except yaml.YAMLError as e:
+        raise UsageError(f"{a.config or rd / 'config.yaml'}: not valid YAML: "
+                         f"{_one_line(e)}") from None
+    except OSError as e:
+        raise UsageError(f"{e.filename or a.config}: {e.strerror or e}") from None
+    check_task(cfg)
+    if not resume:
+        if rd.exists() and not rd.is_dir():
+            raise UsageError(f"--run-dir {rd}: exists and is not a directory")
+        held = _holds_a_run(rd) if rd.is_dir() else []
+        if held and not a.force:
+            raise UsageError(f"run dir {rd} holds a run ({', '.join(held)}): --resume {rd} "
+                             "continues it, --force starts it over (deletes its progress), or "
+                             "give another --run-dir")
+        if held:      # --force: the old run's files go, so nothing of it mixes into the new one
+            import shutil
+            for f in held:
+                (shutil.rmtree if (rd / f).is_dir() else os.unlink)(rd / f)
+            print(f"etcc train: --force: deleted {', '.join(held)} of the run in {rd}",
+                  file=sys.stderr)
     if resume:
         prev = (rd / "command.txt").read_text().splitlines() if (rd / "command.txt").exists() else []
         command = " && ".join([c for c in prev if c] + [command])
-    summary = train(cfg, rd, resume=resume, command=command, preset=preset)
-    print({k: v for k, v in summary.items()})
+    reporter = None
+    if not a.quiet:
+        print(f"etcc train: {cfg.task} / {cfg.scheme}, preset {preset or '(resumed)'}, run dir "
+              f"{rd}; stops at {cfg.episodes} episodes"
+              + (f" or {cfg.max_minutes:g} min of run wall time, whichever comes first"
+                 if cfg.max_minutes > 0 else ""), file=sys.stderr)
+        reporter = ProgressReporter(rd / "progress.csv", cfg, resumed=resume)
+        reporter.start()
+    # train()'s own tqdm bar would count its ETA towards `episodes` only: the reporter replaces it
+    run_cfg = dataclasses.replace(cfg, progress=False) if reporter else cfg
+    try:
+        summary = train(run_cfg, rd, resume=resume, command=command, preset=preset)
+    finally:
+        if reporter:
+            reporter.stop()
     if a.export_to:
         import shutil
         dst = Path(a.export_to)
@@ -435,6 +697,7 @@ def main(argv=None) -> int:
         for f in ("actor.npz", "manifest.yaml"):
             shutil.copy2(rd / "policy" / f, dst / (f + ".tmp"))
             os.replace(dst / (f + ".tmp"), dst / f)
+    print(summary_text(summary, rd, a.export_to))
     return 0
 
 
