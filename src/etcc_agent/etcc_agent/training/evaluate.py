@@ -1,8 +1,15 @@
 """`etcc evaluate`: the paper's metrics for the shipped policies, a report and figures.
 
-    etcc evaluate [--policies policies] [--runs runs] [--out results] [--trials 1000]
+    etcc evaluate [--policies policies] [--runs runs] [--out DIR] [--force] [--trials 1000]
                   [--rotation-trials M] [--tasks transport rotation] [--update-manifests]
-                  [--variants DIR ...]
+                  [--variants DIR ...] [--workers 2]
+
+Output: the full evaluation (default trials, tasks, N and policies) writes to ``results/``; any
+other run (fewer trials, one task, ...) to ``out/evaluate/<time>/`` unless ``--out`` says
+otherwise. A folder that already holds ``evaluation.md``/``.json`` (the committed report!) is
+replaced only with ``--force``. Everything is checked before the first trial; a problem is one
+line and exit status 2. A progress line after each job (scheme x N x policy) gives an ETA from
+the work done so far (trials x steps x N).
 
 Variants: earlier or alternative training variants (another preset, observation layout or guide)
 are kept as policy directories under ``policies/variants/`` and evaluated on the same seeds (the
@@ -129,6 +136,12 @@ def _job(arg):
     r, recs = run_trials(load_task(task_name), load_policy(pol_path), scheme, n, M, batch,
                          record=rec)
     return _summ(r), recs, time.time() - t0
+
+
+def _indexed_job(item):
+    """(index, _job(arg)) for a pool's imap_unordered (progress in completion order)."""
+    i, arg = item
+    return i, _job(arg)
 
 
 def env_rounds(task, scheme: str) -> int:
@@ -418,7 +431,71 @@ def write_report(report: dict, out: Path) -> Path:
     return p
 
 
+DEFAULT_TRIALS = 1000
+DEFAULT_NS = (3, 4, 5, 6, 7, 8)
+TASKS = ("transport", "rotation")
+
+
+class UsageError(Exception):
+    """A wrong invocation: one line naming the thing and the problem (exit 2)."""
+
+
+def default_out(a, root: Path = Path(".")) -> Path:
+    """``results/`` for the full evaluation (default trials, tasks, N and policies), which is what
+    results/ holds; any other run goes to ``out/evaluate/<time>/`` so that it never lands on the
+    committed report by accident."""
+    full = (a.trials == DEFAULT_TRIALS and a.rotation_trials in (None, DEFAULT_TRIALS)
+            and sorted(a.tasks) == sorted(TASKS) and tuple(a.ns) == DEFAULT_NS
+            and a.policies == "policies" and a.variants is None)
+    return root / "results" if full else root / "out" / "evaluate" / time.strftime("%Y%m%d-%H%M%S")
+
+
+def job_work(job) -> float:
+    """Relative cost of one (task, scheme, policy scheme, N, M, record) job: M x steps x N."""
+    task_name, _s, _ps, n, M, _rec = job
+    return float(M) * load_task(task_name).control.steps * n
+
+
+def _fmt_s(s: float) -> str:
+    return f"{s / 60:.1f} min" if s >= 90 else f"{s:.0f} s"
+
+
+class JobProgress:
+    """One line per finished job: its time, the elapsed time and an ETA from the work done so far
+    (work of a job = trials x steps x N, so a rotation N = 8 job counts 4x a transport job)."""
+
+    def __init__(self, works, labels, workers: int, out=None):
+        self.works, self.labels, self.out = list(works), list(labels), out or sys.stdout
+        self.total, self.done_work, self.done = float(sum(self.works)) or 1.0, 0.0, 0
+        self.t0, self.workers = time.time(), workers
+
+    def start_line(self) -> str:
+        return (f"etcc evaluate: {len(self.works)} jobs (scheme x N x policy) on {self.workers} "
+                f"worker(s); a progress line after each job, the ETA from the work done so far")
+
+    def finished(self, i: int, secs: float) -> str:
+        self.done += 1
+        self.done_work += self.works[i]
+        el = time.time() - self.t0
+        left = el / self.done_work * (self.total - self.done_work) if self.done_work else math.inf
+        eta = "done" if self.done == len(self.works) else f"ETA {_fmt_s(left)}"
+        line = (f"[{self.done:>{len(str(len(self.works)))}}/{len(self.works)}] {self.labels[i]}: "
+                f"{secs:.0f} s; {_fmt_s(el)} elapsed, {100 * self.done_work / self.total:.0f} % "
+                f"of the work, {eta}")
+        print(line, file=self.out, flush=True)
+        return line
+
+
 def main(argv=None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    try:
+        return _main(argv)
+    except UsageError as e:
+        print(f"etcc evaluate: error: {e}", file=sys.stderr)
+        return 2
+
+
+def _main(argv) -> int:
     import yaml
 
     from .train import git_commit
@@ -426,11 +503,16 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="etcc evaluate", description=__doc__.split("\n")[0])
     ap.add_argument("--policies", default="policies")
     ap.add_argument("--runs", default="runs", help="training run folders (for training curves)")
-    ap.add_argument("--out", default="results")
-    ap.add_argument("--trials", type=int, default=1000, help="M per scheme (paper: 1000)")
+    ap.add_argument("--out", help="report folder (default: results/ for the full evaluation, "
+                                  "out/evaluate/<time>/ for any other; a report there needs --force)")
+    ap.add_argument("--force", action="store_true",
+                    help="replace the evaluation.md/.json (and figures) already in --out")
+    ap.add_argument("--trials", type=int, default=DEFAULT_TRIALS, help="M per scheme (paper: 1000)")
     ap.add_argument("--rotation-trials", type=int, help="M per scheme and N (default --trials)")
-    ap.add_argument("--tasks", nargs="+", default=["transport", "rotation"])
-    ap.add_argument("--ns", nargs="+", type=int, default=[3, 4, 5, 6, 7, 8])
+    ap.add_argument("--tasks", nargs="+", default=list(TASKS), metavar="TASK",
+                    help="transport and/or rotation (default both)")
+    ap.add_argument("--ns", nargs="+", type=int, default=list(DEFAULT_NS),
+                    help="rotation team sizes (default 3..8)")
     ap.add_argument("--batch", type=int, default=100, help="worlds stepped together")
     ap.add_argument("--merge", action="store_true",
                     help="keep the results of tasks not evaluated now from OUT/evaluation.json")
@@ -440,10 +522,35 @@ def main(argv=None) -> int:
     ap.add_argument("--update-manifests", action="store_true",
                     help="write the figures into each evaluated policy's manifest.yaml")
     a = ap.parse_args(argv)
-    pol_dir, out = Path(a.policies), Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
+    bad = [t for t in a.tasks if t not in TASKS]
+    if bad:
+        raise UsageError(f"--tasks {' '.join(bad)}: unknown task (known: {', '.join(TASKS)})")
+    a.tasks = list(dict.fromkeys(a.tasks))
+    for name in ("trials", "rotation_trials", "batch", "workers"):
+        v = getattr(a, name)
+        if v is not None and v < 1:
+            raise UsageError(f"--{name.replace('_', '-')} {v}: must be at least 1")
+    if "rotation" in a.tasks:
+        team = load_task("rotation").team
+        out_of = [n for n in a.ns if not team.n_min <= n <= team.n_max]
+        if out_of:
+            raise UsageError(f"--ns {' '.join(map(str, out_of))}: outside rotation's "
+                             f"{team.n_min}..{team.n_max}")
+    pol_dir = Path(a.policies)
+    if not pol_dir.is_dir():
+        raise UsageError(f"--policies {pol_dir}: no such directory")
+    for v in a.variants or ():
+        if not Path(v).is_dir():
+            raise UsageError(f"--variants {v}: no such directory")
+    out = Path(a.out) if a.out else default_out(a)
+    have = [f for f in ("evaluation.md", "evaluation.json") if (out / f).exists()]
+    if have and not a.force:
+        raise UsageError(f"{out} already holds a report ({', '.join(have)}): add --force to "
+                         "replace it, or give another --out")
+    if a.merge and not (out / "evaluation.json").exists():
+        raise UsageError(f"--merge: no {out / 'evaluation.json'} to merge with")
     Mt, Mr = a.trials, a.rotation_trials or a.trials
-    report = {"command": "etcc evaluate " + " ".join(argv if argv is not None else sys.argv[1:]),
+    report = {"command": "etcc evaluate " + " ".join(argv),
               "time": time.strftime("%Y-%m-%d %H:%M:%S"), "git_commit": git_commit(Path.cwd()),
               "policies": str(pol_dir), "trials": {"transport": Mt, "rotation": Mr},
               "seeds": [EVAL_SEED_BASE, EVAL_SEED_BASE + max(Mt, Mr) - 1], "trained": {},
@@ -456,7 +563,7 @@ def main(argv=None) -> int:
                 try:
                     pols[(task_name, s)] = load_policy(d)
                 except PolicyError as exc:
-                    print(f"skipping {d}: {exc}", file=sys.stderr)
+                    print(f"etcc evaluate: warning: skipping {d}: {exc}", file=sys.stderr)
                     continue
                 tr = pols[(task_name, s)].manifest.get("training", {})
                 report["trained"][f"{task_name}_{s}"] = tr.get("episodes", "?")
@@ -468,10 +575,20 @@ def main(argv=None) -> int:
         try:
             vp = load_policy(d)
         except PolicyError as exc:
-            print(f"skipping variant {d}: {exc}", file=sys.stderr)
+            if a.variants is not None:      # named on the command line: an error
+                raise UsageError(f"--variants {d}: {' '.join(str(exc).split())}") from None
+            print(f"etcc evaluate: warning: skipping variant {d}: {exc}", file=sys.stderr)
             continue
         if vp.task in a.tasks:
             variants[d.name] = vp
+    if not pols and not variants:
+        raise UsageError(f"no policy to evaluate for {', '.join(a.tasks)} in {pol_dir} "
+                         f"(expected {pol_dir}/<task>_<scheme>/manifest.yaml)")
+    if not Path(a.runs).is_dir():
+        print(f"etcc evaluate: warning: --runs {a.runs}: no such directory; training curves "
+              "only from the manifests' run_dir", file=sys.stderr)
+    out.mkdir(parents=True, exist_ok=True)
+    print(f"etcc evaluate: report -> {out}", flush=True)
     t0 = time.time()
     jobs = []          # (task, scheme, policy scheme, N, M, record)
     if "transport" in a.tasks:
@@ -485,36 +602,46 @@ def main(argv=None) -> int:
             if ("rotation", ps) in pols:
                 jobs += [("rotation", s, ps, n, Mr, int(s == "ours" and n == nd)) for n in a.ns]
     args = [(j, str(pols[(j[0], j[2])].path), a.batch) for j in jobs]
+    labels = [f"{j[0]} {j[1]} N={j[3]}" for j in jobs]
     vjobs = []
     for name, vp in variants.items():
         n_tr = int(vp.manifest.get("n_agents_trained") or load_task(vp.task).team.n_default)
         vjobs.append(name)
         args.append(((vp.task, vp.scheme, vp.scheme, n_tr, Mt if vp.task == "transport" else Mr,
                       0), str(vp.path), a.batch))
+        labels.append(f"variant {name}")
+    prog = JobProgress([job_work(x[0]) for x in args], labels, a.workers)
+    print(prog.start_line(), flush=True)
+    outs = [None] * len(args)
     if a.workers > 1:
         import multiprocessing as mp
         with mp.get_context("fork").Pool(a.workers) as pool:
-            outs = pool.map(_job, args, chunksize=1)
+            for i, res in pool.imap_unordered(_indexed_job, list(enumerate(args))):
+                outs[i] = res
+                prog.finished(i, res[2])
     else:
-        outs = [_job(x) for x in args]
+        for i, x in enumerate(args):
+            outs[i] = _job(x)
+            prog.finished(i, outs[i][2])
     for name, (summ, _recs, secs) in zip(vjobs, outs[len(jobs):]):
         vp = variants[name]
         report.setdefault("variants", {})[name] = dict(_prov(vp), task=vp.task, scheme=vp.scheme,
                                                        summary=summ)
-        ek = "E" if vp.task == "transport" else "E_deg"
-        print(f"variant {name}: {ek}={summ[ek]['mean']:.3f} success={summ['success']['mean']:.2f} "
-              f"C={summ['C']['mean']:.0f} ({secs:.0f} s)")
+        ek, unit = ("E", "m") if vp.task == "transport" else ("E_deg", "deg")
+        print(f"variant {name}: E={summ[ek]['mean']:.3f} {unit} success="
+              f"{100 * summ['success']['mean']:.1f} % C={summ['C']['mean']:.0f} ({secs:.0f} s)")
     outs = outs[:len(jobs)]
     for (task_name, s, ps, n, M, rec), (summ, recs, secs) in zip(jobs, outs):
         task = load_task(task_name)
         if task_name == "transport":
             report.setdefault("transport", {})[s] = summ
-            print(f"transport {s}: E={summ['E']['mean']:.3f} C={summ['C']['mean']:.0f} "
-                  f"success={summ['success']['mean']:.2f} ({secs:.0f} s)")
+            print(f"transport {s}: E={summ['E']['mean']:.3f} m C={summ['C']['mean']:.0f} "
+                  f"success={100 * summ['success']['mean']:.1f} % ({secs:.0f} s)")
         else:
             report.setdefault("rotation", {}).setdefault(s, {})[str(n)] = summ
             print(f"rotation {s} N={n}: E={summ['E_deg']['mean']:.1f} deg "
-                  f"success={summ['success']['mean']:.2f} C={summ['C']['mean']:.0f} ({secs:.0f} s)")
+                  f"success={100 * summ['success']['mean']:.1f} % C={summ['C']['mean']:.0f} "
+                  f"({secs:.0f} s)")
         if recs:
             report["figures"].append(fig_trajectory(task, recs[0], out, f"{task_name}_ours"))
             report["figures"].append(fig_estimates(task, recs[0], out, f"{task_name}_ours"))
