@@ -34,7 +34,8 @@ def rig():
     rclpy.init(context=ctx)
     agent = AgentNode(context=ctx, parameter_overrides=[
         Parameter("robot", value="tb3_1"), Parameter("policy", value="idle"),
-        Parameter("use_sim_time", value=True), Parameter("n_agents", value=3)])
+        Parameter("use_sim_time", value=True), Parameter("n_agents", value=3),
+        Parameter("auth", value="off")])   # link authentication is not what these tests check
     agent.controller = FakeController()
     world = rclpy.create_node("fake_world", context=ctx)
     ex = rclpy.executors.SingleThreadedExecutor(context=ctx)

@@ -28,7 +28,7 @@ class FakeController:
 
 
 @pytest.fixture
-def rig():
+def rig(tmp_path):
     import rclpy
     from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
     from rclpy.parameter import Parameter
@@ -37,11 +37,18 @@ def rig():
     from etcc_agent.agent_node import AgentNode
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
+    from etcc_agent.core import auth
 
+    key_file = auth.per_run_key(tmp_path)       # the fake peers sign with the team's key
+    ring = auth.load_key_file(key_file)
     ctx = rclpy.Context()
     rclpy.init(context=ctx)
     agent = AgentNode(context=ctx, parameter_overrides=[
         Parameter("robot", value="tb3_1"), Parameter("policy", value="idle"),
+        Parameter("key_file", value=str(key_file)),
+        # the fake world steps only when the agent has answered (like lockstep): no wall-clock
+        # staleness, or a round that waits out its deadline would stop the robot
+        Parameter("wall_stale_after", value=0.0),
         Parameter("use_sim_time", value=True), Parameter("n_mode", value="tracked"),
         # generous deadlines: the fake peer answers from the same (loaded) process
         Parameter("handshake_timeout", value=0.5), Parameter("round_timeout", value=0.4)])
@@ -60,6 +67,7 @@ def rig():
             self.twist_bad = self.wrench_bad = None
             self.peer_c = [1.0, 1.0, 0.0]   # what the fake peer tb3_2 sends (None: silent)
             self.peer_estimates = 0
+            self.signers = {}               # sender -> auth.Signer (the team key, as a real peer)
             self.pose_pubs = {}
             for b in ("payload", "tb3_1", "tb3_2", "tb3_3"):
                 self.pose_pubs[b] = world.create_publisher(PoseStamped, topics.mocap_pose(b), profile("mocap"))
@@ -89,12 +97,32 @@ def rig():
                 self.send_estimate("tb3_2", "tb3_1", m.step, m.round, self.peer_c)
                 self.peer_estimates += 1
 
-        def send_request(self, sender, receiver, step, on, ack, pair="tb3_2"):
-            self.req[pair].publish(LinkRequest(sender=sender, receiver=receiver, step=int(step), on=on, ack=ack))
+        def signer(self, sender):
+            if sender not in self.signers:
+                self.signers[sender] = auth.Signer(ring, sender)
+            return self.signers[sender]
 
-        def send_estimate(self, sender, receiver, step, rnd, c, pair="tb3_2"):
-            self.est[pair].publish(Estimate(sender=sender, receiver=receiver, step=int(step), round=int(rnd),
-                                            c=[float(x) for x in c], n_assumed=2))
+        def request_msg(self, sender, receiver, step, on, ack, sign=True):
+            m = LinkRequest(sender=sender, receiver=receiver, step=int(step), on=on, ack=ack)
+            if sign:
+                s = self.signer(sender)
+                m.seq, m.key_epoch = s.next_seq(receiver), s.epoch
+                m.mac = list(s.request(receiver, m.step, m.seq, on, ack))
+            return m
+
+        def estimate_msg(self, sender, receiver, step, rnd, c, sign=True):
+            c = [float(x) for x in c]
+            m = Estimate(sender=sender, receiver=receiver, step=int(step), round=int(rnd), c=c, n_assumed=2)
+            if sign:
+                s = self.signer(sender)
+                m.key_epoch, m.mac = s.epoch, list(s.estimate(receiver, m.step, m.round, c, 2))
+            return m
+
+        def send_request(self, sender, receiver, step, on, ack, pair="tb3_2", sign=True):
+            self.req[pair].publish(self.request_msg(sender, receiver, step, on, ack, sign))
+
+        def send_estimate(self, sender, receiver, step, rnd, c, pair="tb3_2", sign=True):
+            self.est[pair].publish(self.estimate_msg(sender, receiver, step, rnd, c, sign))
 
         def publish_goal(self, x, y, yaw):
             g = PoseStamped()
@@ -148,7 +176,7 @@ def rig():
         def last(self):
             return self.tel[-1]
 
-    Rig.AgentTelemetry, Rig.LinkRequest = AgentTelemetry, LinkRequest
+    Rig.AgentTelemetry, Rig.LinkRequest, Rig.Estimate = AgentTelemetry, LinkRequest, Estimate
     r = Rig()
     r.agent, r.world = agent, world
     end = time.monotonic() + 20       # until the agent has found tb3_2 and both ends are matched
@@ -336,6 +364,72 @@ def test_request_from_an_untracked_robot_gets_no_link(rig, capfd):
 
 
 # ------------------------------------------------------------------------------------------------
+# proof of origin (issue 13, docs/security.md): the foreign node writes the partner's name
+# ------------------------------------------------------------------------------------------------
+def _other_team_signer(tmp_path, sender):
+    from etcc_agent.core import auth
+    d = tmp_path / "other_team"
+    d.mkdir()
+    return auth.Signer(auth.load_key_file(auth.per_run_key(d)), sender)
+
+
+@pytest.mark.parametrize("forgery", ["unsigned", "other_key"])
+def test_estimate_impersonating_the_peer_is_dropped_and_the_real_one_used(rig, capfd, tmp_path, forgery):
+    """Before the real tb3_2 speaks, a forger sends c = 500 as 'tb3_2' for every round of the next
+    step: without the check these were used and the real estimates dropped as duplicates."""
+    _ok(rig)
+    other = _other_team_signer(tmp_path, "tb3_2")
+    k = rig.agent.step_k + 1
+    for r in range(rig.agent.rounds):
+        m = rig.estimate_msg("tb3_2", "tb3_1", k, r, [500.0, 500.0, 500.0], sign=False)
+        if forgery == "other_key":
+            m.key_epoch, m.mac = 1, list(other.estimate("tb3_1", k, r, [500.0, 500.0, 500.0], 2))
+        rig.est["tb3_2"].publish(m)
+    rig.spin(0.2)
+    rig.run_steps(1)
+    m = rig.last()
+    assert m.step == k and m.status == rig.AgentTelemetry.STATUS_OK and list(m.gamma) == [True]
+    assert np.abs(np.asarray(m.c)).max() < 100, "a forged estimate was used"
+    assert m.messages_received == rig.agent.rounds, "the real estimates were not used"
+    assert m.forged_dropped == rig.agent.rounds and m.estimates_dropped == 0
+    why = {"unsigned": "carries no proof of origin", "other_key": "MAC does not verify"}[forgery]
+    assert len(_lines(capfd.readouterr().err, f"dropping estimate claiming to be from 'tb3_2': its {why}"
+                      if forgery == "other_key" else f"dropping estimate claiming to be from 'tb3_2': it {why}")) == 1
+
+
+def test_forged_closed_off_request_does_not_close_the_link(rig, capfd):
+    """'closed, off' from a forger as tb3_2 for the next step: without the check the handshake took
+    it and the link was off (one-sided, since the real tb3_2 still wanted it)."""
+    _ok(rig)
+    k = rig.agent.step_k + 1
+    for _ in range(3):
+        rig.send_request("tb3_2", "tb3_1", k, False, True, sign=False)
+    rig.spin(0.2)
+    rig.run_steps(1)
+    m = rig.last()
+    assert m.step == k and list(m.gamma) == [True], "the forged 'closed, off' closed the link"
+    assert m.messages_received == rig.agent.rounds and m.forged_dropped == 3
+    assert len(_lines(capfd.readouterr().err, "dropping request claiming to be from 'tb3_2'")) == 1
+
+
+def test_replayed_request_is_dropped(rig, capfd):
+    """The real tb3_2's 'closed, off' of the next step, sent once, then replayed: only the first
+    is taken; the copies are counted as replays (not as forgeries)."""
+    _ok(rig)
+    k = rig.agent.step_k + 1
+    msg = rig.request_msg("tb3_2", "tb3_1", k, False, True)
+    for _ in range(3):
+        rig.req["tb3_2"].publish(msg)
+    rig.spin(0.2)
+    rig.peer_c = None                     # the real tb3_2 says nothing else this step
+    rig.run_steps(1)
+    m = rig.last()
+    assert m.step == k and list(m.gamma) == [False]
+    assert rig.agent.dropped["request:replay"] == 2 and m.replays_dropped == 2 and m.forged_dropped == 0
+    assert len(_lines(capfd.readouterr().err, "an authentic message taken already (replayed)")) == 1
+
+
+# ------------------------------------------------------------------------------------------------
 # files read at start
 # ------------------------------------------------------------------------------------------------
 def _exe(pkg, name):
@@ -407,6 +501,42 @@ def test_malformed_task_yaml_exits_with_one_line(tmp_path, case):
         rc, out = _start(pkg, exe, args)
         assert rc == 2, out
         _one_clear_line(out, f"{exe}:", str(path.name))
+
+
+def test_agent_without_a_key_refuses_to_start_with_one_line():
+    rc, out = _start("etcc_agent", "agent_node", ["-p", "robot:=tb3_1"])
+    assert rc == 2, out
+    _one_clear_line(out, "agent_node:", "no team key: give -p key_file:=PATH")
+
+
+def test_agent_with_auth_off_says_so(tmp_path):
+    """auth:=none is the explicit opt-out: the agent starts and logs that link traffic is not
+    authenticated (stopped by the time limit of the run: it waits for a world forever)."""
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    try:
+        p = subprocess.run([_exe("etcc_agent", "agent_node"), "--ros-args", "-p", "robot:=tb3_1",
+                            "-p", "auth:=none"], capture_output=True, text=True, timeout=15, env=env)
+        out = p.stdout + p.stderr
+    except subprocess.TimeoutExpired as e:
+        out = (e.stdout or b"").decode() + (e.stderr or b"").decode()
+    assert "link traffic is NOT authenticated (auth:=none)" in out, out
+
+
+@pytest.mark.parametrize("case", ["world_readable", "missing", "garbage"])
+def test_bad_key_file_exits_with_one_line(tmp_path, case):
+    from etcc_agent.core import auth
+    path = auth.per_run_key(tmp_path)
+    needle = {"world_readable": "accessible by group/others (mode 0644)", "missing": "No such file",
+              "garbage": "not an etcc key file"}[case]
+    if case == "world_readable":
+        os.chmod(path, 0o644)
+    elif case == "missing":
+        path = tmp_path / "nosuch.key"
+    else:
+        path.write_text("hello: world\n")
+    rc, out = _start("etcc_agent", "agent_node", ["-p", "robot:=tb3_1", "-p", f"key_file:={path}"])
+    assert rc == 2, out
+    _one_clear_line(out, "agent_node:", needle)
 
 
 def _repo():

@@ -229,7 +229,8 @@ def test_silent_server_is_reported_and_the_agent_stops(rig):
     node, ex = rig.node, rig.ex
     agent = AgentNode(context=rig.ctx, parameter_overrides=[
         Parameter("robot", value="tb3_1"), Parameter("policy", value="idle"),
-        Parameter("task", value="transport"), Parameter("n_agents", value=2)])
+        Parameter("task", value="transport"), Parameter("n_agents", value=2),
+        Parameter("auth", value="none")])   # no link traffic here
     agent.controller = Constant()
     ex.add_node(agent)
     try:

@@ -36,7 +36,7 @@ from std_msgs.msg import Bool
 
 from etcc_agent import topics
 from etcc_agent.controller import ControllerError, load_controller
-from etcc_agent.core import consensus, observation
+from etcc_agent.core import auth, consensus, observation
 from etcc_agent.core.links import Handshake, RoundBuffer
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.qos import profile
@@ -48,6 +48,7 @@ MAX_POS = 1e6      # |position| [m] beyond which a pose (or goal) is rejected as
 MAX_TWIST = 1e3    # |velocity| [m/s, rad/s]
 MAX_WRENCH = 1e4   # |force| [N], |torque| [N m]; also bounds an estimate c (a mean of wrenches)
 EARLY_STEPS = 50   # link messages for at most this many steps ahead are kept for later
+REPLAY_WIDTH = 8   # authentic link messages older than the sender's newest step - this are refused
 
 
 def _stamp_s(stamp) -> float:
@@ -106,6 +107,7 @@ class AgentNode(Node):
             f"{self.robot}: task {self.task.name}, controller {self.controller.name} "
             f"({self.controller.kind}), scheme {self.scheme}, K={self.K}, {self.rounds} rounds/period, "
             f"limits {self.v_max} m/s {self.w_max} rad/s, N from {self.n_mode}")
+        self._load_keys(p("auth", "hmac").value, p("key_file", "").value)
 
         # ---- state
         self.tracks: dict[str, Track] = {}
@@ -154,6 +156,29 @@ class AgentNode(Node):
         self.pump = self.create_timer(0.002, self._advance, clock=self.wall)
         self.pump.cancel()
         self.create_timer(0.05, self._watchdog, clock=self.wall)
+
+    def _load_keys(self, mode: str, key_file: str) -> None:
+        """Proof of origin of link traffic (docs/security.md): `auth` hmac (default) needs a
+        key file; `auth:=none` runs unauthenticated, said once at start."""
+        self.forged_since = self.replays_since = 0     # link messages refused since the last telemetry
+        self.flood = auth.FloodMeter(limit=100)
+        self.verifier = self.signer = None
+        if mode in ("none", "off"):    # "off" in-process only: YAML and `-p auth:=off` read it as false
+            self.get_logger().warning(
+                f"{self.robot}: link traffic is NOT authenticated (auth:=none): any node on this ROS "
+                "domain can impersonate a robot and steer the team (docs/security.md)")
+            return
+        if mode != "hmac":
+            raise ValueError(f"auth must be 'hmac' (default) or 'none', got {mode!r}")
+        if not key_file:
+            raise ValueError("no team key: give -p key_file:=PATH (made by `./etcc keys generate`), or "
+                             "-p auth:=none to run unauthenticated (anyone on the ROS domain can then steer "
+                             "the team; docs/security.md)")
+        ring = auth.load_key_file(key_file)     # auth.KeyFileError (a ValueError): exit 2, one line
+        self.verifier = auth.Verifier(ring, self.robot, width=REPLAY_WIDTH)
+        self.signer = self.verifier.signer
+        self.get_logger().info(f"{self.robot}: link traffic signed and checked with team {ring.team!r} "
+                               f"key epoch {ring.epoch} ({ring.scope} key {key_file})")
 
     # ------------------------------------------------------------------ inputs
     def _warn_once(self, key: str, text: str) -> None:
@@ -245,11 +270,44 @@ class AgentNode(Node):
             return True
         return False
 
+    _AUTH_TEXT = {"unsigned": "it carries no proof of origin (unsigned, or signed by an agent without keys)",
+                  "epoch": "it was signed under another key epoch",
+                  "mac": "its MAC does not verify (forged, or another team's key)",
+                  "old": "an authentic message older than the replay window (replayed?)",
+                  "replay": "an authentic message taken already (replayed)"}
+
+    def _unauthentic(self, what: str, m, partner: str) -> bool:
+        """True (counted, logged once per reason and sender) when the proof of origin fails.
+        Called after the cheap name and step checks; forged messages never reach the buffers."""
+        if self.verifier is None:
+            return False
+        if what == "request":
+            why = self.verifier.check_request(m.sender, m.receiver, m.step, m.seq, m.on, m.ack, m.key_epoch, m.mac)
+        else:
+            why = self.verifier.check_estimate(m.sender, m.receiver, m.step, m.round, m.c, m.n_assumed,
+                                               m.key_epoch, m.mac)
+        if why is None:
+            return False
+        if why in auth.FORGED:
+            self.forged_since += 1
+        else:
+            self.replays_since += 1
+        self.dropped[f"{what}:{why}"] += 1
+        rate = self.flood.hit(partner, time.monotonic())
+        if rate is not None:
+            self.get_logger().warning(f"{self.robot}: more than {rate - 1} refused link messages within 1 s on "
+                                      f"the pair topics with {partner} (a flood?); still dropping them")
+        self._warn_once(f"auth:{what}:{why}:{m.sender}",
+                        f"{self.robot}: dropping {what} claiming to be from {m.sender!r}: {self._AUTH_TEXT[why]}")
+        return True
+
     def _on_request(self, m: LinkRequest, partner: str) -> None:
         if self._foreign("request", m, partner):
             return
         if m.step > self.step_k + EARLY_STEPS:
             self._drop("request", "future", m.sender, f"step {m.step} is far ahead of mine ({self.step_k}): ignored")
+            return
+        if self._unauthentic("request", m, partner):
             return
         if self.hs is not None and m.step == self.hs.step:
             if self.phase == "handshake":
@@ -274,6 +332,11 @@ class AgentNode(Node):
 
     def _on_estimate(self, m: Estimate, partner: str) -> None:
         if self._foreign("estimate", m, partner):
+            return
+        if m.step > self.step_k + EARLY_STEPS:
+            self._drop("estimate", "future", m.sender, f"step {m.step} is far ahead of mine ({self.step_k}): ignored")
+            return
+        if self._unauthentic("estimate", m, partner):
             return
         c = np.asarray(m.c, dtype=float)
         if c.shape != (3,) or not np.all(np.isfinite(c)) or np.any(np.abs(c) >= MAX_WRENCH):
@@ -306,26 +369,35 @@ class AgentNode(Node):
         self._drop("estimate", why, m.sender, text)
         return False
 
+    def _request_msg(self, peer: str, step: int, on: bool, ack: bool) -> LinkRequest:
+        msg = LinkRequest(sender=self.robot, receiver=peer, step=step, on=on, ack=ack)
+        if self.signer is not None:
+            msg.seq = self.signer.next_seq(peer)
+            msg.key_epoch = self.signer.epoch
+            msg.mac = list(self.signer.request(peer, step, msg.seq, on, ack))
+        msg.header.stamp = self.get_clock().now().to_msg()
+        return msg
+
     def _send_requests(self) -> None:
         for peer, on, ack in self.hs.outgoing():
             pubs = self.pair_pubs.get(peer)
             if pubs is None:
                 continue
-            msg = LinkRequest(sender=self.robot, receiver=peer, step=self.step_k, on=on, ack=ack)
-            msg.header.stamp = self.get_clock().now().to_msg()
-            pubs[0].publish(msg)
+            pubs[0].publish(self._request_msg(peer, self.step_k, on, ack))
 
     def _reply_closed(self, peer: str, step: int) -> None:
         pubs = self.pair_pubs.get(peer)
         if pubs is not None:
-            msg = LinkRequest(sender=self.robot, receiver=peer, step=step, on=False, ack=True)
-            msg.header.stamp = self.get_clock().now().to_msg()
-            pubs[0].publish(msg)
+            pubs[0].publish(self._request_msg(peer, step, False, True))
 
     def _send_estimates(self, rnd: int) -> None:
         for peer in self.buf.live:
+            c = [float(x) for x in self.c]
             msg = Estimate(sender=self.robot, receiver=peer, step=self.step_k, round=rnd,
-                           c=[float(x) for x in self.c], n_assumed=self.n_assumed)
+                           c=c, n_assumed=self.n_assumed)
+            if self.signer is not None:
+                msg.key_epoch = self.signer.epoch
+                msg.mac = list(self.signer.estimate(peer, self.step_k, rnd, c, self.n_assumed))
             msg.header.stamp = self.get_clock().now().to_msg()
             self.pair_pubs[peer][1].publish(msg)
             self.sent += 1
@@ -522,6 +594,8 @@ class AgentNode(Node):
         m.n_nearest = len(hs.group()) if hs is not None else 0
         m.tracked = sorted(self.tracked_now)
         m.estimates_dropped, self.est_dropped_since = self.est_dropped_since, 0
+        m.forged_dropped, self.forged_since = self.forged_since, 0
+        m.replays_dropped, self.replays_since = self.replays_since, 0
         m.requested = [bool(hs.peers[j].want) for j in peers]
         live = set(self.buf.live) if self.buf is not None else set()
         m.gamma = [j in live for j in peers]

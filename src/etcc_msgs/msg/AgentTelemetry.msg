@@ -40,3 +40,8 @@ string[] tracked                # robots with a fresh pose when this period bega
 uint16 n_nearest                # the first n_nearest entries of `neighbors` are its K nearest
 uint32 estimates_dropped        # estimates dropped since the previous telemetry (late, stale
                                 # round, not live, duplicate, invalid, unknown sender)
+uint32 forged_dropped           # link messages (estimates and requests) dropped since the previous
+                                # telemetry because their proof of origin failed: no or a wrong mac,
+                                # another key epoch (docs/security.md); not in estimates_dropped
+uint32 replays_dropped          # authentic link messages dropped as replays or too old for the
+                                # replay window since the previous telemetry

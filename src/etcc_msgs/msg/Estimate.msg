@@ -9,3 +9,8 @@ uint32 step               # control step of the sender (0-based)
 uint16 round              # consensus round within the step (0 .. dT/dt - 1)
 float64[3] c              # the sender's estimate [Fx, Fy, T] / N before this round's update
 uint16 n_assumed          # the N the sender divides by (its view of the team size)
+# Proof of origin (docs/security.md): HMAC-SHA256 with the link's pair key over sender, receiver,
+# step, round, c, n_assumed and key_epoch. key_epoch 0 and a zero mac: unsigned (a team run with
+# auth:=none); a keyed receiver drops it.
+uint32 key_epoch          # generation of the team key the mac was made with (etcc keys rotate)
+uint8[32] mac

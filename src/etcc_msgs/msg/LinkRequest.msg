@@ -10,3 +10,9 @@ string receiver
 uint32 step
 bool on                   # the sender's own trigger decision alpha >= 0 (or scheme rule)
 bool ack                  # the sender has received the receiver's request for this step
+# Proof of origin (docs/security.md): HMAC-SHA256 with the link's pair key over sender, receiver,
+# step, seq, on, ack and key_epoch. seq only grows per (sender, receiver), so a replayed request
+# (an older one of the same step) is refused.
+uint32 seq                # the sender's request counter towards this receiver
+uint32 key_epoch          # generation of the team key (0: unsigned, auth:=none)
+uint8[32] mac

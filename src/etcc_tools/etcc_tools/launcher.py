@@ -147,6 +147,30 @@ class Launcher:
         self.failed: str | None = None
         self._tmp = tempfile.TemporaryDirectory(prefix="etcc-launch-")
         self.width = max([len(s.name) for s in specs] + [4])
+        self._run_key: Path | None = None
+        for s in specs:
+            self._team_key(s)
+
+    def _team_key(self, spec: ProcessSpec) -> None:
+        """An agent_node given neither `key_file` nor `auth` gets this launch's per-run team key,
+        made in the launch's private temp dir (0700, file 0600) and removed at the end, so a
+        simulated team signs its link traffic without key files to manage (docs/security.md)."""
+        if spec.run != ("etcc_agent", "agent_node") or {"key_file", "auth"} & set(spec.params):
+            return
+        if any(str(a).startswith(("key_file:=", "auth:=")) for a in spec.ros_args):
+            return
+        if spec.params_file:
+            try:
+                text = Path(spec.params_file).read_text()
+            except OSError:
+                text = ""
+            if "key_file" in text or "auth:" in text:
+                return
+        if self._run_key is None:
+            from etcc_agent.core.auth import per_run_key
+            self._run_key = per_run_key(self._tmp.name)
+            self.say("launch", f"per-run team key for the agents: {self._run_key} (removed at the end)")
+        spec.params["key_file"] = str(self._run_key)
 
     # ---- output -------------------------------------------------------------------------
     def say(self, name: str, line: str) -> None:
@@ -197,6 +221,7 @@ class Launcher:
             raise LaunchError(f"cannot add {spec.name!r}: the launch is stopping")
         if any(s.name == spec.name for s in self.specs):
             raise LaunchError(f"cannot add {spec.name!r}: a process of that name exists")
+        self._team_key(spec)
         argv = self.argv_for(spec)
         self.specs.append(spec)
         self.width = max(self.width, len(spec.name))
