@@ -26,7 +26,7 @@ def rotation_bag(tmp_path_factory):
 def rotation_result(rotation_bag, tmp_path_factory):
     out = tmp_path_factory.mktemp("rot_out")
     rc = analyze.main([str(rotation_bag), "--out", str(out), "--dT", "0.1", "--dt", "0.02",
-                       "--tol-deg", "10"])
+                       "--tol-deg", "10", "--steps", str(sb.ROTATION_EXPECTED["steps"])])
     assert rc == 0
     return out, json.loads((out / "metrics.json").read_text())
 
@@ -69,7 +69,7 @@ def test_rotation_per_agent_communication_and_estimation(rotation_result):
 def test_rotation_writes_markdown_and_every_figure(rotation_result):
     out, m = rotation_result
     md = (out / "metrics.md").read_text()
-    assert "| E | 0.02 rad" in md and "| R_c | 0.7333" in md and "| agree | yes" in md
+    assert "| E | 1.146 deg" in md and "| success | yes" in md and "| R_c | 0.7333" in md and "| agree | yes" in md
     names = ["trajectories.png", "communication.png", "error.png"] + \
             [f"estimates_{r}.png" for r in sb.ROBOTS3]
     for n in names:
@@ -79,7 +79,7 @@ def test_rotation_writes_markdown_and_every_figure(rotation_result):
 
 def test_transport_metrics_and_etc_communication(tmp_path):
     bag = sb.write_transport(tmp_path / "bag")
-    m, _ = analyze.analyze(analyze.load_run(bag), dT=0.1, dt=0.05)
+    m, _ = analyze.analyze(analyze.load_run(bag), dT=0.1, dt=0.05, steps=6)
     x = sb.TRANSPORT_EXPECTED
     # no --task and no custom data: the controller's name says transport
     assert m["task"] == "transport" and m["task_source"].startswith("telemetry controller")
@@ -101,7 +101,7 @@ def test_steps_after_the_last_frame_are_not_control_steps(tmp_path):
     """The agents answer the simulator's final frame with one more step that is never applied:
     it has no later payload pose and does not count (its estimates are reported apart)."""
     bag = sb.write_transport(tmp_path / "bag", extra_steps=3)
-    m, _ = analyze.analyze(analyze.load_run(bag), dT=0.1, dt=0.05)
+    m, _ = analyze.analyze(analyze.load_run(bag), dT=0.1, dt=0.05, steps=7)
     # steps 0..6 applied (the pose at 0.72 s follows step 6 at 0.65 s); steps 7, 8 not
     assert (m["steps"], m["last_step"], m["unapplied_steps"]) == (7, 6, 2)
     assert m["C"]["messages"] == 6 + 2 and m["C"]["after_last_step"] == 4
@@ -148,11 +148,11 @@ def test_header_stamps_align_the_series_when_receive_times_lag(rotation_bag, tmp
             w.write(topic, t - 100_000_000 if topic == "/mocap/payload/pose" else t, raw)
     run = analyze.load_run(lagged)
     assert analyze.choose_time_base(run) == "header"
-    m, _ = analyze.analyze(run, dT=0.1, dt=0.02, tol_deg=10)
+    m, _ = analyze.analyze(run, dT=0.1, dt=0.02, tol_deg=10, steps=10)
     assert m["time_base"] == "header"
     assert m["E"] == pytest.approx(sb.ROTATION_EXPECTED["E"]) and m["P"] == pytest.approx(0.6)
     # on the receive times the state one step later is taken (pose 11: yaw 0.5, outside 10 deg)
-    m2, _ = analyze.analyze(run, dT=0.1, dt=0.02, tol_deg=10, time_base="receive")
+    m2, _ = analyze.analyze(run, dT=0.1, dt=0.02, tol_deg=10, time_base="receive", steps=10)
     assert m2["E"] == pytest.approx(0.5) and m2["P"] is None and m2["success"] is False
     assert m2["C"] == m["C"] and m2["R_c"] == m["R_c"]   # matched by step, not by time
 

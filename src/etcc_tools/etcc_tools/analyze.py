@@ -277,6 +277,7 @@ class TaskInfo:
     position_tol: float | None = DEFAULT_RADIUS
     vertices: np.ndarray | None = None
     spec: object = None
+    steps: int | None = None        # control steps of a complete episode (task file)
 
 
 def _load_task_file(name: str):
@@ -290,11 +291,28 @@ def _load_task_file(name: str):
         return None, str(e)
 
 
+def _infer_task(run: Run) -> tuple[str, str]:
+    """(task, why) from the data alone: a payload that turns without moving is rotation."""
+    xy = run.payload[:, 1:3]
+    moved = float(np.linalg.norm(xy - xy[0], axis=1).max()) if len(xy) else 0.0
+    turned = float(np.abs(wrap_angle(run.payload[:, 3] - run.payload[0, 3])).max()) \
+        if len(xy) else 0.0
+    errs = np.array([x.error for tel in run.telemetry.values() for x in tel]).reshape(-1, 3)
+    if len(errs) and np.abs(errs[:, :2]).max() > 1e-9 and np.abs(errs[:, 2]).max() < 1e-9:
+        name = "transport"   # agents report e_yaw = 0 where the task does not track yaw
+    else:
+        name = "rotation" if moved < 0.05 and turned > math.radians(2) else "transport"
+    return name, f"payload moved {moved:.3f} m, turned {math.degrees(turned):.1f} deg"
+
+
 def resolve_task(run: Run, task_arg: str | None, warnings: list) -> TaskInfo:
     controllers = {x.controller for tel in run.telemetry.values() for x in tel}
     tel_tasks = sorted({x.task for tel in run.telemetry.values() for x in tel if x.task})
     if len(tel_tasks) > 1 and not task_arg:
         raise AnalysisError(f"the agents report different tasks {tel_tasks}; give --task")
+    bag_says = (tel_tasks[0], "the agents' telemetry") if len(tel_tasks) == 1 else (
+        (run.custom_data["etcc.task"], "the bag's custom data etcc.task")
+        if run.custom_data.get("etcc.task") else (None, None))
     if task_arg:
         name, source = task_arg, "--task"
     elif tel_tasks:
@@ -311,19 +329,24 @@ def resolve_task(run: Run, task_arg: str | None, warnings: list) -> TaskInfo:
                                 "tasks; give --task")
         name, source = hits[0], f"telemetry controller {sorted(controllers)}"
     else:
-        xy = run.payload[:, 1:3]
-        moved = float(np.linalg.norm(xy - xy[0], axis=1).max()) if len(xy) else 0.0
-        turned = float(np.abs(wrap_angle(run.payload[:, 3] - run.payload[0, 3])).max()) \
-            if len(xy) else 0.0
-        errs = np.array([x.error for tel in run.telemetry.values() for x in tel]).reshape(-1, 3)
-        if len(errs) and np.abs(errs[:, :2]).max() > 1e-9 and np.abs(errs[:, 2]).max() < 1e-9:
-            name = "transport"   # agents report e_yaw = 0 where the task does not track yaw
-        else:
-            name = "rotation" if moved < 0.05 and turned > math.radians(2) else "transport"
-        source = (f"inferred from the data (payload moved {moved:.3f} m, turned "
-                  f"{math.degrees(turned):.1f} deg)")
+        name, why = _infer_task(run)
+        source = f"inferred from the data ({why})"
         warnings.append(f"task not named in the bag: {source} -> {name}; give --task to be sure")
     spec, err = _load_task_file(name)
+    if task_arg and bag_says[0]:
+        given = spec.name if spec is not None else name
+        if given != bag_says[0]:
+            msg = (f"--task {task_arg} does not match the bag: {bag_says[1]} name task "
+                   f"{bag_says[0]!r}")
+            if Path(task_arg).suffix in (".yaml", ".yml"):   # a deliberate file: said, not refused
+                warnings.append(msg + f"; analysed with {task_arg} as asked")
+            else:
+                raise AnalysisError(msg + f" (leave --task out, or give --task {bag_says[0]})")
+    elif task_arg and len(run.payload) > 1:
+        guess, why = _infer_task(run)
+        if guess and guess != (spec.name if spec is not None else name):
+            warnings.append(f"--task {task_arg}: the bag names no task and its data look like "
+                            f"{guess} ({why})")
     if spec is None:
         if name not in ("rotation", "transport"):
             raise AnalysisError(f"task {name!r}: {err}")
@@ -336,7 +359,7 @@ def resolve_task(run: Run, task_arg: str | None, warnings: list) -> TaskInfo:
                     dT=spec.control.dT, dt=spec.control.dt,
                     yaw_tol=succ.yaw_tol if succ.yaw_tol is not None else math.radians(DEFAULT_TOL_DEG),
                     position_tol=succ.position_tol, vertices=verts if len(verts) else None,
-                    spec=spec)
+                    spec=spec, steps=int(spec.control.steps))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -385,9 +408,13 @@ def _finite(x):
 
 
 def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: float | None = None,
-            tol_deg: float | None = None, time_base: str = "auto") -> tuple[dict, dict]:
+            tol_deg: float | None = None, time_base: str = "auto",
+            steps: int | None = None) -> tuple[dict, dict]:
     """(metrics dict for metrics.json, arrays for the figures). ``time_base``: ``auto``,
-    ``header`` or ``receive`` (see ``choose_time_base``)."""
+    ``header`` or ``receive`` (see ``choose_time_base``). ``steps``: control steps of a complete
+    episode (default: the task file's ``control.steps``); a bag with fewer is *truncated*: its
+    ``success`` is None (undetermined), ``success_at_last_step`` says what the criterion gave."""
+    episode_steps = steps
     run = with_time_base(run, choose_time_base(run, time_base))
     warnings = list(run.warnings)
     for what, rows in (("payload pose", run.payload), ("goal", run.goal)):
@@ -517,6 +544,20 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
     pos_ok = None if info.position_tol is None else bool(metrics.success(e_T[:2], info.position_tol))
     yaw_ok = bool(abs(e_T[2]) <= tol) if info.track_yaw else None
     success = all(v for v in (pos_ok, yaw_ok) if v is not None)
+    success_at_last = bool(success)
+    if episode_steps is None:
+        episode_steps = info.steps
+    truncated = None
+    if episode_steps is None:
+        warnings.append("the episode length is unknown (no task file): whether the bag holds the "
+                        "whole episode is not checked (give --steps)")
+    elif K < episode_steps:
+        truncated = {"steps": K, "of": int(episode_steps)}
+        success = None
+        warnings.append(f"truncated at step {K} of {episode_steps}: the bag ends before the "
+                        f"episode did, so E is the error at step {K}, not at T, P counts up to "
+                        f"step {K}, and success is undetermined (the criterion at step {K}: "
+                        f"{'met' if success_at_last else 'not met'})")
     P = metrics.transport_time(e[:, 2], dT, math.degrees(tol)) if info.track_yaw else None
     P_pos = None
     if info.position_tol is not None:
@@ -623,7 +664,12 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         "E": _finite(E),
         "final_error": {"x": _finite(e_T[0]), "y": _finite(e_T[1]), "yaw": _finite(e_T[2]),
                         "position": _finite(np.hypot(e_T[0], e_T[1]))},
-        "success": bool(success),
+        "success": None if success is None else bool(success),
+        "success_at_last_step": success_at_last,
+        "episode_steps": None if episode_steps is None else int(episode_steps),
+        "truncated": truncated,
+        "E_unit": "rad" if comps == "yaw" else "m",
+        "E_deg": _finite(math.degrees(E)) if comps == "yaw" else None,
         "success_criterion": {"position_tol": info.position_tol,
                               "yaw_tol_deg": math.degrees(tol) if info.track_yaw else None},
         "P": _finite(P), "P_tol_deg": math.degrees(tol) if info.track_yaw else None,
@@ -658,6 +704,25 @@ def _fmt(x, unit="", digits=4):
     return f"{x:.{digits}g}{unit}"
 
 
+def e_text(m: dict, digits: int = 4) -> str:
+    """E with its unit: degrees for a yaw error (rotation), metres for a position error."""
+    if m["E"] is None:
+        return "n/a"
+    if m["criterion"] == "yaw":
+        return f"{math.degrees(m['E']):.{digits}g} deg"
+    return f"{m['E']:.{digits}g} m"
+
+
+def success_text(m: dict) -> str:
+    """yes / no, or undetermined for a truncated bag (with what the last step gave)."""
+    t = m.get("truncated")
+    if t:
+        last = "met" if m.get("success_at_last_step") else "not met"
+        return (f"undetermined: truncated at step {t['steps']} of {t['of']} (the criterion at "
+                f"step {t['steps']}: {last})")
+    return _fmt(m["success"])
+
+
 def markdown(m: dict) -> str:
     c = m["C"]
     lines = [
@@ -668,9 +733,11 @@ def markdown(m: dict) -> str:
         f"times from the {'header stamps' if m['time_base'] == 'header' else 'receive times'}).",
         "",
         "| metric | value | definition |", "|---|---|---|",
-        f"| E | {_fmt(m['E'])} {'rad' if m['criterion'] == 'yaw' else 'm'} | final "
-        f"{m['criterion']} error of the payload |",
-        f"| success | {_fmt(m['success'])} | position <= {_fmt(m['success_criterion']['position_tol'])} m"
+        f"| E | {e_text(m)} | final {m['criterion']} error of the payload"
+        + (f" at its last recorded step {m['truncated']['steps']}, not at T" if m.get("truncated")
+           else "") + " |",
+        f"| success | {success_text(m)} | position <= "
+        f"{_fmt(m['success_criterion']['position_tol'])} m"
         f", yaw <= {_fmt(m['success_criterion']['yaw_tol_deg'])} deg |",
         f"| P | {_fmt(m['P'], ' s')} | time until the yaw error stays within "
         f"{_fmt(m['P_tol_deg'])} deg |",
@@ -692,8 +759,10 @@ def markdown(m: dict) -> str:
         lines.append(f"| {r} | {a['steps']} | {a['steps_communicating']} | {a['live_links']} | "
                      f"{a['estimates_sent_bag']} | {a['messages_sent_telemetry']} | "
                      f"{v3(a['estimate_rmse'])} | {v3(a['no_consensus_rmse'])} |")
-    lines += ["", "Final error: " + ", ".join(f"{k} = {_fmt(v)}" for k, v in m["final_error"].items()),
-              ""]
+    fe = m["final_error"]
+    lines += ["", "Final error: " + ", ".join(
+        [f"{k} = {_fmt(fe[k], ' m')}" for k in ("x", "y", "position")]
+        + [f"yaw = {_fmt(None if fe['yaw'] is None else math.degrees(fe['yaw']), ' deg')}"]), ""]
     if m["warnings"]:
         lines += ["## Warnings", ""] + [f"- {w}" for w in m["warnings"]] + [""]
     lines += ["## Topics", "", "| topic | type | messages |", "|---|---|---|"]
@@ -867,16 +936,18 @@ def main(argv=None) -> int:
                     help="align series on the messages' header stamps or the bag's receive times "
                          "(default auto: header stamps when every payload pose and telemetry "
                          "message has one)")
+    ap.add_argument("--steps", type=int, help="control steps of a complete episode (default: "
+                    "the task file's; a bag with fewer is reported as truncated)")
     ap.add_argument("--no-figures", action="store_true", help="metrics only")
     ap.add_argument("--json", action="store_true", help="print metrics.json to stdout")
     a = ap.parse_args(argv)
-    for name in ("dT", "dt", "tol_deg"):
+    for name in ("dT", "dt", "tol_deg", "steps"):
         v = getattr(a, name)
         if v is not None and not (math.isfinite(v) and v > 0):
             ap.error(f"--{name.replace('_', '-')} must be a positive number")
     try:
         run = load_run(a.bag)
-        m, s = analyze(run, a.task, a.dT, a.dt, a.tol_deg, a.time_base)
+        m, s = analyze(run, a.task, a.dT, a.dt, a.tol_deg, a.time_base, a.steps)
         out = Path(a.out) if a.out else run.path / "analysis"
         files = write_report(m, s, out, not a.no_figures)
     except (BagError, AnalysisError) as e:
@@ -889,10 +960,12 @@ def main(argv=None) -> int:
         print(json.dumps(m, indent=2))
     else:
         c = m["C"]
-        print(f"etcc analyze: {m['task']} / {m['scheme']}, {m['n_agents']} agents, {m['steps']} steps")
-        print(f"  E = {_fmt(m['E'])} ({m['criterion']})   success = {_fmt(m['success'])}   "
-              f"P = {_fmt(m['P'], ' s')}   R_c = {_fmt(m['R_c'])}")
-        print(f"  C = {c['messages']} estimates in the bag, {_fmt(c['paper'])} by Eq. (com) "
+        of = f" of {m['episode_steps']}" if m.get("episode_steps") else ""
+        print(f"etcc analyze: {m['task']} / {m['scheme']}, {m['n_agents']} agents, "
+              f"{m['steps']}{of} control steps of dT = {m['dT']:g} s")
+        print(f"  E = {e_text(m)} ({m['criterion']} error)   success = {success_text(m)}   "
+              f"P = {_fmt(m['P'], ' s')}   R_c = {_fmt(m['R_c'])} (ratio)")
+        print(f"  C = {c['messages']} estimate messages in the bag, {_fmt(c['paper'])} by Eq. (com) "
               f"-> agree: {_fmt(c['agree'])} ({c['note']})")
         for w in m["warnings"]:
             print(f"  warning: {w}")
