@@ -45,7 +45,8 @@ def test_every_command_help_names_itself_etcc_command(name, capsys):
 @pytest.mark.parametrize("name", sorted(set(cli.COMMANDS) - {"test", "run"}))
 def test_every_command_rejects_an_unknown_option_in_one_line(name, capsys):
     rc, _, err = run(capsys, name, "--no-such-option-xyz", "x")   # x: a positional, if any
-    one_line_error(rc, err, f"etcc {name}: error:", "--no-such-option-xyz", code=2)
+    line = one_line_error(rc, err, f"etcc {name}: error:", code=2)
+    assert "--no-such-option-xyz" in line or "'x'" in line, line   # names what is wrong
 
 
 def test_unknown_command_is_one_line(capsys):
@@ -97,3 +98,94 @@ def test_test_help_through_the_script_skips_setup():
     p = subprocess.run([str(ROOT / "etcc"), "test", "-h"], capture_output=True, text=True, timeout=60)
     assert p.returncode == 0 and p.stdout.startswith("usage: etcc test")
     assert "workspace ready" not in p.stdout
+
+
+# ---- run ----------------------------------------------------------------------------------------
+def test_run_without_arguments_is_one_line_on_stderr(capsys):
+    rc, out, err = run(capsys, "run")
+    one_line_error(rc, err, "etcc run: error:", "PACKAGE EXECUTABLE", code=2)
+    assert out == ""
+
+
+def test_run_of_an_unknown_package_is_one_line(capsys):
+    rc, _, err = run(capsys, "run", "no_such_pkg", "exe")
+    one_line_error(rc, err, "etcc run: error:", "no_such_pkg", code=2)
+
+
+# ---- demo ---------------------------------------------------------------------------------------
+@pytest.fixture
+def no_episode(monkeypatch):
+    """Any demo episode started is a test failure (the checks come before any process)."""
+    import etcc_tools.demo as demo
+
+    class Boom:
+        def __init__(self, *a, **k):
+            raise AssertionError("an episode was started")
+    monkeypatch.setattr(demo, "EpisodeRun", Boom)
+
+
+@pytest.mark.parametrize("tasks, words", [
+    ("bogus:5", ["--tasks bogus:5", "no such task"]),
+    ("rotation:99", ["--tasks rotation:99", "3..8"]),
+    ("rotation:five", ["--tasks rotation:five", "integer"]),
+    ("rotation:5,,", ["empty item"]),
+])
+def test_demo_bad_tasks_fail_once_before_any_process(no_episode, tmp_path, capsys, tasks, words):
+    rc, out, err = run(capsys, "demo", "--tasks", tasks, "--out", tmp_path / "d")
+    one_line_error(rc, err, "etcc demo: error:", *words, code=2)
+    assert not (tmp_path / "d").exists()
+
+
+def test_demo_unknown_policy_fails_before_any_process(no_episode, tmp_path, capsys):
+    rc, _, err = run(capsys, "demo", "--policy", "no_such_policy", "--out", tmp_path / "d")
+    one_line_error(rc, err, "--policy no_such_policy", "not found", code=2)
+
+
+def test_demo_does_not_overwrite_bags_in_out(no_episode, tmp_path, capsys):
+    bag = tmp_path / "d" / "rotation" / "bag"
+    bag.mkdir(parents=True)
+    (bag / "metadata.yaml").write_text("keep\n")
+    rc, _, err = run(capsys, "demo", "--tasks", "rotation:5", "--out", tmp_path / "d")
+    one_line_error(rc, err, "already holds bag", "--force", code=2)
+    assert (bag / "metadata.yaml").read_text() == "keep\n"
+
+
+# ---- bag-repair ---------------------------------------------------------------------------------
+def test_bag_repair_does_not_overwrite_an_existing_output(tmp_path, capsys):
+    src, dst = tmp_path / "bag", tmp_path / "bag-repaired"
+    src.mkdir()
+    (src / "bag_0.mcap").write_bytes(b"\x89MCAP0\r\n")
+    dst.mkdir()
+    (dst / "metadata.yaml").write_text("a bag the user made\n")
+    rc, _, err = run(capsys, "bag-repair", src)
+    one_line_error(rc, err, f"{dst} exists", "--force", code=2)
+    assert (dst / "metadata.yaml").read_text() == "a bag the user made\n"
+
+
+def test_bag_repair_never_writes_the_original(tmp_path, capsys):
+    (tmp_path / "bag").mkdir()
+    rc, _, err = run(capsys, "bag-repair", tmp_path / "bag", "--out", tmp_path / "bag")
+    one_line_error(rc, err, "is the bag being repaired", code=2)
+
+
+def test_bag_repair_of_a_missing_bag_is_one_line(tmp_path, capsys):
+    rc, _, err = run(capsys, "bag-repair", tmp_path / "nope")
+    one_line_error(rc, err, "no such file", code=1)
+
+
+# ---- bench-graph --------------------------------------------------------------------------------
+def test_bench_graph_refuses_to_replace_the_committed_benchmark(capsys, monkeypatch):
+    import etcc_tools.bench_graph as bg
+    monkeypatch.setattr(bg, "measure_episode", lambda *a, **k: pytest.fail("measured"))
+    monkeypatch.setenv("ETCC_ROOT", str(ROOT))
+    before = (ROOT / "benchmarks" / "graph_bench.md").read_bytes()
+    rc, _, err = run(capsys, "bench-graph")
+    one_line_error(rc, err, "graph_bench", "--force", code=2)
+    assert (ROOT / "benchmarks" / "graph_bench.md").read_bytes() == before
+
+
+@pytest.mark.parametrize("args, words", [(("--ns", "2"), ["--ns 2", "3..8"]),
+                                         (("--steps", "0"), ["--steps 0"])])
+def test_bench_graph_bad_values_are_one_line(capsys, tmp_path, args, words):
+    rc, _, err = run(capsys, "bench-graph", *args, "--out", tmp_path)
+    one_line_error(rc, err, *words, code=2)

@@ -15,7 +15,11 @@ Every control period dT (on ROS time, so sim time under /clock):
   5. the policy on (o_i, c_i), clipped to the robot's limits -> cmd_vel; telemetry.
 
 Safety: zero velocity on stale or invalid input, on invalid policy output, on e-stop (latched
-/etcc/estop, true stops, false releases), on any exception in a step, and on shutdown.
+/etcc/estop, true stops, false releases), on any exception in a step, and on shutdown (SIGINT,
+SIGTERM: zero three times, then exit 0; etcc_agent.rosnode). Staleness is judged twice: on the
+stamps in ROS time (`stale_after`) and on the wall-clock time since the own and the payload pose
+last *arrived* (`wall_stale_after`, checked every 20 ms also between steps), so a dead pose source
+or a frozen /clock stops the robot (docs/safety.md). The node is named `etcc_agent_<robot>`.
 The heavy lifting lives in the ROS-free core; this node only moves messages and keeps time.
 """
 from __future__ import annotations
@@ -41,13 +45,15 @@ from etcc_agent.core.links import Handshake, RoundBuffer
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
-from etcc_agent.rosnode import run_node
+from etcc_agent.rosnode import check_parameters, param_from_args, run_node
 
 POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
 MAX_POS = 1e6      # |position| [m] beyond which a pose (or goal) is rejected as corrupt
 MAX_TWIST = 1e3    # |velocity| [m/s, rad/s]
 MAX_WRENCH = 1e4   # |force| [N], |torque| [N m]; also bounds an estimate c (a mean of wrenches)
 EARLY_STEPS = 50   # link messages for at most this many steps ahead are kept for later
+WATCHDOG_PERIOD = 0.02  # [s] wall clock: how often staleness is checked between steps
+SIM_NODE = "etcc_sim"   # asked for its `mode`: lockstep turns the wall-clock staleness check off
 REPLAY_WIDTH = 8   # authentic link messages older than the sender's newest step - this are refused
 
 
@@ -60,16 +66,29 @@ def _yaw(q) -> float:
 
 
 class Track:
-    """Latest valid sample of a body: position [2], yaw, stamp [s]."""
-    __slots__ = ("pos", "yaw", "stamp")
+    """Latest valid sample of a body: position [2], yaw, stamp [s], arrival (time.monotonic())."""
+    __slots__ = ("pos", "yaw", "stamp", "arrived")
 
-    def __init__(self, pos, yaw, stamp):
+    def __init__(self, pos, yaw, stamp, arrived=None):
         self.pos, self.yaw, self.stamp = pos, yaw, stamp
+        self.arrived = time.monotonic() if arrived is None else arrived
+
+
+def agent_node_name(robot) -> str:
+    """`etcc_agent_<robot>`: every agent its own node (and parameter services); `etcc_agent` when
+    the robot is not known yet (the node then refuses to start for want of it)."""
+    try:
+        return f"etcc_agent_{topics.check_name(robot)}"
+    except ValueError:
+        return "etcc_agent"
 
 
 class AgentNode(Node):
-    def __init__(self, **node_kwargs):
-        super().__init__("etcc_agent", **node_kwargs)
+    def __init__(self, node_name: str | None = None, **node_kwargs):
+        if node_name is None:
+            given = [p.value for p in node_kwargs.get("parameter_overrides") or [] if p.name == "robot"]
+            node_name = agent_node_name(given[-1] if given else None)
+        super().__init__(node_name, **node_kwargs)
         p = self.declare_parameter
         robot = p("robot", "").value
         if not robot:
@@ -87,6 +106,11 @@ class AgentNode(Node):
         self.n_mode = p("n_mode", "param").value           # "param" | "tracked"
         self.n_param = int(p("n_agents", 0).value) or self.task.team.n_default
         self.stale_after = float(p("stale_after", 0.3).value)
+        # wall seconds since the own or the payload pose last arrived (0: off). On by default; under
+        # a lockstep simulator it turns off unless given (sim time, and the world, stand still while
+        # the agents talk there, however long that takes on a loaded machine)
+        self.wall_stale_after = float(p("wall_stale_after", 0.2).value)
+        self.wall_stale_given = "wall_stale_after" in self._parameter_overrides
         self.frame_wait = float(p("frame_wait", 0.05).value)
         self.hs_timeout = float(p("handshake_timeout", 0.05).value)
         self.round_timeout = float(p("round_timeout", 0.03).value)
@@ -155,7 +179,15 @@ class AgentNode(Node):
             self.create_timer(self.dT / 10.0, self._tick, clock=self.wall)
         self.pump = self.create_timer(0.002, self._advance, clock=self.wall)
         self.pump.cancel()
-        self.create_timer(0.05, self._watchdog, clock=self.wall)
+        self.last_cmd = (0.0, 0.0)
+        self.create_timer(WATCHDOG_PERIOD, self._watchdog, clock=self.wall)
+        self.sim_mode = None
+        if self.get_parameter("use_sim_time").value and not self.wall_stale_given and self.wall_stale_after > 0:
+            from rclpy.parameter_client import AsyncParameterClient
+            self._sim_params = AsyncParameterClient(self, SIM_NODE)
+            self._sim_query = None
+            self._sim_timer = self.create_timer(0.2, self._ask_sim_mode, clock=self.wall)
+        check_parameters(self, "agent_node")
 
     def _load_keys(self, mode: str, key_file: str) -> None:
         """Proof of origin of link traffic (docs/security.md): `auth` hmac (default) needs a
@@ -179,6 +211,27 @@ class AgentNode(Node):
         self.signer = self.verifier.signer
         self.get_logger().info(f"{self.robot}: link traffic signed and checked with team {ring.team!r} "
                                f"key epoch {ring.epoch} ({ring.scope} key {key_file})")
+
+    def _ask_sim_mode(self) -> None:
+        """Under sim time: ask the simulator for its mode until it answers; in lockstep the
+        wall-clock staleness check goes off (unless wall_stale_after was given)."""
+        q = self._sim_query
+        if q is None:
+            if self._sim_params.services_are_ready():
+                self._sim_query = self._sim_params.get_parameters(["mode"])
+            return
+        if not q.done():
+            return
+        self._sim_timer.cancel()
+        try:
+            vals = q.result().values
+            self.sim_mode = vals[0].string_value if vals else None
+        except Exception:  # noqa: BLE001 - no answer: keep the check on
+            self.sim_mode = None
+        if self.sim_mode == "lockstep":
+            self.wall_stale_after = 0.0
+            self.get_logger().info(f"{self.robot}: the simulator runs in lockstep: wall-clock staleness "
+                                   "check off (the world stands still while sim time does)")
 
     # ------------------------------------------------------------------ inputs
     def _warn_once(self, key: str, text: str) -> None:
@@ -466,6 +519,9 @@ class AgentNode(Node):
                 return S.STATUS_WAITING, f"no pose of {body} yet"
             if now - tr.stamp > self.stale_after:
                 return S.STATUS_STALE_POSE, f"pose of {body} is {now - tr.stamp:.2f} s old"
+        wall = self._wall_stale()
+        if wall is not None:
+            return S.STATUS_STALE_POSE, wall
         for what, sample in (("payload twist", self.payload_twist), ("contact wrench", self.wrench)):
             if sample is None:
                 return S.STATUS_WAITING, f"no {what} yet"
@@ -622,30 +678,57 @@ class AgentNode(Node):
             m = Twist()
             m.linear.x, m.angular.z = float(v), float(w)
         self.cmd_pub.publish(m)
+        self.last_cmd = (float(v), float(w))
+
+    def _wall_stale(self) -> str | None:
+        """Why the pose stream counts as dead on the wall clock (own or payload pose not arrived for
+        wall_stale_after seconds), or None. Arrival time, not stamp: a frozen /clock never ages."""
+        if self.wall_stale_after <= 0:
+            return None
+        now = time.monotonic()
+        for body in (self.robot, topics.PAYLOAD):
+            tr = self.tracks.get(body)
+            if tr is not None and now - tr.arrived > self.wall_stale_after:
+                return f"no pose of {body} for {now - tr.arrived:.2f} s (wall clock)"
+        return None
 
     def _watchdog(self) -> None:
-        """Between steps: stop at once when the own pose goes stale (wall-clock check too, so a
-        frozen clock or a dead mocap stream cannot leave the robot driving)."""
-        if self.phase != "idle" or self.step_k < 0:
+        """Every WATCHDOG_PERIOD (wall clock), also while a step runs: a robot whose own pose is
+        stale in ROS time, or whose own or payload pose stopped arriving (wall clock: a dead pose
+        source, a frozen /clock), gets zero at once; the running or next step then stops it too."""
+        if self.step_k < 0 or self.last_cmd == (0.0, 0.0):
             return
-        now = self.get_clock().now().nanoseconds * 1e-9
+        why = self._wall_stale()
         me = self.tracks.get(self.robot)
-        if me is not None and now - me.stamp > self.stale_after:
+        if why is None and me is not None:
+            now = self.get_clock().now().nanoseconds * 1e-9
+            if now - me.stamp > self.stale_after:
+                why = f"pose of {self.robot} is {now - me.stamp:.2f} s old"
+        if why is not None:
             self._send_cmd(0.0, 0.0)
+            self._warn_once(f"watchdog:{'wall' if 'wall' in why else 'ros'}",
+                            f"{self.robot} stopped between steps: {why}")
 
-    def stop_robot(self) -> None:
-        for _ in range(3):
+    def stop_robot(self, times: int = 3, gap: float = 0.01, ack_timeout: float = 0.1) -> bool:
+        """Zero `times` times (`gap` s apart), then wait until the subscribers acknowledged them
+        (reliable QoS; at most `ack_timeout`): the last thing an agent does on its way out."""
+        for i in range(times):
+            if i:
+                time.sleep(gap)
             self._send_cmd(0.0, 0.0)
+        return self.cmd_pub.wait_for_all_acked(rclpy.duration.Duration(seconds=ack_timeout))
 
 
 def _stop_robot(node) -> None:
-    node.stop_robot()
-    time.sleep(0.05)
+    node.stop_robot()   # acknowledgements may wait for a DDS heartbeat: the zeros went out already
+    node.get_logger().info(f"{node.robot}: shutting down, zero cmd_vel sent 3 times")
 
 
 def main(argv=None) -> int:
-    return run_node("agent_node", AgentNode, (TaskError, ControllerError, ValueError),
-                    cleanup=_stop_robot, argv=argv)
+    args = sys.argv if argv is None else argv
+    name = agent_node_name(param_from_args("robot", args))
+    return run_node("agent_node", lambda: AgentNode(node_name=name),
+                    (TaskError, ControllerError, ValueError), cleanup=_stop_robot, argv=argv)
 
 if __name__ == "__main__":
     sys.exit(main())

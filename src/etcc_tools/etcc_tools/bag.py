@@ -640,10 +640,29 @@ def repair_main(argv=None) -> int:
         description="Recover a bag whose recorder was killed (no metadata.yaml, no MCAP index): "
                     "copies every complete chunk into a new, closed bag. The original stays.")
     ap.add_argument("bag", help="bag directory (or its .mcap file)")
-    ap.add_argument("--out", help="new bag directory (default: <bag>-repaired)")
+    ap.add_argument("--out", help="new bag directory (default: <bag>-repaired); one that exists "
+                                  "needs --force")
+    ap.add_argument("--force", action="store_true", help="replace (delete) the bag at --out")
     a = ap.parse_args(argv)
+    src = Path(a.bag)
+    if not src.exists():
+        print(f"etcc bag-repair: error: {src}: no such file or directory", file=sys.stderr)
+        return 1
+    bag_dir = src if src.is_dir() else src.parent
+    dst = Path(a.out) if a.out else bag_dir.with_name(bag_dir.name + "-repaired")
+    if dst.resolve() == bag_dir.resolve():
+        print(f"etcc bag-repair: error: --out {dst} is the bag being repaired; the original is "
+              "never written", file=sys.stderr)
+        return 2
+    if dst.exists():
+        if not a.force:
+            print(f"etcc bag-repair: error: {dst} exists: add --force to replace it, or give "
+                  "another --out", file=sys.stderr)
+            return 2
+        import shutil
+        shutil.rmtree(dst) if dst.is_dir() else dst.unlink()
     try:
-        rep = repair_bag(a.bag, a.out)
+        rep = repair_bag(a.bag, dst)
     except BagError as e:
         print(f"etcc bag-repair: error: {e}", file=sys.stderr)
         return 1

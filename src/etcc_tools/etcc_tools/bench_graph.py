@@ -114,16 +114,39 @@ def sim_rtf(seconds: float) -> dict:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="etcc bench-graph", description=__doc__.split("\n\n")[0])
     ap.add_argument("--steps", type=int, default=150, help="control periods measured per N")
-    ap.add_argument("--ns", type=int, nargs="+", default=[5, 8])
-    ap.add_argument("--out", default=None, help="folder (default benchmarks/)")
+    ap.add_argument("--ns", type=int, nargs="+", default=[5, 8], help="rotation team sizes")
+    ap.add_argument("--out", default=None, help="folder (default benchmarks/); graph_bench.md/.json "
+                                                "already there need --force")
+    ap.add_argument("--force", action="store_true", help="replace graph_bench.md/.json in --out")
     a = ap.parse_args(argv)
+    if a.steps < 1:
+        ap.error(f"--steps {a.steps}: must be at least 1")
+    from etcc_agent.core.task import load_task
+    team = load_task("rotation").team
+    bad = [n for n in a.ns if not team.n_min <= n <= team.n_max]
+    if bad:
+        ap.error(f"--ns {' '.join(map(str, bad))}: outside rotation's {team.n_min}..{team.n_max}")
     root = Path(os.environ.get("ETCC_ROOT", Path.cwd()))
     out = Path(a.out) if a.out else root / "benchmarks"
+    have = [f for f in ("graph_bench.md", "graph_bench.json") if (out / f).exists()]
+    if have and not a.force:
+        ap.error(f"{out} already holds {', '.join(have)}: add --force to replace them, or give "
+                 "another --out")
     out.mkdir(parents=True, exist_ok=True)
     load0 = os.getloadavg()
+    # progress: one line per phase; the ETA scales the time taken so far by agent-steps
+    works = [n * a.steps for n in a.ns]
+    t_start, episodes = time.monotonic(), []
+    for k, n in enumerate(a.ns):
+        el = time.monotonic() - t_start
+        eta = "" if k == 0 else f", ETA about {el / sum(works[:k]) * sum(works[k:]) + 10:.0f} s"
+        print(f"etcc bench-graph: episode {k + 1} of {len(a.ns)}: N = {n}, {a.steps} control "
+              f"periods{eta}", flush=True)
+        episodes.append(measure_episode(n, a.steps, seed=3))
+    print("etcc bench-graph: simulator fast mode, 10 s", flush=True)
     res = {"command": "./etcc bench-graph " + " ".join(argv or []),
            "machine": f"{platform.machine()}, {os.cpu_count()} cores", "loadavg_before": load0,
-           "episodes": [measure_episode(n, a.steps, seed=3) for n in a.ns],
+           "episodes": episodes,
            "sim_fast_mode": sim_rtf(10.0), "loadavg_after": os.getloadavg()}
     try:
         res["git"] = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,

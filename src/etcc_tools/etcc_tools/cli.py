@@ -28,6 +28,7 @@ COMMANDS = {
     "bag-repair": ("etcc_tools.bag:repair_main", "recover a bag whose recorder was killed (no metadata.yaml)"),
     "bench-graph": ("etcc_tools.bench_graph:main", "benchmark the ROS graph: compute time, latency, sim speed"),
     "keys": ("etcc_tools.keys:main", "make, rotate and inspect the team keys that sign link traffic (docs/security.md)"),
+    "estop": ("etcc_agent.estop:main", "engage (on) / release (off) the e-stop of every agent at once"),
     "reliability": ("etcc_tools.reliability:main", "safety figures + packet loss vs E/C/success: benchmarks/reliability.md"),
     "train": ("etcc_agent.training.train:main", "train a policy with MADDPG (torch; see docs/training.md)"),
     "evaluate": ("etcc_agent.training.evaluate:main", "evaluate the shipped policies: report + figures in results/"),

@@ -22,7 +22,9 @@ Then ``x = clip((input - mean) / std, -clip, clip)``, the MLP,
 ``tanh``, times ``scale``. ``load_policy`` raises ``PolicyError`` (a ``ValueError``) naming the file
 and the problem for: a missing or unreadable file, a truncated/corrupt npz, a missing array, array
 shapes that disagree with the manifest, an observation layout that is none of
-``observation.LAYOUTS``, and non-finite weights or normalisation.
+``observation.LAYOUTS``, a ``network`` other than the one ``act`` runs (``activation`` not relu,
+``output_activation`` not tanh, ``type`` not mlp, ``inputs`` not the layout's length,
+``outputs`` not 3, an unknown key), and non-finite weights or normalisation.
 """
 from __future__ import annotations
 
@@ -97,6 +99,31 @@ def _vec(man_path, man, key, sub, n):
     return v
 
 
+#: what ``Policy.act`` computes; a manifest may name these (older ones leave them out)
+NETWORK = {"type": "mlp", "activation": "relu", "output_activation": "tanh"}
+NETWORK_KEYS = {"type", "hidden", "activation", "output_activation", "inputs", "outputs"}
+
+
+def _check_network(man_path, net: dict, n_inputs: int) -> None:
+    """``network``: the MLP that ``Policy.act`` runs (ReLU hidden, tanh out) with
+    ``inputs`` = the observation layout's length and ``outputs`` = 3, no other key."""
+    unknown = sorted(set(net) - NETWORK_KEYS)
+    if unknown:
+        _fail(man_path, f"network: unknown key(s) {unknown} (known: {sorted(NETWORK_KEYS)})")
+    for key, want in NETWORK.items():
+        if key in net and net[key] != want:
+            _fail(man_path, f"network.{key}: {net[key]!r} is not supported (etcc runs {want!r})")
+    for key, want in (("inputs", n_inputs), ("outputs", len(ACTION_LAYOUT))):
+        if key in net:
+            v = net[key]
+            if isinstance(v, bool) or not isinstance(v, int):
+                _fail(man_path, f"network.{key}: expected an integer, got {v!r}")
+            if v != want:
+                what = ("the observation layout's length" if key == "inputs"
+                        else f"the action layout {list(ACTION_LAYOUT)}")
+                _fail(man_path, f"network.{key}: {v} does not match {what} ({want})")
+
+
 def load_policy(path) -> Policy:
     """Load and validate ``<path>/manifest.yaml`` and ``<path>/actor.npz`` (see module docstring).
 
@@ -136,6 +163,7 @@ def load_policy(path) -> Policy:
         hidden = [int(h) for h in man["network"]["hidden"]]
     except (KeyError, TypeError, ValueError):
         _fail(man_path, "network.hidden: missing or not a list of integers")
+    _check_network(man_path, man["network"], len(layout))
     sizes = [OBS_DIM] + hidden + [len(ACTION_LAYOUT)]
 
     try:
