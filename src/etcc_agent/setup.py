@@ -26,6 +26,7 @@ setup(
         "console_scripts": [
             "agent_node = etcc_agent.agent_node:main",
             "cmd_watchdog = etcc_agent.cmd_watchdog:main",
+            "estop_node = etcc_agent.estop:node_main",
         ],
     },
 )

@@ -33,12 +33,23 @@ from std_msgs.msg import Bool
 from etcc_agent import topics
 from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry
-from etcc_agent.rosnode import run_node
+from etcc_agent.rosnode import check_parameters, param_from_args, run_node
+
+
+def watchdog_node_name(robot) -> str:
+    """`etcc_cmd_watchdog_<robot>`: one node (and parameter services) per robot."""
+    try:
+        return f"etcc_cmd_watchdog_{topics.check_name(robot)}"
+    except ValueError:
+        return "etcc_cmd_watchdog"
 
 
 class CmdWatchdog(Node):
-    def __init__(self, **node_kwargs):
-        super().__init__("etcc_cmd_watchdog", **node_kwargs)
+    def __init__(self, node_name: str | None = None, **node_kwargs):
+        if node_name is None:
+            given = [p.value for p in node_kwargs.get("parameter_overrides") or [] if p.name == "robot"]
+            node_name = watchdog_node_name(given[-1] if given else None)
+        super().__init__(node_name, **node_kwargs)
         p = self.declare_parameter
         name = p("robot", "").value
         if not name:
@@ -66,6 +77,7 @@ class CmdWatchdog(Node):
         self.create_timer(self.check_period, self._check, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(f"watching {topics.telemetry(self.robot)}: zero {topics.cmd_vel(self.robot)} "
                                f"after {self.timeout} s of silence")
+        check_parameters(self, "cmd_watchdog")
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
@@ -111,7 +123,8 @@ class CmdWatchdog(Node):
 
 
 def main(argv=None) -> int:
-    return run_node("cmd_watchdog", CmdWatchdog, (ValueError,), argv=argv)
+    name = watchdog_node_name(param_from_args("robot", sys.argv if argv is None else argv))
+    return run_node("cmd_watchdog", lambda: CmdWatchdog(node_name=name), (ValueError,), argv=argv)
 
 if __name__ == "__main__":
     sys.exit(main())

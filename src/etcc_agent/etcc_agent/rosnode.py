@@ -1,38 +1,91 @@
 """`run_node`: the one `main` of every etcc node (init, build, spin, clean exit codes).
 
-Exit codes: 0 on a normal stop (Ctrl-C, shutdown, the node's own end), 2 with ONE line on stderr
-when ROS cannot start (malformed --params-file or --ros-args) or the node refuses its parameters
-or files (the `errors` given, plus rclpy's ParameterException). `cleanup(node)` runs before the
-node is destroyed whatever happened (the agent sends zero velocity there); its own failure is
-ignored so that shutdown always completes.
+Exit codes: 0 on a normal stop (Ctrl-C, SIGTERM, shutdown, the node's own end), 2 with ONE line on
+stderr when ROS cannot start (malformed --params-file or --ros-args) or the node refuses its
+parameters or files (the `errors` given, plus rclpy's ParameterException).
+
+Signals: rclpy's own SIGINT handler shuts the context down at once, before any cleanup, so a node
+could not publish a last message on its way out (an agent's zero cmd_vel). Here rclpy installs no
+handler (`SignalHandlerOptions.NO`); SIGINT and SIGTERM raise KeyboardInterrupt in the main thread
+instead (as Python does for SIGINT), the spin ends, and `cleanup(node)` runs while the context is
+still valid (the agent sends zero velocity there), with further SIGINT/SIGTERM ignored until it is
+done. The default spin wakes every 50 ms so that a signal is acted on within that time even when
+the node has nothing to do; a custom `spin` must not block for long either. `cleanup`'s own
+failure is logged on stderr and ignored so that shutdown always completes.
 """
 from __future__ import annotations
 
+import signal
 import sys
+import threading
 from typing import Callable
 
 import rclpy
 from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException
+from rclpy.signals import SignalHandlerOptions
+
+SPIN_WAKE = 0.05   # [s] the default spin's longest wait: how late a signal may be acted on
 
 
 def one_line(e: BaseException) -> str:
     return " ".join(str(e).split())
 
 
+class Stopped(KeyboardInterrupt):
+    """Raised in the main thread by SIGINT or SIGTERM (a KeyboardInterrupt, so that every
+    `except KeyboardInterrupt` of a node's own loop treats both alike)."""
+
+    def __init__(self, signum: int):
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+def _raise_stopped(signum, _frame):
+    raise Stopped(signum)
+
+
+def install_stop_handlers() -> dict:
+    """SIGINT/SIGTERM -> Stopped in the main thread; returns the previous handlers."""
+    old = {}
+    if threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            old[sig] = signal.signal(sig, _raise_stopped)
+    return old
+
+
+def _ignore_stop_signals() -> None:
+    if threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_IGN)
+
+
+def spin_until_stopped(node) -> None:
+    """Spin `node` until a signal (or a shutdown): wakes at least every SPIN_WAKE seconds."""
+    ex = rclpy.executors.SingleThreadedExecutor(context=node.context)
+    ex.add_node(node)
+    try:
+        while rclpy.ok(context=node.context):
+            ex.spin_once(timeout_sec=SPIN_WAKE)
+    finally:
+        ex.remove_node(node)
+
+
 def run_node(prog: str, make: Callable[[], object], errors: tuple = (ValueError,),
              spin: Callable[[object], int | None] | None = None,
              cleanup: Callable[[object], None] | None = None, argv=None) -> int:
     try:
-        rclpy.init(args=argv if argv is not None else sys.argv)
+        rclpy.init(args=argv if argv is not None else sys.argv,
+                   signal_handler_options=SignalHandlerOptions.NO)
     except Exception as e:  # an unreadable or malformed --params-file, bad --ros-args
         print(f"{prog}: cannot start ROS: {one_line(e)}", file=sys.stderr)
         return 2
+    old = install_stop_handlers()
     node = None
     try:
         node = make()
         if spin is None:
-            rclpy.spin(node)
+            spin_until_stopped(node)
             return 0
         return int(spin(node) or 0)
     except (KeyboardInterrupt, ExternalShutdownException):
@@ -41,11 +94,78 @@ def run_node(prog: str, make: Callable[[], object], errors: tuple = (ValueError,
         print(f"{prog}: {one_line(e)}", file=sys.stderr)
         return 2
     finally:
+        _ignore_stop_signals()      # a second Ctrl-C must not cut the cleanup short
         if node is not None:
             if cleanup is not None:
                 try:
                     cleanup(node)
-                except Exception:
-                    pass
-            node.destroy_node()
+                except Exception as e:  # noqa: BLE001 - shutdown must complete
+                    print(f"{prog}: cleanup failed: {one_line(e)}", file=sys.stderr)
+            try:
+                node.destroy_node()
+            except Exception:  # noqa: BLE001
+                pass
         rclpy.try_shutdown()
+        for sig, h in old.items():
+            signal.signal(sig, h)
+
+
+def param_from_args(name: str, argv, node_names=()) -> object | None:
+    """The value ROS will give parameter `name`, read from the command line before any node exists
+    (so that a node can be named after it): `-p/--param name:=value` and `--params-file FILE`
+    sections `/**` (or a node name in `node_names`), the last one given winning as in rcl. None when
+    not given or unreadable (the node then reports it itself)."""
+    import yaml
+
+    argv = list(argv or [])
+    found = None
+    in_ros = False
+    i = 0
+    while i < len(argv):
+        a = argv[i]
+        if a == "--ros-args":
+            in_ros = True
+        elif a == "--" and in_ros:
+            in_ros = False
+        elif in_ros and a in ("-p", "--param") and i + 1 < len(argv):
+            key, sep, val = argv[i + 1].partition(":=")
+            if sep and key == name:
+                try:
+                    found = yaml.safe_load(val)
+                except yaml.YAMLError:
+                    found = val
+            i += 1
+        elif in_ros and a == "--params-file" and i + 1 < len(argv):
+            try:
+                doc = yaml.safe_load(open(argv[i + 1]).read())
+            except (OSError, yaml.YAMLError, UnicodeDecodeError):
+                doc = None
+            for key, sec in (doc.items() if isinstance(doc, dict) else ()):
+                if str(key).lstrip("/") in ("**", "*", *node_names) and isinstance(sec, dict):
+                    params = sec.get("ros__parameters")
+                    if isinstance(params, dict) and name in params:
+                        found = params[name]
+            i += 1
+        i += 1
+    return found
+
+
+def unknown_parameters(node, declared_extra=("use_sim_time",)) -> list[str]:
+    """Parameters given to `node` (command line, parameter files) that it never declared."""
+    known = set(node._parameters) | set(declared_extra)
+    return sorted(n for n in node._parameter_overrides
+                  if n not in known and not n.startswith("qos_overrides."))
+
+
+def check_parameters(node, prog: str) -> None:
+    """Refuse a likely typo of a declared parameter (`polciy:=` for `policy`): ValueError, so that
+    run_node exits 2 with one line; warn once about any other parameter the node does not know."""
+    import difflib
+
+    known = sorted(set(node._parameters))
+    for n in unknown_parameters(node):
+        close = difflib.get_close_matches(n, known, n=1, cutoff=0.75)
+        if close:
+            raise ValueError(f"unknown parameter {n!r}: did you mean {close[0]!r}? "
+                             f"({prog} takes: {', '.join(k for k in known if k != 'use_sim_time')})")
+        node.get_logger().warning(f"unknown parameter {n!r} ignored ({prog} does not use it)")

@@ -27,6 +27,12 @@ launch runs (a robot joining); it is supervised and stopped like the others. A l
       - name: probe
         cmd: [python3, -c, "print('hi')"]  # a plain command instead of `run`
         on_exit: ignore                   # its exit, even non-zero, stops nothing
+
+`on_exit: ignore` is what the simulation launch files give their agents: one agent dying (its
+robot is then stopped by the simulator's command timeout, on a TurtleBot3 by cmd_watchdog) lets
+the others go on, as robots leave and join (docs/safety.md); `on_exit: stop_on_failure` (the
+default) stops everything instead, each agent sending zero on its way out. A key the launcher
+does not know, at the top or in a process, is an error naming it (exit 2).
 """
 from __future__ import annotations
 
@@ -42,6 +48,18 @@ from pathlib import Path
 from typing import Callable, TextIO
 
 import yaml
+
+TOP_KEYS = ("time_limit", "env", "processes")
+
+
+def _unknown(keys, known, where: str) -> str | None:
+    import difflib
+    bad = sorted(set(map(str, keys)) - set(known))
+    if not bad:
+        return None
+    hints = [f"{k!r} (did you mean {m[0]!r}?)" if (m := difflib.get_close_matches(k, known, n=1)) else repr(k)
+             for k in bad]
+    return f"{where}: unknown key{'s' if len(bad) > 1 else ''} {', '.join(hints)}; known: {', '.join(known)}"
 
 
 class LaunchError(Exception):
@@ -93,15 +111,17 @@ def load_launch_file(path: str | Path) -> tuple[list[ProcessSpec], float | None,
         doc = yaml.safe_load(path.read_text())
     except (OSError, yaml.YAMLError) as e:
         raise LaunchError(f"{path}: cannot read launch file: {e}") from None
+    if isinstance(doc, dict) and (why := _unknown(doc, TOP_KEYS, str(path))):
+        raise LaunchError(why)
     if not isinstance(doc, dict) or not isinstance(doc.get("processes"), list) or not doc["processes"]:
         raise LaunchError(f"{path}: needs a non-empty 'processes' list")
     specs = []
     for i, p in enumerate(doc["processes"]):
         if not isinstance(p, dict):
             raise LaunchError(f"{path}: processes[{i}] is not a mapping")
-        unknown = set(p) - set(ProcessSpec.__dataclass_fields__)
-        if unknown:
-            raise LaunchError(f"{path}: processes[{i}]: unknown keys {sorted(unknown)}")
+        why = _unknown(p, list(ProcessSpec.__dataclass_fields__), f"{path}: processes[{i}]")
+        if why:
+            raise LaunchError(why)
         p = dict(p)
         if "run" in p:
             if not (isinstance(p["run"], list) and len(p["run"]) == 2):
@@ -117,6 +137,8 @@ def load_launch_file(path: str | Path) -> tuple[list[ProcessSpec], float | None,
     limit = doc.get("time_limit")
     if limit is not None and (not isinstance(limit, (int, float)) or limit <= 0):
         raise LaunchError(f"{path}: time_limit must be a positive number of seconds")
+    if doc.get("env") is not None and not isinstance(doc["env"], dict):
+        raise LaunchError(f"{path}: env must be a mapping of variable: value")
     env = {str(k): str(v) for k, v in (doc.get("env") or {}).items()}
     return specs, limit, env
 
@@ -145,6 +167,8 @@ class Launcher:
         self._stop_reason = ""
         self.procs: list[_Proc] = []
         self.failed: str | None = None
+        self.stop_started: float | None = None   # time.monotonic() when stop_all began
+        self.died: list[str] = []                # processes with on_exit: ignore that failed
         self._tmp = tempfile.TemporaryDirectory(prefix="etcc-launch-")
         self.width = max([len(s.name) for s in specs] + [4])
         self._run_key: Path | None = None
@@ -264,6 +288,7 @@ class Launcher:
                     pass
 
     def stop_all(self, reason: str) -> None:
+        self.stop_started = time.monotonic()
         alive = [p for p in self.procs if p.popen.poll() is None]
         if alive:
             self.say("launch", f"stopping {len(alive)} process(es): {reason}")
@@ -307,7 +332,12 @@ class Launcher:
                         continue
                     p.returncode = rc
                     if p.spec.on_exit == "ignore":
-                        self.say("launch", f"{p.spec.name} exited ({rc}); ignored")
+                        if rc != 0:
+                            self.died.append(p.spec.name)
+                            why = f"signal {signal.Signals(-rc).name}" if rc < 0 else f"exit code {rc}"
+                            self.say("launch", f"{p.spec.name} failed ({why}); the others go on (on_exit: ignore)")
+                        else:
+                            self.say("launch", f"{p.spec.name} exited (0); ignored")
                     elif rc != 0:
                         self.failed = p.spec.name
                         why = f"signal {signal.Signals(-rc).name}" if rc < 0 else f"exit code {rc}"
@@ -336,7 +366,8 @@ class Launcher:
         if self.failed:
             self.say("launch", f"FAILED: {self.failed}")
             return 1
-        self.say("launch", f"done ({self._stop_reason})")
+        self.say("launch", f"done ({self._stop_reason})"
+                 + (f"; went on without {', '.join(self.died)}" if self.died else ""))
         return 0
 
 

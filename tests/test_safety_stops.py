@@ -1,0 +1,172 @@
+"""Every way out stops the robot (issue 12), on real processes: agent_node subprocesses driven by a
+stand-in pose source (tests/safety_rig.py), real signals, every cmd_vel recorded with its wall
+time of arrival.
+
+Bounds. The requirement is a zero cmd_vel within 0.3 s (0.25 s for a stale pose); `./etcc
+reliability` measures it and benchmarks/reliability.md states it against that bound. These tests
+assert BOUND + MARGIN with MARGIN = 0.45 s: on a loaded 2-core machine (training runs beside the
+tests) one process may wait a scheduler slice or two (tens of ms each) and DDS delivery on top,
+and a test that fails when the machine is busy proves nothing. The margin still separates the fix
+from the bug: without it no zero arrives at all (SIGINT/SIGTERM: the context is gone before the
+cleanup), or only after the ROS-time check that a frozen /clock never reaches (23.7 s measured).
+"""
+import signal
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+import safety_rig as R  # noqa: E402
+
+pytestmark = pytest.mark.ros
+MARGIN = 0.45
+# The agent judges staleness twice: stamps in ROS time (stale_after, 0.3 s, checked every 20 ms:
+# zero after ~0.32-0.35 s, inside BOUND + MARGIN) and arrival on the wall clock (wall_stale_after,
+# 0.2 s). To see the second, the one that meets 0.25 s and the only one a frozen clock reaches,
+# the pose-loss tests move the first out of the window.
+SLOW_ROS_CHECK = ("stale_after:=2.0",)
+ROBOTS = ["tb3_1", "tb3_2"]
+
+
+@pytest.fixture
+def rig():
+    procs = []
+
+    class Rig:
+        def feed(self, clock=False):
+            self.feeder = R.start_feed(ROBOTS, clock=clock)
+            procs.append(self.feeder)
+            return self.feeder
+
+        def agent(self, robot, sim_time=False, extra=()):
+            p = R.start_agent(robot, sim_time, extra)
+            procs.append(p)
+            return p
+
+    r = Rig()
+    r.log = R.CmdLog(ROBOTS)
+    yield r
+    r.log.close()
+    for p in procs:
+        if p.poll() is None:
+            p.kill()
+            p.communicate()
+
+
+def _driving(rig, robots):
+    assert rig.log.wait_driving(robots, 90), {r: rig.log.p.cmd[r][-3:] for r in robots}
+    rig.log.p.spin(1.0)
+    assert all(rig.log.driving(r) for r in robots)
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_signal_sends_zero_three_times_and_exits_0(rig, sig):
+    rig.feed()
+    a = rig.agent("tb3_1")
+    _driving(rig, ["tb3_1"])
+    t0 = time.monotonic()
+    a.send_signal(sig)
+    rc, out = R.stop(a, sig)
+    rig.log.p.spin(0.5)
+    zeros = rig.log.zeros_after("tb3_1", t0)
+    assert rc == 0 and "Traceback" not in out, out[-2000:]
+    assert len(zeros) >= 3, (rig.log.p.cmd["tb3_1"][-5:], out[-1500:])
+    assert zeros[0][0] - t0 < 0.3 + MARGIN, zeros[0][0] - t0
+    assert rig.log.p.cmd["tb3_1"][-1][1:] == (0.0, 0.0)   # nothing non-zero after the zeros
+
+
+def test_pose_source_killed_stops_every_agent(rig):
+    """The simulator or the mocap bridge dies (SIGKILL): poses stop, on the wall clock."""
+    f = rig.feed()
+    for r in ROBOTS:
+        rig.agent(r, extra=SLOW_ROS_CHECK)
+    _driving(rig, ROBOTS)
+    f.send_signal(signal.SIGKILL)
+    f.wait()
+    rig.log.p.spin(1.5)
+    for r in ROBOTS:
+        last_pose = rig.log.p.pose[r][-1][0]
+        dt = rig.log.first_zero_after(r, last_pose)
+        assert dt is not None and dt < 0.25 + MARGIN, (r, dt, rig.log.p.cmd[r][-4:])
+        assert rig.log.p.cmd[r][-1][1:] == (0.0, 0.0)
+
+
+def test_frozen_clock_stops_the_robot(rig):
+    """Sim time: the pose source hangs (SIGSTOP: /clock and the poses freeze, the process and its
+    DDS participant live on). Ages in ROS time never grow; the wall-clock check stops the robot.
+    SIGCONT: the clock runs again and the agent drives again."""
+    f = rig.feed(clock=True)
+    rig.agent("tb3_1", sim_time=True)
+    _driving(rig, ["tb3_1"])
+    f.send_signal(signal.SIGSTOP)
+    try:
+        t_freeze = time.monotonic()
+        rig.log.p.spin(1.5)
+        last_pose = max(w for w, _ in rig.log.p.pose["tb3_1"] if w <= t_freeze + 0.05)
+        dt = rig.log.first_zero_after("tb3_1", last_pose)
+        assert dt is not None and dt < 0.3 + MARGIN, (dt, rig.log.p.cmd["tb3_1"][-4:])
+        assert rig.log.p.cmd["tb3_1"][-1][1:] == (0.0, 0.0)
+    finally:
+        f.send_signal(signal.SIGCONT)
+    assert rig.log.p.spin_until(lambda: rig.log.driving("tb3_1"), 20), "did not resume"
+
+
+def test_stale_own_pose_stops_the_robot_others_drive_on(rig):
+    """The mocap loses tb3_1 (its pose no longer published; tb3_2's still is)."""
+    f = rig.feed()
+    for r in ROBOTS:
+        rig.agent(r, extra=SLOW_ROS_CHECK)
+    _driving(rig, ROBOTS)
+    f.send_signal(signal.SIGUSR1)
+    rig.log.p.spin(1.5)
+    last_pose = rig.log.p.pose["tb3_1"][-1][0]
+    dt = rig.log.first_zero_after("tb3_1", last_pose)
+    assert dt is not None and dt < 0.25 + MARGIN, (dt, rig.log.p.cmd["tb3_1"][-4:])
+    assert rig.log.p.cmd["tb3_1"][-1][1:] == (0.0, 0.0)
+    assert rig.log.driving("tb3_2")
+
+
+def test_launcher_time_limit_and_stop_send_zero(tmp_path):
+    """The launcher's time limit (and so its stop after a failure, the same stop_all): SIGINT to
+    every process; each agent's zero arrives within the bound of the launcher's stop."""
+    import io
+    import threading
+
+    from etcc_tools.launcher import Launcher, ProcessSpec
+
+    specs = [ProcessSpec("feed", cmd=[sys.executable, R.__file__, "feed", *ROBOTS])]
+    for r in ROBOTS:
+        a = R.agent_args(r, False)
+        specs.append(ProcessSpec(r, cmd=a))
+    log = R.CmdLog(ROBOTS)
+    try:
+        la = Launcher(specs, time_limit=600, out=io.StringIO())
+        th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
+        th.start()
+        assert log.wait_driving(ROBOTS, 90), la.out.getvalue()[-3000:]
+        log.p.spin(1.0)
+        la.request_stop("test: time limit")        # what the time limit and a failure do
+        log.p.spin_until(lambda: la.stop_started is not None, 5)
+        t0 = la.stop_started
+        log.p.spin(1.5)
+        th.join(30)
+        for r in ROBOTS:
+            dt = log.first_zero_after(r, t0)
+            assert dt is not None and dt < 0.3 + MARGIN, (r, dt, log.p.cmd[r][-4:], la.out.getvalue()[-2000:])
+            assert len(log.zeros_after(r, t0)) >= 3
+        assert all(p.returncode == 0 for p in la.procs if p.spec.name in ROBOTS), \
+            [(p.spec.name, p.returncode) for p in la.procs]
+    finally:
+        log.close()
+
+
+def test_agents_have_their_own_node_names(rig):
+    rig.feed()
+    for r in ROBOTS:
+        rig.agent(r)
+    ok = rig.log.p.spin_until(lambda: {"etcc_agent_tb3_1", "etcc_agent_tb3_2"}
+                              <= set(rig.log.p.node.get_node_names()), 30)
+    assert ok, rig.log.p.node.get_node_names()
+    assert "etcc_agent" not in rig.log.p.node.get_node_names()
