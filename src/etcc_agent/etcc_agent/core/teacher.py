@@ -1,0 +1,362 @@
+"""The transport teacher: a decentralised "turn, then push" rule on one agent's own observation.
+
+``TransportTeacher(task).act(obs, goal_pos)`` maps agent i's observation ``o_i`` (the world
+layout of ``core.observation``: ``e, v, w, x_i, yaw_i, c_i``) and the goal to ``(u_v, u_w,
+alpha)``. It reads nothing else: the payload's pose is ``e + goal`` (the transport goal yaw is
+the payload's own, see ``task.goal.track_yaw``), the partner is seen only through the consensus
+estimate ``c_i``. So an MLP on the same input can represent it exactly, which is why it serves
+as the behaviour-cloning anchor and guide of the transport training (docs/training.md); and it
+runs in an agent node as a scripted stand-in.
+
+The rule (dimensions of ``config/tasks/transport.yaml``; one agent's 8.6 N cannot slide the
+payload against its 9.8 N floor friction, two can; one agent off-centre can turn it):
+
+1. **Which edge.** Each edge's inward normal is a push direction through the centroid (no
+   torque at the foot of the perpendicular from the centroid). The edge whose normal is closest
+   to the goal direction ``g`` is the pushing edge; ``delta`` is the signed angle from its normal
+   to ``g``.
+2. **Turn** while ``|delta| > turn_deg``: the two long edges give a couple. On the edge whose
+   apex-side push turns the payload the wanted way, the slot is at ``turn_apex`` along it; on
+   the other long edge the slot is near the base end. Each agent takes the slot with the shorter
+   path; forces nearly cancel, so the payload turns on the spot (6 N m against 2.1 N m).
+3. **Push** otherwise: two slots on the pushing edge at ``+-lateral`` from the torque-free
+   point; the agent on the side whose torque turns the normal towards ``g`` pushes at full speed,
+   the other slower (steering). The speed follows ``sqrt(2 a d)`` so that the payload, which
+   coasts 8 cm from 0.4 m/s once released, stops at the goal (braking).
+4. **Partner.** An agent not touching the payload reads its estimate: with the link on,
+   ``c_i = (f_i + f_j) / 2 = f_j / 2`` (two agents, gain 0.5, ``core.consensus``), so a large
+   ``c_F`` means the partner pushes, on the edge whose normal ``c_F`` points along and on the
+   side ``sign(c_T)``; the agent then takes the other slot. Without communication ``c_i = f_i =
+   0`` and both may head for the same slot (measured: ``python -m etcc_sim.teacher_eval``).
+5. **Travel** to a slot's stand-off point along the shortest path around the payload inflated
+   by the agent's radius plus a margin (a convex polygon: straight when the segment is clear,
+   else via the hull of the start, the target and the inflated vertices), forward only (a
+   reverse option chattered between the two: docs/training.md).
+
+``alpha`` (the communication input) is ``+1`` while the agent is near the payload but not yet
+pushing (the moment when which slot is free matters), else ``-1``: the event trigger the
+training starts from.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .observation import OBS_INDEX
+
+__all__ = ["TransportTeacher", "TeacherParams"]
+
+_EX, _EY = OBS_INDEX["e_x"], OBS_INDEX["e_y"]
+_VX, _VY = OBS_INDEX["v_x"], OBS_INDEX["v_y"]
+_XI, _YI, _YAW = OBS_INDEX["x_i"], OBS_INDEX["y_i"], OBS_INDEX["yaw_i"]
+_CFX, _CFY, _CT = OBS_INDEX["c_Fx"], OBS_INDEX["c_Fy"], OBS_INDEX["c_T"]
+
+
+@dataclass(frozen=True)
+class TeacherParams:
+    """Gains and margins (reasons beside each).
+
+    Attributes:
+        k_heading: yaw-rate gain [1/s]; saturates at w_max beyond 0.67 rad.
+        turn_deg: turn first while the best edge normal is more than this off the goal [deg].
+        turn_release_dist: closer than this [m] no turning: push the nearest-aligned edge.
+        lateral: push slots at +-this [m] from the torque-free point along the edge.
+        turn_apex: turn slot on the apex side, as a fraction of the long edge from its base end.
+        turn_base: turn slot on the base side, same measure.
+        margin: clearance [m] of the travel path beyond the agent's radius.
+        standoff: stand-off distance [m] of the approach point beyond the agent's radius.
+        brake_acc: deceleration [m/s^2] of the braking profile; below the payload's own
+            friction deceleration (mu g = 0.98) so it stays pressed against the agents.
+        stop_dist: stop pushing within this distance of the goal [m].
+        v_min_push: least pushing speed [m/s] (moves the payload against stiction).
+        partner_force: |c_F| above this [N] means the partner pushes (agent not touching).
+        touch_gap: an agent within this gap [m] of the payload counts as touching.
+        talk_range: alpha = +1 within this distance [m] of the payload when not touching.
+        steer_gain: slow-down of the non-steering pusher per radian of misalignment.
+    """
+    k_heading: float = 3.0
+    turn_deg: float = 90.0
+    hold_deg: float = 90.0
+    cone_deg: float = 20.0
+    steer_gain: float = 2.0
+    steer_max: float = 0.3
+    k_lateral: float = 2.0
+    reverse_deg: float = 45.0
+    turn_release_dist: float = 0.12
+    lateral: float = 0.11
+    turn_apex: float = 0.85
+    turn_base: float = 0.12
+    margin: float = 0.04
+    standoff: float = 0.12
+    brake_acc: float = 0.8
+    stop_dist: float = 0.015
+    v_min_push: float = 0.06
+    partner_force: float = 1.5
+    touch_gap: float = 0.02
+    talk_range: float = 0.45
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def _cross(ax, ay, bx, by) -> float:
+    return ax * by - ay * bx
+
+
+def _hull(points):
+    """Convex hull (Andrew's monotone chain), counter-clockwise, of a list of (x, y, tag)."""
+    pts = sorted(points, key=lambda p: (p[0], p[1]))
+
+    def half(seq):
+        out = []
+        for p in seq:
+            while len(out) >= 2 and _cross(out[-1][0] - out[-2][0], out[-1][1] - out[-2][1],
+                                           p[0] - out[-2][0], p[1] - out[-2][1]) <= 0:
+                out.pop()
+            out.append(p)
+        return out
+    lower, upper = half(pts), half(pts[::-1])
+    return lower[:-1] + upper[:-1]
+
+
+class TransportTeacher:
+    """The decentralised transport rule of the module docstring, one agent at a time."""
+
+    def __init__(self, task, params: TeacherParams | None = None, **overrides):
+        if task.payload.pin is not None or task.goal.track_yaw:
+            raise ValueError("TransportTeacher is for the free-payload transport task")
+        self.task = task
+        self.p = replace(params or TeacherParams(), **overrides)
+        self.r = float(task.agent.radius)
+        self.v_max = float(task.agent.v_max)
+        self.w_max = float(task.agent.w_max)
+        V = np.asarray(task.payload.vertices_array, dtype=float)
+        self.V = V
+        E = len(V)
+        self.edges = []                      # (A, T, n_out, length, foot) in the body frame
+        for k in range(E):
+            A, Bv = V[k], V[(k + 1) % E]
+            L = float(np.linalg.norm(Bv - A))
+            T = (Bv - A) / L
+            n_out = np.array([T[1], -T[0]])
+            if np.dot(n_out, A) < 0:         # clockwise vertex order: flip
+                n_out = -n_out
+            self.edges.append((A, T, n_out, L, float(-np.dot(A, T))))
+        self.long = sorted(range(E), key=lambda k: -self.edges[k][3])[:2]
+        # inflated outline for travel: each vertex offset by a small circle (8 points)
+        rad = self.r + self.p.margin
+        ang = np.linspace(0, 2 * np.pi, 8, endpoint=False)
+        self._ring = np.stack([np.cos(ang), np.sin(ang)], -1) * (rad / math.cos(math.pi / 8))
+        self.rad = rad
+
+    # ------------------------------------------------------------------------------------------
+    def act(self, obs, goal_pos, goal_yaw) -> np.ndarray:
+        """Actions ``[..., 3]`` = ``(u_v [m/s], u_w [rad/s], alpha)``.
+
+        Args:
+            obs: ``[..., 12]`` world-layout observations (``observation.OBS_LAYOUT``).
+            goal_pos: ``[..., 2]`` (or one ``[2]``); goal_yaw: ``[...]`` or a scalar. For the
+                transport task the reported goal yaw is the payload's yaw (``e_yaw = 0``), which
+                is how the agent observes the payload's orientation.
+        """
+        o = np.asarray(obs, dtype=float)
+        lead = o.shape[:-1]
+        g = np.broadcast_to(np.asarray(goal_pos, dtype=float), lead + (2,)).reshape(-1, 2)
+        gy = np.broadcast_to(np.asarray(goal_yaw, dtype=float), lead).reshape(-1)
+        out = [self.act_one(a, b, c) for a, b, c in zip(o.reshape(-1, o.shape[-1]), g, gy)]
+        return np.asarray(out, dtype=float).reshape(lead + (3,))
+
+    def act_one(self, o, goal, goal_yaw) -> tuple[float, float, float]:
+        """One agent: ``o [12]``, ``goal [2]``, goal yaw -> ``(u_v, u_w, alpha)``."""
+        p = self.p
+        gx, gy = float(goal[0]), float(goal[1])
+        px, py = float(o[_EX]) + gx, float(o[_EY]) + gy        # payload centroid
+        th = float(o[OBS_INDEX["e_yaw"]]) + float(goal_yaw)    # payload yaw
+        ax, ay, ayaw = float(o[_XI]), float(o[_YI]), float(o[_YAW])
+        c, s = math.cos(th), math.sin(th)
+
+        def w2b(x, y):                      # world point -> payload frame
+            dx, dy = x - px, y - py
+            return c * dx + s * dy, -s * dx + c * dy
+
+        def b2w(x, y):
+            return px + c * x - s * y, py + s * x + c * y
+
+        def vb2w(x, y):
+            return c * x - s * y, s * x + c * y
+
+        # goal direction in the payload frame
+        dgx, dgy = gx - px, gy - py
+        dist = math.hypot(dgx, dgy)
+        if dist < p.stop_dist:
+            return 0.0, 0.0, -1.0
+        gbx, gby = (c * dgx + s * dgy) / dist, (-s * dgx + c * dgy) / dist
+        # 1. which edge: inward normal closest to g
+        best, delta = None, None
+        for k, (A, T, n, L, foot) in enumerate(self.edges):
+            d = math.atan2(_cross(-n[0], -n[1], gbx, gby), -n[0] * gbx - n[1] * gby)
+            if best is None or abs(d) < abs(delta):
+                best, delta = k, d
+        # agent in the payload frame, its gap to the polygon and the edge it touches
+        abx, aby = w2b(ax, ay)
+        gap, touch_k, touch_t = self._gap(abx, aby)
+        touching = gap < p.touch_gap
+        # partner seen through the estimate (meaningful when this agent is not touching)
+        cfx, cfy, cT = float(o[_CFX]), float(o[_CFY]), float(o[_CT])
+        cfbx, cfby = c * cfx + s * cfy, -s * cfx + c * cfy
+        partner = (not touching) and math.hypot(cfbx, cfby) > p.partner_force
+        A, T, n, L, foot = self.edges[best]
+        hold = touching and touch_k == best          # already pushing the best edge: keep on
+        limit = p.hold_deg if hold else p.turn_deg
+        turning = abs(delta) > math.radians(limit) and dist > p.turn_release_dist
+        want = 1.0 if delta > 0 else -1.0            # wanted turn sign (CCW +)
+        # 2./3. candidate slots: (edge, coordinate along it, speed factor, torque, heading)
+        slots = []
+        if turning:
+            for k in self.long:
+                Ak, Tk, nk, Lk, _ = self.edges[k]
+                for frac in (p.turn_apex, p.turn_base):
+                    t = frac * Lk
+                    qx, qy = Ak[0] + t * Tk[0], Ak[1] + t * Tk[1]
+                    tau = _cross(qx, qy, -nk[0], -nk[1])   # torque of an inward push there
+                    if tau * want > 0.05:
+                        slots.append((k, t, 1.0, tau, (-nk[0], -nk[1])))
+        else:
+            # push direction: the goal direction clipped into the contact's friction cone
+            cone = math.radians(p.cone_deg)
+            d_in = max(-cone, min(cone, delta))
+            m = (-n[0], -n[1])
+            hb = (math.cos(d_in) * m[0] - math.sin(d_in) * m[1],
+                  math.sin(d_in) * m[0] + math.cos(d_in) * m[1])
+            # where the line through the centroid along hb crosses the edge: no torque there
+            den = hb[0] * T[1] - hb[1] * T[0]
+            t0 = (A[0] * hb[1] - A[1] * hb[0]) / den if abs(den) > 1e-9 else foot
+            # the rest of the misalignment by rotation: shift both slots to make a torque
+            tu = _cross(T[0], T[1], hb[0], hb[1])             # torque per metre along T
+            resid = delta - d_in
+            shift = max(-p.steer_max, min(p.steer_max, p.steer_gain * resid)) * (1 if tu > 0 else -1)
+            lat = min(p.lateral, 0.5 * L - 0.05)
+            lo, hi = 0.8 * self.r + lat, L - 0.8 * self.r - lat
+            centre = min(max(t0 + shift, lo), hi) if lo < hi else 0.5 * L
+            for side in (1.0, -1.0):
+                t = centre + side * lat
+                qx, qy = A[0] + t * T[0], A[1] + t * T[1]
+                tau = _cross(qx, qy, hb[0], hb[1])
+                slots.append((best, t, 1.0, tau, hb))
+        # partner's slot: same edge as its force, same torque sign -> take another slot
+        cost = []
+        for (k, t, f, tau, hb) in slots:
+            Ak, Tk, nk, Lk, _ = self.edges[k]
+            sx = Ak[0] + t * Tk[0] + nk[0] * (self.r + p.standoff)
+            sy = Ak[1] + t * Tk[1] + nk[1] * (self.r + p.standoff)
+            cst = self._path_len(abx, aby, sx, sy)
+            if partner:
+                along = (-nk[0] * cfbx - nk[1] * cfby) / math.hypot(cfbx, cfby)
+                if along > 0.8 and cT * tau > 0:
+                    cst += 10.0
+            cost.append(cst)
+        pick = int(np.argmin(cost))
+        if hold and not turning:                # pushing the best edge: keep to my own side
+            pick = 0 if touch_t >= 0.5 * (slots[0][1] + slots[1][1]) else 1
+        k, t, f, tau, hb = slots[pick]
+        A, T, n, L, foot = self.edges[k]
+        cx, cy = A[0] + t * T[0], A[1] + t * T[1]          # contact point (payload frame)
+        rel_x, rel_y = abx - cx, aby - cy
+        out = rel_x * n[0] + rel_y * n[1]                  # > 0 outside the edge
+        off = rel_x * T[0] + rel_y * T[1]
+        on_edge = hold and not turning and k == touch_k
+        if on_edge or (out > -0.02 and abs(off) < 0.5 * out + 0.04):   # corridor: push
+            kl = p.k_lateral * off
+            hx, hy = hb[0] - kl * T[0], hb[1] - kl * T[1]
+            if turning:
+                speed = self.v_max
+            else:                                          # braking profile towards the goal
+                speed = min(self.v_max, math.sqrt(2 * p.brake_acc * max(0.0, dist - p.stop_dist)))
+                speed = max(p.v_min_push, speed) * f
+            far = False
+        else:                                              # travel to the stand-off point
+            sx, sy = cx + n[0] * (self.r + p.standoff), cy + n[1] * (self.r + p.standoff)
+            wx, wy = self._waypoint(abx, aby, sx, sy)
+            hx, hy = wx - abx, wy - aby
+            dw = math.hypot(hx, hy)
+            speed = self.v_max * min(1.0, max(0.3, dw / 0.15))
+            far = dw > 0.3
+        alpha = 1.0 if (not touching and gap < p.talk_range) else -1.0
+        hwx, hwy = vb2w(hx, hy)
+        err = _wrap(math.atan2(hwy, hwx) - ayaw)
+        sign = 1.0
+        if p.reverse_deg > 0 and abs(_wrap(err + math.pi)) < math.radians(p.reverse_deg):
+            err, sign = _wrap(err + math.pi), -1.0         # target clearly behind: back up
+        w = max(-self.w_max, min(self.w_max, p.k_heading * err))
+        cs = math.cos(err)
+        v = sign * speed * (cs if far else cs * cs) if cs > 0 else 0.0
+        return v, w, alpha
+
+    # ------------------------------------------------------------------------------------------
+    def _gap(self, x, y):
+        """Distance of point (payload frame) to the polygon (0 inside), nearest edge, coord."""
+        best = (math.inf, 0, 0.0)
+        inside = True
+        for k, (A, T, n, L, foot) in enumerate(self.edges):
+            rx, ry = x - A[0], y - A[1]
+            t = min(max(rx * T[0] + ry * T[1], 0.0), L)
+            d = math.hypot(rx - t * T[0], ry - t * T[1])
+            if rx * n[0] + ry * n[1] > 0:
+                inside = False
+            if d < best[0]:
+                best = (d, k, t)
+        d, k, t = best
+        return (0.0 if inside else d - self.r), k, t
+
+    def _inflated(self):
+        return [(v[0] + q[0], v[1] + q[1]) for v in self.V for q in self._ring]
+
+    def _blocked(self, x0, y0, x1, y1) -> bool:
+        """Does the segment pass through the payload inflated by the agent radius + margin?"""
+        for i in range(11):
+            u = i / 10
+            gap, _, _ = self._gap(x0 + u * (x1 - x0), y0 + u * (y1 - y0))
+            if gap + self.r < self.rad - 1e-3 and 0 < u < 1:
+                return True
+        return False
+
+    def _around(self, x0, y0, x1, y1):
+        """Shortest way around the inflated polygon: (length, first waypoint)."""
+        pts = [(x, y, "o") for (x, y) in self._inflated()] + [(x0, y0, "a"), (x1, y1, "b")]
+        h = _hull(pts)
+        ia = next(i for i, q in enumerate(h) if q[2] == "a") if any(q[2] == "a" for q in h) else None
+        ib = next(i for i, q in enumerate(h) if q[2] == "b") if any(q[2] == "b" for q in h) else None
+        if ia is None or ib is None:       # start or target inside the inflated outline
+            return None
+        n = len(h)
+        best = None
+        for step in (1, -1):
+            L, i, first = 0.0, ia, None
+            while i != ib:
+                j = (i + step) % n
+                L += math.hypot(h[j][0] - h[i][0], h[j][1] - h[i][1])
+                if first is None:
+                    first = h[j]
+                i = j
+            if best is None or L < best[0]:
+                best = (L, first)
+        return best
+
+    def _path_len(self, x0, y0, x1, y1) -> float:
+        if not self._blocked(x0, y0, x1, y1):
+            return math.hypot(x1 - x0, y1 - y0)
+        a = self._around(x0, y0, x1, y1)
+        return a[0] if a else math.hypot(x1 - x0, y1 - y0) + 1.0
+
+    def _waypoint(self, x0, y0, x1, y1):
+        if not self._blocked(x0, y0, x1, y1):
+            return x1, y1
+        a = self._around(x0, y0, x1, y1)
+        if a is None:                      # inside the inflated outline: step straight out
+            gap, k, t = self._gap(x0, y0)
+            A, T, n, L, foot = self.edges[k]
+            return x0 + n[0] * 0.2, y0 + n[1] * 0.2
+        return a[1][0], a[1][1]

@@ -1,0 +1,137 @@
+"""Success of the transport teacher (``etcc_agent.core.teacher``) in the batched env, per scheme.
+
+    python -m etcc_sim.teacher_eval                        # seeds 0..199, full and nocom, 150 steps
+    python -m etcc_sim.teacher_eval --steps 150 300        # also the 30 s ceiling
+    python -m etcc_sim.teacher_eval --seeds 1000:1100      # development seeds
+
+The teacher acts on each agent's own observation o_i and the goal only; the scheme decides what
+its estimate c_i holds: ``full`` = the pair's mean force/torque (the partner is visible),
+``nocom`` = its own. The gap between the two is what communication is worth to this rule.
+Writes ``benchmarks/teacher_transport.json`` and ``.md`` (``--out`` changes the stem).
+
+Seeds: the teacher's gains were chosen on seeds 1000..1099 (the development range, also of the
+scripted controller); 0..199 are never tuned on here.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from etcc_agent.core.task import load_task
+from etcc_agent.core.teacher import TransportTeacher
+from etcc_sim.env import BatchEnv
+
+ROOT = Path(__file__).resolve().parents[3]
+
+
+def _seeds(spec: str) -> list[int]:
+    if ":" in spec:
+        a, b = spec.split(":")
+        return list(range(int(a), int(b)))
+    return [int(x) for x in spec.split(",")]
+
+
+def rollout(task, teacher, scheme: str, seeds, steps: int, batch: int = 50) -> dict:
+    """Run the teacher on ``seeds``; per-episode final error, first arrival and talk rate."""
+    final, first, talk, both = [], [], [], []
+    for i in range(0, len(seeds), batch):
+        ss = seeds[i:i + batch]
+        env = BatchEnv(task, n_envs=len(ss), scheme=scheme)
+        obs = env.reset(ss)
+        st = env.state
+        arrive = np.full(len(ss), np.nan)
+        n_talk = np.zeros(len(ss))
+        n_both = np.zeros(len(ss))
+        for t in range(steps):
+            a = teacher.act(obs, st["goal_pos"][:, None, :], st["goal_yaw"][:, None])
+            n_talk += (a[..., 2] >= 0).mean(-1)
+            obs, _, _, st = env.step(a)
+            en = np.linalg.norm(st["e"][:, :2], axis=-1)
+            arrive = np.where(np.isnan(arrive) & (en <= task.success.position_tol), (t + 1) *
+                              task.control.dT, arrive)
+            n_both += (np.linalg.norm(st["f"], axis=-1) > 1.0).all(-1)
+        final += list(np.linalg.norm(st["e"][:, :2], axis=-1))
+        first += list(arrive)
+        talk += list(n_talk / steps)
+        both += list(n_both / steps)
+    final = np.array(final)
+    ok = final <= task.success.position_tol
+    return {"episodes": len(seeds), "successes": int(ok.sum()), "success_rate": float(ok.mean()),
+            "final_error_median_m": float(np.median(final)),
+            "final_error_mean_m": float(final.mean()),
+            "first_arrival_median_s": float(np.nanmedian(first)) if np.isfinite(first).any()
+            else None,
+            "alpha_on_share": float(np.mean(talk)),
+            "both_pushing_share": float(np.mean(both)),
+            "failed_seeds": [s for s, k in zip(seeds, ok) if not k]}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m etcc_sim.teacher_eval", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--task", default="transport")
+    ap.add_argument("--schemes", nargs="*", default=["full", "nocom"])
+    ap.add_argument("--steps", type=int, nargs="*", help="horizons (default: the task's)")
+    ap.add_argument("--seeds", default="0:200", help="'a:b' (range) or 'a,b,c' (default 0:200)")
+    ap.add_argument("--out", help="output stem (default benchmarks/teacher_<task>)")
+    args = ap.parse_args(argv)
+    try:
+        task = load_task(args.task)
+        teacher = TransportTeacher(task)
+        seeds = _seeds(args.seeds)
+    except (OSError, ValueError) as e:
+        print(f"teacher_eval: {e}", file=sys.stderr)
+        return 2
+    steps = args.steps or [task.control.steps]
+    res = {"task": task.name, "seeds": [min(seeds), max(seeds)], "episodes": len(seeds),
+           "criterion_m": task.success.position_tol, "params": teacher.p.__dict__, "results": []}
+    t0 = time.perf_counter()
+    for T in steps:
+        for sch in args.schemes:
+            r = rollout(task, teacher, sch, seeds, T)
+            r.update(scheme=sch, steps=T)
+            res["results"].append(r)
+            print(f"{sch:6s} {T * task.control.dT:4.0f} s: {r['successes']}/{r['episodes']} = "
+                  f"{100 * r['success_rate']:.1f} %  median final error "
+                  f"{r['final_error_median_m']:.3f} m  ({time.perf_counter() - t0:.0f} s)",
+                  flush=True)
+    try:
+        commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                                capture_output=True, text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        commit = ""
+    cmd = ("python -m etcc_sim.teacher_eval " + " ".join(argv if argv is not None
+                                                          else sys.argv[1:])).strip()
+    res.update(command=cmd, commit=commit, python=platform.python_version())
+    stem = Path(args.out) if args.out else ROOT / "benchmarks" / f"teacher_{task.name}"
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    stem.with_suffix(".json").write_text(json.dumps(res, indent=2) + "\n")
+    lines = [f"# Transport teacher (`core/teacher.py`), by scheme", "", f"Command: `{cmd}` "
+             f"(commit {commit or '?'})", "",
+             f"Success: final position error <= {task.success.position_tol} m; seeds "
+             f"{res['seeds']} ({len(seeds)} episodes), never tuned on (gains chosen on 1000..1099).",
+             "", "| scheme | horizon [s] | success | median final error [m] | median first "
+             "arrival [s] | alpha >= 0 share | both pushing share |", "|---|---|---|---|---|---|---|"]
+    for r in res["results"]:
+        fa = r["first_arrival_median_s"]
+        lines.append(f"| {r['scheme']} | {r['steps'] * task.control.dT:.0f} | {r['successes']}/"
+                     f"{r['episodes']} = {100 * r['success_rate']:.1f} % | "
+                     f"{r['final_error_median_m']:.3f} | {'-' if fa is None else f'{fa:.1f}'} | "
+                     f"{r['alpha_on_share']:.2f} | {r['both_pushing_share']:.2f} |")
+    lines += ["", "full: c_i is the pair's mean (the partner is visible to the rule); nocom: c_i "
+              "is the agent's own force/torque. alpha >= 0 share: the teacher's own trigger "
+              "(near the payload, not yet pushing).", ""]
+    stem.with_suffix(".md").write_text("\n".join(lines))
+    print(f"wrote {stem.with_suffix('.json')} and .md")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

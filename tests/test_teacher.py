@@ -1,0 +1,103 @@
+"""Transport teacher (core/teacher.py): geometry by hand, the partner rule, and closed-loop success.
+
+Success rates over 200 held-out seeds are measured by ``python -m etcc_sim.teacher_eval``
+(benchmarks/teacher_transport.md); here 20 seeds outside both the development (1000..1099) and
+the benchmark (0..199) ranges keep a floor that fails if the rule breaks.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from etcc_agent.core.observation import OBS_INDEX
+from etcc_agent.core.task import load_task
+from etcc_agent.core.teacher import TransportTeacher
+from etcc_sim.env import BatchEnv
+
+
+@pytest.fixture(scope="module")
+def task():
+    return load_task("transport")
+
+
+def _obs(payload, agent, yaw_agent, goal, c=(0.0, 0.0, 0.0)):
+    """World-layout observation with the payload at yaw 0 (the goal yaw reported = 0)."""
+    o = np.zeros(12)
+    o[OBS_INDEX["e_x"]], o[OBS_INDEX["e_y"]] = payload[0] - goal[0], payload[1] - goal[1]
+    o[OBS_INDEX["x_i"]], o[OBS_INDEX["y_i"]] = agent
+    o[OBS_INDEX["yaw_i"]] = yaw_agent
+    o[OBS_INDEX["c_Fx"]], o[OBS_INDEX["c_Fy"]], o[OBS_INDEX["c_T"]] = c
+    return o
+
+
+def test_stops_at_the_goal(task):
+    t = TransportTeacher(task)
+    a = t.act_one(_obs((2.5, 2.5), (1.9, 2.5), 0.0, (2.5, 2.5)), (2.5, 2.5), 0.0)
+    assert a == (0.0, 0.0, -1.0)
+
+
+def test_pushes_the_base_towards_a_goal_ahead(task):
+    # the triangle's base is the edge x = -0.3266 (body frame, apex at +x); an agent touching it
+    # at y = 0.11 (one of the two slots, lateral 0.11 from the torque-free centre), facing +x,
+    # with the goal 0.8 m straight ahead: full speed forward, no turn, no talk
+    t = TransportTeacher(task)
+    x_touch = 2.5 - 0.32659863 - task.agent.radius
+    a = t.act(_obs((2.5, 2.5), (x_touch, 2.5 + 0.11), 0.0, (3.3, 2.5)), (3.3, 2.5), 0.0)
+    v, w, alpha = a
+    assert v == pytest.approx(task.agent.v_max, rel=1e-6)
+    assert abs(w) < 1e-6
+    assert alpha == -1.0
+
+
+def test_brakes_before_the_goal(task):
+    # same contact, goal 0.05 m ahead: speed sqrt(2 * 0.8 * (0.05 - 0.015)) = 0.2366 m/s
+    t = TransportTeacher(task)
+    x_touch = 2.5 - 0.32659863 - task.agent.radius
+    v, w, _ = t.act(_obs((2.5, 2.5), (x_touch, 2.5 + 0.11), 0.0, (2.55, 2.5)), (2.55, 2.5), 0.0)
+    assert v == pytest.approx(math.sqrt(2 * 0.8 * 0.035), rel=1e-3)
+
+
+def test_partner_seen_in_the_estimate_frees_the_slot(task):
+    # agent 0.5 m behind the base, not touching, on the centre line. If its estimate says the
+    # partner pushes the base (force along +x) with a positive torque, the partner is at the
+    # -y slot (a push +x at y has torque -y F), so the agent heads for y = +0.11 (turns left),
+    # and for y = -0.11 (right) when the torque is negative
+    t = TransportTeacher(task)
+    agent = (2.5 - 0.32659863 - 0.5, 2.5)
+    alone = t.act_one(_obs((2.5, 2.5), agent, 0.0, (3.3, 2.5)), (3.3, 2.5), 0.0)
+    partner_plus = _obs((2.5, 2.5), agent, 0.0, (3.3, 2.5), c=(4.3, 0.0, +0.5))
+    partner_minus = _obs((2.5, 2.5), agent, 0.0, (3.3, 2.5), c=(4.3, 0.0, -0.5))
+    a_plus = t.act_one(partner_plus, (3.3, 2.5), 0.0)
+    a_minus = t.act_one(partner_minus, (3.3, 2.5), 0.0)
+    # heading at yaw 0: w > 0 turns left (+y), w < 0 right (-y)
+    assert a_minus[1] < 0 < a_plus[1]
+    assert alone[1] * a_plus[1] < 0 or alone[1] * a_minus[1] < 0
+    assert alone[2] == 1.0          # near the payload, not touching: it asks for estimates
+
+
+def test_limits_and_batch_shape(task):
+    t = TransportTeacher(task)
+    rng = np.random.default_rng(0)
+    obs = np.zeros((3, 2, 12))
+    obs[..., 0:2] = rng.uniform(-0.5, 0.5, (3, 2, 2))
+    obs[..., 6:8] = rng.uniform(1.5, 3.5, (3, 2, 2))
+    obs[..., 8] = rng.uniform(-np.pi, np.pi, (3, 2))
+    goal = rng.uniform(2, 3, (3, 1, 2))
+    a = t.act(obs, goal, np.zeros((3, 1)))
+    assert a.shape == (3, 2, 3)
+    assert np.all(np.abs(a[..., 0]) <= task.agent.v_max + 1e-12)
+    assert np.all(np.abs(a[..., 1]) <= task.agent.w_max + 1e-12)
+    assert np.allclose(a[1, 0], t.act_one(obs[1, 0], goal[1, 0], 0.0))
+
+
+def test_solves_most_transport_episodes(task):
+    seeds = list(range(7000, 7020))
+    t = TransportTeacher(task)
+    env = BatchEnv(task, n_envs=len(seeds), scheme="full")
+    obs = env.reset(seeds)
+    st = env.state
+    for _ in range(task.control.steps):
+        obs, _, _, st = env.step(t.act(obs, st["goal_pos"][:, None, :], st["goal_yaw"][:, None]))
+    ok = np.linalg.norm(st["e"][:, :2], axis=-1) <= task.success.position_tol
+    # benchmark: 75.5 % on seeds 0..199; a broken rule (e.g. pushing away) scores ~0
+    assert ok.sum() >= 11, ok
