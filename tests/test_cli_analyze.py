@@ -97,3 +97,26 @@ def test_bad_steps_is_one_line(rotation_bag, capsys):
     from etcc_tools import cli
     rc = cli.main(["analyze", str(rotation_bag), "--steps", "0"])
     one_line_error(rc, capsys.readouterr().err, "--steps", "positive", code=2)
+
+
+def test_the_trajectory_figure_labels_start_end_goal_at_readable_size(rotation_bag, tmp_path, capsys):
+    import struct
+    rc, _, _ = main(capsys, rotation_bag, "--out", tmp_path / "f", "--steps", STEPS)
+    assert rc == 0
+    width, height = struct.unpack(">II", (tmp_path / "f" / "trajectories.png").read_bytes()[16:24])
+    assert width >= 1100 and height >= 900
+    import matplotlib.pyplot as plt
+    captured = {}
+    orig = plt.Figure.savefig
+
+    def keep(self, p, *a, **k):
+        captured[Path(p).name] = [t.get_text() for ax in self.axes if ax.get_legend()
+                                  for t in ax.get_legend().get_texts()]
+        return orig(self, p, *a, **k)
+    from pathlib import Path
+    import unittest.mock as um
+    with um.patch.object(plt.Figure, "savefig", keep):
+        main(capsys, rotation_bag, "--out", tmp_path / "g", "--steps", STEPS)
+    labels = captured["trajectories.png"]
+    assert {"goal", "payload at start", "payload at end", "goal pose"} <= set(labels)
+    assert any(t.startswith("start") for t in labels) and any(t.startswith("end") for t in labels)

@@ -38,3 +38,37 @@ def test_transport_snapshot_and_render():
     env = EtccParallelEnv("transport", render_mode="rgb_array")
     env.reset(seed=0)
     assert env.render().shape == img.shape
+
+
+def _png_size(path):
+    import struct
+    return struct.unpack(">II", open(path, "rb").read(24)[16:24])
+
+
+def test_trajectory_labels_start_end_and_goal_and_is_large(tmp_path):
+    """Issue 14: readable at paper/README size, start and goal labelled, a legend."""
+    task = load_task("transport")
+    w = World(task, seed=2)
+    ep = record_episode(w, ScriptedController(task), steps=40, scheme="full", seed=2)
+    fig = trajectory(ep, task, tmp_path / "t.png")
+    labels = fig.axes[0].get_legend_handles_labels()[1]
+    assert {"payload start", "payload end", "goal", "payload centroid path"} <= set(labels)
+    texts = [t.get_text() for t in fig.axes[0].texts]
+    assert any("start" in t for t in texts) and any("goal" in t for t in texts)
+    width, height = _png_size(tmp_path / "t.png")
+    assert width >= 1800 and height >= 900
+
+
+def test_estimates_of_many_agents_use_a_grid(tmp_path):
+    from etcc_sim.figures import estimates
+    task = load_task("rotation")
+    T, N = 20, 5
+    rng = np.random.default_rng(0)
+    rec = {"c": rng.normal(size=(T, N, 3)), "f": rng.normal(size=(T, N, 2)),
+           "tau": rng.normal(size=(T, N)), "gamma": rng.random((T, N, N)) > 0.5}
+    fig = estimates(rec, task, tmp_path / "e.png")
+    visible = [ax for ax in fig.axes if ax.get_visible()]
+    assert len(visible) == N
+    width, height = _png_size(tmp_path / "e.png")
+    assert width >= 1500 and height >= 600 and width > height   # not a 280x560 column
+    assert any("exchanging" in t.get_text() for t in fig.legends[0].get_texts())

@@ -8,6 +8,9 @@
   and agent paths, start and end poses, links over time (a strip per agent pair), and the yaw /
   position error over time.
 * ``snapshot_rgb(world, gamma)``: the snapshot as an ``uint8 [H, W, 3]`` array (PettingZoo render).
+* ``estimates(rec, task, path=None)``: estimated vs true resultant per agent for a record of
+  ``etcc evaluate`` (a grid for rotation's many agents).
+* ``mark_start_end_goal(ax, start, end, goal)``: labelled start/end/goal markers with legend entries.
 * ``record_episode(world, controller, steps, scheme=...)``: run a world with a controller
   (``act(payload_pos, payload_yaw, goal_pos, goal_yaw, agent_pos, agent_yaw) -> [N, 3]``) and keep
   what ``trajectory`` draws; links are computed like ``BatchEnv`` does.
@@ -28,9 +31,13 @@ from matplotlib.patches import Circle, Polygon  # noqa: E402
 
 from etcc_agent.core import grouping, trigger  # noqa: E402
 
-__all__ = ["snapshot", "snapshot_rgb", "trajectory", "record_episode", "AGENT_COLORS"]
+__all__ = ["snapshot", "snapshot_rgb", "trajectory", "estimates", "mark_start_end_goal",
+           "record_episode", "AGENT_COLORS"]
 
 AGENT_COLORS = plt.get_cmap("tab10").colors
+#: sizes for a figure shown at the width of a paper column or a README (about 1000-2000 px)
+DPI = 150
+FONT = 12
 
 
 def _payload_poly(verts, pos, yaw):
@@ -160,14 +167,17 @@ def trajectory(ep: dict, task, path=None, title: Optional[str] = None):
     Returns:
         the Figure.
     """
-    fig = plt.figure(figsize=(11, 5))
-    gs = fig.add_gridspec(2, 2, width_ratios=[1.1, 1.0])
+    fig = plt.figure(figsize=(14, 6.5))
+    gs = fig.add_gridspec(2, 2, width_ratios=[1.25, 1.0])
     ax = fig.add_subplot(gs[:, 0])
     n = ep["agent_pos"].shape[1]
     for i in range(n):
         col = AGENT_COLORS[i % len(AGENT_COLORS)]
-        ax.plot(ep["agent_pos"][:, i, 0], ep["agent_pos"][:, i, 1], "-", color=col, lw=0.9)
-    ax.plot(ep["payload_pos"][:, 0], ep["payload_pos"][:, 1], "b-", lw=1.2)
+        ax.plot(ep["agent_pos"][:, i, 0], ep["agent_pos"][:, i, 1], "-", color=col, lw=1.2,
+                label=f"agent {i}")
+    ax.plot(ep["payload_pos"][:, 0], ep["payload_pos"][:, 1], "b-", lw=1.8,
+            label="payload centroid path")
+    mark_start_end_goal(ax, ep["payload_pos"][0], ep["payload_pos"][-1], ep["goal_pos"])
     _draw_state(ax, task, ep["payload_pos"][0], ep["payload_yaw"][0], ep["goal_pos"],
                 ep["goal_yaw"], ep["agent_pos"][0], ep["agent_yaw"][0], alpha_payload=0.25,
                 label_agents=False)
@@ -175,7 +185,8 @@ def trajectory(ep: dict, task, path=None, title: Optional[str] = None):
                 ep["goal_yaw"], ep["agent_pos"][-1], ep["agent_yaw"][-1],
                 gamma=ep["gamma"][-1] if len(ep["gamma"]) else None)
     _frame(ax, task, [ep["payload_pos"], ep["agent_pos"].reshape(-1, 2), ep["goal_pos"]])
-    ax.set_title(title or f"{task.name}: N={n}, start (faint) and end", fontsize=9)
+    ax.set_title(title or f"{task.name}: N={n}, start (faint) and end", fontsize=FONT)
+    ax.legend(loc="upper left", fontsize=FONT - 2, framealpha=0.85)
 
     axl = fig.add_subplot(gs[0, 1])
     g = ep["gamma"]
@@ -186,9 +197,9 @@ def trajectory(ep: dict, task, path=None, title: Optional[str] = None):
         axl.imshow(img, aspect="auto", cmap="Reds", vmin=0, vmax=1, interpolation="nearest",
                    extent=(t[0] - task.control.dT, t[-1], len(pairs) - 0.5, -0.5))
         axl.set_yticks(range(len(pairs)))
-        axl.set_yticklabels([f"{i}-{j}" for i, j in pairs], fontsize=6)
-    axl.set_ylabel("link")
-    axl.set_title("active links (red)", fontsize=9)
+        axl.set_yticklabels([f"{i}-{j}" for i, j in pairs], fontsize=FONT - 3 if n > 5 else FONT - 2)
+    axl.set_ylabel("link (agent pair)")
+    axl.set_title("active links (red = live)", fontsize=FONT)
 
     axe = fig.add_subplot(gs[1, 1], sharex=axl)
     e = ep["e"]
@@ -196,16 +207,89 @@ def trajectory(ep: dict, task, path=None, title: Optional[str] = None):
         axe.plot(ep["t"], np.degrees(e[:, 2]), "k-")
         tol = math.degrees(task.success.yaw_tol or 0)
         if tol:
-            axe.axhspan(-tol, tol, color="g", alpha=0.15)
+            axe.axhspan(-tol, tol, color="g", alpha=0.15, label=f"success: within {tol:g} deg")
         axe.set_ylabel("yaw error [deg]")
     else:
         axe.plot(ep["t"], np.hypot(e[:, 0], e[:, 1]), "k-")
         if task.success.position_tol:
-            axe.axhline(task.success.position_tol, color="g", ls="--")
+            axe.axhline(task.success.position_tol, color="g", ls="--",
+                        label=f"success radius {task.success.position_tol:g} m")
         axe.set_ylabel("position error [m]")
+    if axe.get_legend_handles_labels()[0]:
+        axe.legend(loc="upper right", fontsize=FONT - 2)
     axe.set_xlabel("t [s]")
     axe.grid(True, lw=0.3)
     fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=110)
+        fig.savefig(path, dpi=DPI)
+    return fig
+
+
+def mark_start_end_goal(ax, start, end, goal) -> None:
+    """Labelled markers: the payload's start (open circle), end (triangle) and the goal (star)."""
+    ax.plot(*start, "o", ms=9, mfc="white", mec="k", mew=2, zorder=9, label="payload start")
+    ax.plot(*end, "^", ms=10, color="k", zorder=9, label="payload end")
+    ax.plot(*goal, "*", ms=18, color="tab:green", mec="k", mew=0.6, zorder=9, label="goal")
+    groups: list[list] = []          # points closer than 5 cm share one label: "start, end"
+    for p, text in ((start, "start"), (end, "end"), (goal, "goal")):
+        p = np.asarray(p, float)
+        for g in groups:
+            if np.hypot(*(g[0] - p)) < 0.05:
+                g[1].append(text)
+                break
+        else:
+            groups.append([p, [text]])
+    for p, texts in groups:
+        ax.annotate(" = ".join(texts), p, textcoords="offset points", xytext=(10, -16),
+                    fontsize=FONT - 1, zorder=10,
+                    bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.7))
+
+
+def estimates(rec: dict, task, path=None, title: Optional[str] = None):
+    """Estimated resultant ``N c_i`` against the true ``sum_j`` wrench, per agent, for a record of
+    ``etcc evaluate`` (``c [T, N, 3]``, ``f [T, N, 2]``, ``tau [T, N]``, ``gamma [T, N, N]``).
+    Rotation (yaw only) lays the agents out on a grid of up to 3 columns so that a 5..8-agent
+    figure stays readable; shaded steps: the agent exchanged estimates."""
+    c, f, tau, g = rec["c"], rec["f"], rec["tau"], rec["gamma"]
+    T, N = c.shape[:2]
+    true = np.concatenate([f.sum(1), tau.sum(1)[:, None]], -1)
+    yaw_only = bool(task.goal.track_yaw)
+    comps = [(2, "torque T [N m]")] if yaw_only else [(0, "F_x [N]"), (1, "F_y [N]"), (2, "T [N m]")]
+    t = np.arange(1, T + 1) * task.control.dT
+    if yaw_only:
+        cols = min(3, N)
+        rows = math.ceil(N / cols)
+        cells = [(i, 0) for i in range(N)]
+    else:
+        cols, rows = len(comps), N
+        cells = [(i, k) for i in range(N) for k in range(len(comps))]
+    fig, axs = plt.subplots(rows, cols, figsize=(4.6 * cols, 2.9 * rows), squeeze=False,
+                            sharex=True)
+    for i, k in cells:
+        ax = axs.flat[i] if yaw_only else axs[i, k]
+        ci, lab = comps[k]
+        on = g[:, i].any(-1)
+        ax.fill_between(t, 0, 1, where=on, color="r", alpha=0.15, lw=0,
+                        transform=ax.get_xaxis_transform(), label="exchanging estimates")
+        ax.plot(t, true[:, ci], "k-", lw=1.3, label="true resultant")
+        ax.plot(t, N * c[:, i, ci], "b-", lw=1.2, label="estimate N c_i")
+        own = f[:, i, ci] if ci < 2 else tau[:, i]
+        ax.plot(t, N * own, "g:", lw=1.1, label="N x own (no consensus)")
+        ax.set_title(f"agent {i}: {lab}" if yaw_only else (lab if i == 0 else ""), fontsize=FONT)
+        if not yaw_only and k == 0:
+            ax.set_ylabel(f"agent {i}", fontsize=FONT)
+        elif yaw_only and i % cols == 0:
+            ax.set_ylabel("T [N m]", fontsize=FONT)
+        ax.grid(True, lw=0.3)
+    for ax in axs.flat[N if yaw_only else rows * cols:]:
+        ax.set_visible(False)
+    for ax in axs[-1]:
+        ax.set_xlabel("t [s]", fontsize=FONT)
+    handles, labels = axs.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=FONT - 1, frameon=False,
+               bbox_to_anchor=(0.5, -0.01))
+    fig.suptitle(title or f"{task.name}: estimated vs true resultant, N = {N}", fontsize=FONT + 1)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    if path is not None:
+        fig.savefig(path, dpi=DPI)
     return fig

@@ -784,6 +784,14 @@ def _shade(ax, t, mask, **kw) -> None:
         kw.pop("label", None)
 
 
+#: figures are read at the width of a paper column or a README: large fonts, 150 dpi
+FIG_DPI = 150
+
+
+def _ordinal(n: int) -> str:
+    return f"{n}{'th' if 10 <= n % 100 <= 20 else {1: 'st', 2: 'nd', 3: 'rd'}.get(n % 10, 'th')}"
+
+
 def figures(m: dict, s: dict, out: Path) -> list[Path]:
     import matplotlib
 
@@ -798,28 +806,41 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
 
     def save(fig, name):
         p = out / name
-        fig.savefig(p, dpi=120, bbox_inches="tight")
+        fig.savefig(p, dpi=FIG_DPI, bbox_inches="tight")
         plt.close(fig)
         written.append(p)
 
-    # trajectories with active links
-    fig, ax = plt.subplots(figsize=(6.5, 6))
+    # trajectories with active links; start (circles, dashed outline) and end (triangles, solid
+    # outline) labelled, the goal a star (and the goal pose's outline for a task that tracks yaw)
+    from matplotlib.lines import Line2D
+
+    plt.rcParams.update({"font.size": 11})
+    fig, ax = plt.subplots(figsize=(8, 7.5))
     pl = s["payload"]
     win = pl[pl[:, 0] <= s["t_end"]]
     win = win if len(win) else pl
-    ax.plot(win[:, 1], win[:, 2], "k-", lw=2, label="payload")
-    ax.plot(win[0, 1], win[0, 2], "ko", ms=5)
+    ax.plot(win[:, 1], win[:, 2], "k-", lw=2.2, label="payload centroid path")
+    ax.plot(win[0, 1], win[0, 2], "ko", ms=8, mfc="white", mew=2, zorder=6)
+    ax.plot(win[-1, 1], win[-1, 2], "k^", ms=9, zorder=6)
+    ax.annotate("start", win[0, 1:3], textcoords="offset points", xytext=(8, -14), fontsize=10)
+    ax.annotate("end", win[-1, 1:3], textcoords="offset points", xytext=(8, 6), fontsize=10)
     info = s["info"]
     if info.vertices is not None:
-        for row, style in ((win[0], dict(ls="--", ec="0.5")), (win[-1], dict(ls="-", ec="0.2"))):
+        for row, style in ((win[0], dict(ls="--", ec="0.45", label="payload at start")),
+                           (win[-1], dict(ls="-", ec="0.1", label="payload at end"))):
             R = np.array([[math.cos(row[3]), -math.sin(row[3])], [math.sin(row[3]), math.cos(row[3])]])
-            ax.add_patch(Polygon(info.vertices @ R.T + row[1:3], closed=True, fill=False, lw=1, **style))
+            ax.add_patch(Polygon(info.vertices @ R.T + row[1:3], closed=True, fill=False, lw=1.4, **style))
         if info.track_yaw:
             g = s["goal"]
             R = np.array([[math.cos(g[3]), -math.sin(g[3])], [math.sin(g[3]), math.cos(g[3])]])
-            ax.add_patch(Polygon(info.vertices @ R.T + g[1:3], closed=True, fill=False, lw=1,
-                                 ls=":", ec="tab:green"))
-    ax.plot(s["goal"][1], s["goal"][2], "*", color="tab:green", ms=14, label="goal")
+            ax.add_patch(Polygon(info.vertices @ R.T + g[1:3], closed=True, fill=False, lw=1.6,
+                                 ls=":", ec="tab:green", label="goal pose"))
+    ax.plot(s["goal"][1], s["goal"][2], "*", color="tab:green", ms=18, mec="k", mew=0.6,
+            label="goal", zorder=7)
+    if info.position_tol:
+        from matplotlib.patches import Circle
+        ax.add_patch(Circle(s["goal"][1:3], info.position_tol, fill=False, ec="tab:green",
+                            ls="--", lw=1, label=f"success radius {info.position_tol:g} m"))
     segs = []
     every = max(1, math.ceil(len(s["t_abs"]) / 60))   # at most ~60 steps drawn
     for k in range(0, len(s["t_abs"]), every):
@@ -832,19 +853,29 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
     if segs:
         ax.add_collection(LineCollection(
             segs, colors="red", alpha=0.3, lw=1,
-            label="active link" + (f" (every {every}th step)" if every > 1 else "")))
+            label="active link" + (f" (every {_ordinal(every)} step)" if every > 1 else "")))
+    drawn = False
     for i, r in enumerate(robots):
         if r in s["poses"]:
             p = s["poses"][r]
             p = p[(p[:, 0] >= s["t0"] - 1) & (p[:, 0] <= s["t_end"])] if len(p) else p
             if len(p):
-                ax.plot(p[:, 1], p[:, 2], "-", color=colors(i % 10), lw=1, label=r)
-                ax.plot(p[0, 1], p[0, 2], "o", color=colors(i % 10), ms=4)
+                drawn = True
+                ax.plot(p[:, 1], p[:, 2], "-", color=colors(i % 10), lw=1.3, label=r)
+                ax.plot(p[0, 1], p[0, 2], "o", color=colors(i % 10), ms=7, mfc="white", mew=1.8)
+                ax.plot(p[-1, 1], p[-1, 2], "^", color=colors(i % 10), ms=8)
+    handles, _ = ax.get_legend_handles_labels()
+    handles += [Line2D([], [], ls="", marker="o", mfc="white", mec="k", mew=1.8, ms=7,
+                       label="start" + (" (payload, robots)" if drawn else "")),
+                Line2D([], [], ls="", marker="^", color="k", ms=8,
+                       label="end" + (" (payload, robots)" if drawn else ""))]
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(f"{m['task']} / {m['scheme']}: trajectories and active links")
-    ax.legend(loc="best", fontsize=8)
+    ax.set_title(f"{m['task']} / {m['scheme']}: trajectories and active links "
+                 f"(E = {e_text(m, 3)})")
+    ax.legend(handles=handles, loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=10,
+              frameon=False)
     ax.grid(alpha=0.3)
     save(fig, "trajectories.png")
 
@@ -904,7 +935,7 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
     axes[1].set_xlabel("time [s]")
     for ax in axes:
         ax.grid(alpha=0.3)
-    axes[0].set_title(f"payload error (E = {_fmt(m['E'], digits=3)})")
+    axes[0].set_title(f"payload error (E = {e_text(m, 3)})")
     save(fig, "error.png")
     return written
 
