@@ -11,6 +11,8 @@
 # before a second run (the recorder refuses to overwrite).
 time_limit: 120
 processes:
+- name: estop    # `./etcc estop on|off` reaches every agent at once (docs/safety.md)
+  run: [etcc_agent, estop_node]
 - name: bridge
   run: [etcc_mocap_bridge, bridge_node]
   params: {robots: config/robots/lab_example.yaml}

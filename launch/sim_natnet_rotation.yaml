@@ -7,6 +7,8 @@
 time_limit: 300
 env: {ROS_AUTOMATIC_DISCOVERY_RANGE: LOCALHOST}
 processes:
+- name: estop    # `./etcc estop on|off` reaches every agent at once (docs/safety.md)
+  run: [etcc_agent, estop_node]
 - name: sim
   run: [etcc_sim, sim_node]
   params:
@@ -32,22 +34,27 @@ processes:
   params: {robots: config/robots/sim_tb3x5.yaml, task: rotation, use_sim_time: true}
 - name: tb3_1
   run: [etcc_agent, agent_node]
+  on_exit: ignore
   params: {robot: tb3_1, task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
     handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
 - name: tb3_2
   run: [etcc_agent, agent_node]
+  on_exit: ignore
   params: {robot: tb3_2, task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
     handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
 - name: tb3_3
   run: [etcc_agent, agent_node]
+  on_exit: ignore
   params: {robot: tb3_3, task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
     handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
 - name: tb3_4
   run: [etcc_agent, agent_node]
+  on_exit: ignore
   params: {robot: tb3_4, task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
     handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
 - name: tb3_5
   run: [etcc_agent, agent_node]
+  on_exit: ignore
   params: {robot: tb3_5, task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
     handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
 - name: recorder

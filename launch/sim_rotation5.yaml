@@ -6,6 +6,8 @@ time_limit: 300
 env:
   ROS_AUTOMATIC_DISCOVERY_RANGE: LOCALHOST
 processes:
+- name: estop    # `./etcc estop on|off` reaches every agent at once (docs/safety.md)
+  run: [etcc_agent, estop_node]
 - name: sim
   run:
   - etcc_sim
@@ -27,6 +29,7 @@ processes:
   run:
   - etcc_agent
   - agent_node
+  on_exit: ignore
   params:
     robot: tb3_1
     task: rotation
@@ -40,6 +43,7 @@ processes:
   run:
   - etcc_agent
   - agent_node
+  on_exit: ignore
   params:
     robot: tb3_2
     task: rotation
@@ -53,6 +57,7 @@ processes:
   run:
   - etcc_agent
   - agent_node
+  on_exit: ignore
   params:
     robot: tb3_3
     task: rotation
@@ -66,6 +71,7 @@ processes:
   run:
   - etcc_agent
   - agent_node
+  on_exit: ignore
   params:
     robot: tb3_4
     task: rotation
@@ -79,6 +85,7 @@ processes:
   run:
   - etcc_agent
   - agent_node
+  on_exit: ignore
   params:
     robot: tb3_5
     task: rotation

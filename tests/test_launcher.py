@@ -165,3 +165,14 @@ def test_add_starts_a_process_while_running_and_stops_it_with_the_rest():
     assert all(not _alive(p.popen.pid) for p in la.procs) and added in la.procs
     with pytest.raises(LaunchError, match="stopping"):
         la.add(ProcessSpec("too_late", cmd=SLEEPER))
+
+
+@pytest.mark.parametrize("key,hint", [("time_limt", "time_limit"), ("evn", "env")])
+def test_a_top_level_typo_is_an_error_naming_the_key(tmp_path, key, hint):
+    f = tmp_path / "l.yaml"
+    f.write_text(f"{key}: 5\nprocesses:\n- {{name: a, cmd: [true]}}\n")
+    with pytest.raises(LaunchError, match=f"unknown key '{key}' \\(did you mean '{hint}'\\?\\)"):
+        load_launch_file(f)
+    p = subprocess.run([PY, "-m", "etcc_tools.launcher", str(f)], capture_output=True, text=True,
+                       env=dict(os.environ, PYTHONPATH=str(Path(__file__).parents[1] / "src" / "etcc_tools")))
+    assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1 and key in p.stderr, p.stderr

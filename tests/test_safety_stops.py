@@ -170,3 +170,142 @@ def test_agents_have_their_own_node_names(rig):
                               <= set(rig.log.p.node.get_node_names()), 30)
     assert ok, rig.log.p.node.get_node_names()
     assert "etcc_agent" not in rig.log.p.node.get_node_names()
+
+
+def test_estop_command_reaches_every_agent_at_once(rig, tmp_path):
+    """`./etcc estop on` talks to the launch's estop_node, whose /etcc/estop publisher every agent
+    matched long ago: no DDS discovery on the way (a fresh publisher: 0.75-0.94 s)."""
+    import os
+    import subprocess
+
+    from etcc_agent import estop
+
+    sock = tmp_path / "estop.sock"
+    env = dict(os.environ, ETCC_ESTOP_SOCKET=str(sock))
+    node = subprocess.Popen([R.exe("etcc_agent", "estop_node")], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    try:
+        rig.feed()
+        for r in ROBOTS:
+            rig.agent(r)
+        _driving(rig, ROBOTS)
+        cli = [sys.executable, "-m", "etcc_tools.cli", "estop"]
+        figures = {}
+        for how in ("command", "socket"):
+            t0 = time.monotonic()
+            if how == "command":       # what a person types, python start-up included
+                p = subprocess.run(cli + ["on", "--socket", str(sock)], capture_output=True, text=True, timeout=30)
+                assert p.returncode == 0 and "ok engaged subscribers=" in p.stdout, (p.stdout, p.stderr)
+            else:                      # the request itself
+                assert estop.request("on", sock).startswith("ok engaged")
+            rig.log.p.spin(1.0)
+            dts = [rig.log.first_zero_after(r, t0) for r in ROBOTS]
+            assert None not in dts, (how, p.stdout if how == "command" else "",
+                                     {r: [(round(c[0] - t0, 3), c[1]) for c in rig.log.p.cmd[r] if c[0] > t0 - 0.3]
+                                      for r in ROBOTS})
+            figures[how] = max(dts)
+            assert all(not rig.log.driving(r) for r in ROBOTS)
+            assert estop.request("status", sock).startswith("ok engaged")
+            p = subprocess.run(cli + ["off", "--socket", str(sock)], capture_output=True, text=True, timeout=30)
+            assert p.returncode == 0 and "ok released" in p.stdout, p.stdout
+            assert rig.log.wait_driving(ROBOTS, 20), "not released"
+        print(f"FIGURE estop: command -> every agent zero {figures['command']:.3f} s, "
+              f"socket request -> every agent zero {figures['socket']:.3f} s")
+        assert figures["socket"] < 0.3 + MARGIN, figures
+        assert figures["command"] < 0.3 + 2 * MARGIN, figures   # + python start-up of the command
+    finally:
+        node.send_signal(signal.SIGINT)
+        out, _ = node.communicate(timeout=20)
+    assert node.returncode == 0 and "ENGAGED" in out and not sock.exists(), out[-2000:]
+    # no estop_node: `status` says so (exit 1); `on` would fall back to a fresh publisher
+    p = subprocess.run([sys.executable, "-m", "etcc_tools.cli", "estop", "status", "--socket", str(sock)],
+                       capture_output=True, text=True, timeout=30)
+    assert p.returncode == 1 and "no estop_node" in p.stderr, p.stderr
+
+
+def test_parameter_typo_is_an_error_unknown_parameter_a_warning():
+    import subprocess
+    p = subprocess.run(R.agent_args("tb3_1", False, ["polciy:=idle"]), capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2, (p.returncode, p.stderr[-1500:])
+    err = [ln for ln in p.stderr.splitlines() if ln.startswith("agent_node:")]
+    assert len(err) == 1 and "'polciy'" in err[0] and "did you mean 'policy'" in err[0], p.stderr
+    assert "Traceback" not in p.stderr
+    a = R.start_agent("tb3_1", False, ["no_such_knob:=3"])
+    time.sleep(0.5)
+    deadline = time.monotonic() + 60
+    rc = None
+    while time.monotonic() < deadline and rc is None:
+        rc = a.poll()
+        time.sleep(0.2)
+        if rc is None and time.monotonic() > deadline - 55:   # running for 5 s: it started
+            break
+    rc, out = R.stop(a)
+    assert rc == 0 and "unknown parameter 'no_such_knob' ignored" in out, out[-2000:]
+
+
+def test_bridge_node_exits_0_on_ctrl_c(tmp_path):
+    import subprocess
+    robots = Path(__file__).parents[1] / "config" / "robots" / "sim_tb3x5.yaml"
+    p = subprocess.Popen([R.exe("etcc_mocap_bridge", "bridge_node"), "--ros-args", "-p", f"robots:={robots}"],
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    time.sleep(4.0)
+    assert p.poll() is None, p.communicate()[0]
+    rc, out = R.stop(p, signal.SIGINT)
+    assert rc == 0 and "Traceback" not in out, out[-2000:]
+
+
+def test_shipped_sim_launch_files_let_the_others_go_on():
+    from etcc_tools.launcher import load_launch_file
+    root = Path(__file__).parents[1] / "launch"
+    for f in sorted(root.glob("*.yaml")):
+        specs, _limit, _env = load_launch_file(f)
+        agents = [s for s in specs if s.run == ("etcc_agent", "agent_node")]
+        assert agents and any(s.run == ("etcc_agent", "estop_node") for s in specs), f
+        want = "ignore" if f.name.startswith("sim_") else "stop_on_failure"
+        assert all(s.on_exit == want for s in agents), (f, [(s.name, s.on_exit) for s in agents])
+
+
+@pytest.mark.slow
+def test_one_agent_dies_the_others_go_on(tmp_path):
+    """launch/sim_rotation5.yaml cut to 3 robots (no recorder): tb3_2's agent is SIGKILLed; the
+    launch goes on, the other agents keep driving, tb3_2's robot is stopped (the simulator's
+    command timeout, as a TurtleBot3's cmd_watchdog would)."""
+    import io
+    import os
+    import threading
+
+    from etcc_tools.launcher import Launcher, load_launch_file
+
+    specs, _limit, env = load_launch_file(Path(__file__).parents[1] / "launch" / "sim_rotation5.yaml")
+    robots = ["tb3_1", "tb3_2", "tb3_3"]
+    specs = [s for s in specs if s.name in ("sim", "estop", *robots)]
+    for s in specs:
+        if s.name == "sim":
+            s.params.update(robots=robots, wait_for_recorder=False)
+        elif s.name in robots:
+            s.params.update(n_agents=3, auth="none")
+    env = dict(env, ETCC_ESTOP_SOCKET=str(tmp_path / "estop.sock"))
+    log = R.CmdLog(robots)
+    la = Launcher(specs, time_limit=300, env=env, out=io.StringIO())
+    th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
+    th.start()
+    try:
+        assert log.p.spin_until(lambda: log.p.agents_driving(robots), 120), la.out.getvalue()[-3000:]
+        log.p.spin(2.0)
+        victim = next(p for p in la.procs if p.spec.name == "tb3_2")
+        t_kill = time.monotonic()
+        os.killpg(victim.popen.pid, signal.SIGKILL)
+        log.p.spin(8.0)
+        text = la.out.getvalue()
+        assert "tb3_2 failed (signal SIGKILL); the others go on" in text, text[-3000:]
+        assert th.is_alive() and la.stop_started is None, text[-3000:]
+        for r in ("tb3_1", "tb3_3"):
+            after = [t for t in log.p.tel[r] if t[0] > t_kill + 5.0]
+            assert len(after) >= 5, (r, log.p.tel[r][-3:])
+        # the simulator's command timeout stopped it (its twist may still move: others push it)
+        assert "tb3_2: no cmd_vel for" in text and "robot stopped" in text, text[-3000:]
+    finally:
+        la.request_stop("test over")
+        th.join(60)
+        log.close()
+    assert la.died == ["tb3_2"]
