@@ -94,7 +94,7 @@ def test_unknown_package_is_a_clear_error_before_anything_starts():
 def test_launch_file_validation(tmp_path):
     f = tmp_path / "bad.yaml"
     f.write_text("processes:\n  - name: a\n    cmd: [true]\n    colour: red\n")
-    with pytest.raises(LaunchError, match="unknown keys"):
+    with pytest.raises(LaunchError, match="unknown key"):
         load_launch_file(f)
     f.write_text("processes:\n  - name: a\n    cmd: [true]\n  - name: a\n    cmd: [true]\n")
     with pytest.raises(LaunchError, match="unique"):
