@@ -95,9 +95,10 @@ class Factory:
             n_nearest=k, gain=0.2, tracked=list(neighbors))
 
     def estimate(self, t_ns, sender, receiver, step, rnd, c, n):
-        E = self.d.new(ESTIMATE)
-        return E(header=self.header(t_ns), sender=sender, receiver=receiver, step=step,
-                 round=rnd, c=np.array(c, float), n_assumed=n)
+        self.d.new(ESTIMATE)
+        return default_message(   # fields added later (key_epoch, mac) at their defaults
+            self.d.store, ESTIMATE, header=self.header(t_ns), sender=sender, receiver=receiver,
+            step=step, round=rnd, c=np.array(c, float), n_assumed=n)
 
     def ser(self, msg, typ) -> bytes:
         return self.d.serialize(msg, typ)
