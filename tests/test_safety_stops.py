@@ -68,11 +68,13 @@ def test_signal_sends_zero_three_times_and_exits_0(rig, sig):
     _driving(rig, ["tb3_1"])
     t0 = time.monotonic()
     a.send_signal(sig)
+    rig.log.p.spin_until(lambda: a.poll() is not None, 20)   # record arrivals while it exits
     rc, out = R.stop(a, sig)
     rig.log.p.spin(0.5)
     zeros = rig.log.zeros_after("tb3_1", t0)
     assert rc == 0 and "Traceback" not in out, out[-2000:]
     assert len(zeros) >= 3, (rig.log.p.cmd["tb3_1"][-5:], out[-1500:])
+    print(f"FIGURE {signal.Signals(sig).name} -> zero {zeros[0][0] - t0:.3f} s, {len(zeros)} zeros")
     assert zeros[0][0] - t0 < 0.3 + MARGIN, zeros[0][0] - t0
     assert rig.log.p.cmd["tb3_1"][-1][1:] == (0.0, 0.0)   # nothing non-zero after the zeros
 
@@ -89,6 +91,7 @@ def test_pose_source_killed_stops_every_agent(rig):
     for r in ROBOTS:
         last_pose = rig.log.p.pose[r][-1][0]
         dt = rig.log.first_zero_after(r, last_pose)
+        print(f"FIGURE pose source SIGKILLed: {r} last pose -> zero {dt} s")
         assert dt is not None and dt < 0.25 + MARGIN, (r, dt, rig.log.p.cmd[r][-4:])
         assert rig.log.p.cmd[r][-1][1:] == (0.0, 0.0)
 
@@ -106,6 +109,7 @@ def test_frozen_clock_stops_the_robot(rig):
         rig.log.p.spin(1.5)
         last_pose = max(w for w, _ in rig.log.p.pose["tb3_1"] if w <= t_freeze + 0.05)
         dt = rig.log.first_zero_after("tb3_1", last_pose)
+        print(f"FIGURE frozen clock (SIGSTOP): last pose -> zero {dt} s")
         assert dt is not None and dt < 0.3 + MARGIN, (dt, rig.log.p.cmd["tb3_1"][-4:])
         assert rig.log.p.cmd["tb3_1"][-1][1:] == (0.0, 0.0)
     finally:
@@ -123,6 +127,7 @@ def test_stale_own_pose_stops_the_robot_others_drive_on(rig):
     rig.log.p.spin(1.5)
     last_pose = rig.log.p.pose["tb3_1"][-1][0]
     dt = rig.log.first_zero_after("tb3_1", last_pose)
+    print(f"FIGURE stale own pose: last pose -> zero {dt} s")
     assert dt is not None and dt < 0.25 + MARGIN, (dt, rig.log.p.cmd["tb3_1"][-4:])
     assert rig.log.p.cmd["tb3_1"][-1][1:] == (0.0, 0.0)
     assert rig.log.driving("tb3_2")
@@ -154,10 +159,11 @@ def test_launcher_time_limit_and_stop_send_zero(tmp_path):
         th.join(30)
         for r in ROBOTS:
             dt = log.first_zero_after(r, t0)
+            print(f"FIGURE launcher stop: {r} stop -> zero {dt} s")
             assert dt is not None and dt < 0.3 + MARGIN, (r, dt, log.p.cmd[r][-4:], la.out.getvalue()[-2000:])
-            assert len(log.zeros_after(r, t0)) >= 3
+            assert len(log.zeros_after(r, t0)) >= 3, (r, log.p.cmd[r][-5:], la.out.getvalue()[-2000:])
         assert all(p.returncode == 0 for p in la.procs if p.spec.name in ROBOTS), \
-            [(p.spec.name, p.returncode) for p in la.procs]
+            ([(p.spec.name, p.returncode) for p in la.procs], la.out.getvalue()[-3000:])
     finally:
         log.close()
 
@@ -194,7 +200,10 @@ def test_estop_command_reaches_every_agent_at_once(rig, tmp_path):
         for how in ("command", "socket"):
             t0 = time.monotonic()
             if how == "command":       # what a person types, python start-up included
-                p = subprocess.run(cli + ["on", "--socket", str(sock)], capture_output=True, text=True, timeout=30)
+                p = subprocess.Popen(cli + ["on", "--socket", str(sock)], stdout=subprocess.PIPE,
+                                     stderr=subprocess.PIPE, text=True)
+                rig.log.p.spin_until(lambda: p.poll() is not None, 30)   # record arrivals meanwhile
+                p.stdout, p.stderr = p.communicate()
                 assert p.returncode == 0 and "ok engaged subscribers=" in p.stdout, (p.stdout, p.stderr)
             else:                      # the request itself
                 assert estop.request("on", sock).startswith("ok engaged")

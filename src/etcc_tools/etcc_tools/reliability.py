@@ -25,6 +25,9 @@ import time
 from pathlib import Path
 
 
+STOPS_MARK = "## Stops on every way out"   # section written from tests/test_safety_stops.py runs
+
+
 def _mean(xs):
     xs = [x for x in xs if x is not None]
     return None if not xs else statistics.fmean(xs)
@@ -217,7 +220,11 @@ def main(argv=None) -> int:
     doc["took_s"] = round(time.monotonic() - t0, 1)
     out.mkdir(parents=True, exist_ok=True)
     (out / "reliability.json").write_text(json.dumps(doc, indent=1, default=str) + "\n")
-    (out / "reliability.md").write_text(markdown(doc) + "\n")
+    md = markdown(doc) + "\n"
+    old = out / "reliability.md"
+    if old.exists() and STOPS_MARK in old.read_text():   # measured by another command: kept as is
+        md += "\n" + old.read_text()[old.read_text().index(STOPS_MARK):]
+    (out / "reliability.md").write_text(md)
     say(f"wrote {out / 'reliability.md'} and {out / 'reliability.json'} (bags and logs in {work})")
     return 0
 
