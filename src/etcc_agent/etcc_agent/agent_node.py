@@ -55,6 +55,8 @@ EARLY_STEPS = 50   # link messages for at most this many steps ahead are kept fo
 WATCHDOG_PERIOD = 0.02  # [s] wall clock: how often staleness is checked between steps
 SIM_NODE = "etcc_sim"   # asked for its `mode`: lockstep turns the wall-clock staleness check off
 REPLAY_WIDTH = 8   # authentic link messages older than the sender's newest step - this are refused
+LINK_QUEUE = 1000  # reader queue of a pair topic: 1 s of a 1 kHz flood before real messages are pushed out
+LINK_DRAIN = 200   # queued link messages taken per executor wake-up
 
 
 def _stamp_s(stamp) -> float:
@@ -252,12 +254,33 @@ class AgentNode(Node):
             key = topics.pair_key(self.robot, body)
             req = self.create_publisher(LinkRequest, topics.pair_request(self.robot, body), profile("link"))
             est = self.create_publisher(Estimate, topics.pair_estimate(self.robot, body), profile("link"))
-            self.create_subscription(LinkRequest, topics.pair_request(self.robot, body),
-                                     lambda m, b=body: self._on_request(m, b), profile("link"))
-            self.create_subscription(Estimate, topics.pair_estimate(self.robot, body),
-                                     lambda m, b=body: self._on_estimate(m, b), profile("link"))
+            self._link_sub(LinkRequest, topics.pair_request(self.robot, body), self._on_request, body)
+            self._link_sub(Estimate, topics.pair_estimate(self.robot, body), self._on_estimate, body)
             self.pair_pubs[body] = (req, est)
             self.get_logger().info(f"tracking {body} (pair {key})")
+
+    def _link_sub(self, cls, topic: str, handler, partner: str) -> None:
+        """A pair-topic subscription that, once woken, takes every message already queued
+        (up to LINK_DRAIN) without the executor's per-message dispatch: a flood of refused
+        messages then costs a take and a cheap check each, and the queue (LINK_QUEUE deep, a
+        reader-side setting) does not overflow and push real messages out (docs/security.md)."""
+        qos = profile("link")
+        qos.depth = max(qos.depth, LINK_QUEUE)
+        box = []
+
+        def on_message(m):
+            handler(m, partner)
+            sub = box[0]
+            for _ in range(LINK_DRAIN):
+                try:
+                    with sub.handle:
+                        got = sub.handle.take_message(sub.msg_type, False)
+                except Exception:     # destroyed on the way out
+                    return
+                if got is None:
+                    return
+                handler(got[0], partner)
+        box.append(self.create_subscription(cls, topic, on_message, qos))
 
     def _on_pose(self, body: str, m: PoseStamped) -> None:
         p, q = m.pose.position, m.pose.orientation

@@ -43,6 +43,12 @@ from etcc_sim.physics import World
 from etcc_agent.rosnode import run_node
 
 
+#: std_msgs/String, JSON {"step", "episode", "dropped": [robots], "why": {robot: reason}}: published
+#: (reliable) for every lockstep step the world advanced without an agent's telemetry, so the bag
+#: shows which steps ran without whom (the recorder records /etcc/...).
+AGENTS_DROPPED = "/etcc/sim/agents_dropped"
+
+
 def _quat(yaw: float):
     return 0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0)
 
@@ -116,6 +122,11 @@ class SimNode(Node):
         self.timed_out: set[str] = set()
         self.telemetry_step: dict[str, int] = {}
         self.telemetry_seen: dict[str, float] = {}             # robot -> wall time last heard
+        from std_msgs.msg import String
+        self._String = String
+        self.dropped_pub = self.create_publisher(String, AGENTS_DROPPED, 10)
+        self.dropped_steps: dict[str, int] = {}   # robot -> steps of this episode advanced without it
+        self.dropped_now: set[str] = set()        # robots the last step went on without
         for r in self.robots:
             self._robot_interfaces(r)
         self.create_service(ResetEpisode, topics.SIM_RESET, self._srv_reset)
@@ -279,6 +290,7 @@ class SimNode(Node):
             raise RuntimeError("internal: robot list and world disagree")
         self.history = []
         self.step_k = 0
+        self.dropped_steps, self.dropped_now = {}, set()
         self.cmd.clear()
         self._publish_goal()
         self.get_logger().info(f"episode {self.episode} (seed {seed}): goal yaw {self.world.state.goal_yaw:+.3f} rad")
@@ -310,18 +322,42 @@ class SimNode(Node):
             executor.spin_once(timeout_sec=min(left, 0.01))
 
     def wait_agents(self, executor) -> None:
-        """lockstep: until every live agent reported step k (or the timeout)."""
+        """lockstep: until every live agent reported step k (or the timeout). Never silently: an
+        agent the step goes on without (timed out now, or silent for longer than the timeout
+        already) is logged when it happens, marked on AGENTS_DROPPED and counted in the summary."""
         k = self.global_step()
         t0 = time.monotonic()
         while rclpy.ok():
             waiting = [r for r in self.live_agents() if self.telemetry_step.get(r, -1) < k]
             if not waiting:
-                return
+                break
             if time.monotonic() - t0 > self.lockstep_timeout:
-                self.get_logger().warning(f"step {k}: no telemetry from {waiting} within "
-                                          f"{self.lockstep_timeout} s; going on without them")
-                return
+                break
             executor.spin_once(timeout_sec=0.005)
+        now = time.monotonic()
+        why = {}
+        for r in self.robots:
+            if r not in self.telemetry_seen or self.telemetry_step.get(r, -1) >= k:
+                continue           # an agent never heard of (a robot added without one) is not waited for
+            age = now - self.telemetry_seen[r]
+            why[r] = (f"no telemetry for step {k} within {self.lockstep_timeout} s" if age < self.lockstep_timeout
+                      else f"silent for {age:.1f} s")
+        self._mark_dropped(k, why)
+
+    def _mark_dropped(self, k: int, why: dict) -> None:
+        new = sorted(set(why) - self.dropped_now)
+        back = sorted(self.dropped_now - set(why))
+        if new:
+            self.get_logger().warning(f"step {k}: going on without {new} ("
+                                      + "; ".join(f"{r}: {why[r]}" for r in new) + ")")
+        if back:
+            self.get_logger().info(f"step {k}: {back} reported again")
+        self.dropped_now = set(why)
+        for r in why:
+            self.dropped_steps[r] = self.dropped_steps.get(r, 0) + 1
+        if why:
+            self.dropped_pub.publish(self._String(data=json.dumps(
+                {"step": k, "episode": self.episode, "dropped": sorted(why), "why": why})))
 
     def wait_for_start(self, executor) -> None:
         """lockstep: before the first frame, wait until every robot's agent is on the graph (it
@@ -363,6 +399,8 @@ class SimNode(Node):
                "error_pos": float(np.hypot(e[0], e[1])), "error_yaw_deg": float(np.degrees(abs(e[2]))),
                "P": None if not np.isfinite(P) else float(P),
                "success": bool(self.task.success.check(e))}
+        if self.mode == "lockstep":  # robot -> steps the world advanced without its telemetry
+            out["agents_dropped"] = dict(sorted(self.dropped_steps.items()))
         return out
 
     def run(self, executor) -> int:

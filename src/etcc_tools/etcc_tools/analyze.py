@@ -109,6 +109,8 @@ class Telemetry:
     dt: float = 0.0
     t_log: float = 0.0      # receive time (the bag's log time)
     t_hdr: float = 0.0      # header stamp (0: none)
+    forged_dropped: int = 0     # link messages the agent refused as forged / as replays (issue 13)
+    replays_dropped: int = 0
 
 
 @dataclass
@@ -241,7 +243,9 @@ def load_run(path) -> Run:
                         task=str(getattr(msg, "task", "")),
                         dT=float(getattr(msg, "control_period", 0.0)),
                         dt=float(getattr(msg, "consensus_period", 0.0)),
-                        t_log=t, t_hdr=th))
+                        t_log=t, t_hdr=th,
+                        forged_dropped=int(getattr(msg, "forged_dropped", 0)),
+                        replays_dropped=int(getattr(msg, "replays_dropped", 0))))
                 elif m := _WRENCH.match(topic):
                     w = msg.wrench
                     wrench[m.group(1)].append((t, th, w.force.x, w.force.y, w.torque.z))
@@ -578,7 +582,23 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
     for (_t, snd, _rcv, s, _rd) in est:
         if snd in idx:
             sent_bag[kidx[s], idx[snd]] += 1
-    C_msgs = len(est)
+    # forged vs lost (issue 13): per (sender, step), only as many distinct (receiver, round)
+    # estimates as the named sender's own telemetry says it sent are genuine; the rest in the bag
+    # were not sent by that agent (a foreign node using its name, a replayed copy). Estimates the
+    # telemetry counts but the bag lacks are lost.
+    distinct = defaultdict(set)
+    for (_t, snd, rcv, s, rd) in est:
+        distinct[(snd, s)].add((rcv, rd))
+    tel_by = {(r, s): x.messages_sent for r in robots for s, x in per[r].items()}
+    C_msgs = int(sum(min(len(v), tel_by.get(k, 0)) for k, v in distinct.items()))
+    forged_in_bag = len(est) - C_msgs
+    lost = int(sum(tel_by.values())) - C_msgs
+    forged_dropped = int(sum(x.forged_dropped for r in robots for x in per[r].values()))
+    replays_dropped = int(sum(x.replays_dropped for r in robots for x in per[r].values()))
+    if forged_in_bag:
+        warnings.append(f"{forged_in_bag} estimate(s) in the bag were not sent by the agent they name "
+                        f"(forged or replayed copies; the agents refused {forged_dropped} forged and "
+                        f"{replays_dropped} replayed link messages): not counted in C")
     C_paper = float(metrics.comm_cost(G, dT, dt)) if ratio is not None else None
     rounds = None
     if ratio is not None and scheme:
@@ -600,7 +620,10 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
     else:
         note = (f"{C_msgs} estimates in the bag vs {C_paper:g} by Eq. (com)"
                 + (f" and {C_exp} expected from the rounds run" if C_exp is not None else "")
-                + ": estimates were lost, or telemetry and estimates disagree")
+                + (f": {lost} estimate(s) the senders' telemetry counts are not in the bag (lost)"
+                   if lost > 0 else ": telemetry and estimates disagree")
+                + (f"; {forged_in_bag} forged or replayed estimate(s) in the bag not counted"
+                   if forged_in_bag else ""))
     R_c = float(metrics.connectivity_ratio(G))
     b = G.any(-1) | G.any(-2)                      # [K, N] agent communicates at step k
 
@@ -677,7 +700,9 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         "C": {"messages": C_msgs, "paper": _finite(C_paper), "expected": C_exp,
               "rounds_per_step": rounds, "dT_over_dt": ratio,
               "telemetry_messages_sent": tel_sent, "agree": agree, "agree_expected": agree_exp,
-              "after_last_step": after_end, "note": note},
+              "after_last_step": after_end, "note": note,
+              "forged_in_bag": forged_in_bag, "lost": lost,
+              "forged_dropped": forged_dropped, "replays_dropped": replays_dropped},
         "R_c": _finite(R_c),
         "per_agent": per_agent,
         "topics": {k: {"type": t, "count": n} for k, (t, n) in sorted(run.topics.items())},
@@ -744,6 +769,9 @@ def markdown(m: dict) -> str:
         f"| P_position | {_fmt(m['P_position'], ' s')} | time until the position error stays "
         "within the success radius |",
         f"| C (estimates in the bag) | {c['messages']} | Estimate messages sent over live links |",
+        f"| lost / forged in the bag | {c.get('lost', 0)} / {c.get('forged_in_bag', 0)} | sent but not in the bag / "
+        f"in the bag but not sent by the agent named (agents refused {c.get('forged_dropped', 0)} forged, "
+        f"{c.get('replays_dropped', 0)} replayed) |",
         f"| C (Eq. com) | {_fmt(c['paper'])} | sum_k sum_ij gamma_ij(k) dT/dt from telemetry |",
         f"| C (expected) | {_fmt(c['expected'])} | live links x {_fmt(c['rounds_per_step'])} "
         "round(s) per step |",
@@ -998,6 +1026,9 @@ def main(argv=None) -> int:
               f"P = {_fmt(m['P'], ' s')}   R_c = {_fmt(m['R_c'])} (ratio)")
         print(f"  C = {c['messages']} estimate messages in the bag, {_fmt(c['paper'])} by Eq. (com) "
               f"-> agree: {_fmt(c['agree'])} ({c['note']})")
+        print(f"  link messages: {c.get('lost', 0)} estimate(s) lost (sent, not in the bag), "
+              f"{c.get('forged_in_bag', 0)} in the bag not sent by the agent they name; agents refused "
+              f"{c.get('forged_dropped', 0)} forged and {c.get('replays_dropped', 0)} replayed")
         for w in m["warnings"]:
             print(f"  warning: {w}")
         print(f"  wrote {len(files)} files to {out}")

@@ -27,6 +27,14 @@ QoS per topic (reliability and durability from ``etcc_agent.topics.QOS``, depth 
     /clock (record_clock)            best effort
     anything else selected           adapted to the publishers (as rosbag2 does)
 
+Offered QoS (``offered_qos_profiles`` in ``metadata.yaml`` and the MCAP channel, what ``ros2 bag
+play`` re-offers, e.g. latching): a topic seen before any of its publishers (only subscribers on
+the graph yet, such as ``/etcc/goal`` or ``/etcc/estop`` at start) is subscribed at once but
+registered in the bag only when its first publisher is discovered or its first message arrives,
+with the profiles of the publishers known then; publishers that appear later are added to
+``metadata.yaml`` at each rescan. A contract topic that never had a publisher is stored with the
+contract's profile (``etcc_agent.topics.QOS``), never with an empty list.
+
 A requested profile that a publisher cannot serve (a best-effort publisher on a reliable topic, a
 volatile one on a latched topic) would silently match nothing; the recorder relaxes its
 subscription to what every publisher offers and warns instead.
@@ -173,6 +181,7 @@ class Recorder(Node):
         self.bag = BagWriter(output, flush_period=flush, custom_data=custom)
         self.bag.open()
         self.subs: dict[str, tuple] = {}      # topic -> (subscription, type, reliability, durability)
+        self.pending: dict[str, str] = {}     # subscribed, not yet in the bag (no publisher known): topic -> type
         self.skipped: dict[str, str] = {}     # topic -> why it is not recorded (logged once)
         self._warned_zero_time = False
         self.dropped: dict[str, int] = {}     # topic -> malformed messages not written
@@ -248,6 +257,7 @@ class Recorder(Node):
                 if htyp != typ:
                     self._skip(topic, f"its type changed from {htyp} to {typ}")
                     continue
+                self._offered(topic, pubs)
                 rel, dur, warn = self._profile(topic, pubs)
                 if (rel, dur) != (hrel, hdur) and (hrel == "reliable" and rel == "best_effort"
                                                    or hdur == "transient_local" and dur == "volatile"):
@@ -266,12 +276,46 @@ class Recorder(Node):
             rel, dur, warn = self._profile(topic, pubs)
             for w in warn:
                 self.get_logger().warning(w)
+            if pubs:
+                try:
+                    self.bag.add_topic(topic, typ, [_bag_qos(p.qos_profile) for p in pubs])
+                except BagError as e:
+                    self._skip(topic, str(e))
+                    continue
+            else:
+                self.pending[topic] = typ   # registered with its publishers' QoS once they show
+            self._subscribe(topic, typ, rel, dur, cls)
+
+    def _contract_qos(self, topic: str) -> list:
+        want = requested_qos(topic)
+        if want is None:
+            return []
+        return [_bag_qos(QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=int(want.get("depth", 1)),
+                                    reliability=_REL[want["reliability"]], durability=_DUR[want["durability"]]))]
+
+    def _offered(self, topic: str, pubs=None, final: bool = False) -> None:
+        """Register a pending topic once a publisher is known (or, when ``final``, with the
+        contract's profile); for a registered one, add the profiles of publishers that appeared
+        since (metadata.yaml is written from this list when the bag closes)."""
+        if pubs is None:
             try:
-                self.bag.add_topic(topic, typ, [_bag_qos(p.qos_profile) for p in pubs])
+                pubs = self.get_publishers_info_by_topic(topic)
+            except Exception:   # the context is going down at the end
+                pubs = []
+        offered = [_bag_qos(p.qos_profile) for p in pubs]
+        if topic in self.pending:
+            if not offered and not final:
+                return
+            typ = self.pending.pop(topic)
+            try:
+                self.bag.add_topic(topic, typ, offered or self._contract_qos(topic))
             except BagError as e:
                 self._skip(topic, str(e))
-                continue
-            self._subscribe(topic, typ, rel, dur, cls)
+            return
+        t = self.bag.topics.get(topic)
+        have = getattr(getattr(getattr(t, "connection", None), "ext", None), "offered_qos_profiles", None)
+        if isinstance(have, list):
+            have.extend(q for q in offered if q not in have)
 
     def _subscribe(self, topic: str, typ: str, rel: str, dur: str, cls=None) -> None:
         cls = cls or msg_type(typ)
@@ -327,6 +371,8 @@ class Recorder(Node):
                 break
 
     def _on_message(self, topic: str, data: bytes, info=None) -> None:
+        if topic in self.pending:      # the first message: its publisher is (about to be) known
+            self._offered(topic, final=True)
         t = self._stamp(info)
         if t == 0 and self.use_sim_time and not self._warned_zero_time:
             self._warned_zero_time = True
@@ -344,6 +390,8 @@ class Recorder(Node):
         """Stop receiving, close the bag, print the summary. Idempotent."""
         if not self.bag.is_open:
             return
+        for topic in list(self.subs):
+            self._offered(topic, final=True)   # latecomers' QoS; never-published topics with the contract's
         for sub, *_ in list(self.subs.values()):
             try:
                 self.destroy_subscription(sub)
