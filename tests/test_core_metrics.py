@@ -28,6 +28,13 @@ def test_final_error_components():
     assert metrics.final_error([0, 0, 2 * math.pi - 0.1], "yaw") == pytest.approx(0.1)
     with pytest.raises(ValueError, match="components"):
         metrics.final_error(e, "angle")
+    # the rotation task's axis (symmetry 2): 170 deg is 10 deg from the far end, 95 deg is 85
+    assert math.degrees(metrics.final_error([0, 0, math.radians(170)], "yaw", symmetry=2)) \
+        == pytest.approx(10)
+    assert math.degrees(metrics.final_error([0, 0, math.radians(95)], "yaw", symmetry=2)) \
+        == pytest.approx(85)
+    assert math.degrees(metrics.final_error([0, 0, math.radians(170)], "yaw")) \
+        == pytest.approx(170)
 
 
 def test_comm_cost_paper_transport_full():
@@ -67,6 +74,10 @@ def test_transport_time():
     assert metrics.transport_time([0.0, 0.0], 0.1) == pytest.approx(0.1)
     assert metrics.transport_time([tol, tol], 0.1, t0=0) == 0.0            # inclusive
     assert metrics.transport_time([0.5, 2 * np.pi - 0.01], 0.1) == pytest.approx(0.2)  # wrapped
+    # symmetry 2: 175 deg and -178 deg are within 10 deg of the axis's far end (pi)
+    near_pi = np.radians([90.0, 175.0, -178.0])
+    assert metrics.transport_time(near_pi, 0.1, symmetry=2) == pytest.approx(0.2)
+    assert math.isnan(metrics.transport_time(near_pi, 0.1))
     assert metrics.transport_time([1.0, 0.1], 0.1, tol_deg=1) != metrics.transport_time(
         [1.0, 0.1], 0.1, tol_deg=10)
     batched = metrics.transport_time(np.stack([err, np.ones(7)]), 0.1)

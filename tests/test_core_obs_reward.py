@@ -35,6 +35,43 @@ def test_error_wraps_yaw():
     assert ob.error(np.zeros((4, 2)), np.zeros(4), [1.0, 1.0], 0.0).shape == (4, 3)
 
 
+# hand-computed: the goal axis 0 = pi, the error to the nearer end, in (-90, 90] deg
+@pytest.mark.parametrize("yaw_deg, goal_deg, want_deg", [
+    (170, 0, -10), (95, 0, -85), (85, 0, 85), (90, 0, 90), (-90, 0, 90), (-170, 0, 10),
+    (180, 0, 0), (270, 0, 90), (5, 0, 5), (-95, 0, 85), (100, 180, -80), (10, 180, 10),
+    (190, 0, 10), (-5, 180, -5)])
+def test_symmetric_yaw_error_hand_values(yaw_deg, goal_deg, want_deg):
+    got = ob.yaw_error(math.radians(yaw_deg), math.radians(goal_deg), 2)
+    assert math.degrees(got) == pytest.approx(want_deg, abs=1e-9)
+    e = ob.error([2.0, 2.0], math.radians(yaw_deg), [2.0, 2.0], math.radians(goal_deg), 2)
+    assert math.degrees(e[2]) == pytest.approx(want_deg, abs=1e-9) and e[0] == e[1] == 0.0
+
+
+@pytest.mark.parametrize("yaw_deg, want_deg", [(170, 170), (95, 95), (-170, -170), (180, 180),
+                                                (-180, 180), (190, -170), (270, -90)])
+def test_directional_yaw_error_hand_values(yaw_deg, want_deg):
+    assert math.degrees(ob.yaw_error(math.radians(yaw_deg), 0.0, 1)) == pytest.approx(want_deg)
+    assert math.degrees(ob.yaw_error(math.radians(yaw_deg), 0.0)) == pytest.approx(want_deg)
+
+
+def test_symmetric_error_ignores_which_end_and_builds_into_obs():
+    rng = np.random.default_rng(7)
+    yaw = rng.uniform(-4 * math.pi, 4 * math.pi, 1000)
+    a = ob.yaw_error(yaw, 0.0, 2)
+    np.testing.assert_allclose(a, ob.yaw_error(yaw, math.pi, 2), atol=1e-9)
+    np.testing.assert_allclose(a, ob.yaw_error(yaw + math.pi, 0.0, 2), atol=1e-9)
+    assert (a > -math.pi / 2).all() and (a <= math.pi / 2 + 1e-12).all()
+    # the nearer end: |a| is the smaller of the directional errors to 0 and to pi
+    d0, d1 = np.abs(ob.yaw_error(yaw, 0.0, 1)), np.abs(ob.yaw_error(yaw, math.pi, 1))
+    np.testing.assert_allclose(np.abs(a), np.minimum(d0, d1), atol=1e-9)
+    w = world(np.random.default_rng(0))
+    o = ob.build(**w, symmetry=2)
+    assert o[0, ob.OBS_INDEX["e_yaw"]] == pytest.approx(
+        ob.yaw_error(w["payload_yaw"], w["goal_yaw"], 2), abs=1e-6)
+    with pytest.raises(ValueError, match="symmetry"):
+        ob.yaw_error(0.0, 0.0, 0)
+
+
 def test_build_columns():
     w = world(np.random.default_rng(0))
     o = ob.build(**w)
@@ -82,7 +119,8 @@ def test_reward_terms():
     e = np.array([3.0, 4.0, 0.0])
     gamma = np.array([[0, 1, 1], [1, 0, 0], [1, 0, 0]], bool)
     agent_pos = np.array([[0.0, 0.0], [2.0, 0.0], [0.0, 0.5]])
-    r = reward.compute(e, gamma, agent_pos, [0.0, 0.0], 0.02, 0.1, 1.2)
+    # whole row (nbr=None, the old charge): agent 0 pays 2 links, 1 and 2 one each
+    r = reward.compute(e, gamma, agent_pos, [0.0, 0.0], 0.02, 0.1, 1.2, None)
     np.testing.assert_allclose(r, [-5 - 0.04, -5 - 0.02 - 0.1, -5 - 0.02])
     assert reward.error_term(e) == pytest.approx(-5.0)
     nbr = np.array([[0, 1, 0], [1, 0, 0], [1, 0, 0]], bool)
@@ -90,7 +128,38 @@ def test_reward_terms():
     # the penalty is strict: exactly delta away is not penalised
     assert reward.distance_penalty([[1.2, 0.0]], [0.0, 0.0], 0.1, 1.2)[0] == 0.0
     with pytest.raises(ValueError, match="lambda1"):
-        reward.compute(e, gamma, agent_pos, [0, 0], -1.0, 0.1, 1.2)
+        reward.compute(e, gamma, agent_pos, [0, 0], -1.0, 0.1, 1.2, nbr)
+
+
+def test_reward_link_charge_is_eq_reward_by_hand():
+    """Three agents on a line at x = 0, 1, 3 with K = 1: N_0 = {1}, N_1 = {0}, N_2 = {1}.
+
+    alpha = (-, -, +): Eq. (comdec) gives gamma_21 = 1, Eq. (update) adds gamma_12 = 1. Eq.
+    (reward) sums gamma_ij over j in N_i: agent 0: gamma_01 = 0 -> 0; agent 1: N_1 = {0},
+    gamma_10 = 0 -> 0 (gamma_12 is on, but 2 is not in N_1); agent 2: gamma_21 = 1 -> 1 link.
+    alpha = (+, -, -): gamma_01 = 1, symmetrised gamma_10 = 1: agent 0 pays 1, agent 1 pays 1
+    (0 is in N_1 and the link is on, though 1 did not ask), agent 2 pays 0.
+    """
+    from etcc_agent.core import grouping, trigger
+    pos = np.array([[0.0, 0.0], [1.0, 0.0], [3.0, 0.0]])
+    nbr = grouping.knn_mask(pos, 1)
+    np.testing.assert_array_equal(nbr, [[0, 1, 0], [1, 0, 0], [0, 1, 0]])
+    e = np.array([0.0, 0.0, 0.5])                      # ||e|| = 0.5
+    lam1 = 0.02
+    g = trigger.links("ours", np.array([-1.0, -1.0, 1.0]), nbr)
+    np.testing.assert_array_equal(g, [[0, 0, 0], [0, 0, 1], [0, 1, 0]])
+    r = reward.compute(e, g, pos, [0.0, 0.0], lam1, 0.1, 10.0, nbr)
+    np.testing.assert_allclose(r, [-0.5, -0.5, -0.52])
+    # the whole-row charge (before issue 11) would also bill agent 1 for gamma_12
+    np.testing.assert_allclose(reward.compute(e, g, pos, [0.0, 0.0], lam1, 0.1, 10.0, None),
+                               [-0.5, -0.52, -0.52])
+    g = trigger.links("ours", np.array([1.0, -1.0, -1.0]), nbr)
+    r = reward.compute(e, g, pos, [0.0, 0.0], lam1, 0.1, 10.0, nbr)
+    np.testing.assert_allclose(r, [-0.52, -0.52, -0.5])
+    # full: every agent pays its K = 1 neighbour, 1 link each (agent 1 not also for 2)
+    g = trigger.links("full", None, nbr)
+    np.testing.assert_allclose(reward.compute(e, g, pos, [0.0, 0.0], lam1, 0.1, 10.0, nbr),
+                               [-0.52, -0.52, -0.52])
 
 
 @FAST
@@ -101,10 +170,12 @@ def test_reward_batched_equals_loop(B, n, seed):
     gamma = rng.random((B, n, n)) < 0.5
     ap = rng.normal(size=(B, n, 2))
     pp = rng.normal(size=(B, 2))
-    r = reward.compute(e, gamma, ap, pp, 0.02, 0.1, 1.2)
+    nbr = rng.random((B, n, n)) < 0.5
+    r = reward.compute(e, gamma, ap, pp, 0.02, 0.1, 1.2, nbr)
     assert r.shape == (B, n)
     for b in range(B):
-        np.testing.assert_allclose(r[b], reward.compute(e[b], gamma[b], ap[b], pp[b], 0.02, 0.1, 1.2))
+        np.testing.assert_allclose(r[b], reward.compute(e[b], gamma[b], ap[b], pp[b], 0.02, 0.1,
+                                                        1.2, nbr[b]))
         assert (r[b] <= reward.error_term(e[b]) + 1e-12).all()
 
 

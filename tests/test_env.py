@@ -24,8 +24,12 @@ def test_reset_and_observation_layout():
     obs = env.reset(seeds=[5, 6, 7])
     assert obs.shape == (3, 4, 12) and obs.dtype == np.float32
     st = env.state
-    e = observation.error(st["payload_pos"], st["payload_yaw"], st["goal_pos"], st["goal_yaw"])
+    e = observation.error(st["payload_pos"], st["payload_yaw"], st["goal_pos"], st["goal_yaw"],
+                          env.task.yaw_symmetry)
+    assert env.task.yaw_symmetry == 2                      # rotation: the goal is the bar's axis
     assert np.allclose(obs[:, 0, :3], e, atol=1e-6)
+    assert np.all(st["goal_yaw"] == 0.0)                   # 0 and pi are one axis: always 0
+    assert np.all(np.abs(obs[..., 2]) <= np.pi / 2)        # error to the nearer end
     assert np.allclose(obs[..., 6:8], st["agent_pos"], atol=1e-6)
     assert np.all(obs[..., 9:] == 0)                       # c = 0 at reset
     again = BatchEnv("rotation", n_envs=3, n_agents=4, seed=99).reset(seeds=[5, 6, 7])
@@ -64,17 +68,24 @@ def test_step_follows_algorithm_1(scheme):
         # the env's fast observation is bit-identical to the core's builder
         ref = observation.build(info["payload_pos"], info["payload_yaw"], info["payload_vel"],
                                 info["payload_omega"], info["goal_pos"], info["goal_yaw"],
-                                info["agent_pos"], info["agent_yaw"], info["c"])
+                                info["agent_pos"], info["agent_yaw"], info["c"], task.yaw_symmetry)
         assert np.array_equal(obs, ref)
         assert np.array_equal(info["e"], observation.error(
-            info["payload_pos"], info["payload_yaw"], info["goal_pos"], info["goal_yaw"]))
+            info["payload_pos"], info["payload_yaw"], info["goal_pos"], info["goal_yaw"],
+            task.yaw_symmetry))
         # consensus keeps the sum: sum_i c_i = resultant [F, T]
         ft = np.concatenate([info["f"], info["tau"][..., None]], -1)
         assert np.allclose(info["c"].sum(1), ft.sum(1))
         assert np.array_equal(info["messages"], g.sum((1, 2)) * rounds)
         rw = task.reward
         assert np.allclose(r, reward.compute(info["e"], g, info["agent_pos"], info["payload_pos"],
-                                             rw.lambda1, rw.lambda2, rw.delta), atol=1e-6)
+                                             rw.lambda1, rw.lambda2, rw.delta, nbr), atol=1e-6)
+        # Eq. (reward) charges j in N_i only: lambda1 times the K-nearest links that are on
+        charged = (g & nbr).sum(-1)
+        assert np.allclose(r + rw.lambda1 * charged,
+                           reward.error_term(info["e"])[:, None]
+                           + reward.distance_penalty(info["agent_pos"], info["payload_pos"],
+                                                     rw.lambda2, rw.delta), atol=1e-6)
         assert not done.any()
         pushed += np.abs(info["f"]).sum()
     assert pushed > 1.0

@@ -58,6 +58,8 @@ def test_rotation_values_from_paper():
     assert math.isclose(t.payload.mass * (L * L + W * W) / 12, 7.3, rel_tol=5e-3)
     assert t.spawn.payload_yaw.values == pytest.approx((0.4 * math.pi, 0.6 * math.pi))
     assert t.goal.yaw.values == (0.0, math.pi) and t.goal.yaw.probs == (0.5, 0.5)
+    # the goal is the bar's axis (issue 11): yaw 0 = pi, success within 10 deg of either end
+    assert t.goal.yaw_symmetry == 2 and t.success.yaw_symmetry == 2 and t.yaw_symmetry == 2
     assert t.spawn.agent_pos.spots == ((1.35, 1.0), (1.35, 3.0))
     assert (t.reward.lambda1, t.reward.lambda2, t.reward.delta) == (0.02, 0.1, 1.2)
     assert t.success.yaw_tol == pytest.approx(math.radians(10))
@@ -118,6 +120,10 @@ def _del(path):
     (_set("payload.shape", {"type": "circle"}), "payload.shape.type", "triangle, box or polygon"),
     (_set("payload.pin", [2.0, 2.5]), "spawn.payload_pos", "pin"),
     (_set("goal.track_yaw", "yes"), "goal.track_yaw", "true or false"),
+    (_set("goal.yaw_symmetry", 3), "goal.yaw_symmetry", "expected 1 (the goal yaw is a direction) or 2"),
+    (_set("goal.yaw_symmetry", "axis"), "goal.yaw_symmetry", "got 'axis'"),
+    (_set("goal.yaw_symmetry", True), "goal.yaw_symmetry", "expected 1"),
+    (_set("success.yaw_tol_deg", 120.0), "success.yaw_tol_deg", "exceeds the largest yaw error 90"),
     (_set("randomization.mass_scale", [0, 1]), "randomization.mass_scale[0]", "positive"),
 ])
 def test_bad_values_name_file_and_key(tmp_path, mutate, key, msg):
@@ -145,6 +151,35 @@ def test_angles_in_pi_units(tmp_path):
     p = _write(tmp_path, _set("spawn.payload_yaw", {"uniform": ["-pi/2", "0.25pi"]}))
     t = load_task(p)
     assert t.spawn.payload_yaw.values == pytest.approx((-math.pi / 2, math.pi / 4))
+
+
+def test_yaw_symmetry_reading(tmp_path):
+    """The default reading (2) reports the axis (always 0) and judges the error to the nearer
+    end; the named option 1 is the directional reading (0 or pi drawn and told)."""
+    axis = load_task("rotation")
+    one = load_task(_write(tmp_path, _set("goal.yaw_symmetry", 1)))
+    assert one.goal.yaw_symmetry == 1 and one.success.yaw_symmetry == 1
+    assert axis.with_yaw_symmetry(1).goal == one.goal
+    assert axis.with_yaw_symmetry(1).success == one.success
+    rng_a, rng_b = np.random.default_rng(3), np.random.default_rng(3)
+    drawn_a = [axis.goal.sample_yaw(rng_a) for _ in range(200)]
+    drawn_b = [one.goal.sample_yaw(rng_b) for _ in range(200)]
+    assert set(drawn_a) == {0.0}                              # one axis, whichever end is drawn
+    assert set(drawn_b) == {0.0, math.pi}                     # the directional draw is kept
+    assert rng_a.random() == rng_b.random()                   # same draws: same episodes
+    # yaw 170 deg: 10 deg from the axis's far end (success), 170 deg from the told 0 (failure)
+    e = np.array([0.0, 0.0, math.radians(170)])
+    assert axis.success.check(e) and not one.success.check(e)
+    assert math.degrees(axis.yaw_error(math.radians(170), 0.0)) == pytest.approx(-10)
+    assert math.degrees(one.yaw_error(math.radians(170), 0.0)) == pytest.approx(170)
+    np.testing.assert_allclose(axis.error([2, 2], math.radians(95), [2, 2], math.pi),
+                               [0, 0, math.radians(-85)], atol=1e-12)
+    assert load_task("transport").goal.yaw_symmetry == 1      # the key is optional (default 1)
+    p = _write(tmp_path, _set("goal.yaw_symmetry", 2), base="transport")
+    with pytest.raises(TaskError, match="goal.yaw_symmetry: needs goal.track_yaw: true"):
+        load_task(p)
+    with pytest.raises(ValueError, match="yaw_symmetry"):
+        axis.with_yaw_symmetry(3)
 
 
 def test_tasks_are_frozen():

@@ -1,6 +1,6 @@
 # Cooperative rotation task (paper Sec. V-B, Table II).
 # N agents (trained with 5, run with 3..8) rotate a bar pinned at its centre (2, 2) from a yaw in
-# [0.4 pi, 0.6 pi] to 0 or pi. Units: SI (m, kg, s, N, rad unless a key ends in _deg).
+# [0.4 pi, 0.6 pi] to its axis, yaw 0 = pi (goal.yaw_symmetry). Units: SI (m, kg, s, N, rad unless a key ends in _deg).
 # Every value the paper does not give carries the reason for the choice beside it.
 name: rotation
 
@@ -61,8 +61,15 @@ spawn:
 
 goal:
   pos: {point: [2.0, 2.0]}               # the pin: position error stays ~0
-  yaw: {choice: [0.0, pi], p: [0.5, 0.5]}  # (paper: 0 or pi)
+  yaw: {choice: [0.0, pi], p: [0.5, 0.5]}  # (paper: "set to 0 or pi")
   track_yaw: true
+  yaw_symmetry: 2  # the goal is the bar's AXIS: the bar is a rectangle pinned at its centre, so
+                   # yaw 0 and pi are one pose. The yaw error is to the nearer end, in
+                   # (-90, 90] deg; success is within yaw_tol_deg of either; the draw above always
+                   # reports 0 and no agent, teacher or guide is told which way to turn (the team
+                   # must agree on it: paper Sec. V-B; docs/method.md, "Rotation: the goal is an
+                   # axis"). yaw_symmetry: 1 is the directional reading (0 or pi is drawn and
+                   # every agent is told it through e_yaw; the reading before issue 11).
 
 reward:
   lambda1: 0.02    # (paper)

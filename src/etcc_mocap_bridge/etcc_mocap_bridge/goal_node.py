@@ -31,7 +31,7 @@ class GoalNode(Node):
         if goal == [0.0] or not goal:
             rng = np.random.default_rng(seed)
             pos = task.goal.pos.sample(rng)
-            yaw = task.goal.yaw.sample(rng) if task.goal.track_yaw else 0.0
+            yaw = task.goal.sample_yaw(rng) if task.goal.track_yaw else 0.0
             goal = [float(pos[0]), float(pos[1]), float(yaw)]
         if len(goal) != 3 or not all(math.isfinite(float(v)) for v in goal):
             raise ValueError(f"goal must be [x, y, yaw] (finite), got {goal}")

@@ -28,7 +28,6 @@ from typing import Optional, Sequence
 import numpy as np
 
 from etcc_agent.core import consensus, grouping, observation, reward, trigger
-from etcc_agent.core.geometry import wrap_angle
 from etcc_agent.core.task import Task, load_task
 from etcc_sim.physics import World, finish_batch
 
@@ -107,7 +106,7 @@ class BatchEnv:
     def _obs(self, st: dict, c: np.ndarray) -> np.ndarray:
         return observation.build(st["payload_pos"], st["payload_yaw"], st["payload_vel"],
                                  st["payload_omega"], st["goal_pos"], st["goal_yaw"],
-                                 st["agent_pos"], st["agent_yaw"], c)
+                                 st["agent_pos"], st["agent_yaw"], c, self.task.yaw_symmetry)
 
     def reset(self, seeds: Optional[Sequence[int]] = None) -> np.ndarray:
         """Start a new episode in every world.
@@ -177,10 +176,10 @@ class BatchEnv:
         c = consensus.estimate(st["f"], st["tau"], gamma, self.k, self.rounds)
         e = np.empty((self.B, 3))
         e[:, :2] = st["payload_pos"] - st["goal_pos"]
-        e[:, 2] = wrap_angle(st["payload_yaw"] - st["goal_yaw"])
+        e[:, 2] = self.task.yaw_error(st["payload_yaw"], st["goal_yaw"])   # observation.yaw_error
         rw = self.task.reward
         r = reward.compute(e, gamma, st["agent_pos"], st["payload_pos"], rw.lambda1, rw.lambda2,
-                           rw.delta)
+                           rw.delta, nbr)                      # Eq. (reward): j in N_i
         obs = _fast_obs(e, st, c)
         done = self.t >= self.steps
         self.c, self.gamma, self._st = c, gamma, st

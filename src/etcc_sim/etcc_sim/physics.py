@@ -56,7 +56,7 @@ import pymunk
 import pymunk.batch
 from pymunk._chipmunk import ffi, lib
 
-from etcc_agent.core.geometry import wrap_angle
+from etcc_agent.core import observation
 from etcc_agent.core.task import Task, load_task
 
 __all__ = ["World", "WorldState", "finish_batch", "PROBE_MASS", "STRAIGHT_RADIUS",
@@ -115,6 +115,7 @@ class WorldState:
         friction_impulse ``[3]``: ground-friction impulse on the payload over the period.
         pivot_impulse ``[2]`` [N s]: the pin's reaction on the payload (zero when not pinned).
         t [s]: simulated time since reset.
+        yaw_symmetry: the task's ``goal.yaw_symmetry`` (``error()`` reduces the yaw error by it).
     """
     payload_pos: np.ndarray
     payload_yaw: float
@@ -134,15 +135,17 @@ class WorldState:
     friction_impulse: np.ndarray
     pivot_impulse: np.ndarray
     t: float
+    yaw_symmetry: int = 1
 
     @property
     def n_agents(self) -> int:
         return int(self.agent_pos.shape[0])
 
     def error(self) -> np.ndarray:
-        """``e = [x - x*, y - y*, wrap(yaw - yaw*)]`` ``[3]``."""
-        d = self.payload_pos - self.goal_pos
-        return np.array([d[0], d[1], wrap_angle(self.payload_yaw - self.goal_yaw)])
+        """``e = [x - x*, y - y*, yaw_error(yaw, yaw*, yaw_symmetry)]`` ``[3]``
+        (``observation.error``)."""
+        return observation.error(self.payload_pos, self.payload_yaw, self.goal_pos,
+                                 self.goal_yaw, self.yaw_symmetry)
 
 
 def _wrap(a: float) -> float:
@@ -217,7 +220,7 @@ class World:
             self.ground_mu *= rng.uniform(*rd.ground_friction_scale)
             self.contact_mu *= rng.uniform(*rd.contact_friction_scale)
         goal_pos = t.goal.pos.sample(rng)
-        goal_yaw = t.goal.yaw.sample(rng) if t.goal.track_yaw else None
+        goal_yaw = t.goal.sample_yaw(rng) if t.goal.track_yaw else None
         ppos, pyaw, apos, ayaw = self._spawn()
         self.goal_pos = goal_pos
         self._goal_arr = np.array(goal_pos, dtype=float)
@@ -619,7 +622,7 @@ def _state_from_batch(world, batch: dict, b: int) -> WorldState:
         f=g["f"], tau=g["tau"], u=g["u"], contact_impulse=g["contact_impulse"],
         other_contact_impulse=g["other_contact_impulse"],
         friction_impulse=g["friction_impulse"], pivot_impulse=g["pivot_impulse"],
-        t=float(g["t"]))
+        t=float(g["t"]), yaw_symmetry=world.task.goal.yaw_symmetry)
 
 
 def finish_batch(worlds, u) -> dict:

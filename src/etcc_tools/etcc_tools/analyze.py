@@ -58,7 +58,7 @@ from pathlib import Path
 import numpy as np
 
 from etcc_agent import topics as T
-from etcc_agent.core import metrics
+from etcc_agent.core import metrics, observation
 from etcc_agent.core.consensus import period_ratio, rounds_for
 from etcc_agent.core.geometry import wrap_angle
 from etcc_tools.bag import BagError, open_bag
@@ -539,8 +539,9 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
     in_episode = goals[(goals[:, 0] > cut) & (goals[:, 0] <= t_end)]
     if len(in_episode) > 1 and np.ptp(in_episode[:, 1:], axis=0).max() > 1e-9:
         warnings.append("the goal changed during the episode; each sample uses the goal in effect")
-    e = np.column_stack([pay[:, 1] - gl[:, 1], pay[:, 2] - gl[:, 2],
-                         wrap_angle(pay[:, 3] - gl[:, 3])])   # observation.error's convention
+    # observation.error, with the task's yaw symmetry (rotation: the goal is an axis, 0 = pi)
+    sym = info.spec.goal.yaw_symmetry if info.spec is not None else (2 if info.track_yaw else 1)
+    e = observation.error(pay[:, 1:3], pay[:, 3], gl[:, 1:3], gl[:, 3], sym)
     e_T = e[-1]
     comps = "yaw" if info.track_yaw else "position"
     E = float(metrics.final_error(e_T, comps))

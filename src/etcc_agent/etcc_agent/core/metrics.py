@@ -12,19 +12,22 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from .consensus import laplacian, period_ratio
-from .geometry import wrap_angle
+from .observation import yaw_error
 
 #: Named component selectors for ``final_error`` over ``e = [e_x, e_y, e_yaw]``.
 COMPONENTS = {"all": [0, 1, 2], "position": [0, 1], "yaw": [2]}
 
 
-def final_error(e_T, components="all") -> np.ndarray:
+def final_error(e_T, components="all", symmetry: int = 1) -> np.ndarray:
     """``||e_m(T)||_2`` over the selected components (Eq. (control) before the trial mean).
 
     Args:
         e_T: final error vectors ``[..., 3]``.
         components: ``"all"``, ``"position"``, ``"yaw"`` or a sequence of column indices. The
             rotation task passes ``"yaw"`` (the yaw error is wrapped before the norm).
+        symmetry: the task's ``goal.yaw_symmetry``: the yaw column is reduced by
+            ``observation.yaw_error(e, 0, symmetry)`` first (2: to the nearer end of the axis).
+            An error that already went through it is unchanged.
     Returns:
         ``[...]``.
     """
@@ -35,7 +38,7 @@ def final_error(e_T, components="all") -> np.ndarray:
                              f"got {components!r}")
         components = COMPONENTS[components]
     if e.shape[-1] == 3:
-        e[..., 2] = wrap_angle(e[..., 2])
+        e[..., 2] = yaw_error(e[..., 2], 0.0, symmetry)
     return np.linalg.norm(e[..., list(components)], axis=-1)
 
 
@@ -66,7 +69,8 @@ def messages(gammas, rounds) -> np.ndarray:
     return (per_step * np.asarray(rounds)).sum(-1)
 
 
-def transport_time(yaw_err, dT: float, tol_deg: float = 10.0, t0: float | None = None):
+def transport_time(yaw_err, dT: float, tol_deg: float = 10.0, t0: float | None = None,
+                   symmetry: int = 1):
     """Time after which ``|yaw error|`` stays within ``tol_deg`` until the end of the trial.
 
     Args:
@@ -75,11 +79,13 @@ def transport_time(yaw_err, dT: float, tol_deg: float = 10.0, t0: float | None =
             matching the paper's sums over k = 1..T).
         dT: control period (s).
         tol_deg: tolerance in degrees (inclusive).
+        symmetry: the task's ``goal.yaw_symmetry``; the errors are reduced by
+            ``observation.yaw_error(yaw_err, 0, symmetry)`` first (idempotent).
 
     Returns:
         ``[...]`` float seconds; NaN where the last sample is outside the tolerance.
     """
-    err = np.abs(wrap_angle(np.asarray(yaw_err, dtype=float)))
+    err = np.abs(yaw_error(np.asarray(yaw_err, dtype=float), 0.0, symmetry))
     err = np.asarray(err)
     if err.ndim < 1 or err.shape[-1] == 0:
         raise ValueError(f"yaw_err must be [..., T] with T >= 1, got {err.shape}")

@@ -87,16 +87,44 @@ def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np
     return out[0] if single else out
 
 
-def error(payload_pos, payload_yaw, goal_pos, goal_yaw) -> np.ndarray:
-    """Error vector ``e = [x - x*, y - y*, wrap(theta - theta*)]``, shape ``[..., 3]``.
+def yaw_error(payload_yaw, goal_yaw, symmetry: int = 1):
+    """Yaw error ``theta - theta*`` wrapped to ``(-pi/s, pi/s]`` for a payload whose pose repeats
+    every ``2 pi / s`` (``s = symmetry``, the task's ``goal.yaw_symmetry``).
+
+    ``s = 1`` (a directional goal): ``wrap(theta - theta*)`` in ``(-pi, pi]``. ``s = 2`` (the goal
+    is an *axis*: the rotation task's bar, where ``theta*`` and ``theta* + pi`` are one pose): the
+    error to the nearer of the two, in ``(-pi/2, pi/2]``; e.g. ``theta = 170 deg``, ``theta* = 0``
+    -> ``-10 deg``; ``95 deg -> -85 deg``; ``90 deg -> +90 deg`` (the closed end). This is the one
+    function every consumer uses (env, agent node, metrics, scripted controllers, guides,
+    analyze): see docs/method.md, "Rotation: the goal is an axis".
+
+    Returns a Python float for scalar inputs, else an array ``[...]``.
+    """
+    s = int(symmetry)
+    if s != symmetry or s < 1:
+        raise ValueError(f"symmetry must be a positive integer, got {symmetry!r}")
+    d = np.asarray(payload_yaw, float) - np.asarray(goal_yaw, float)
+    if s == 1:
+        return wrap_angle(d)
+    half = np.pi / s
+    w = half - np.mod(half - d, 2.0 * half)            # (-pi/s, pi/s]
+    w = np.asarray(w)
+    return float(w) if w.ndim == 0 else w
+
+
+def error(payload_pos, payload_yaw, goal_pos, goal_yaw, symmetry: int = 1) -> np.ndarray:
+    """Error vector ``e = [x - x*, y - y*, yaw_error(theta, theta*, symmetry)]``, ``[..., 3]``.
 
     Args:
         payload_pos, goal_pos: ``[..., 2]``; payload_yaw, goal_yaw: ``[...]`` (radians).
+        symmetry: the task's ``goal.yaw_symmetry`` (``Task.error`` passes it): 1 wraps the yaw
+            error to ``(-pi, pi]``, 2 to ``(-pi/2, pi/2]`` (the error to the nearer end of an
+            axis), see ``yaw_error``.
     """
     dp = np.asarray(payload_pos, dtype=float) - np.asarray(goal_pos, dtype=float)
     if dp.shape[-1:] != (2,):
         raise ValueError(f"payload_pos/goal_pos must be [..., 2], got {dp.shape}")
-    dyaw = np.asarray(wrap_angle(np.asarray(payload_yaw, float) - np.asarray(goal_yaw, float)))
+    dyaw = np.asarray(yaw_error(payload_yaw, goal_yaw, symmetry))
     return _cat([dp, dyaw[..., None]])
 
 
@@ -118,18 +146,19 @@ def _last(x, size: int, name: str) -> np.ndarray:
 
 
 def build(payload_pos, payload_yaw, payload_vel, payload_omega, goal_pos, goal_yaw,
-          agent_pos, agent_yaw, c) -> np.ndarray:
+          agent_pos, agent_yaw, c, symmetry: int = 1) -> np.ndarray:
     """Stack the observations of all agents.
 
     Args:
         payload_pos ``[..., 2]``, payload_yaw ``[...]``, payload_vel ``[..., 2]``,
         payload_omega ``[...]``, goal_pos ``[..., 2]``, goal_yaw ``[...]``: shared by every agent.
         agent_pos ``[..., N, 2]``, agent_yaw ``[..., N]``, c ``[..., N, 3]``: per agent.
+        symmetry: the task's ``goal.yaw_symmetry`` (see ``error``).
 
     Returns:
         float32 ``[..., N, 12]`` in ``OBS_LAYOUT`` order.
     """
-    e = error(payload_pos, payload_yaw, goal_pos, goal_yaw).astype(np.float32)
+    e = error(payload_pos, payload_yaw, goal_pos, goal_yaw, symmetry).astype(np.float32)
     vel = _last(payload_vel, 2, "payload_vel")
     omega = np.asarray(payload_omega, dtype=np.float32)[..., None]
     shared = _cat([e, vel, omega], "payload quantities")                      # [..., 6]

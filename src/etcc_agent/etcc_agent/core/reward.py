@@ -3,9 +3,14 @@
     r_i = -||e||_2 - lambda1 * sum_j gamma_ij - lambda2 * [ ||x_i - x||_2 > delta ].
 
 The first term (``error_term``) is shared by all agents and is what the training curves report
-(paper Figs. reward1sim1/reward1sim2). ``gamma`` is the link matrix whose rows are charged; the
-trainer passes the symmetrised links of the period (what agent i actually receives). Passing
-``nbr`` restricts the sum to ``j in N_i`` as Eq. (reward) is written.
+(paper Figs. reward1sim1/reward1sim2). The link charge is the paper's: ``gamma`` is the period's
+link matrix after Eq. (update) (symmetrised, what agent i actually exchanges) and the sum runs
+over ``j in N_i``, agent i's own K nearest (``nbr``), as Eq. (reward) is written. So agent i pays
+``lambda1`` for each of its K neighbours it exchanges with -- when it asked (``alpha_i >= 0``: all
+K), or when a neighbour of its own asked it -- but not for a link that an agent outside ``N_i``
+opened to it by symmetrisation (``i in N_j``, ``j not in N_i``): i did not choose that link and
+cannot refuse it. docs/method.md, "Reward: which gamma is charged". ``nbr=None`` charges the whole
+row (the code's charge before issue 11; kept for comparison only).
 """
 from __future__ import annotations
 
@@ -35,15 +40,17 @@ def distance_penalty(agent_pos, payload_pos, lambda2: float, delta: float) -> np
 
 
 def compute(e, gamma, agent_pos, payload_pos, lambda1: float, lambda2: float, delta: float,
-            nbr=None) -> np.ndarray:
-    """Per-agent reward ``[..., N]``.
+            nbr) -> np.ndarray:
+    """Per-agent reward ``[..., N]``, Eq. (reward).
 
     Args:
-        e: error vector ``[..., 3]`` (``observation.error``).
-        gamma: links ``[..., N, N]``.
+        e: error vector ``[..., 3]`` (``observation.error`` / ``Task.error``).
+        gamma: the period's links ``[..., N, N]`` (symmetrised, Eq. (update)).
         agent_pos: ``[..., N, 2]``; payload_pos: ``[..., 2]``.
         lambda1, lambda2, delta: paper hyperparameters (non-negative).
-        nbr: optional K-nearest mask restricting the communication sum.
+        nbr: the K-nearest mask ``[..., N, N]`` (``grouping.knn_mask``): the charge sums
+            ``gamma_ij`` over ``j in N_i`` (required; ``None`` explicitly charges the whole row,
+            not the paper's reward).
     """
     for name, v in (("lambda1", lambda1), ("lambda2", lambda2), ("delta", delta)):
         if not np.isfinite(v) or v < 0:

@@ -36,8 +36,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .geometry import wrap_angle
+from .observation import OBS_INDEX, yaw_error
 
-__all__ = ["ScriptedController", "ScriptedParams"]
+__all__ = ["ScriptedController", "ScriptedParams", "AgreeingRotationTeacher", "AgreeParams"]
 
 
 @dataclass(frozen=True)
@@ -110,6 +111,7 @@ class ScriptedController:
         self.w_max = task.agent.w_max
         self.r = task.agent.radius
         self.pinned = task.payload.pin is not None
+        self.sym = task.goal.yaw_symmetry
         v = task.payload.vertices_array
         if self.pinned:
             self.half_len = float(v[:, 0].max())
@@ -192,11 +194,14 @@ class ScriptedController:
         v = sign * speed * np.where(c > 0, c * c, 0.0)
         return np.stack([np.clip(v, -self.v_max, self.v_max), w], -1)
 
-    def _rotation(self, pp, pyaw, gyaw, ap):
+    def _rotation(self, pp, pyaw, gyaw, ap, turn=None):
+        """Directions and speeds of the rotation pushers; ``turn [...]`` (+1 CCW, -1 CW) per
+        agent, or None: ``-sign(e_yaw)``, towards the goal (with ``yaw_symmetry: 2`` the nearer
+        end of the axis)."""
         p = self.p
         L, W, r = self.half_len, self.half_width, self.r
-        e = np.asarray(wrap_angle(pyaw - gyaw))
-        s = np.where(e > 0, -1.0, 1.0)                         # turn direction (+1: CCW)
+        e = np.asarray(yaw_error(pyaw, gyaw, self.sym))
+        s = np.where(e > 0, -1.0, 1.0) if turn is None else np.asarray(turn, float)
         ax = np.stack([np.cos(pyaw), np.sin(pyaw)], -1)        # bar axis
         nm = np.stack([-np.sin(pyaw), np.cos(pyaw)], -1)       # bar normal
         rel = ap - pp
@@ -345,3 +350,101 @@ class ScriptedController:
         speed = np.where(dist < p.goal_tol, 0.0, self.v_max * np.clip(dist / 0.25, 0.35, 1.0))
         speed = speed * np.where(corridor, steer, 1.0)
         return direction, speed
+
+
+# ----------------------------------------------------------------------------------------------
+# rotation without a told direction
+# ----------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class AgreeParams:
+    """Thresholds of ``AgreeingRotationTeacher`` (reasons beside each default).
+
+    Attributes:
+        w_moving: the bar "moves" above this yaw rate [rad/s]. Two agents turn it at up to
+            ``v_max / 0.8 m = 0.25 rad/s``; one agent alone cannot (6.9 N m < 10.3 N m friction
+            torque) and a stalled bar reads 0, so contact jitter stays far below.
+        c_pushing: the consensus torque ``|c_T|`` [N m] above which it is read as "the team
+            pushes that way". One agent's push (up to 6.9 N m) averaged over N = 8 is 0.86 N m;
+            an agent merely touching the bar gives far less.
+        talk_until_deg: ``alpha = +1`` (ask for estimates) while the bar does not move and the
+            yaw error exceeds this [deg]; else ``-1`` (the direction is settled or the bar is
+            there): the paper's "communication while agents determine the direction".
+    """
+    w_moving: float = 0.03
+    c_pushing: float = 0.3
+    talk_until_deg: float = 10.0
+
+
+class AgreeingRotationTeacher:
+    """Rotation controller that is never told a direction (``yaw_symmetry: 2`` reading).
+
+    Decentralised like ``ScriptedController.act_obs``: agent i reads only its own observation
+    ``o_i = [e, v, w, x_i, yaw_i, c_i]`` (``observation.OBS_LAYOUT``) and the goal (the axis,
+    which every agent is given; the payload's pose is ``e + goal``). Each agent picks its turning
+    direction ``s_i`` (+1 CCW, -1 CW) by the first rule that applies:
+
+    1. the bar moves (``|w| > w_moving``): ``s_i = sign(w)``, follow it;
+    2. the team pushes (``|c_T| > c_pushing``): ``s_i = sign(c_T)``, the sign of agent i's own
+       consensus estimate of the resultant torque. With communication ``c_T`` averages the
+       torques of i's connected group, so a minority joins the majority; without it ``c_T`` is
+       i's own torque (rule 3's choice, kept);
+    3. else the side it stands on: ``s_i = -sign(rho_i) sign(mu_i)`` (``rho``, ``mu``: axial and
+       normal coordinates of agent i in the bar frame), the direction whose pushing quadrant it
+       is already in (at the start: its spawn side).
+
+    It never reads the sign of ``e_yaw`` (the nearer end of the axis): ``|e_yaw|`` only sets the
+    speed and the stop (within ``stop_deg`` of either end). Then ``ScriptedController``'s pusher
+    geometry drives agent i to its pushing quadrant for ``s_i``. ``alpha = +1`` while the bar is
+    still and ``|e| > talk_until_deg``, else ``-1`` (see ``AgreeParams``).
+
+    Args:
+        task: a rotation ``Task`` (pinned payload).
+        params: ``AgreeParams``; ``scripted``: ``ScriptedParams`` of the pusher geometry.
+    """
+
+    def __init__(self, task, params: AgreeParams | None = None,
+                 scripted: ScriptedParams | None = None, **overrides):
+        if task.payload.pin is None:
+            raise ValueError("AgreeingRotationTeacher needs the rotation task (a pinned payload)")
+        self.task = task
+        self.p = replace(params or AgreeParams(), **overrides)
+        self.ctl = ScriptedController(task, scripted)
+
+    def turn(self, obs, goal_pos, goal_yaw) -> np.ndarray:
+        """Each agent's turning direction ``s_i`` in {-1, +1} (rules 1-3 above): ``[...]``."""
+        obs, gp, gy = self._inputs(obs, goal_pos, goal_yaw)
+        pp = obs[..., 0:2] + gp
+        pyaw = obs[..., OBS_INDEX["e_yaw"]] + gy
+        rel = obs[..., 6:8] - pp
+        rho = rel[..., 0] * np.cos(pyaw) + rel[..., 1] * np.sin(pyaw)
+        mu = -rel[..., 0] * np.sin(pyaw) + rel[..., 1] * np.cos(pyaw)
+        local = -np.where(rho >= 0, 1.0, -1.0) * np.where(mu >= 0, 1.0, -1.0)
+        w, cT = obs[..., OBS_INDEX["w"]], obs[..., OBS_INDEX["c_T"]]
+        return np.where(np.abs(w) > self.p.w_moving, np.sign(w),
+                        np.where(np.abs(cT) > self.p.c_pushing, np.sign(cT), local))
+
+    @staticmethod
+    def _inputs(obs, goal_pos, goal_yaw):
+        obs = np.asarray(obs, dtype=float)
+        gp = np.asarray(goal_pos, dtype=float)
+        gy = np.asarray(goal_yaw, dtype=float)
+        if gp.ndim == obs.ndim - 1 and gp.ndim >= 2:
+            gp = gp[..., None, :]
+        if gy.ndim == obs.ndim - 2 and gy.ndim >= 1:
+            gy = gy[..., None]
+        return obs, gp, gy
+
+    def act(self, obs, goal_pos, goal_yaw) -> np.ndarray:
+        """``obs [..., 12]`` and the goal (``goal_pos [..., 2]``, ``goal_yaw [...]``, broadcast
+        over the agent axis) -> ``[..., 3]`` = ``(u_v [m/s], u_w [rad/s], alpha)``."""
+        s = self.turn(obs, goal_pos, goal_yaw)
+        obs, gp, gy = self._inputs(obs, goal_pos, goal_yaw)
+        pp = obs[..., 0:2] + gp
+        pyaw = obs[..., OBS_INDEX["e_yaw"]] + gy
+        ap, ay = obs[..., 6:8], obs[..., 8]
+        direction, speed = self.ctl._rotation(pp, pyaw, gy, ap, turn=s)
+        u = self.ctl._track(direction, speed, ay)
+        still = np.abs(obs[..., OBS_INDEX["w"]]) <= self.p.w_moving
+        far = np.degrees(np.abs(obs[..., OBS_INDEX["e_yaw"]])) > self.p.talk_until_deg
+        alpha = np.where(still & far, 1.0, -1.0)
+        return np.concatenate([u, alpha[..., None]], -1)

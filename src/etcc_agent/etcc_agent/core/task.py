@@ -36,10 +36,14 @@ __all__ = [
     "TaskError", "ControlSpec", "PhysicsSpec", "AgentSpec", "TeamSpec", "PayloadSpec",
     "ScalarDist", "PointDist", "SpawnSpec", "GoalSpec", "RewardSpec", "SuccessSpec",
     "RandomizationSpec", "Task", "load_task", "task_path", "task_dirs", "TASK_NAMES",
+    "YAW_SYMMETRIES",
 ]
 
 #: Task names shipped with the repository.
 TASK_NAMES = ("transport", "rotation")
+
+#: Allowed ``goal.yaw_symmetry``: 1 (the yaw is a direction), 2 (an axis: yaw and yaw + pi alike).
+YAW_SYMMETRIES = (1, 2)
 
 #: Slack when checking that a ratio of periods is an integer (same as consensus.RATIO_TOL).
 _RATIO_TOL = 1e-9
@@ -242,13 +246,28 @@ class GoalSpec:
 
     Attributes:
         pos: goal position distribution [m].
-        yaw: goal yaw distribution [rad], or None when ``track_yaw`` is False.
+        yaw: goal yaw distribution [rad] as written in the file, or None when ``track_yaw`` is
+            False. Draw with ``sample_yaw`` (it reduces the draw to the symmetry's range).
         track_yaw: False means the task controls the position only: the reported goal yaw
             follows the payload's yaw, so ``e_yaw == 0``.
+        yaw_symmetry: ``s`` in {1, 2}: the payload's pose repeats every ``2 pi / s`` of yaw.
+            1 (the default): the goal yaw is a direction, ``e_yaw = wrap(theta - theta*)`` in
+            ``(-pi, pi]``. 2: the goal is an axis (a bar pinned at its centre, where yaw 0 and pi
+            are one pose): ``e_yaw`` is the error to the nearer end, in ``(-pi/2, pi/2]``
+            (``observation.yaw_error``), and nobody is told which way to turn.
     """
     pos: PointDist
     yaw: Optional[ScalarDist]
     track_yaw: bool
+    yaw_symmetry: int = 1
+
+    def sample_yaw(self, rng: np.random.Generator) -> float:
+        """One goal yaw [rad]: a draw of ``yaw``, reduced to ``(-pi/s, pi/s]`` (``s =
+        yaw_symmetry``; s = 1: ``(-pi, pi]``). With s = 2 a file's ``{choice: [0, pi]}`` always
+        reports 0: both name the same axis, and reporting pi would hand the draw to the ego
+        layout's ``yaw_rel = theta - yaw_i`` (``e_yaw + theta*``) as a meaningless bit."""
+        from .observation import yaw_error
+        return float(yaw_error(self.yaw.sample(rng), 0.0, self.yaw_symmetry))
 
 
 @dataclass(frozen=True)
@@ -262,18 +281,22 @@ class RewardSpec:
 @dataclass(frozen=True)
 class SuccessSpec:
     """Success at the end of an episode: position error <= ``position_tol`` [m] and/or
-    |yaw error| <= ``yaw_tol`` [rad] (None: not checked)."""
+    |yaw error| <= ``yaw_tol`` [rad] (None: not checked). The yaw error is reduced to the goal's
+    symmetry first (``yaw_symmetry`` = ``goal.yaw_symmetry``): with 2, within ``yaw_tol`` of
+    either end of the goal axis."""
     position_tol: Optional[float]
     yaw_tol: Optional[float]
+    yaw_symmetry: int = 1
 
     def check(self, e) -> np.ndarray:
         """``e [..., 3]`` (error vector) -> bool ``[...]``."""
+        from .observation import yaw_error
         e = np.asarray(e, dtype=float)
         ok = np.ones(e.shape[:-1], dtype=bool)
         if self.position_tol is not None:
             ok &= np.linalg.norm(e[..., :2], axis=-1) <= self.position_tol
         if self.yaw_tol is not None:
-            ok &= np.abs(e[..., 2]) <= self.yaw_tol
+            ok &= np.abs(yaw_error(e[..., 2], 0.0, self.yaw_symmetry)) <= self.yaw_tol
         return ok
 
 
@@ -315,6 +338,30 @@ class Task:
     def with_randomization(self, enabled: bool) -> "Task":
         """A copy with randomisation switched on/off."""
         return replace(self, randomization=replace(self.randomization, enabled=bool(enabled)))
+
+    @property
+    def yaw_symmetry(self) -> int:
+        """``goal.yaw_symmetry`` (1: directional goal yaw, 2: the goal is an axis)."""
+        return self.goal.yaw_symmetry
+
+    def yaw_error(self, payload_yaw, goal_yaw):
+        """``observation.yaw_error`` with this task's symmetry [rad]."""
+        from .observation import yaw_error
+        return yaw_error(payload_yaw, goal_yaw, self.goal.yaw_symmetry)
+
+    def error(self, payload_pos, payload_yaw, goal_pos, goal_yaw) -> np.ndarray:
+        """``observation.error`` with this task's symmetry: ``[..., 3]``."""
+        from .observation import error
+        return error(payload_pos, payload_yaw, goal_pos, goal_yaw, self.goal.yaw_symmetry)
+
+    def with_yaw_symmetry(self, s: int) -> "Task":
+        """A copy with ``goal.yaw_symmetry = s`` (1 or 2), e.g. the rotation task's directional
+        reading (``s = 1``: the goal 0 or pi is drawn and told to every agent)."""
+        if s not in YAW_SYMMETRIES or not self.goal.track_yaw:
+            raise ValueError(f"yaw_symmetry must be one of {YAW_SYMMETRIES} on a task that "
+                             f"tracks yaw, got {s!r}")
+        return replace(self, goal=replace(self.goal, yaw_symmetry=int(s)),
+                       success=replace(self.success, yaw_symmetry=int(s)))
 
 
 # ----------------------------------------------------------------------------------------------
@@ -630,13 +677,23 @@ def _parse(raw: Mapping, path: str) -> Task:
                                     or tuple(spawn.payload_pos.point) != tuple(payload.pin)):
         r.fail(b + ".payload_pos", f"a pinned payload must spawn at its pin {list(payload.pin)}")
 
-    g, b = r.section(raw, "goal", ["pos", "yaw", "track_yaw"], optional=["yaw"])
+    g, b = r.section(raw, "goal", ["pos", "yaw", "track_yaw", "yaw_symmetry"],
+                     optional=["yaw", "yaw_symmetry"])
     track = r.boolean(g, "track_yaw", b)
     if track and "yaw" not in g:
         r.fail(b + ".yaw", "missing key (required when track_yaw is true)")
+    sym = 1
+    if "yaw_symmetry" in g:
+        v = g["yaw_symmetry"]
+        if isinstance(v, bool) or v not in YAW_SYMMETRIES:
+            r.fail(b + ".yaw_symmetry", f"expected 1 (the goal yaw is a direction) or 2 (an axis: "
+                                        f"yaw and yaw + pi alike), got {v!r}")
+        if not track and v != 1:
+            r.fail(b + ".yaw_symmetry", "needs goal.track_yaw: true (no yaw error to reduce)")
+        sym = int(v)
     goal = GoalSpec(pos=_point_dist(r, g["pos"], b + ".pos"),
                     yaw=_scalar_dist(r, g["yaw"], b + ".yaw", angle=True) if track else None,
-                    track_yaw=track)
+                    track_yaw=track, yaw_symmetry=sym)
 
     rw, b = r.section(raw, "reward", ["lambda1", "lambda2", "delta"])
     reward = RewardSpec(**{k: r.num(rw, k, b, nonneg=True) for k in ("lambda1", "lambda2", "delta")})
@@ -649,7 +706,10 @@ def _parse(raw: Mapping, path: str) -> Task:
         r.fail(b, "at least one of position_tol, yaw_tol_deg must be set")
     if yaw_tol is not None and not track:
         r.fail(b + ".yaw_tol_deg", "a yaw criterion needs goal.track_yaw: true")
-    success = SuccessSpec(position_tol=pos_tol, yaw_tol=yaw_tol)
+    if yaw_tol is not None and yaw_tol > math.pi / sym:
+        r.fail(b + ".yaw_tol_deg", f"{math.degrees(yaw_tol):g} deg exceeds the largest yaw error "
+                                   f"{180.0 / sym:g} deg of goal.yaw_symmetry {sym}")
+    success = SuccessSpec(position_tol=pos_tol, yaw_tol=yaw_tol, yaw_symmetry=sym)
 
     rd, b = r.section(raw, "randomization", ["enabled", "mass_scale", "moment_scale",
                                              "ground_friction_scale", "contact_friction_scale"])

@@ -63,10 +63,10 @@ class CoreBatchEnv:
     def _obs(self, st, c):
         return observation.build(st["payload_pos"], st["payload_yaw"], st["payload_vel"],
                                  st["payload_omega"], st["goal_pos"], st["goal_yaw"],
-                                 st["agent_pos"], st["agent_yaw"], c)
+                                 st["agent_pos"], st["agent_yaw"], c, self.task.yaw_symmetry)
 
     def state(self) -> dict:
-        return _with_error(self._gather())
+        return _with_error(self._gather(), self.task)
 
     def reset(self, seeds):
         seeds = [int(s) for s in seeds]
@@ -92,19 +92,20 @@ class CoreBatchEnv:
         else:
             gamma = trigger.links(self.scheme, action[..., 2], nbr)
         c = consensus.estimate(st["f"], st["tau"], gamma, self.task.control.k, self.rounds)
-        e = observation.error(st["payload_pos"], st["payload_yaw"], st["goal_pos"],
-                              st["goal_yaw"])
+        e = self.task.error(st["payload_pos"], st["payload_yaw"], st["goal_pos"],
+                            st["goal_yaw"])
         rw = self.task.reward
         r = reward.compute(e, gamma, st["agent_pos"], st["payload_pos"], rw.lambda1, rw.lambda2,
-                           rw.delta)
+                           rw.delta, nbr)                      # Eq. (reward): j in N_i
         info = dict(st, e=e, gamma=gamma, nbr=nbr, c=c)
         return self._obs(st, c), r.astype(np.float32), info
 
 
-def _with_error(st: dict) -> dict:
-    """``st`` plus its error vector ``e [B, 3]`` (``observation.error``), for ``state()``."""
-    return dict(st, e=observation.error(st["payload_pos"], st["payload_yaw"], st["goal_pos"],
-                                        st["goal_yaw"]))
+def _with_error(st: dict, task) -> dict:
+    """``st`` plus its error vector ``e [B, 3]`` (``task.error``: ``observation.error`` with the
+    task's yaw symmetry), for ``state()``."""
+    return dict(st, e=task.error(st["payload_pos"], st["payload_yaw"], st["goal_pos"],
+                                 st["goal_yaw"]))
 
 
 def env_backend() -> str:
@@ -135,7 +136,7 @@ class _BatchEnvAdapter:
         self.n, self.B = n_agents, n_envs
 
     def state(self) -> dict:
-        return _with_error({k: np.asarray(v) for k, v in self.env.state.items()})
+        return _with_error({k: np.asarray(v) for k, v in self.env.state.items()}, self.env.task)
 
     def reset(self, seeds):
         out = self.env.reset(seeds=list(seeds))
