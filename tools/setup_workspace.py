@@ -6,6 +6,8 @@ Steps (each is skipped when its inputs have not changed since it last succeeded)
   2. pip       install requirements.in, constrained to the exact versions of requirements.lock
   3. cmake-fix rewrite the manylinux build paths baked into the ROS wheels' CMake files
   4. colcon    build src/ with colcon (settings in colcon.meta / colcon defaults below)
+  5. ray       only with `--with ray`: the optional extra requirements-ray.in, constrained to
+               requirements-ray.lock and requirements.lock (for `etcc sweep --backend ray`)
 
 A failing step prints one line `etcc setup: step '<name>' failed: <why>` (plus the log file to
 read) and exits non-zero. Standard library only: it runs before the venv exists.
@@ -162,11 +164,29 @@ def step_colcon() -> bool:
     return True
 
 
+def step_extra(name: str):
+    """Install the optional extra ``requirements-<name>.in`` (pinned by its own lock and the
+    main lock); a no-op when its files have not changed since it last succeeded."""
+    files = [ROOT / f"requirements-{name}.in", ROOT / f"requirements-{name}.lock"]
+
+    def step() -> bool:
+        key = _digest(files + [ROOT / "requirements.lock"]) + sys.version
+        if _load_stamps().get(f"extra-{name}") == key:
+            return False
+        _run(name, [str(VPY), "-m", "pip", "install", "--disable-pip-version-check", "-q",
+                    "-r", str(files[0]), "-c", str(files[1]), "-c", str(ROOT / "requirements.lock")])
+        _save_stamp(f"extra-{name}", key)
+        return True
+    return step
+
+
 STEPS = [("checks", step_checks), ("venv", step_venv), ("pip", step_pip),
          ("cmake-fix", step_cmake_fix), ("colcon", step_colcon)]
+EXTRAS = ("ray",)     # ./etcc setup --with NAME: requirements-NAME.in/.lock
 
 
-USAGE = "usage: ./etcc setup   (no options; -h: this help)"
+USAGE = ("usage: ./etcc setup [--with ray]   (-h: this help; --with ray adds the optional Ray "
+         "extra for `etcc sweep --backend ray`)")
 
 
 def main(argv=None) -> int:
@@ -174,12 +194,23 @@ def main(argv=None) -> int:
     if argv and argv[0] in ("-h", "--help"):
         print(USAGE + "\n\n" + __doc__.strip())
         return 0
-    if argv:
-        print(f"etcc setup: error: unknown argument(s) {' '.join(argv)} (./etcc setup -h)",
-              file=sys.stderr)
+    extras, rest = [], []
+    while argv:
+        a = argv.pop(0)
+        if a == "--with" and argv:
+            extras += [x for x in argv.pop(0).split(",") if x]
+        elif a.startswith("--with="):
+            extras += [x for x in a.split("=", 1)[1].split(",") if x]
+        else:
+            rest.append(a)
+    bad = [x for x in extras if x not in EXTRAS]
+    if rest or bad:
+        what = (f"unknown argument(s) {' '.join(rest)}" if rest else
+                f"unknown extra(s) {', '.join(bad)} for --with (known: {', '.join(EXTRAS)})")
+        print(f"etcc setup: error: {what} (./etcc setup -h)", file=sys.stderr)
         return 2
     t0 = time.monotonic()
-    for name, fn in STEPS:
+    for name, fn in STEPS + [(x, step_extra(x)) for x in dict.fromkeys(extras)]:
         t = time.monotonic()
         try:
             did = fn()
