@@ -48,6 +48,22 @@ def test_train_checkpoint_resume_export(tmp_path):
     assert [int(r["episode"]) for r in _rows(run)] == list(range(8))
     assert torch.load(run / "checkpoint.pt", weights_only=False)["replay"]["size"] == 8 * 150
 
+    # what progress.csv reports, recomputed from the stored transitions (replay row
+    # (episode // B) * T * B + t * B + episode % B holds world episode % B at step t; world
+    # layout, so o_i[0:3] is the goal error e of the state after the step)
+    B, T = cfg.n_envs, 150
+    nxt = ck["replay"]["nxt"]
+    for ep, r in enumerate(rows):
+        at = [(ep // B) * T * B + t * B + ep % B for t in range(T)]
+        e = nxt[at, 0, :3].astype(float)
+        # reward1 = sum_k -||e(k)||_2 (the paper's first reward term), error = ||e_xy(T)||
+        assert float(r["reward1"]) == pytest.approx(-np.linalg.norm(e, axis=1).sum(), abs=2e-3)
+        assert float(r["error"]) == pytest.approx(np.linalg.norm(e[-1, :2]), abs=1e-4)
+        # Eq. (com) at N = 2, K = 1: both directed links are available every step (300 in
+        # all), comm_rate = links / 300 and C = links * dT/dt = 600 * comm_rate
+        assert float(r["C"]) == pytest.approx(600 * float(r["comm_rate"]), abs=0.6)
+        assert int(r["success"]) == (np.linalg.norm(e[-1, :2]) <= 0.1)
+
     # export -> numpy policy agrees with the torch actor
     pol = load_policy(run / "policy")
     man = pol.manifest
@@ -57,15 +73,16 @@ def test_train_checkpoint_resume_export(tmp_path):
     assert tuple(man["observation"]["layout"]) == OBS_LAYOUT
     from etcc_agent.training.maddpg import Actor
     actor = Actor(cfg.hidden, cfg.layers)
-    sd = ck_sd = torch.load(run / "checkpoint.pt", weights_only=False)["agent"]["actor"]
-    actor.load_state_dict(ck_sd)
+    actor.load_state_dict(torch.load(run / "checkpoint.pt", weights_only=False)["agent"]["actor"])
     obs = np.random.default_rng(0).normal(2.0, 1.5, (64, 3, 12)).astype(np.float32)
     with torch.no_grad():
         ref = actor(torch.as_tensor(obs)).numpy() * pol.action_scale
     np.testing.assert_allclose(pol.act(obs), ref, atol=1e-5)
-    assert pol.act(obs[0, 0]).shape == (3,)
+    # one agent's observation alone gives that agent's action (decentralised execution)
+    np.testing.assert_allclose(pol.act(obs[5, 2]), ref[5, 2], atol=1e-5)
+    # the action scale is the task's (transport: v_max 0.4 m/s); tanh bounds it
+    assert pol.action_scale[0] == pytest.approx(0.4)
     assert np.all(np.abs(pol.act(obs)[..., 0]) <= 0.4 + 1e-6)
-    assert sd is ck_sd
 
 
 def test_rotation_runs(tmp_path):
@@ -74,9 +91,72 @@ def test_rotation_runs(tmp_path):
     assert s["episodes"] == 2
     pol = load_policy(tmp_path / "r" / "policy")
     assert pol.manifest["n_agents_trained"] == 5
-    # a policy trained at N=5 acts for any N
+    # a policy trained at N=5 acts for any N: agent i's action is a function of o_i alone
+    obs = np.random.default_rng(2).normal(0.0, 1.0, (8, 12)).astype(np.float32)
     for n in (3, 8):
-        assert pol.act(np.zeros((n, 12), np.float32)).shape == (n, 3)
+        a = pol.act(obs[:n])
+        assert a.shape == (n, 3)
+        np.testing.assert_allclose(a, [pol.act(o) for o in obs[:n]], atol=1e-6)
+    assert not np.allclose(pol.act(obs[0]), pol.act(obs[1]))       # and it reads o_i
+
+
+class _ScriptedEnv:
+    """Rotation, N = 3, two worlds with hand-built link and error histories (T = 200):
+    world 0: links 0-1, 1-2 for k < 100 (connected), 0-1 alone for 100 <= k < 150, none after;
+    yaw error 1.0 rad for k < 120, then 0.05 rad. World 1: no link ever, yaw error 1.0 rad."""
+
+    def __init__(self, B):
+        self.B, self.t = B, 0
+
+    def _info(self):
+        g = np.zeros((self.B, 3, 3), bool)
+        if self.t < 150:
+            g[0, 0, 1] = g[0, 1, 0] = True
+        if self.t < 100:
+            g[0, 1, 2] = g[0, 2, 1] = True
+        e = np.zeros((self.B, 3))
+        e[:, 2] = 1.0
+        if self.t >= 120:
+            e[0, 2] = 0.05
+        return {"gamma": g, "e": e, "goal_pos": np.zeros((self.B, 2)), "goal_yaw": np.zeros(self.B)}
+
+    def reset(self, seeds):
+        self.t = 0
+        return np.zeros((self.B, 3, 12), np.float32)
+
+    def state(self):
+        return self._info()
+
+    def step(self, a):
+        info = self._info()
+        self.t += 1
+        return np.zeros((self.B, 3, 12), np.float32), np.zeros((self.B, 3)), info
+
+
+@pytest.mark.parametrize("scheme, rounds", [("ours", 5), ("etc", 1)])
+def test_evaluate_metrics_from_the_paper_definitions(monkeypatch, scheme, rounds):
+    """evaluate.run_trials' C, R_c, P, messages, success and E on the scripted histories above,
+    each computed by hand from the paper's definitions (rotation: dT = 0.1 s, dT/dt = 5)."""
+    from etcc_agent.core.task import load_task
+    from etcc_agent.training import evaluate
+    monkeypatch.setattr(evaluate, "make_env", lambda task, n, B, scheme: _ScriptedEnv(B))
+
+    class Zero:
+        def act(self, obs, gp, gy):
+            return np.zeros(obs.shape[:-1] + (3,), np.float32)
+
+    r, _ = evaluate.run_trials(load_task("rotation"), Zero(), scheme, 3, 2, batch=2)
+    # Eq. (com): (100 steps x 4 directed links + 50 x 2) x dT/dt = 500 x 5, whatever the scheme
+    np.testing.assert_array_equal(r["C"], [2500, 0])
+    # messages sent: 500 directed links x the scheme's rounds (ours 5, etc 1)
+    np.testing.assert_array_equal(r["messages"], [500 * rounds, 0])
+    # R_c = (1/N) sum_i sum_k beta(k) / sum_k b_i(k): beta = 100, b = (150, 150, 100)
+    np.testing.assert_allclose(r["R_c"], [(100 / 150 + 100 / 150 + 100 / 100) / 3, 0.0])
+    # P: within 10 deg from sample k = 120 on, at time dT + 120 dT = 12.1 s; world 1 never
+    assert r["P"][0] == pytest.approx(12.1) and np.isnan(r["P"][1])
+    np.testing.assert_array_equal(r["success"], [1.0, 0.0])
+    np.testing.assert_allclose(r["E"], [0.05, 1.0])
+    np.testing.assert_allclose(r["E_deg"], np.degrees([0.05, 1.0]))
 
 
 def test_policy_errors(tmp_path):
@@ -322,3 +402,116 @@ def test_export_only_carries_the_provenance(tmp_path):
     assert tr["preset"] == "smoke" and tr["episodes"] == 2
     assert tr["command"].startswith("etcc train --task transport --scheme nocom --preset smoke")
     assert tr["exported_from"] == "checkpoint.pt"
+
+
+# --- MADDPG.update on a fixed toy batch, checked against an independent numpy computation -----
+
+def _np_mlp(sd, prefix, x):
+    """Forward of ``maddpg.mlp`` from its state dict (ReLU hidden layers, linear output)."""
+    ws = sorted({int(k.split(".")[-2]) for k in sd if k.startswith(prefix) and k.endswith("weight")})
+    for j, i in enumerate(ws):
+        x = x @ sd[f"{prefix}{i}.weight"].T + sd[f"{prefix}{i}.bias"]
+        if j < len(ws) - 1:
+            x = np.maximum(x, 0.0)
+    return x
+
+
+def _np_critic_loss(agent, obs, act, rew, nxt, gamma):
+    """Twin-critic TD loss for N = 2 (ego views [o_i, o_j, a_i, a_j]), no target noise."""
+    f64 = lambda m: {k: v.detach().double().numpy() for k, v in m.state_dict().items()}
+    a_sd, c_sd, at_sd, ct_sd = f64(agent.actor), f64(agent.critic), f64(agent.actor_t), f64(agent.critic_t)
+    norm = lambda sd, o: np.clip((o - sd["obs_mean"]) / sd["obs_std"], -10, 10)
+    on, nn_ = norm(a_sd, obs.astype(float)), norm(at_sd, nxt.astype(float))
+    a2 = np.tanh(_np_mlp(at_sd, "net.", nn_))
+
+    def ego(o, a):   # [B, 2, 30]: agent 0 sees (0, 1), agent 1 sees (1, 0)
+        return np.stack([np.concatenate([o[:, 0], o[:, 1], a[:, 0], a[:, 1]], -1),
+                         np.concatenate([o[:, 1], o[:, 0], a[:, 1], a[:, 0]], -1)], 1)
+    xt = ego(nn_, a2)
+    y = rew + gamma * np.minimum(_np_mlp(ct_sd, "q1.", xt), _np_mlp(ct_sd, "q2.", xt))[..., 0]
+    x = ego(on, act.astype(float))
+    return sum(((_np_mlp(c_sd, h, x)[..., 0] - y) ** 2).mean() for h in ("q1.", "q2."))
+
+
+def _toy_agent(**over):
+    from etcc_agent.training.maddpg import MADDPG
+    cfg = make_config("smoke", overrides={"twin_critic": True, "policy_delay": 1,
+                                          "target_noise": 0.0, "grad_clip": 0.0, "tau": 0.05,
+                                          **over})
+    torch.manual_seed(3)
+    return MADDPG(2, cfg, torch.device("cpu")), cfg
+
+
+def _toy_batch(b=64):
+    r = np.random.default_rng(7)
+    return (r.standard_normal((b, 2, 12)).astype(np.float32),
+            r.uniform(-1, 1, (b, 2, 3)).astype(np.float32),
+            r.standard_normal((b, 2)).astype(np.float32),
+            r.standard_normal((b, 2, 12)).astype(np.float32),
+            np.zeros(b, np.float32))
+
+
+@pytest.mark.parametrize("adam", ["fused", "single"])
+def test_update_lowers_the_critic_loss_and_moves_targets_by_tau(adam):
+    agent, cfg = _toy_agent(adam=adam)
+    batch = _toy_batch()
+    with torch.no_grad():     # targets differ from the online nets, so the soft step is visible
+        for p in list(agent.actor_t.parameters()) + list(agent.critic_t.parameters()):
+            p.add_(0.1 * torch.randn_like(p))
+    loss0 = _np_critic_loss(agent, *batch[:4], cfg.gamma)
+    before_t = {k: v.detach().double().numpy().copy() for net in ("actor_t", "critic_t")
+                for k, v in [(f"{net}.{n}", p) for n, p in getattr(agent, net).named_parameters()]}
+    agent.update(tuple(torch.as_tensor(x) for x in batch))
+    # the reported loss is the pre-step loss, computed here without torch
+    assert agent.last["q_loss"] == pytest.approx(loss0, rel=1e-5)
+    for net, src in (("actor_t", agent.actor), ("critic_t", agent.critic)):
+        online = dict(src.named_parameters())
+        for n, p in getattr(agent, net).named_parameters():
+            want = (1 - cfg.tau) * before_t[f"{net}.{n}"] + cfg.tau * online[n].detach().double().numpy()
+            np.testing.assert_allclose(p.detach().double().numpy(), want, rtol=0, atol=1e-6)
+            assert not np.allclose(p.detach().numpy(), before_t[f"{net}.{n}"], atol=1e-7)
+    for _ in range(150):
+        agent.update(tuple(torch.as_tensor(x) for x in batch))
+    loss1 = _np_critic_loss(agent, *batch[:4], cfg.gamma)
+    assert np.isfinite(loss1) and loss1 < 0.5 * loss0, (loss0, loss1)
+    assert agent.n_updates == 151
+
+
+def test_actor_step_leaves_critic_gradients_alone():
+    """The actor step reads dQ1/da only: it neither changes the critic nor leaves it frozen."""
+    agent, _ = _toy_agent(adam="fused")
+    agent.update(tuple(torch.as_tensor(x) for x in _toy_batch()))
+    assert all(p.requires_grad for p in agent.critic.parameters())
+    assert all(p.grad is not None for p in agent.critic.parameters())
+
+
+def test_replay_sample_is_the_stored_rows_and_state_round_trips():
+    from etcc_agent.training.maddpg import ReplayBuffer
+    buf = ReplayBuffer(50, 2)
+    data = _toy_batch(70)                       # wraps the ring once
+    buf.add(*data[:4], guided=(np.arange(70) % 3 == 0).astype(np.float32))
+    assert buf.size == 50 and buf.ptr == 20
+    rng, ref = np.random.default_rng(1), np.random.default_rng(1)
+    got = buf.sample(16, rng)
+    idx = ref.integers(0, 50, size=16)
+    for g, arr in zip(got, (buf.obs, buf.act, buf.rew, buf.nxt, buf.guided)):
+        np.testing.assert_array_equal(g.numpy(), arr[idx])
+    ring = (np.arange(50) - 20) % 50 + 20      # slot s holds transition 20 + (s - 20) % 50
+    np.testing.assert_array_equal(buf.obs[idx], data[0][ring[idx]])
+    np.testing.assert_array_equal(buf.nxt[idx], data[3][ring[idx]])
+    b2 = ReplayBuffer(50, 2)
+    b2.load_state_dict(buf.state_dict())
+    for k in ("obs", "act", "rew", "nxt", "guided"):
+        np.testing.assert_array_equal(getattr(b2, k), getattr(buf, k))
+
+
+def test_checkpoint_of_the_single_tensor_adam_loads_into_fused():
+    """An agent state saved with ``adam: single`` (what checkpoints before fused Adam hold)
+    loads into a fused-Adam agent, which then keeps its own implementation."""
+    a, _ = _toy_agent(adam="single")
+    a.update(tuple(torch.as_tensor(x) for x in _toy_batch()))
+    b, _ = _toy_agent(adam="fused")
+    b.load_state_dict(a.state_dict())
+    assert b.opt_c.param_groups[0]["fused"] == b.adam["fused"]
+    b.update(tuple(torch.as_tensor(x) for x in _toy_batch()))
+    assert np.isfinite(b.last["q_loss"]) and b.n_updates == 2

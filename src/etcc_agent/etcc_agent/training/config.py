@@ -36,6 +36,10 @@ Presets
     frame, with the payload's centroid and yaw relative to the agent. Same information, no new
     sensor; the world layout hides where the payload is from a transport agent. Guided
     exploration works for both tasks (the pusher reads the env's state).
+``fast_bc``
+    ``fast_guided_ego`` with fewer, larger gradient updates (32 worlds, 2 updates of batch 2048
+    every 4 parallel steps: the same 32 replayed transitions per env step as ``fast``) and fused
+    Adam; cheaper per env step (``benchmarks/trainer_throughput.md``).
 ``smoke``
     Tiny sizes for the test suite (a few episodes in seconds). Not for results.
 """
@@ -75,6 +79,8 @@ class TrainConfig:
     lr_actor: float = 1e-2
     lr_critic: float = 1e-2
     grad_clip: float = 0.5           # gradient-norm clip (0: off)
+    adam: str = "fused"              # fused | foreach | single: torch Adam implementation (same
+                                     # maths; fused falls back to foreach where unsupported)
     batch_size: int = 4096           # Table I
     buffer_size: int = 1_000_000     # joint (all-agent) transitions kept (Table I)
     learning_starts: int = 0         # joint transitions before the first update; 0: batch*steps
@@ -119,6 +125,8 @@ class TrainConfig:
             raise ConfigError(f"guide: {self.guide!r} not one of {sorted(GUIDES)}")
         if self.noise not in ("gaussian", "ou"):
             raise ConfigError(f"noise: {self.noise!r} not gaussian|ou")
+        if self.adam not in ("fused", "foreach", "single"):
+            raise ConfigError(f"adam: {self.adam!r} not fused|foreach|single")
         if self.device not in ("auto", "cpu", "cuda"):
             raise ConfigError(f"device: {self.device!r} not auto|cpu|cuda")
         if not 0 <= self.seed < 100:
@@ -167,6 +175,12 @@ PRESETS: dict[str, dict[str, Any]] = {
 
 PRESETS["fast_ego"] = {**PRESETS["fast"], **PRESETS["fast_ego"]}
 PRESETS["fast_guided_ego"] = {**PRESETS["fast_guided"], **PRESETS["fast_guided_ego"]}
+# fast_bc: fast_guided_ego with fewer, larger updates (benchmarks/trainer_throughput.md): 32
+# worlds, 2 updates of batch 2048 every 4 parallel steps = 32 replayed transitions per env step,
+# as fast's 512 per 16; a quarter of fast's gradient steps per env step. Guide/BC fields inherited.
+PRESETS["fast_bc"] = {**PRESETS["fast_guided_ego"],
+                      **dict(n_envs=32, batch_size=2048, update_every=4, updates_per_round=2,
+                             learning_starts=16_384, adam="fused")}
 
 _FIELDS = {f.name: f for f in fields(TrainConfig)}
 

@@ -18,6 +18,13 @@ agent i's action only, averaged over all i.
 
 Options (``TrainConfig``): twin critics with clipped double-Q, target-policy smoothing and delayed
 actor updates (TD3), running observation normalisation (frozen into the exported policy).
+
+Cost of one update (``benchmarks/trainer_throughput.md``): the replay batch is gathered with one
+index array from one float32 row store into pre-allocated torch tensors; the actor step evaluates
+only the first critic head and does not compute the critic's weight gradients (they were discarded
+before: the next critic step zeroes them); Adam is torch's fused (else foreach) implementation
+(``TrainConfig.adam``), gradient clipping and the soft target update use foreach ops; hidden ReLUs
+run in place. None of this changes the maths (results differ from before by float rounding only).
 """
 from __future__ import annotations
 
@@ -35,13 +42,43 @@ OBS_CLIP = 10.0
 
 
 def mlp(n_in: int, n_out: int, hidden: int, layers: int) -> nn.Sequential:
-    """``layers`` hidden layers of ``hidden`` ReLU units and a linear output."""
+    """``layers`` hidden layers of ``hidden`` ReLU units and a linear output. The ReLUs work in
+    place: call it on 2-D inputs (``run_2d``); on a view (a 3-D input's reshaped addmm output)
+    autograd would add copy-back nodes that cost more than the saved allocation."""
     mods, d = [], n_in
     for _ in range(layers):
-        mods += [nn.Linear(d, hidden), nn.ReLU()]
+        mods += [nn.Linear(d, hidden), nn.ReLU(inplace=True)]   # in place: no parameters
         d = hidden
     mods.append(nn.Linear(d, n_out))
     return nn.Sequential(*mods)
+
+
+def run_2d(net: nn.Module, x: torch.Tensor) -> torch.Tensor:
+    """``net`` on ``x [..., d]`` flattened to ``[M, d]``, output back to ``[..., out]``."""
+    if x.dim() == 2:
+        return net(x)
+    y = net(x.reshape(-1, x.shape[-1]))
+    return y.view(*x.shape[:-1], y.shape[-1])
+
+
+def adam_kwargs(impl: str, device: torch.device) -> dict:
+    """``torch.optim.Adam`` keyword arguments for ``impl``: ``fused`` (one kernel for all
+    parameters; falls back to ``foreach`` where this torch build has no fused Adam for
+    ``device``), ``foreach`` (multi-tensor ops) or ``single`` (torch's per-parameter loop, the
+    trainer's implementation before fused). Same update rule in all three."""
+    if impl == "fused":
+        try:
+            p = torch.nn.Parameter(torch.zeros(1, device=device))
+            p.grad = torch.zeros(1, device=device)
+            torch.optim.Adam([p], fused=True).step()
+            return {"fused": True, "foreach": False}
+        except (RuntimeError, TypeError, ValueError):
+            impl = "foreach"
+    if impl == "foreach":
+        return {"foreach": True, "fused": None}
+    if impl == "single":
+        return {"foreach": False, "fused": None}
+    raise ValueError(f"adam: {impl!r} not fused|foreach|single")
 
 
 class Actor(nn.Module):
@@ -58,7 +95,7 @@ class Actor(nn.Module):
 
     def forward(self, obs: torch.Tensor, normalized: bool = False) -> torch.Tensor:
         x = obs if normalized else self.normalize(obs)
-        return torch.tanh(self.net(x))
+        return torch.tanh(run_2d(self.net, x))
 
 
 class Critic(nn.Module):
@@ -83,8 +120,12 @@ class Critic(nn.Module):
         return torch.cat([o.reshape(B, N, -1), a.reshape(B, N, -1)], -1)
 
     def forward(self, x: torch.Tensor):
-        q1 = self.q1(x).squeeze(-1)
-        return q1, (self.q2(x).squeeze(-1) if self.q2 is not None else None)
+        q1 = run_2d(self.q1, x).squeeze(-1)
+        return q1, (run_2d(self.q2, x).squeeze(-1) if self.q2 is not None else None)
+
+    def q1_only(self, x: torch.Tensor) -> torch.Tensor:
+        """The first head alone (the actor's objective; TD3 uses Q1 only)."""
+        return run_2d(self.q1, x).squeeze(-1)
 
 
 class RunningNorm:
@@ -121,16 +162,34 @@ class ReplayBuffer:
     """Joint transitions ``(o [N,12], a [N,3], r [N], o' [N,12])`` in a float32 ring buffer.
 
     Episodes end by the time limit only (no terminal states), so targets always bootstrap.
+    All fields live in one row store ``data [cap, D]`` (row: ``o | o' | a | r | guided``);
+    ``obs``, ``nxt``, ``act``, ``rew``, ``guided`` are numpy views of it, so ``sample`` gathers
+    a batch with one index op into pre-allocated torch tensors.
     """
 
     def __init__(self, capacity: int, n_agents: int):
         self.cap, self.n = int(capacity), n_agents
-        self.obs = np.zeros((self.cap, n_agents, OBS_DIM), np.float32)
-        self.act = np.zeros((self.cap, n_agents, ACT_DIM), np.float32)
-        self.rew = np.zeros((self.cap, n_agents), np.float32)
-        self.nxt = np.zeros((self.cap, n_agents, OBS_DIM), np.float32)
-        self.guided = np.zeros(self.cap, np.float32)      # 1: action from the pusher
+        n, no, na = n_agents, n_agents * OBS_DIM, n_agents * ACT_DIM
+        self.cols = {"obs": (0, no), "nxt": (no, 2 * no), "act": (2 * no, 2 * no + na),
+                     "rew": (2 * no + na, 2 * no + na + n), "guided": (2 * no + na + n,
+                                                               2 * no + na + n + 1)}
+        self.dim = 2 * no + na + n + 1
+        self.data = np.zeros((self.cap, self.dim), np.float32)
+        self.obs, self.nxt, self.act, self.rew, self.guided = self._views(self.data)
+        self._data_t = torch.from_numpy(self.data)          # shares memory with data
+        self._out = None                                     # [batch, D] sample tensor
         self.ptr, self.size = 0, 0
+
+    def _views(self, a):
+        """``(obs [., N, 12], nxt [., N, 12], act [., N, 3], rew [., N], guided [.])`` of the
+        rows ``a [., D]`` (numpy or torch), without copies."""
+        n, c = self.n, self.cols
+        lead = tuple(a.shape[:-1])
+        return (a[..., slice(*c["obs"])].reshape(lead + (n, OBS_DIM)),
+                a[..., slice(*c["nxt"])].reshape(lead + (n, OBS_DIM)),
+                a[..., slice(*c["act"])].reshape(lead + (n, ACT_DIM)),
+                a[..., slice(*c["rew"])],
+                a[..., c["guided"][0]])
 
     def add(self, obs, act, rew, nxt, guided=None) -> None:
         b = obs.shape[0]
@@ -141,8 +200,17 @@ class ReplayBuffer:
         self.size = int(min(self.size + b, self.cap))
 
     def sample(self, batch: int, rng: np.random.Generator):
+        """``(obs, act, rew, nxt, guided)`` of ``batch`` uniformly drawn transitions as CPU torch
+        tensors. They are views of one buffer that the NEXT call overwrites: consume (or clone)
+        them first, as ``MADDPG.update`` does."""
         idx = rng.integers(0, self.size, size=batch)
-        return self.obs[idx], self.act[idx], self.rew[idx], self.nxt[idx], self.guided[idx]
+        if self._out is None or self._out.shape[0] != batch:
+            self._out = torch.empty((batch, self.dim), dtype=torch.float32)
+            self._idx = torch.empty(batch, dtype=torch.long)
+        self._idx.copy_(torch.from_numpy(idx))
+        torch.index_select(self._data_t, 0, self._idx, out=self._out)
+        obs, nxt, act, rew, guided = self._views(self._out)
+        return obs, act, rew, nxt, guided
 
     def state_dict(self) -> dict:
         s = self.size
@@ -166,8 +234,12 @@ class MADDPG:
         self.critic = Critic(n_agents, cfg.hidden, cfg.layers, cfg.twin_critic).to(device)
         self.actor_t = copy.deepcopy(self.actor).requires_grad_(False)
         self.critic_t = copy.deepcopy(self.critic).requires_grad_(False)
-        self.opt_a = torch.optim.Adam(self.actor.parameters(), lr=cfg.lr_actor)
-        self.opt_c = torch.optim.Adam(self.critic.parameters(), lr=cfg.lr_critic)
+        self.adam = adam_kwargs(getattr(cfg, "adam", "fused"), device)
+        self.opt_a = torch.optim.Adam(self.actor.parameters(), lr=cfg.lr_actor, **self.adam)
+        self.opt_c = torch.optim.Adam(self.critic.parameters(), lr=cfg.lr_critic, **self.adam)
+        self._pa, self._pc = list(self.actor.parameters()), list(self.critic.parameters())
+        self._pa_t, self._pc_t = list(self.actor_t.parameters()), list(self.critic_t.parameters())
+        self._foreach = device.type in ("cpu", "cuda")
         self.norm = RunningNorm()
         self.n_updates = 0
         self.last = {"q_loss": float("nan"), "pi_loss": float("nan")}
@@ -210,30 +282,49 @@ class MADDPG:
         self.opt_c.zero_grad(set_to_none=True)
         q_loss.backward()
         if cfg.grad_clip > 0:
-            nn.utils.clip_grad_norm_(self.critic.parameters(), cfg.grad_clip)
+            nn.utils.clip_grad_norm_(self._pc, cfg.grad_clip, foreach=self._foreach)
         self.opt_c.step()
         self.n_updates += 1
         self.last["q_loss"] = float(q_loss.detach())
 
         if self.n_updates % cfg.policy_delay == 0:
             own = self.actor(on, normalized=True)
-            q_pi, _ = self.critic(self.critic.inputs(on, act, own=own))
-            if cfg.bc_weight > 0:   # TD3+BC on guided samples, motion only (not alpha)
-                lam = 1.0 / q_pi.abs().mean().detach().clamp_min(1e-6)
-                bc = (((own - act)[..., :2] ** 2).sum(-1).mean(-1) * guided).sum()
-                pi_loss = -lam * q_pi.mean() + cfg.bc_weight * bc / guided.sum().clamp_min(1.0)
-            else:
-                pi_loss = -q_pi.mean()
-            self.opt_a.zero_grad(set_to_none=True)
-            pi_loss.backward()
+            # the actor's objective needs dQ1/da only: no Q2, no critic weight gradients (the
+            # next critic step zeroes those before its backward, so they were never used)
+            for p in self._pc:
+                p.requires_grad_(False)
+            try:
+                q_pi = self.critic.q1_only(self.critic.inputs(on, act, own=own))
+                if cfg.bc_weight > 0:   # TD3+BC on guided samples, motion only (not alpha)
+                    lam = 1.0 / q_pi.abs().mean().detach().clamp_min(1e-6)
+                    bc = (((own - act)[..., :2] ** 2).sum(-1).mean(-1) * guided).sum()
+                    pi_loss = (-lam * q_pi.mean()
+                               + cfg.bc_weight * bc / guided.sum().clamp_min(1.0))
+                else:
+                    pi_loss = -q_pi.mean()
+                self.opt_a.zero_grad(set_to_none=True)
+                pi_loss.backward()
+            finally:
+                for p in self._pc:
+                    p.requires_grad_(True)
             if cfg.grad_clip > 0:
-                nn.utils.clip_grad_norm_(self.actor.parameters(), cfg.grad_clip)
+                nn.utils.clip_grad_norm_(self._pa, cfg.grad_clip, foreach=self._foreach)
             self.opt_a.step()
             self.last["pi_loss"] = float(pi_loss.detach())
-            with torch.no_grad():
-                for net, tgt in ((self.actor, self.actor_t), (self.critic, self.critic_t)):
-                    for p, pt in zip(net.parameters(), tgt.parameters()):
-                        pt.mul_(1.0 - cfg.tau).add_(p, alpha=cfg.tau)
+            self.soft_update()
+
+    @torch.no_grad()
+    def soft_update(self) -> None:
+        """``target <- (1 - tau) target + tau online`` for actor and critic parameters (the same
+        two ops as a per-parameter loop, as foreach ops)."""
+        tau = self.cfg.tau
+        tgt, src = self._pa_t + self._pc_t, self._pa + self._pc
+        if self._foreach:
+            torch._foreach_mul_(tgt, 1.0 - tau)
+            torch._foreach_add_(tgt, src, alpha=tau)
+        else:
+            for p, pt in zip(src, tgt):
+                pt.mul_(1.0 - tau).add_(p, alpha=tau)
 
     def bc_update(self, obs: np.ndarray, act: np.ndarray) -> float:
         """One actor-only behaviour-cloning step towards ``act[..., :2]`` (alpha untouched);
@@ -264,6 +355,9 @@ class MADDPG:
         self.critic_t.load_state_dict(d["critic_t"])
         self.opt_a.load_state_dict(d["opt_a"])
         self.opt_c.load_state_dict(d["opt_c"])
+        for opt in (self.opt_a, self.opt_c):     # a checkpoint's groups carry its own fused/
+            for g in opt.param_groups:           # foreach flags: this run's config decides
+                g.update(self.adam)
         self.norm.load_state_dict(d["norm"])
         self.n_updates = int(d["n_updates"])
 
