@@ -145,3 +145,29 @@ def test_summarize():
     assert math.isnan(metrics.summarize({"P": [float("nan")]})["P"]["mean"])
     with pytest.raises(ValueError, match="same metrics"):
         metrics.summarize([{"E": 1.0}, {"C": 1.0}])
+
+
+def test_comm_cost_of_links_is_eq_com_by_hand():
+    """Eq. (com): C = sum_k sum_ij gamma_ij(k) * dT/dt. By hand: N = 3, two steps, 2 then 6 active
+    directed links, dT/dt = 0.1/0.02 = 5 -> (2 + 6) * 5 = 40."""
+    g = np.zeros((2, 3, 3), bool)
+    g[0, 0, 1] = g[0, 1, 0] = True
+    g[1] = ~np.eye(3, dtype=bool)
+    assert metrics.comm_cost(g, 0.1, 0.02) == 40
+    assert metrics.comm_cost_of_links(8, 0.1, 0.02) == 40
+    np.testing.assert_array_equal(metrics.comm_cost_of_links([300, 0, 17], 0.1, 0.05),
+                                  [600, 0, 34])
+    with pytest.raises(ValueError, match="integer multiple"):
+        metrics.comm_cost_of_links(8, 0.1, 0.03)
+
+
+def test_settle_time_by_hand():
+    """P: sample k at dT + k dT; the trailing run of True starts at k = 3 -> 0.1 + 0.3 = 0.4 s."""
+    assert metrics.settle_time([False, True, False, True, True], 0.1) == pytest.approx(0.4)
+    assert metrics.settle_time([True, True, True], 0.1) == pytest.approx(0.1)
+    assert metrics.settle_time([False, False, True], 0.5, t0=0.0) == pytest.approx(1.0)
+    assert math.isnan(metrics.settle_time([True, False], 0.1))
+    np.testing.assert_allclose(
+        metrics.settle_time([[False, True, True], [True, True, False]], 0.1), [0.2, np.nan])
+    with pytest.raises(ValueError, match="T >= 1"):
+        metrics.settle_time(np.zeros((2, 0), bool), 0.1)

@@ -50,13 +50,23 @@ def _gammas(gammas) -> np.ndarray:
     return (g != 0) & ~np.eye(n, dtype=bool)
 
 
+def comm_cost_of_links(links, dT: float, dt: float) -> np.ndarray:
+    """Paper Eq. (com) from ``links = sum_k sum_ij gamma_ij(k)`` (active directed links summed
+    over the trial's steps, diagonal excluded): ``links * dT/dt``.
+
+    The one place the factor is applied; for a loop that counts links step by step (train.py).
+    ``links [...] -> [...]``.
+    """
+    return np.asarray(links) * period_ratio(dT, dt)
+
+
 def comm_cost(gammas, dT: float, dt: float) -> np.ndarray:
     """Paper Eq. (com) for one trial: ``sum_k sum_ij gamma_ij(k) * dT/dt``.
 
     Assumes every active directed link sends one message per consensus round at dT/dt rounds,
     whatever the scheme. ``gammas [..., T, N, N] -> [...]``. The diagonal is never counted.
     """
-    return _gammas(gammas).sum((-3, -2, -1)) * period_ratio(dT, dt)
+    return comm_cost_of_links(_gammas(gammas).sum((-3, -2, -1)), dT, dt)
 
 
 def messages(gammas, rounds) -> np.ndarray:
@@ -89,9 +99,27 @@ def transport_time(yaw_err, dT: float, tol_deg: float = 10.0, t0: float | None =
     err = np.asarray(err)
     if err.ndim < 1 or err.shape[-1] == 0:
         raise ValueError(f"yaw_err must be [..., T] with T >= 1, got {err.shape}")
-    inside = err <= np.deg2rad(tol_deg)
+    return settle_time(err <= np.deg2rad(tol_deg), dT, t0)
+
+
+def settle_time(inside, dT: float, t0: float | None = None):
+    """P: the time after which a criterion holds at every later sample of the trial.
+
+    Args:
+        inside: bool ``[..., T]``, the criterion at sample k (time ``t0 + k * dT``; ``t0``
+            defaults to ``dT``, the state after control step 1). Rotation passes
+            ``|yaw error| <= 10 deg`` (``transport_time``), transport the task's success check.
+        dT: control period (s).
+
+    Returns:
+        ``[...]`` float seconds: the time of the first sample of the trailing run of True
+        samples; NaN where the last sample is False.
+    """
+    inside = np.asarray(inside, dtype=bool)
+    if inside.ndim < 1 or inside.shape[-1] == 0:
+        raise ValueError(f"inside must be [..., T] with T >= 1, got {inside.shape}")
     tail = np.cumprod(inside[..., ::-1], axis=-1).sum(-1)      # trailing samples inside
-    first = err.shape[-1] - tail
+    first = inside.shape[-1] - tail
     t = (dT if t0 is None else t0) + first * dT
     out = np.where(tail > 0, t, np.nan)
     return float(out) if out.ndim == 0 else out

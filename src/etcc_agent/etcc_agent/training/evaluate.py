@@ -50,7 +50,6 @@ from pathlib import Path
 import numpy as np
 
 from ..core import metrics
-from ..core.consensus import laplacian
 from ..core.policy import PolicyError, load_policy
 from ..core.task import load_task
 from .envs import make_env
@@ -64,12 +63,6 @@ PAPER = {
 }
 
 
-def _connected(gamma: np.ndarray) -> np.ndarray:
-    """rank(L) == N - 1 per world, ``[B, N, N] -> bool [B]`` (paper Eq. (rank))."""
-    n = gamma.shape[-1]
-    return np.linalg.matrix_rank(laplacian(gamma)) == n - 1
-
-
 def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int = 100,
                record: int = 0, seed_base: int = EVAL_SEED_BASE):
     """Run ``trials`` episodes; returns (per-trial metric dict, recorded episodes).
@@ -77,7 +70,6 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
     ``record`` > 0 keeps the full time series of the first ``record`` trials (figures).
     """
     T, dT = task.control.steps, task.control.dT
-    rounds_c = task.control.rounds
     out = {k: [] for k in ("E", "E_deg", "C", "success", "P", "R_c", "messages")}
     recs = []
     done = 0
@@ -87,22 +79,15 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
         if env is None or env.B != B:
             env = make_env(task, n_agents, B, scheme)
         obs = env.reset([seed_base + done + b for b in range(B)])
-        links = np.zeros(B)
-        beta = np.zeros(B)
-        bsum = np.zeros((B, n_agents))
+        g_hist = np.zeros((B, T, n_agents, n_agents), bool)    # gamma(k) of every step
         ok_hist = np.zeros((B, T), bool)
-        msgs = np.zeros(B)
         rec = [] if len(recs) < record else None
         st = env.state()
         for t in range(T):
             a = policy.act(obs, st["goal_pos"], st["goal_yaw"])
             obs, _, info = env.step(a)
             st = info
-            g = np.asarray(info["gamma"], bool)
-            links += g.sum((-2, -1))
-            msgs += g.sum((-2, -1)) * (env_rounds(task, scheme))
-            beta += _connected(g)
-            bsum += g.any(-1) | g.any(-2)
+            g_hist[:, t] = np.asarray(info["gamma"], bool)
             ok_hist[:, t] = task.success.check(info["e"])
             if rec is not None:
                 rec.append({k: np.array(info[k][: record - len(recs)]) for k in
@@ -111,16 +96,15 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
         e_T = info["e"]
         from .train import error_norm
         E = error_norm(task, e_T)
-        tail = np.cumprod(ok_hist[:, ::-1], axis=-1).sum(-1)
-        P = np.where(tail > 0, dT + (T - tail) * dT, np.nan)
-        Rc = np.where(bsum > 0, beta[:, None] / np.maximum(bsum, 1), 0.0).mean(-1)
+        P = metrics.settle_time(ok_hist, dT)
+        Rc = metrics.connectivity_ratio(g_hist)
         out["E"] += E.tolist()
         out["E_deg"] += np.degrees(np.abs(e_T[:, 2])).tolist()
-        out["C"] += (links * rounds_c).tolist()
+        out["C"] += metrics.comm_cost(g_hist, dT, task.control.dt).tolist()
         out["success"] += ok_hist[:, -1].astype(float).tolist()
         out["P"] += P.tolist()
         out["R_c"] += Rc.tolist()
-        out["messages"] += msgs.tolist()
+        out["messages"] += metrics.messages(g_hist, env_rounds(task, scheme)).tolist()
         if rec is not None:
             nrec = min(B, record - len(recs))
             for i in range(nrec):

@@ -140,6 +140,7 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
     import yaml
     from tqdm import tqdm
 
+    from ..core import metrics
     from ..core.task import load_task
     from .envs import make_env
     from ..core.observation import policy_input
@@ -295,7 +296,7 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
                 agent.actor_t.load_state_dict(agent.actor.state_dict())
                 print(f"behaviour cloning: {cfg.bc_pretrain_steps} steps on {gidx.size} "
                       f"guided transitions, final loss {bc_loss:.4f}", file=sys.stderr)
-            C = links * task.control.rounds                  # paper Eq. (com), one trial each
+            C = metrics.comm_cost_of_links(links, task.control.dT, task.control.dt)  # Eq. (com)
             err = error_norm(task, info["e"])
             succ = task.success.check(info["e"])
             rate = np.divide(links, avail, out=np.zeros(B), where=avail > 0)
