@@ -1,0 +1,292 @@
+"""`etcc sweep` (etcc_agent.training.sweep) at toy size: the concurrency limit holds (each run's
+start and end time as the trainer itself wrote them), a re-run skips what finished and repeats
+what failed, a failed run is reported and does not stop the others, SIGTERM reaches the trainers,
+the Ray backend does the same on a local 2-CPU Ray instance (127.0.0.1), and one real `etcc
+train` (preset smoke) goes through the sweep into sweep.json, seed_policies and median_seed."""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from etcc_agent.training import sweep as sw
+
+ROOT = Path(__file__).resolve().parents[1]
+
+FAKE = textwrap.dedent('''
+    import json, signal, sys, time, pathlib
+    args = dict(zip(sys.argv[1::2], sys.argv[2::2]))
+    rd = pathlib.Path(args["--run-dir"]); rd.mkdir(parents=True, exist_ok=True)
+    t0 = time.time()
+    stop = []
+    signal.signal(signal.SIGTERM, lambda *a: stop.append(1))
+    with open(rd / "starts", "a") as f:
+        f.write(f"{t0}\\n")
+    dur = float(args.get("--sleep", "1"))
+    with open(rd / "progress.csv", "w") as f:
+        f.write("episode,wall_s,success\\n")
+        ep = 0
+        while time.time() - t0 < dur and not stop:
+            time.sleep(0.05)
+            f.write(f"{ep},{time.time() - t0:.2f},{int(args['--seed']) % 2}\\n"); f.flush(); ep += 1
+    with open(rd / "fake-times.jsonl", "a") as f:
+        f.write(json.dumps({"start": t0, "end": time.time(), "stopped": bool(stop)}) + "\\n")
+    if stop:
+        print("fake: got SIGTERM", file=sys.stderr); sys.exit(0)
+    if (rd.parent / ("FAIL_" + rd.name)).exists():
+        print("boom: simulated failure", file=sys.stderr); sys.exit(3)
+    (rd / "DONE").write_text("ok\\n")
+''')
+
+
+def fake_sweep(tmp: Path, seeds, sleep: float = 1.0) -> Path:
+    (tmp / "fake.py").write_text(FAKE)
+    f = tmp / "toy.yaml"
+    f.write_text(yaml.safe_dump({"sweep_dir": str(tmp / "sw"), "grids": [{
+        "trainer": "command", "task": "toy", "scheme": "fake", "seeds": list(seeds),
+        "threads": 1, "done_file": "DONE", "episodes": 100,
+        "command": ["{python}", str(tmp / "fake.py"), "--run-dir", "{run_dir}",
+                    "--seed", "{seed}", "--sleep", str(sleep)]}]}))
+    (tmp / "sw").mkdir(exist_ok=True)
+    return f
+
+
+def attempts(sweep_dir: Path, since: float = 0.0) -> list[tuple[str, float, float]]:
+    """(run, start, end) of every trainer attempt that started after ``since``, from the
+    trainers' own files."""
+    out = []
+    for p in sorted(sweep_dir.glob("*/fake-times.jsonl")):
+        for ln in p.read_text().splitlines():
+            r = json.loads(ln)
+            if r["start"] >= since:
+                out.append((p.parent.name, r["start"], r["end"]))
+    return out
+
+
+def max_overlap(spans) -> int:
+    ev = sorted([(s, 1) for _, s, _ in spans] + [(e, -1) for _, _, e in spans],
+                key=lambda x: (x[0], x[1]))       # an end before a start at the same instant
+    n = best = 0
+    for _, d in ev:
+        n += d
+        best = max(best, n)
+    return best
+
+
+def starts(sweep_dir: Path) -> dict[str, int]:
+    return {p.parent.name: len(p.read_text().split()) for p in sweep_dir.glob("*/starts")}
+
+
+def index(sweep_dir: Path) -> dict:
+    return {r["name"]: r for r in sw.read_index(sweep_dir)["runs"]}
+
+
+# ---- the scheduler, local backend ------------------------------------------------------------
+def test_local_limit_failure_report_and_resume(tmp_path, capsys):
+    f = fake_sweep(tmp_path, range(5))
+    sd = tmp_path / "sw"
+    (sd / "FAIL_toy_fake_s3").touch()
+    t_a = time.time()
+    rc = sw.main([str(f), "--max-concurrent", "2", "--interval", "0.5"])
+    out = capsys.readouterr()
+    assert rc == 1, out.out + out.err                  # one run failed: non-zero
+    spans = attempts(sd, t_a)
+    assert len(spans) == 5                             # the failure stopped no other run
+    assert max_overlap(spans) <= 2, f"more than --max-concurrent 2 runs at once: {spans}"
+    assert max_overlap(spans) == 2                     # and it did run two at once
+    assert "FAILED toy_fake_s3" in out.out and "exit code 3" in out.out
+    assert "boom: simulated failure" in out.out and "toy_fake_s3/sweep-stderr.log" in out.out
+    assert "episode" in out.out and "success (last" in out.out and "ETA" in out.out
+    assert "toy_fake_s3 failed" not in out.err and "1 run(s) failed: toy_fake_s3" in out.err
+    idx = index(sd)
+    assert idx["toy_fake_s3"]["status"] == "failed" and idx["toy_fake_s3"]["exit_code"] == 3
+    assert all(idx[f"toy_fake_s{i}"]["status"] == "done" for i in (0, 1, 2, 4))
+
+    # re-run: the four finished runs are skipped, the failed one runs again
+    (sd / "FAIL_toy_fake_s3").unlink()
+    t_b = time.time()
+    rc = sw.main([str(f), "--interval", "30"])
+    out = capsys.readouterr().out
+    assert rc == 0, out
+    assert starts(sd) == {"toy_fake_s0": 1, "toy_fake_s1": 1, "toy_fake_s2": 1,
+                          "toy_fake_s3": 2, "toy_fake_s4": 1}, "a finished run was redone"
+    assert [s[0] for s in attempts(sd, t_b)] == ["toy_fake_s3"]
+    assert out.count("etcc sweep: skip ") == 4
+    assert all(r["status"] == "done" for r in index(sd).values())
+    # a third run starts nothing at all
+    assert sw.main([str(f)]) == 0 and starts(sd)["toy_fake_s3"] == 2
+    assert f"at most {max(1, os.cpu_count() // 1)} at once" in capsys.readouterr().out
+
+
+def test_sigterm_reaches_the_trainers_and_the_sweep_waits(tmp_path):
+    f = fake_sweep(tmp_path, [0, 1], sleep=60)
+    sd = tmp_path / "sw"
+    p = subprocess.Popen([sys.executable, "-m", "etcc_agent.training.sweep", str(f),
+                          "--max-concurrent", "2"], stdout=subprocess.PIPE,
+                         stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 30
+    while len(starts(sd)) < 2 and time.time() < deadline:
+        time.sleep(0.1)
+    assert len(starts(sd)) == 2, "the two runs did not start"
+    p.send_signal(signal.SIGTERM)
+    out, _ = p.communicate(timeout=30)
+    assert p.returncode == 143, out
+    for i in (0, 1):                # each trainer got SIGTERM and ended before the sweep did
+        rec = json.loads((sd / f"toy_fake_s{i}" / "fake-times.jsonl").read_text())
+        assert rec["stopped"] and rec["end"] - rec["start"] < 30
+    assert {r["status"] for r in index(sd).values()} == {"stopped"}
+    assert "SIGTERM to 2 running trainer(s)" in out
+
+
+def test_sweep_file_errors_are_one_line(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    for doc, what in [({"grids": [{"tasks": ["rotation"], "schemes": ["ours"], "seeds": [0],
+                                   "sed": 1}]}, "unknown key 'sed'"),
+                      ({"grids": [{"tasks": ["rotation"], "schemes": ["ours"], "seeds": [100]}]},
+                       "seed 100"),
+                      ({"grids": [{"tasks": ["rotation"], "schemes": ["ours"], "seeds": [0],
+                                   "set": {"lr_actr": 1}}]}, "lr_actr"),
+                      ({"grids": [{"tasks": ["rotation"], "schemes": ["ours"], "seeds": [0]}] * 2},
+                       "appears twice")]:
+        bad.write_text(yaml.safe_dump(doc))
+        assert sw.main([str(bad), "--dry-run"]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and what in err[0], err
+
+
+def test_ray_backend_missing_is_one_line(tmp_path, capsys, monkeypatch):
+    f = fake_sweep(tmp_path, [0])
+    monkeypatch.setitem(sys.modules, "ray", None)         # as if the extra were not installed
+    assert sw.main([str(f), "--backend", "ray", "--address", "local"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["etcc sweep: error: --backend ray needs Ray, an optional extra: ./etcc setup "
+                   "--with ray (requirements-ray.in)"]
+    assert not (tmp_path / "sw" / "sweep.json").exists()
+
+
+# ---- what a train run dir says -----------------------------------------------------------------
+def test_run_state_of_train_run_dirs(tmp_path):
+    spec = sw.RunSpec(name="rotation_ours_s0", task="rotation", scheme="ours", seed=0,
+                      preset="smoke", overrides={"episodes": 8}, episodes=8)
+    rd = tmp_path / spec.name
+    assert sw.run_state(spec, rd)[0] == "new"
+    rd.mkdir()
+    (rd / "config.yaml").write_text("episodes: 8\nmax_minutes: 0\n")
+    assert sw.run_state(spec, rd)[0] == "restart"       # no checkpoint: --force start over
+    assert "--force" in sw.build_argv(spec, rd, "restart", "python")
+    (rd / "checkpoint.pt").write_bytes(b"x")
+    assert sw.run_state(spec, rd)[0] == "resume"
+    argv = sw.build_argv(spec, rd, "resume", "python")
+    assert argv[3:5] == ["--resume", str(rd)] and "--preset" not in argv
+    (rd / "policy").mkdir()
+    (rd / "policy" / "manifest.yaml").write_text("task: rotation\n")
+    (rd / "summary.yaml").write_text("episodes: 8\nwall_time_s: 3\nstopped_by: SIGTERM\n")
+    assert sw.run_state(spec, rd)[0] == "resume"        # interrupted: not finished
+    (rd / "summary.yaml").write_text("episodes: 4\nwall_time_s: 3\nstopped_by: episodes\n")
+    assert sw.run_state(spec, rd)[0] == "resume"        # the sweep asks for more episodes now
+    (rd / "summary.yaml").write_text("episodes: 8\nwall_time_s: 3\nstopped_by: episodes\n")
+    assert sw.run_state(spec, rd)[0] == "done"
+    mm = sw.RunSpec(name="x", task="rotation", scheme="ours", seed=0,
+                    overrides={"max_minutes": 1, "episodes": 100}, episodes=100, max_minutes=1)
+    (rd / "summary.yaml").write_text("episodes: 40\nwall_time_s: 60.3\nstopped_by: max_minutes\n")
+    assert sw.run_state(mm, rd)[0] == "done"
+    assert sw.set_arg("guide", "scripted") == "guide=scripted"
+    assert sw.set_arg("lr_actor", 3e-4) == "lr_actor=0.0003" and sw.set_arg("x", "1") == 'x="1"'
+
+
+def test_seed_policies_and_median_seed(tmp_path):
+    runs = []
+    for seed, val in enumerate([0.2, 0.9, 0.5]):
+        pol = tmp_path / f"transport_ours_s{seed}" / "policy"
+        pol.mkdir(parents=True)
+        (pol / "manifest.yaml").write_text("task: transport\n")
+        runs.append({"name": f"transport_ours_s{seed}", "task": "transport", "scheme": "ours",
+                     "seed": seed, "tag": "", "trainer": "train",
+                     "run_dir": f"transport_ours_s{seed}",
+                     "policy_dir": f"transport_ours_s{seed}/policy", "status": "done",
+                     "validation": {"metric": "m", "value": val}})
+    runs.append({**runs[0], "name": "transport_full_s0", "scheme": "full", "status": "failed",
+                 "run_dir": "transport_full_s0", "policy_dir": "transport_full_s0/policy"})
+    (tmp_path / "sweep.json").write_text(json.dumps({"format": sw.SWEEP_INDEX_FORMAT,
+                                                     "runs": runs}))
+    got = sw.seed_policies(tmp_path)
+    assert list(got) == [("transport", "ours")]         # a failed run has no policy to offer
+    dirs = got[("transport", "ours")]
+    assert [d.parent.name for d in dirs] == ["transport_ours_s0", "transport_ours_s1",
+                                             "transport_ours_s2"]
+    assert sw.median_seed(dirs) == dirs[2]              # validation 0.5: the median of 0.2 0.5 0.9
+    assert sw.median_seed(dirs, {dirs[0]: 3, dirs[1]: 1, dirs[2]: 2}) == dirs[2]
+    assert sw.median_seed(dirs[:2], lambda p: 1.0) == dirs[0]   # ties: the first; even: lower
+
+
+# ---- one real `etcc train` through the sweep ---------------------------------------------------
+def test_train_smoke_run_through_the_sweep(tmp_path, capsys):
+    f = tmp_path / "smoke.yaml"
+    f.write_text(yaml.safe_dump({"sweep_dir": str(tmp_path / "sw"), "grids": [{
+        "tasks": ["rotation"], "schemes": ["ours"], "seeds": [0], "preset": "smoke",
+        "set": {"episodes": 2, "n_envs": 2}}]}))
+    rc = sw.main([str(f)])
+    out = capsys.readouterr().out
+    rd = tmp_path / "sw" / "rotation_ours_s0"
+    assert rc == 0, out + (rd / "sweep-stderr.log").read_text()
+    assert yaml.safe_load((rd / "summary.yaml").read_text())["stopped_by"] == "episodes"
+    r = index(tmp_path / "sw")["rotation_ours_s0"]
+    assert r["status"] == "done" and r["episodes"] == 2 and r["validation"] is not None
+    pols = sw.seed_policies(tmp_path / "sw")
+    assert pols == {("rotation", "ours"): [rd.resolve() / "policy"]}
+    assert sw.median_seed(pols[("rotation", "ours")]) == rd.resolve() / "policy"
+    cmd = (rd / "command.txt").read_text()
+    assert sw.main([str(f)]) == 0                        # finished: skipped, trainer not run
+    assert "skip rotation_ours_s0" in capsys.readouterr().out
+    assert (rd / "command.txt").read_text() == cmd
+
+
+# ---- the Ray backend ---------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def local_ray():
+    ray = pytest.importorskip("ray", reason="Ray is the optional extra: ./etcc setup --with ray "
+                                            "(.ci/run installs it)")
+    ray.init(num_cpus=2, include_dashboard=False, _node_ip_address="127.0.0.1",
+             log_to_driver=False, configure_logging=False)
+    yield ray
+    ray.shutdown()
+
+
+def test_ray_backend_limit_and_resume(tmp_path, capsys, local_ray):
+    f = fake_sweep(tmp_path, range(4))
+    sd = tmp_path / "sw"
+    (sd / "FAIL_toy_fake_s2").touch()
+    t_a = time.time()
+    rc = sw.main([str(f), "--backend", "ray", "--address", "local", "--interval", "0.5"])
+    out = capsys.readouterr().out
+    assert rc == 1, out
+    assert "at most 2 at once, backend ray" in out      # the cluster's 2 CPUs // 1 thread
+    spans = attempts(sd, t_a)
+    assert len(spans) == 4
+    assert max_overlap(spans) <= 2, f"more than 2 runs at once: {spans}"
+    assert max_overlap(spans) == 2                      # two Ray workers ran at once
+    assert "FAILED toy_fake_s2" in out and "boom: simulated failure" in out
+    assert index(sd)["toy_fake_s2"]["status"] == "failed"
+
+    # re-run with two more seeds and --max-concurrent 1 (Ray alone would allow 2)
+    (sd / "FAIL_toy_fake_s2").unlink()
+    g = fake_sweep(tmp_path, range(6))
+    assert g == f
+    t_b = time.time()
+    rc = sw.main([str(f), "--backend", "ray", "--address", "local", "--max-concurrent", "1"])
+    out = capsys.readouterr().out
+    assert rc == 0, out
+    again = attempts(sd, t_b)
+    assert sorted(s[0] for s in again) == ["toy_fake_s2", "toy_fake_s4", "toy_fake_s5"], \
+        "a finished run was redone, or an unfinished one not run"
+    assert max_overlap(again) <= 1, f"more than --max-concurrent 1 at once: {again}"
+    assert starts(sd)["toy_fake_s0"] == 1 and starts(sd)["toy_fake_s2"] == 2
+    assert all(r["status"] == "done" for r in index(sd).values())
