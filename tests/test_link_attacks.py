@@ -231,6 +231,9 @@ def test_replay_of_valid_messages_changes_nothing(tmp_path, baseline):
     t = _totals(atk)
     print(f"replay: E {s['error_yaw_deg']:.3f} deg; attacker sent {atk.sent}; agents: {dict(t)}; {wall:.0f} s")
     assert atk.sent > 1000 and t["replays"] > 0.5 * atk.sent and t["forged"] == 0
+    # without the window, replayed requests reset handshakes: links one-sided, estimates unused
+    # (mutation check: 1882 of 2910 used, 383 s wall), even where E happens to stay close
+    assert t["received"] >= 0.99 * baseline["totals"]["received"], (dict(t), dict(baseline["totals"]))
     _same_result(baseline, s, "replay")
 
 
