@@ -182,3 +182,25 @@ def test_links_errors():
     with pytest.raises(ValueError, match="Generator"):
         trigger.links("random", None, nbr, rng=None)
     assert trigger.SCHEMES == ("ours", "full", "nocom", "etc", "random")
+
+
+def test_symmetrize_hand_built():
+    """Eq. (update) ``gamma_ij <- 1 if gamma_ji = 1`` on matrices written out by hand."""
+    g = np.array([[0, 1, 0, 0],        # 0 asked 1
+                  [0, 0, 0, 0],        # 1 asked nobody
+                  [1, 0, 0, 1],        # 2 asked 0 and 3
+                  [0, 0, 0, 0]], bool)
+    want = np.array([[0, 1, 1, 0],     # 0: its own ask (1) and 2's ask of it
+                     [1, 0, 0, 0],     # 1: answers 0
+                     [1, 0, 0, 1],
+                     [0, 0, 1, 0]], bool)
+    before = g.copy()
+    np.testing.assert_array_equal(trigger.symmetrize(g), want)
+    np.testing.assert_array_equal(g, before)                       # input left alone
+    # batched: an already symmetric world stays as it is, an empty one empty, one-sided -> both
+    one_sided = np.zeros((4, 4), bool)
+    one_sided[3, 1] = True
+    both = np.zeros((4, 4), bool)
+    both[3, 1] = both[1, 3] = True
+    out = trigger.symmetrize(np.stack([want, np.zeros((4, 4), bool), one_sided]))
+    np.testing.assert_array_equal(out, np.stack([want, np.zeros((4, 4), bool), both]))
