@@ -41,11 +41,11 @@ from std_msgs.msg import Bool
 from etcc_agent import topics
 from etcc_agent.controller import ControllerError, load_controller
 from etcc_agent.core import auth, consensus, observation
-from etcc_agent.core.links import Handshake, RoundBuffer
+from etcc_agent.core.links import Handshake, RoundBuffer, k_nearest
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
-from etcc_agent.rosnode import check_parameters, param_from_args, run_node
+from etcc_agent.rosnode import EXECUTORS, check_parameters, param_from_args, run_node
 
 POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
 MAX_POS = 1e6      # |position| [m] beyond which a pose (or goal) is rejected as corrupt
@@ -113,9 +113,16 @@ class AgentNode(Node):
         # the agents talk there, however long that takes on a loaded machine)
         self.wall_stale_after = float(p("wall_stale_after", 0.2).value)
         self.wall_stale_given = "wall_stale_after" in self._parameter_overrides
-        self.frame_wait = float(p("frame_wait", 0.05).value)
-        self.hs_timeout = float(p("handshake_timeout", 0.05).value)
-        self.round_timeout = float(p("round_timeout", 0.03).value)
+        # waits of one step (wall clock), each capped by the step budget: the step is over
+        # step_budget after its tick, whatever is late (0: no cap; off under a lockstep simulator
+        # unless given, where sim time stands still while the agents talk)
+        self.frame_wait = float(p("frame_wait", 0.02).value)
+        self.hs_timeout = float(p("handshake_timeout", 0.03).value)
+        self.round_timeout = float(p("round_timeout", 0.012).value)
+        self.step_budget = float(p("step_budget", 0.085).value)
+        self.budget_given = "step_budget" in self._parameter_overrides
+        self.executor_kind = p("executor", "events").value      # rosnode.EXECUTORS
+        self.profile = bool(p("profile", False).value)        # PROFILE line (where the periods went) at exit
         self.seed = int(p("seed", 0).value)
         self.missing = p("missing", "skip").value
         cmd_type = p("cmd_vel_type", "TwistStamped").value
@@ -126,6 +133,10 @@ class AgentNode(Node):
             raise ValueError(f"cmd_vel_type must be Twist or TwistStamped, got {cmd_type!r}")
         if self.missing not in consensus.MISSING:
             raise ValueError(f"missing must be one of {consensus.MISSING}")
+        if self.executor_kind not in EXECUTORS:
+            raise ValueError(f"executor must be one of {EXECUTORS}, got {self.executor_kind!r}")
+        if not 0.0 <= self.step_budget < self.dT:
+            raise ValueError(f"step_budget must be in [0, dT = {self.dT}), got {self.step_budget}")
         self.controller = load_controller(policy_spec, self.task)
         self.scheme = p("scheme", self.controller.scheme or "ours").value
         self.rounds = consensus.rounds_for(self.scheme, self.dT, self.dt)
@@ -151,6 +162,7 @@ class AgentNode(Node):
         self.hs: Handshake | None = None
         self.buf: RoundBuffer | None = None
         self.silent_steps: dict[str, int] = {}   # peer -> consecutive steps it did not answer
+        self.closed_told: set[str] = set()       # peers told "closed, off" in the running step
         self.tracked_now: set[str] = set()      # robots with a fresh pose when this step began
         self.dropped = Counter()                # reason -> link messages dropped (lifetime)
         self.est_dropped_since = 0              # estimates dropped since the last telemetry
@@ -179,12 +191,19 @@ class AgentNode(Node):
             self.create_subscription(ClockMsg, topics.CLOCK, lambda m: self._tick(_stamp_s(m.clock)), 10)
         else:
             self.create_timer(self.dT / 10.0, self._tick, clock=self.wall)
-        self.pump = self.create_timer(0.002, self._advance, clock=self.wall)
+        # one-shot wake-up at the running phase's deadline (re-armed by _set_deadline); messages
+        # advance the step themselves, so nothing polls while the agent waits
+        self.pump = self.create_timer(1.0, self._on_pump, clock=self.wall)
         self.pump.cancel()
+        self.deadline = -math.inf
+        self.t_tick = time.monotonic()
+        self.prof = Counter()        # profile: seconds per phase, CPU seconds, counts
         self.last_cmd = (0.0, 0.0)
         self.create_timer(WATCHDOG_PERIOD, self._watchdog, clock=self.wall)
         self.sim_mode = None
-        if self.get_parameter("use_sim_time").value and not self.wall_stale_given and self.wall_stale_after > 0:
+        self.use_sim_time = bool(self.get_parameter("use_sim_time").value)
+        if self.use_sim_time and ((not self.wall_stale_given and self.wall_stale_after > 0)
+                                  or (not self.budget_given and self.step_budget > 0)):
             from rclpy.parameter_client import AsyncParameterClient
             self._sim_params = AsyncParameterClient(self, SIM_NODE)
             self._sim_query = None
@@ -230,10 +249,17 @@ class AgentNode(Node):
             self.sim_mode = vals[0].string_value if vals else None
         except Exception:  # noqa: BLE001 - no answer: keep the check on
             self.sim_mode = None
-        if self.sim_mode == "lockstep":
+        if self.sim_mode == "lockstep" and not self.wall_stale_given:
             self.wall_stale_after = 0.0
             self.get_logger().info(f"{self.robot}: the simulator runs in lockstep: wall-clock staleness "
                                    "check off (the world stands still while sim time does)")
+
+    def budget(self) -> float:
+        """The step budget in effect [s after the tick], 0 for none: as given, else the default on
+        the wall clock, and under sim time once the simulator said it does not run in lockstep."""
+        if self.budget_given or not self.use_sim_time:
+            return self.step_budget
+        return self.step_budget if self.sim_mode not in (None, "lockstep") else 0.0
 
     # ------------------------------------------------------------------ inputs
     def _warn_once(self, key: str, text: str) -> None:
@@ -392,7 +418,10 @@ class AgentNode(Node):
                 elif self.hs.receive(m.sender, m.receiver, m.step, m.on, m.ack):
                     self._send_requests()
                     self._advance()
-            elif self.buf is not None and m.sender not in self.buf.live:
+            elif self.buf is not None and m.sender in self.buf.live:
+                if not m.on:     # it closed its handshake without the link: off at both ends
+                    self._drop_late_link(m.sender)
+            elif self.buf is not None and m.on:
                 self._reply_closed(m.sender, m.step)   # closed: the link is off this step
         elif m.step > self.step_k or (m.step == self.step_k and self.phase == "frame"):
             self.early_req.setdefault(m.step, []).append(m)   # my step k has not begun yet
@@ -423,6 +452,8 @@ class AgentNode(Node):
         if self.buf is not None and m.step == self.buf.step:
             if self._buf_receive(m):
                 self._advance()
+            elif m.sender not in self.buf.live:
+                self._tell_closed(m.sender)   # it took the link live, I did not: it drops it too
         elif m.step > self.step_k + EARLY_STEPS:
             self._drop("estimate", "future", m.sender, f"step {m.step} is far ahead of mine ({self.step_k}): ignored")
         elif m.step > self.step_k or (m.step == self.step_k and self.phase in ("frame", "handshake")):
@@ -466,6 +497,23 @@ class AgentNode(Node):
         if pubs is not None:
             pubs[0].publish(self._request_msg(peer, step, False, True))
 
+    def _tell_closed(self, peer: str) -> None:
+        """'closed, off' for the running step, once per peer and step."""
+        if peer not in self.closed_told:
+            self.closed_told.add(peer)
+            self.prof["closed_sent"] += 1
+            self._reply_closed(peer, self.step_k)
+
+    def _drop_late_link(self, peer: str) -> None:
+        """A link live here that the peer closed without (its answer to me was late there): off
+        for the rest of this step at my end too (gamma_ij = gamma_ji)."""
+        if self.buf.drop_link(peer):
+            self.prof["links_dropped_late"] += 1
+            self._warn_once(f"late_link:{peer}", f"{self.robot}: {peer} closed step {self.step_k} without "
+                            "our link (my answer reached it late): link off at both ends for that step "
+                            "(said once per peer)")
+            self._advance()
+
     def _send_estimates(self, rnd: int) -> None:
         for peer in self.buf.live:
             c = [float(x) for x in self.c]
@@ -490,13 +538,53 @@ class AgentNode(Node):
         if self.phase != "idle":
             self._warn_once("overrun", f"control step {self.step_k} still running at step {k}: "
                             "finishing it with what arrived (raise dT or lower the timeouts)")
+            self.prof["overruns"] += 1
             self._force_finish()
         self.step_k, self.t_k = k, k * self.dT
         self.t_start = time.perf_counter()
+        self.t_tick = self.t_phase = time.monotonic()
+        self.cpu_tick = time.process_time()
         self.phase = "frame"
-        self.deadline = time.monotonic() + self.frame_wait
-        self.pump.reset()
+        self._set_deadline(self.frame_wait)
         self._advance()
+
+    def _set_deadline(self, timeout: float) -> None:
+        """The running phase waits at most `timeout` s from now, and never past the step budget;
+        the pump wakes the step then (messages wake it earlier)."""
+        now = time.monotonic()
+        d = now + timeout
+        b = self.budget()
+        if b > 0 and self.t_tick + b < d:
+            d = self.t_tick + b
+            self.prof["budget_capped"] += 1
+        self.deadline = d
+        self.pump.timer_period_ns = max(200_000, int((d - now) * 1e9))
+        self.pump.reset()
+
+    def _on_pump(self) -> None:
+        self.pump.cancel()          # one shot; _set_deadline arms it again
+        if self.phase == "idle":
+            return
+        self.prof["deadline_wakeups"] += 1
+        self._advance()
+        if self.phase != "idle" and time.monotonic() < self.deadline:   # woke early: sleep again
+            self.pump.timer_period_ns = max(200_000, int((self.deadline - time.monotonic()) * 1e9))
+            self.pump.reset()
+
+    def _phase_done(self, name: str) -> None:
+        if self.profile:
+            now = time.monotonic()
+            self.prof[f"{name}_s"] += now - self.t_phase
+            self.t_phase = now
+
+    def profile_summary(self) -> dict:
+        """Where the periods went (parameter `profile`): mean wall ms per step of each phase (frame
+        wait, handshake, rounds, act), CPU ms of the process per step, and counts."""
+        n = max(1, self.prof["steps"])
+        out = {f"{k[:-2]}_ms": 1e3 * v / n for k, v in self.prof.items() if k.endswith("_s")}
+        out.update({k: int(v) for k, v in self.prof.items() if not k.endswith("_s")})
+        out["process_cpu_ms_per_period"] = 1e3 * time.process_time() / n
+        return out
 
     def _force_finish(self) -> None:
         """Close the running step at once with what has arrived (deadlines all passed)."""
@@ -567,13 +655,7 @@ class AgentNode(Node):
             self._stop(*problem)
             return
         me = self.tracks[self.robot]
-        names = sorted(others)
-        if names:
-            d = np.array([np.linalg.norm(others[j].pos - me.pos) for j in names])
-            order = np.lexsort((np.arange(len(names)), d))[: min(self.K, len(names))]
-            group = [names[i] for i in order]
-        else:
-            group = []
+        group = k_nearest(me.pos, {j: t.pos for j, t in others.items()}, self.K)
         quiet = {j for j in group if self.silent_steps.get(j, 0) >= self.quiet_after}
         self.hs = Handshake(self.robot, self.step_k, group, self.scheme, self.alpha_prev, self.seed, quiet)
         for m in self.early_req.pop(self.step_k, []):
@@ -585,21 +667,31 @@ class AgentNode(Node):
         f, tau, _ = self.wrench
         self.c_reset = np.array([f[0], f[1], tau], dtype=float)
         self.c = self.c_reset.copy()
+        self._phase_done("frame")
         self.phase = "handshake"
-        self.deadline = time.monotonic() + self.hs_timeout
+        self._set_deadline(self.hs_timeout)
         self._send_requests()
 
     def _begin_rounds(self) -> None:
+        self._phase_done("handshake")
+        if not self.hs.done:
+            self.prof["handshake_deadline"] += 1
         for j, ps in self.hs.peers.items():
             self.silent_steps[j] = 0 if ps.heard else self.silent_steps.get(j, 0) + 1
         live = [j for j in self.hs.live() if j in self.pair_pubs] if self.rounds > 0 else []
+        # gamma_ij = gamma_ji: a peer I last told "on" but that is not live here (its answer is late
+        # or lost) is told "closed, off" now, so that its end drops the link too if it took it live
+        self.closed_told = set()
+        for j, ps in self.hs.peers.items():
+            if j not in live and ps.last_sent is not None and ps.last_sent[0]:
+                self._tell_closed(j)
         self.buf = RoundBuffer(self.robot, self.step_k, live, self.rounds)
         for m in self.early_est.pop(self.step_k, []):
             self._buf_receive(m)
         self.early_est = {s: v for s, v in self.early_est.items() if s > self.step_k}
         self.rounds_got = {j: 0 for j in self.hs.peers}
         self.phase = "rounds"
-        self.deadline = time.monotonic() + self.round_timeout
+        self._set_deadline(self.round_timeout)
         if live:
             self._send_estimates(0)
 
@@ -609,12 +701,15 @@ class AgentNode(Node):
             r = self.buf.current_round
             if not force and not self.buf.complete(r) and time.monotonic() < self.deadline:
                 return
+            if not self.buf.complete(r):
+                self.prof["round_deadline"] += 1
             self.c, used = self.buf.close_round(self.c, self.k, self.missing, n_group)
             for j in used:
                 self.rounds_got[j] += 1
             if self.buf.current_round < self.rounds:
-                self.deadline = time.monotonic() + self.round_timeout
+                self._set_deadline(self.round_timeout)
                 self._send_estimates(self.buf.current_round)
+        self._phase_done("rounds")
         self._act()
 
     def _act(self) -> None:
@@ -654,6 +749,11 @@ class AgentNode(Node):
         self._end_step()
 
     def _end_step(self) -> None:
+        if self.profile and self.phase != "idle":
+            self._phase_done("act")
+            self.prof["step_s"] += time.monotonic() - self.t_tick
+            self.prof["step_cpu_s"] += time.process_time() - self.cpu_tick
+            self.prof["steps"] += 1
         self.phase = "idle"
         self.pump.cancel()
         self.hs, self.buf = None, None
@@ -746,6 +846,9 @@ class AgentNode(Node):
 def _stop_robot(node) -> None:
     node.stop_robot()   # acknowledgements may wait for a DDS heartbeat: the zeros went out already
     node.get_logger().info(f"{node.robot}: shutting down, zero cmd_vel sent 3 times")
+    if node.profile:    # etcc bench-graph reads this line
+        import json
+        print("PROFILE " + json.dumps(node.profile_summary()), flush=True)
 
 
 def main(argv=None) -> int:

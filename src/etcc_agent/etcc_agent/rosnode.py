@@ -60,9 +60,24 @@ def _ignore_stop_signals() -> None:
             signal.signal(sig, signal.SIG_IGN)
 
 
-def spin_until_stopped(node) -> None:
+EXECUTORS = ("events", "single")
+
+
+def make_executor(kind: str = "single", context=None):
+    """`events`: rclpy's EventsExecutor (C++ event queue: a callback costs a few tens of us instead
+    of a wait-set rebuild over every entity; benchmarks/graph_bench.md); `single`: the
+    SingleThreadedExecutor."""
+    if kind == "events":
+        from rclpy.experimental import EventsExecutor
+        return EventsExecutor(context=context)
+    if kind == "single":
+        return rclpy.executors.SingleThreadedExecutor(context=context)
+    raise ValueError(f"executor must be one of {EXECUTORS}, got {kind!r}")
+
+
+def spin_until_stopped(node, executor: str = "single") -> None:
     """Spin `node` until a signal (or a shutdown): wakes at least every SPIN_WAKE seconds."""
-    ex = rclpy.executors.SingleThreadedExecutor(context=node.context)
+    ex = make_executor(executor, context=node.context)
     ex.add_node(node)
     try:
         while rclpy.ok(context=node.context):
@@ -84,8 +99,8 @@ def run_node(prog: str, make: Callable[[], object], errors: tuple = (ValueError,
     node = None
     try:
         node = make()
-        if spin is None:
-            spin_until_stopped(node)
+        if spin is None:   # a node may name its executor (`executor_kind`: EXECUTORS)
+            spin_until_stopped(node, getattr(node, "executor_kind", "single"))
             return 0
         return int(spin(node) or 0)
     except (KeyboardInterrupt, ExternalShutdownException):

@@ -1,20 +1,30 @@
 """`etcc bench-graph`: timing of the ROS graph (not a test; figures go to benchmarks/).
 
-For N = 5 and N = 8 (rotation, scripted controller, lockstep):
-  - per-agent compute time per control period (AgentTelemetry.compute_time: from the control
-    tick to cmd_vel out, including the handshake and consensus rounds over DDS);
-  - mocap-in -> cmd_vel-out latency: wall time from a probe's receipt of robot i's pose stamped
-    t_k to its receipt of robot i's cmd_vel stamped t_k (the same probe, so no clock offsets);
-and the simulator's real-time factor in fast mode (simulated seconds per wall second, no agents).
-Writes benchmarks/graph_bench.json and .md. Run on a quiet machine; these are wall-clock figures.
+Phases (`--phases`, default all):
+  lockstep  for each N in --ns (rotation, scripted controller, lockstep): per-agent compute time
+            per control period (AgentTelemetry.compute_time: from the control tick to cmd_vel out,
+            including the handshake and consensus rounds over DDS), mocap-in -> cmd_vel-out latency
+            (a probe's receipt of robot i's pose stamped t_k to its receipt of robot i's cmd_vel
+            stamped t_k: one clock), and the lockstep speed (simulated over wall seconds);
+  realtime  N = --realtime-n (rotation, scheme full, realtime mode, 200 periods): directed links
+            live at one end only (gamma_ij != gamma_ji in the same step), control steps without
+            telemetry, estimates sent vs used, and where each agent's period went (the agents'
+            PROFILE lines, agent parameter `profile`);
+  core      one agent's own work per period without DDS (grouping, handshake, HMAC, consensus
+            rounds, observation, policy), from the ROS-free core (benchmark_core);
+  fast      the simulator's real-time factor in fast mode (no agents).
+Writes benchmarks/graph_bench.json and .md (with --baseline, a before/after table). These are
+wall-clock figures on a shared machine: the load average is written beside each.
 """
 from __future__ import annotations
 
 import argparse
+import collections
 import io
 import json
 import os
 import platform
+import re
 import subprocess
 import time
 from pathlib import Path
@@ -24,6 +34,9 @@ import numpy as np
 from etcc_tools.episode import EpisodeConfig, EpisodeRun
 from etcc_tools.launcher import Launcher, ProcessSpec
 
+PHASES = ("lockstep", "realtime", "core", "fast")
+PROFILE_RE = re.compile(r"^\[agent_(\S+?)\s*\] PROFILE (\{.*\})$")
+
 
 def _stamp(h) -> float:
     """Seconds of a Header's stamp (or of a Time)."""
@@ -31,22 +44,72 @@ def _stamp(h) -> float:
     return round(t.sec + t.nanosec * 1e-9, 6)
 
 
-def measure_episode(n: int, steps: int, seed: int) -> dict:
+def stats(x, scale=1e3):
+    x = np.asarray(x, dtype=float) * scale
+    return {"n": int(len(x)), "p50_ms": float(np.percentile(x, 50)), "p99_ms": float(np.percentile(x, 99)),
+            "max_ms": float(x.max()), "mean_ms": float(x.mean())} if len(x) else {"n": 0}
+
+
+class _Lines(io.StringIO):
+    """The launcher's output, kept (for the agents' PROFILE lines and the EPISODE summary)."""
+
+
+def link_figures(tel: dict, robots: list[str]) -> dict:
+    """From telemetry {step: {robot: msg}}: one-sided links, missed steps, estimates sent/used.
+
+    The window runs from the first step every robot reported to the last step any robot did;
+    a (robot, step) of the window without telemetry is a missed step."""
+    full = [k for k, v in tel.items() if len(v) == len(robots)]
+    if not full:
+        return {"window": None}
+    k0, k1 = min(full), max(tel)
+    one_sided = live_total = sent = used = dropped = not_ok = 0
+    missed = collections.Counter()
+    for k in range(k0, k1 + 1):
+        v = tel.get(k, {})
+        for r in robots:
+            if r not in v:
+                missed[r] += 1
+        live = {(m.robot, j) for m in v.values() for j, g in zip(m.neighbors, m.gamma) if g}
+        live_total += len(live)
+        # a live link whose other end reported the step but not the link
+        one_sided += sum((j, i) not in live for i, j in live if j in v)
+        for m in v.values():
+            sent += m.messages_sent
+            used += m.messages_received
+            dropped += m.estimates_dropped
+            not_ok += m.status != 0
+    return {"window": [k0, k1], "steps": k1 - k0 + 1, "directed_live": live_total, "one_sided": one_sided,
+            "missed_steps": dict(missed), "missed_total": int(sum(missed.values())),
+            "estimates_sent": sent, "estimates_used": used, "estimates_dropped": dropped,
+            "delivered_pct": 100.0 * used / sent if sent else float("nan"), "not_ok_reports": not_ok}
+
+
+def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep", scheme: str | None = None,
+                    agent_params: dict | None = None, episodes: int = 1) -> dict:
     import rclpy
     from geometry_msgs.msg import PoseStamped, TwistStamped
+    from rosgraph_msgs.msg import Clock
     from etcc_agent import topics
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry
 
+    params = dict(agent_params or {})
+    params.setdefault("profile", True)
     cfg = EpisodeConfig(task="rotation", n_agents=n, policy="scripted", seed=seed, time_limit=600,
+                        mode=mode, scheme=scheme, agent_params=params, episodes=episodes,
                         domain_id=int(os.environ.get("ROS_DOMAIN_ID", "0")))
-    run = EpisodeRun(cfg, out=io.StringIO()).start()
+    lines = _Lines()
+    run = EpisodeRun(cfg, out=lines).start()
     ctx = rclpy.Context()
     rclpy.init(context=ctx)
     node = rclpy.create_node("bench_probe", context=ctx)
     pose_rx: dict = {}
     lat, compute = [], []
-    for r in cfg.robot_names():
+    tel: dict = collections.defaultdict(dict)
+    clock = []                                   # (wall, sim) of every /clock message
+    robots = cfg.robot_names()
+    for r in robots:
         node.create_subscription(PoseStamped, topics.mocap_pose(r),
                                  lambda m, r=r: pose_rx.setdefault((r, _stamp(m.header)), time.perf_counter()),
                                  profile("mocap"))
@@ -56,37 +119,59 @@ def measure_episode(n: int, steps: int, seed: int) -> dict:
             if t0 is not None and (m.twist.linear.x or m.twist.angular.z):
                 lat.append(time.perf_counter() - t0)
         node.create_subscription(TwistStamped, topics.cmd_vel(r), on_cmd, profile("cmd_vel"))
-        node.create_subscription(AgentTelemetry, topics.telemetry(r),
-                                 lambda m: compute.append(m.compute_time) if m.status == 0 else None,
-                                 profile("telemetry"))
+
+        def on_tel(m):
+            tel[m.step][m.robot] = m
+            if m.status == 0:
+                compute.append(m.compute_time)
+        node.create_subscription(AgentTelemetry, topics.telemetry(r), on_tel, profile("telemetry"))
+    node.create_subscription(Clock, topics.CLOCK, lambda m: clock.append((time.perf_counter(), _stamp(m.clock))), 100)
     ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
+    load0 = os.getloadavg()[0]
     t_end = time.monotonic() + 600
     try:
         while time.monotonic() < t_end and len(compute) < steps * n and run.thread.is_alive():
             ex.spin_once(timeout_sec=0.05)
     finally:
+        load1 = os.getloadavg()[0]
         run.launcher.request_stop("benchmark done")
         run.wait(60)
         node.destroy_node()
         rclpy.shutdown(context=ctx)
-
-    def stats(x):
-        x = np.asarray(x) * 1e3
-        return {"n": int(len(x)), "p50_ms": float(np.percentile(x, 50)), "p99_ms": float(np.percentile(x, 99)),
-                "mean_ms": float(x.mean())} if len(x) else {"n": 0}
-    return {"n_agents": n, "compute_time": stats(compute), "mocap_to_cmd_vel": stats(lat)}
+    out = {"n_agents": n, "mode": mode, "scheme": scheme or "policy's", "loadavg": [load0, load1],
+           "compute_time": stats(compute), "mocap_to_cmd_vel": stats(lat), "links": link_figures(tel, robots)}
+    # speed: simulated over wall seconds while every agent reported (between the window's ends)
+    w = out["links"].get("window")
+    if w and len(clock) > 2:
+        sim = np.array([c[1] for c in clock])
+        wall = np.array([c[0] for c in clock])
+        sel = (sim >= w[0] * 0.1 - 1e-6) & (sim <= w[1] * 0.1 + 1e-6)
+        if sel.sum() > 2:
+            out["speed_x_realtime"] = float((sim[sel][-1] - sim[sel][0]) / (wall[sel][-1] - wall[sel][0]))
+            out["period_wall"] = stats(np.diff(wall[sel]))
+    prof = collections.defaultdict(list)
+    for line in lines.getvalue().splitlines():
+        m = PROFILE_RE.match(line)
+        if m:
+            d = json.loads(m.group(2))
+            for key, val in d.items():
+                prof[key].append(val)
+    if prof:
+        out["profile"] = {key: float(np.mean(v)) for key, v in prof.items()}
+    return out
 
 
 def sim_rtf(seconds: float) -> dict:
     """Fast mode, no agents: simulated time over wall time, from the simulator's /clock."""
+    import threading
+
     import rclpy
     from rosgraph_msgs.msg import Clock
 
     la = Launcher([ProcessSpec("sim", run=("etcc_sim", "sim_node"),
                                params=dict(task="rotation", n_agents=5, mode="fast", seed=0))],
                   time_limit=seconds + 30, out=io.StringIO())
-    import threading
     th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
     th.start()
     ctx = rclpy.Context()
@@ -111,10 +196,173 @@ def sim_rtf(seconds: float) -> dict:
     return {"wall_s": w1 - w0, "sim_s": n_steps * 0.1, "rtf": n_steps * 0.1 / (w1 - w0)}
 
 
+def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted", seed: int = 0) -> dict:
+    """One agent's own work per control period, without DDS: what agent_node does between messages.
+
+    Agent tb3_1 in a team of n (rotation, scheme full, K nearest, 5 rounds), HMAC keys on; its
+    peers' messages are made here (signed as they would be) and handed to the same core calls the
+    node makes: grouping (links.k_nearest), the handshake (Handshake, signing and checking every
+    request), the consensus rounds (RoundBuffer, signing and checking every estimate), the
+    observation and the controller. Times every period with time.perf_counter."""
+    from etcc_agent.controller import load_controller
+    from etcc_agent.core import auth, consensus, observation
+    from etcc_agent.core.links import Handshake, RoundBuffer, k_nearest
+    from etcc_agent.core.task import load_task, task_path
+
+    task = load_task(task_path("rotation"))
+    ctl = task.control
+    rounds = consensus.rounds_for("full", ctl.dT, ctl.dt)
+    robots = [f"tb3_{i + 1}" for i in range(n)]
+    me = robots[0]
+    ring = auth.KeyRing("bench", 1, "team", master=os.urandom(32))
+    mine = auth.Verifier(ring, me)
+    theirs = {r: auth.Verifier(ring, r) for r in robots[1:]}
+    controller = load_controller(policy, task)
+    rng = np.random.default_rng(seed)
+    ang = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    times = []
+    parts = collections.defaultdict(list)
+    for step in range(periods):
+        t0 = time.perf_counter()
+        pos = np.c_[np.cos(ang), np.sin(ang)] * 0.5 + rng.normal(0, 0.01, (n, 2))
+        others = {r: pos[i] for i, r in enumerate(robots) if r != me}
+        group = k_nearest(pos[0], others, task.team.K)
+        t1 = time.perf_counter()
+        hs = Handshake(me, step, group, "full", 0.0, seed)
+        for peer, on, ack in hs.outgoing():
+            seq = mine.signer.next_seq(peer)
+            mine.signer.request(peer, step, seq, on, ack)
+        for peer in group:        # each peer's first request (on, not yet heard), then its ack
+            for ack in (False, True):
+                v = theirs[peer]
+                seq = v.signer.next_seq(me)
+                mac = v.signer.request(me, step, seq, True, ack)
+                assert mine.check_request(peer, me, step, seq, True, ack, ring.epoch, mac) is None
+                hs.receive(peer, me, step, True, ack)
+                for p2, on, a2 in hs.outgoing():
+                    mine.signer.request(p2, step, mine.signer.next_seq(p2), on, a2)
+        assert hs.done
+        live = hs.live()
+        t2 = time.perf_counter()
+        buf = RoundBuffer(me, step, live, rounds)
+        c = rng.normal(0, 1, 3)
+        for rnd in range(rounds):
+            cl = [float(x) for x in c]
+            for peer in live:
+                mine.signer.estimate(peer, step, rnd, cl, n)
+            for peer in live:
+                cj = [float(x) for x in rng.normal(0, 1, 3)]
+                mac = theirs[peer].signer.estimate(me, step, rnd, cj, n)
+                assert mine.check_estimate(peer, me, step, rnd, cj, n, ring.epoch, mac) is None
+                buf.receive(peer, me, step, rnd, cj)
+            c, _ = buf.close_round(c, ctl.k, "skip", len(group))
+        t3 = time.perf_counter()
+        obs = observation.build(np.zeros(2), 0.1, np.zeros(2), 0.0, np.zeros(2), 1.0,
+                                pos[:1], np.array([0.3]), c[None], task.goal.yaw_symmetry)[0]
+        assert observation.is_finite_obs(obs)
+        a = np.asarray(controller.act(obs, (np.zeros(2), 1.0)), dtype=float).reshape(-1)
+        np.clip(a[0], -0.21, 0.21), np.clip(a[1], -2.6, 2.6)
+        t4 = time.perf_counter()
+        times.append(t4 - t0)
+        for key, dt in (("grouping", t1 - t0), ("handshake", t2 - t1), ("rounds", t3 - t2), ("policy", t4 - t3)):
+            parts[key].append(dt)
+    warm = slice(min(100, periods // 10), None)     # the first periods import and warm caches
+    return {"n_agents": n, "periods": periods, "policy": controller.name, "rounds": rounds,
+            "per_period": stats(times[warm]), "parts": {k: stats(v[warm]) for k, v in parts.items()}}
+
+
+def _f(d, key, fmt="{:.1f}"):
+    v = d.get(key) if isinstance(d, dict) else None
+    return fmt.format(v) if isinstance(v, (int, float)) else "-"
+
+
+def render(res: dict, base: dict | None) -> list[str]:
+    runs = [("before", base), ("after", res)] if base else [("", res)]
+    head = " | ".join(f"{name} " if name else "" for name, _ in runs)
+    lines = ["# ROS graph benchmark", ""]
+    for name, r in runs:
+        lines.append(f"{name + ': ' if name else ''}`{r['command']}` at {r.get('git', '?')}, {r['machine']}, "
+                     f"load average {r['loadavg_before'][0]:.1f} before, {r['loadavg_after'][0]:.1f} after.")
+    lines.append("")
+
+    def row(label, get):
+        return f"| {label} | " + " | ".join(get(r) for _, r in runs) + " |"
+    cols = " | ".join(n or "value" for n, _ in runs)
+    rt = [(n, r.get("realtime")) for n, r in runs]
+    if any(x for _, x in rt):
+        lines += [f"## Realtime, N = {next(x for _, x in rt if x)['n_agents']}, rotation, scheme full", "",
+                  f"| figure | {cols} |", "|---|" + "---|" * len(runs)]
+
+        def g(path, fmt="{:.0f}"):
+            def get(r):
+                x = r.get("realtime") or {}
+                for p in path:
+                    x = x.get(p, {}) if isinstance(x, dict) else {}
+                return fmt.format(x) if isinstance(x, (int, float)) else "-"
+            return get
+        lines += [row("load average (1 min) at start / end", lambda r: "/".join(f"{v:.1f}" for v in (r.get("realtime") or {}).get("loadavg", []))),
+                  row("steps in the window", g(("links", "steps"))),
+                  row("directed live links", g(("links", "directed_live"))),
+                  row("**one-sided links** (target 0)", g(("links", "one_sided"))),
+                  row("**missed steps**, all robots (target 0)", g(("links", "missed_total"))),
+                  row("estimates sent", g(("links", "estimates_sent"))),
+                  row("estimates used by the receiver", g(("links", "estimates_used"))),
+                  row("**delivered %** (target >= 99.9)", g(("links", "delivered_pct"), "{:.2f}")),
+                  row("reports not OK (stale, waiting)", g(("links", "not_ok_reports"))),
+                  row("compute per period p50 / p99 [ms]", lambda r: f"{g(('compute_time', 'p50_ms'), '{:.1f}')(r)} / {g(('compute_time', 'p99_ms'), '{:.1f}')(r)}"),
+                  row("mocap-in -> cmd_vel-out p50 / p99 [ms]", lambda r: f"{g(('mocap_to_cmd_vel', 'p50_ms'), '{:.1f}')(r)} / {g(('mocap_to_cmd_vel', 'p99_ms'), '{:.1f}')(r)}")]
+        keys = sorted({k for _, x in rt if x for k in x.get("profile", {})})
+        for k in keys:
+            lines.append(row(f"agent profile: {k} (mean per period, ms or count)",
+                             lambda r, k=k: _f((r.get("realtime") or {}).get("profile", {}), k, "{:.2f}")))
+        lines.append("")
+    eps = {n: {e["n_agents"]: e for e in r.get("episodes", [])} for n, r in runs}
+    ns = sorted({k for d in eps.values() for k in d})
+    if ns:
+        lines += ["## Lockstep, rotation, scripted controller", "",
+                  f"| N | figure | {cols} |", "|---|---|" + "---|" * len(runs)]
+        for n in ns:
+            def cell(name, f):
+                e = eps[name].get(n)
+                return f(e) if e else "-"
+            for label, f in (
+                    ("load average at start / end", lambda e: "/".join(f"{v:.1f}" for v in e.get("loadavg", []))),
+                    ("**speed [x real time]** (target >= 3 at N = 8)", lambda e: _f(e, "speed_x_realtime", "{:.2f}")),
+                    ("wall time per period p50 / p99 [ms]", lambda e: f"{_f(e.get('period_wall', {}), 'p50_ms')} / {_f(e.get('period_wall', {}), 'p99_ms')}"),
+                    ("compute per period p50 / p99 [ms]", lambda e: f"{_f(e['compute_time'], 'p50_ms')} / {_f(e['compute_time'], 'p99_ms')}"),
+                    ("mocap-in -> cmd_vel-out p50 / p99 [ms]", lambda e: f"{_f(e['mocap_to_cmd_vel'], 'p50_ms')} / {_f(e['mocap_to_cmd_vel'], 'p99_ms')}"),
+                    ("one-sided links / missed steps", lambda e: f"{e['links'].get('one_sided', '-')} / {e['links'].get('missed_total', '-')}")):
+                lines.append(f"| {n} | {label} | " + " | ".join(cell(name, f) for name, _ in runs) + " |")
+        lines.append("")
+    cores = [(n, r.get("core")) for n, r in runs]
+    if any(c for _, c in cores):
+        lines += ["## One agent's own work per period, no DDS (benchmark_core)", "",
+                  f"| figure | {cols} |", "|---|" + "---|" * len(runs)]
+        for cname in sorted({k for _, c in cores if c for k in c}):
+            for label, f in (("per period p50 / p99 / max [ms] (target p99 <= 1)",
+                              lambda c: f"{c['per_period']['p50_ms']:.3f} / {c['per_period']['p99_ms']:.3f} / {c['per_period']['max_ms']:.3f}"),
+                             *[(f"  {p} p50 / p99 [ms]", lambda c, p=p: f"{c['parts'][p]['p50_ms']:.3f} / {c['parts'][p]['p99_ms']:.3f}")
+                               for p in ("grouping", "handshake", "rounds", "policy")]):
+                lines.append(f"| {cname}: {label} | " + " | ".join(f(c[cname]) if c and cname in c else "-" for _, c in cores) + " |")
+        lines.append("")
+    fast = [(n, r.get("sim_fast_mode")) for n, r in runs]
+    if any(f for _, f in fast):
+        lines += ["Simulator, fast mode, rotation N=5, no agents: real-time factor "
+                  + ", ".join(f"{n + ' ' if n else ''}{f['rtf']:.1f}" for n, f in fast if f) + ".", ""]
+    lines += ["Compute time runs from the control tick to cmd_vel out and includes the handshake and",
+              "the dT/dt consensus rounds over DDS (5 rounds for rotation), i.e. mostly waiting for",
+              "the neighbours' messages; in lockstep the simulator waits for the slowest agent."]
+    return lines
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="etcc bench-graph", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--steps", type=int, default=150, help="control periods measured per N")
-    ap.add_argument("--ns", type=int, nargs="+", default=[5, 8], help="rotation team sizes")
+    ap.add_argument("--steps", type=int, default=150, help="control periods measured per N (lockstep)")
+    ap.add_argument("--ns", type=int, nargs="+", default=[5, 8], help="rotation team sizes (lockstep)")
+    ap.add_argument("--phases", nargs="+", default=list(PHASES), choices=PHASES, help="what to measure")
+    ap.add_argument("--realtime-n", type=int, default=8, help="team size of the realtime phase")
+    ap.add_argument("--core-periods", type=int, default=3000, help="periods of the core phase")
+    ap.add_argument("--baseline", default=None, help="a graph_bench.json to show as 'before' beside this run")
     ap.add_argument("--out", default=None, help="folder (default benchmarks/); graph_bench.md/.json "
                                                 "already there need --force")
     ap.add_argument("--force", action="store_true", help="replace graph_bench.md/.json in --out")
@@ -123,7 +371,7 @@ def main(argv=None) -> int:
         ap.error(f"--steps {a.steps}: must be at least 1")
     from etcc_agent.core.task import load_task
     team = load_task("rotation").team
-    bad = [n for n in a.ns if not team.n_min <= n <= team.n_max]
+    bad = [n for n in a.ns + [a.realtime_n] if not team.n_min <= n <= team.n_max]
     if bad:
         ap.error(f"--ns {' '.join(map(str, bad))}: outside rotation's {team.n_min}..{team.n_max}")
     root = Path(os.environ.get("ETCC_ROOT", Path.cwd()))
@@ -132,42 +380,48 @@ def main(argv=None) -> int:
     if have and not a.force:
         ap.error(f"{out} already holds {', '.join(have)}: add --force to replace them, or give "
                  "another --out")
+    base = None
+    if a.baseline:
+        try:
+            base = json.loads(Path(a.baseline).read_text())
+        except (OSError, ValueError) as e:
+            ap.error(f"--baseline {a.baseline}: {e}")
     out.mkdir(parents=True, exist_ok=True)
-    load0 = os.getloadavg()
-    # progress: one line per phase; the ETA scales the time taken so far by agent-steps
-    works = [n * a.steps for n in a.ns]
-    t_start, episodes = time.monotonic(), []
-    for k, n in enumerate(a.ns):
-        el = time.monotonic() - t_start
-        eta = "" if k == 0 else f", ETA about {el / sum(works[:k]) * sum(works[k:]) + 10:.0f} s"
-        print(f"etcc bench-graph: episode {k + 1} of {len(a.ns)}: N = {n}, {a.steps} control "
-              f"periods{eta}", flush=True)
-        episodes.append(measure_episode(n, a.steps, seed=3))
-    print("etcc bench-graph: simulator fast mode, 10 s", flush=True)
     res = {"command": "./etcc bench-graph " + " ".join(argv or []),
-           "machine": f"{platform.machine()}, {os.cpu_count()} cores", "loadavg_before": load0,
-           "episodes": episodes,
-           "sim_fast_mode": sim_rtf(10.0), "loadavg_after": os.getloadavg()}
+           "machine": f"{platform.machine()}, {os.cpu_count()} cores", "loadavg_before": os.getloadavg()}
+    t_start = time.monotonic()
+
+    def say(text):
+        print(f"etcc bench-graph: {text} (load {os.getloadavg()[0]:.1f}, {time.monotonic() - t_start:.0f} s in)",
+              flush=True)
+    if "core" in a.phases:
+        say(f"core, {a.core_periods} periods per controller")
+        res["core"] = {"scripted": benchmark_core(8, a.core_periods, "scripted")}
+        try:
+            res["core"]["rotation_ours"] = benchmark_core(8, a.core_periods, "rotation_ours")
+        except Exception as e:  # noqa: BLE001 - no trained policy shipped: scripted only
+            say(f"no trained policy for the core phase ({e})")
+    if "realtime" in a.phases:
+        say(f"realtime, N = {a.realtime_n}, two episodes of 200 periods, ETA about 50 s")
+        # two episodes: the agents start while the first runs (the window begins once all report)
+        res["realtime"] = measure_episode(a.realtime_n, 10 ** 6, seed=3, mode="realtime", scheme="full",
+                                          episodes=2)
+    if "lockstep" in a.phases:
+        res["episodes"] = []
+        for k, n in enumerate(a.ns):
+            say(f"lockstep episode {k + 1} of {len(a.ns)}: N = {n}, {a.steps} control periods")
+            res["episodes"].append(measure_episode(n, a.steps, seed=3))
+    if "fast" in a.phases:
+        say("simulator fast mode, 10 s")
+        res["sim_fast_mode"] = sim_rtf(10.0)
+    res["loadavg_after"] = os.getloadavg()
     try:
         res["git"] = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
                                     cwd=root).stdout.strip()
     except OSError:
         pass
     (out / "graph_bench.json").write_text(json.dumps(res, indent=1))
-    lines = ["# ROS graph benchmark", "", f"Command: `{res['command']}`, {res['machine']}, "
-             f"load average before {load0[0]:.1f}, after {res['loadavg_after'][0]:.1f}.", "",
-             "| N | compute per period p50 / p99 [ms] | mocap-in -> cmd_vel-out p50 / p99 [ms] | samples |",
-             "|---|---|---|---|"]
-    for e in res["episodes"]:
-        c, l = e["compute_time"], e["mocap_to_cmd_vel"]
-        lines.append(f"| {e['n_agents']} | {c.get('p50_ms', float('nan')):.1f} / {c.get('p99_ms', float('nan')):.1f} | "
-                     f"{l.get('p50_ms', float('nan')):.1f} / {l.get('p99_ms', float('nan')):.1f} | {c['n']} / {l['n']} |")
-    r = res["sim_fast_mode"]
-    lines += ["", f"Simulator, fast mode, rotation N=5, no agents: real-time factor {r['rtf']:.1f} "
-              f"({r['sim_s']:.1f} simulated s in {r['wall_s']:.1f} wall s).", "",
-              "Compute time runs from the control tick to cmd_vel out and includes the handshake and",
-              "the dT/dt consensus rounds over DDS (5 rounds for rotation), i.e. mostly waiting for",
-              "the neighbours' messages; in lockstep the simulator waits for the slowest agent."]
+    lines = render(res, base)
     (out / "graph_bench.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     return 0

@@ -58,6 +58,16 @@ def wants_link(scheme: str, alpha_prev: float | None) -> bool:
     return alpha_prev is None or (math.isfinite(alpha_prev) and alpha_prev >= 0.0)
 
 
+def k_nearest(me_pos, others: dict, K: int) -> list[str]:
+    """The K robots of ``others`` (name -> position [2]) nearest to ``me_pos``; ties by name."""
+    names = sorted(others)
+    if not names or K <= 0:
+        return []
+    d = np.array([math.hypot(others[j][0] - me_pos[0], others[j][1] - me_pos[1]) for j in names])
+    order = np.lexsort((np.arange(len(names)), d))[: min(K, len(names))]
+    return [names[i] for i in order]
+
+
 @dataclass
 class PeerState:
     in_my_group: bool = False      # peer is among my K nearest
@@ -173,6 +183,18 @@ class RoundBuffer:
 
     def complete(self, rnd: int) -> bool:
         return len(self.received.get(rnd, {})) == len(self.live)
+
+    def drop_link(self, peer: str) -> bool:
+        """The peer closed its handshake without this link (its "closed, off" came after mine
+        went live): off here too for the rest of the step, its estimates of the rounds not yet
+        closed unused, so that gamma_ij = gamma_ji. False when it was not live."""
+        if peer not in self.live:
+            return False
+        self.live = [j for j in self.live if j != peer]
+        for r, slot in self.received.items():
+            if r >= self.current_round:
+                slot.pop(peer, None)
+        return True
 
     def close_round(self, c_i, k: float, missing: str = "skip", n_group: int = 0):
         """Apply round ``current_round`` with what arrived; returns (new c_i, senders used)."""

@@ -1,0 +1,119 @@
+"""gamma_ij = gamma_ji at both ends when a handshake message is late (issue 12, realtime timing).
+
+A link is live at an agent once it has seen the peer's `on, ack`; the peer's last answer can be
+late, so one end may go live while the other closes its handshake without the link. The agent
+therefore (1) tells a peer it asked for but did not take live "closed, off" when it closes its
+handshake, (2) drops a live link for the rest of the step when such a "closed, off" arrives during
+its rounds (core: RoundBuffer.drop_link), and (3) never waits past its step budget. Live cases
+use the one-agent rig of test_bad_input (a fake world and a fake peer tb3_2 in-process).
+"""
+import time
+
+import numpy as np
+import pytest
+
+from etcc_agent.core.links import RoundBuffer, k_nearest
+
+
+# ---- ROS-free core ------------------------------------------------------------------------------
+def test_drop_link_takes_the_peer_out_of_the_open_rounds_only():
+    buf = RoundBuffer("a", 3, ["b", "c"], rounds=3)
+    assert buf.receive("b", "a", 3, 0, [1.0, 0, 0]) and buf.receive("c", "a", 3, 0, [2.0, 0, 0])
+    c, used = buf.close_round(np.zeros(3), 0.2)
+    assert used == ["b", "c"]
+    assert buf.receive("b", "a", 3, 1, [5.0, 0, 0])          # b's round-1 estimate, then b closes
+    assert buf.drop_link("b") and buf.live == ["c"]
+    assert not buf.drop_link("b"), "dropped twice"
+    assert not buf.complete(1)
+    assert buf.receive("c", "a", 3, 1, [2.0, 0, 0]) and buf.complete(1)
+    c1, used = buf.close_round(c, 0.2)
+    assert used == ["c"], "an estimate of the dropped link was used after the drop"
+    assert not buf.receive("b", "a", 3, 2, [1.0, 0, 0]) and buf.dropped["not_live"] == 1
+
+
+def test_k_nearest_orders_by_distance_then_name():
+    others = {"b": np.array([1.0, 0]), "c": np.array([0, 1.0]), "d": np.array([0.5, 0]), "e": np.array([3.0, 0])}
+    assert k_nearest(np.zeros(2), others, 2) == ["d", "b"]    # b and c tie: by name
+    assert k_nearest(np.zeros(2), others, 9) == ["d", "b", "c", "e"]
+    assert k_nearest(np.zeros(2), {}, 2) == [] and k_nearest(np.zeros(2), others, 0) == []
+
+
+# ---- the agent node -----------------------------------------------------------------------------
+pytest.importorskip("rclpy")
+from test_bad_input import _ok, rig  # noqa: E402,F401  (the one-agent rig and its helpers)
+
+
+def _requests_from_agent(rig):
+    got = []
+    from etcc_agent import topics
+    from etcc_agent.qos import profile
+    rig.world.create_subscription(rig.LinkRequest, topics.pair_request("tb3_1", "tb3_2"),
+                                  lambda m: got.append(m) if m.sender == "tb3_1" else None, profile("link"))
+    rig.spin(0.5)
+    return got
+
+
+@pytest.mark.ros
+def test_agent_tells_a_peer_whose_answer_is_late_that_the_link_is_off(rig):
+    """tb3_2 asked (on, not ack) and never confirms: tb3_1 answered (on, ack), so tb3_2 may take
+    the link live; at its handshake deadline tb3_1 must say "closed, off" for that step, once."""
+    sent = _requests_from_agent(rig)
+    _ok(rig)
+    rig.peer_c = None                         # the fake peer stops answering on its own
+    k = rig.agent.step_k + 1
+    rig.send_request("tb3_2", "tb3_1", k, True, False)
+    rig.spin(0.2)
+    n0 = len(sent)
+    rig.run_steps(1)
+    rig.spin(0.3)
+    mine = [(m.on, m.ack) for m in sent[n0:] if m.step == k]
+    assert rig.last().step == k and list(rig.last().gamma) == [False]
+    assert (True, True) in mine, f"tb3_1 never answered the request: {mine}"
+    assert mine[-1] == (False, True) and mine.count((False, True)) == 1, \
+        f"no single 'closed, off' after the handshake deadline: {mine}"
+
+
+@pytest.mark.ros
+def test_a_late_closed_off_drops_a_live_link_at_this_end_too(rig):
+    """tb3_2's (on, ack) made the link live at tb3_1; then tb3_2's "closed, off" for the same step
+    arrives while tb3_1 waits in its rounds: the link is off at tb3_1 too (telemetry gamma false,
+    no estimate of tb3_2 used), and the step ends without waiting out the round deadline."""
+    _ok(rig)
+    rig.peer_c = None
+    k = rig.agent.step_k + 1
+    rig.send_request("tb3_2", "tb3_1", k, True, True)      # live at tb3_1 as soon as step k begins
+    rig.spin(0.2)
+    rig.frame()
+    end = time.monotonic() + 10
+    while time.monotonic() < end and not (rig.agent.step_k == k and rig.agent.phase == "rounds"):
+        rig.spin(0.005)
+    assert rig.agent.buf is not None and rig.agent.buf.live == ["tb3_2"], "the link did not go live"
+    n0 = len(rig.tel)
+    rig.send_request("tb3_2", "tb3_1", k, False, True)
+    end = time.monotonic() + 10
+    while time.monotonic() < end and len(rig.tel) == n0:
+        rig.spin(0.01)
+    m = rig.last()
+    assert m.step == k and list(m.neighbors) == ["tb3_2"]
+    assert list(m.gamma) == [False], "the link stayed live at this end after the peer closed without it"
+    assert m.messages_received == 0 and list(m.c) == pytest.approx(list(m.c_reset))
+    assert rig.agent.prof["links_dropped_late"] == 1
+
+
+@pytest.mark.ros
+def test_every_wait_of_a_step_ends_within_the_step_budget(rig):
+    """With a step budget, no deadline lies past tick + budget, however long the timeouts."""
+    a = rig.agent
+    _ok(rig)
+    a.budget_given, a.step_budget = True, 0.06                  # timeouts of the rig: 0.5 / 0.4 s
+    rig.peer_c = None                                           # nothing answers: every wait runs out
+    deadlines = []
+    orig = a._set_deadline
+
+    def spy(timeout):
+        orig(timeout)
+        deadlines.append(a.deadline - a.t_tick)
+    a._set_deadline = spy
+    rig.run_steps(2)
+    assert deadlines and max(deadlines) <= 0.06 + 1e-9, deadlines
+    assert rig.last().status == rig.AgentTelemetry.STATUS_OK
