@@ -69,11 +69,15 @@ def test_a_process_ignoring_sigint_is_escalated_to_sigterm():
 def test_required_process_finishing_ends_the_launch_with_success():
     done = [PY, "-c", "import time; time.sleep(0.3); print('episode over')"]
     la = Launcher([ProcessSpec("sim", cmd=done, required=True), ProcessSpec("agent", cmd=SLEEPER)],
-                  time_limit=30, out=io.StringIO())
+                  time_limit=30, out=(out := io.StringIO()))
     t0 = time.monotonic()
     assert la.run(install_signal_handlers=False) == 0
     assert time.monotonic() - t0 < 10
-    assert la.procs[1].returncode == -signal.SIGINT or la.procs[1].returncode != 0
+    assert la.procs[0].returncode == 0
+    # the agent was stopped by the launcher's SIGINT (Python re-raises an uncaught
+    # KeyboardInterrupt as death by SIGINT), not escalated to SIGTERM/SIGKILL
+    assert la.procs[1].returncode == -signal.SIGINT, la.procs[1].returncode
+    assert "SIGTERM to agent" not in out.getvalue()
 
 
 def test_ignored_failure_does_not_stop_the_launch():
