@@ -362,7 +362,9 @@ class AgreeParams:
     Attributes:
         w_moving: the bar "moves" above this yaw rate [rad/s]. Two agents turn it at up to
             ``v_max / 0.8 m = 0.25 rad/s``; one agent alone cannot (6.9 N m < 10.3 N m friction
-            torque) and a stalled bar reads 0, so contact jitter stays far below.
+            torque) and a stalled bar reads ~0 (Coulomb stiction). Chosen among 0.002, 0.005,
+            0.01, 0.03, 0.06 on the development seeds 1000..1049 (N = 3, 5, 7, full and nocom):
+            the lower, the sooner a minority follows a bar that has started to turn.
         c_pushing: the consensus torque ``|c_T|`` [N m] above which it is read as "the team
             pushes that way". One agent's push (up to 6.9 N m) averaged over N = 8 is 0.86 N m;
             an agent merely touching the bar gives far less.
@@ -370,7 +372,7 @@ class AgreeParams:
             yaw error exceeds this [deg]; else ``-1`` (the direction is settled or the bar is
             there): the paper's "communication while agents determine the direction".
     """
-    w_moving: float = 0.03
+    w_moving: float = 0.005
     c_pushing: float = 0.3
     talk_until_deg: float = 10.0
 

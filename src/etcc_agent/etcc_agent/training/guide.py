@@ -16,7 +16,15 @@ it (unicycle go-to: turn towards, drive when roughly facing), then pushes.
 * transport: push direction ``g = -(x - x*) / ||x - x*||``; stand-off at the payload's support
   distance in ``-g`` plus the agent's radius, offset sideways by ``+-0.15 m`` (agent parity);
 * rotation: needed turn ``s = -sign(e_yaw)``; agent i pushes the bar at arm ``l_i`` (0.4..1.0 m,
-  either half of the bar) along ``s * sign(l_i) * n`` with ``n`` the bar's normal.
+  either half of the bar) along ``s * sign(l_i) * n`` with ``n`` the bar's normal. With the
+  rotation task's axis goal (``goal.yaw_symmetry: 2``) ``e_yaw`` is the error to the nearer end,
+  so ``s`` is "the nearer end", which every agent reads alike from the shared error; no guide is
+  told which end was drawn (the draw always reports 0).
+
+Guide ``agree`` (rotation): ``core.scripted.AgreeingRotationTeacher`` on each agent's own
+observation and consensus estimate, never reading the sign of ``e_yaw``: follow the bar's yaw
+rate if it moves, else the sign of the own consensus torque ``c_T``, else the own side of the
+bar. It needs the env's ``payload_omega`` and ``c`` (``GUIDE_KEYS``).
 """
 from __future__ import annotations
 
@@ -113,7 +121,38 @@ def scripted_action(task, info: dict, rng: np.random.Generator, arms=None) -> np
     return out.astype(np.float32)
 
 
-GUIDES = {"pusher": guided_action, "scripted": scripted_action}
+def agree_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.ndarray:
+    """The guide ``agree`` (rotation): ``core.scripted.AgreeingRotationTeacher``, decentralised on
+    each agent's own observation ``o_i`` (rebuilt from ``info`` with ``Task.error``) and its
+    consensus estimate ``c_i`` (``info["c"]``; zeros at a reset, as in the env). It is never told
+    which way to turn: it follows the bar's yaw rate, else the sign of its ``c_T``, else its own
+    side, so what it does depends on what the scheme lets it hear. Scaled to [-1, 1]; ``alpha``
+    is the teacher's own (+1 while the bar is still and the error large, else -1), so the guided
+    worlds talk while the direction is being settled."""
+    from ..core.observation import build
+    from ..core.scripted import AgreeingRotationTeacher
+    ap = np.asarray(info["agent_pos"], float)
+    B, N = ap.shape[:2]
+    c = np.asarray(info["c"], float) if info.get("c") is not None else np.zeros((B, N, 3))
+    vel = np.asarray(info.get("payload_vel", np.zeros((B, 2))), float)
+    omega = np.asarray(info["payload_omega"], float)
+    obs = build(info["payload_pos"], info["payload_yaw"], vel, omega, info["goal_pos"],
+                info["goal_yaw"], ap, info["agent_yaw"], c, task.yaw_symmetry)
+    a = AgreeingRotationTeacher(task).act(obs, info["goal_pos"], info["goal_yaw"])
+    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
+    return np.clip(a / scale, -1.0, 1.0).astype(np.float32)
+
+
+#: Guides by name (``TrainConfig.guide``). ``pusher`` and ``scripted`` turn towards
+#: ``-sign(e_yaw)``: with the rotation task's axis (``yaw_symmetry: 2``) the nearer end, a
+#: convention every agent can read from the shared error (docs/method.md); ``agree`` reads no
+#: sign of ``e_yaw`` and needs ``c_i`` (``payload_omega`` and ``c`` among the keys it is given).
+GUIDES = {"pusher": guided_action, "scripted": scripted_action, "agree": agree_action}
+
+#: State keys the guides read (``train.py`` passes these of the env's state/info; ``c`` is absent
+#: right after a reset, where it is zero).
+GUIDE_KEYS = ("payload_pos", "payload_yaw", "payload_vel", "payload_omega", "goal_pos",
+              "goal_yaw", "agent_pos", "agent_yaw", "e", "c")
 
 
 def draw_arms(task, B: int, N: int, rng: np.random.Generator) -> np.ndarray:

@@ -43,9 +43,10 @@ from pathlib import Path
 
 import numpy as np
 
+from .guide import GUIDE_KEYS   # the state keys the guides read (training/guide.py)
+
 TRAIN_SEED_STRIDE = 10_000_000
 EVAL_SEED_BASE = 1_000_000_000
-GUIDE_KEYS = ("payload_pos", "payload_yaw", "goal_pos", "goal_yaw", "agent_pos", "agent_yaw", "e")
 CSV_FIELDS = ("episode", "env_steps", "updates", "wall_s", "reward1", "reward", "error",
               "comm_rate", "C", "success")
 
@@ -256,7 +257,8 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
                     a = agent.act(obs) + (noise if cfg.noise == "ou"
                                           else sigma * rng.standard_normal((B, N, 3)))
                 if n_guided:     # the pusher reads the (privileged) state, see training/guide.py
-                    g_a = GUIDES[cfg.guide](task, {k: np.asarray(st[k])[:n_guided] for k in GUIDE_KEYS},
+                    g_a = GUIDES[cfg.guide](task, {k: np.asarray(st[k])[:n_guided] for k in GUIDE_KEYS
+                                                   if k in st},
                                         rng, arms[:n_guided])
                     a[:n_guided] = g_a + cfg.guide_noise * rng.standard_normal(g_a.shape)
                 a = np.clip(a, -1.0, 1.0).astype(np.float32)
