@@ -181,3 +181,85 @@ def test_shutdown_sends_zero(rig):
     for _ in range(20):
         rig.ex.spin_once(timeout_sec=0.01)
     assert len(rig.cmds) > n and rig.last_cmd() == (0.0, 0.0)
+
+
+# --- claims of docs/safety.md without a test before issue 17 ----------------------------------
+
+def test_exception_in_a_step_stops_the_robot_with_invalid_output(rig):
+    """docs/safety.md: "invalid controller output, an exception in a step -> zero, INVALID_OUTPUT";
+    the node keeps running and drives again once the step works."""
+    rig.run_steps(3)
+    assert rig.last_cmd() == pytest.approx((0.1, 0.5))
+
+    def boom(obs, goal):
+        raise RuntimeError("controller bug")
+    good = rig.agent.controller.act
+    rig.agent.controller.act = boom
+    rig.run_steps(3)
+    assert rig.last().status == rig.AgentTelemetry.STATUS_INVALID_OUTPUT
+    assert rig.last_cmd() == (0.0, 0.0)
+    rig.agent.controller.act = good
+    rig.run_steps(3)
+    assert rig.last().status == rig.AgentTelemetry.STATUS_OK
+    assert rig.last_cmd() == pytest.approx((0.1, 0.5))
+
+
+def test_non_finite_observation_stops_the_robot_with_invalid_input(rig, monkeypatch):
+    """docs/safety.md: a non-finite observation (inputs pass their checks, the observation built
+    from them does not) -> zero, INVALID_INPUT; the controller is not asked."""
+    from etcc_agent import agent_node
+    rig.run_steps(3)
+    real = agent_node.observation.build
+
+    def nan_c(*a, **kw):
+        o = real(*a, **kw)
+        o[..., 9] = np.nan
+        return o
+    monkeypatch.setattr(agent_node.observation, "build", nan_c)
+    asked = []
+    rig.agent.controller.act = lambda obs, goal: asked.append(obs) or np.array([0.1, 0.5, 1.0])
+    rig.run_steps(3)
+    assert rig.last().status == rig.AgentTelemetry.STATUS_INVALID_INPUT
+    assert rig.last_cmd() == (0.0, 0.0)
+    assert asked == []
+
+
+def test_no_pose_yet_is_waiting_and_zero(rig):
+    """docs/ros_graph.md step 2: an input that never arrived -> zero velocity, STATUS_WAITING
+    (not STALE_POSE: nothing went stale)."""
+    rig.pose_ok["payload"] = False
+    rig.run_steps(4)
+    assert rig.tel, "no telemetry while waiting"
+    assert all(m.status == rig.AgentTelemetry.STATUS_WAITING for m in rig.tel), \
+        [m.status for m in rig.tel]
+    assert rig.cmds and all(c[1:] == (0.0, 0.0) for c in rig.cmds)
+    rig.pose_ok["payload"] = True
+    rig.run_steps(3)
+    assert rig.last().status == rig.AgentTelemetry.STATUS_OK
+
+
+def test_estop_is_latched(rig):
+    """docs/safety.md: /etcc/estop true is latched: one message holds every later step until
+    false, and an agent started after it was sent is stopped from its first step (transient
+    local QoS)."""
+    import rclpy
+    from rclpy.parameter import Parameter
+    from etcc_agent.agent_node import AgentNode
+    rig.run_steps(2)
+    rig.estop.publish(rig.Bool(data=True))
+    rig.run_steps(10)
+    assert [m.status for m in rig.tel[-9:]] == [rig.AgentTelemetry.STATUS_ESTOP] * 9
+    assert rig.last_cmd() == (0.0, 0.0)
+    late = AgentNode(context=rig.agent.context, parameter_overrides=[
+        Parameter("robot", value="tb3_9"), Parameter("policy", value="idle"),
+        Parameter("use_sim_time", value=True), Parameter("n_agents", value=3),
+        Parameter("auth", value="off")])
+    try:
+        rig.ex.add_node(late)
+        end = __import__("time").monotonic() + 5
+        while __import__("time").monotonic() < end and not late.estop:
+            rig.ex.spin_once(timeout_sec=0.02)
+        assert late.estop, "an agent started after the e-stop did not get it"
+    finally:
+        rig.ex.remove_node(late)
+        late.destroy_node()
