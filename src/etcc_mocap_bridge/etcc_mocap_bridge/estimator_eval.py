@@ -95,7 +95,7 @@ def run_episode(task, n, seed, *, policy=None, scheme="ours", feed="true", noise
         else:
             obs = observation.build(st.payload_pos, st.payload_yaw, st.payload_vel,
                                     st.payload_omega, st.goal_pos, st.goal_yaw, st.agent_pos,
-                                    st.agent_yaw, c)
+                                    st.agent_yaw, c, task.goal.yaw_symmetry)
             a = np.asarray(policy.act(obs, st.goal_pos, st.goal_yaw), float)
         u = world.clip(a[:, :2])
         st = world.step(u)

@@ -1,7 +1,12 @@
 """Per-agent observation vector o_i = [e, v, w, x_i, yaw_i, c_i] (paper Sec. IV-B.1, Eq. (policy)).
 
 ``OBS_LAYOUT`` fixes the column order (docs/design.md). Positions and velocities are in the world
-frame; ``e = [x - x*, y - y*, wrap(theta - theta*)]``.
+frame; ``e = [x - x*, y - y*, yaw_error(theta, theta*, s)]`` with ``s`` the task's
+``goal.yaw_symmetry``: 1 wraps to ``(-pi, pi]``; 2 (the rotation task: the goal is the bar's axis,
+yaw 0 = pi) gives the error to the nearer end, in ``(-pi/2, pi/2]``. Then ``e_yaw + theta*`` is
+the bar's yaw modulo pi, which is all there is to know about a symmetric bar's pose, and the sign
+of ``e_yaw`` says which end is nearer -- a convention every agent reads alike, not a direction
+anyone was told (docs/method.md, "Rotation: the goal is an axis").
 
 Policy inputs (``LAYOUTS``): a policy reads either this world-frame vector as it is (layout
 ``world``, the paper's o_i) or its egocentric re-expression ``policy_input(obs, goal, "ego")``
