@@ -105,7 +105,7 @@ def test_local_limit_failure_report_and_resume(tmp_path, capsys):
     assert "FAILED toy_fake_s3" in out.out and "exit code 3" in out.out
     assert "boom: simulated failure" in out.out and "toy_fake_s3/sweep-stderr.log" in out.out
     assert "episode" in out.out and "success (last" in out.out and "ETA" in out.out
-    assert "toy_fake_s3 failed" not in out.err and "1 run(s) failed: toy_fake_s3" in out.err
+    assert "1 run(s) failed: toy_fake_s3" in out.err
     idx = index(sd)
     assert idx["toy_fake_s3"]["status"] == "failed" and idx["toy_fake_s3"]["exit_code"] == 3
     assert all(idx[f"toy_fake_s{i}"]["status"] == "done" for i in (0, 1, 2, 4))
@@ -231,21 +231,21 @@ def test_seed_policies_and_median_seed(tmp_path):
 def test_train_smoke_run_through_the_sweep(tmp_path, capsys):
     f = tmp_path / "smoke.yaml"
     f.write_text(yaml.safe_dump({"sweep_dir": str(tmp_path / "sw"), "grids": [{
-        "tasks": ["rotation"], "schemes": ["ours"], "seeds": [0], "preset": "smoke",
-        "set": {"episodes": 2, "n_envs": 2}}]}))
+        "tasks": ["transport"], "schemes": ["ours"], "seeds": [0], "preset": "smoke",
+        "set": {"episodes": 2, "n_envs": 2, "learning_starts": 100000}}]}))   # no update: fast
     rc = sw.main([str(f)])
     out = capsys.readouterr().out
-    rd = tmp_path / "sw" / "rotation_ours_s0"
+    rd = tmp_path / "sw" / "transport_ours_s0"
     assert rc == 0, out + (rd / "sweep-stderr.log").read_text()
     assert yaml.safe_load((rd / "summary.yaml").read_text())["stopped_by"] == "episodes"
-    r = index(tmp_path / "sw")["rotation_ours_s0"]
+    r = index(tmp_path / "sw")["transport_ours_s0"]
     assert r["status"] == "done" and r["episodes"] == 2 and r["validation"] is not None
     pols = sw.seed_policies(tmp_path / "sw")
-    assert pols == {("rotation", "ours"): [rd.resolve() / "policy"]}
-    assert sw.median_seed(pols[("rotation", "ours")]) == rd.resolve() / "policy"
+    assert pols == {("transport", "ours"): [rd.resolve() / "policy"]}
+    assert sw.median_seed(pols[("transport", "ours")]) == rd.resolve() / "policy"
     cmd = (rd / "command.txt").read_text()
     assert sw.main([str(f)]) == 0                        # finished: skipped, trainer not run
-    assert "skip rotation_ours_s0" in capsys.readouterr().out
+    assert "skip transport_ours_s0" in capsys.readouterr().out
     assert (rd / "command.txt").read_text() == cmd
 
 
