@@ -84,6 +84,7 @@ class TeacherParams:
     steer_max: float = 0.3
     k_lateral: float = 2.0
     reverse_deg: float = 45.0
+    far_dist: float = 0.1
     turn_release_dist: float = 0.12
     lateral: float = 0.11
     turn_apex: float = 0.85
@@ -283,7 +284,7 @@ class TransportTeacher:
             hx, hy = wx - abx, wy - aby
             dw = math.hypot(hx, hy)
             speed = self.v_max * min(1.0, max(0.3, dw / 0.15))
-            far = dw > 0.3
+            far = dw > p.far_dist
         alpha = 1.0 if (not touching and gap < p.talk_range) else -1.0
         hwx, hwy = vb2w(hx, hy)
         err = _wrap(math.atan2(hwy, hwx) - ayaw)

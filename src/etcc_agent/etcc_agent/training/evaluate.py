@@ -153,7 +153,7 @@ def fig_training(runs: Path, task: str, out: Path, schemes, run_dirs=None) -> st
     """Training curves of each scheme's run: ``run_dirs[scheme]`` (the policy manifest's
     ``training.run_dir``) when that folder still exists, else ``runs/<task>_<scheme>``."""
     plt = _plt()
-    fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     any_ = False
     for s in schemes:
         p = runs / f"{task}_{s}" / "progress.csv"
@@ -183,72 +183,60 @@ def fig_training(runs: Path, task: str, out: Path, schemes, run_dirs=None) -> st
     ax[0].legend()
     fig.tight_layout()
     f = out / f"{task}_training.png"
-    fig.savefig(f, dpi=80)
+    fig.savefig(f, dpi=130)
     plt.close(fig)
     return f.name
 
 
 def fig_trajectory(task, rec: dict, out: Path, name: str) -> str:
+    """Paths of the payload and the agents, the payload's outline at the start and the end, and
+    *when* the agents talked: a red segment joins a pair at every step its link was on, and a
+    red dot marks each agent's position at the steps it exchanged estimates (the paper's
+    trajectory figures)."""
     plt = _plt()
-    fig, ax = plt.subplots(figsize=(5, 5))
+    from etcc_sim.figures import mark_start_end_goal
+    fig, ax = plt.subplots(figsize=(7.5, 7.0))
     pp, ap, g = rec["payload_pos"], rec["agent_pos"], rec["gamma"]
     T, N = ap.shape[:2]
-    for t in range(0, T, 2):
+    for t in range(T):
         for i in range(N):
             for j in range(i + 1, N):
-                if g[t, i, j]:
+                if g[t, i, j] or g[t, j, i]:
                     ax.plot([ap[t, i, 0], ap[t, j, 0]], [ap[t, i, 1], ap[t, j, 1]], "r-",
-                            lw=0.6, alpha=0.5)
-    for i in range(N):
-        ax.plot(ap[:, i, 0], ap[:, i, 1], lw=1, label=f"agent {i + 1}")
-    ax.plot(pp[:, 0], pp[:, 1], "b-", lw=2, label="payload")
+                            lw=0.5, alpha=0.25)
     verts = np.asarray(task.payload.vertices_array)
-    for t, ls in ((0, ":"), (T - 1, "-")):
+    for t, alpha in ((0, 0.15), (T - 1, 0.35)):
         c, s = math.cos(rec["payload_yaw"][t]), math.sin(rec["payload_yaw"][t])
         v = verts @ np.array([[c, s], [-s, c]]) + pp[t]
-        ax.fill(v[:, 0], v[:, 1], color="gray", alpha=0.3, ls=ls, ec="k")
-    ax.plot(*rec["goal_pos"][0], "k*", ms=12, label="goal")
+        ax.fill(v[:, 0], v[:, 1], color="tab:blue", alpha=alpha, ec="k", lw=0.8)
+    for i in range(N):
+        line, = ax.plot(ap[:, i, 0], ap[:, i, 1], lw=1.4, label=f"agent {i + 1}")
+        talk = g[:, i].any(-1) | g[:, :, i].any(-1)
+        ax.plot(ap[talk, i, 0], ap[talk, i, 1], "o", ms=3.5, color="r", alpha=0.7,
+                label="exchanging estimates" if i == 0 else None)
+        ax.plot(*ap[0, i], "s", ms=7, color=line.get_color(), mec="k")
+    ax.plot(pp[:, 0], pp[:, 1], "b-", lw=2.2, label="payload centroid")
+    mark_start_end_goal(ax, pp[0], pp[-1], rec["goal_pos"][0])
     ax.set_aspect("equal")
-    ax.set(title=f"{name}: trajectory, red = link active", xlabel="x [m]", ylabel="y [m]")
-    ax.legend(fontsize=7, loc="best")
+    n_talk = int(g.any(-1).any(-1).sum())
+    ax.set_title(f"{name}: one trial, links on in {n_talk} of {T} steps (red)", fontsize=12)
+    ax.set(xlabel="x [m]", ylabel="y [m]")
+    ax.legend(fontsize=9, loc="best", framealpha=0.85)
+    ax.grid(True, lw=0.3)
     fig.tight_layout()
     f = out / f"{name}_trajectory.png"
-    fig.savefig(f, dpi=80)
+    fig.savefig(f, dpi=130)
     plt.close(fig)
     return f.name
 
 
 def fig_estimates(task, rec: dict, out: Path, name: str) -> str:
-    """Estimated resultant (N c_i) vs true resultant (sum_j [f_j, tau_j]) per agent; the shaded
-    steps are those where agent i exchanged estimates."""
+    """Estimated resultant (N c_i) vs true resultant (sum_j [f_j, tau_j]) per agent, shaded
+    where agent i exchanged estimates (``etcc_sim.figures.estimates``)."""
     plt = _plt()
-    c, f, tau, g = rec["c"], rec["f"], rec["tau"], rec["gamma"]
-    T, N = c.shape[:2]
-    true = np.concatenate([f.sum(1), tau.sum(1)[:, None]], -1)        # [T, 3]
-    comps = ["F_x [N]", "F_y [N]", "T [N m]"] if not task.goal.track_yaw else ["T [N m]"]
-    cidx = [0, 1, 2] if not task.goal.track_yaw else [2]
-    t = np.arange(1, T + 1) * task.control.dT
-    fig, axs = plt.subplots(N, len(cidx), figsize=(4 * len(cidx), 1.6 * N), squeeze=False,
-                            sharex=True)
-    for i in range(N):
-        on = g[:, i].any(-1)
-        for k, (ci, lab) in enumerate(zip(cidx, comps)):
-            ax = axs[i, k]
-            ax.fill_between(t, 0, 1, where=on, color="r", alpha=0.15,
-                            transform=ax.get_xaxis_transform(), lw=0)
-            ax.plot(t, true[:, ci], "k-", lw=1, label="true resultant")
-            ax.plot(t, N * c[:, i, ci], "b-", lw=1, label="estimate N c_i")
-            own = f[:, i, ci] if ci < 2 else tau[:, i]
-            ax.plot(t, N * own, "g:", lw=0.8, label="N x own (no consensus)")
-            if i == 0:
-                ax.set_title(lab)
-            if k == 0:
-                ax.set_ylabel(f"agent {i + 1}")
-    axs[0, 0].legend(fontsize=6)
-    axs[-1, 0].set_xlabel("t [s]")
-    fig.tight_layout()
+    from etcc_sim.figures import estimates
     f_ = out / f"{name}_estimates.png"
-    fig.savefig(f_, dpi=70)
+    fig = estimates(rec, task, path=f_, title=f"{name}: estimated vs true resultant")
     plt.close(fig)
     return f_.name
 
@@ -270,7 +258,7 @@ def fig_scalability(rot: dict, out: Path) -> str:
     ax[0].legend()
     fig.tight_layout()
     f = out / "rotation_scalability.png"
-    fig.savefig(f, dpi=80)
+    fig.savefig(f, dpi=130)
     plt.close(fig)
     return f.name
 

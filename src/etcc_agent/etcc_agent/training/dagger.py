@@ -1,0 +1,179 @@
+"""Behaviour cloning with DAgger from the transport teacher into the shipped actor format.
+
+    python -m etcc_agent.training.dagger --scheme ours --run-dir runs/transport_dagger_ours
+    python -m etcc_agent.training.dagger --scheme nocom --iterations 6 --episodes 400
+
+The teacher (``core.teacher.TransportTeacher``) is a function of agent i's own observation and
+the goal, so it can label *any* state, also those the learner visits (DAgger, Ross et al. 2011):
+
+1. iteration 0 rolls the teacher out (its actions are executed);
+2. every later iteration rolls the current actor out, with the teacher's action executed in a
+   share ``beta`` of the worlds (halved each iteration), and the teacher labels every visited
+   (observation, goal) pair;
+3. the actor (4 x 64 ReLU, tanh out: the paper's Table I, ``maddpg.Actor``) is fit to all labels
+   gathered so far: ``(u_v / v_max, u_w / w_max, alpha)``, mean squared error. For ``ours`` the
+   alpha target is the teacher's trigger (talk while near the payload and not yet pushing); for
+   ``full``/``nocom`` alpha does nothing in the env and is fit all the same.
+
+The scheme decides what c_i holds in the rollouts (full: the pair's mean, nocom: own force), so
+a ``nocom`` actor is cloned from what the teacher does without the partner's information. The
+result is a starting point for MADDPG (``etcc train --init-actor``) or a policy on its own; its
+manifest says which (``training.method: dagger``). World seeds follow ``train.world_seed`` (run
+seed ``s``: ``s * 10^7 + episode``); validation uses run seed 99's range, never evaluation seeds.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import shlex
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+VAL_SEED = 99
+
+
+def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layout: str):
+    """Episodes on ``seeds``; returns inputs [M, 12] (actor layout), labels [M, 3], success."""
+    from etcc_sim.env import BatchEnv
+
+    from ..core.observation import policy_input
+    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
+    env = BatchEnv(task, n_envs=len(seeds), scheme=scheme)
+    obs = env.reset(list(seeds))
+    st = env.state
+    X, Y = [], []
+    use_teacher = rng.random(len(seeds)) < beta
+    for _ in range(task.control.steps):
+        gp, gy = st["goal_pos"], st["goal_yaw"]
+        lab = teacher.act(obs, gp[:, None, :], gy[:, None])            # physical units
+        x = policy_input(obs, gp, gy, layout)
+        X.append(x.reshape(-1, x.shape[-1]))
+        Y.append((lab / scale).reshape(-1, 3))
+        a = lab.copy()
+        if policy_fn is not None and not use_teacher.all():
+            pa = policy_fn(x) * scale
+            a[~use_teacher] = pa[~use_teacher]
+        obs, _, _, st = env.step(a)
+    ok = np.linalg.norm(st["e"][:, :2], axis=-1) <= task.success.position_tol
+    return np.concatenate(X).astype(np.float32), np.concatenate(Y).astype(np.float32), ok
+
+
+def fit(agent, X, Y, steps: int, batch: int, rng, lr: float) -> float:
+    import torch
+    opt = torch.optim.Adam(agent.actor.parameters(), lr=lr)
+    Xt, Yt = torch.as_tensor(X), torch.as_tensor(Y)
+    loss = float("nan")
+    for _ in range(steps):
+        j = torch.as_tensor(rng.integers(0, len(X), batch))
+        out = agent.actor(Xt[j])
+        lt = ((out - Yt[j]) ** 2).sum(-1).mean()
+        opt.zero_grad(set_to_none=True)
+        lt.backward()
+        opt.step()
+        loss = float(lt.detach())
+    return loss
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m etcc_agent.training.dagger",
+                                 description=__doc__.split("\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--task", default="transport")
+    ap.add_argument("--scheme", default="ours", choices=["ours", "full", "nocom"])
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--iterations", type=int, default=5)
+    ap.add_argument("--episodes", type=int, default=300, help="episodes per iteration")
+    ap.add_argument("--val-episodes", type=int, default=100)
+    ap.add_argument("--fit-steps", type=int, default=3000)
+    ap.add_argument("--batch", type=int, default=1024)
+    ap.add_argument("--lr", type=float, default=1e-3)
+    ap.add_argument("--beta", type=float, default=0.5, help="teacher share in iteration 1")
+    ap.add_argument("--hidden", type=int, default=256,
+                    help="units per hidden layer (paper: 64; 256 fits the teacher far better: "
+                         "docs/training.md)")
+    ap.add_argument("--layers", type=int, default=4)
+    ap.add_argument("--run-dir", required=True)
+    ap.add_argument("--force", action="store_true", help="overwrite a run dir holding a policy")
+    a = ap.parse_args(argv)
+    import torch
+
+    from ..core.task import load_task
+    from ..core.teacher import TransportTeacher
+    from .config import make_config
+    from .maddpg import MADDPG
+    from .train import export_policy, git_commit, world_seed
+
+    rd = Path(a.run_dir)
+    if (rd / "policy" / "manifest.yaml").exists() and not a.force:
+        print(f"dagger: {rd} holds a policy already (use --force to overwrite)", file=sys.stderr)
+        return 2
+    try:
+        task = load_task(a.task)
+        teacher = TransportTeacher(task)
+    except (OSError, ValueError) as e:
+        print(f"dagger: {e}", file=sys.stderr)
+        return 2
+    torch.manual_seed(a.seed)
+    torch.set_num_threads(1)
+    rng = np.random.default_rng([a.seed, 0xDA66])
+    cfg = make_config("fast_guided_ego", overrides={"task": a.task, "scheme": a.scheme,
+                                                    "seed": a.seed, "hidden": a.hidden,
+                                                    "layers": a.layers})
+    N = task.team.n_default
+    agent = MADDPG(N, cfg, torch.device("cpu"))
+    rd.mkdir(parents=True, exist_ok=True)
+    cmd = "python -m etcc_agent.training.dagger " + " ".join(
+        shlex.quote(x) for x in (argv if argv is not None else sys.argv[1:]))
+    X_all, Y_all, log = [], [], []
+    ep = 0
+    t0 = time.time()
+
+    def policy_fn(x):
+        with torch.no_grad():
+            return agent.actor(torch.as_tensor(x, dtype=torch.float32)).numpy()
+
+    val_seeds = [world_seed(VAL_SEED, i) for i in range(a.val_episodes)]
+    for it in range(a.iterations + 1):
+        seeds = [world_seed(a.seed, ep + i) for i in range(a.episodes)]
+        ep += a.episodes
+        beta = 1.0 if it == 0 else a.beta * 0.5 ** (it - 1)
+        X, Y, ok = rollout(task, teacher, None if it == 0 else policy_fn, a.scheme, seeds, beta,
+                           rng, cfg.obs_layout)
+        X_all.append(X)
+        Y_all.append(Y)
+        Xc, Yc = np.concatenate(X_all), np.concatenate(Y_all)
+        if it == 0:                       # input normalisation from the teacher's data, frozen
+            agent.norm.update(Xc.reshape(-1, 1, Xc.shape[-1]))
+            agent.sync_norm()
+        loss = fit(agent, Xc, Yc, a.fit_steps, a.batch, rng, a.lr)
+        _, _, vok = rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
+                            cfg.obs_layout)
+        row = {"iteration": it, "beta": beta, "samples": int(len(Xc)),
+               "rollout_success": float(ok.mean()), "fit_loss": loss,
+               "val_success": float(vok.mean()), "wall_s": round(time.time() - t0, 1)}
+        log.append(row)
+        print(f"iteration {it}/{a.iterations}: beta {beta:.2f}, {len(Xc)} samples, fit loss "
+              f"{loss:.4f}, rollout success {100 * ok.mean():.0f} %, validation success "
+              f"{100 * vok.mean():.0f} % ({row['wall_s']:.0f} s)", flush=True)
+        (rd / "dagger_log.json").write_text(json.dumps(log, indent=2) + "\n")
+    training = {"method": "dagger", "command": cmd, "preset": "fast_guided_ego",
+                "config": cfg.to_dict(), "episodes": ep, "env_steps": ep * task.control.steps,
+                "gradient_updates": a.fit_steps * (a.iterations + 1),
+                "wall_time_s": round(time.time() - t0, 1), "seed": a.seed,
+                "train_world_seeds": [world_seed(a.seed, 0), world_seed(a.seed, ep - 1)],
+                "validation_world_seeds": [val_seeds[0], val_seeds[-1]],
+                "teacher": {"class": "core.teacher.TransportTeacher",
+                            "params": teacher.p.__dict__},
+                "git_commit": git_commit(Path(__file__).resolve().parents[4]),
+                "env_backend": "etcc_sim.env.BatchEnv", "device": "cpu", "run_dir": str(rd),
+                "dagger_log": log}
+    export_policy(agent, cfg, task, N, rd / "policy", training)
+    print(f"exported {rd / 'policy'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
