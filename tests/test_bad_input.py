@@ -596,3 +596,101 @@ def test_a_good_policy_file_loads(tmp_path):
     _good_policy(tmp_path / "pol")
     ctl = load_controller(str(tmp_path / "pol"), load_task("rotation"))
     assert ctl.kind == "policy" and np.all(np.isfinite(ctl.act(np.zeros(12), (np.zeros(2), 0.0))))
+
+
+# --- claims of docs/safety.md and docs/ros_graph.md without a test before issue 17 ------------
+
+def test_zero_quaternion_goal_is_ignored_and_the_previous_goal_kept(rig, capfd):
+    from geometry_msgs.msg import PoseStamped
+    m0 = _ok(rig)
+    g = PoseStamped()
+    g.pose.position.x, g.pose.position.y = 3.0, 3.0
+    g.pose.orientation.w = 0.0                 # (x, y, z, w) = 0: the message's default w is 1
+    for _ in range(3):
+        rig.goal.publish(g)
+        rig.run_steps(1)
+    m = _ok(rig, 2)
+    assert list(m.error) == pytest.approx(list(m0.error)), "the goal changed"
+    assert len(_lines(capfd.readouterr().err, "ignoring an invalid goal")) == 1
+
+
+def _consensus_by_hand(c0, peer, k, rounds):
+    """One live peer that sends the same c_j every round: c <- c + k (c_j - c), so after R rounds
+    c = c_j + (1 - k)^R (c0 - c_j) (docs/method.md, missing = skip)."""
+    c0, peer = np.asarray(c0, float), np.asarray(peer, float)
+    return peer + (1 - k) ** rounds * (c0 - peer)
+
+
+def test_consensus_with_the_fake_peer_is_the_hand_computed_value(rig):
+    m = _ok(rig, 4)
+    assert m.messages_received == rig.agent.rounds == 5
+    want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
+    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6)
+
+
+def test_duplicate_estimates_are_dropped_and_used_once(rig, capfd):
+    """docs/safety.md: a duplicate estimate (same sender, step and round) is dropped; used twice
+    it would double the peer's term in the consensus update."""
+    _ok(rig)
+    plain = rig.send_estimate
+
+    def twice(sender, receiver, step, rnd, c, pair="tb3_2", sign=True):
+        msg = rig.estimate_msg(sender, receiver, step, rnd, c, sign)
+        rig.est[pair].publish(msg)
+        rig.est[pair].publish(msg)
+    rig.send_estimate = twice
+    try:
+        rig.run_steps(3)
+    finally:
+        rig.send_estimate = plain
+    m = rig.last()
+    assert m.status == rig.AgentTelemetry.STATUS_OK and list(m.gamma) == [True]
+    # each second copy is dropped: with link signing on, an identical copy is caught as a replay
+    # (replays_dropped) before the buffer's own duplicate check (estimates_dropped, auth off)
+    assert m.messages_received == 5 and m.estimates_dropped + m.replays_dropped == 5
+    want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
+    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6)
+
+
+@pytest.mark.parametrize("ahead, kept", [(50, True), (51, False)])
+def test_messages_more_than_50_steps_ahead_are_ignored(rig, capfd, ahead, kept):
+    """docs/safety.md: requests and estimates for a step more than 50 steps ahead are ignored
+    (bounded buffers); up to 50 ahead they are kept for their step."""
+    _ok(rig)
+    k = rig.agent.step_k + ahead
+    rig.send_estimate("tb3_2", "tb3_1", k, 0, [1.0, 1.0, 0.0])
+    rig.send_request("tb3_2", "tb3_1", k, True, True)
+    rig.spin(0.3)
+    far = rig.agent.dropped.get("estimate:future", 0), rig.agent.dropped.get("request:future", 0)
+    err = capfd.readouterr().err
+    if kept:
+        assert far == (0, 0) and k in rig.agent.early_est
+    else:
+        assert far == (1, 1) and k not in rig.agent.early_est
+        assert len(_lines(err, "is far ahead of mine")) == 2, err
+    _ok(rig, 1)
+
+
+def test_link_left_live_here_after_the_peer_closed_is_dropped_at_both_ends(rig, capfd):
+    """docs/ros_graph.md: a live link is live at both ends unless the closing message is lost or
+    late. Here the peer answered the handshake (the link is live at tb3_1), then closed the step
+    without the link ("closed, off") instead of sending estimates: tb3_1 must take the link off
+    for that step too (no waiting out the round deadlines, no term from the peer)."""
+    _ok(rig)
+    plain = rig.send_estimate
+
+    def closes(sender, receiver, step, rnd, c, pair="tb3_2", sign=True):
+        rig.send_request("tb3_2", "tb3_1", step, False, True)       # 'closed, off'
+    rig.send_estimate = closes
+    try:
+        rig.run_steps(1)
+    finally:
+        rig.send_estimate = plain
+    m = rig.last()
+    assert m.status == rig.AgentTelemetry.STATUS_OK
+    assert m.messages_received == 0
+    assert list(m.c) == pytest.approx(list(m.c_reset)), "a term from a closed link"
+    assert rig.agent.prof["links_dropped_late"] >= 1
+    assert len(_lines(capfd.readouterr().err, "link off at both ends for that step")) == 1
+    m = _ok(rig, 2)                                   # the next steps use the link again
+    assert list(m.gamma) == [True] and m.messages_received == 5
