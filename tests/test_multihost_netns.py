@@ -75,7 +75,14 @@ def test_loss_and_delay_vs_performance(netns_ok, tmp_path):
             assert r["frames_from_agents"] > 1000
             assert abs(r["measured_loss"] - r["loss"]) < 0.05, r["measured_loss"]
     base, worst = rows[0], rows[-1]
-    assert base["success"], "no loss: the task must succeed"
+    # docs/safety.md, "Lossy networks": the scripted controller does not use the estimates, so
+    # with the 20 ms heartbeat profile the task succeeds at every loss level (within 10 deg)
+    for r in rows:
+        assert r["success"] and r["E_deg"] <= 10.0, (
+            f"loss {r['loss']:.0%}: success {r['success']}, E {r['E_deg']:.2f} deg; "
+            "docs/safety.md claims success at every loss")
+    # ... and the estimates sent fall with the loss (11 242 -> 3 165 from 0 to 30 % at N = 5)
+    assert worst["C"] < 0.8 * base["C"], (worst["C"], base["C"])
     assert base["C"] > 0 and base["used_fraction"] > 0.5, base
     # loss shows up as estimates that miss their round (and fewer live links), not as waiting
     assert worst["used_fraction"] < base["used_fraction"], (worst["used_fraction"], base["used_fraction"])
