@@ -263,3 +263,29 @@ def test_estop_is_latched(rig):
     finally:
         rig.ex.remove_node(late)
         late.destroy_node()
+
+
+def test_stale_pose_stops_at_the_first_step_older_than_stale_after(rig):
+    """docs/safety.md: an input older than stale_after (default 0.3 s) stops the robot. Pinned on
+    the stamps (sim time, so no wall-clock margin): every step whose own pose is at most 0.25 s
+    old drives, every step where it is more than 0.35 s old is STALE_POSE with zero (the step at
+    exactly 0.3 s may go either way: 0.1 s steps in floating point)."""
+    assert rig.agent.stale_after == 0.3
+    rig.agent.wall_stale_after = 0.0   # the stamp check alone (wall clock: test_safety_stops.py)
+    rig.run_steps(3)
+    t_last = rig.t - 0.1               # stamp of the last pose of tb3_1
+    rig.pose_ok["tb3_1"] = False
+    n0, c0 = len(rig.tel), len(rig.cmds)
+    rig.run_steps(7)
+    S = rig.AgentTelemetry
+    seen = {"ok": 0, "stale": 0}
+    for m in rig.tel[n0:]:
+        age = m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 - t_last
+        if age < 0.25:
+            assert m.status == S.STATUS_OK, (age, m.status)
+            seen["ok"] += 1
+        elif age > 0.35:
+            assert m.status == S.STATUS_STALE_POSE, (age, m.status)
+            seen["stale"] += 1
+    assert seen["ok"] >= 1 and seen["stale"] >= 2, seen
+    assert rig.cmds[c0:] and rig.last_cmd() == (0.0, 0.0)

@@ -27,8 +27,8 @@ def wd():
 
     ctx = rclpy.Context()
     rclpy.init(context=ctx)
-    node = CmdWatchdog(context=ctx, parameter_overrides=[Parameter("robot", value="tb3_1"),
-                                                         Parameter("timeout", value=0.5)])
+    # no timeout given: the tests exercise the default (docs/safety.md: 0.5 s)
+    node = CmdWatchdog(context=ctx, parameter_overrides=[Parameter("robot", value="tb3_1")])
     peer = rclpy.create_node("fake_agent", context=ctx)
     ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
@@ -75,7 +75,12 @@ def test_zero_after_telemetry_stops_then_rearms(wd):
     wd.spin(1.5)
     zeros = [c for c in wd.cmds if c[1:] == (0.0, 0.0)]
     assert zeros and len(zeros) == wd.node.zero_count, wd.cmds
-    assert 0.45 < zeros[0][0] - t_last < 1.0, zeros[0][0] - t_last
+    # the documented defaults: 0.5 s of silence, then zero 5 times, one per 50 ms check
+    assert (wd.node.timeout, wd.node.check_period, wd.node.zero_count) == (0.5, 0.05, 5)
+    # never before the timeout: the watchdog heard the last telemetry after it was sent, and
+    # trips when its age exceeds 0.5 s (10 ms for the ROS vs monotonic clock); at most 0.5 s +
+    # one check period (0.55 s), plus 0.45 s for scheduling on a loaded 2-core machine
+    assert 0.49 < zeros[0][0] - t_last < 1.0, zeros[0][0] - t_last
     assert wd.node.trips == 1
     wd.spin(1.0, telemetry=True)                 # the agent is back: re-armed, quiet
     n = len(wd.cmds)
@@ -106,7 +111,12 @@ def test_sigkilled_agents_robot_ends_stopped(tmp_path):
     control = [s for s in r["samples"] if not s["watchdog"]]
     assert len(guarded) == 2 and len(control) == 1, r["samples"]
     for s in guarded:
-        assert s["kill_to_zero_cmd_wall_s"] is not None and s["kill_to_zero_cmd_wall_s"] < 2.0, s
+        # docs/safety.md: zero 0.55 s (wall) after the kill, measured. The agent's last telemetry
+        # went out at most one control period (0.1 s) before the kill, so the watchdog trips
+        # 0.4-0.55 s after it (timeout 0.5 s + one 50 ms check); 0.45 s more for scheduling on a
+        # loaded 2-core machine (the figure itself: benchmarks/reliability.md)
+        t = s["kill_to_zero_cmd_wall_s"]
+        assert t is not None and 0.35 < t < 1.0, s
         assert s["last_cmd_in_force"] == [0.0, 0.0], s
         assert s["kill_to_rest_sim_s"] is not None and not s["moving_3s_after"], s
     # the control: nothing stops a robot whose agent died when it has neither a timeout nor a watchdog
