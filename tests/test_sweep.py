@@ -254,7 +254,7 @@ def test_train_smoke_run_through_the_sweep(tmp_path, capsys):
 def local_ray():
     ray = pytest.importorskip("ray", reason="Ray is the optional extra: ./etcc setup --with ray "
                                             "(.ci/run installs it)")
-    ray.init(num_cpus=2, include_dashboard=False, _node_ip_address="127.0.0.1",
+    ray.init(address="local", num_cpus=2, include_dashboard=False, _node_ip_address="127.0.0.1",
              log_to_driver=False, configure_logging=False)
     yield ray
     ray.shutdown()

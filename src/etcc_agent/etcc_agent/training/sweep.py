@@ -287,6 +287,8 @@ class CsvTail:
     """Reads a growing progress.csv incrementally: last episode, the run's wall time, the success
     of the last 100 episodes and the episode rate (from the CSV's own wall_s)."""
 
+    TAIL = 64 * 1024      # bytes read of a file that is already long (> 100 rows)
+
     def __init__(self, path: Path):
         self.path, self.pos, self.cols = Path(path), 0, None
         self.succ = collections.deque(maxlen=100)
@@ -300,6 +302,13 @@ class CsvTail:
                 self.pos, self.cols, self.first = 0, None, None
                 self.succ.clear()
             with open(self.path, "rb") as fh:
+                size = os.fstat(fh.fileno()).st_size
+                if self.pos == 0 and size > self.TAIL:     # a long run: its header, then the tail
+                    self.cols = {c: i for i, c in enumerate(
+                        fh.readline().decode(errors="replace").strip().split(","))}
+                    fh.seek(size - self.TAIL)
+                    fh.readline()                          # a partial line
+                    self.pos = fh.tell()
                 fh.seek(self.pos)
                 chunk = fh.read()
         except OSError:
@@ -701,7 +710,8 @@ class RayRunner(Runner):
         if not self.owns_ray:           # a caller (a test, a notebook) connected already
             self.say("using the Ray instance this process is connected to")
         elif self.address == "local":   # a throw-away instance on this machine, loopback only
-            ray.init(num_cpus=self.num_cpus or os.cpu_count(), include_dashboard=False,
+            ray.init(address="local", num_cpus=self.num_cpus or os.cpu_count(),
+                     include_dashboard=False,
                      _node_ip_address="127.0.0.1", log_to_driver=False,
                      configure_logging=False)
         else:
@@ -727,7 +737,8 @@ class RayRunner(Runner):
                     rd.mkdir(parents=True, exist_ok=True)
                     (rd / STOP_FILE).unlink(missing_ok=True)
                     wrap = "" if command else str(self.sweep.etcc_root)
-                    ref = task.options(num_cpus=spec.threads, name=spec.name).remote(
+                    ref = task.options(num_cpus=spec.threads, name=spec.name,
+                                       max_retries=0).remote(   # a re-run resumes, not Ray
                         argv, str(rd), str(self.sweep.etcc_root), str(self.index.path.resolve()),
                         wrap)
                     pending[ref] = (spec, Tracker(spec, rd), time.time())
@@ -807,6 +818,8 @@ def _main(argv) -> int:
     p.add_argument("--dry-run", action="store_true", help="list what would start, resume and "
                                                           "skip, and exit")
     a = p.parse_args(argv)
+    if not a.interval > 0:
+        p.error("--interval must be > 0")
     if a.max_concurrent is not None and a.max_concurrent < 1:
         p.error("--max-concurrent must be >= 1")
     if a.backend == "ray" and not a.address:
