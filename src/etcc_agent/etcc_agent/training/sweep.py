@@ -549,7 +549,6 @@ def run_task(argv: list, rd: str, cwd: str, check_file: str, wrap_root: str = ""
     """Run one trainer to its end (standard library only: it also runs as a Ray task on another
     node, pickled by value). Logs go to the run dir; a ``STOP_FILE`` appearing there makes it
     SIGTERM the trainer and wait. ``wrap_root``: run inside that etcc checkout's workspace."""
-    import os as _os
     import signal as _signal
     import socket as _socket
     import subprocess as _sp
@@ -567,6 +566,9 @@ def run_task(argv: list, rd: str, cwd: str, check_file: str, wrap_root: str = ""
                 '&& cd "$0" && exec "$@"', wrap_root, *argv]
     t0 = _time.time()
     with open(rdp / LOG_OUT, "ab") as out, open(rdp / LOG_ERR, "ab") as err:
+        for fh in (out, err):
+            fh.write(f"\n=== {_time.strftime('%F %T')} on {node}: {argv}\n".encode())
+            fh.flush()
         proc = _sp.Popen(argv, cwd=cwd, stdout=out, stderr=err, stdin=_sp.DEVNULL,
                          start_new_session=True, preexec_fn=_pdeathsig)
         stop = rdp / STOP_FILE
