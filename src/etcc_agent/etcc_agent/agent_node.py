@@ -561,6 +561,16 @@ class AgentNode(Node):
         self.pump.timer_period_ns = max(200_000, int((d - now) * 1e9))
         self.pump.reset()
 
+    def _round_wait(self) -> float:
+        """How long the next round may wait: round_timeout, or with a step budget its equal share
+        of what is left of the budget when that is longer (a slow round then does not starve the
+        next ones, and the last round still ends within the budget)."""
+        b = self.budget()
+        if b <= 0:
+            return self.round_timeout
+        left = self.t_tick + b - time.monotonic()
+        return max(self.round_timeout, left / max(1, self.rounds - self.buf.current_round))
+
     def _on_pump(self) -> None:
         self.pump.cancel()          # one shot; _set_deadline arms it again
         if self.phase == "idle":
@@ -691,7 +701,7 @@ class AgentNode(Node):
         self.early_est = {s: v for s, v in self.early_est.items() if s > self.step_k}
         self.rounds_got = {j: 0 for j in self.hs.peers}
         self.phase = "rounds"
-        self._set_deadline(self.round_timeout)
+        self._set_deadline(self._round_wait())
         if live:
             self._send_estimates(0)
 
@@ -707,7 +717,7 @@ class AgentNode(Node):
             for j in used:
                 self.rounds_got[j] += 1
             if self.buf.current_round < self.rounds:
-                self._set_deadline(self.round_timeout)
+                self._set_deadline(self._round_wait())
                 self._send_estimates(self.buf.current_round)
         self._phase_done("rounds")
         self._act()

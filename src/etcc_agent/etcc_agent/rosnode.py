@@ -12,6 +12,12 @@ still valid (the agent sends zero velocity there), with further SIGINT/SIGTERM i
 done. The default spin wakes every 50 ms so that a signal is acted on within that time even when
 the node has nothing to do; a custom `spin` must not block for long either. `cleanup`'s own
 failure is logged on stderr and ignored so that shutdown always completes.
+
+Executors (`make_executor`): `single` (rclpy's SingleThreadedExecutor, rebuilds its wait set over
+every entity on each wake-up) or `events` (rclpy.experimental.EventsExecutor, a C++ event queue:
+the agents' and the simulator's default, benchmarks/graph_bench.md). Under `events` a signal is
+only noted by the handler and raised by the executor's spin_once, never inside a callback (the C++
+executor would have to unwind it).
 """
 from __future__ import annotations
 
@@ -41,13 +47,44 @@ class Stopped(KeyboardInterrupt):
         self.signum = signum
 
 
+_deferred: list[int] = []    # signals noted while an EventsExecutor spins (see _raise_stopped)
+_defer = [False]
+
+
 def _raise_stopped(signum, _frame):
+    """Raise Stopped, or under an EventsExecutor note the signal: there the handler may run inside
+    a callback that the C++ executor calls, which catches and logs the exception and spins on (the
+    stop was lost); the executor's spin_once (_StopChecking) raises it in the main loop instead."""
+    if _defer[0]:
+        _deferred.append(signum)
+        return
     raise Stopped(signum)
+
+
+class _StopChecking:
+    """An executor whose spin_once raises a signal's Stopped noted meanwhile (EventsExecutor)."""
+
+    def __init__(self, ex):
+        self._ex = ex
+
+    def __getattr__(self, name):
+        return getattr(self._ex, name)
+
+    @staticmethod
+    def _check() -> None:
+        if _deferred:
+            raise Stopped(_deferred[0])
+
+    def spin_once(self, timeout_sec: float | None = None) -> None:
+        self._check()
+        self._ex.spin_once(timeout_sec=-1.0 if timeout_sec is None else timeout_sec)
+        self._check()
 
 
 def install_stop_handlers() -> dict:
     """SIGINT/SIGTERM -> Stopped in the main thread; returns the previous handlers."""
     old = {}
+    _deferred.clear()
     if threading.current_thread() is threading.main_thread():
         for sig in (signal.SIGINT, signal.SIGTERM):
             old[sig] = signal.signal(sig, _raise_stopped)
@@ -69,7 +106,8 @@ def make_executor(kind: str = "single", context=None):
     SingleThreadedExecutor."""
     if kind == "events":
         from rclpy.experimental import EventsExecutor
-        return EventsExecutor(context=context)
+        _defer[0] = True      # from now on SIGINT/SIGTERM are raised from spin_once, not a callback
+        return _StopChecking(EventsExecutor(context=context))
     if kind == "single":
         return rclpy.executors.SingleThreadedExecutor(context=context)
     raise ValueError(f"executor must be one of {EXECUTORS}, got {kind!r}")

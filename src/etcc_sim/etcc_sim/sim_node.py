@@ -40,7 +40,7 @@ from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry, MocapStatus
 from etcc_msgs.srv import AddRobot, RemoveRobot, ResetEpisode
 from etcc_sim.physics import World
-from etcc_agent.rosnode import run_node
+from etcc_agent.rosnode import EXECUTORS, make_executor, run_node
 
 
 #: std_msgs/String, JSON {"step", "episode", "dropped": [robots], "why": {robot: reason}}: published
@@ -79,6 +79,11 @@ class SimNode(Node):
         self.seed = int(p("seed", 0).value)
         self.mode = p("mode", "lockstep").value
         self.rate = float(p("rate", 1.0).value)
+        # events: rclpy's EventsExecutor (a fraction of the SingleThreadedExecutor's cost per
+        # callback and wait: the lockstep speed, benchmarks/graph_bench.md); single: the old one
+        self.executor_kind = p("executor", "events").value
+        if self.executor_kind not in EXECUTORS:
+            raise ValueError(f"executor must be one of {EXECUTORS}, got {self.executor_kind!r}")
         self.cmd_timeout = float(p("cmd_timeout", 0.5).value)
         self.lockstep_timeout = float(p("lockstep_timeout", 2.0).value)
         self.start_timeout = float(p("start_timeout", 30.0).value)
@@ -435,7 +440,7 @@ class SimNode(Node):
 
 
 def _run(node) -> int:
-    ex = rclpy.executors.SingleThreadedExecutor()
+    ex = make_executor(node.executor_kind, context=node.context)
     ex.add_node(node)
     return node.run(ex)
 
