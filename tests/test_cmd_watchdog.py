@@ -105,7 +105,25 @@ def test_estop_holds_zero_even_with_the_agent_alive(wd):
 @pytest.mark.slow
 def test_sigkilled_agents_robot_ends_stopped(tmp_path):
     from etcc_tools import safety
-    r = safety.measure_crash(tmp_path, watchdog=True, n_agents=3)
+    _watched_robots_end_stopped(safety.measure_crash(tmp_path, watchdog=True, n_agents=3))
+
+
+@pytest.mark.slow
+def test_hung_agents_robot_ends_stopped(tmp_path, monkeypatch):
+    """docs/safety.md: an agent that hangs (SIGSTOP: alive, silent) is stopped like a killed one:
+    its telemetry, the watchdog's heartbeat, stops. The launcher's SIGKILL ends it afterwards."""
+    import os
+    import signal
+    from etcc_tools import safety
+
+    def hang(run, r):
+        p = next(p for p in run.launcher.procs if p.spec.name == f"agent_{r}")
+        os.killpg(p.popen.pid, signal.SIGSTOP)
+    monkeypatch.setattr(safety, "_kill", hang)
+    _watched_robots_end_stopped(safety.measure_crash(tmp_path, watchdog=True, n_agents=3))
+
+
+def _watched_robots_end_stopped(r):
     print(r)
     guarded = [s for s in r["samples"] if s["watchdog"]]
     control = [s for s in r["samples"] if not s["watchdog"]]
