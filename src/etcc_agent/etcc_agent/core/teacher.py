@@ -107,6 +107,25 @@ def _cross(ax, ay, bx, by) -> float:
     return ax * by - ay * bx
 
 
+def _pt_seg_dist(px, py, ax, ay, bx, by) -> float:
+    dx, dy = bx - ax, by - ay
+    L2 = dx * dx + dy * dy
+    u = 0.0 if L2 <= 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / L2))
+    return math.hypot(px - ax - u * dx, py - ay - u * dy)
+
+
+def _seg_seg_dist(ax, ay, bx, by, cx, cy, dx, dy) -> float:
+    """Least distance between segments ab and cd (0 when they cross)."""
+    d1 = _cross(bx - ax, by - ay, cx - ax, cy - ay)
+    d2 = _cross(bx - ax, by - ay, dx - ax, dy - ay)
+    d3 = _cross(dx - cx, dy - cy, ax - cx, ay - cy)
+    d4 = _cross(dx - cx, dy - cy, bx - cx, by - cy)
+    if d1 * d2 < 0 and d3 * d4 < 0:
+        return 0.0
+    return min(_pt_seg_dist(ax, ay, cx, cy, dx, dy), _pt_seg_dist(bx, by, cx, cy, dx, dy),
+               _pt_seg_dist(cx, cy, ax, ay, bx, by), _pt_seg_dist(dx, dy, ax, ay, bx, by))
+
+
 def _hull(points):
     """Convex hull (Andrew's monotone chain), counter-clockwise, of a list of (x, y, tag)."""
     pts = sorted(points, key=lambda p: (p[0], p[1]))
@@ -152,6 +171,7 @@ class TransportTeacher:
         ang = np.linspace(0, 2 * np.pi, 8, endpoint=False)
         self._ring = np.stack([np.cos(ang), np.sin(ang)], -1) * (rad / math.cos(math.pi / 8))
         self.rad = rad
+        self._hull0 = None
 
     # ------------------------------------------------------------------------------------------
     def act(self, obs, goal_pos, goal_yaw) -> np.ndarray:
@@ -313,20 +333,25 @@ class TransportTeacher:
         return (0.0 if inside else d - self.r), k, t
 
     def _inflated(self):
-        return [(v[0] + q[0], v[1] + q[1]) for v in self.V for q in self._ring]
+        """The inflated outline's hull vertices (payload frame), computed once."""
+        if self._hull0 is None:
+            pts = [(v[0] + q[0], v[1] + q[1], "o") for v in self.V for q in self._ring]
+            self._hull0 = [(x, y) for x, y, _ in _hull(pts)]
+        return self._hull0
 
     def _blocked(self, x0, y0, x1, y1) -> bool:
-        """Does the segment pass through the payload inflated by the agent radius + margin?"""
-        for i in range(11):
-            u = i / 10
-            gap, _, _ = self._gap(x0 + u * (x1 - x0), y0 + u * (y1 - y0))
-            if gap + self.r < self.rad - 1e-3 and 0 < u < 1:
+        """Does the open segment come closer than radius + margin to the payload polygon?
+        (exact: the least distance between the segment and each edge)"""
+        lim = self.rad - 1e-3
+        for (A, T, n, L, foot) in self.edges:
+            if _seg_seg_dist(x0, y0, x1, y1, A[0], A[1], A[0] + L * T[0], A[1] + L * T[1]) < lim:
                 return True
         return False
 
     def _around(self, x0, y0, x1, y1):
         """Shortest way around the inflated polygon: (length, first waypoint)."""
         pts = [(x, y, "o") for (x, y) in self._inflated()] + [(x0, y0, "a"), (x1, y1, "b")]
+        # (the fixed outline's hull plus the two points: a hull of about 14 points)
         h = _hull(pts)
         ia = next(i for i, q in enumerate(h) if q[2] == "a") if any(q[2] == "a" for q in h) else None
         ib = next(i for i, q in enumerate(h) if q[2] == "b") if any(q[2] == "b" for q in h) else None

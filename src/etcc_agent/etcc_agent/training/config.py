@@ -98,12 +98,18 @@ class TrainConfig:
     ou_theta: float = 0.15
     random_episodes: int = 0         # first episodes with uniformly random actions
     obs_norm: bool = False           # running mean/std input normalisation
-    guide: str = "pusher"            # pusher | scripted (training/guide.py GUIDES)
+    guide: str = "pusher"            # pusher | scripted | agree | teacher (guide.py GUIDES)
     guide_fraction: float = 0.0      # share of worlds driven by the pusher (training/guide.py)
     guide_episodes: int = 0          # ... during the first this many episodes
     guide_noise: float = 0.05        # Gaussian std added to the pusher's actions
     guide_all_episodes: int = 0      # first episodes with every world driven by the pusher
     bc_pretrain_steps: int = 0       # actor-only behaviour-cloning steps on those (u_v, u_w)
+    bc_target: str = "action"        # action: BC towards the guided samples' own actions;
+                                     # teacher: core.teacher labels EVERY transition (transport)
+                                     # and the BC term covers all samples (DAgger-style anchor)
+    bc_alpha_weight: float = 0.0     # weight of alpha in the BC term (0: alpha never imitated)
+    init_actor: str = ""             # policy dir (e.g. a DAgger run's policy/) to start the
+                                     # actor from; its normaliser is kept frozen
     bc_weight: float = 0.0           # TD3+BC-style term pulling (u_v, u_w) to the pusher's on
                                      # guided samples (alpha is never imitated); 0: off
     # --- bookkeeping ------------------------------------------------------------------------
@@ -123,6 +129,8 @@ class TrainConfig:
         from .guide import GUIDES
         if self.guide not in GUIDES:
             raise ConfigError(f"guide: {self.guide!r} not one of {sorted(GUIDES)}")
+        if self.bc_target not in ("action", "teacher"):
+            raise ConfigError(f"bc_target: {self.bc_target!r} not action|teacher")
         if self.noise not in ("gaussian", "ou"):
             raise ConfigError(f"noise: {self.noise!r} not gaussian|ou")
         if self.adam not in ("fused", "foreach", "single"):
@@ -181,6 +189,15 @@ PRESETS["fast_guided_ego"] = {**PRESETS["fast_guided"], **PRESETS["fast_guided_e
 PRESETS["fast_bc"] = {**PRESETS["fast_guided_ego"],
                       **dict(n_envs=32, batch_size=2048, update_every=4, updates_per_round=2,
                              learning_starts=16_384, adam="fused")}
+# fast_teacher (transport): fast_bc with the decentralised teacher (core/teacher.py) as guide and
+# as the BC label of every transition, a 4 x 256 actor/critic (4 x 64 cannot fit the teacher:
+# docs/training.md), alpha imitated at half weight; start it from a DAgger actor with
+# --set init_actor=RUN/policy
+PRESETS["fast_teacher"] = {**PRESETS["fast_bc"],
+                           **dict(guide="teacher", bc_target="teacher", bc_weight=2.5,
+                                  bc_alpha_weight=0.5, hidden=256, guide_fraction=0.25,
+                                  guide_episodes=10**7, guide_all_episodes=64,
+                                  bc_pretrain_steps=1250)}
 
 _FIELDS = {f.name: f for f in fields(TrainConfig)}
 

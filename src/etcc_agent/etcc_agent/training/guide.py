@@ -147,12 +147,30 @@ def agree_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.nd
 #: ``-sign(e_yaw)``: with the rotation task's axis (``yaw_symmetry: 2``) the nearer end, a
 #: convention every agent can read from the shared error (docs/method.md); ``agree`` reads no
 #: sign of ``e_yaw`` and needs ``c_i`` (``payload_omega`` and ``c`` among the keys it is given).
-GUIDES = {"pusher": guided_action, "scripted": scripted_action, "agree": agree_action}
+def teacher_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.ndarray:
+    """The guide ``teacher``: ``core.teacher.TransportTeacher`` on each agent's own world-layout
+    observation ``info["obs"]`` and the goal (nothing privileged), scaled to [-1, 1], its own
+    trigger as alpha. ``train.py`` passes ``obs``; the same rule labels every transition when
+    ``TrainConfig.bc_target`` is ``teacher``."""
+    from ..core.teacher import TransportTeacher
+    t = _TEACHERS.get(id(task))
+    if t is None or t.task is not task:
+        t = _TEACHERS[id(task)] = TransportTeacher(task)
+    a = t.act(info["obs"], np.asarray(info["goal_pos"])[:, None, :],
+              np.asarray(info["goal_yaw"])[:, None])
+    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
+    return np.clip(a / scale, -1.0, 1.0).astype(np.float32)
+
+
+_TEACHERS: dict = {}
+
+GUIDES = {"pusher": guided_action, "scripted": scripted_action, "agree": agree_action,
+          "teacher": teacher_action}
 
 #: State keys the guides read (``train.py`` passes these of the env's state/info; ``c`` is absent
 #: right after a reset, where it is zero).
 GUIDE_KEYS = ("payload_pos", "payload_yaw", "payload_vel", "payload_omega", "goal_pos",
-              "goal_yaw", "agent_pos", "agent_yaw", "e", "c")
+              "goal_yaw", "agent_pos", "agent_yaw", "e", "c", "obs")
 
 
 def draw_arms(task, B: int, N: int, rng: np.random.Generator) -> np.ndarray:

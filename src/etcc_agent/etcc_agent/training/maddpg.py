@@ -162,9 +162,11 @@ class ReplayBuffer:
     """Joint transitions ``(o [N,12], a [N,3], r [N], o' [N,12])`` in a float32 ring buffer.
 
     Episodes end by the time limit only (no terminal states), so targets always bootstrap.
-    All fields live in one row store ``data [cap, D]`` (row: ``o | o' | a | r | guided``);
-    ``obs``, ``nxt``, ``act``, ``rew``, ``guided`` are numpy views of it, so ``sample`` gathers
-    a batch with one index op into pre-allocated torch tensors.
+    All fields live in one row store ``data [cap, D]`` (row: ``o | o' | a | r | guided |
+    label``); ``obs``, ``nxt``, ``act``, ``rew``, ``guided``, ``label`` are numpy views of it, so
+    ``sample`` gathers a batch with one index op into pre-allocated torch tensors. ``label`` is
+    the behaviour-cloning target of a transition: the executed action unless a teacher labelled
+    the state (``TrainConfig.bc_target = "teacher"``: the teacher's action at every state).
     """
 
     def __init__(self, capacity: int, n_agents: int):
@@ -172,35 +174,38 @@ class ReplayBuffer:
         n, no, na = n_agents, n_agents * OBS_DIM, n_agents * ACT_DIM
         self.cols = {"obs": (0, no), "nxt": (no, 2 * no), "act": (2 * no, 2 * no + na),
                      "rew": (2 * no + na, 2 * no + na + n), "guided": (2 * no + na + n,
-                                                               2 * no + na + n + 1)}
-        self.dim = 2 * no + na + n + 1
+                                                               2 * no + na + n + 1),
+                     "label": (2 * no + na + n + 1, 2 * no + 2 * na + n + 1)}
+        self.dim = 2 * no + 2 * na + n + 1
         self.data = np.zeros((self.cap, self.dim), np.float32)
-        self.obs, self.nxt, self.act, self.rew, self.guided = self._views(self.data)
+        self.obs, self.nxt, self.act, self.rew, self.guided, self.label = self._views(self.data)
         self._data_t = torch.from_numpy(self.data)          # shares memory with data
         self._out = None                                     # [batch, D] sample tensor
         self.ptr, self.size = 0, 0
 
     def _views(self, a):
-        """``(obs [., N, 12], nxt [., N, 12], act [., N, 3], rew [., N], guided [.])`` of the
-        rows ``a [., D]`` (numpy or torch), without copies."""
+        """``(obs [., N, 12], nxt [., N, 12], act [., N, 3], rew [., N], guided [.], label
+        [., N, 3])`` of the rows ``a [., D]`` (numpy or torch), without copies."""
         n, c = self.n, self.cols
         lead = tuple(a.shape[:-1])
         return (a[..., slice(*c["obs"])].reshape(lead + (n, OBS_DIM)),
                 a[..., slice(*c["nxt"])].reshape(lead + (n, OBS_DIM)),
                 a[..., slice(*c["act"])].reshape(lead + (n, ACT_DIM)),
                 a[..., slice(*c["rew"])],
-                a[..., c["guided"][0]])
+                a[..., c["guided"][0]],
+                a[..., slice(*c["label"])].reshape(lead + (n, ACT_DIM)))
 
-    def add(self, obs, act, rew, nxt, guided=None) -> None:
+    def add(self, obs, act, rew, nxt, guided=None, label=None) -> None:
         b = obs.shape[0]
         idx = (self.ptr + np.arange(b)) % self.cap
         self.obs[idx], self.act[idx], self.rew[idx], self.nxt[idx] = obs, act, rew, nxt
         self.guided[idx] = 0.0 if guided is None else guided
+        self.label[idx] = act if label is None else label
         self.ptr = int((self.ptr + b) % self.cap)
         self.size = int(min(self.size + b, self.cap))
 
     def sample(self, batch: int, rng: np.random.Generator):
-        """``(obs, act, rew, nxt, guided)`` of ``batch`` uniformly drawn transitions as CPU torch
+        """``(obs, act, rew, nxt, guided, label)`` of ``batch`` uniformly drawn transitions as CPU torch
         tensors. They are views of one buffer that the NEXT call overwrites: consume (or clone)
         them first, as ``MADDPG.update`` does."""
         idx = rng.integers(0, self.size, size=batch)
@@ -209,19 +214,21 @@ class ReplayBuffer:
             self._idx = torch.empty(batch, dtype=torch.long)
         self._idx.copy_(torch.from_numpy(idx))
         torch.index_select(self._data_t, 0, self._idx, out=self._out)
-        obs, nxt, act, rew, guided = self._views(self._out)
-        return obs, act, rew, nxt, guided
+        obs, nxt, act, rew, guided, label = self._views(self._out)
+        return obs, act, rew, nxt, guided, label
 
     def state_dict(self) -> dict:
         s = self.size
-        keys = ("obs", "act", "rew", "nxt", "guided")   # [:s]: small while not full
+        keys = ("obs", "act", "rew", "nxt", "guided", "label")   # [:s]: small while not full
         return {**{k: getattr(self, k)[:s] for k in keys}, "ptr": self.ptr, "size": s}
 
     def load_state_dict(self, d: dict) -> None:
         s = int(d["size"])
-        for k in ("obs", "act", "rew", "nxt", "guided"):
+        for k in ("obs", "act", "rew", "nxt", "guided", "label"):
             if k in d:
                 getattr(self, k)[:s] = np.asarray(d[k])[:s]
+        if "label" not in d:               # a checkpoint from before labels: label = action
+            self.label[:s] = self.act[:s]
         self.ptr, self.size = int(d["ptr"]), s
 
 
@@ -264,7 +271,11 @@ class MADDPG:
     # ---------------------------------------------------------------------------------------
     def update(self, batch) -> None:
         cfg = self.cfg
-        obs, act, rew, nxt, guided = (torch.as_tensor(x, device=self.device) for x in batch)
+        batch = tuple(batch)
+        if len(batch) == 5:                  # (obs, act, rew, nxt, guided): label = action
+            batch = batch + (batch[1],)
+        obs, act, rew, nxt, guided, label = (torch.as_tensor(x, device=self.device)
+                                             for x in batch)
         on, nn_ = self.actor.normalize(obs), self.actor.normalize(nxt)
         with torch.no_grad():
             a2 = self.actor_t(nn_, normalized=True)
@@ -295,9 +306,12 @@ class MADDPG:
                 p.requires_grad_(False)
             try:
                 q_pi = self.critic.q1_only(self.critic.inputs(on, act, own=own))
-                if cfg.bc_weight > 0:   # TD3+BC on guided samples, motion only (not alpha)
+                if cfg.bc_weight > 0:   # TD3+BC on guided samples towards their label
                     lam = 1.0 / q_pi.abs().mean().detach().clamp_min(1e-6)
-                    bc = (((own - act)[..., :2] ** 2).sum(-1).mean(-1) * guided).sum()
+                    d2 = ((own - label)[..., :2] ** 2).sum(-1)       # motion
+                    if cfg.bc_alpha_weight > 0:                      # and the trigger
+                        d2 = d2 + cfg.bc_alpha_weight * (own - label)[..., 2] ** 2
+                    bc = (d2.mean(-1) * guided).sum()
                     pi_loss = (-lam * q_pi.mean()
                                + cfg.bc_weight * bc / guided.sum().clamp_min(1.0))
                 else:

@@ -75,6 +75,42 @@ def error_norm(task, e: np.ndarray) -> np.ndarray:
     return metrics.final_error(e, comp)
 
 
+def init_actor_from(agent, cfg, path: Path) -> None:
+    """Load an exported actor (``actor.npz`` + ``manifest.yaml``: e.g. a DAgger run's
+    ``policy/``) into ``agent``'s actor and target actor, and its normaliser into the running
+    statistics (kept frozen by the loop). The layout and shape must match ``cfg``."""
+    import torch
+    import yaml
+    from torch import nn
+    from .config import ConfigError
+    path = Path(path)
+    try:
+        man = yaml.safe_load((path / "manifest.yaml").read_text())
+        arrays = dict(np.load(path / "actor.npz"))
+    except (OSError, ValueError, yaml.YAMLError) as e:
+        raise ConfigError(f"init_actor: cannot read {path}: {e}") from None
+    if man.get("observation", {}).get("name") != cfg.obs_layout:
+        raise ConfigError(f"init_actor: {path} reads layout {man.get('observation', {}).get('name')!r}, "
+                          f"this run {cfg.obs_layout!r}")
+    lins = [m for m in agent.actor.net if isinstance(m, nn.Linear)]
+    if len(lins) != sum(1 for k in arrays if k.startswith("W")):
+        raise ConfigError(f"init_actor: {path} has another number of layers than this run")
+    with torch.no_grad():
+        for i, m in enumerate(lins):
+            W, b = arrays[f"W{i}"], arrays[f"b{i}"]
+            if tuple(W.shape) != tuple(m.weight.shape):
+                raise ConfigError(f"init_actor: {path} W{i} is {W.shape}, this run "
+                                  f"{tuple(m.weight.shape)} (hidden/layers)")
+            m.weight.copy_(torch.as_tensor(W))
+            m.bias.copy_(torch.as_tensor(b))
+    mean = np.asarray(man["observation"]["mean"], float)
+    std = np.asarray(man["observation"]["std"], float)
+    agent.norm.mean, agent.norm.var = mean, np.maximum(std - agent.norm.eps, 0.0) ** 2
+    agent.norm.count = 1e12
+    agent.sync_norm()
+    agent.actor_t.load_state_dict(agent.actor.state_dict())
+
+
 def _device(name: str):
     import torch
     if name == "auto":
@@ -160,6 +196,12 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
     rng = np.random.default_rng([cfg.seed, 0xE7CC])
     agent = MADDPG(N, cfg, dev)
     buf = ReplayBuffer(cfg.buffer_size, N)
+    if cfg.init_actor and not (resume and (run_dir / "checkpoint.pt").exists()):
+        init_actor_from(agent, cfg, Path(cfg.init_actor))
+    teacher = None
+    if cfg.bc_target == "teacher" or cfg.guide == "teacher":
+        from ..core.teacher import TransportTeacher
+        teacher = TransportTeacher(task)
     episode, env_steps, par_steps, wall_prev = 0, 0, 0, 0.0
     ckpt_path, csv_path = run_dir / "checkpoint.pt", run_dir / "progress.csv"
 
@@ -227,7 +269,7 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
             # ---- one batch of B episodes ------------------------------------------------
             t0 = time.time()
             raw = env.reset([world_seed(cfg.seed, episode + b) for b in range(B)])
-            st = env.state()
+            st = dict(env.state(), obs=raw)
             obs = policy_input(raw, st["goal_pos"], st["goal_yaw"], cfg.obs_layout)
             t_env += time.time() - t0
             frac = min(1.0, episode / max(1, cfg.noise_decay_episodes))
@@ -256,19 +298,28 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
                 else:
                     a = agent.act(obs) + (noise if cfg.noise == "ou"
                                           else sigma * rng.standard_normal((B, N, 3)))
-                if n_guided:     # the pusher reads the (privileged) state, see training/guide.py
-                    g_a = GUIDES[cfg.guide](task, {k: np.asarray(st[k])[:n_guided] for k in GUIDE_KEYS
-                                                   if k in st},
-                                        rng, arms[:n_guided])
+                label = None
+                if teacher is not None and cfg.bc_target == "teacher":   # label every state
+                    label = np.clip(teacher.act(st["obs"], np.asarray(st["goal_pos"])[:, None, :],
+                                                np.asarray(st["goal_yaw"])[:, None]) / scale,
+                                    -1.0, 1.0).astype(np.float32)
+                if n_guided:     # the guides read the env's state (training/guide.py)
+                    if cfg.guide == "teacher" and label is not None:
+                        g_a = label[:n_guided]
+                    else:
+                        g_a = GUIDES[cfg.guide](task, {k: np.asarray(st[k])[:n_guided]
+                                                       for k in GUIDE_KEYS if k in st},
+                                                rng, arms[:n_guided])
                     a[:n_guided] = g_a + cfg.guide_noise * rng.standard_normal(g_a.shape)
                 a = np.clip(a, -1.0, 1.0).astype(np.float32)
                 t0 = time.time()
-                nxt, rew, info = env.step(a * scale)
-                nxt = policy_input(nxt, info["goal_pos"], info["goal_yaw"], cfg.obs_layout)
-                st = info
+                raw, rew, info = env.step(a * scale)
+                nxt = policy_input(raw, info["goal_pos"], info["goal_yaw"], cfg.obs_layout)
+                st = dict(info, obs=raw)
                 t_env += time.time() - t0
-                buf.add(obs, a, rew, nxt, guided)
-                if cfg.obs_norm:
+                buf.add(obs, a, rew, nxt, np.ones(B, np.float32) if label is not None else guided,
+                        label)
+                if cfg.obs_norm and not cfg.init_actor:    # an initial actor's stats stay
                     agent.norm.update(obs)
                 e = info["e"]
                 r1 += -np.linalg.norm(e, axis=-1)
@@ -294,7 +345,7 @@ def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "
                 gidx = np.flatnonzero(buf.guided[:buf.size] > 0)
                 for _ in range(cfg.bc_pretrain_steps):
                     j = gidx[rng.integers(0, gidx.size, cfg.batch_size)]
-                    bc_loss = agent.bc_update(buf.obs[j], buf.act[j])
+                    bc_loss = agent.bc_update(buf.obs[j], buf.label[j])
                 agent.actor_t.load_state_dict(agent.actor.state_dict())
                 print(f"behaviour cloning: {cfg.bc_pretrain_steps} steps on {gidx.size} "
                       f"guided transitions, final loss {bc_loss:.4f}", file=sys.stderr)

@@ -1,0 +1,120 @@
+"""Teacher-labelled training (bc_target: teacher), the teacher guide, init_actor, and DAgger.
+
+The labels are checked against the teacher itself recomputed on the stored observations'
+states: a transition's label must be what core.teacher says at that state, not the executed
+(noisy) action.
+"""
+import numpy as np
+import pytest
+import yaml
+
+from etcc_agent.core.policy import load_policy
+from etcc_agent.core.task import load_task
+from etcc_agent.training import dagger
+from etcc_agent.training.config import ConfigError, make_config
+from etcc_agent.training.maddpg import ReplayBuffer
+from etcc_agent.training.train import init_actor_from, train
+
+
+def test_buffer_label_defaults_to_the_action_and_keeps_a_given_one():
+    buf = ReplayBuffer(8, 2)
+    o = np.zeros((2, 2, 12), np.float32)
+    a = np.full((2, 2, 3), 0.5, np.float32)
+    lab = np.full((2, 2, 3), -0.25, np.float32)
+    buf.add(o, a, np.zeros((2, 2), np.float32), o)
+    buf.add(o, a, np.zeros((2, 2), np.float32), o, np.ones(2, np.float32), lab)
+    assert np.all(buf.label[:2] == 0.5) and np.all(buf.label[2:4] == -0.25)
+    assert np.all(buf.guided[2:4] == 1.0)
+    st = buf.state_dict()
+    del st["label"]                                   # a checkpoint from before labels
+    b2 = ReplayBuffer(8, 2)
+    b2.load_state_dict(st)
+    assert np.all(b2.label[:4] == 0.5)
+
+
+def test_bad_bc_target_is_a_config_error():
+    with pytest.raises(ConfigError, match="bc_target"):
+        make_config("smoke", overrides={"bc_target": "oracle"})
+
+
+def test_teacher_labels_every_transition(tmp_path, monkeypatch):
+    cfg = make_config("smoke", overrides={"task": "transport", "scheme": "full",
+                                          "bc_target": "teacher", "guide": "teacher",
+                                          "guide_fraction": 0.5, "guide_episodes": 10,
+                                          "obs_layout": "world", "episodes": 2,
+                                          "learning_starts": 10 ** 6})
+    seen = {}
+    import etcc_agent.training.maddpg as md       # train() imports it from there at call time
+    orig = md.ReplayBuffer
+
+    class Spy(orig):
+        def __init__(self, *a, **k):
+            super().__init__(*a, **k)
+            seen["buf"] = self
+    monkeypatch.setattr(md, "ReplayBuffer", Spy)
+    train(cfg, tmp_path / "run")
+    buf = seen["buf"]
+    n = buf.size
+    assert n == 2 * 150                               # 2 worlds x 150 steps
+    task = load_task("transport")
+    from etcc_agent.core.teacher import TransportTeacher
+    from etcc_sim.env import BatchEnv
+    # replay the first world's episode: world seed of run seed 0, episode 0
+    env = BatchEnv(task, n_envs=1, scheme="full")
+    obs0 = env.reset([0])
+    st = env.state
+    t = TransportTeacher(task)
+    want = t.act(obs0, st["goal_pos"][:, None, :], st["goal_yaw"][:, None])[0]
+    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
+    np.testing.assert_allclose(buf.obs[0], obs0[0], atol=1e-6)
+    np.testing.assert_allclose(buf.label[0], np.clip(want / scale, -1, 1), atol=1e-5)
+    assert np.all(buf.guided[:n] == 1.0)              # the BC term covers every sample
+    # guided worlds execute the label plus guide noise; the others their own (random) action
+    assert not np.allclose(buf.act[:n], buf.label[:n])
+
+
+def test_init_actor_loads_weights_and_frozen_normaliser(tmp_path):
+    cfg = make_config("smoke", overrides={"task": "transport", "episodes": 2})
+    train(cfg, tmp_path / "a")
+    pol = tmp_path / "a" / "policy"
+    cfg2 = make_config("smoke", overrides={"task": "transport", "episodes": 2,
+                                           "init_actor": str(pol), "learning_starts": 10 ** 6,
+                                           "bc_pretrain_steps": 0})
+    train(cfg2, tmp_path / "b")          # no update: the exported actor is the loaded one
+    p1, p2 = load_policy(pol), load_policy(tmp_path / "b" / "policy")
+    x = np.random.default_rng(0).normal(size=(5, 12)).astype(np.float32)
+    g = np.full((5, 2), 2.5)
+    np.testing.assert_allclose(p1.act(x, g, np.zeros(5)), p2.act(x, g, np.zeros(5)), atol=1e-6)
+    m1 = yaml.safe_load((pol / "manifest.yaml").read_text())["observation"]
+    m2 = yaml.safe_load((tmp_path / "b" / "policy" / "manifest.yaml").read_text())["observation"]
+    np.testing.assert_allclose(m1["mean"], m2["mean"], atol=1e-6)
+    np.testing.assert_allclose(m1["std"], m2["std"], atol=1e-6)
+
+
+def test_init_actor_rejects_a_mismatched_policy(tmp_path):
+    cfg = make_config("smoke", overrides={"task": "transport", "episodes": 2})
+    train(cfg, tmp_path / "a")
+    from etcc_agent.training.maddpg import MADDPG
+    import torch
+    big = make_config("smoke", overrides={"task": "transport", "hidden": 32})
+    with pytest.raises(ConfigError, match="hidden/layers"):
+        init_actor_from(MADDPG(2, big, torch.device("cpu")), big, tmp_path / "a" / "policy")
+    ego = make_config("smoke", overrides={"task": "transport", "obs_layout": "ego"})
+    with pytest.raises(ConfigError, match="layout"):
+        init_actor_from(MADDPG(2, ego, torch.device("cpu")), ego, tmp_path / "a" / "policy")
+
+
+def test_dagger_smoke_exports_a_loadable_policy(tmp_path):
+    rd = tmp_path / "d"
+    rc = dagger.main(["--scheme", "nocom", "--iterations", "1", "--episodes", "2",
+                      "--val-episodes", "2", "--fit-steps", "5", "--batch", "64",
+                      "--hidden", "16", "--run-dir", str(rd)])
+    assert rc == 0
+    pol = load_policy(rd / "policy")
+    man = yaml.safe_load((rd / "policy" / "manifest.yaml").read_text())
+    assert man["training"]["method"] == "dagger" and man["scheme"] == "nocom"
+    assert [r["iteration"] for r in man["training"]["dagger_log"]] == [0, 1]
+    assert pol.act(np.zeros((1, 2, 12), np.float32), np.full((1, 2), 2.5), np.zeros(1)).shape == (1, 2, 3)
+    # a second run into the same dir is refused without --force
+    assert dagger.main(["--iterations", "0", "--episodes", "1", "--val-episodes", "1",
+                        "--run-dir", str(rd)]) == 2
