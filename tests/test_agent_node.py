@@ -5,6 +5,8 @@ import math
 import numpy as np
 import pytest
 
+from etcc_agent.msgconv import stamp_s
+
 pytestmark = pytest.mark.ros
 
 
@@ -280,7 +282,7 @@ def test_stale_pose_stops_at_the_first_step_older_than_stale_after(rig):
     S = rig.AgentTelemetry
     seen = {"ok": 0, "stale": 0}
     for m in rig.tel[n0:]:
-        age = m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 - t_last
+        age = stamp_s(m.header.stamp) - t_last
         if age < 0.25:
             assert m.status == S.STATUS_OK, (age, m.status)
             seen["ok"] += 1

@@ -18,6 +18,7 @@ from rostest_util import spin_until
 
 pytestmark = pytest.mark.ros
 
+from etcc_agent.msgconv import stamp_s  # noqa: E402
 from etcc_mocap_bridge import natnet as nn  # noqa: E402
 from etcc_mocap_bridge.emulator import EmulatedBody, NatNetEmulator  # noqa: E402
 
@@ -103,10 +104,6 @@ def rig(tmp_path):
     emu.close()
 
 
-def _t(stamp):
-    return stamp.sec + stamp.nanosec * 1e-9
-
-
 def test_contract_tracking_loss_and_garbage(rig):
     from geometry_msgs.msg import PoseStamped, TwistStamped
     from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -135,9 +132,9 @@ def test_contract_tracking_loss_and_garbage(rig):
             p, q = m.pose.position, m.pose.orientation
             assert (bid, ((p.x, p.y, p.z), (q.x, q.y, q.z, q.w))) in rig.src.served, \
                 f"{b}: pose {p} is not one the server streamed (float32-exact)"
-            assert abs(rx - _t(m.header.stamp)) < 0.25, "stamp far from the receipt time"
-            assert _t(m.header.stamp) <= rx + 0.01, "stamp in the future"
-    st = [_t(m.header.stamp) for _rx, m in poses["payload"]]
+            assert abs(rx - stamp_s(m.header.stamp)) < 0.25, "stamp far from the receipt time"
+            assert stamp_s(m.header.stamp) <= rx + 0.01, "stamp in the future"
+    st = [stamp_s(m.header.stamp) for _rx, m in poses["payload"]]
     assert all(b > a for a, b in zip(st, st[1:])), "stamps must increase"
     gaps = np.diff(st[-15:])   # the frame clock is the sampling time: jitter under load
     assert abs(np.median(gaps) - 0.02) < 0.003, f"stamps follow the server's frame clock: {gaps}"

@@ -12,13 +12,11 @@ import threading
 import numpy as np
 import pytest
 
+from etcc_agent.msgconv import stamp_s
+
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 ROBOTS = ["tb3_1", "tb3_2", "tb3_3"]
-
-
-def _t(st):
-    return st.sec + st.nanosec * 1e-9
 
 
 def test_rotation_through_natnet_reaches_the_goal(tmp_path):
@@ -58,18 +56,18 @@ def test_rotation_through_natnet_reaches_the_goal(tmp_path):
     def pose(store, b):
         def cb(m):
             p, q = m.pose.position, m.pose.orientation
-            store[b][round(_t(m.header.stamp), 6)] = (p.x, p.y, p.z, q.x, q.y, q.z, q.w)
+            store[b][round(stamp_s(m.header.stamp), 6)] = (p.x, p.y, p.z, q.x, q.y, q.z, q.w)
         return cb
     for b in ["payload"] + ROBOTS:
         node.create_subscription(PoseStamped, loop.TRUTH + topics.mocap_pose(b), pose(truth, b), profile("mocap"))
         node.create_subscription(PoseStamped, topics.mocap_pose(b), pose(bridged, b), profile("mocap"))
     for r in ROBOTS:
         node.create_subscription(WrenchStamped, loop.TRUTH + topics.contact_wrench(r),
-                                 lambda m, r=r: w_true.__setitem__((r, round(_t(m.header.stamp), 6)),
+                                 lambda m, r=r: w_true.__setitem__((r, round(stamp_s(m.header.stamp), 6)),
                                                                    (m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z)),
                                  profile("wrench"))
         node.create_subscription(WrenchStamped, topics.contact_wrench(r),
-                                 lambda m, r=r: w_est.__setitem__((r, round(_t(m.header.stamp), 6)),
+                                 lambda m, r=r: w_est.__setitem__((r, round(stamp_s(m.header.stamp), 6)),
                                                                   (m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z)),
                                  profile("wrench"))
     node.create_subscription(MocapStatus, topics.MOCAP_STATUS, status.append, profile("status"))

@@ -28,9 +28,9 @@ def estimates(n, d=3):
     return hnp.arrays(float, (n, d), elements=st.floats(-10, 10, allow_nan=False))
 
 
-def rounds_to_converge(A, k, tol=1e-9):
+def rounds_to_converge(A, gain, tol=1e-9):
     lam = np.sort(np.linalg.eigvalsh(consensus.laplacian(A)))[1:]
-    rho = max(np.max(np.abs(1 - k * lam)), 1e-3)
+    rho = max(np.max(np.abs(1 - gain * lam)), 1e-3)
     return int(np.ceil(np.log(tol) / np.log(rho))) + 1
 
 
@@ -38,18 +38,18 @@ def rounds_to_converge(A, k, tol=1e-9):
 @given(connected_graph(), st.data())
 def test_converges_to_average_and_keeps_sum(A, data):
     n = len(A)
-    k = data.draw(st.floats(0.2, 0.9)) * 2 / n         # 0 < k < 2/N
+    gain = data.draw(st.floats(0.2, 0.9)) * 2 / n         # 0 < gain < 2/N
     c = data.draw(estimates(n))
     mean, total = c.mean(0), c.sum(0)
     scale = max(1.0, np.abs(c).max())
-    for _ in range(rounds_to_converge(A, k)):
-        c = consensus.step_matrix(c, A, k)
+    for _ in range(rounds_to_converge(A, gain)):
+        c = consensus.step_matrix(c, A, gain)
         np.testing.assert_allclose(c.sum(0), total, atol=1e-9 * scale * n)
     np.testing.assert_allclose(c, np.broadcast_to(mean, c.shape), atol=1e-6 * scale)
 
 
 def test_diverges_when_gain_too_large():
-    """The 0 < k < 2/N condition matters: the complete graph with k > 2/N blows up."""
+    """The 0 < gain < 2/N condition matters: the complete graph with gain > 2/N blows up."""
     n = 4
     A = ~np.eye(n, dtype=bool)
     c = np.random.default_rng(0).normal(size=(n, 3))
@@ -68,28 +68,28 @@ def test_disconnected_graph_averages_per_component():
 @FAST
 @given(st.integers(1, 7).flatmap(lambda n: st.tuples(hnp.arrays(bool, (n, n)), estimates(n))),
        st.floats(0.01, 0.5))
-def test_step_agent_matches_step_matrix(gc, k):
+def test_step_agent_matches_step_matrix(gc, gain):
     g, c = gc
     A = trigger.symmetrize(g)
     np.fill_diagonal(A, False)
-    expected = consensus.step_matrix(c, A, k)
+    expected = consensus.step_matrix(c, A, gain)
     for i in range(len(c)):
         received = [c[j] for j in np.flatnonzero(A[i])]
-        np.testing.assert_allclose(consensus.step_agent(c[i], received, k), expected[i], atol=1e-9)
+        np.testing.assert_allclose(consensus.step_agent(c[i], received, gain), expected[i], atol=1e-9)
 
 
 @FAST
 @given(st.integers(2, 6).flatmap(lambda n: st.tuples(
     hnp.arrays(bool, (n, n)), hnp.arrays(bool, (n, n)), estimates(n))), st.floats(0.01, 0.3))
-def test_missing_zero_per_agent_matches_matrix(gnc, k):
+def test_missing_zero_per_agent_matches_matrix(gnc, gain):
     g, nbr, c = gnc
     np.fill_diagonal(nbr, False)
     A = trigger.symmetrize(g & nbr)
-    expected = consensus.step_matrix(c, A, k, nbr=nbr, missing="zero")
+    expected = consensus.step_matrix(c, A, gain, nbr=nbr, missing="zero")
     for i in range(len(c)):
         received = [c[j] for j in np.flatnonzero(A[i])]
         n_missing = int((nbr[i] & ~A[i]).sum())
-        np.testing.assert_allclose(consensus.step_agent(c[i], received, k, n_missing),
+        np.testing.assert_allclose(consensus.step_agent(c[i], received, gain, n_missing),
                                    expected[i], atol=1e-9)
 
 
@@ -97,15 +97,15 @@ def test_missing_zero_literal_reading_drags_towards_zero():
     nbr = ~np.eye(3, dtype=bool)
     A = np.zeros((3, 3), bool)
     c = np.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]])
-    k = 0.2
-    skip = consensus.run(c, A, k, 3, nbr=nbr, missing="skip")
-    zero = consensus.run(c, A, k, 3, nbr=nbr, missing="zero")
+    gain = 0.2
+    skip = consensus.run(c, A, gain, 3, nbr=nbr, missing="skip")
+    zero = consensus.run(c, A, gain, 3, nbr=nbr, missing="zero")
     np.testing.assert_allclose(skip, c)                        # no link: estimate unchanged
-    np.testing.assert_allclose(zero, c * (1 - 2 * k) ** 3)     # two off links per agent
+    np.testing.assert_allclose(zero, c * (1 - 2 * gain) ** 3)     # two off links per agent
     # partial links: the literal reading loses the sum, the default keeps it
     A[0, 1] = A[1, 0] = True
-    z = consensus.step_matrix(c, A, k, nbr=nbr, missing="zero")
-    s = consensus.step_matrix(c, A, k, nbr=nbr, missing="skip")
+    z = consensus.step_matrix(c, A, gain, nbr=nbr, missing="zero")
+    s = consensus.step_matrix(c, A, gain, nbr=nbr, missing="skip")
     np.testing.assert_allclose(s.sum(0), c.sum(0))
     assert np.all(np.abs(z.sum(0)) < np.abs(c.sum(0)))
 

@@ -96,7 +96,7 @@ def test_wants_link_rules():
         wants_link("sometimes", 1.0)
 
 
-def distributed_consensus(c0, A, k, rounds, deliver=lambda sender, receiver, r: True):
+def distributed_consensus(c0, A, gain, rounds, deliver=lambda sender, receiver, r: True):
     n = len(c0)
     nm = names(n)
     live = {nm[i]: [nm[j] for j in range(n) if A[i, j]] for i in range(n)}
@@ -107,7 +107,7 @@ def distributed_consensus(c0, A, k, rounds, deliver=lambda sender, receiver, r: 
             for b in live[a]:
                 if deliver(a, b, r):
                     bufs[b].receive(a, b, 3, r, c[a])
-        c = {a: bufs[a].close_round(c[a], k)[0] for a in nm}
+        c = {a: bufs[a].close_round(c[a], gain)[0] for a in nm}
     return np.array([c[a] for a in nm])
 
 

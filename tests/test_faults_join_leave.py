@@ -24,15 +24,13 @@ import time
 import numpy as np
 import pytest
 
+from etcc_agent.msgconv import stamp_s
+
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 K = 2
 DT = 0.1
 GRACE_STEPS = 5            # stale_after (0.3 s = 3 steps) + 2 steps
-
-
-def _stamp(h):
-    return h.stamp.sec + h.stamp.nanosec * 1e-9
 
 
 def test_robots_leave_and_join_while_running(tmp_path):
@@ -114,7 +112,7 @@ def test_robots_leave_and_join_while_running(tmp_path):
         elif topic.startswith("/mocap/") and topic.endswith("/pose"):
             body = topic.split("/")[2]
             if body != "payload":
-                poses[int(round(_stamp(m.header) / DT))][body] = np.array([m.pose.position.x, m.pose.position.y])
+                poses[int(round(stamp_s(m.header.stamp) / DT))][body] = np.array([m.pose.position.x, m.pose.position.y])
     remaining = ["tb3_1", "tb3_2", "tb3_3"]
     assert set(tel) >= {*remaining, "tb3_6"}, sorted(tel)
     first = min(min(v) for v in tel.values())

@@ -15,6 +15,8 @@ import time
 import numpy as np
 import pytest
 
+from etcc_agent.msgconv import stamp_s
+
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 
@@ -95,7 +97,7 @@ def test_killing_one_agent_leaves_the_others_running_and_its_robot_stopped(tmp_p
         node.create_subscription(AgentTelemetry, topics.telemetry(r),
                                  lambda m: last_step.__setitem__(m.robot, m.step), profile("telemetry"))
         node.create_subscription(TwistStamped, topics.mocap_twist(r),
-                                 lambda m, r=r: twist.__setitem__(r, (m.header.stamp.sec + m.header.stamp.nanosec * 1e-9,
+                                 lambda m, r=r: twist.__setitem__(r, (stamp_s(m.header.stamp),
                                                                       m.twist.linear.x, m.twist.linear.y, m.twist.angular.z)),
                                  profile("mocap"))
 

@@ -8,6 +8,8 @@ import pytest
 
 from rostest_util import spin_until
 
+from etcc_agent.msgconv import stamp_s
+
 pytestmark = pytest.mark.ros
 
 
@@ -58,7 +60,7 @@ def test_mocap_contract_and_services(sim):
 
     p = poses["payload"][-1]
     assert p.header.frame_id == "world" and math.hypot(p.pose.position.x - 2, p.pose.position.y - 2) < 1e-6
-    stamps = [m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in poses["tb3_1"]]
+    stamps = [stamp_s(m.header.stamp) for m in poses["tb3_1"]]
     assert all(b > a for a, b in zip(stamps, stamps[1:]))
     assert all(abs(round(s / 0.1) * 0.1 - s) < 1e-6 for s in stamps), "stamps are frame times k*dT"
     assert reliable_got == [], "mocap poses must be best-effort (a reliable subscriber gets nothing)"
@@ -105,5 +107,4 @@ def test_mocap_contract_and_services(sim):
     assert r.success and r.seed == 42
     t_before = stamps[-1]
     spin_until(node, lambda: False, 0.5)
-    s = poses["tb3_1"][-1].header.stamp
-    assert s.sec + s.nanosec * 1e-9 > t_before, "time never runs backwards across a reset"
+    assert stamp_s(poses["tb3_1"][-1].header.stamp) > t_before, "time never runs backwards across a reset"

@@ -31,15 +31,12 @@ from geometry_msgs.msg import PoseStamped
 from rclpy.node import Node
 
 from etcc_agent import topics
+from etcc_agent.msgconv import stamp_s
 from etcc_agent.qos import profile
 from etcc_mocap_bridge import natnet as nn
 from etcc_mocap_bridge.emulator import EmulatedBody, NatNetEmulator
 from etcc_mocap_bridge.robots import RobotsError, load_robots, robots_path
 from etcc_agent.rosnode import run_node
-
-
-def _stamp_s(st) -> float:
-    return st.sec + st.nanosec * 1e-9
 
 
 class EmulatorNode(Node):
@@ -87,7 +84,7 @@ class EmulatorNode(Node):
             return dict(self._frame)
 
     def _on_pose(self, name: str, m: PoseStamped) -> None:
-        s = _stamp_s(m.header.stamp)
+        s = stamp_s(m.header.stamp)
         pp, q = m.pose.position, m.pose.orientation
         with self._lock:
             if s <= self._frame_stamp:

@@ -12,15 +12,16 @@ done is bounded by the datagram's length.
 
 Frames: Motive's default stream is Y-up; ROS (REP-103) is Z-up. :func:`yup_to_zup` converts a pose
 (see its docstring for the mapping and why it is a proper rotation); :func:`quat_to_yaw` extracts the
-heading about +z.
+heading about +z (``etcc_agent.core.geometry.quat_to_yaw``, re-exported here).
 """
 from __future__ import annotations
 
 import enum
-import math
 import struct
 from dataclasses import dataclass
 from typing import Iterable, Optional, Sequence, Tuple, Union
+
+from etcc_agent.core.geometry import quat_to_yaw  # noqa: F401 (re-exported: part of this API)
 
 __all__ = [
     # ids and versions
@@ -1322,15 +1323,3 @@ def zup_to_yup(pos: Sequence[float], quat: Sequence[float]) -> Tuple[Vec3, Quat]
     """Inverse of :func:`yup_to_zup` (what the emulator uses to stream Motive's default Y-up)."""
     return ((float(pos[0]), float(pos[2]), -float(pos[1])),
             (float(quat[0]), float(quat[2]), -float(quat[1]), float(quat[3])))
-
-
-def quat_to_yaw(quat: Sequence[float]) -> float:
-    """Heading about +z (ZYX yaw) of a Z-up quaternion (qx, qy, qz, qw), in (-pi, pi].
-
-    Not normalised first: atan2 is scale-invariant for the two terms, so any non-zero quaternion
-    gives the yaw of its normalised self.
-    """
-    x, y, z, w = (float(c) for c in quat)
-    n2 = x * x + y * y + z * z + w * w
-    yaw = math.atan2(2.0 * (w * z + x * y), n2 - 2.0 * (y * y + z * z))
-    return math.pi if yaw <= -math.pi else yaw

@@ -26,18 +26,11 @@ from rclpy.node import Node
 
 from etcc_agent import topics
 from etcc_agent.core.task import TaskError, load_task, task_path
+from etcc_agent.msgconv import stamp_s, yaw_of
 from etcc_agent.qos import profile
 from etcc_mocap_bridge.robots import RobotsError, load_robots, robots_path
 from etcc_mocap_bridge.wrench_estimator import EstimatorParams, WrenchEstimator
 from etcc_agent.rosnode import run_node
-
-
-def _stamp_s(st) -> float:
-    return st.sec + st.nanosec * 1e-9
-
-
-def _yaw(q) -> float:
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
 class WrenchNode(Node):
@@ -86,12 +79,12 @@ class WrenchNode(Node):
         self.cmds[i] = (v, w) if math.isfinite(v) and math.isfinite(w) else (0.0, 0.0)
 
     def _on_pose(self, body: str, m: PoseStamped) -> None:
-        s = _stamp_s(m.header.stamp)
+        s = stamp_s(m.header.stamp)
         pp, q = m.pose.position, m.pose.orientation
         vals = (pp.x, pp.y, q.x, q.y, q.z, q.w)
         if not all(math.isfinite(v) for v in vals):
             return
-        self.poses[body] = (s, pp.x, pp.y, _yaw(q))
+        self.poses[body] = (s, pp.x, pp.y, yaw_of(q))
         if body == topics.PAYLOAD:
             if self.last_eval is not None and s < self.last_eval - 1.0:
                 self.est.reset()                   # time ran backwards (a new run): start again

@@ -61,6 +61,7 @@ from etcc_agent import topics as T
 from etcc_agent.core import metrics, observation
 from etcc_agent.core.consensus import period_ratio, rounds_for
 from etcc_agent.core.geometry import wrap_angle
+from etcc_agent.msgconv import stamp_ns, yaw_of
 from etcc_tools.bag import BagError, open_bag
 
 PAYLOAD_POSE = T.mocap_pose(T.PAYLOAD)
@@ -79,11 +80,6 @@ class AnalysisError(Exception):
 
 def natural_key(name: str):
     return [int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name)]
-
-
-def yaw_of(q) -> float:
-    """Yaw (rotation about +z) of a quaternion with fields x, y, z, w."""
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -144,8 +140,7 @@ def _arr(rows, width) -> np.ndarray:
 
 def _stamp_ns(msg) -> int:
     try:
-        st = msg.header.stamp
-        return int(st.sec) * 1_000_000_000 + int(st.nanosec)
+        return stamp_ns(msg.header.stamp)
     except AttributeError:
         return 0
 

@@ -60,6 +60,7 @@ class Probe:
         from rosgraph_msgs.msg import Clock
         from std_msgs.msg import Bool
         from etcc_agent import topics
+        from etcc_agent.msgconv import stamp_s
         from etcc_agent.qos import profile
         from etcc_msgs.msg import AgentTelemetry
 
@@ -74,23 +75,22 @@ class Probe:
         self.twist = {r: [] for r in robots}    # (wall, stamp, speed, |w|)
         self.tel = {r: [] for r in robots}      # (wall, step, status)
         self.sim_t = 0.0
-        st = lambda h: h.stamp.sec + h.stamp.nanosec * 1e-9  # noqa: E731
         for r in robots:
             n = self.node
             n.create_subscription(TwistStamped, topics.cmd_vel(r),
                                   lambda m, r=r: self.cmd[r].append((time.monotonic(), m.twist.linear.x, m.twist.angular.z)),
                                   profile("cmd_vel"))
             n.create_subscription(PoseStamped, topics.mocap_pose(r),
-                                  lambda m, r=r: self.pose[r].append((time.monotonic(), st(m.header))), profile("mocap"))
+                                  lambda m, r=r: self.pose[r].append((time.monotonic(), stamp_s(m.header.stamp))), profile("mocap"))
             n.create_subscription(TwistStamped, topics.mocap_twist(r),
                                   lambda m, r=r: self.twist[r].append(
-                                      (time.monotonic(), st(m.header), math.hypot(m.twist.linear.x, m.twist.linear.y),
+                                      (time.monotonic(), stamp_s(m.header.stamp), math.hypot(m.twist.linear.x, m.twist.linear.y),
                                        abs(m.twist.angular.z))), profile("mocap"))
             n.create_subscription(AgentTelemetry, topics.telemetry(r),
                                   lambda m, r=r: self.tel[r].append((time.monotonic(), m.step, m.status)),
                                   profile("telemetry"))
         self.node.create_subscription(Clock, topics.CLOCK,
-                                      lambda m: setattr(self, "sim_t", m.clock.sec + m.clock.nanosec * 1e-9), 10)
+                                      lambda m: setattr(self, "sim_t", stamp_s(m.clock)), 10)
         self.estop_pub = self.node.create_publisher(Bool, topics.ESTOP, profile("latched"))
         self.Bool = Bool
 

@@ -5,6 +5,9 @@ Each control period every agent resets ``c_i <- [f_i, tau_i]`` (Algorithm 1, lin
 
     c_i <- c_i + k * sum_{j : A_ij} (c_j - c_i)        i.e.  c <- c - k L(A) c.
 
+The gain ``k`` of the paper (task file key ``control.k``, ``ControlSpec.k``) is the argument
+``gain`` here, so that ``k`` stays the control-step index (``k`` in Eq. (com), the agents' step).
+
 Missing estimates (``missing=``). The paper's Eq. (ETC) says a non-received ``c_j`` counts as 0.
 Read literally, every K-nearest neighbour j whose link is off adds ``k * (0 - c_i)``, which drags
 ``c_i`` towards 0 and destroys the average. We implement, by default, ``missing="skip"``: an off or
@@ -42,10 +45,10 @@ def _offdiag(A, dtype) -> np.ndarray:
     return A
 
 
-def _check_k(k: float) -> float:
-    if not np.isfinite(k) or k <= 0:
-        raise ValueError(f"consensus gain k must be positive and finite, got {k!r}")
-    return float(k)
+def _check_gain(gain: float) -> float:
+    if not np.isfinite(gain) or gain <= 0:
+        raise ValueError(f"consensus gain k must be positive and finite, got {gain!r}")
+    return float(gain)
 
 
 def laplacian(A, dtype=float) -> np.ndarray:
@@ -70,13 +73,13 @@ def _missing_counts(A, nbr, dtype) -> np.ndarray:
     return off.sum(-1, keepdims=True).astype(dtype)
 
 
-def step_matrix(c, A, k: float, nbr=None, missing: str = "skip") -> np.ndarray:
+def step_matrix(c, A, gain: float, nbr=None, missing: str = "skip") -> np.ndarray:
     """One consensus round for all agents: ``c - k L(A) c`` (``skip``), minus ``k m c`` (``zero``).
 
     Args:
         c: estimates ``[..., N, D]``.
         A: active links ``[..., N, N]`` (bool or 0/1), ``A[i, j]``: i receives from j.
-        k: positive gain.
+        gain: the consensus gain ``k`` (positive).
         nbr: K-nearest mask ``[..., N, N]``; needed only for ``missing="zero"``.
         missing: ``"skip"`` (default) or ``"zero"``, see the module docstring.
 
@@ -86,14 +89,14 @@ def step_matrix(c, A, k: float, nbr=None, missing: str = "skip") -> np.ndarray:
     if missing not in MISSING:
         raise ValueError(f"missing must be one of {MISSING}, got {missing!r}")
     c = _floats(c)
-    k = _check_k(k)
-    out = c - k * (laplacian(A, c.dtype) @ c)
+    gain = _check_gain(gain)
+    out = c - gain * (laplacian(A, c.dtype) @ c)
     if missing == "zero":
-        out = out - k * _missing_counts(A, nbr, c.dtype) * c
+        out = out - gain * _missing_counts(A, nbr, c.dtype) * c
     return out
 
 
-def step_agent(c_i, received: Sequence, k: float, n_missing: int = 0) -> np.ndarray:
+def step_agent(c_i, received: Sequence, gain: float, n_missing: int = 0) -> np.ndarray:
     """One consensus round as agent i computes it from the estimates it actually received.
 
     ``c_i + k * sum_j (c_j - c_i)`` over ``received``; with the literal reading of Eq. (ETC)
@@ -103,15 +106,15 @@ def step_agent(c_i, received: Sequence, k: float, n_missing: int = 0) -> np.ndar
     Args:
         c_i: own estimate ``[D]``.
         received: list (possibly empty) of ``c_j`` arrays ``[D]``, or an array ``[M, D]``.
-        k: positive gain.
+        gain: the consensus gain ``k`` (positive).
         n_missing: non-negative int; 0 for the default ``missing="skip"``.
     """
     c_i = _floats(c_i)
-    k = _check_k(k)
+    gain = _check_gain(gain)
     if int(n_missing) != n_missing or n_missing < 0:
         raise ValueError(f"n_missing must be a non-negative integer, got {n_missing!r}")
     rec = np.asarray(received, dtype=c_i.dtype).reshape(-1, c_i.shape[-1])
-    return c_i + k * (rec - c_i).sum(0) - k * n_missing * c_i
+    return c_i + gain * (rec - c_i).sum(0) - gain * n_missing * c_i
 
 
 def period_ratio(dT: float, dt: float) -> int:
@@ -137,17 +140,17 @@ def rounds_for(scheme: str, dT: float, dt: float) -> int:
     return {"nocom": 0, "etc": 1}.get(scheme, r)
 
 
-def run(c0, A, k: float, rounds: int, nbr=None, missing: str = "skip") -> np.ndarray:
+def run(c0, A, gain: float, rounds: int, nbr=None, missing: str = "skip") -> np.ndarray:
     """``rounds`` consensus rounds on a fixed link matrix; returns ``[..., N, D]`` (a new array)."""
     if int(rounds) != rounds or rounds < 0:
         raise ValueError(f"rounds must be a non-negative integer, got {rounds!r}")
     c = _floats(c0).copy()
     for _ in range(int(rounds)):
-        c = step_matrix(c, A, k, nbr=nbr, missing=missing)
+        c = step_matrix(c, A, gain, nbr=nbr, missing=missing)
     return c
 
 
-def estimate(f, tau, A, k: float, rounds: int, nbr=None, missing: str = "skip") -> np.ndarray:
+def estimate(f, tau, A, gain: float, rounds: int, nbr=None, missing: str = "skip") -> np.ndarray:
     """Reset ``c_i <- [f_i, tau_i]`` (not divided by N, Algorithm 1 line 9), then ``run``.
 
     Args:
@@ -162,4 +165,4 @@ def estimate(f, tau, A, k: float, rounds: int, nbr=None, missing: str = "skip") 
     tau = np.asarray(tau, dtype=f.dtype)
     if f.shape[-1] != 2 or tau.shape != f.shape[:-1]:
         raise ValueError(f"f must be [..., N, 2] and tau [..., N]; got {f.shape} and {tau.shape}")
-    return run(np.concatenate([f, tau[..., None]], -1), A, k, rounds, nbr=nbr, missing=missing)
+    return run(np.concatenate([f, tau[..., None]], -1), A, gain, rounds, nbr=nbr, missing=missing)

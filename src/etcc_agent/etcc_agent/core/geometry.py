@@ -6,6 +6,9 @@ batch dimensions and return numpy arrays (or a Python float for a scalar angle).
 """
 from __future__ import annotations
 
+import math
+from typing import Sequence
+
 import numpy as np
 
 TWO_PI = 2.0 * np.pi
@@ -52,3 +55,16 @@ def to_body(v_world, yaw) -> np.ndarray:
 def to_world(v_body, yaw) -> np.ndarray:
     """Express body-frame vectors ``[..., 2]`` (frame heading ``yaw``) in the world frame."""
     return rotate(v_body, yaw)
+
+
+def quat_to_yaw(quat: Sequence[float]) -> float:
+    """Heading about +z (ZYX yaw) of a Z-up quaternion ``(qx, qy, qz, qw)``, in (-pi, pi].
+
+    Not normalised first: atan2 is scale-invariant for the two terms, so any non-zero quaternion
+    gives the yaw of its normalised self (the all-zero quaternion gives 0). ROS messages:
+    ``etcc_agent.msgconv.yaw_of(msg.orientation)``.
+    """
+    x, y, z, w = (float(c) for c in quat)
+    n2 = x * x + y * y + z * z + w * w
+    yaw = math.atan2(2.0 * (w * z + x * y), n2 - 2.0 * (y * y + z * z))
+    return math.pi if yaw <= -math.pi else yaw

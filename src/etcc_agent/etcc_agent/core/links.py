@@ -196,13 +196,14 @@ class RoundBuffer:
                 slot.pop(peer, None)
         return True
 
-    def close_round(self, c_i, k: float, missing: str = "skip", n_group: int = 0):
-        """Apply round ``current_round`` with what arrived; returns (new c_i, senders used)."""
+    def close_round(self, c_i, gain: float, missing: str = "skip", n_group: int = 0):
+        """Apply round ``current_round`` with what arrived (``consensus.step_agent`` with the
+        consensus gain ``gain``, the task's ``control.k``); returns (new c_i, senders used)."""
         got = self.received.get(self.current_round, {})
         senders = sorted(got)
         n_missing = 0
         if missing == "zero":
             n_missing = max(0, n_group - len(senders))
-        c_new = consensus.step_agent(c_i, [got[s] for s in senders], k, n_missing=n_missing)
+        c_new = consensus.step_agent(c_i, [got[s] for s in senders], gain, n_missing=n_missing)
         self.current_round += 1
         return c_new, senders

@@ -32,6 +32,8 @@ from typing import Any, Mapping, Optional, Sequence
 
 import numpy as np
 
+from .consensus import period_ratio
+
 __all__ = [
     "TaskError", "ControlSpec", "PhysicsSpec", "AgentSpec", "TeamSpec", "PayloadSpec",
     "ScalarDist", "PointDist", "SpawnSpec", "GoalSpec", "RewardSpec", "SuccessSpec",
@@ -44,9 +46,6 @@ TASK_NAMES = ("transport", "rotation")
 
 #: Allowed ``goal.yaw_symmetry``: 1 (the yaw is a direction), 2 (an axis: yaw and yaw + pi alike).
 YAW_SYMMETRIES = (1, 2)
-
-#: Slack when checking that a ratio of periods is an integer (same as consensus.RATIO_TOL).
-_RATIO_TOL = 1e-9
 
 
 class TaskError(ValueError):
@@ -64,7 +63,9 @@ class ControlSpec:
         dT: control period [s] (one policy action per dT).
         dt: consensus period [s]; ``dT / dt`` consensus rounds fit in one control period.
         k: consensus gain of Eq. (consensus) [-]; the paper's condition is ``0 < k < 2/N``
-            only for the complete graph, for K-nearest graphs ``k < 1/d_max`` suffices.
+            only for the complete graph, for K-nearest graphs ``k < 1/d_max`` suffices. The
+            task file keeps the paper's name ``control.k``; the consensus functions call it
+            ``gain`` (``k`` is the control-step index elsewhere).
         steps: control steps per episode [-].
     """
     dT: float
@@ -74,8 +75,10 @@ class ControlSpec:
 
     @property
     def rounds(self) -> int:
-        """``dT / dt``: consensus rounds per control period (schemes ours/full/random)."""
-        return int(round(self.dT / self.dt))
+        """``dT / dt``: consensus rounds per control period (schemes ours/full/random).
+
+        ``consensus.period_ratio``; per scheme: ``consensus.rounds_for(scheme, dT, dt)``."""
+        return period_ratio(self.dT, self.dt)
 
     @property
     def horizon(self) -> float:
@@ -636,10 +639,10 @@ def _parse(raw: Mapping, path: str) -> Task:
     c, b = r.section(raw, "control", ["dT", "dt", "k", "steps"])
     control = ControlSpec(dT=r.num(c, "dT", b, positive=True), dt=r.num(c, "dt", b, positive=True),
                           k=r.num(c, "k", b, positive=True), steps=r.integer(c, "steps", b, minimum=1))
-    ratio = control.dT / control.dt
-    if abs(ratio - round(ratio)) > _RATIO_TOL or round(ratio) < 1:
-        r.fail("control.dt", f"control period dT={control.dT} is not an integer multiple of the "
-                             f"consensus period dt={control.dt} (dT/dt={ratio!r})")
+    try:
+        period_ratio(control.dT, control.dt)
+    except ValueError as e:
+        r.fail("control.dt", str(e))
 
     ph, b = r.section(raw, "physics", ["substeps", "iterations", "gravity", "collision_slop"])
     physics = PhysicsSpec(substeps=r.integer(ph, "substeps", b, minimum=1),
