@@ -9,4 +9,4 @@ grids:
     tasks: [transport]
     schemes: [ours, full, nocom]
     seeds: [0, 1, 2]
-    args: [--iterations, "5", --episodes, "300"]
+    args: [--iterations, "4", --episodes, "300", --fit-steps, "6000"]

@@ -72,6 +72,8 @@ class TeacherParams:
         stop_dist: stop pushing within this distance of the goal [m].
         v_min_push: least pushing speed [m/s] (moves the payload against stiction).
         partner_force: |c_F| above this [N] means the partner pushes (agent not touching).
+        partner_torque: |c_T| above this [N m] tells the partner's side (a partner pushing
+            near the torque-free point flips the sign of its small torque step to step).
         touch_gap: an agent within this gap [m] of the payload counts as touching.
         talk_range: alpha = +1 within this distance [m] of the payload when not touching.
         steer_gain: slow-down of the non-steering pusher per radian of misalignment.
@@ -95,6 +97,7 @@ class TeacherParams:
     stop_dist: float = 0.015
     v_min_push: float = 0.06
     partner_force: float = 1.5
+    partner_torque: float = 0.3
     touch_gap: float = 0.02
     talk_range: float = 0.45
 
@@ -276,7 +279,7 @@ class TransportTeacher:
             cst = self._path_len(abx, aby, sx, sy)
             if partner:
                 along = (-nk[0] * cfbx - nk[1] * cfby) / math.hypot(cfbx, cfby)
-                if along > 0.8 and cT * tau > 0:
+                if along > 0.8 and cT * tau > 0 and abs(cT) > p.partner_torque:
                     cst += 10.0
             cost.append(cst)
         pick = int(np.argmin(cost))
