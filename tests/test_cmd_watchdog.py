@@ -102,6 +102,70 @@ def test_estop_holds_zero_even_with_the_agent_alive(wd):
     assert len(wd.cmds) == n
 
 
+@pytest.fixture(params=["realtime", "lockstep"])
+def wd_sim(request):
+    """The watchdog under use_sim_time, beside a fake simulator node (etcc_sim, parameter mode)
+    whose /clock stands still at 5 s: a dead simulator (realtime), or one waiting for a slow agent
+    step (lockstep)."""
+    import rclpy
+    from geometry_msgs.msg import TwistStamped
+    from rclpy.parameter import Parameter
+    from rosgraph_msgs.msg import Clock
+    from etcc_agent import topics
+    from etcc_agent.cmd_watchdog import CmdWatchdog
+    from etcc_agent.qos import profile
+    from etcc_msgs.msg import AgentTelemetry
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    sim = rclpy.create_node("etcc_sim", context=ctx)
+    sim.declare_parameter("mode", request.param)
+    clock = sim.create_publisher(Clock, topics.CLOCK, 10)
+    node = CmdWatchdog(context=ctx, parameter_overrides=[Parameter("robot", value="tb3_1"),
+                                                         Parameter("use_sim_time", value=True)])
+    peer = rclpy.create_node("fake_agent", context=ctx)
+    tel = peer.create_publisher(AgentTelemetry, topics.telemetry("tb3_1"), profile("telemetry"))
+    cmds = []
+    peer.create_subscription(TwistStamped, topics.cmd_vel("tb3_1"), lambda m: cmds.append(time.monotonic()),
+                             profile("cmd_vel"))
+    ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
+    for n in (sim, node, peer):
+        ex.add_node(n)
+
+    def spin(seconds, telemetry=False):
+        end, nxt = time.monotonic() + seconds, 0.0
+        while time.monotonic() < end:
+            if time.monotonic() >= nxt:
+                m = Clock()
+                m.clock.sec = 5              # frozen
+                clock.publish(m)
+                if telemetry:
+                    tel.publish(AgentTelemetry(robot="tb3_1"))
+                nxt = time.monotonic() + 0.1
+            ex.spin_once(timeout_sec=0.01)
+    end = time.monotonic() + 10
+    while time.monotonic() < end and node._sim_timer.is_canceled() is False:
+        spin(0.1)
+    yield request.param, node, spin, cmds
+    for n in (sim, node, peer):
+        n.destroy_node()
+    rclpy.shutdown(context=ctx)
+
+
+def test_silence_under_a_frozen_clock_trips_the_watchdog_except_in_lockstep(wd_sim):
+    """Silence is measured on the wall clock: with /clock frozen (the simulator died) the robot is
+    still stopped; a lockstep simulator (time stands still while it waits) is asked for its mode
+    and the watchdog then waits in sim time, as the simulator itself does."""
+    mode, node, spin, cmds = wd_sim
+    spin(1.0, telemetry=True)
+    assert node.last_heard is not None and not cmds
+    spin(1.5)
+    if mode == "realtime":
+        assert node.trips == 1 and len(cmds) == node.zero_count, (node.trips, cmds)
+    else:
+        assert node.sim_mode == "lockstep" and node.trips == 0 and not cmds, (node.trips, cmds)
+
+
 @pytest.mark.slow
 def test_sigkilled_agents_robot_ends_stopped(tmp_path):
     from etcc_tools import safety

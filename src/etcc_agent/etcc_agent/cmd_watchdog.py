@@ -17,13 +17,17 @@ would leave its robot driving. The watchdog runs beside turtlebot3_node (on the 
   e-stop holds even when the agent hangs.
 
 The agent keeps publishing straight to /<robot>/cmd_vel (no relay, no added latency); the watchdog
-only speaks when the agent is silent. Ages are measured on the node's clock (sim time under a
-simulator, where the world does not move while the clock stands still), checked from a wall-clock
-timer every `check_period`.
+only speaks when the agent is silent. Silence is measured on the wall clock (time.monotonic() of
+each telemetry's arrival, checked from a wall-clock timer every `check_period`), so a frozen /clock
+(a dead simulator) does not stop it from tripping. Only under a lockstep simulator (asked for its
+`mode` under use_sim_time, like the agent) is it measured in ROS time: there the world stands still
+while the agents talk, a slow step is not silence, and the simulator's own command timeout stops a
+dead agent's robot.
 """
 from __future__ import annotations
 
 import sys
+import time
 
 from geometry_msgs.msg import Twist, TwistStamped
 from rclpy.clock import Clock, ClockType
@@ -34,6 +38,9 @@ from etcc_agent import topics
 from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry
 from etcc_agent.rosnode import check_parameters, param_from_args, run_node
+
+
+SIM_NODE = "etcc_sim"    # asked for its `mode` under use_sim_time
 
 
 def watchdog_node_name(robot) -> str:
@@ -69,7 +76,14 @@ class CmdWatchdog(Node):
         self.create_subscription(AgentTelemetry, topics.telemetry(self.robot), self._on_telemetry,
                                  profile("telemetry"))
         self.create_subscription(Bool, topics.ESTOP, self._on_estop, profile("latched"))
-        self.last_heard: float | None = None   # node-clock seconds of the last telemetry
+        self.last_heard: float | None = None   # _now() of the last telemetry
+        self.sim_mode = None      # the simulator's mode under use_sim_time; lockstep: ROS time
+        if self.get_parameter("use_sim_time").value:
+            from rclpy.parameter_client import AsyncParameterClient
+            self._sim_params = AsyncParameterClient(self, SIM_NODE)
+            self._sim_query = None
+            self._sim_timer = self.create_timer(0.2, self._ask_sim_mode,
+                                                clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.tripped = False
         self.zeros_left = 0
         self.estop = False
@@ -80,7 +94,31 @@ class CmdWatchdog(Node):
         check_parameters(self, "cmd_watchdog")
 
     def _now(self) -> float:
-        return self.get_clock().now().nanoseconds * 1e-9
+        """Wall clock (monotonic); the node's ROS time under a lockstep simulator."""
+        if self.sim_mode == "lockstep":
+            return self.get_clock().now().nanoseconds * 1e-9
+        return time.monotonic()
+
+    def _ask_sim_mode(self) -> None:
+        q = self._sim_query
+        if q is None:
+            if self._sim_params.services_are_ready():
+                self._sim_query = self._sim_params.get_parameters(["mode"])
+            return
+        if not q.done():
+            return
+        self._sim_timer.cancel()
+        try:
+            vals = q.result().values
+            mode = vals[0].string_value if vals else None
+        except Exception:  # noqa: BLE001 - no answer: keep the wall clock
+            mode = None
+        if mode == "lockstep":
+            self.sim_mode = mode
+            if self.last_heard is not None:
+                self.last_heard = self._now()   # restart the count on the new clock
+            self.get_logger().info(f"the simulator runs in lockstep: silence of {self.robot}'s agent "
+                                   "measured in sim time")
 
     def _on_telemetry(self, m: AgentTelemetry) -> None:
         if m.robot and m.robot != self.robot:

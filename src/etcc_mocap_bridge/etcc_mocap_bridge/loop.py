@@ -50,6 +50,9 @@ def specs(robots_yaml, robots, *, task="rotation", seed=0, policy="scripted", ve
                lockstep_timeout=4.0, truth_prefix=TRUTH)
     sim.update(sim_params or {})
     out = [ProcessSpec("sim", run=("etcc_sim", "sim_node"), params=sim, required=True),
+           # as the launch files (and etcc_tools.episode) do: `./etcc estop on` reaches every agent
+           # at once; on_exit ignore: another estop_node on this ROS domain serves it just as well
+           ProcessSpec("estop", run=("etcc_agent", "estop_node"), on_exit="ignore"),
            ProcessSpec("natnet", run=("etcc_mocap_bridge", "natnet_emulator"),
                        params=dict(robots=y, source_prefix=TRUTH, version=version,
                                    multicast=multicast, rate_hz=rate_hz, use_sim_time=True)),

@@ -57,12 +57,12 @@ class _Lines(io.StringIO):
 def link_figures(tel: dict, robots: list[str]) -> dict:
     """From telemetry {step: {robot: msg}}: one-sided links, missed steps, estimates sent/used.
 
-    The window runs from the first step every robot reported to the last step any robot did;
-    a (robot, step) of the window without telemetry is a missed step."""
+    The window runs from the first to the last step every robot reported (the probe stops while
+    the last steps are under way); a (robot, step) of the window without telemetry is a missed step."""
     full = [k for k, v in tel.items() if len(v) == len(robots)]
     if not full:
         return {"window": None}
-    k0, k1 = min(full), max(tel)
+    k0, k1 = min(full), max(full)
     one_sided = live_total = sent = used = dropped = not_ok = 0
     missed = collections.Counter()
     for k in range(k0, k1 + 1):

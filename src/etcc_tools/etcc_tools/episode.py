@@ -31,6 +31,7 @@ class EpisodeConfig:
     domain_id: int | None = None
     episodes: int = 1
     agent_exit: str = "stop_on_failure"   # "ignore": an agent dying does not stop the episode
+    estop: bool = True                # start estop_node, as the launch files do (`./etcc estop on|off`)
 
     def robot_names(self) -> list[str]:
         return self.robots or [f"tb3_{i + 1}" for i in range(self.n_agents)]
@@ -44,6 +45,8 @@ def specs_for(cfg: EpisodeConfig) -> list[ProcessSpec]:
         sim["wait_for_recorder"] = cfg.record is not None
     sim.update(cfg.sim_params)
     specs = [ProcessSpec("sim", run=("etcc_sim", "sim_node"), params=sim, required=True)]
+    if cfg.estop:
+        specs.append(estop_spec())
     for r in robots:
         params = dict(robot=r, task=cfg.task, policy=cfg.policy, use_sim_time=True,
                       n_agents=len(robots))
@@ -60,6 +63,13 @@ def specs_for(cfg: EpisodeConfig) -> list[ProcessSpec]:
         specs.append(ProcessSpec("recorder", run=("etcc_tools", "recorder"),
                                  params={"output": str(cfg.record), "use_sim_time": True}))
     return specs
+
+
+def estop_spec() -> ProcessSpec:
+    """estop_node, as every launch file starts it, so that `./etcc estop on` reaches the agents at
+    once (docs/safety.md). on_exit ignore: it exits 2 when another estop_node already serves this
+    ROS domain's socket, and that one reaches these agents just as well."""
+    return ProcessSpec("estop", run=("etcc_agent", "estop_node"), on_exit="ignore")
 
 
 class EpisodeRun:
