@@ -267,6 +267,9 @@ def test_links_work_with_the_fake_peer(rig):
     assert list(m.tracked) == ["tb3_2"] and m.n_assumed == 2
     assert m.messages_received == rig.agent.rounds == 5 and m.estimates_dropped == 0
     assert not np.allclose(m.c, m.c_reset)
+    # and the value is the update's, not just a change (a sign-flipped update would also change c)
+    want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
+    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6)
 
 
 @pytest.mark.parametrize("bad", sorted(BAD))
@@ -298,7 +301,8 @@ def test_estimate_from_a_robot_that_is_not_a_live_neighbour_is_dropped(rig, capf
     rig.run_steps(1)
     m = rig.last()
     assert m.step == k and m.status == rig.AgentTelemetry.STATUS_OK
-    assert np.abs(np.asarray(m.c)).max() < 100, "the non-neighbour's estimate was used"
+    want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
+    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6), "the non-neighbour's estimate was used"
     assert m.estimates_dropped == 3
     assert len(_lines(capfd.readouterr().err, "dropping estimate from 'tb3_3': tb3_3 is not a live neighbour")) == 1
 
@@ -309,7 +313,8 @@ def test_estimate_for_a_stale_step_or_round_is_dropped(rig, capfd):
     rig.send_estimate("tb3_2", "tb3_1", k - 3, 0, [500.0, 0.0, 0.0])      # a step long closed
     rig.spin(0.2)
     m = _ok(rig, 1)
-    assert np.abs(np.asarray(m.c)).max() < 100
+    want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
+    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6), "the stale estimate was used"
     assert m.estimates_dropped >= 1
     assert len(_lines(capfd.readouterr().err, "arrived after that step's rounds closed")) == 1
 
@@ -320,7 +325,9 @@ def test_estimate_for_a_round_out_of_range_is_dropped(rig, capfd):
     rig.send_estimate("tb3_2", "tb3_1", k, 99, [500.0, 0.0, 0.0])          # no round 99
     rig.spin(0.2)
     m = _ok(rig, 1)
-    assert m.step == k and np.abs(np.asarray(m.c)).max() < 100
+    # not used: one round with c_j = 500 would put c_x above 40; c stays within [c_j, c_reset]
+    # (the peer's real rounds of that step are refused too, see the xfail test below)
+    assert m.step == k and min(rig.peer_c[0], m.c_reset[0]) - 1e-9 <= m.c[0] <= m.c_reset[0] + 1e-9
     assert len(_lines(capfd.readouterr().err, "round 99 of step")) == 1
 
 
@@ -694,3 +701,17 @@ def test_link_left_live_here_after_the_peer_closed_is_dropped_at_both_ends(rig, 
     assert len(_lines(capfd.readouterr().err, "link off at both ends for that step")) == 1
     m = _ok(rig, 2)                                   # the next steps use the link again
     assert list(m.gamma) == [True] and m.messages_received == 5
+
+
+@pytest.mark.xfail(strict=True, reason="bug (reported, issue 17): the replay window records an "
+                   "authentic estimate's round before the round-range check, so an estimate for "
+                   "round 99 of step k makes the peer's real rounds 0-4 of step k 'replays'")
+def test_an_out_of_range_round_does_not_block_the_real_rounds_of_that_step(rig):
+    _ok(rig)
+    k = rig.agent.step_k + 1
+    rig.send_estimate("tb3_2", "tb3_1", k, 99, [500.0, 0.0, 0.0])
+    rig.spin(0.2)
+    m = _ok(rig, 1)
+    want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
+    assert m.step == k and m.replays_dropped == 0
+    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6)
