@@ -118,3 +118,29 @@ def test_dagger_smoke_exports_a_loadable_policy(tmp_path):
     # a second run into the same dir is refused without --force
     assert dagger.main(["--iterations", "0", "--episodes", "1", "--val-episodes", "1",
                         "--run-dir", str(rd)]) == 2
+
+
+def test_ego_abs_layout_is_ego_with_the_unsigned_yaw_error():
+    from etcc_agent.core.observation import policy_input
+    rng = np.random.default_rng(3)
+    obs = rng.normal(size=(4, 5, 12)).astype(np.float32)
+    gp, gy = rng.normal(size=(4, 2)), np.zeros(4)
+    ego, ab = policy_input(obs, gp, gy, "ego"), policy_input(obs, gp, gy, "ego_abs")
+    np.testing.assert_array_equal(ab[..., 2], np.abs(obs[..., 2]))
+    np.testing.assert_array_equal(np.delete(ab, 2, -1), np.delete(ego, 2, -1))
+    # the sign of e_yaw reaches no column: flipping it changes only yaw_rel (by the flip of the
+    # bar's world yaw, which the agent cannot tell from its own heading without x_i, yaw_i)
+    flipped = obs.copy()
+    flipped[..., 2] *= -1
+    np.testing.assert_array_equal(policy_input(flipped, gp, gy, "ego_abs")[..., 2], ab[..., 2])
+
+
+def test_dagger_rotation_uses_the_agreeing_teacher(tmp_path):
+    rd = tmp_path / "r"
+    assert dagger.main(["--task", "rotation", "--scheme", "ours", "--layout", "ego_abs",
+                        "--iterations", "0", "--episodes", "2", "--val-episodes", "1",
+                        "--fit-steps", "2", "--batch", "32", "--hidden", "8",
+                        "--run-dir", str(rd)]) == 0
+    man = yaml.safe_load((rd / "policy" / "manifest.yaml").read_text())
+    assert man["training"]["teacher"]["class"] == "core.scripted.AgreeingRotationTeacher"
+    assert man["observation"]["name"] == "ego_abs" and man["n_agents_trained"] == 5

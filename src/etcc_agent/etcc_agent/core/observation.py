@@ -36,7 +36,13 @@ OBS_DIM = len(OBS_LAYOUT)
 OBS_INDEX = {name: i for i, name in enumerate(OBS_LAYOUT)}
 EGO_LAYOUT = ("e_fwd", "e_left", "e_yaw", "v_fwd", "v_left", "w",
               "p_fwd", "p_left", "yaw_rel", "c_Ffwd", "c_Fleft", "c_T")
-LAYOUTS = {"world": OBS_LAYOUT, "ego": EGO_LAYOUT}
+#: ``ego`` with ``|e_yaw|``: for the rotation task's axis goal the sign of ``e_yaw`` names the
+#: nearer end, a convention every agent could follow without talking (docs/method.md); without
+#: it (and with no absolute heading, as in ``ego``) the bar's yaw rate and ``c_T`` are the only
+#: ways a team can agree on a direction.
+EGO_ABS_LAYOUT = ("e_fwd", "e_left", "abs_e_yaw", "v_fwd", "v_left", "w",
+                  "p_fwd", "p_left", "yaw_rel", "c_Ffwd", "c_Fleft", "c_T")
+LAYOUTS = {"world": OBS_LAYOUT, "ego": EGO_LAYOUT, "ego_abs": EGO_ABS_LAYOUT}
 
 
 def layout_name(columns) -> str | None:
@@ -54,17 +60,18 @@ def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np
 
     ``world``: ``obs`` unchanged (the goal is not needed). ``ego`` (``EGO_LAYOUT``), with ``R_i``
     the rotation by ``-yaw_i``: ``R_i e_xy``, ``e_yaw``, ``R_i v``, ``w``, ``R_i (x - x_i)`` (payload
-    centroid seen from the agent), ``wrap(theta - yaw_i)``, ``R_i c_F``, ``c_T``. float32.
+    centroid seen from the agent), ``wrap(theta - yaw_i)``, ``R_i c_F``, ``c_T``. ``ego_abs``
+    (``EGO_ABS_LAYOUT``): ``ego`` with ``|e_yaw|`` in place of ``e_yaw``. float32.
     """
     x = np.asarray(obs, dtype=np.float32)
     if x.shape[-1:] != (OBS_DIM,):
         raise ValueError(f"obs must have last dimension {OBS_DIM}, got shape {x.shape}")
     if layout == "world":
         return x
-    if layout != "ego":
+    if layout not in ("ego", "ego_abs"):
         raise ValueError(f"unknown observation layout {layout!r} (known: {sorted(LAYOUTS)})")
     if goal_pos is None or goal_yaw is None:
-        raise ValueError("the 'ego' observation layout needs the goal (goal_pos, goal_yaw)")
+        raise ValueError(f"the {layout!r} observation layout needs the goal (goal_pos, goal_yaw)")
     single = x.ndim == 1
     if single:
         x = x[None]
@@ -81,7 +88,7 @@ def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np
     pyaw = xd[..., 2] + gy
     out = np.empty(np.broadcast_shapes(xd.shape, gp.shape[:-1] + (OBS_DIM,)), np.float64)
     out[..., 0], out[..., 1] = rot(xd[..., 0], xd[..., 1])
-    out[..., 2] = xd[..., 2]
+    out[..., 2] = np.abs(xd[..., 2]) if layout == "ego_abs" else xd[..., 2]
     out[..., 3], out[..., 4] = rot(xd[..., 3], xd[..., 4])
     out[..., 5] = xd[..., 5]
     out[..., 6], out[..., 7] = rot(ppos[..., 0] - xd[..., 6], ppos[..., 1] - xd[..., 7])

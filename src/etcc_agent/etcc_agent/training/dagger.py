@@ -1,10 +1,12 @@
-"""Behaviour cloning with DAgger from the transport teacher into the shipped actor format.
+"""Behaviour cloning with DAgger from a decentralised teacher into the shipped actor format.
 
     python -m etcc_agent.training.dagger --scheme ours --run-dir runs/transport_dagger_ours
     python -m etcc_agent.training.dagger --scheme nocom --iterations 6 --episodes 400
 
-The teacher (``core.teacher.TransportTeacher``) is a function of agent i's own observation and
-the goal, so it can label *any* state, also those the learner visits (DAgger, Ross et al. 2011):
+The teacher -- ``core.teacher.TransportTeacher`` for transport, ``core.scripted.
+AgreeingRotationTeacher`` for rotation (never told a direction) -- is a function of agent i's own
+observation and the goal, so it can label *any* state, also those the learner visits (DAgger,
+Ross et al. 2011):
 
 1. iteration 0 rolls the teacher out (its actions are executed);
 2. every later iteration rolls the current actor out, with the teacher's action executed in a
@@ -35,20 +37,30 @@ import numpy as np
 VAL_SEED = 99
 
 
-def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layout: str):
+def make_teacher(task):
+    """The task's decentralised teacher (transport: free payload; rotation: pinned bar)."""
+    if task.payload.pin is None:
+        from ..core.teacher import TransportTeacher
+        return TransportTeacher(task)
+    from ..core.scripted import AgreeingRotationTeacher
+    return AgreeingRotationTeacher(task)
+
+
+def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layout: str,
+            n_agents: int | None = None):
     """Episodes on ``seeds``; returns inputs [M, 12] (actor layout), labels [M, 3], success."""
     from etcc_sim.env import BatchEnv
 
     from ..core.observation import policy_input
     scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
-    env = BatchEnv(task, n_envs=len(seeds), scheme=scheme)
+    env = BatchEnv(task, n_envs=len(seeds), scheme=scheme, n_agents=n_agents)
     obs = env.reset(list(seeds))
     st = env.state
     X, Y = [], []
     use_teacher = rng.random(len(seeds)) < beta
     for _ in range(task.control.steps):
         gp, gy = st["goal_pos"], st["goal_yaw"]
-        lab = teacher.act(obs, gp[:, None, :], gy[:, None])            # physical units
+        lab = np.asarray(teacher.act(obs, gp[:, None, :], gy[:, None]), float)   # physical
         x = policy_input(obs, gp, gy, layout)
         X.append(x.reshape(-1, x.shape[-1]))
         Y.append((lab / scale).reshape(-1, 3))
@@ -57,7 +69,7 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
             pa = policy_fn(x) * scale
             a[~use_teacher] = pa[~use_teacher]
         obs, _, _, st = env.step(a)
-    ok = np.linalg.norm(st["e"][:, :2], axis=-1) <= task.success.position_tol
+    ok = np.asarray(task.success.check(st["e"]), bool)
     return np.concatenate(X).astype(np.float32), np.concatenate(Y).astype(np.float32), ok
 
 
@@ -82,7 +94,7 @@ def main(argv=None) -> int:
                                  description=__doc__.split("\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--task", default="transport")
-    ap.add_argument("--scheme", default="ours", choices=["ours", "full", "nocom"])
+    ap.add_argument("--scheme", default="ours", choices=["ours", "full", "nocom", "etc"])
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--iterations", type=int, default=5)
     ap.add_argument("--episodes", type=int, default=300, help="episodes per iteration")
@@ -95,13 +107,15 @@ def main(argv=None) -> int:
                     help="units per hidden layer (paper: 64; 256 fits the teacher far better: "
                          "docs/training.md)")
     ap.add_argument("--layers", type=int, default=4)
+    ap.add_argument("--layout", default="ego", help="actor input (observation.LAYOUTS): ego, "
+                    "ego_abs (|e_yaw|: rotation without the nearer-end convention), world")
+    ap.add_argument("--n-agents", type=int, help="N of the rollouts (default: the task's)")
     ap.add_argument("--run-dir", required=True)
     ap.add_argument("--force", action="store_true", help="overwrite a run dir holding a policy")
     a = ap.parse_args(argv)
     import torch
 
     from ..core.task import load_task
-    from ..core.teacher import TransportTeacher
     from .config import make_config
     from .maddpg import MADDPG
     from .train import export_policy, git_commit, world_seed
@@ -112,7 +126,8 @@ def main(argv=None) -> int:
         return 2
     try:
         task = load_task(a.task)
-        teacher = TransportTeacher(task)
+        teacher = make_teacher(task)
+        N = task.team.check_n(a.n_agents or task.team.n_default)
     except (OSError, ValueError) as e:
         print(f"dagger: {e}", file=sys.stderr)
         return 2
@@ -121,8 +136,8 @@ def main(argv=None) -> int:
     rng = np.random.default_rng([a.seed, 0xDA66])
     cfg = make_config("fast_guided_ego", overrides={"task": a.task, "scheme": a.scheme,
                                                     "seed": a.seed, "hidden": a.hidden,
-                                                    "layers": a.layers})
-    N = task.team.n_default
+                                                    "layers": a.layers, "obs_layout": a.layout,
+                                                    "n_agents": N})
     agent = MADDPG(N, cfg, torch.device("cpu"))
     rd.mkdir(parents=True, exist_ok=True)
     cmd = "python -m etcc_agent.training.dagger " + " ".join(
@@ -141,7 +156,7 @@ def main(argv=None) -> int:
         ep += a.episodes
         beta = 1.0 if it == 0 else a.beta * 0.5 ** (it - 1)
         X, Y, ok = rollout(task, teacher, None if it == 0 else policy_fn, a.scheme, seeds, beta,
-                           rng, cfg.obs_layout)
+                           rng, cfg.obs_layout, N)
         X_all.append(X)
         Y_all.append(Y)
         Xc, Yc = np.concatenate(X_all), np.concatenate(Y_all)
@@ -150,7 +165,7 @@ def main(argv=None) -> int:
             agent.sync_norm()
         loss = fit(agent, Xc, Yc, a.fit_steps, a.batch, rng, a.lr)
         _, _, vok = rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
-                            cfg.obs_layout)
+                            cfg.obs_layout, N)
         row = {"iteration": it, "beta": beta, "samples": int(len(Xc)),
                "rollout_success": float(ok.mean()), "fit_loss": loss,
                "val_success": float(vok.mean()), "wall_s": round(time.time() - t0, 1)}
@@ -165,8 +180,8 @@ def main(argv=None) -> int:
                 "wall_time_s": round(time.time() - t0, 1), "seed": a.seed,
                 "train_world_seeds": [world_seed(a.seed, 0), world_seed(a.seed, ep - 1)],
                 "validation_world_seeds": [val_seeds[0], val_seeds[-1]],
-                "teacher": {"class": "core.teacher.TransportTeacher",
-                            "params": teacher.p.__dict__},
+                "teacher": {"class": type(teacher).__module__.replace("etcc_agent.", "")
+                            + "." + type(teacher).__name__, "params": dict(teacher.p.__dict__)},
                 "git_commit": git_commit(Path(__file__).resolve().parents[4]),
                 "env_backend": "etcc_sim.env.BatchEnv", "device": "cpu", "run_dir": str(rd),
                 "dagger_log": log}
