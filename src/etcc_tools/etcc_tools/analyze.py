@@ -20,7 +20,8 @@ and writes ``metrics.json``, ``metrics.md`` and the figures (PNG) to ``DIR`` (de
   position error within the success radius.
 - ``success``: the task's success criterion on ``e(T)`` (rotation: yaw within tolerance;
   transport: position within ``position_tol``, 0.1 m).
-- ``R_c``: the appendix's connectivity ratio of the live links per step (metrics.connectivity_ratio).
+- ``R_c``: the appendix's connectivity ratio of the live links per step
+  (metrics.connectivity_ratio).
 
 Time base: series are aligned on the messages' header stamps (the publishers' clock: the mocap
 frame time, the agent's step time) when every payload pose and telemetry message has one, else
@@ -356,7 +357,8 @@ def resolve_task(run: Run, task_arg: str | None, warnings: list) -> TaskInfo:
     verts = np.asarray(getattr(spec.payload, "vertices", None) or [], float).reshape(-1, 2)
     return TaskInfo(spec.name, source, track_yaw=bool(spec.goal.track_yaw),
                     dT=spec.control.dT, dt=spec.control.dt,
-                    yaw_tol=succ.yaw_tol if succ.yaw_tol is not None else math.radians(DEFAULT_TOL_DEG),
+                    yaw_tol=(succ.yaw_tol if succ.yaw_tol is not None
+                             else math.radians(DEFAULT_TOL_DEG)),
                     position_tol=succ.position_tol, vertices=verts if len(verts) else None,
                     spec=spec, steps=int(spec.control.steps))
 
@@ -406,46 +408,55 @@ def _finite(x):
     return x if math.isfinite(x) else None
 
 
-def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: float | None = None,
-            tol_deg: float | None = None, time_base: str = "auto",
-            steps: int | None = None) -> tuple[dict, dict]:
-    """(metrics dict for metrics.json, arrays for the figures). ``time_base``: ``auto``,
-    ``header`` or ``receive`` (see ``choose_time_base``). ``steps``: control steps of a complete
-    episode (default: the task file's ``control.steps``); a bag with fewer is *truncated*: its
-    ``success`` is None (undetermined), ``success_at_last_step`` says what the criterion gave."""
-    episode_steps = steps
-    run = with_time_base(run, choose_time_base(run, time_base))
-    warnings = list(run.warnings)
+@dataclass
+class _Steps:
+    """The last episode's telemetry, per robot and control step (what analyze's parts share)."""
+    robots: list            # natural order
+    idx: dict               # robot -> agent index
+    per: dict               # robot -> step -> Telemetry (last wins)
+    steps: list             # control steps with telemetry from any robot, sorted
+    t_step: np.ndarray      # [K] earliest telemetry time of each step [ns]
+    schemes: list
+    kidx: dict = field(default_factory=dict)    # step -> row (set by _drop_unapplied)
+
+    @property
+    def scheme(self) -> str | None:
+        return self.schemes[0] if len(self.schemes) == 1 else None
+
+
+def _require_streams(run: Run) -> None:
     for what, rows in (("payload pose", run.payload), ("goal", run.goal)):
         if not len(rows) or not np.isfinite(rows[:, 1:]).all(axis=1).any():
             raise AnalysisError(f"bag {run.path}: no readable {what} message")
     if not any(run.telemetry.values()):
         raise AnalysisError(f"bag {run.path}: no readable telemetry message")
-    info = resolve_task(run, task, warnings)
-    cut = _episode_cut(run, warnings)
 
-    # ---- telemetry per step -----------------------------------------------------------------
+
+def _telemetry_steps(run: Run, cut: float, warnings: list) -> _Steps:
+    """Telemetry after ``cut`` by robot and step; the step times and the scheme(s) reported."""
     tel = {r: [x for x in v if x.t > cut] for r, v in run.telemetry.items()}
     tel = {r: v for r, v in tel.items() if v}
     robots = sorted(tel, key=natural_key)
     if not robots:
         raise AnalysisError("no telemetry in the last episode")
-    idx = {r: i for i, r in enumerate(robots)}
-    N = len(robots)
-    per = {r: {} for r in robots}                 # robot -> step -> Telemetry (last wins)
+    per = {r: {} for r in robots}
     for r in robots:
         for x in tel[r]:
             per[r][x.step] = x
     steps = sorted({s for r in robots for s in per[r]})
     t_step = np.array([min(per[r][s].t for r in robots if s in per[r]) for s in steps], float)
     schemes = sorted({x.scheme for r in robots for x in per[r].values()})
-    scheme = schemes[0] if len(schemes) == 1 else None
     if len(schemes) > 1:
         warnings.append(f"agents report different schemes {schemes}")
+    return _Steps(robots, {r: i for i, r in enumerate(robots)}, per, steps, t_step, schemes)
 
-    # ---- periods ------------------------------------------------------------------------------
-    tel_dT = sorted({x.dT for r in robots for x in per[r].values() if x.dT > 0})
-    tel_dt = sorted({x.dt for r in robots for x in per[r].values() if x.dt > 0})
+
+def _periods(run: Run, info: TaskInfo, st: _Steps, cut: float, dT, dt, warnings: list):
+    """(dT, its source, dt, its source, dT/dt or None): the options first, then the telemetry, the
+    task file, and what the data shows (the median step period, the rounds of the estimates)."""
+    tel = [x for r in st.robots for x in st.per[r].values()]
+    tel_dT = sorted({x.dT for x in tel if x.dT > 0})
+    tel_dt = sorted({x.dt for x in tel if x.dt > 0})
     for what, vals in (("control periods", tel_dT), ("consensus periods", tel_dt)):
         if len(vals) > 1:
             warnings.append(f"agents report different {what} {vals}; using {vals[0]:g}")
@@ -455,8 +466,8 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         dT, dT_src = tel_dT[0], "telemetry"
     elif info.dT is not None:
         dT, dT_src = info.dT, "task file"
-    elif len(steps) > 1:
-        dT, dT_src = round(float(np.median(np.diff(t_step))) * NS, 3), "median telemetry period"
+    elif len(st.steps) > 1:
+        dT, dT_src = round(float(np.median(np.diff(st.t_step))) * NS, 3), "median telemetry period"
     if dT is None or not dT > 0:
         raise AnalysisError("the control period dT is unknown (one step only, no task file): "
                             "give --dT")
@@ -468,7 +479,7 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         dt, dt_src = info.dt, "task file"
     else:
         rounds_seen = [x[4] for x in run.estimates if x[0] > cut]
-        if rounds_seen and scheme in ("ours", "full", "random"):
+        if rounds_seen and st.scheme in ("ours", "full", "random"):
             dt, dt_src = dT / (max(rounds_seen) + 1), "estimate rounds in the bag"
         else:
             dt_src = "unknown"
@@ -478,8 +489,12 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
             ratio = period_ratio(dT, dt)
         except ValueError as e:
             raise AnalysisError(str(e)) from None
+    return dT, dT_src, dt, dt_src, ratio
 
-    # ---- the episode's control steps ------------------------------------------------------------
+
+def _drop_unapplied(run: Run, st: _Steps, cut: float, dT: float, warnings: list):
+    """Keep the steps whose result exists (a payload pose after them); returns (payload rows of
+    the episode, steps dropped, every step with telemetry). Sets ``st.kidx``."""
     if cut > -math.inf:
         pl = run.payload[run.payload[:, 0] > cut]
         if not len(pl):
@@ -488,29 +503,34 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         pl = run.payload
     # a step counts once the state after it exists: the agents' reaction to the final frame
     # (telemetry without a later payload pose) was never applied
-    applied = t_step + dT / NS <= pl[-1, 0] + 0.5 * dT / NS
+    applied = st.t_step + dT / NS <= pl[-1, 0] + 0.5 * dT / NS
     unapplied = int(np.cumprod(~applied[::-1]).sum())
-    if unapplied == len(steps):
+    if unapplied == len(st.steps):
         warnings.append("no payload pose after any control step; the last pose is used")
         unapplied = 0
-    all_steps = set(steps)
+    all_steps = set(st.steps)
     if unapplied:
-        steps, t_step = steps[:-unapplied], t_step[:-unapplied]
-        per = {r: {s: x for s, x in v.items() if s <= steps[-1]} for r, v in per.items()}
-    K = len(steps)
-    kidx = {s: k for k, s in enumerate(steps)}
-    gaps = [s for s in range(steps[0], steps[-1] + 1) if s not in kidx]
+        st.steps, st.t_step = st.steps[:-unapplied], st.t_step[:-unapplied]
+        st.per = {r: {s: x for s, x in v.items() if s <= st.steps[-1]} for r, v in st.per.items()}
+    st.kidx = {s: k for k, s in enumerate(st.steps)}
+    gaps = [s for s in range(st.steps[0], st.steps[-1] + 1) if s not in st.kidx]
     if gaps:
         warnings.append(f"no telemetry from any robot for {len(gaps)} step(s) between "
-                        f"{steps[0]} and {steps[-1]}")
+                        f"{st.steps[0]} and {st.steps[-1]}")
+    return pl, unapplied, all_steps
+
+
+def _live_links(st: _Steps, warnings: list) -> np.ndarray:
+    """``G[k, i, j]``: agent i reported a live link to j at step k (``[K, N, N]``)."""
+    K, N, idx = len(st.steps), len(st.robots), st.idx
     G = np.zeros((K, N, N), bool)
     unknown = set()
-    for r in robots:
+    for r in st.robots:
         i = idx[r]
-        for s, x in per[r].items():
+        for s, x in st.per[r].items():
             for nb, g in zip(x.neighbors, x.gamma):
                 if nb in idx and nb != r:
-                    G[kidx[s], i, idx[nb]] |= g
+                    G[st.kidx[s], i, idx[nb]] |= g
                 elif g:
                     unknown.add(nb)
     if unknown:
@@ -519,14 +539,18 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
     if asym:
         warnings.append(f"{asym} directed live link(s) are not matched by the other end "
                         "(counted as reported)")
-    missing_steps = {r: K - len(per[r]) for r in robots if len(per[r]) < K}
+    missing_steps = {r: K - len(st.per[r]) for r in st.robots if len(st.per[r]) < K}
     if missing_steps:
         warnings.append(f"steps without telemetry per robot: {missing_steps}")
+    return G
 
-    # ---- payload error ------------------------------------------------------------------------
-    goals = run.goal
-    t_end = t_step[-1] + dT / NS
-    t_samples = t_step + dT / NS                   # the state after each control step
+
+def _payload_error(run: Run, info: TaskInfo, st: _Steps, pl: np.ndarray, cut: float, dT: float,
+                   tol_deg, episode_steps, warnings: list) -> dict:
+    """The error e after each step, E, success (None when the bag is truncated) and P."""
+    goals, K = run.goal, len(st.steps)
+    t_end = st.t_step[-1] + dT / NS
+    t_samples = st.t_step + dT / NS                   # the state after each control step
     pay = _hold(pl, t_samples)
     if (pl[:, 0] <= t_end).sum() == 0:
         warnings.append("no payload pose before the end of the episode; the first one is used")
@@ -541,7 +565,8 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
     comps = "yaw" if info.track_yaw else "position"
     E = float(metrics.final_error(e_T, comps))
     tol = math.radians(tol_deg) if tol_deg is not None else info.yaw_tol
-    pos_ok = None if info.position_tol is None else bool(metrics.success(e_T[:2], info.position_tol))
+    pos_ok = (None if info.position_tol is None
+              else bool(metrics.success(e_T[:2], info.position_tol)))
     yaw_ok = bool(abs(e_T[2]) <= tol) if info.track_yaw else None
     success = all(v for v in (pos_ok, yaw_ok) if v is not None)
     success_at_last = bool(success)
@@ -565,15 +590,23 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         inside = np.linalg.norm(e[:, :2], axis=1) <= info.position_tol
         tail = int(np.cumprod(inside[::-1]).sum())
         P_pos = dT + (K - tail) * dT if tail else math.nan
+    return dict(t_end=t_end, t_samples=t_samples, gl=gl, e=e, e_T=e_T, comps=comps, E=E, tol=tol,
+                success=success, success_at_last=success_at_last, episode_steps=episode_steps,
+                truncated=truncated, P=P, P_pos=P_pos)
 
-    # ---- communication ------------------------------------------------------------------------
-    step_set = set(steps)
+
+def _communication(run: Run, st: _Steps, G: np.ndarray, cut: float, all_steps: set, dT: float,
+                   dt, ratio, warnings: list):
+    """(estimates in the bag per step and sender ``[K, N]``, the metrics' "C" block): C counted
+    from the bag, forged or replayed copies and lost estimates told apart, against Eq. (com)."""
+    K, N, idx, kidx, per = len(st.steps), len(st.robots), st.idx, st.kidx, st.per
+    step_set = set(st.steps)
     est = [x for x in run.estimates if x[0] > cut and x[3] in step_set]
     after_end = sum(1 for x in run.estimates if x[0] > cut and x[3] in all_steps - step_set)
     outside = sum(1 for x in run.estimates if x[0] > cut and x[3] not in all_steps)
     if outside:
         warnings.append(f"{outside} estimate(s) carry steps outside the telemetry's "
-                        f"{steps[0]}..{steps[-1]} and are not counted")
+                        f"{st.steps[0]}..{st.steps[-1]} and are not counted")
     sent_bag = np.zeros((K, N), int)
     for (_t, snd, _rcv, s, _rd) in est:
         if snd in idx:
@@ -585,57 +618,73 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
     distinct = defaultdict(set)
     for (_t, snd, rcv, s, rd) in est:
         distinct[(snd, s)].add((rcv, rd))
-    tel_by = {(r, s): x.messages_sent for r in robots for s, x in per[r].items()}
+    tel = [x for r in st.robots for x in per[r].values()]
+    tel_by = {(r, s): x.messages_sent for r in st.robots for s, x in per[r].items()}
     C_msgs = int(sum(min(len(v), tel_by.get(k, 0)) for k, v in distinct.items()))
     forged_in_bag = len(est) - C_msgs
     lost = int(sum(tel_by.values())) - C_msgs
-    forged_dropped = int(sum(x.forged_dropped for r in robots for x in per[r].values()))
-    replays_dropped = int(sum(x.replays_dropped for r in robots for x in per[r].values()))
+    forged_dropped = int(sum(x.forged_dropped for x in tel))
+    replays_dropped = int(sum(x.replays_dropped for x in tel))
     if forged_in_bag:
-        warnings.append(f"{forged_in_bag} estimate(s) in the bag were not sent by the agent they name "
-                        f"(forged or replayed copies; the agents refused {forged_dropped} forged and "
-                        f"{replays_dropped} replayed link messages): not counted in C")
+        warnings.append(f"{forged_in_bag} estimate(s) in the bag were not sent by the agent they "
+                        f"name (forged or replayed copies; the agents refused {forged_dropped} "
+                        f"forged and {replays_dropped} replayed link messages): not counted in C")
     C_paper = float(metrics.comm_cost(G, dT, dt)) if ratio is not None else None
     rounds = None
-    if ratio is not None and scheme:
+    if ratio is not None and st.scheme:
         try:
-            rounds = rounds_for(scheme, dT, dt)
+            rounds = rounds_for(st.scheme, dT, dt)
         except ValueError as e:   # a scheme this version does not know
             warnings.append(f"expected message count not evaluated: {e}")
     C_exp = int(metrics.messages(G, rounds)) if rounds is not None else None
-    tel_sent = int(sum(x.messages_sent for r in robots for x in per[r].values()))
     agree = None if C_paper is None else bool(C_msgs == int(round(C_paper)))
     agree_exp = None if C_exp is None else bool(C_msgs == C_exp)
-    if C_paper is None:
-        note = "dt unknown (give --dt or --task): Eq. (com) not evaluated"
-    elif agree:
-        note = "the estimates in the bag match Eq. (com)"
-    elif scheme in ("etc", "nocom") and agree_exp:
-        note = (f"scheme {scheme} runs {rounds} round(s) per period, Eq. (com) counts dT/dt = "
-                f"{ratio}: the bag matches the rounds actually run")
-    else:
-        note = (f"{C_msgs} estimates in the bag vs {C_paper:g} by Eq. (com)"
-                + (f" and {C_exp} expected from the rounds run" if C_exp is not None else "")
-                + (f": {lost} estimate(s) the senders' telemetry counts are not in the bag (lost)"
-                   if lost > 0 else ": telemetry and estimates disagree")
-                + (f"; {forged_in_bag} forged or replayed estimate(s) in the bag not counted"
-                   if forged_in_bag else ""))
-    R_c = float(metrics.connectivity_ratio(G))
-    b = G.any(-1) | G.any(-2)                      # [K, N] agent communicates at step k
+    note = _messages_note(st.scheme, C_msgs, C_paper, C_exp, rounds, ratio, agree, agree_exp,
+                          lost, forged_in_bag)
+    C = {"messages": C_msgs, "paper": _finite(C_paper), "expected": C_exp,
+         "rounds_per_step": rounds, "dT_over_dt": ratio,
+         "telemetry_messages_sent": int(sum(x.messages_sent for x in tel)), "agree": agree,
+         "agree_expected": agree_exp, "after_last_step": after_end, "note": note,
+         "forged_in_bag": forged_in_bag, "lost": lost,
+         "forged_dropped": forged_dropped, "replays_dropped": replays_dropped}
+    return sent_bag, C
 
-    # ---- estimates vs true resultant ----------------------------------------------------------
-    have_w = [r for r in robots if r in run.wrench and len(run.wrench[r])]
+
+def _messages_note(scheme, C_msgs, C_paper, C_exp, rounds, ratio, agree, agree_exp, lost,
+                   forged_in_bag) -> str:
+    """One sentence: does the count of estimates in the bag match Eq. (com), and if not, why."""
+    if C_paper is None:
+        return "dt unknown (give --dt or --task): Eq. (com) not evaluated"
+    if agree:
+        return "the estimates in the bag match Eq. (com)"
+    if scheme in ("etc", "nocom") and agree_exp:
+        return (f"scheme {scheme} runs {rounds} round(s) per period, Eq. (com) counts dT/dt = "
+                f"{ratio}: the bag matches the rounds actually run")
+    return (f"{C_msgs} estimates in the bag vs {C_paper:g} by Eq. (com)"
+            + (f" and {C_exp} expected from the rounds run" if C_exp is not None else "")
+            + (f": {lost} estimate(s) the senders' telemetry counts are not in the bag (lost)"
+               if lost > 0 else ": telemetry and estimates disagree")
+            + (f"; {forged_in_bag} forged or replayed estimate(s) in the bag not counted"
+               if forged_in_bag else ""))
+
+
+def _resultants(run: Run, st: _Steps, warnings: list):
+    """Per step and agent ``[K, N, ...]``: the telemetry time, the estimate N c, the estimate
+    without consensus N c_reset and the true resultant (the sum of the contact wrenches held at
+    that time; NaN without them); and the robots whose wrench is in the bag."""
+    K, N = len(st.steps), len(st.robots)
+    have_w = [r for r in st.robots if r in run.wrench and len(run.wrench[r])]
     if have_w and len(have_w) < N:
-        warnings.append(f"contact wrench missing for {sorted(set(robots) - set(have_w))}: "
+        warnings.append(f"contact wrench missing for {sorted(set(st.robots) - set(have_w))}: "
                         "the true resultant sums the others")
     if not have_w:
         warnings.append("no /<robot>/contact_wrench in the bag: no true resultant to compare")
     t_agent = np.full((K, N), np.nan)
     est_res = np.full((K, N, 3), np.nan)
     nocons = np.full((K, N, 3), np.nan)
-    for r in robots:
-        for s, x in per[r].items():
-            k, i = kidx[s], idx[r]
+    for r in st.robots:
+        for s, x in st.per[r].items():
+            k, i = st.kidx[s], st.idx[r]
             t_agent[k, i] = x.t
             est_res[k, i] = x.c * x.n_assumed
             nocons[k, i] = x.c_reset * x.n_assumed
@@ -650,32 +699,64 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
                 vals[t_agent[ok, i] < w[0, 0]] = 0.0   # no wrench yet: no contact reported
                 tot += vals
             true_res[ok, i] = tot
+    return t_agent, est_res, nocons, true_res, have_w
 
-    def rmse(a, b_):
-        d = (a - b_)[np.isfinite(a - b_).all(-1)]
-        return [float(v) for v in np.sqrt((d ** 2).mean(0))] if len(d) else None
 
-    per_agent = {}
-    for r in robots:
-        i = idx[r]
-        per_agent[r] = {
-            "steps": len(per[r]), "steps_communicating": int(b[:, i].sum()),
+def _rmse(a, b):
+    d = (a - b)[np.isfinite(a - b).all(-1)]
+    return [float(v) for v in np.sqrt((d ** 2).mean(0))] if len(d) else None
+
+
+def _per_agent(st: _Steps, G, b, sent_bag, est_res, nocons, true_res, have_w) -> dict:
+    out = {}
+    for r in st.robots:
+        i, tel = st.idx[r], st.per[r].values()
+        out[r] = {
+            "steps": len(st.per[r]), "steps_communicating": int(b[:, i].sum()),
             "live_links": int(G[:, i].sum()),
             "estimates_sent_bag": int(sent_bag[:, i].sum()),
-            "messages_sent_telemetry": int(sum(x.messages_sent for x in per[r].values())),
-            "messages_received_telemetry": int(sum(x.messages_received for x in per[r].values())),
-            "estimate_rmse": rmse(est_res[:, i], true_res[:, i]) if have_w else None,
-            "no_consensus_rmse": rmse(nocons[:, i], true_res[:, i]) if have_w else None,
+            "messages_sent_telemetry": int(sum(x.messages_sent for x in tel)),
+            "messages_received_telemetry": int(sum(x.messages_received for x in tel)),
+            "estimate_rmse": _rmse(est_res[:, i], true_res[:, i]) if have_w else None,
+            "no_consensus_rmse": _rmse(nocons[:, i], true_res[:, i]) if have_w else None,
         }
+    return out
 
-    t0 = t_step[0]
+
+def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: float | None = None,
+            tol_deg: float | None = None, time_base: str = "auto",
+            steps: int | None = None) -> tuple[dict, dict]:
+    """(metrics dict for metrics.json, arrays for the figures). ``time_base``: ``auto``,
+    ``header`` or ``receive`` (see ``choose_time_base``). ``steps``: control steps of a complete
+    episode (default: the task file's ``control.steps``); a bag with fewer is *truncated*: its
+    ``success`` is None (undetermined), ``success_at_last_step`` says what the criterion gave.
+
+    The parts, in order (each appends its warnings): ``_telemetry_steps``, ``_periods``,
+    ``_drop_unapplied``, ``_live_links``, ``_payload_error``, ``_communication``,
+    ``_resultants``, ``_per_agent``."""
+    run = with_time_base(run, choose_time_base(run, time_base))
+    warnings = list(run.warnings)
+    _require_streams(run)
+    info = resolve_task(run, task, warnings)
+    cut = _episode_cut(run, warnings)
+    st = _telemetry_steps(run, cut, warnings)
+    dT, dT_src, dt, dt_src, ratio = _periods(run, info, st, cut, dT, dt, warnings)
+    pl, unapplied, all_steps = _drop_unapplied(run, st, cut, dT, warnings)
+    G = _live_links(st, warnings)
+    err = _payload_error(run, info, st, pl, cut, dT, tol_deg, steps, warnings)
+    sent_bag, C = _communication(run, st, G, cut, all_steps, dT, dt, ratio, warnings)
+    b = G.any(-1) | G.any(-2)                      # [K, N] agent communicates at step k
+    t_agent, est_res, nocons, true_res, have_w = _resultants(run, st, warnings)
+
+    robots, e_T, E, tol = st.robots, err["e_T"], err["E"], err["tol"]
+    comps, track_yaw, t0, t_end = err["comps"], info.track_yaw, st.t_step[0], err["t_end"]
     result = {
         "bag": str(run.path),
         "task": info.name, "task_source": info.source,
         "criterion": comps,
-        "scheme": scheme or ",".join(schemes),
-        "robots": robots, "n_agents": N,
-        "steps": K, "first_step": steps[0], "last_step": steps[-1],
+        "scheme": st.scheme or ",".join(st.schemes),
+        "robots": robots, "n_agents": len(robots),
+        "steps": len(st.steps), "first_step": st.steps[0], "last_step": st.steps[-1],
         "unapplied_steps": unapplied,
         "dT": dT, "dT_source": dT_src, "dt": dt, "dt_source": dt_src,
         "time_base": run.time_base,
@@ -683,32 +764,27 @@ def analyze(run: Run, task: str | None = None, dT: float | None = None, dt: floa
         "E": _finite(E),
         "final_error": {"x": _finite(e_T[0]), "y": _finite(e_T[1]), "yaw": _finite(e_T[2]),
                         "position": _finite(np.hypot(e_T[0], e_T[1]))},
-        "success": None if success is None else bool(success),
-        "success_at_last_step": success_at_last,
-        "episode_steps": None if episode_steps is None else int(episode_steps),
-        "truncated": truncated,
+        "success": None if err["success"] is None else bool(err["success"]),
+        "success_at_last_step": err["success_at_last"],
+        "episode_steps": None if err["episode_steps"] is None else int(err["episode_steps"]),
+        "truncated": err["truncated"],
         "E_unit": "rad" if comps == "yaw" else "m",
         "E_deg": _finite(math.degrees(E)) if comps == "yaw" else None,
         "success_criterion": {"position_tol": info.position_tol,
-                              "yaw_tol_deg": math.degrees(tol) if info.track_yaw else None},
-        "P": _finite(P), "P_tol_deg": math.degrees(tol) if info.track_yaw else None,
-        "P_position": _finite(P_pos),
-        "C": {"messages": C_msgs, "paper": _finite(C_paper), "expected": C_exp,
-              "rounds_per_step": rounds, "dT_over_dt": ratio,
-              "telemetry_messages_sent": tel_sent, "agree": agree, "agree_expected": agree_exp,
-              "after_last_step": after_end, "note": note,
-              "forged_in_bag": forged_in_bag, "lost": lost,
-              "forged_dropped": forged_dropped, "replays_dropped": replays_dropped},
-        "R_c": _finite(R_c),
-        "per_agent": per_agent,
+                              "yaw_tol_deg": math.degrees(tol) if track_yaw else None},
+        "P": _finite(err["P"]), "P_tol_deg": math.degrees(tol) if track_yaw else None,
+        "P_position": _finite(err["P_pos"]),
+        "C": C,
+        "R_c": _finite(float(metrics.connectivity_ratio(G))),
+        "per_agent": _per_agent(st, G, b, sent_bag, est_res, nocons, true_res, have_w),
         "topics": {k: {"type": t, "count": n} for k, (t, n) in sorted(run.topics.items())},
         "warnings": warnings,
     }
-    series = dict(info=info, robots=robots, G=G, b=b, t_step=(t_step - t0) * NS,
-                  t_agent=(t_agent - t0) * NS, e=e, t_e=(t_samples - t0) * NS,
+    series = dict(info=info, robots=robots, G=G, b=b, t_step=(st.t_step - t0) * NS,
+                  t_agent=(t_agent - t0) * NS, e=err["e"], t_e=(err["t_samples"] - t0) * NS,
                   sent=sent_bag, est=est_res, nocons=nocons, true=true_res,
-                  payload=pl, goal=gl[-1], t0=t0, t_end=t_end, P=P, tol=tol,
-                  poses={r: run.poses[r] for r in robots if r in run.poses}, t_abs=t_step)
+                  payload=pl, goal=err["gl"][-1], t0=t0, t_end=t_end, P=err["P"], tol=tol,
+                  poses={r: run.poses[r] for r in robots if r in run.poses}, t_abs=st.t_step)
     return result, series
 
 
@@ -765,9 +841,9 @@ def markdown(m: dict) -> str:
         f"| P_position | {_fmt(m['P_position'], ' s')} | time until the position error stays "
         "within the success radius |",
         f"| C (estimates in the bag) | {c['messages']} | Estimate messages sent over live links |",
-        f"| lost / forged in the bag | {c.get('lost', 0)} / {c.get('forged_in_bag', 0)} | sent but not in the bag / "
-        f"in the bag but not sent by the agent named (agents refused {c.get('forged_dropped', 0)} forged, "
-        f"{c.get('replays_dropped', 0)} replayed) |",
+        f"| lost / forged in the bag | {c.get('lost', 0)} / {c.get('forged_in_bag', 0)} | "
+        "sent but not in the bag / in the bag but not sent by the agent named (agents refused "
+        f"{c.get('forged_dropped', 0)} forged, {c.get('replays_dropped', 0)} replayed) |",
         f"| C (Eq. com) | {_fmt(c['paper'])} | sum_k sum_ij gamma_ij(k) dT/dt from telemetry |",
         f"| C (expected) | {_fmt(c['expected'])} | live links x {_fmt(c['rounds_per_step'])} "
         "round(s) per step |",
@@ -816,30 +892,18 @@ def _ordinal(n: int) -> str:
     return f"{n}{'th' if 10 <= n % 100 <= 20 else {1: 'st', 2: 'nd', 3: 'rd'}.get(n % 10, 'th')}"
 
 
-def figures(m: dict, s: dict, out: Path) -> list[Path]:
-    import matplotlib
+def _pose_outline(vertices, row) -> np.ndarray:
+    """The payload polygon at pose ``row = [t, x, y, yaw]`` (world frame)."""
+    R = np.array([[math.cos(row[3]), -math.sin(row[3])], [math.sin(row[3]), math.cos(row[3])]])
+    return vertices @ R.T + row[1:3]
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.collections import LineCollection
-    from matplotlib.patches import Polygon
 
-    robots, G, b = s["robots"], s["G"], s["b"]
-    colors = plt.get_cmap("tab10")
-    written = []
+def _draw_payload_and_goal(ax, s: dict) -> None:
+    """The payload's centroid path (start circle, end triangle, labelled), its outline at start
+    and end, the goal star (and the goal pose's outline for a task that tracks yaw, the success
+    radius for one with a position tolerance)."""
+    from matplotlib.patches import Circle, Polygon
 
-    def save(fig, name):
-        p = out / name
-        fig.savefig(p, dpi=FIG_DPI, bbox_inches="tight")
-        plt.close(fig)
-        written.append(p)
-
-    # trajectories with active links; start (circles, dashed outline) and end (triangles, solid
-    # outline) labelled, the goal a star (and the goal pose's outline for a task that tracks yaw)
-    from matplotlib.lines import Line2D
-
-    plt.rcParams.update({"font.size": 11})
-    fig, ax = plt.subplots(figsize=(8, 7.5))
     pl = s["payload"]
     win = pl[pl[:, 0] <= s["t_end"]]
     win = win if len(win) else pl
@@ -852,34 +916,42 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
     if info.vertices is not None:
         for row, style in ((win[0], dict(ls="--", ec="0.45", label="payload at start")),
                            (win[-1], dict(ls="-", ec="0.1", label="payload at end"))):
-            R = np.array([[math.cos(row[3]), -math.sin(row[3])], [math.sin(row[3]), math.cos(row[3])]])
-            ax.add_patch(Polygon(info.vertices @ R.T + row[1:3], closed=True, fill=False, lw=1.4, **style))
+            ax.add_patch(Polygon(_pose_outline(info.vertices, row), closed=True, fill=False,
+                                 lw=1.4, **style))
         if info.track_yaw:
-            g = s["goal"]
-            R = np.array([[math.cos(g[3]), -math.sin(g[3])], [math.sin(g[3]), math.cos(g[3])]])
-            ax.add_patch(Polygon(info.vertices @ R.T + g[1:3], closed=True, fill=False, lw=1.6,
-                                 ls=":", ec="tab:green", label="goal pose"))
+            ax.add_patch(Polygon(_pose_outline(info.vertices, s["goal"]), closed=True, fill=False,
+                                 lw=1.6, ls=":", ec="tab:green", label="goal pose"))
     ax.plot(s["goal"][1], s["goal"][2], "*", color="tab:green", ms=18, mec="k", mew=0.6,
             label="goal", zorder=7)
     if info.position_tol:
-        from matplotlib.patches import Circle
         ax.add_patch(Circle(s["goal"][1:3], info.position_tol, fill=False, ec="tab:green",
                             ls="--", lw=1, label=f"success radius {info.position_tol:g} m"))
+
+
+def _draw_links(ax, s: dict) -> None:
+    """Active links as red segments between the robots' poses, on at most ~60 steps."""
+    from matplotlib.collections import LineCollection
+
+    robots, G, poses = s["robots"], s["G"], s["poses"]
     segs = []
     every = max(1, math.ceil(len(s["t_abs"]) / 60))   # at most ~60 steps drawn
     for k in range(0, len(s["t_abs"]), every):
         for i in range(len(robots)):
             for j in range(i + 1, len(robots)):
-                if (G[k, i, j] or G[k, j, i]) and robots[i] in s["poses"] and robots[j] in s["poses"]:
-                    pi = _hold(s["poses"][robots[i]], s["t_abs"][k])[1:3]
-                    pj = _hold(s["poses"][robots[j]], s["t_abs"][k])[1:3]
+                if (G[k, i, j] or G[k, j, i]) and robots[i] in poses and robots[j] in poses:
+                    pi = _hold(poses[robots[i]], s["t_abs"][k])[1:3]
+                    pj = _hold(poses[robots[j]], s["t_abs"][k])[1:3]
                     segs.append([pi, pj])
     if segs:
         ax.add_collection(LineCollection(
             segs, colors="red", alpha=0.3, lw=1,
             label="active link" + (f" (every {_ordinal(every)} step)" if every > 1 else "")))
+
+
+def _draw_robots(ax, s: dict, colors) -> bool:
+    """Each robot's path in the episode (start circle, end triangle); False when none is known."""
     drawn = False
-    for i, r in enumerate(robots):
+    for i, r in enumerate(s["robots"]):
         if r in s["poses"]:
             p = s["poses"][r]
             p = p[(p[:, 0] >= s["t0"] - 1) & (p[:, 0] <= s["t_end"])] if len(p) else p
@@ -888,6 +960,18 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
                 ax.plot(p[:, 1], p[:, 2], "-", color=colors(i % 10), lw=1.3, label=r)
                 ax.plot(p[0, 1], p[0, 2], "o", color=colors(i % 10), ms=7, mfc="white", mew=1.8)
                 ax.plot(p[-1, 1], p[-1, 2], "^", color=colors(i % 10), ms=8)
+    return drawn
+
+
+def _fig_trajectories(plt, m: dict, s: dict, colors):
+    """trajectories.png: payload, goal, robots and the links that were active."""
+    from matplotlib.lines import Line2D
+
+    plt.rcParams.update({"font.size": 11})
+    fig, ax = plt.subplots(figsize=(8, 7.5))
+    _draw_payload_and_goal(ax, s)
+    _draw_links(ax, s)
+    drawn = _draw_robots(ax, s, colors)
     handles, _ = ax.get_legend_handles_labels()
     handles += [Line2D([], [], ls="", marker="o", mfc="white", mec="k", mew=1.8, ms=7,
                        label="start" + (" (payload, robots)" if drawn else "")),
@@ -901,10 +985,12 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
     ax.legend(handles=handles, loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=10,
               frameon=False)
     ax.grid(alpha=0.3)
-    save(fig, "trajectories.png")
+    return fig
 
-    # communication occurrence per agent
-    t = s["t_step"]
+
+def _fig_communication(plt, m: dict, s: dict, colors):
+    """communication.png: per agent, when it communicates, estimates sent and live links."""
+    robots, G, b, t = s["robots"], s["G"], s["b"], s["t_step"]
     fig, axes = plt.subplots(len(robots), 1, figsize=(8, 1.4 + 1.1 * len(robots)), sharex=True,
                              squeeze=False)
     for i, r in enumerate(robots):
@@ -920,29 +1006,33 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
     axes[0, 0].set_title(f"communication occurrence (C = {m['C']['messages']} estimates, "
                          f"R_c = {_fmt(m['R_c'], digits=3)})")
     axes[-1, 0].set_xlabel("time [s]")
-    save(fig, "communication.png")
+    return fig
 
-    # estimated vs true resultant force / torque, per agent
+
+def _fig_estimates(plt, s: dict, i: int):
+    """estimates_<robot>.png: agent i's estimated vs true resultant force and torque."""
     labels = [r"$F_x$ [N]", r"$F_y$ [N]", r"$T$ [N m]"]
-    for i, r in enumerate(robots):
-        ta = s["t_agent"][:, i]
-        fig, axes = plt.subplots(3, 1, figsize=(8, 6), sharex=True)
-        for d in range(3):
-            ax = axes[d]
-            _shade(ax, ta, b[:, i], color="red", alpha=0.15)
-            if np.isfinite(s["true"][:, i, d]).any():
-                ax.plot(ta, s["true"][:, i, d], "k-", lw=1.5, label="true (sum of contact wrenches)")
-            ax.plot(ta, s["est"][:, i, d], "-", color="tab:red", lw=1.2, label="estimate N c")
-            ax.plot(ta, s["nocons"][:, i, d], "--", color="tab:blue", lw=1,
-                    label="without consensus N c_reset")
-            ax.set_ylabel(labels[d])
-            ax.grid(alpha=0.3)
-        axes[0].legend(loc="upper right", fontsize=7)
-        axes[0].set_title(f"{r}: estimated and true resultant (red: communicating)")
-        axes[-1].set_xlabel("time [s]")
-        save(fig, f"estimates_{r}.png")
+    ta, b = s["t_agent"][:, i], s["b"]
+    fig, axes = plt.subplots(3, 1, figsize=(8, 6), sharex=True)
+    for d in range(3):
+        ax = axes[d]
+        _shade(ax, ta, b[:, i], color="red", alpha=0.15)
+        if np.isfinite(s["true"][:, i, d]).any():
+            ax.plot(ta, s["true"][:, i, d], "k-", lw=1.5, label="true (sum of contact wrenches)")
+        ax.plot(ta, s["est"][:, i, d], "-", color="tab:red", lw=1.2, label="estimate N c")
+        ax.plot(ta, s["nocons"][:, i, d], "--", color="tab:blue", lw=1,
+                label="without consensus N c_reset")
+        ax.set_ylabel(labels[d])
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="upper right", fontsize=7)
+    axes[0].set_title(f"{s['robots'][i]}: estimated and true resultant (red: communicating)")
+    axes[-1].set_xlabel("time [s]")
+    return fig
 
-    # payload error
+
+def _fig_error(plt, m: dict, s: dict):
+    """error.png: the payload's position and |yaw| error over time, with the tolerances and P."""
+    info = s["info"]
     fig, axes = plt.subplots(2, 1, figsize=(8, 4.5), sharex=True)
     te, e = s["t_e"], s["e"]
     axes[0].plot(te, np.hypot(e[:, 0], e[:, 1]), "k-")
@@ -960,7 +1050,31 @@ def figures(m: dict, s: dict, out: Path) -> list[Path]:
     for ax in axes:
         ax.grid(alpha=0.3)
     axes[0].set_title(f"payload error (E = {e_text(m, 3)})")
-    save(fig, "error.png")
+    return fig
+
+
+def figures(m: dict, s: dict, out: Path) -> list[Path]:
+    """The paper's figures of one episode into ``out``: trajectories, communication, the
+    estimates of each robot, the payload error; returns the files written."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    colors = plt.get_cmap("tab10")
+    written = []
+
+    def save(fig, name):
+        p = out / name
+        fig.savefig(p, dpi=FIG_DPI, bbox_inches="tight")
+        plt.close(fig)
+        written.append(p)
+
+    save(_fig_trajectories(plt, m, s, colors), "trajectories.png")
+    save(_fig_communication(plt, m, s, colors), "communication.png")
+    for i, r in enumerate(s["robots"]):
+        save(_fig_estimates(plt, s, i), f"estimates_{r}.png")
+    save(_fig_error(plt, m, s), "error.png")
     return written
 
 
@@ -1020,11 +1134,12 @@ def main(argv=None) -> int:
               f"{m['steps']}{of} control steps of dT = {m['dT']:g} s")
         print(f"  E = {e_text(m)} ({m['criterion']} error)   success = {success_text(m)}   "
               f"P = {_fmt(m['P'], ' s')}   R_c = {_fmt(m['R_c'])} (ratio)")
-        print(f"  C = {c['messages']} estimate messages in the bag, {_fmt(c['paper'])} by Eq. (com) "
-              f"-> agree: {_fmt(c['agree'])} ({c['note']})")
+        print(f"  C = {c['messages']} estimate messages in the bag, {_fmt(c['paper'])} by "
+              f"Eq. (com) -> agree: {_fmt(c['agree'])} ({c['note']})")
         print(f"  link messages: {c.get('lost', 0)} estimate(s) lost (sent, not in the bag), "
-              f"{c.get('forged_in_bag', 0)} in the bag not sent by the agent they name; agents refused "
-              f"{c.get('forged_dropped', 0)} forged and {c.get('replays_dropped', 0)} replayed")
+              f"{c.get('forged_in_bag', 0)} in the bag not sent by the agent they name; agents "
+              f"refused {c.get('forged_dropped', 0)} forged and "
+              f"{c.get('replays_dropped', 0)} replayed")
         for w in m["warnings"]:
             print(f"  warning: {w}")
         print(f"  wrote {len(files)} files to {out}")

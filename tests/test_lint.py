@@ -1,0 +1,47 @@
+"""Code shape checks over src/ (issue 15): no function longer than MAX_FUNCTION_LINES."""
+import ast
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+MAX_FUNCTION_LINES = 100
+
+#: Files with longer functions, pending (issue 15): others are changing them now, each is split
+#: in its own change (train(), evaluate's _main, the agent node's state machine, World._build ...).
+#: Remove a file from here once it passes.
+LONG_FUNCTIONS_PENDING = {
+    "src/etcc_agent/etcc_agent/training/train.py",
+    "src/etcc_agent/etcc_agent/training/evaluate.py",
+    "src/etcc_agent/etcc_agent/training/sweep.py",
+    "src/etcc_agent/etcc_agent/agent_node.py",
+    "src/etcc_agent/etcc_agent/core/teacher.py",
+    "src/etcc_sim/etcc_sim/sim_node.py",
+    "src/etcc_sim/etcc_sim/physics.py",
+    "src/etcc_mocap_bridge/etcc_mocap_bridge/wrench_estimator.py",   # WrenchEstimator.update
+}
+
+
+def long_functions(path: Path, limit: int = MAX_FUNCTION_LINES) -> list[str]:
+    """``name:line (n lines)`` of every function or method in ``path`` over ``limit`` lines."""
+    out = []
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            n = node.end_lineno - node.lineno + 1
+            if n > limit:
+                out.append(f"{node.name}:{node.lineno} ({n} lines)")
+    return out
+
+
+def test_the_check_sees_a_long_function(tmp_path):
+    f = tmp_path / "m.py"
+    f.write_text("def short():\n    pass\n\n\ndef long():\n" + "    x = 1\n" * 100)
+    assert long_functions(f) == ["long:5 (101 lines)"]
+
+
+def test_no_function_over_100_lines():
+    found = []
+    for path in sorted((ROOT / "src").rglob("*.py")):
+        rel = path.relative_to(ROOT).as_posix()
+        if rel not in LONG_FUNCTIONS_PENDING:
+            found += [f"{rel}: {f}" for f in long_functions(path)]
+    assert not found, (f"functions over {MAX_FUNCTION_LINES} lines (split them into named parts):\n"
+                       + "\n".join(found))
