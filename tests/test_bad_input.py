@@ -326,7 +326,7 @@ def test_estimate_for_a_round_out_of_range_is_dropped(rig, capfd):
     rig.spin(0.2)
     m = _ok(rig, 1)
     # not used: one round with c_j = 500 would put c_x above 40; c stays within [c_j, c_reset]
-    # (the peer's real rounds of that step are refused too, see the xfail test below)
+    # (and the peer's real rounds of that step still count: see the test of that below)
     assert m.step == k and min(rig.peer_c[0], m.c_reset[0]) - 1e-9 <= m.c[0] <= m.c_reset[0] + 1e-9
     assert len(_lines(capfd.readouterr().err, "round 99 of step")) == 1
 
@@ -703,9 +703,6 @@ def test_link_left_live_here_after_the_peer_closed_is_dropped_at_both_ends(rig, 
     assert list(m.gamma) == [True] and m.messages_received == 5
 
 
-@pytest.mark.xfail(strict=True, reason="bug (reported, issue 17): the replay window records an "
-                   "authentic estimate's round before the round-range check, so an estimate for "
-                   "round 99 of step k makes the peer's real rounds 0-4 of step k 'replays'")
 def test_an_out_of_range_round_does_not_block_the_real_rounds_of_that_step(rig):
     _ok(rig)
     k = rig.agent.step_k + 1

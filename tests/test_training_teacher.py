@@ -144,3 +144,41 @@ def test_dagger_rotation_uses_the_agreeing_teacher(tmp_path):
     man = yaml.safe_load((rd / "policy" / "manifest.yaml").read_text())
     assert man["training"]["teacher"]["class"] == "core.scripted.AgreeingRotationTeacher"
     assert man["observation"]["name"] == "ego_abs" and man["n_agents_trained"] == 5
+
+
+def test_evaluate_sweep_spread_and_ship_median(tmp_path, monkeypatch):
+    """Three tiny DAgger seeds through `etcc sweep`, then `etcc evaluate --sweep --ship-median`:
+    the report has one row per scheme with three per-seed figures, and the shipped policy is the
+    median seed by validation (here forced by writing the validation figures)."""
+    import json
+
+    from etcc_agent.training import evaluate, sweep
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "sw.yaml").write_text(yaml.safe_dump({
+        "sweep_dir": "sw", "grids": [{"trainer": "dagger", "tasks": ["transport"],
+                                      "schemes": ["nocom"], "seeds": [0, 1, 2],
+                                      "args": ["--iterations", "0", "--episodes", "1",
+                                               "--val-episodes", "1", "--fit-steps", "1",
+                                               "--batch", "8", "--hidden", "8"]}]}))
+    assert sweep.main([str(tmp_path / "sw.yaml"), "--max-concurrent", "2"]) == 0
+    for seed, val in ((0, 0.9), (1, 0.1), (2, 0.5)):       # median by validation: seed 2
+        log = tmp_path / "sw" / f"transport_nocom_s{seed}" / "dagger_log.json"
+        rows = json.loads(log.read_text())
+        rows[-1]["val_success"] = val
+        log.write_text(json.dumps(rows))
+    idx = json.loads((tmp_path / "sw" / "sweep.json").read_text())
+    for r in idx["runs"]:
+        r.pop("validation", None)                          # recomputed from the logs
+    (tmp_path / "sw" / "sweep.json").write_text(json.dumps(idx))
+    (tmp_path / "pol").mkdir()
+    rc = evaluate.main(["--tasks", "transport", "--trials", "2", "--seed-trials", "2",
+                        "--sweep", "sw", "--ship-median", "--policies", "pol", "--out", "rep",
+                        "--variants"])
+    assert rc == 0
+    rep = json.loads((tmp_path / "rep" / "evaluation.json").read_text())
+    sp = rep["seeds_spread"]["transport/nocom"]
+    assert sp["n_seeds"] == 3 and len(sp["success"]) == 3
+    assert sp["median_run"] == "transport_nocom_s2" and sp["shipped_is_median"]
+    assert (tmp_path / "pol" / "transport_nocom" / "actor.npz").read_bytes() == (
+        tmp_path / "sw" / "transport_nocom_s2" / "policy" / "actor.npz").read_bytes()
+    assert "## Spread over training seeds" in (tmp_path / "rep" / "evaluation.md").read_text()

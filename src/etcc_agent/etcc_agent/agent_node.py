@@ -45,7 +45,7 @@ from etcc_agent.core.links import Handshake, RoundBuffer, k_nearest
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
-from etcc_agent.rosnode import EXECUTORS, check_parameters, param_from_args, run_node
+from etcc_agent.rosnode import EXECUTORS, check_parameters, ignore_local_endpoints, param_from_args, run_node
 
 POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
 MAX_POS = 1e6      # |position| [m] beyond which a pose (or goal) is rejected as corrupt
@@ -440,6 +440,11 @@ class AgentNode(Node):
             return
         if m.step > self.step_k + EARLY_STEPS:
             self._drop("estimate", "future", m.sender, f"step {m.step} is far ahead of mine ({self.step_k}): ignored")
+            return
+        if not 0 <= m.round < self.rounds:     # before the replay window records the round
+            self._drop("estimate", "stale", m.sender,
+                       f"round {m.round} of step {m.step} is out of range (0..{self.rounds - 1}): "
+                       "it sits the round out")
             return
         if self._unauthentic("estimate", m, partner):
             return
@@ -864,6 +869,7 @@ def _stop_robot(node) -> None:
 def main(argv=None) -> int:
     args = sys.argv if argv is None else argv
     name = agent_node_name(param_from_args("robot", args))
+    ignore_local_endpoints()    # no DDS echo of the agent's own link messages (rosnode)
     return run_node("agent_node", lambda: AgentNode(node_name=name),
                     (TaskError, ControllerError, ValueError), cleanup=_stop_robot, argv=argv)
 

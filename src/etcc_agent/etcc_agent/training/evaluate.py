@@ -42,6 +42,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import os
 import math
 import sys
 import time
@@ -395,12 +396,93 @@ def write_report(report: dict, out: Path) -> Path:
                      f"{pv['wall_min']} |")
         L += ["", "The exact training command of each is in its `manifest.yaml` "
               "(`training.command`).", ""]
+    if report.get("seeds_spread"):
+        L += ["## Spread over training seeds", "",
+              "Every finished seed of the sweep(s), each at its training N on the same world seeds "
+              "(M per seed below); success and E per seed, their mean +- standard deviation and "
+              "range, and the seed shipped: the median by validation (run seed 99's range, never "
+              "these seeds), not the best.", "",
+              "| task | scheme | seeds | M per seed | success per seed | success mean +- sd [min, max] "
+              "| E mean +- sd | C mean | median seed (shipped?) |", "|---|---|---|---|---|---|---|---|---|"]
+        for key, sp in report["seeds_spread"].items():
+            t, sch = key.split("/", 1)
+            unit = "m" if t == "transport" else "deg"
+            per = ", ".join(f"{100 * x:.1f}" for x in sp["success"])
+            L.append(f"| {t} | {sch} | {sp['n_seeds']} | {sp['trials']} | {per} % | "
+                     f"{100 * sp['success_mean']:.1f} +- {100 * sp['success_sd']:.1f} % "
+                     f"[{100 * min(sp['success']):.1f}, {100 * max(sp['success']):.1f}] | "
+                     f"{sp['E_mean']:.3f} +- {sp['E_sd']:.3f} {unit} | {sp['C_mean']:.0f} | "
+                     f"{sp['median_run']} ({'yes' if sp['shipped_is_median'] else 'no'}) |")
+        L.append("")
     L += ["## Targets", ""] + _targets(report) + [""]
     if report.get("figures"):
         L += ["## Figures", ""] + [f"![{f}]({f})" for f in report["figures"]] + [""]
     p = out / "evaluation.md"
     p.write_text("\n".join(L))
     return p
+
+
+def sweep_seed_sets(sweeps, tasks) -> dict:
+    """``{(task, scheme): {"dirs": [policy dirs], "median": policy dir}}`` of the sweep folders
+    (``training.sweep.seed_policies``; median by validation, ``sweep.median_seed``)."""
+    from .sweep import median_seed, seed_policies
+    sets: dict = {}
+    for sd in sweeps:
+        if not Path(sd).is_dir():
+            raise UsageError(f"--sweep {sd}: no such directory")
+        try:
+            found = seed_policies(sd)
+        except (ValueError, OSError) as e:
+            raise UsageError(f"--sweep {sd}: {e}") from None
+        for (t, s), dirs in found.items():
+            if t in tasks:
+                sets.setdefault((t, s), {"dirs": []})["dirs"] += list(dirs)
+    for key, info in sets.items():
+        try:
+            info["median"] = median_seed(info["dirs"])
+        except ValueError as e:
+            raise UsageError(f"--sweep: {key[0]}/{key[1]}: {e}") from None
+    return sets
+
+
+def ship_policy(src: Path, dst: Path) -> None:
+    """Copy an exported policy (``actor.npz``, ``manifest.yaml``) to ``dst``, atomically per file."""
+    import shutil
+    dst.mkdir(parents=True, exist_ok=True)
+    for f in ("actor.npz", "manifest.yaml"):
+        shutil.copy2(Path(src) / f, dst / (f + ".tmp"))
+        os.replace(dst / (f + ".tmp"), dst / f)
+
+
+def _same_actor(a: Path, b: Path) -> bool:
+    import hashlib
+    try:
+        return (hashlib.sha256((a / "actor.npz").read_bytes()).digest()
+                == hashlib.sha256((b / "actor.npz").read_bytes()).digest())
+    except OSError:
+        return False
+
+
+def seed_spread(seed_sets: dict, pol_dir: Path, trials: int) -> dict:
+    """Per (task, scheme): success/E/C of every seed, mean, sd, range, the median seed."""
+    out = {}
+    for (t, s), info in seed_sets.items():
+        res = [info["results"][str(d)] for d in info["dirs"] if str(d) in info.get("results", {})]
+        if not res:
+            continue
+        ek = "E" if t == "transport" else "E_deg"
+        succ = np.array([r["success"]["mean"] for r in res])
+        E = np.array([r[ek]["mean"] for r in res])
+        C = np.array([r["C"]["mean"] for r in res])
+        out[f"{t}/{s}"] = {
+            "n_seeds": len(res), "trials": trials, "runs": [d.parent.name for d in info["dirs"]],
+            "success": succ.tolist(), "success_mean": float(succ.mean()),
+            "success_sd": float(succ.std(ddof=1)) if len(succ) > 1 else 0.0,
+            "E": E.tolist(), "E_mean": float(E.mean()),
+            "E_sd": float(E.std(ddof=1)) if len(E) > 1 else 0.0, "C_mean": float(C.mean()),
+            "median_run": Path(info["median"]).parent.name,
+            "shipped_is_median": _same_actor(Path(info["median"]), pol_dir / f"{t}_{s}")}
+    return out
 
 
 DEFAULT_TRIALS = 1000
@@ -493,6 +575,15 @@ def _main(argv) -> int:
                     help="extra policy directories to compare (default: POLICIES/variants/*)")
     ap.add_argument("--update-manifests", action="store_true",
                     help="write the figures into each evaluated policy's manifest.yaml")
+    ap.add_argument("--sweep", action="append", default=[], metavar="DIR",
+                    help="a sweep folder (etcc sweep): every finished seed's policy is evaluated "
+                         "at the training N and the report gives the spread over seeds and the "
+                         "median seed by validation (repeatable)")
+    ap.add_argument("--seed-trials", type=int, default=500,
+                    help="M per seed policy of --sweep (default 500)")
+    ap.add_argument("--ship-median", action="store_true",
+                    help="copy each (task, scheme)'s median seed of --sweep into POLICIES/"
+                         "<task>_<scheme> (replacing what is there) before evaluating")
     a = ap.parse_args(argv)
     bad = [t for t in a.tasks if t not in TASKS]
     if bad:
@@ -511,6 +602,16 @@ def _main(argv) -> int:
     pol_dir = Path(a.policies)
     if not pol_dir.is_dir():
         raise UsageError(f"--policies {pol_dir}: no such directory")
+    if a.seed_trials < 1:
+        raise UsageError(f"--seed-trials {a.seed_trials}: must be at least 1")
+    if a.ship_median and not a.sweep:
+        raise UsageError("--ship-median needs --sweep DIR")
+    seed_sets = sweep_seed_sets(a.sweep, a.tasks)
+    if a.ship_median:
+        for (task_name, s), info in seed_sets.items():
+            ship_policy(info["median"], pol_dir / f"{task_name}_{s}")
+            print(f"etcc evaluate: shipped {info['median']} -> {pol_dir / f'{task_name}_{s}'} "
+                  f"(median of {len(info['dirs'])} seeds by validation)", flush=True)
     for v in a.variants or ():
         if not Path(v).is_dir():
             raise UsageError(f"--variants {v}: no such directory")
@@ -582,6 +683,14 @@ def _main(argv) -> int:
         args.append(((vp.task, vp.scheme, vp.scheme, n_tr, Mt if vp.task == "transport" else Mr,
                       0), str(vp.path), a.batch))
         labels.append(f"variant {name}")
+    sjobs = []
+    for (task_name, s), info in seed_sets.items():
+        for d in info["dirs"]:
+            sp = load_policy(d)
+            n_tr = int(sp.manifest.get("n_agents_trained") or load_task(task_name).team.n_default)
+            sjobs.append((task_name, s, d))
+            args.append(((task_name, s, s, n_tr, a.seed_trials, 0), str(d), a.batch))
+            labels.append(f"seed policy {task_name} {s} {d.parent.name}")
     prog = JobProgress([job_work(x[0]) for x in args], labels, a.workers)
     print(prog.start_line(), flush=True)
     outs = [None] * len(args)
@@ -595,6 +704,12 @@ def _main(argv) -> int:
         for i, x in enumerate(args):
             outs[i] = _job(x)
             prog.finished(i, outs[i][2])
+    for (task_name, s, d), (summ, _recs, secs) in zip(sjobs, outs[len(jobs) + len(vjobs):]):
+        info = seed_sets[(task_name, s)]
+        info.setdefault("results", {})[str(d)] = summ
+    if seed_sets:
+        report["seeds_spread"] = seed_spread(seed_sets, pol_dir, a.seed_trials)
+    outs = outs[:len(jobs) + len(vjobs)]
     for name, (summ, _recs, secs) in zip(vjobs, outs[len(jobs):]):
         vp = variants[name]
         report.setdefault("variants", {})[name] = dict(_prov(vp), task=vp.task, scheme=vp.scheme,
