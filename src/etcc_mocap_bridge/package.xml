@@ -11,6 +11,9 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>etcc_msgs</exec_depend>
   <exec_depend>etcc_agent</exec_depend>
+  <!-- estimator_eval runs the simulator; loop.py starts processes with etcc_tools' launcher -->
+  <exec_depend>etcc_sim</exec_depend>
+  <exec_depend>etcc_tools</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>python3-pytest</test_depend>
