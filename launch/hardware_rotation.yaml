@@ -10,6 +10,11 @@
 # ROS_DOMAIN_ID: set the same one here (env:) and on the robots; remove out/hardware_rotation_bag
 # before a second run (the recorder refuses to overwrite).
 time_limit: 120
+defaults:
+  agent:     # every agent: a process names this block and gives its robot (launcher.py)
+    run: [etcc_agent, agent_node]
+    params: {task: rotation, policy: scripted, n_agents: 5, use_sim_time: false,
+      cmd_vel_type: TwistStamped}
 processes:
 - name: estop    # `./etcc estop on|off` reaches every agent at once (docs/safety.md)
   run: [etcc_agent, estop_node]
@@ -24,26 +29,11 @@ processes:
   params:
     task: rotation
     goal: [2.0, 2.0, 0.0]
-- name: tb3_1
-  run: [etcc_agent, agent_node]
-  params: {robot: tb3_1, task: rotation, policy: scripted, n_agents: 5, use_sim_time: false,
-    cmd_vel_type: TwistStamped}
-- name: tb3_2
-  run: [etcc_agent, agent_node]
-  params: {robot: tb3_2, task: rotation, policy: scripted, n_agents: 5, use_sim_time: false,
-    cmd_vel_type: TwistStamped}
-- name: tb3_3
-  run: [etcc_agent, agent_node]
-  params: {robot: tb3_3, task: rotation, policy: scripted, n_agents: 5, use_sim_time: false,
-    cmd_vel_type: TwistStamped}
-- name: tb3_4
-  run: [etcc_agent, agent_node]
-  params: {robot: tb3_4, task: rotation, policy: scripted, n_agents: 5, use_sim_time: false,
-    cmd_vel_type: TwistStamped}
-- name: tb3_5
-  run: [etcc_agent, agent_node]
-  params: {robot: tb3_5, task: rotation, policy: scripted, n_agents: 5, use_sim_time: false,
-    cmd_vel_type: Twist}
+- {name: tb3_1, defaults: agent, params: {robot: tb3_1}}
+- {name: tb3_2, defaults: agent, params: {robot: tb3_2}}
+- {name: tb3_3, defaults: agent, params: {robot: tb3_3}}
+- {name: tb3_4, defaults: agent, params: {robot: tb3_4}}
+- {name: tb3_5, defaults: agent, params: {robot: tb3_5, cmd_vel_type: Twist}}
 - name: recorder
   run: [etcc_tools, recorder]
   params: {output: out/hardware_rotation_bag, use_sim_time: false}

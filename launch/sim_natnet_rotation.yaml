@@ -6,6 +6,12 @@
 # Compare with launch/sim_rotation5.yaml (the simulator publishing the mocap topics itself).
 time_limit: 300
 env: {ROS_AUTOMATIC_DISCOVERY_RANGE: LOCALHOST}
+defaults:
+  agent:     # every agent: a process names this block and gives its robot (launcher.py)
+    run: [etcc_agent, agent_node]
+    on_exit: ignore
+    params: {task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
+      handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
 processes:
 - name: estop    # `./etcc estop on|off` reaches every agent at once (docs/safety.md)
   run: [etcc_agent, estop_node]
@@ -32,31 +38,11 @@ processes:
 - name: wrench
   run: [etcc_mocap_bridge, wrench_estimator]
   params: {robots: config/robots/sim_tb3x5.yaml, task: rotation, use_sim_time: true}
-- name: tb3_1
-  run: [etcc_agent, agent_node]
-  on_exit: ignore
-  params: {robot: tb3_1, task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
-    handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
-- name: tb3_2
-  run: [etcc_agent, agent_node]
-  on_exit: ignore
-  params: {robot: tb3_2, task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
-    handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
-- name: tb3_3
-  run: [etcc_agent, agent_node]
-  on_exit: ignore
-  params: {robot: tb3_3, task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
-    handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
-- name: tb3_4
-  run: [etcc_agent, agent_node]
-  on_exit: ignore
-  params: {robot: tb3_4, task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
-    handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
-- name: tb3_5
-  run: [etcc_agent, agent_node]
-  on_exit: ignore
-  params: {robot: tb3_5, task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
-    handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
+- {name: tb3_1, defaults: agent, params: {robot: tb3_1}}
+- {name: tb3_2, defaults: agent, params: {robot: tb3_2}}
+- {name: tb3_3, defaults: agent, params: {robot: tb3_3}}
+- {name: tb3_4, defaults: agent, params: {robot: tb3_4}}
+- {name: tb3_5, defaults: agent, params: {robot: tb3_5}}
 - name: recorder
   run: [etcc_tools, recorder]
   params: {output: out/launch_natnet_rotation_bag, use_sim_time: true}

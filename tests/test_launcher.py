@@ -108,6 +108,47 @@ def test_launch_file_validation(tmp_path):
         load_launch_file(f)
 
 
+def test_defaults_block_merges_params_and_env_and_the_process_wins(tmp_path):
+    f = tmp_path / "l.yaml"
+    f.write_text(textwrap.dedent("""\
+        defaults:
+          agent:
+            run: [etcc_agent, agent_node]
+            on_exit: ignore
+            params: {task: rotation, n_agents: 2, policy: scripted}
+            env: {A: "1", B: "2"}
+        processes:
+          - {name: tb3_1, defaults: agent, params: {robot: tb3_1}}
+          - {name: tb3_2, defaults: agent, params: {robot: tb3_2, policy: idle}, env: {B: "3"},
+             on_exit: stop_on_failure}
+          - {name: other, cmd: [true]}
+        """))
+    specs, _limit, _env = load_launch_file(f)
+    a, b, other = specs
+    assert a.run == b.run == ("etcc_agent", "agent_node")
+    assert a.params == {"task": "rotation", "n_agents": 2, "policy": "scripted", "robot": "tb3_1"}
+    assert b.params == {"task": "rotation", "n_agents": 2, "policy": "idle", "robot": "tb3_2"}
+    assert (a.env, b.env) == ({"A": "1", "B": "2"}, {"A": "1", "B": "3"})
+    assert (a.on_exit, b.on_exit) == ("ignore", "stop_on_failure")
+    assert other.params == {} and other.on_exit == "stop_on_failure" and other.run is None
+    a.params["n_agents"] = 3                      # each process has its own copy
+    assert b.params["n_agents"] == 2
+
+
+@pytest.mark.parametrize("defaults, uses, error", [
+    ("{agent: {run: [a, b], colour: red}}", "agent", "defaults.agent: unknown key 'colour'"),
+    ("{agent: {name: x, cmd: [true]}}", "agent", "defaults.agent: unknown key 'name'"),
+    ("{agent: {cmd: [true], params: [1]}}", "agent", "defaults.agent.params must be a mapping"),
+    ("[agent]", "agent", "defaults must map a name"),
+    ("{agent: {cmd: [true]}}", "agnet", "defaults 'agnet' is not a block.*known: agent"),
+])
+def test_defaults_block_errors_name_the_key(tmp_path, defaults, uses, error):
+    f = tmp_path / "l.yaml"
+    f.write_text(f"defaults: {defaults}\nprocesses:\n  - {{name: a, defaults: {uses}}}\n")
+    with pytest.raises(LaunchError, match=error):
+        load_launch_file(f)
+
+
 def test_ctrl_c_to_the_launcher_command_stops_children(tmp_path):
     """The real command line: SIGINT to `python -m etcc_tools.launcher FILE` stops both children."""
     f = tmp_path / "l.yaml"

@@ -28,14 +28,28 @@ launch runs (a robot joining); it is supervised and stopped like the others. A l
         cmd: [python3, -c, "print('hi')"]  # a plain command instead of `run`
         on_exit: ignore                   # its exit, even non-zero, stops nothing
 
+Processes alike (the agents) share a named block of ``defaults:``; a process names it and gives
+what differs. ``params`` and ``env`` merge key by key (the process's value wins), every other key
+the process gives replaces the block's:
+
+    defaults:
+      agent:                             # any process key but `name`
+        run: [etcc_agent, agent_node]
+        on_exit: ignore
+        params: {task: rotation, policy: scripted, n_agents: 5}
+    processes:
+      - {name: tb3_1, defaults: agent, params: {robot: tb3_1}}
+      - {name: tb3_2, defaults: agent, params: {robot: tb3_2, policy: idle}}
+
 `on_exit: ignore` is what the simulation launch files give their agents: one agent dying (its
 robot is then stopped by the simulator's command timeout, on a TurtleBot3 by cmd_watchdog) lets
 the others go on, as robots leave and join (docs/safety.md); `on_exit: stop_on_failure` (the
 default) stops everything instead, each agent sending zero on its way out. A key the launcher
-does not know, at the top or in a process, is an error naming it (exit 2).
+does not know, at the top, in a process or in a defaults block, is an error naming it (exit 2).
 """
 from __future__ import annotations
 
+import copy
 import os
 import signal
 import subprocess
@@ -49,7 +63,8 @@ from typing import Callable, TextIO
 
 import yaml
 
-TOP_KEYS = ("time_limit", "env", "processes")
+TOP_KEYS = ("time_limit", "env", "defaults", "processes")
+MERGED_KEYS = ("params", "env")   # a process's value merges into its defaults block's
 
 
 def _unknown(keys, known, where: str) -> str | None:
@@ -104,6 +119,41 @@ def find_executable(package: str, executable: str) -> str:
     return str(path)
 
 
+def _defaults_blocks(doc: dict, path: Path) -> dict:
+    """The file's ``defaults:`` blocks {name: process keys}, each key checked."""
+    blocks = doc.get("defaults")
+    if blocks is None:
+        return {}
+    if not isinstance(blocks, dict) or not all(isinstance(b, dict) for b in blocks.values()):
+        raise LaunchError(f"{path}: defaults must map a name to process keys "
+                          "(defaults: {agent: {run: [pkg, exe], params: {...}}})")
+    known = [k for k in ProcessSpec.__dataclass_fields__ if k != "name"]
+    for name, block in blocks.items():
+        if why := _unknown(block, known, f"{path}: defaults.{name}"):
+            raise LaunchError(why)
+        for k in MERGED_KEYS:
+            if k in block and not isinstance(block[k], dict):
+                raise LaunchError(f"{path}: defaults.{name}.{k} must be a mapping")
+    return blocks
+
+
+def _with_defaults(p: dict, blocks: dict, where: str) -> dict:
+    """Process keys ``p`` over the defaults block it names (a new dict; nothing shared)."""
+    if "defaults" not in p:
+        return copy.deepcopy(p)
+    name = p["defaults"]
+    if not isinstance(name, str) or name not in blocks:
+        raise LaunchError(f"{where}: defaults {name!r} is not a block of the file's defaults "
+                          f"(known: {', '.join(map(str, blocks)) or 'none'})")
+    out = copy.deepcopy(blocks[name])
+    for k, v in p.items():
+        if k in MERGED_KEYS and isinstance(v, dict) and k in out:
+            out[k] = {**out[k], **copy.deepcopy(v)}
+        elif k != "defaults":
+            out[k] = copy.deepcopy(v)
+    return out
+
+
 def load_launch_file(path: str | Path) -> tuple[list[ProcessSpec], float | None, dict]:
     """Read a launch YAML: (process specs, time limit or None, common env)."""
     path = Path(path)
@@ -115,14 +165,15 @@ def load_launch_file(path: str | Path) -> tuple[list[ProcessSpec], float | None,
         raise LaunchError(why)
     if not isinstance(doc, dict) or not isinstance(doc.get("processes"), list) or not doc["processes"]:
         raise LaunchError(f"{path}: needs a non-empty 'processes' list")
+    blocks = _defaults_blocks(doc, path)
     specs = []
     for i, p in enumerate(doc["processes"]):
         if not isinstance(p, dict):
             raise LaunchError(f"{path}: processes[{i}] is not a mapping")
-        why = _unknown(p, list(ProcessSpec.__dataclass_fields__), f"{path}: processes[{i}]")
+        why = _unknown(p, [*ProcessSpec.__dataclass_fields__, "defaults"], f"{path}: processes[{i}]")
         if why:
             raise LaunchError(why)
-        p = dict(p)
+        p = _with_defaults(p, blocks, f"{path}: processes[{i}]")
         if "run" in p:
             if not (isinstance(p["run"], list) and len(p["run"]) == 2):
                 raise LaunchError(f"{path}: processes[{i}].run must be [package, executable]")
