@@ -62,3 +62,56 @@ def test_unknown_executor_is_refused():
     from etcc_agent import rosnode
     with pytest.raises(ValueError, match="executor must be one of"):
         rosnode.make_executor("threads")
+
+
+def test_ignore_local_endpoints_sets_a_profile_unless_the_user_gave_one(tmp_path):
+    from etcc_agent import rosnode
+    env = {}
+    assert "own link echoes off" in rosnode.ignore_local_endpoints(env)
+    xml = open(env["FASTRTPS_DEFAULT_PROFILES_FILE"]).read()
+    assert "fastdds.ignore_local_endpoints" in xml and 'is_default_profile="true"' in xml
+    mine = {"FASTRTPS_DEFAULT_PROFILES_FILE": str(tmp_path / "user.xml")}
+    assert "kept" in rosnode.ignore_local_endpoints(mine)
+    assert mine == {"FASTRTPS_DEFAULT_PROFILES_FILE": str(tmp_path / "user.xml")}
+    other = {"RMW_IMPLEMENTATION": "rmw_cyclonedds_cpp"}
+    assert "kept" in rosnode.ignore_local_endpoints(other) and "FASTRTPS_DEFAULT_PROFILES_FILE" not in other
+
+
+_ECHO = """
+import sys, time, rclpy
+from std_msgs.msg import String
+from etcc_agent import rosnode
+if sys.argv[1] == "on":
+    rosnode.ignore_local_endpoints()
+rclpy.init()
+n = rclpy.create_node("echo_probe")
+got = []
+pub = n.create_publisher(String, "/echo_probe", 10)
+n.create_subscription(String, "/echo_probe", got.append, 10)
+ex = rosnode.make_executor("events")
+ex.add_node(n)
+end = time.monotonic() + 3
+while time.monotonic() < end:
+    pub.publish(String(data="x"))
+    ex.spin_once(timeout_sec=0.05)
+print("RECEIVED", len(got), "GRAPH", n.count_publishers("/echo_probe"), n.count_subscribers("/echo_probe"))
+"""
+
+
+def test_an_agent_process_gets_no_echo_of_its_own_messages(tmp_path):
+    """With the profile a process's own writers do not match its own readers (an agent no longer
+    receives every link message it sent), while the ROS graph still lists them."""
+    import subprocess
+    import sys
+    import random
+    env = dict(os.environ, ROS_DOMAIN_ID=str(random.randint(100, 199)), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    env.pop("FASTRTPS_DEFAULT_PROFILES_FILE", None)
+    out = {}
+    for mode in ("off", "on"):
+        p = subprocess.run([sys.executable, "-c", _ECHO, mode], env=env, capture_output=True, text=True, timeout=60)
+        line = [ln for ln in p.stdout.splitlines() if ln.startswith("RECEIVED")]
+        assert line, p.stdout + p.stderr
+        out[mode] = line[0].split()
+    assert int(out["off"][1]) > 10, out          # the control: without it the echo arrives
+    assert int(out["on"][1]) == 0, out
+    assert out["on"][3:] == ["1", "1"], out       # graph queries (count_publishers/subscribers) unchanged

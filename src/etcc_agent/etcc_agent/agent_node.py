@@ -598,7 +598,6 @@ class AgentNode(Node):
         n = max(1, self.prof["steps"])
         out = {f"{k[:-2]}_ms": 1e3 * v / n for k, v in self.prof.items() if k.endswith("_s")}
         out.update({k: int(v) for k, v in self.prof.items() if not k.endswith("_s")})
-        out["process_cpu_ms_per_period"] = 1e3 * time.process_time() / n
         return out
 
     def _force_finish(self) -> None:

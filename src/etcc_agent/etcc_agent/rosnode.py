@@ -21,9 +21,11 @@ executor would have to unwind it).
 """
 from __future__ import annotations
 
+import os
 import signal
 import sys
 import threading
+from pathlib import Path
 from typing import Callable
 
 import rclpy
@@ -161,6 +163,50 @@ def run_node(prog: str, make: Callable[[], object], errors: tuple = (ValueError,
         rclpy.try_shutdown()
         for sig, h in old.items():
             signal.signal(sig, h)
+
+
+_IGNORE_LOCAL_XML = """<?xml version="1.0" encoding="UTF-8" ?>
+<!-- written by etcc_agent.rosnode.ignore_local_endpoints: a node's own writers do not match its own
+     readers (etcc agents share each pair topic with the other end: no echo of their own messages) -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <participant profile_name="etcc_ignore_local_endpoints" is_default_profile="true">
+      <rtps>
+        <propertiesPolicy>
+          <properties>
+            <property><name>fastdds.ignore_local_endpoints</name><value>true</value></property>
+          </properties>
+        </propertiesPolicy>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
+"""
+
+
+def ignore_local_endpoints(env=None) -> str:
+    """Before rclpy.init: have Fast DDS leave this process's own writers unmatched with its own
+    readers (participant property fastdds.ignore_local_endpoints, through a default participant
+    profile in FASTRTPS_DEFAULT_PROFILES_FILE). An agent publishes and subscribes on the same pair
+    topics, so without it DDS hands every link message back to its sender (about 40 % of what an
+    agent receives at N = 8, each a deserialisation and a wake-up; benchmarks/graph_bench.md).
+    Not done when the user gave a profiles file or chose another RMW. Returns what was done."""
+    env = os.environ if env is None else env
+    rmw = env.get("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+    if rmw != "rmw_fastrtps_cpp":
+        return f"kept own link echoes ({rmw})"
+    if env.get("FASTRTPS_DEFAULT_PROFILES_FILE"):
+        return f"kept own link echoes (FASTRTPS_DEFAULT_PROFILES_FILE={env['FASTRTPS_DEFAULT_PROFILES_FILE']})"
+    import tempfile
+    d = Path(tempfile.gettempdir()) / f"etcc-{os.getuid()}"
+    d.mkdir(mode=0o700, parents=True, exist_ok=True)
+    path = d / "dds-ignore-local-endpoints.xml"
+    if not path.is_file() or path.read_text() != _IGNORE_LOCAL_XML:
+        tmp = d / f".{path.name}.{os.getpid()}"
+        tmp.write_text(_IGNORE_LOCAL_XML)
+        os.replace(tmp, path)
+    env["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(path)
+    return f"own link echoes off (fastdds.ignore_local_endpoints, {path})"
 
 
 def param_from_args(name: str, argv, node_names=()) -> object | None:

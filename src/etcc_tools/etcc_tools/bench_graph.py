@@ -50,6 +50,19 @@ def stats(x, scale=1e3):
             "max_ms": float(x.max()), "mean_ms": float(x.mean())} if len(x) else {"n": 0}
 
 
+def _cpu_s(pid: int) -> float | None:
+    """utime + stime of a process and its threads [s] (/proc), None when gone."""
+    try:
+        f = open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()
+        return (int(f[11]) + int(f[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return None
+
+
+def _cpu_snapshot(run) -> dict:
+    return {p.spec.name: _cpu_s(p.popen.pid) for p in run.launcher.procs}
+
+
 class _Lines(io.StringIO):
     """The launcher's output, kept (for the agents' PROFILE lines and the EPISODE summary)."""
 
@@ -130,9 +143,21 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep", schem
     ex.add_node(node)
     load0 = os.getloadavg()[0]
     t_end = time.monotonic() + 600
+    cpu0 = cpu1 = None          # (step, {process: CPU s}) once all report, and at the end
+    next_snap = 0.0
     try:
         while time.monotonic() < t_end and len(compute) < steps * n and run.thread.is_alive():
             ex.spin_once(timeout_sec=0.05)
+            if time.monotonic() < next_snap:
+                continue
+            next_snap = time.monotonic() + 0.5
+            full = [k for k, v in list(tel.items()) if len(v) == n]
+            if full:
+                snap = (max(full), _cpu_snapshot(run))
+                if cpu0 is None:
+                    cpu0 = snap
+                elif all(v is not None for v in snap[1].values()):
+                    cpu1 = snap
     finally:
         load1 = os.getloadavg()[0]
         run.launcher.request_stop("benchmark done")
@@ -141,6 +166,13 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep", schem
         rclpy.shutdown(context=ctx)
     out = {"n_agents": n, "mode": mode, "scheme": scheme or "policy's", "loadavg": [load0, load1],
            "compute_time": stats(compute), "mocap_to_cmd_vel": stats(lat), "links": link_figures(tel, robots)}
+    if cpu0 and cpu1 and cpu1[0] > cpu0[0]:     # CPU per control period, steady state (/proc)
+        per = {k: 1e3 * (cpu1[1][k] - cpu0[1][k]) / (cpu1[0] - cpu0[0]) for k in cpu1[1]
+               if cpu0[1].get(k) is not None and cpu1[1].get(k) is not None}
+        agents = [v for k, v in per.items() if k.startswith("agent_")]
+        out["cpu_ms_per_period"] = {"agent_mean": float(np.mean(agents)) if agents else None,
+                                    "agents_total": float(np.sum(agents)) if agents else None,
+                                    "sim": per.get("sim"), "periods": cpu1[0] - cpu0[0]}
     # speed: simulated over wall seconds while every agent reported (between the window's ends)
     w = out["links"].get("window")
     if w and len(clock) > 2:
@@ -200,8 +232,8 @@ def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted", se
     """One agent's own work per control period, without DDS: what agent_node does between messages.
 
     Agent tb3_1 in a team of n (rotation, scheme full, K nearest, 5 rounds), HMAC keys on; its
-    peers' messages are made here (signed as they would be) and handed to the same core calls the
-    node makes: grouping (links.k_nearest), the handshake (Handshake, signing and checking every
+    peers' messages are made here before each period's clock starts (signed as they would be) and
+    handed to the same core calls the node makes: grouping (links.k_nearest), the handshake (Handshake, signing and checking every
     request), the consensus rounds (RoundBuffer, signing and checking every estimate), the
     observation and the controller. Times every period with time.perf_counter."""
     from etcc_agent.controller import load_controller
@@ -220,23 +252,32 @@ def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted", se
     controller = load_controller(policy, task)
     rng = np.random.default_rng(seed)
     ang = np.linspace(0, 2 * np.pi, n, endpoint=False)
-    times = []
+    times, cpu = [], []
     parts = collections.defaultdict(list)
     for step in range(periods):
-        t0 = time.perf_counter()
         pos = np.c_[np.cos(ang), np.sin(ang)] * 0.5 + rng.normal(0, 0.01, (n, 2))
         others = {r: pos[i] for i, r in enumerate(robots) if r != me}
+        # what the peers send this period, signed by them (not my work: made before the clock runs)
+        near = k_nearest(pos[0], others, task.team.K)
+        reqs = {j: [] for j in near}
+        for j in near:            # each peer's first request (on, not yet heard), then its ack
+            for ack in (False, True):
+                seq = theirs[j].signer.next_seq(me)
+                reqs[j].append((seq, ack, theirs[j].signer.request(me, step, seq, True, ack)))
+        ests = {(j, rnd): (cj, theirs[j].signer.estimate(me, step, rnd, cj, n))
+                for j in near for rnd in range(rounds)
+                for cj in [[float(x) for x in rng.normal(0, 1, 3)]]}
+        c = rng.normal(0, 1, 3)
+        c0 = time.thread_time()
+        t0 = time.perf_counter()
         group = k_nearest(pos[0], others, task.team.K)
         t1 = time.perf_counter()
         hs = Handshake(me, step, group, "full", 0.0, seed)
         for peer, on, ack in hs.outgoing():
             seq = mine.signer.next_seq(peer)
             mine.signer.request(peer, step, seq, on, ack)
-        for peer in group:        # each peer's first request (on, not yet heard), then its ack
-            for ack in (False, True):
-                v = theirs[peer]
-                seq = v.signer.next_seq(me)
-                mac = v.signer.request(me, step, seq, True, ack)
+        for peer in group:
+            for seq, ack, mac in reqs[peer]:
                 assert mine.check_request(peer, me, step, seq, True, ack, ring.epoch, mac) is None
                 hs.receive(peer, me, step, True, ack)
                 for p2, on, a2 in hs.outgoing():
@@ -245,14 +286,12 @@ def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted", se
         live = hs.live()
         t2 = time.perf_counter()
         buf = RoundBuffer(me, step, live, rounds)
-        c = rng.normal(0, 1, 3)
         for rnd in range(rounds):
             cl = [float(x) for x in c]
             for peer in live:
                 mine.signer.estimate(peer, step, rnd, cl, n)
             for peer in live:
-                cj = [float(x) for x in rng.normal(0, 1, 3)]
-                mac = theirs[peer].signer.estimate(me, step, rnd, cj, n)
+                cj, mac = ests[(peer, rnd)]
                 assert mine.check_estimate(peer, me, step, rnd, cj, n, ring.epoch, mac) is None
                 buf.receive(peer, me, step, rnd, cj)
             c, _ = buf.close_round(c, ctl.k, "skip", len(group))
@@ -263,12 +302,14 @@ def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted", se
         a = np.asarray(controller.act(obs, (np.zeros(2), 1.0)), dtype=float).reshape(-1)
         np.clip(a[0], -0.21, 0.21), np.clip(a[1], -2.6, 2.6)
         t4 = time.perf_counter()
+        cpu.append(time.thread_time() - c0)
         times.append(t4 - t0)
         for key, dt in (("grouping", t1 - t0), ("handshake", t2 - t1), ("rounds", t3 - t2), ("policy", t4 - t3)):
             parts[key].append(dt)
     warm = slice(min(100, periods // 10), None)     # the first periods import and warm caches
     return {"n_agents": n, "periods": periods, "policy": controller.name, "rounds": rounds,
-            "per_period": stats(times[warm]), "parts": {k: stats(v[warm]) for k, v in parts.items()}}
+            "per_period": stats(times[warm]), "per_period_cpu": stats(cpu[warm]),
+            "parts": {k: stats(v[warm]) for k, v in parts.items()}}
 
 
 def _f(d, key, fmt="{:.1f}"):
@@ -309,6 +350,8 @@ def render(res: dict, base: dict | None) -> list[str]:
                   row("estimates used by the receiver", g(("links", "estimates_used"))),
                   row("**delivered %** (target >= 99.9)", g(("links", "delivered_pct"), "{:.2f}")),
                   row("reports not OK (stale, waiting)", g(("links", "not_ok_reports"))),
+                  row("CPU per period, one agent (mean) / all agents / simulator [ms]",
+                      lambda r: f"{g(('cpu_ms_per_period', 'agent_mean'), '{:.1f}')(r)} / {g(('cpu_ms_per_period', 'agents_total'), '{:.1f}')(r)} / {g(('cpu_ms_per_period', 'sim'), '{:.1f}')(r)}"),
                   row("compute per period p50 / p99 [ms]", lambda r: f"{g(('compute_time', 'p50_ms'), '{:.1f}')(r)} / {g(('compute_time', 'p99_ms'), '{:.1f}')(r)}"),
                   row("mocap-in -> cmd_vel-out p50 / p99 [ms]", lambda r: f"{g(('mocap_to_cmd_vel', 'p50_ms'), '{:.1f}')(r)} / {g(('mocap_to_cmd_vel', 'p99_ms'), '{:.1f}')(r)}")]
         keys = sorted({k for _, x in rt if x for k in x.get("profile", {})})
@@ -331,7 +374,9 @@ def render(res: dict, base: dict | None) -> list[str]:
                     ("wall time per period p50 / p99 [ms]", lambda e: f"{_f(e.get('period_wall', {}), 'p50_ms')} / {_f(e.get('period_wall', {}), 'p99_ms')}"),
                     ("compute per period p50 / p99 [ms]", lambda e: f"{_f(e['compute_time'], 'p50_ms')} / {_f(e['compute_time'], 'p99_ms')}"),
                     ("mocap-in -> cmd_vel-out p50 / p99 [ms]", lambda e: f"{_f(e['mocap_to_cmd_vel'], 'p50_ms')} / {_f(e['mocap_to_cmd_vel'], 'p99_ms')}"),
-                    ("one-sided links / missed steps", lambda e: f"{e['links'].get('one_sided', '-')} / {e['links'].get('missed_total', '-')}")):
+                    ("one-sided links / missed steps", lambda e: f"{e['links'].get('one_sided', '-')} / {e['links'].get('missed_total', '-')}"),
+                    ("CPU per period, one agent (mean) / all agents / simulator [ms]",
+                     lambda e: "/".join(_f(e.get("cpu_ms_per_period", {}), k) for k in ("agent_mean", "agents_total", "sim")))):
                 lines.append(f"| {n} | {label} | " + " | ".join(cell(name, f) for name, _ in runs) + " |")
         lines.append("")
     cores = [(n, r.get("core")) for n, r in runs]
@@ -339,8 +384,11 @@ def render(res: dict, base: dict | None) -> list[str]:
         lines += ["## One agent's own work per period, no DDS (benchmark_core)", "",
                   f"| figure | {cols} |", "|---|" + "---|" * len(runs)]
         for cname in sorted({k for _, c in cores if c for k in c}):
-            for label, f in (("per period p50 / p99 / max [ms] (target p99 <= 1)",
+            for label, f in (("per period, wall p50 / p99 / max [ms] (target p99 <= 1)",
                               lambda c: f"{c['per_period']['p50_ms']:.3f} / {c['per_period']['p99_ms']:.3f} / {c['per_period']['max_ms']:.3f}"),
+                             ("per period, thread CPU p50 / p99 / max [ms]",
+                              lambda c: f"{c['per_period_cpu']['p50_ms']:.3f} / {c['per_period_cpu']['p99_ms']:.3f} / {c['per_period_cpu']['max_ms']:.3f}"
+                              if "per_period_cpu" in c else "-"),
                              *[(f"  {p} p50 / p99 [ms]", lambda c, p=p: f"{c['parts'][p]['p50_ms']:.3f} / {c['parts'][p]['p99_ms']:.3f}")
                                for p in ("grouping", "handshake", "rounds", "policy")]):
                 lines.append(f"| {cname}: {label} | " + " | ".join(f(c[cname]) if c and cname in c else "-" for _, c in cores) + " |")
