@@ -41,3 +41,42 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if "ros" in item.keywords:
             item.add_marker(skip)
+
+
+@pytest.fixture
+def agent_world():
+    """One agent node in-process beside a fake world node, on one executor (tests marked ros).
+
+    ``make(parameters, controller=None) -> (agent, world, executor)``: ``parameters`` are the
+    agent's ROS parameter overrides ({name: value}); ``controller`` replaces its driver. Each file
+    builds its own publishers and stepping on ``world`` (test_agent_node, test_bad_input); the
+    nodes and the context are torn down after the test.
+    """
+    made = []
+
+    def make(parameters: dict, controller=None):
+        import rclpy
+        from rclpy.parameter import Parameter
+
+        from etcc_agent.agent_node import AgentNode
+
+        ctx = rclpy.Context()
+        rclpy.init(context=ctx)
+        agent = AgentNode(context=ctx, parameter_overrides=[
+            Parameter(k, value=v) for k, v in parameters.items()])
+        made.append((ctx, agent))
+        if controller is not None:
+            agent.controller = controller
+        world = rclpy.create_node("fake_world", context=ctx)
+        made.append((ctx, world))
+        ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
+        ex.add_node(agent)
+        ex.add_node(world)
+        return agent, world, ex
+
+    yield make
+    import rclpy
+    for _ctx, node in made:
+        node.destroy_node()
+    for ctx in dict.fromkeys(c for c, _n in made):
+        rclpy.shutdown(context=ctx)

@@ -21,28 +21,19 @@ class FakeController:
 
 
 @pytest.fixture
-def rig():
+def rig(agent_world):
     import rclpy
-    from rclpy.parameter import Parameter
     from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
     from rosgraph_msgs.msg import Clock
     from std_msgs.msg import Bool
     from etcc_agent import topics
-    from etcc_agent.agent_node import AgentNode
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry
 
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    agent = AgentNode(context=ctx, parameter_overrides=[
-        Parameter("robot", value="tb3_1"), Parameter("policy", value="idle"),
-        Parameter("use_sim_time", value=True), Parameter("n_agents", value=3),
-        Parameter("auth", value="off")])   # link authentication is not what these tests check
-    agent.controller = FakeController()
-    world = rclpy.create_node("fake_world", context=ctx)
-    ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
-    ex.add_node(agent)
-    ex.add_node(world)
+    agent, world, ex = agent_world(
+        dict(robot="tb3_1", policy="idle", use_sim_time=True, n_agents=3,
+             auth="off"),   # link authentication is not what these tests check
+        FakeController())
 
     class Rig:
         cmds, tel = [], []
@@ -114,10 +105,7 @@ def rig():
     # let discovery settle
     for _ in range(50):
         ex.spin_once(timeout_sec=0.02)
-    yield r
-    agent.destroy_node()
-    world.destroy_node()
-    rclpy.shutdown(context=ctx)
+    return r
 
 
 def test_drives_from_valid_input(rig):

@@ -28,35 +28,25 @@ class FakeController:
 
 
 @pytest.fixture
-def rig(tmp_path):
+def rig(tmp_path, agent_world):
     import rclpy
     from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
-    from rclpy.parameter import Parameter
     from rosgraph_msgs.msg import Clock
     from etcc_agent import topics
-    from etcc_agent.agent_node import AgentNode
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
     from etcc_agent.core import auth
 
     key_file = auth.per_run_key(tmp_path)       # the fake peers sign with the team's key
     ring = auth.load_key_file(key_file)
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    agent = AgentNode(context=ctx, parameter_overrides=[
-        Parameter("robot", value="tb3_1"), Parameter("policy", value="idle"),
-        Parameter("key_file", value=str(key_file)),
+    agent, world, ex = agent_world(dict(
+        robot="tb3_1", policy="idle", key_file=str(key_file),
         # the fake world steps only when the agent has answered (like lockstep): no wall-clock
         # staleness, or a round that waits out its deadline would stop the robot
-        Parameter("wall_stale_after", value=0.0),
-        Parameter("use_sim_time", value=True), Parameter("n_mode", value="tracked"),
+        wall_stale_after=0.0,
+        use_sim_time=True, n_mode="tracked",
         # generous deadlines: the fake peer answers from the same (loaded) process
-        Parameter("handshake_timeout", value=0.5), Parameter("round_timeout", value=0.4)])
-    agent.controller = FakeController()
-    world = rclpy.create_node("fake_world", context=ctx)
-    ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
-    ex.add_node(agent)
-    ex.add_node(world)
+        handshake_timeout=0.5, round_timeout=0.4), FakeController())
 
     class Rig:
         def __init__(self):
@@ -185,10 +175,7 @@ def rig(tmp_path):
             and world.count_publishers(topics.pair_estimate("tb3_1", "tb3_2")) >= 2):
         r.spin(0.05)
     r.spin(0.3)
-    yield r
-    agent.destroy_node()
-    world.destroy_node()
-    rclpy.shutdown(context=ctx)
+    return r
 
 
 def _ok(rig, n=3):
