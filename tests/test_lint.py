@@ -1,5 +1,9 @@
-"""Code shape checks over src/ (issue 15): no function longer than MAX_FUNCTION_LINES."""
+"""Lint and code shape over src/ and tests/ (issue 15): ``ruff check src tests`` finds nothing
+(config: ruff.toml, ruff pinned in requirements.lock), no function longer than MAX_FUNCTION_LINES.
+"""
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -45,3 +49,20 @@ def test_no_function_over_100_lines():
             found += [f"{rel}: {f}" for f in long_functions(path)]
     assert not found, (f"functions over {MAX_FUNCTION_LINES} lines (split them into named parts):\n"
                        + "\n".join(found))
+
+
+def test_ruff_finds_nothing():
+    """ruff (from the venv, the pinned version) over src and tests with the repository's config."""
+    p = subprocess.run([sys.executable, "-m", "ruff", "check", "--no-cache", "src", "tests"],
+                       cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert "No module named ruff" not in p.stderr, "ruff is not installed: ./etcc setup"
+    assert p.returncode == 0, f"ruff check src tests:\n{p.stdout[-6000:]}{p.stderr[-2000:]}"
+
+
+def test_ruff_sees_a_finding(tmp_path):
+    """The same command fails on a file that breaks a rule (so the test above can fail)."""
+    (tmp_path / "bad.py").write_text("import os\n")
+    p = subprocess.run([sys.executable, "-m", "ruff", "check", "--no-cache", "--config",
+                        str(ROOT / "ruff.toml"), str(tmp_path / "bad.py")],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 1 and "F401" in p.stdout, p.stdout + p.stderr

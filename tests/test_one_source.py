@@ -27,7 +27,9 @@ PENDING = {
 
 
 def _name(node) -> str:
-    return node.id if isinstance(node, ast.Name) else node.attr if isinstance(node, ast.Attribute) else ""
+    if isinstance(node, ast.Name):
+        return node.id
+    return node.attr if isinstance(node, ast.Attribute) else ""
 
 
 def _copy_of(node) -> str | None:
@@ -52,7 +54,8 @@ def test_stamp_helpers():
     st = NS(sec=12, nanosec=345_000_000)
     assert msgconv.stamp_s(st) == pytest.approx(12.345, abs=1e-12)
     assert msgconv.stamp_ns(st) == 12_345_000_000
-    assert msgconv.stamp_ns(NS(sec=2**31 - 1, nanosec=999_999_999)) == (2**31 - 1) * 10**9 + 999_999_999
+    big = NS(sec=2**31 - 1, nanosec=999_999_999)
+    assert msgconv.stamp_ns(big) == (2**31 - 1) * 10**9 + 999_999_999
 
 
 def test_yaw_of_a_message_is_the_geometry_function():
@@ -67,8 +70,9 @@ def test_yaw_of_a_message_is_the_geometry_function():
 def test_rounds_come_from_one_function():
     task = load_task(task_path("rotation"))
     c = task.control
-    assert c.rounds == consensus.period_ratio(c.dT, c.dt) == consensus.rounds_for("ours", c.dT, c.dt)
-    assert consensus.rounds_for("etc", c.dT, c.dt) == 1 and consensus.rounds_for("nocom", c.dT, c.dt) == 0
+    assert c.rounds == consensus.period_ratio(c.dT, c.dt) == 5
+    schemes = ("ours", "full", "random", "etc", "nocom")
+    assert [consensus.rounds_for(s, c.dT, c.dt) for s in schemes] == [5, 5, 5, 1, 0]
 
 
 def test_no_new_copies():

@@ -57,10 +57,12 @@ def undeclared(pkg: str, xml: Path) -> list[str]:
 def test_the_check_sees_an_undeclared_import(tmp_path):
     pkg = tmp_path / "etcc_x"
     (pkg / "etcc_x").mkdir(parents=True)
-    (pkg / "etcc_x" / "m.py").write_text("import numpy\n\ndef f():\n    from etcc_y.core import z\n")
+    (pkg / "etcc_x" / "m.py").write_text("import numpy\n\n\ndef f():\n"
+                                         "    from etcc_y.core import z\n")
     (pkg / "package.xml").write_text("<package format='3'><name>etcc_x</name>"
                                      "<exec_depend>etcc_z</exec_depend></package>")
-    assert undeclared("etcc_x", pkg / "package.xml") == ["etcc_x imports etcc_y undeclared (etcc_x/m.py)"]
+    assert undeclared("etcc_x", pkg / "package.xml") == [
+        "etcc_x imports etcc_y undeclared (etcc_x/m.py)"]
 
 
 def test_every_imported_etcc_package_is_declared():

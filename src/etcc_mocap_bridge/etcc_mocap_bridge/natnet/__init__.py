@@ -22,8 +22,8 @@ nn``): every name below is re-exported here.
 from __future__ import annotations
 
 from .decode import decode_packet, peek_message_id
-from .encode import MAX_PAYLOAD as MAX_PAYLOAD
 from .encode import (
+    MAX_PAYLOAD as MAX_PAYLOAD,
     encode,
     encode_connect,
     encode_disconnect,
@@ -50,8 +50,8 @@ from .frames import (
     zup_to_yup,
     zup_to_yup_vector,
 )
-from .ids import _KNOWN_IDS as _KNOWN_IDS
 from .ids import (
+    _KNOWN_IDS as _KNOWN_IDS,
     ERROR_KINDS,
     NAT_CONNECT,
     NAT_DISCONNECT,
@@ -73,18 +73,19 @@ from .ids import (
     DatasetType,
     MessageId,
     NatNetError,
+    Quat as Quat,
+    Vec3 as Vec3,
+    Version4 as Version4,
     normalize_version,
 )
-from .ids import Quat as Quat
-from .ids import Vec3 as Vec3
-from .ids import Version4 as Version4
-from .messages import TRACKING_VALID as TRACKING_VALID
 from .messages import (
+    TRACKING_VALID as TRACKING_VALID,
     AnalogData,
     AssetData,
     AssetDescription,
     CameraDescription,
     Connect,
+    Description as Description,
     DeviceDescription,
     Disconnect,
     DisconnectByTimeout,
@@ -98,6 +99,7 @@ from .messages import (
     MarkerDescription,
     MarkerSetData,
     MarkerSetDescription,
+    Message as Message,
     MessageString,
     ModelDefinitions,
     Request,
@@ -113,8 +115,6 @@ from .messages import (
     UnknownDescription,
     UnrecognizedRequest,
 )
-from .messages import Description as Description
-from .messages import Message as Message
 
 # Re-exported outside __all__ (the ``X as X`` imports above), for callers and tests: the type
 # aliases Vec3/Quat/Version4, the unions Message/Description, TRACKING_VALID, MAX_PAYLOAD and
