@@ -22,7 +22,10 @@ Its output is compared with the simulator's true contact wrench of the same peri
    everything but f/tau (poses, velocities) is the truth in both, so the difference is the
    estimator's alone.
 
-Writes ``<out>.json`` and ``<out>.md``.
+Writes ``<out>.json`` and ``<out>.md``: ``benchmarks/wrench_estimator`` for the full run (default
+sizes and policies; replacing the committed report needs ``--force``), else
+``out/estimator-eval/<time>/wrench_estimator``. A progress line after each block of episodes (task x
+noise, policy x feed) gives an ETA from the work done so far.
 """
 from __future__ import annotations
 
@@ -154,70 +157,136 @@ def policy_dirs(root: Path):
     return out
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--episodes", type=int, default=50, help="scripted episodes per task and noise")
-    ap.add_argument("--policy-episodes", type=int, default=100,
-                    help="episodes per transport policy and feed")
-    ap.add_argument("--rotation-policy-episodes", type=int, default=50,
-                    help="episodes per rotation policy and feed (N = 5, 200 steps: slower)")
+DEFAULTS = {"episodes": 50, "policy_episodes": 100, "rotation_policy_episodes": 50}
+
+
+def _parse(argv):
+    """The options, checked: a wrong one is one line (ap.error: exit 2) before any episode."""
+    ap = argparse.ArgumentParser(prog="etcc estimator-eval", description=__doc__.split("\n")[0])
+    ap.add_argument("--episodes", type=int, default=DEFAULTS["episodes"],
+                    help="scripted episodes per task and noise (default 50)")
+    ap.add_argument("--policy-episodes", type=int, default=DEFAULTS["policy_episodes"],
+                    help="episodes per transport policy and feed (default 100)")
+    ap.add_argument("--rotation-policy-episodes", type=int,
+                    default=DEFAULTS["rotation_policy_episodes"],
+                    help="episodes per rotation policy and feed (N = 5, 200 steps: slower; default 50)")
     ap.add_argument("--policies", default=None, help="policies directory (default: the repo's)")
-    ap.add_argument("--out", default=None, help="output prefix (default benchmarks/wrench_estimator)")
-    args = ap.parse_args(argv)
+    ap.add_argument("--out", default=None,
+                    help="output prefix (default benchmarks/wrench_estimator for the full run with "
+                         "default sizes, out/estimator-eval/<time>/wrench_estimator for any other); "
+                         "an existing <out>.md/.json needs --force")
+    ap.add_argument("--force", action="store_true", help="replace <out>.md/.json if they exist")
+    a = ap.parse_args(argv)
+    for name in DEFAULTS:
+        if getattr(a, name) < 1:
+            ap.error(f"--{name.replace('_', '-')} {getattr(a, name)}: must be at least 1")
+    if a.policies is not None and not Path(a.policies).is_dir():
+        ap.error(f"--policies {a.policies}: no such directory")
+    a.full = a.policies is None and all(getattr(a, k) == v for k, v in DEFAULTS.items())
+    return ap, a
+
+
+def default_out(a, root: Path) -> Path:
+    """benchmarks/wrench_estimator for the full run (what the committed report holds); any other
+    run goes to out/estimator-eval/<time>/, so that it never lands on the committed report."""
+    if a.full:
+        return root / "benchmarks" / "wrench_estimator"
+    return root / "out" / "estimator-eval" / time.strftime("%Y%m%d-%H%M%S") / "wrench_estimator"
+
+
+def episode_work(task, n: int, episodes: int) -> float:
+    """Relative cost of ``episodes`` episodes: steps x (1 + N / 10) each (measured on one core:
+    0.19 s CPU per rotation episode, N = 5, 200 steps; 0.12 s per transport one, N = 2, 150 steps;
+    a policy episode costs the same as a scripted one)."""
+    return float(episodes) * task.control.steps * (1.0 + 0.1 * n)
+
+
+FEEDS = (("true", (0.0, 0.0)), ("estimated", (0.0, 0.0)),
+         ("estimated 0.2mm/0.05deg", NOISE["0.2mm/0.05deg"]), ("zero", (0.0, 0.0)))
+
+
+def _policy_row(d, pol, args, prog) -> dict:
+    """One policy's episodes under every feed (true, estimated, estimated + noise, zero)."""
+    import hashlib
+    man = pol.manifest
+    task = load_task(task_path(man["task"]))
+    n = int(man.get("n_agents_trained") or task.team.n_default)
+    scheme = man.get("scheme", "ours")
+    M = args.rotation_policy_episodes if task.name == "rotation" else args.policy_episodes
+    row = {"task": task.name, "scheme": scheme, "N": n, "episodes": M,
+           "actor_sha256": hashlib.sha256((d / "actor.npz").read_bytes()).hexdigest()[:16]}
+    E_true = None
+    for feed, noise in FEEDS:
+        res = [run_episode(task, n, EVAL_SEED_BASE + m, policy=pol, scheme=scheme,
+                           feed=feed.split(" ")[0], noise=noise)
+               for m in range(M)]
+        Es = np.array([x["E"] for x in res])
+        if E_true is None:
+            E_true = Es
+        dE = Es - E_true
+        row[feed] = {"E": round(float(Es.mean()), 4),
+                     "dE": round(float(dE.mean()), 4),
+                     "dE_2se": round(float(2 * dE.std(ddof=1) / math.sqrt(len(dE))), 4) if len(dE) > 1 else None,
+                     "E_deg": round(float(np.degrees(Es.mean())), 3) if task.name == "rotation" else None,
+                     "success": round(float(np.mean([x["success"] for x in res])), 4),
+                     "C": round(float(np.mean([x["C"] for x in res])), 2)}
+        if feed.startswith("estimated"):
+            row[feed]["error"] = error_stats(np.concatenate([x["true"] for x in res]),
+                                             np.concatenate([x["est"] for x in res]))
+        prog.finished(f"policy {d.name}, feed {feed}, {M} episodes")
+    return row
+
+
+def main(argv=None) -> int:
+    from etcc_tools.reliability import WorkProgress
+
+    ap, args = _parse(argv)
     root = Path(os.environ.get("ETCC_ROOT") or Path(__file__).resolve().parents[3])
-    out = Path(args.out) if args.out else root / "benchmarks" / "wrench_estimator"
+    out = Path(args.out) if args.out else default_out(args, root)
+    have = [f.name for f in (out.with_suffix(".md"), out.with_suffix(".json")) if f.exists()]
+    if have and not args.force:
+        ap.error(f"{out.parent} already holds {', '.join(have)}: add --force to replace them, or "
+                 "give another --out")
     pol_root = Path(args.policies) if args.policies else root / "policies"
+    from etcc_agent.core.policy import load_policy
+    pols = [(d, load_policy(d)) for d in policy_dirs(pol_root)]
+    tasks = [(load_task(task_path(tn)), n) for tn, n in TASKS]
+    works = [episode_work(t, n, args.episodes) for t, n in tasks for _ in range(len(NOISE) + 1)]
+    for _d, pol in pols:
+        t = load_task(task_path(pol.manifest["task"]))
+        n = int(pol.manifest.get("n_agents_trained") or t.team.n_default)
+        M = args.rotation_policy_episodes if t.name == "rotation" else args.policy_episodes
+        works += [episode_work(t, n, M)] * len(FEEDS)
+    prog = WorkProgress("etcc estimator-eval", works)
+    print(f"etcc estimator-eval: {len(works)} blocks of episodes ({len(tasks)} tasks x "
+          f"{len(NOISE) + 1} inputs, {len(pols)} policies x {len(FEEDS)} feeds); a progress line "
+          f"after each, the ETA from the work done so far; report -> {out}.md", flush=True)
     t0 = time.time()
     load0 = os.getloadavg()
     args_text = " ".join(argv if argv is not None else sys.argv[1:])
     report = {"command": ("./etcc estimator-eval " + args_text).strip()
               + "  (= python -m etcc_mocap_bridge.estimator_eval)",
               "params": EstimatorParams().__dict__, "errors": {}, "policies": {}}
+
     def collect(task, n, **kw):
         """error_stats over args.episodes scripted episodes run with ``run_episode(**kw)``."""
         runs = [run_episode(task, n, s, **kw) for s in range(args.episodes)]
         return error_stats(np.concatenate([r["true"] for r in runs]),
                            np.concatenate([r["est"] for r in runs]))
 
-    for tn, n in TASKS:
-        task = load_task(task_path(tn))
+    for task, n in tasks:
+        tn = task.name
         for nk, noise in NOISE.items():
             stats = collect(task, n, noise=noise)
             report["errors"][f"{tn}/N={n}/{nk}"] = stats
             print(f"{tn} N={n} noise {nk}: {stats}", flush=True)
+            prog.finished(f"{tn} N={n} noise {nk}, {args.episodes} scripted episodes")
         stats = collect(task, n, randomized=True)
         report["errors"][f"{tn}/N={n}/none, payload randomised"] = stats
         print(f"{tn} N={n} randomised payload: {stats}", flush=True)
-    from etcc_agent.core.policy import load_policy
-    for d in policy_dirs(pol_root):
-        pol = load_policy(d)
-        man = pol.manifest
-        task = load_task(task_path(man["task"]))
-        n = int(man.get("n_agents_trained") or task.team.n_default)
-        scheme = man.get("scheme", "ours")
-        M = args.rotation_policy_episodes if task.name == "rotation" else args.policy_episodes
-        import hashlib
-        row = {"task": task.name, "scheme": scheme, "N": n, "episodes": M,
-               "actor_sha256": hashlib.sha256((d / "actor.npz").read_bytes()).hexdigest()[:16]}
-        E_true = None
-        for feed, noise in (("true", (0.0, 0.0)), ("estimated", (0.0, 0.0)),
-                            ("estimated 0.2mm/0.05deg", NOISE["0.2mm/0.05deg"]), ("zero", (0.0, 0.0))):
-            res = [run_episode(task, n, EVAL_SEED_BASE + m, policy=pol, scheme=scheme,
-                               feed=feed.split(" ")[0], noise=noise)
-                   for m in range(M)]
-            Es = np.array([x["E"] for x in res])
-            if E_true is None:
-                E_true = Es
-            dE = Es - E_true
-            row[feed] = {"E": round(float(Es.mean()), 4),
-                         "dE": round(float(dE.mean()), 4),
-                         "dE_2se": round(float(2 * dE.std(ddof=1) / math.sqrt(len(dE))), 4) if len(dE) > 1 else None,
-                         "E_deg": round(float(np.degrees(Es.mean())), 3) if task.name == "rotation" else None,
-                         "success": round(float(np.mean([x["success"] for x in res])), 4),
-                         "C": round(float(np.mean([x["C"] for x in res])), 2)}
-            if feed.startswith("estimated"):
-                row[feed]["error"] = error_stats(np.concatenate([x["true"] for x in res]),
-                                                 np.concatenate([x["est"] for x in res]))
+        prog.finished(f"{tn} N={n} randomised payload, {args.episodes} scripted episodes")
+    for d, pol in pols:
+        row = _policy_row(d, pol, args, prog)
         report["policies"][d.name] = row
         print(f"policy {d.name}: {row}", flush=True)
     report["wall_s"] = round(time.time() - t0, 1)
