@@ -164,13 +164,20 @@ def test_estop_stops_and_release_resumes(rig):
     assert rig.last_cmd() == pytest.approx((0.1, 0.5))
 
 
-def test_shutdown_sends_zero(rig):
+def test_shutdown_cleanup_publishes_three_zeros_on_a_live_context(rig):
+    """What this covers: the cleanup that main() hands to rosnode.run_node
+    (agent_node._stop_robot -> AgentNode.stop_robot), called directly while the context is live,
+    publishes exactly three zero commands. It delivers no signal, so it does not show that a real
+    SIGINT/SIGTERM reaches that cleanup with the context still up; that is
+    tests/test_safety_stops.py::test_signal_sends_zero_three_times_and_exits_0 (real processes)."""
+    from etcc_agent.agent_node import _stop_robot
     rig.run_steps(3)
+    assert rig.last_cmd() == pytest.approx((0.1, 0.5))   # driving: a zero is news
     n = len(rig.cmds)
-    rig.agent.stop_robot()
+    _stop_robot(rig.agent)
     for _ in range(20):
         rig.ex.spin_once(timeout_sec=0.01)
-    assert len(rig.cmds) > n and rig.last_cmd() == (0.0, 0.0)
+    assert [c[1:] for c in rig.cmds[n:]] == [(0.0, 0.0)] * 3
 
 
 # --- claims of docs/safety.md without a test before issue 17 ----------------------------------
