@@ -560,8 +560,9 @@ class AgentNode(Node):
         d = now + timeout
         b = self.budget()
         if b > 0 and self.t_tick + b < d:
+            if self.t_tick + b < d - 1e-3:     # cut short by the budget (not just its last share)
+                self.prof["budget_capped"] += 1
             d = self.t_tick + b
-            self.prof["budget_capped"] += 1
         self.deadline = d
         self.pump.timer_period_ns = max(200_000, int((d - now) * 1e9))
         self.pump.reset()

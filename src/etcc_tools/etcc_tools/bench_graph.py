@@ -35,6 +35,7 @@ from etcc_tools.episode import EpisodeConfig, EpisodeRun
 from etcc_tools.launcher import Launcher, ProcessSpec
 
 PHASES = ("lockstep", "realtime", "core", "fast")
+NOTES = "## Notes"   # graph_bench.md from this heading on is kept when the figures are regenerated
 PROFILE_RE = re.compile(r"^\[agent_(\S+?)\s*\] PROFILE (\{.*\})$")
 
 
@@ -355,9 +356,10 @@ def render(res: dict, base: dict | None) -> list[str]:
                   row("compute per period p50 / p99 [ms]", lambda r: f"{g(('compute_time', 'p50_ms'), '{:.1f}')(r)} / {g(('compute_time', 'p99_ms'), '{:.1f}')(r)}"),
                   row("mocap-in -> cmd_vel-out p50 / p99 [ms]", lambda r: f"{g(('mocap_to_cmd_vel', 'p50_ms'), '{:.1f}')(r)} / {g(('mocap_to_cmd_vel', 'p99_ms'), '{:.1f}')(r)}")]
         keys = sorted({k for _, x in rt if x for k in x.get("profile", {})})
-        for k in keys:
-            lines.append(row(f"agent profile: {k} (mean per period, ms or count)",
-                             lambda r, k=k: _f((r.get("realtime") or {}).get("profile", {}), k, "{:.2f}")))
+        for k in keys:    # *_ms: mean wall ms per step; the others: counts per agent over the run (mean)
+            label = f"agent profile: {k[:-3]} [ms per step]" if k.endswith("_ms") else f"agent profile: {k} [count per agent]"
+            lines.append(row(label, lambda r, k=k: _f((r.get("realtime") or {}).get("profile", {}), k,
+                                                      "{:.2f}" if k.endswith("_ms") else "{:.0f}")))
         lines.append("")
     eps = {n: {e["n_agents"]: e for e in r.get("episodes", [])} for n, r in runs}
     ns = sorted({k for d in eps.values() for k in d})
@@ -470,6 +472,10 @@ def main(argv=None) -> int:
         pass
     (out / "graph_bench.json").write_text(json.dumps(res, indent=1))
     lines = render(res, base)
-    (out / "graph_bench.md").write_text("\n".join(lines) + "\n")
+    md = out / "graph_bench.md"
+    notes = md.read_text().split(NOTES, 1) if md.exists() else []
+    if len(notes) == 2:        # a hand-written reading of the figures is kept on regeneration
+        lines += ["", NOTES + notes[1].rstrip("\n")]
+    md.write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     return 0
