@@ -288,3 +288,16 @@ def test_randomization_is_seeded_and_bounded():
     assert len({v[0] for v in vals}) == 20
     w0 = World("rotation", n_agents=5, seed=0)                  # off by default
     assert (w0.mass, w0.moment) == (20.0, 7.3)
+
+
+def test_reset_empties_the_previous_space_before_dropping_it():
+    """A reset builds a new pymunk space; the old one is emptied first so that its finaliser has
+    no constraint to iterate (a constraint finalised inside that iteration aborted a CI run)."""
+    from etcc_sim.physics import World
+    w = World("rotation", n_agents=3, seed=0)
+    old = w.space
+    assert old.constraints and old.bodies and old.shapes
+    w.reset(1)
+    assert w.space is not old
+    assert not old.constraints and not old.bodies and not old.shapes
+    w.step(np.zeros((3, 2)))          # the new space works

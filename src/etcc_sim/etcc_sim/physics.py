@@ -271,9 +271,25 @@ class World:
         raise RuntimeError(f"{t.path}: no non-overlapping spawn of {n} agents within "
                            f"spawn.max_tries={sp.max_tries} draws")
 
+    def _release_space(self) -> None:
+        """Empty the previous episode's space before it is dropped. pymunk frees a space by
+        iterating its constraints through Python callbacks; when the cyclic garbage collector
+        frees that space together with its constraints, a constraint's own finaliser can run
+        inside that iteration and chipmunk aborts the process (seen once in CI: "Fatal Python
+        error: Aborted" in pymunk's spacefree/constraintfree during a reset). An empty space has
+        nothing to iterate, and each constraint is then freed alone."""
+        old = getattr(self, "space", None)
+        if old is None:
+            return
+        objs = [*old.constraints, *old.shapes, *old.bodies]
+        if objs:
+            old.remove(*objs)
+        self.space = None
+
     def _build(self, ppos, pyaw, apos, ayaw):
         t = self.task
         ph, ag, pl = t.physics, t.agent, t.payload
+        self._release_space()
         space = pymunk.Space()
         space.gravity = (0.0, 0.0)
         space.damping = 1.0
