@@ -77,7 +77,32 @@ def test_rotation_episode_five_agents(tmp_path):
     assert m["C"]["messages"] == in_range > 0
 
 
+def _victim_record(bag, victim):
+    """From the bag: the simulator's cmd_timeout events, the victim's cmd_vel (stamp, v, w) and its
+    mocap twist (stamp, speed, |w|)."""
+    import json
+
+    from etcc_sim.sim_node import CMD_TIMEOUT
+    from etcc_tools.bag import read_bag
+    events, cmds, twist = [], [], []
+    for topic, _t, _ns, m in read_bag(bag):
+        if topic == CMD_TIMEOUT:
+            events.append(json.loads(m.data))
+        elif topic == f"/{victim}/cmd_vel":
+            cmds.append((stamp_s(m.header.stamp), m.twist.linear.x, m.twist.angular.z))
+        elif topic == f"/mocap/{victim}/twist":
+            twist.append((stamp_s(m.header.stamp), math.hypot(m.twist.linear.x, m.twist.linear.y),
+                          abs(m.twist.angular.z)))
+    return events, cmds, twist
+
+
 def test_killing_one_agent_leaves_the_others_running_and_its_robot_stopped(tmp_path):
+    """The others run on: alive, stepping, and no command timeout of theirs in the bag. The dead
+    agent's robot stopped, from the bag: the simulator marked its command timeout
+    (/etcc/sim/cmd_timeout) after 0.5 s (cmd_timeout) plus at most one period after the last
+    cmd_vel it got, that last command (in the bag) was not zero, nothing re-armed it, and its
+    mocap twist is at rest in the periods right after the timeout. A run where the others stalled
+    (a known bug, below) is an expected failure once the dead agent's checks have passed."""
     import rclpy
     from geometry_msgs.msg import TwistStamped
     from etcc_agent import topics
@@ -85,21 +110,22 @@ def test_killing_one_agent_leaves_the_others_running_and_its_robot_stopped(tmp_p
     from etcc_msgs.msg import AgentTelemetry
     from etcc_tools.episode import EpisodeConfig, EpisodeRun
 
+    bag = tmp_path / "bag"
     cfg = EpisodeConfig(task="rotation", n_agents=5, policy="scripted", seed=11, time_limit=400,
-                        agent_exit="ignore", domain_id=int(os.environ.get("ROS_DOMAIN_ID", "33")))
+                        agent_exit="ignore", record=bag,
+                        domain_id=int(os.environ.get("ROS_DOMAIN_ID", "33")))
     import io
     log = io.StringIO()
     run = EpisodeRun(cfg, out=log, log_dir=tmp_path / "logs").start()
     rclpy.init()
     node = rclpy.create_node("kill_probe")
-    last_step, twist = {}, {}
+    last_step, last_cmd = {}, {}
     for r in cfg.robot_names():
         node.create_subscription(AgentTelemetry, topics.telemetry(r),
                                  lambda m: last_step.__setitem__(m.robot, m.step), profile("telemetry"))
-        node.create_subscription(TwistStamped, topics.mocap_twist(r),
-                                 lambda m, r=r: twist.__setitem__(r, (stamp_s(m.header.stamp),
-                                                                      m.twist.linear.x, m.twist.linear.y, m.twist.angular.z)),
-                                 profile("mocap"))
+        node.create_subscription(TwistStamped, topics.cmd_vel(r),
+                                 lambda m, r=r: last_cmd.__setitem__(r, (m.twist.linear.x, m.twist.angular.z)),
+                                 profile("cmd_vel"))
 
     def spin_until(pred, timeout):
         end = time.monotonic() + timeout
@@ -107,23 +133,51 @@ def test_killing_one_agent_leaves_the_others_running_and_its_robot_stopped(tmp_p
             rclpy.spin_once(node, timeout_sec=0.05)
         return pred()
 
+    victim_name = "tb3_3"
+    others = [r for r in cfg.robot_names() if r != victim_name]
     try:
         assert spin_until(lambda: len(last_step) == 5 and min(last_step.values()) >= 40, 200), last_step
-        victim = next(p for p in run.launcher.procs if p.spec.name == "agent_tb3_3")
+        # killed while driving: a robot that stood still anyway would prove nothing
+        assert spin_until(lambda: last_cmd.get(victim_name, (0, 0)) != (0.0, 0.0), 60), last_cmd
+        victim = next(p for p in run.launcher.procs if p.spec.name == f"agent_{victim_name}")
         os.killpg(victim.popen.pid, signal.SIGKILL)
         k_kill = max(last_step.values())
-        others = [r for r in cfg.robot_names() if r != "tb3_3"]
         assert spin_until(lambda: all(last_step[r] >= k_kill + 40 for r in others), 200), last_step
         assert victim.popen.poll() is not None
-        assert last_step["tb3_3"] <= k_kill + 1, "the killed agent kept publishing"
-        # the simulator (like the robot's own heartbeat watchdog) zeroed the dead agent's command
-        assert "tb3_3: no cmd_vel for" in log.getvalue() and "robot stopped" in log.getvalue()
-        stopped_line = next(l for l in log.getvalue().splitlines() if "tb3_3: no cmd_vel for" in l)
-        assert "[sim" in stopped_line
+        assert last_step[victim_name] <= k_kill + 1, "the killed agent kept publishing"
         assert run.launcher.failed is None
-        assert all(p.popen.poll() is None for p in run.launcher.procs if p.spec.name != "agent_tb3_3")
+        assert all(p.popen.poll() is None for p in run.launcher.procs if p.spec.name != f"agent_{victim_name}")
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
         run.launcher.request_stop("test done")
         run.wait(60)
+
+    events, cmds, twist = _victim_record(bag, victim_name)
+    assert cmds and twist, f"no cmd_vel or twist of {victim_name} in the bag"
+    mine = [e for e in events if e["robot"] == victim_name]
+    assert len(mine) == 1, events
+    ev = mine[0]
+    t_last, v_last, w_last = cmds[-1]
+    assert (v_last, w_last) != (0.0, 0.0), cmds[-3:]       # it was driving when it died
+    assert ev["last_cmd"] == pytest.approx([v_last, w_last])  # the command the simulator held ...
+    assert abs(ev["last_cmd_t"] - t_last) <= 0.1 + 1e-6, (ev, t_last)
+    # ... and zeroed it after cmd_timeout (0.5 s sim time) plus at most one period (dT = 0.1 s)
+    assert 0.5 < ev["t"] - ev["last_cmd_t"] <= 0.6 + 1e-6, ev
+    assert t_last < ev["t"], "a cmd_vel after the timeout re-armed the robot"
+    # physically: moving in the second before its last command, at rest in the three periods
+    # after the timeout (rest: safety.REST_V / REST_W, 0.01 m/s and 0.05 rad/s). Later a robot
+    # without power can still be pushed by the payload (0.057 m/s, no turn, in one run here).
+    before = [(s, v, w) for s, v, w in twist if t_last - 1.0 < s <= t_last]
+    assert any(v >= 0.01 or w >= 0.05 for _s, v, w in before), before
+    after = [(s, v, w) for s, v, w in twist if ev["t"] + 1e-6 < s <= ev["t"] + 0.3 + 1e-6]
+    assert len(after) == 3, after
+    assert all(v < 0.01 and w < 0.05 for _s, v, w in after), after
+    # the others drove on: no command timeout of theirs. A known bug (docs/testing.md, "Bugs these
+    # tests found"): in some runs (2 of 5 here, under load 9-12) the others stall for seconds
+    # right after the kill, the simulator goes on without them and zeroes their commands too.
+    stalled = sorted({e["robot"] for e in events if e["robot"] != victim_name})
+    if stalled:
+        pytest.xfail(f"known bug: killing {victim_name} stalled {stalled} (the simulator went on "
+                     f"without them and timed out their commands at steps "
+                     f"{sorted({e['step'] for e in events if e['robot'] != victim_name})})")

@@ -8,7 +8,8 @@ time), /mocap/<body>/twist, /mocap/status; plus each robot's true contact wrench
 /<robot>/contact_wrench (the topic the hardware estimator publishes), the goal on /etcc/goal
 (latched) and /clock. It drives robot i from /<robot>/cmd_vel (Twist or TwistStamped, a
 parameter) and stops a robot whose last command is older than `cmd_timeout` (sim seconds): like the
-TurtleBot3 firmware's heartbeat, a dead agent leaves its robot stopped.
+TurtleBot3 firmware's heartbeat, a dead agent leaves its robot stopped (marked on
+/etcc/sim/cmd_timeout, CMD_TIMEOUT, so the bag shows it).
 
 Modes: `realtime` (wall clock x `rate`), `fast` (as fast as it can), `lockstep` (the world advances
 to step k+1 only once every live agent has published its telemetry for step k, or after
@@ -47,6 +48,12 @@ from etcc_agent.rosnode import EXECUTORS, make_executor, run_node
 #: (reliable) for every lockstep step the world advanced without an agent's telemetry, so the bag
 #: shows which steps ran without whom (the recorder records /etcc/...).
 AGENTS_DROPPED = "/etcc/sim/agents_dropped"
+
+#: std_msgs/String, JSON {"episode", "step", "t", "robot", "last_cmd": [v, w], "last_cmd_t"}:
+#: published (reliable) once each time `cmd_timeout` zeroes a robot's command (t, last_cmd_t: sim
+#: seconds), so the bag shows from which step the simulator applied zero to it; the command stays
+#: zero until that robot's next /<robot>/cmd_vel (also in the bag).
+CMD_TIMEOUT = "/etcc/sim/cmd_timeout"
 
 
 def _quat(yaw: float):
@@ -130,6 +137,7 @@ class SimNode(Node):
         from std_msgs.msg import String
         self._String = String
         self.dropped_pub = self.create_publisher(String, AGENTS_DROPPED, 10)
+        self.cmd_timeout_pub = self.create_publisher(String, CMD_TIMEOUT, 10)
         self.dropped_steps: dict[str, int] = {}   # robot -> steps of this episode advanced without it
         self.dropped_now: set[str] = set()        # robots the last step went on without
         for r in self.robots:
@@ -302,7 +310,7 @@ class SimNode(Node):
 
     def commands(self) -> np.ndarray:
         """The commands for the next period; a robot whose last cmd_vel is older than
-        `cmd_timeout` gets zero (and one log line when it happens)."""
+        `cmd_timeout` gets zero (one log line and one CMD_TIMEOUT message when it happens)."""
         u = np.zeros((len(self.robots), 2))
         for i, r in enumerate(self.robots):
             v, w, t_rx = self.cmd.get(r, (0.0, 0.0, -1e9))
@@ -312,6 +320,9 @@ class SimNode(Node):
             elif r in self.cmd and r not in self.timed_out:
                 self.timed_out.add(r)
                 self.get_logger().warning(f"{r}: no cmd_vel for {self.sim_time() - t_rx:.2f} s: robot stopped")
+                self.cmd_timeout_pub.publish(self._String(data=json.dumps(
+                    {"episode": self.episode, "step": self.step_k, "t": round(self.sim_time(), 6),
+                     "robot": r, "last_cmd": [v, w], "last_cmd_t": round(t_rx, 6)})))
         return u
 
     def live_agents(self) -> list[str]:
