@@ -86,11 +86,9 @@ class SimNode(Node):
         self.seed = int(p("seed", 0).value)
         self.mode = p("mode", "lockstep").value
         self.rate = float(p("rate", 1.0).value)
-        # single (default): the SingleThreadedExecutor. events: rclpy's EventsExecutor, half the
-        # simulator's CPU per period (benchmarks/graph_bench.md), but with the transport task and
-        # wait_for_recorder the process dies of SIGBUS in pymunk's space free at the first reset
-        # (seen in `./etcc demo`; cause not found), so it is opt-in for benchmarks only
-        self.executor_kind = p("executor", "single").value
+        # events (default): rclpy's EventsExecutor, half the simulator's CPU per period
+        # (benchmarks/graph_bench.md); single: the SingleThreadedExecutor
+        self.executor_kind = p("executor", "events").value
         if self.executor_kind not in EXECUTORS:
             raise ValueError(f"executor must be one of {EXECUTORS}, got {self.executor_kind!r}")
         self.cmd_timeout = float(p("cmd_timeout", 0.5).value)
