@@ -100,7 +100,7 @@ def link_figures(tel: dict, robots: list[str]) -> dict:
 
 
 def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep", scheme: str | None = None,
-                    agent_params: dict | None = None, episodes: int = 1) -> dict:
+                    agent_params: dict | None = None, episodes: int = 1, sim_params: dict | None = None) -> dict:
     import rclpy
     from geometry_msgs.msg import PoseStamped, TwistStamped
     from rosgraph_msgs.msg import Clock
@@ -112,6 +112,7 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep", schem
     params.setdefault("profile", True)
     cfg = EpisodeConfig(task="rotation", n_agents=n, policy="scripted", seed=seed, time_limit=600,
                         mode=mode, scheme=scheme, agent_params=params, episodes=episodes,
+                        sim_params=dict(sim_params or {}),
                         domain_id=int(os.environ.get("ROS_DOMAIN_ID", "0")))
     lines = _Lines()
     run = EpisodeRun(cfg, out=lines).start()
