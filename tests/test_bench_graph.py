@@ -30,8 +30,10 @@ def test_render_puts_before_and_after_side_by_side():
     def run(one_sided, speed):
         return {"command": "./etcc bench-graph", "git": "x", "machine": "x86_64, 2 cores",
                 "loadavg_before": (1.0, 1, 1), "loadavg_after": (2.0, 2, 2),
-                "realtime": {"n_agents": 8, "loadavg": [1.0, 2.0], "links": {"one_sided": one_sided}},
-                "episodes": [{"n_agents": 8, "speed_x_realtime": speed, "compute_time": {}, "mocap_to_cmd_vel": {},
+                "realtime": {"n_agents": 8, "loadavg": [1.0, 2.0],
+                             "links": {"one_sided": one_sided}},
+                "episodes": [{"n_agents": 8, "speed_x_realtime": speed, "compute_time": {},
+                              "mocap_to_cmd_vel": {},
                               "links": {"one_sided": 0, "missed_total": 0}}]}
     text = "\n".join(render(run(0, 2.5), run(422, 0.5)))
     assert "| figure | before | after |" in text
