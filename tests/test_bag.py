@@ -274,7 +274,9 @@ def test_kill_9_keeps_the_flushed_messages_and_bag_repair_restores_the_bag(tmp_p
     # the command line says the same, and a second repair into the same place is refused
     from etcc_tools.bag import repair_main
     assert repair_main([str(bag), "--out", str(tmp_path / "again")]) == 0
-    assert repair_main([str(bag), "--out", str(tmp_path / "again")]) == 1
+    # an existing output is refused as a usage error (exit 2) unless --force (etcc's rules)
+    assert repair_main([str(bag), "--out", str(tmp_path / "again")]) == 2
+    assert repair_main([str(bag), "--out", str(tmp_path / "again"), "--force"]) == 0
     junk = tmp_path / "junk"
     junk.mkdir()
     (junk / "junk.mcap").write_bytes(os.urandom(100))
