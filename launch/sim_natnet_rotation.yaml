@@ -11,7 +11,7 @@ defaults:
     run: [etcc_agent, agent_node]
     on_exit: ignore
     params: {task: rotation, policy: scripted, n_agents: 5, use_sim_time: true,
-      handshake_timeout: 1.0, round_timeout: 1.0, frame_wait: 1.0}
+      handshake_timeout: 0.3, round_timeout: 0.3, frame_wait: 0.3}
 processes:
 - name: estop    # `./etcc estop on|off` reaches every agent at once (docs/safety.md)
   run: [etcc_agent, estop_node]

@@ -14,9 +14,10 @@ defaults:
       policy: scripted
       use_sim_time: true
       n_agents: 5
-      handshake_timeout: 1.0
-      round_timeout: 1.0
-      frame_wait: 1.0
+      handshake_timeout: 0.3   # lockstep on one host: generous, yet a dead partner (waited for until it
+                               # counts as quiet, quiet_after = 3 steps) stalls the others < 2 s
+      round_timeout: 0.3
+      frame_wait: 0.3
 processes:
 - name: estop    # `./etcc estop on|off` reaches every agent at once (docs/safety.md)
   run: [etcc_agent, estop_node]

@@ -289,8 +289,9 @@ def test_one_agent_dies_the_others_go_on(tmp_path):
     robots = ["tb3_1", "tb3_2", "tb3_3"]
     specs = [s for s in specs if s.name in ("sim", "estop", *robots)]
     for s in specs:
-        if s.name == "sim":
-            s.params.update(robots=robots, wait_for_recorder=False)
+        if s.name == "sim":      # episodes 0: run until stopped (the lockstep runs 2-5x real
+            # time, so the file's one 20 s episode can end before the kill and the 8 s after it)
+            s.params.update(robots=robots, wait_for_recorder=False, episodes=0)
         elif s.name in robots:
             s.params.update(n_agents=3, auth="none")
     env = dict(env, ETCC_ESTOP_SOCKET=str(tmp_path / "estop.sock"))

@@ -53,6 +53,7 @@ MAX_TWIST = 1e3    # |velocity| [m/s, rad/s]
 MAX_WRENCH = 1e4   # |force| [N], |torque| [N m]; also bounds an estimate c (a mean of wrenches)
 EARLY_STEPS = 50   # link messages for at most this many steps ahead are kept for later
 WATCHDOG_PERIOD = 0.02  # [s] wall clock: how often staleness is checked between steps
+DEADLINE_CHECK = 0.01    # [s] periodic check of the running phase's deadline (backs the one-shot)
 SIM_NODE = "etcc_sim"   # asked for its `mode`: lockstep turns the wall-clock staleness check off
 REPLAY_WIDTH = 8   # authentic link messages older than the sender's newest step - this are refused
 LINK_QUEUE = 1000  # reader queue of a pair topic: 1 s of a 1 kHz flood before real messages are pushed out
@@ -195,6 +196,10 @@ class AgentNode(Node):
         # advance the step themselves, so nothing polls while the agent waits
         self.pump = self.create_timer(1.0, self._on_pump, clock=self.wall)
         self.pump.cancel()
+        # ... and a coarse periodic check of the same deadline: a re-armed one-shot timer was
+        # seen not to fire (agents silent for 2 s until the simulator went on without them,
+        # after a partner was SIGKILLed); this bounds such a miss to DEADLINE_CHECK
+        self.create_timer(DEADLINE_CHECK, self._check_deadline, clock=self.wall)
         self.deadline = -math.inf
         self.t_tick = time.monotonic()
         self.prof = Counter()        # profile: seconds per phase, CPU seconds, counts
@@ -576,6 +581,11 @@ class AgentNode(Node):
             return self.round_timeout
         left = self.t_tick + b - time.monotonic()
         return max(self.round_timeout, left / max(1, self.rounds - self.buf.current_round))
+
+    def _check_deadline(self) -> None:
+        if self.phase != "idle" and time.monotonic() >= self.deadline:
+            self.prof["deadline_checks"] += 1
+            self._advance()
 
     def _on_pump(self) -> None:
         self.pump.cancel()          # one shot; _set_deadline arms it again
