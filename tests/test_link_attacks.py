@@ -226,6 +226,13 @@ def test_forged_closed_off_handshake_changes_nothing(tmp_path, baseline):
     _same_result(baseline, s, "forged handshake")
 
 
+def _per_step(t) -> float:
+    """Real estimates used per recorded control step: the episodes' telemetry covers 198-203
+    steps depending on when the recording stops (seen: 198 vs 201), so totals alone would call
+    three missing end steps 'lost'."""
+    return t["received"] / max(1, t["steps"])
+
+
 def test_replay_of_valid_messages_changes_nothing(tmp_path, baseline):
     s, atk, wall, logs = _episode(tmp_path, "replay", "replay")
     t = _totals(atk)
@@ -233,7 +240,7 @@ def test_replay_of_valid_messages_changes_nothing(tmp_path, baseline):
     assert atk.sent > 1000 and t["replays"] > 0.5 * atk.sent and t["forged"] == 0
     # without the window, replayed requests reset handshakes: links one-sided, estimates unused
     # (mutation check: 1882 of 2910 used, 383 s wall), even where E happens to stay close
-    assert t["received"] >= 0.99 * baseline["totals"]["received"], (dict(t), dict(baseline["totals"]))
+    assert _per_step(t) >= 0.99 * _per_step(baseline["totals"]), (dict(t), dict(baseline["totals"]))
     _same_result(baseline, s, "replay")
 
 
@@ -249,5 +256,5 @@ def test_flood_at_1khz_changes_nothing_and_real_estimates_arrive(tmp_path, basel
     # the real estimates: used in their rounds as often as without the flood (1 % margin: a
     # deadline that binds on a loaded machine)
     b = baseline["totals"]
-    assert t["received"] >= 0.99 * b["received"], f"real estimates lost under the flood: {dict(t)} vs {dict(b)}"
+    assert _per_step(t) >= 0.99 * _per_step(b), f"real estimates lost under the flood: {dict(t)} vs {dict(b)}"
     _same_result(baseline, s, "flood")
