@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - 0.000513630744535476
-  - -0.0003730311000254005
+  - -0.01459401473402977
+  - -0.0006191986030898988
   - 0.0
-  - 0.00014067553274799138
-  - 0.0001991541066672653
-  - 0.00035229005152359605
-  - 0.009381817653775215
-  - 0.011087312363088131
-  - 0.035687122493982315
-  - -0.014942048117518425
-  - 0.003624769626185298
-  - 0.012463724240660667
+  - 0.031905416399240494
+  - -0.00012008173507638276
+  - 0.00017321293125860393
+  - 0.162786602973938
+  - 0.004531999584287405
+  - 0.046644531190395355
+  - 1.1034948825836182
+  - 0.013777872547507286
+  - -0.013673175126314163
   std:
-  - 0.39097240567207336
-  - 0.38328567147254944
-  - 0.010014506056904793
-  - 0.05768377706408501
-  - 0.023623863235116005
-  - 0.22520266473293304
-  - 0.3226800560951233
-  - 0.4396670460700989
-  - 1.816504955291748
-  - 2.7100906372070312
-  - 1.4549150466918945
-  - 0.6071688532829285
+  - 0.35125163197517395
+  - 0.2719614505767822
+  - 0.01003333367407322
+  - 0.09977107495069504
+  - 0.029670771211385727
+  - 0.13899536430835724
+  - 0.287700891494751
+  - 0.3735199570655823
+  - 1.7366169691085815
+  - 2.3432931900024414
+  - 1.2532496452331543
+  - 0.3501647710800171
   clip: 10.0
 action:
   layout:
@@ -59,29 +59,29 @@ action:
 network:
   type: mlp
   hidden:
-  - 64
-  - 64
-  - 64
-  - 64
+  - 256
+  - 256
+  - 256
+  - 256
   activation: relu
   output_activation: tanh
   inputs: 12
   outputs: 3
 training:
-  command: etcc train --task transport --scheme full --preset fast_guided_ego --set guide=scripted --set
-    guide_episodes=1000000 --run-dir runs/transport_full_ego_bc --set max_minutes=70 --set checkpoint_minutes=4
-    --set episodes=1000000
+  method: dagger
+  command: python -m etcc_agent.training.dagger --task transport --scheme full --seed 0 --run-dir runs/sweeps/transport_dagger/transport_full_s0
+    --iterations 4 --episodes 300 --fit-steps 6000
   preset: fast_guided_ego
   config:
     task: transport
     scheme: full
-    n_agents: 0
+    n_agents: 2
     randomization: false
     seed: 0
     obs_layout: ego
-    episodes: 1000000
-    max_minutes: 70.0
-    hidden: 64
+    episodes: 100000
+    max_minutes: 0.0
+    hidden: 256
     layers: 4
     twin_critic: true
     gamma: 0.99
@@ -89,6 +89,7 @@ training:
     lr_actor: 0.001
     lr_critic: 0.001
     grad_clip: 1.0
+    adam: fused
     batch_size: 512
     buffer_size: 300000
     learning_starts: 5000
@@ -105,39 +106,106 @@ training:
     ou_theta: 0.05
     random_episodes: 0
     obs_norm: true
-    guide: scripted
+    guide: pusher
     guide_fraction: 0.25
-    guide_episodes: 1000000
+    guide_episodes: 1500
     guide_noise: 0.05
     guide_all_episodes: 128
     bc_pretrain_steps: 5000
+    bc_target: action
+    bc_alpha_weight: 0.0
+    init_actor: ''
     bc_weight: 2.5
     device: auto
     threads: 1
-    checkpoint_minutes: 4.0
+    checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 1584
-  env_steps: 237600
-  gradient_updates: 14538
-  wall_time_s: 733.9
+  episodes: 1500
+  env_steps: 225000
+  gradient_updates: 30000
+  wall_time_s: 973.7
   seed: 0
   train_world_seeds:
   - 0
-  - 1583
-  git_commit: ef39d927f242fd2a5c3a9a53a49a26bb43a07caa
+  - 1499
+  validation_world_seeds:
+  - 990000000
+  - 990000099
+  teacher:
+    class: core.teacher.TransportTeacher
+    params:
+      k_heading: 3.0
+      turn_deg: 90.0
+      hold_deg: 90.0
+      cone_deg: 20.0
+      steer_gain: 2.0
+      steer_max: 0.3
+      k_lateral: 2.0
+      reverse_deg: 45.0
+      far_dist: 0.1
+      turn_release_dist: 0.12
+      lateral: 0.11
+      turn_apex: 0.85
+      turn_base: 0.12
+      margin: 0.04
+      standoff: 0.12
+      brake_acc: 0.8
+      stop_dist: 0.015
+      v_min_push: 0.06
+      partner_force: 1.5
+      partner_torque: 0.3
+      touch_gap: 0.02
+      talk_range: 0.45
+  git_commit: ef5bea7881516c6abefcbc9b38eb63539fd0e0bb
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/transport_full_ego_bc
-  exported_from: checkpoint.pt
+  run_dir: runs/sweeps/transport_dagger/transport_full_s0
+  dagger_log:
+  - iteration: 0
+    beta: 1.0
+    samples: 90000
+    rollout_success: 0.7533333333333333
+    fit_loss: 0.18490386009216309
+    val_success: 0.37
+    wall_s: 138.4
+  - iteration: 1
+    beta: 0.5
+    samples: 180000
+    rollout_success: 0.5966666666666667
+    fit_loss: 0.17973223328590393
+    val_success: 0.46
+    wall_s: 281.6
+  - iteration: 2
+    beta: 0.25
+    samples: 270000
+    rollout_success: 0.55
+    fit_loss: 0.15742288529872894
+    val_success: 0.51
+    wall_s: 439.6
+  - iteration: 3
+    beta: 0.125
+    samples: 360000
+    rollout_success: 0.5333333333333333
+    fit_loss: 0.14849430322647095
+    val_success: 0.53
+    wall_s: 680.3
+  - iteration: 4
+    beta: 0.0625
+    samples: 450000
+    rollout_success: 0.5433333333333333
+    fit_loss: 0.1773276925086975
+    val_success: 0.5
+    wall_s: 973.7
 evaluation:
-  command: etcc evaluate --workers 2 --update-manifests
-  time: '2026-12-12 16:11:07'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger --ship-median --seed-trials
+    500 --out results --force --update-manifests --workers 1
+  time: '2026-12-15 20:20:42'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.47381
+  E: 0.236631
   C: 600.0
-  success: 0.057
-  P: 6.508772
+  success: 0.472
+  P: 7.674788

@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - 0.0034707621671259403
-  - -0.007430467754602432
+  - -0.01119042094796896
+  - -0.00025690224720165133
   - 0.0
-  - -0.0004488152335397899
-  - 2.7246405807090923e-06
-  - 0.002152184257283807
-  - -0.0036788659635931253
-  - 0.006414882838726044
-  - 0.022172100841999054
-  - -0.017048709094524384
-  - -0.0034948328975588083
-  - 0.005697711370885372
+  - 0.0328647643327713
+  - -6.330059841275215e-05
+  - 0.0011647058418020606
+  - 0.1649908870458603
+  - 0.0003537822049111128
+  - 0.04567437246441841
+  - 1.32810378074646
+  - -0.0019439655588939786
+  - -0.01227275375276804
   std:
-  - 0.393907368183136
-  - 0.38545867800712585
-  - 0.010006099008023739
-  - 0.058155909180641174
-  - 0.023398924618959427
-  - 0.22234326601028442
-  - 0.30880770087242126
-  - 0.45041877031326294
-  - 1.8114594221115112
-  - 4.447244644165039
-  - 1.4615111351013184
-  - 1.2852205038070679
+  - 0.3479710519313812
+  - 0.26702722907066345
+  - 0.01003333367407322
+  - 0.10213696956634521
+  - 0.02774032950401306
+  - 0.14797858893871307
+  - 0.29069408774375916
+  - 0.37044385075569153
+  - 1.739768385887146
+  - 3.4482643604278564
+  - 0.6790480017662048
+  - 0.505934476852417
   clip: 10.0
 action:
   layout:
@@ -59,18 +59,18 @@ action:
 network:
   type: mlp
   hidden:
-  - 64
-  - 64
-  - 64
-  - 64
+  - 256
+  - 256
+  - 256
+  - 256
   activation: relu
   output_activation: tanh
   inputs: 12
   outputs: 3
 training:
-  command: etcc train --task transport --scheme nocom --preset fast_guided_ego --set guide=scripted --set
-    guide_episodes=1000000 --run-dir runs/transport_nocom_ego_bc --set max_minutes=70 --set checkpoint_minutes=4
-    --set episodes=1000000
+  method: dagger
+  command: python -m etcc_agent.training.dagger --scheme nocom --iterations 4 --episodes 300 --fit-steps
+    6000 --run-dir /work/runs/transport_dagger256_nocom_s0
   preset: fast_guided_ego
   config:
     task: transport
@@ -79,9 +79,9 @@ training:
     randomization: false
     seed: 0
     obs_layout: ego
-    episodes: 1000000
-    max_minutes: 70.0
-    hidden: 64
+    episodes: 100000
+    max_minutes: 0.0
+    hidden: 256
     layers: 4
     twin_critic: true
     gamma: 0.99
@@ -89,6 +89,7 @@ training:
     lr_actor: 0.001
     lr_critic: 0.001
     grad_clip: 1.0
+    adam: fused
     batch_size: 512
     buffer_size: 300000
     learning_starts: 5000
@@ -105,38 +106,102 @@ training:
     ou_theta: 0.05
     random_episodes: 0
     obs_norm: true
-    guide: scripted
+    guide: pusher
     guide_fraction: 0.25
-    guide_episodes: 1000000
+    guide_episodes: 1500
     guide_noise: 0.05
     guide_all_episodes: 128
     bc_pretrain_steps: 5000
     bc_weight: 2.5
     device: auto
     threads: 1
-    checkpoint_minutes: 4.0
+    checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 8960
-  env_steps: 1344000
-  gradient_updates: 83688
-  wall_time_s: 4203.0
+  episodes: 1500
+  env_steps: 225000
+  gradient_updates: 30000
+  wall_time_s: 915.1
   seed: 0
   train_world_seeds:
   - 0
-  - 8959
-  git_commit: ef39d927f242fd2a5c3a9a53a49a26bb43a07caa
+  - 1499
+  validation_world_seeds:
+  - 990000000
+  - 990000099
+  teacher:
+    class: core.teacher.TransportTeacher
+    params:
+      k_heading: 3.0
+      turn_deg: 90.0
+      hold_deg: 90.0
+      cone_deg: 20.0
+      steer_gain: 2.0
+      steer_max: 0.3
+      k_lateral: 2.0
+      reverse_deg: 45.0
+      far_dist: 0.1
+      turn_release_dist: 0.12
+      lateral: 0.11
+      turn_apex: 0.85
+      turn_base: 0.12
+      margin: 0.04
+      standoff: 0.12
+      brake_acc: 0.8
+      stop_dist: 0.015
+      v_min_push: 0.06
+      partner_force: 1.5
+      touch_gap: 0.02
+      talk_range: 0.45
+  git_commit: f7e2fdcea9025c6af2b2016dd2d8307aeea9c37a
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/transport_nocom_ego_bc
+  run_dir: /work/runs/transport_dagger256_nocom_s0
+  dagger_log:
+  - iteration: 0
+    beta: 1.0
+    samples: 90000
+    rollout_success: 0.7766666666666666
+    fit_loss: 0.1546337902545929
+    val_success: 0.38
+    wall_s: 223.2
+  - iteration: 1
+    beta: 0.5
+    samples: 180000
+    rollout_success: 0.5966666666666667
+    fit_loss: 0.20199458301067352
+    val_success: 0.45
+    wall_s: 420.8
+  - iteration: 2
+    beta: 0.25
+    samples: 270000
+    rollout_success: 0.5233333333333333
+    fit_loss: 0.17497017979621887
+    val_success: 0.61
+    wall_s: 592.4
+  - iteration: 3
+    beta: 0.125
+    samples: 360000
+    rollout_success: 0.59
+    fit_loss: 0.15564629435539246
+    val_success: 0.52
+    wall_s: 748.8
+  - iteration: 4
+    beta: 0.0625
+    samples: 450000
+    rollout_success: 0.5666666666666667
+    fit_loss: 0.15817996859550476
+    val_success: 0.47
+    wall_s: 915.1
 evaluation:
-  command: etcc evaluate --workers 2 --update-manifests
-  time: '2026-12-12 16:11:07'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger --ship-median --seed-trials
+    500 --out results --force --update-manifests --workers 1
+  time: '2026-12-15 20:20:42'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.406118
+  E: 0.233076
   C: 0.0
-  success: 0.094
-  P: 7.104255
+  success: 0.518
+  P: 7.656564
