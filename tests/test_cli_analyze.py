@@ -120,3 +120,19 @@ def test_the_trajectory_figure_labels_start_end_goal_at_readable_size(rotation_b
     labels = captured["trajectories.png"]
     assert {"goal", "payload at start", "payload at end", "goal pose"} <= set(labels)
     assert any(t.startswith("start") for t in labels) and any(t.startswith("end") for t in labels)
+
+
+def test_a_bag_missing_only_its_last_step_or_two_is_not_truncated(rotation_bag, tmp_path, capsys):
+    """END_SLACK = 2: the synthetic 10-step bag read as an 11- or 12-step episode (its last one
+    or two steps lost at shutdown) keeps its success, with a warning; as 13 steps it is
+    truncated."""
+    for steps, trunc in ((STEPS + 1, False), (STEPS + 2, False), (STEPS + 3, True)):
+        rc, out, err = main(capsys, rotation_bag, "--out", tmp_path / f"s{steps}", "--steps",
+                            steps, "--no-figures")
+        assert rc == 0, err
+        m = json.loads((tmp_path / f"s{steps}" / "metrics.json").read_text())
+        if trunc:
+            assert m["success"] is None and m["truncated"] == {"steps": STEPS, "of": steps}
+        else:
+            assert m["success"] is True and m["truncated"] is None
+            assert any(f"holds {STEPS} of {steps} steps" in w for w in m["warnings"])

@@ -79,6 +79,10 @@ class AnalysisError(Exception):
     """The bag cannot give the metrics (the message says which data is missing)."""
 
 
+#: steps an episode's bag may miss at its end without being called truncated: the last telemetry
+#: of a period can be lost while the processes stop (seen: 199 of 200 in a loaded CI run)
+END_SLACK = 2
+
 def natural_key(name: str):
     return [int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name)]
 
@@ -576,6 +580,10 @@ def _payload_error(run: Run, info: TaskInfo, st: _Steps, pl: np.ndarray, cut: fl
     if episode_steps is None:
         warnings.append("the episode length is unknown (no task file): whether the bag holds the "
                         "whole episode is not checked (give --steps)")
+    elif episode_steps - END_SLACK <= K < episode_steps:
+        warnings.append(f"the bag holds {K} of {episode_steps} steps (the last "
+                        f"{episode_steps - K} lost as the graph shut down?): E and success are "
+                        f"taken at step {K}")
     elif K < episode_steps:
         truncated = {"steps": K, "of": int(episode_steps)}
         success = None
