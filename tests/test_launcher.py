@@ -67,7 +67,10 @@ def test_a_process_ignoring_sigint_is_escalated_to_sigterm():
 
 
 def test_required_process_finishing_ends_the_launch_with_success():
-    done = [PY, "-c", "import time; time.sleep(0.3); print('episode over')"]
+    # 2 s: the agent's interpreter must be up (its SIGINT handler installed) when the launcher
+    # stops it; on a loaded machine a venv python (the ROS wheels re-exec it once) took > 0.3 s,
+    # the SIGINT came first and the launcher escalated to SIGTERM
+    done = [PY, "-c", "import time; time.sleep(2.0); print('episode over')"]
     la = Launcher([ProcessSpec("sim", cmd=done, required=True), ProcessSpec("agent", cmd=SLEEPER)],
                   time_limit=30, out=(out := io.StringIO()))
     t0 = time.monotonic()
