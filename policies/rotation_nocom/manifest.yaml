@@ -5,46 +5,46 @@ n_agents_trained: 5
 K_trained: 2
 task_file: rotation.yaml
 observation:
-  name: world
+  name: ego_abs
   layout:
-  - e_x
-  - e_y
-  - e_yaw
-  - v_x
-  - v_y
+  - e_fwd
+  - e_left
+  - abs_e_yaw
+  - v_fwd
+  - v_left
   - w
-  - x_i
-  - y_i
-  - yaw_i
-  - c_Fx
-  - c_Fy
+  - p_fwd
+  - p_left
+  - yaw_rel
+  - c_Ffwd
+  - c_Fleft
   - c_T
   mean:
-  - 5.715289574936833e-09
-  - -7.531621437628644e-10
-  - 0.02267014980316162
-  - -3.003085780051151e-08
-  - 4.85509232817094e-09
-  - 0.0004791520186699927
-  - 1.994283676147461
-  - 2.004818916320801
-  - 0.00870920717716217
-  - 0.7810935378074646
-  - 0.03775198385119438
-  - -0.0030761854723095894
+  - 1.2656780068454054e-09
+  - -2.5009632143024874e-09
+  - 0.5907161235809326
+  - -7.464309170757133e-09
+  - 1.5268957653802318e-08
+  - 0.004902468994259834
+  - 0.015079725533723831
+  - -0.018992165103554726
+  - 0.035759337246418
+  - 0.050252765417099
+  - -0.04325791448354721
+  - 0.04873678460717201
   std:
-  - 0.010004815645515919
-  - 0.01000481192022562
-  - 0.9385082721710205
-  - 0.010004965588450432
-  - 0.010004837065935135
-  - 0.13256222009658813
-  - 0.5370500683784485
-  - 0.6749805212020874
-  - 1.800136685371399
-  - 2.7786343097686768
-  - 3.6530091762542725
-  - 2.9946863651275635
+  - 0.010022364556789398
+  - 0.010022362694144249
+  - 0.6294015049934387
+  - 0.01002250611782074
+  - 0.010022428818047047
+  - 0.1374218910932541
+  - 0.44525763392448425
+  - 0.7014330625534058
+  - 1.6578515768051147
+  - 4.700639247894287
+  - 1.6858313083648682
+  - 3.708362102508545
   clip: 10.0
 action:
   layout:
@@ -59,29 +59,29 @@ action:
 network:
   type: mlp
   hidden:
-  - 64
-  - 64
-  - 64
-  - 64
+  - 256
+  - 256
+  - 256
+  - 256
   activation: relu
   output_activation: tanh
   inputs: 12
   outputs: 3
 training:
-  command: etcc train --task rotation --scheme nocom --preset fast_guided --set guide=scripted --set guide_episodes=1000000
-    --set batch_size=256 --run-dir runs/rotation_nocom_bc --set max_minutes=62 --set checkpoint_minutes=4
-    --set episodes=1000000
-  preset: fast_guided
+  method: dagger
+  command: python -m etcc_agent.training.dagger --task rotation --scheme nocom --seed 2 --run-dir runs/sweeps/rotation_dagger/rotation_nocom_s2
+    --layout ego_abs --iterations 3 --episodes 200 --fit-steps 4000
+  preset: fast_guided_ego
   config:
     task: rotation
     scheme: nocom
-    n_agents: 0
+    n_agents: 5
     randomization: false
-    seed: 0
-    obs_layout: world
-    episodes: 1000000
-    max_minutes: 62.0
-    hidden: 64
+    seed: 2
+    obs_layout: ego_abs
+    episodes: 100000
+    max_minutes: 0.0
+    hidden: 256
     layers: 4
     twin_critic: true
     gamma: 0.99
@@ -89,7 +89,8 @@ training:
     lr_actor: 0.001
     lr_critic: 0.001
     grad_clip: 1.0
-    batch_size: 256
+    adam: fused
+    batch_size: 512
     buffer_size: 300000
     learning_starts: 5000
     update_every: 1
@@ -105,71 +106,113 @@ training:
     ou_theta: 0.05
     random_episodes: 0
     obs_norm: true
-    guide: scripted
+    guide: pusher
     guide_fraction: 0.25
-    guide_episodes: 1000000
+    guide_episodes: 1500
     guide_noise: 0.05
     guide_all_episodes: 128
     bc_pretrain_steps: 5000
+    bc_target: action
+    bc_alpha_weight: 0.0
+    init_actor: ''
     bc_weight: 2.5
     device: auto
     threads: 1
-    checkpoint_minutes: 4.0
+    checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 4320
-  env_steps: 864000
-  gradient_updates: 53688
-  wall_time_s: 3728.6
-  seed: 0
+  episodes: 800
+  env_steps: 160000
+  gradient_updates: 16000
+  wall_time_s: 230.1
+  seed: 2
   train_world_seeds:
-  - 0
-  - 4319
-  git_commit: ef39d927f242fd2a5c3a9a53a49a26bb43a07caa
+  - 20000000
+  - 20000799
+  validation_world_seeds:
+  - 990000000
+  - 990000099
+  teacher:
+    class: core.scripted.AgreeingRotationTeacher
+    params:
+      w_moving: 0.005
+      c_pushing: 0.3
+      talk_until_deg: 10.0
+  git_commit: 629d595c82fdbfb3d2a0e204899485ee6efc6e9b
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/rotation_nocom_bc
+  run_dir: runs/sweeps/rotation_dagger/rotation_nocom_s2
+  dagger_log:
+  - iteration: 0
+    beta: 1.0
+    samples: 200000
+    rollout_success: 0.93
+    fit_loss: 0.02019384875893593
+    val_success: 0.44
+    wall_s: 57.0
+  - iteration: 1
+    beta: 0.5
+    samples: 400000
+    rollout_success: 0.68
+    fit_loss: 0.03749511018395424
+    val_success: 0.77
+    wall_s: 116.0
+  - iteration: 2
+    beta: 0.25
+    samples: 600000
+    rollout_success: 0.8
+    fit_loss: 0.02795262634754181
+    val_success: 0.87
+    wall_s: 173.7
+  - iteration: 3
+    beta: 0.125
+    samples: 800000
+    rollout_success: 0.885
+    fit_loss: 0.027211027219891548
+    val_success: 0.89
+    wall_s: 230.1
 evaluation:
-  command: etcc evaluate --workers 2 --update-manifests
-  time: '2026-12-12 16:11:07'
+  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger --ship-median --seed-trials
+    500 --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-15 20:28:46'
   seeds:
   - 1000000000
   - 1000000999
   trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 4.898186
-      success: 0.932
+      E_deg: 31.143018
+      success: 0.622
       C: 0.0
-      P: 11.972639
+      P: 10.216559
       R_c: 0.0
     '4':
-      E_deg: 2.991271
-      success: 0.985
+      E_deg: 13.981392
+      success: 0.841
       C: 0.0
-      P: 10.951777
+      P: 9.916766
       R_c: 0.0
     '5':
-      E_deg: 2.53084
-      success: 0.995
+      E_deg: 11.819826
+      success: 0.871
       C: 0.0
-      P: 10.161407
+      P: 9.66992
       R_c: 0.0
     '6':
-      E_deg: 2.151585
-      success: 0.997
+      E_deg: 6.519736
+      success: 0.936
       C: 0.0
-      P: 9.616349
+      P: 9.429167
       R_c: 0.0
     '7':
-      E_deg: 2.074332
-      success: 0.998
+      E_deg: 5.723139
+      success: 0.947
       C: 0.0
-      P: 9.232565
+      P: 9.217318
       R_c: 0.0
     '8':
-      E_deg: 1.966236
-      success: 0.997
+      E_deg: 4.060859
+      success: 0.968
       C: 0.0
-      P: 8.919057
+      P: 8.998967
       R_c: 0.0

@@ -5,46 +5,46 @@ n_agents_trained: 5
 K_trained: 2
 task_file: rotation.yaml
 observation:
-  name: world
+  name: ego_abs
   layout:
-  - e_x
-  - e_y
-  - e_yaw
-  - v_x
-  - v_y
+  - e_fwd
+  - e_left
+  - abs_e_yaw
+  - v_fwd
+  - v_left
   - w
-  - x_i
-  - y_i
-  - yaw_i
-  - c_Fx
-  - c_Fy
+  - p_fwd
+  - p_left
+  - yaw_rel
+  - c_Ffwd
+  - c_Fleft
   - c_T
   mean:
-  - 6.08508265997898e-09
-  - 1.3144921262586706e-10
-  - 0.011417193338274956
-  - -3.2411033856760696e-08
-  - -1.0371082881377447e-09
-  - -2.888020026148297e-05
-  - 2.0089354515075684
-  - 1.9999476671218872
-  - -0.016834266483783722
-  - 0.7630524039268494
-  - -0.03644273802638054
-  - -0.021508995443582535
+  - -2.7061370921899197e-09
+  - -1.806120031311309e-09
+  - 0.5417744517326355
+  - 1.6090570653659597e-08
+  - 1.0876943790094629e-08
+  - -0.002948356792330742
+  - -0.014461491256952286
+  - -0.012176617980003357
+  - 0.09805534780025482
+  - -0.10933735221624374
+  - -0.02224525436758995
+  - -0.04670706391334534
   std:
-  - 0.010004662908613682
-  - 0.010004659183323383
-  - 0.9345273375511169
-  - 0.010004830546677113
-  - 0.010004696436226368
-  - 0.1323115974664688
-  - 0.5385908484458923
-  - 0.6724215745925903
-  - 1.8185120820999146
-  - 2.416041612625122
-  - 3.272728204727173
-  - 2.6901607513427734
+  - 0.010022363625466824
+  - 0.010022361762821674
+  - 0.6088123917579651
+  - 0.010022472590208054
+  - 0.010022416710853577
+  - 0.1435563564300537
+  - 0.43722471594810486
+  - 0.6945047378540039
+  - 1.653016448020935
+  - 3.8818933963775635
+  - 1.4928162097930908
+  - 2.8189926147460938
   clip: 10.0
 action:
   layout:
@@ -59,29 +59,29 @@ action:
 network:
   type: mlp
   hidden:
-  - 64
-  - 64
-  - 64
-  - 64
+  - 256
+  - 256
+  - 256
+  - 256
   activation: relu
   output_activation: tanh
   inputs: 12
   outputs: 3
 training:
-  command: etcc train --task rotation --scheme ours --preset fast_guided --set guide=scripted --set guide_episodes=1000000
-    --set batch_size=256 --run-dir runs/rotation_ours_bc --set max_minutes=65 --set checkpoint_minutes=4
-    --set episodes=1000000
-  preset: fast_guided
+  method: dagger
+  command: python -m etcc_agent.training.dagger --task rotation --scheme ours --seed 0 --run-dir runs/sweeps/rotation_dagger/rotation_ours_s0
+    --layout ego_abs --iterations 3 --episodes 200 --fit-steps 4000
+  preset: fast_guided_ego
   config:
     task: rotation
     scheme: ours
-    n_agents: 0
+    n_agents: 5
     randomization: false
     seed: 0
-    obs_layout: world
-    episodes: 1000000
-    max_minutes: 65.0
-    hidden: 64
+    obs_layout: ego_abs
+    episodes: 100000
+    max_minutes: 0.0
+    hidden: 256
     layers: 4
     twin_critic: true
     gamma: 0.99
@@ -89,7 +89,8 @@ training:
     lr_actor: 0.001
     lr_critic: 0.001
     grad_clip: 1.0
-    batch_size: 256
+    adam: fused
+    batch_size: 512
     buffer_size: 300000
     learning_starts: 5000
     update_every: 1
@@ -105,71 +106,113 @@ training:
     ou_theta: 0.05
     random_episodes: 0
     obs_norm: true
-    guide: scripted
+    guide: pusher
     guide_fraction: 0.25
-    guide_episodes: 1000000
+    guide_episodes: 1500
     guide_noise: 0.05
     guide_all_episodes: 128
     bc_pretrain_steps: 5000
+    bc_target: action
+    bc_alpha_weight: 0.0
+    init_actor: ''
     bc_weight: 2.5
     device: auto
     threads: 1
-    checkpoint_minutes: 4.0
+    checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 4608
-  env_steps: 921600
-  gradient_updates: 57288
-  wall_time_s: 3912.0
+  episodes: 800
+  env_steps: 160000
+  gradient_updates: 16000
+  wall_time_s: 372.3
   seed: 0
   train_world_seeds:
   - 0
-  - 4607
-  git_commit: ef39d927f242fd2a5c3a9a53a49a26bb43a07caa
+  - 799
+  validation_world_seeds:
+  - 990000000
+  - 990000099
+  teacher:
+    class: core.scripted.AgreeingRotationTeacher
+    params:
+      w_moving: 0.005
+      c_pushing: 0.3
+      talk_until_deg: 10.0
+  git_commit: 82fc7ab3893b480671f4ed4cd41a2c81323839c6
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/rotation_ours_bc
+  run_dir: runs/sweeps/rotation_dagger/rotation_ours_s0
+  dagger_log:
+  - iteration: 0
+    beta: 1.0
+    samples: 200000
+    rollout_success: 0.99
+    fit_loss: 0.034259214997291565
+    val_success: 0.68
+    wall_s: 98.5
+  - iteration: 1
+    beta: 0.5
+    samples: 400000
+    rollout_success: 0.83
+    fit_loss: 0.05929189920425415
+    val_success: 0.69
+    wall_s: 180.5
+  - iteration: 2
+    beta: 0.25
+    samples: 600000
+    rollout_success: 0.745
+    fit_loss: 0.0328703299164772
+    val_success: 0.96
+    wall_s: 253.8
+  - iteration: 3
+    beta: 0.125
+    samples: 800000
+    rollout_success: 0.92
+    fit_loss: 0.0354391485452652
+    val_success: 0.94
+    wall_s: 372.3
 evaluation:
-  command: etcc evaluate --workers 2 --update-manifests
-  time: '2026-12-12 16:11:07'
+  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger --ship-median --seed-trials
+    500 --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-15 20:28:46'
   seeds:
   - 1000000000
   - 1000000999
   trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 2.914309
-      success: 0.954
-      C: 0.0
-      P: 11.999266
-      R_c: 0.0
+      E_deg: 9.488328
+      success: 0.879
+      C: 1812.39
+      P: 11.546075
+      R_c: 1.0
     '4':
-      E_deg: 1.577193
-      success: 0.996
-      C: 0.0
-      P: 10.844177
-      R_c: 0.0
+      E_deg: 2.18916
+      success: 0.987
+      C: 1850.53
+      P: 10.72695
+      R_c: 0.996936
     '5':
-      E_deg: 1.231179
-      success: 1.0
-      C: 0.0
-      P: 10.0533
-      R_c: 0.0
+      E_deg: 4.182631
+      success: 0.968
+      C: 2088.47
+      P: 9.988223
+      R_c: 0.997111
     '6':
-      E_deg: 1.129248
-      success: 1.0
-      C: 0.0
-      P: 9.4908
-      R_c: 0.0
+      E_deg: 9.889091
+      success: 0.896
+      C: 2788.09
+      P: 9.539621
+      R_c: 0.553466
     '7':
-      E_deg: 1.023913
-      success: 1.0
-      C: 0.0
-      P: 9.135
-      R_c: 0.0
+      E_deg: 9.284329
+      success: 0.905
+      C: 3118.26
+      P: 9.288398
+      R_c: 0.252216
     '8':
-      E_deg: 0.941362
-      success: 1.0
-      C: 0.0
-      P: 8.8242
-      R_c: 0.0
+      E_deg: 5.627292
+      success: 0.949
+      C: 2830.11
+      P: 9.038145
+      R_c: 0.102287
