@@ -14,7 +14,9 @@ here, so the test holds when the lead replaces the policies):
   trials that never settle, as the evaluation does, and is not compared when fewer than 10
   settle). A figure with no spread in the rollout (C of ``full``/``nocom``) must equal the
   manifest's to its rounding; for R_c, bounded by [0, 1], no spread in M trials still allows a
-  population share of other values up to the Wilson upper bound of 0/M (0.178).
+  population share of other values up to the Wilson upper bound of 0/M (0.178). The half-width
+  is at least ``FLOOR`` (E 0.05 m, E_deg 5 deg, P 1 s, R_c 0.05): 50 trials of a heavy-tailed
+  figure understate its spread.
 * Rotation manifests evaluated before the goal became the bar's axis (e860c9f) are stale in P:
   a P outside its interval there is an expected failure (xfail, naming the figures) until
   ``./etcc evaluate --update-manifests`` is re-run; every other figure is still checked.
@@ -73,13 +75,20 @@ def test_wilson_interval_by_hand():
     assert wilson(0, 50)[0] == 0.0
 
 
-def _mean_ci(v):
+#: least half-width per figure: 50 trials of a heavy-tailed figure (E of a policy that fails 3 %
+#: of trials at ~80 deg and settles at ~1.5 deg otherwise) often hold no failure, so the
+#: rollout's own spread understates the population's (seen: E_deg 1.58 +- 0.14 vs 4.18 over
+#: 1000). A broken policy (wrong layout, weights) is off by far more than these.
+FLOOR = {"E": 0.05, "E_deg": 5.0, "P": 1.0, "R_c": 0.05}
+
+
+def _mean_ci(v, key: str | None = None):
     v = np.asarray(v, float)
     v = v[np.isfinite(v)]
     if v.size == 0:
         return None
     half = Z * v.std(ddof=1) / math.sqrt(v.size) if v.size > 1 else 0.0
-    return v.mean(), half
+    return v.mean(), max(half, FLOOR.get(key, 0.0))
 
 
 def test_every_shipped_policy_is_found():
@@ -117,7 +126,7 @@ def test_policy_rollout_agrees_with_its_manifest(pdir):
             ok = lo - 1e-9 <= want <= hi + 1e-9
             got = f"{k}/{M}, Wilson 99.9 % [{lo:.3f}, {hi:.3f}]"
         else:
-            ci = _mean_ci(r[rkey])
+            ci = _mean_ci(r[rkey], mkey)
             if ci is None:            # no trial settled (P): nothing to compare
                 continue
             vals = np.asarray(r[rkey], float)
