@@ -224,3 +224,18 @@ def test_a_top_level_typo_is_an_error_naming_the_key(tmp_path, key, hint):
     p = subprocess.run([PY, "-m", "etcc_tools.launcher", str(f)], capture_output=True, text=True,
                        env=dict(os.environ, PYTHONPATH=str(Path(__file__).parents[1] / "src" / "etcc_tools")))
     assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1 and key in p.stderr, p.stderr
+
+
+def test_children_get_default_sigint_even_when_the_launcher_ignores_it():
+    """A launcher started with SIGINT ignored (a shell's background job, or a test run whose
+    process ignores it) must not pass SIG_IGN on: its stop is SIGINT first (a full-suite run
+    escalated to SIGTERM, -15, before children got the default action back)."""
+    done = [PY, "-c", "import time; time.sleep(2.0)"]
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        la = Launcher([ProcessSpec("sim", cmd=done, required=True),
+                       ProcessSpec("agent", cmd=SLEEPER)], time_limit=30, out=io.StringIO())
+        assert la.run(install_signal_handlers=False) == 0
+    finally:
+        signal.signal(signal.SIGINT, old)
+    assert la.procs[1].returncode == -signal.SIGINT, la.procs[1].returncode

@@ -77,6 +77,15 @@ def _unknown(keys, known, where: str) -> str | None:
     return f"{where}: unknown key{'s' if len(bad) > 1 else ''} {', '.join(hints)}; known: {', '.join(known)}"
 
 
+
+def _default_stop_signals() -> None:
+    """In the child before exec: SIGINT and SIGTERM back to their default action. A launcher
+    started in the background by a shell (``./etcc launch ... &``) or by a process that ignores
+    SIGINT would otherwise pass SIG_IGN on, and a child Python then never sees the launcher's
+    SIGINT (seen: a test suite whose process ignored SIGINT; the stop escalated to SIGTERM)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
 class LaunchError(Exception):
     """A launch description that cannot be started (bad file, unknown package, ...)."""
 
@@ -310,7 +319,8 @@ class Launcher:
         env.setdefault("RCUTILS_COLORIZED_OUTPUT", "0")
         try:
             popen = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                     stdin=subprocess.DEVNULL, env=env, start_new_session=True)
+                                     stdin=subprocess.DEVNULL, env=env, start_new_session=True,
+                                     preexec_fn=_default_stop_signals)
         except OSError as e:
             self.say("launch", f"cannot start {spec.name!r}: {e}")
             if not added:   # at start-up: nothing half-started is left running
