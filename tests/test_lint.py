@@ -18,8 +18,6 @@ LONG_FUNCTIONS_PENDING = {
     "src/etcc_agent/etcc_agent/training/sweep.py",
     "src/etcc_agent/etcc_agent/agent_node.py",
     "src/etcc_agent/etcc_agent/core/teacher.py",
-    "src/etcc_sim/etcc_sim/sim_node.py",
-    "src/etcc_sim/etcc_sim/physics.py",
     "src/etcc_mocap_bridge/etcc_mocap_bridge/wrench_estimator.py",   # WrenchEstimator.update
 }
 

@@ -301,3 +301,45 @@ def test_reset_empties_the_previous_space_before_dropping_it():
     assert w.space is not old
     assert not old.constraints and not old.bodies and not old.shapes
     w.step(np.zeros((3, 2)))          # the new space works
+
+
+def test_advance_then_finish_batch_is_step():
+    """The public split of a step (``advance`` + ``finish_batch``, what BatchEnv does) gives
+    exactly ``step``'s state."""
+    from etcc_sim.physics import finish_batch
+    a, b = World("rotation", 4, seed=3), World("rotation", 4, seed=3)
+    for k in range(30):
+        u = pusher(a.state, 0.5)
+        sa = a.step(u)
+        b.advance(b.clip(u))
+        finish_batch([b], b.clip(u)[None])
+        sb = b.state
+        for f in ("agent_pos", "payload_pos", "payload_yaw", "f", "tau", "friction_impulse", "t"):
+            assert np.array_equal(getattr(sa, f), getattr(sb, f)), (k, f)
+
+
+@pytest.mark.parametrize("task,n", [("transport", 2), ("rotation", 3)])
+def test_rebuild_replaces_the_agents_and_keeps_the_payload(task, n):
+    """``rebuild`` (a robot joins or leaves): the agents given, the payload's pose and twist, the
+    goal and t kept, no period quantity carried over; the impulse balance holds afterwards."""
+    w = World(task, n_agents=n, seed=4)
+    for _ in range(25):
+        w.step(pusher(w.state, 0.3))
+    s0 = w.state
+    mom0 = w.payload_momentum()
+    apos = np.vstack([s0.agent_pos, [[s0.payload_pos[0] + 1.5, s0.payload_pos[1] + 1.5]]])
+    ayaw = np.append(s0.agent_yaw, 0.3)
+    avel = np.vstack([s0.agent_vel, [[0.05, -0.02]]])
+    s = w.rebuild(apos, ayaw, avel)
+    assert w.n == n + 1 and s is w.state and s.n_agents == n + 1
+    assert np.allclose(s.agent_pos, apos, atol=1e-12) and np.allclose(s.agent_yaw, ayaw)
+    assert np.allclose(s.agent_vel, avel)
+    assert np.array_equal(s.payload_pos, s0.payload_pos) and s.payload_yaw == s0.payload_yaw
+    assert np.allclose(w.payload_momentum(), mom0)
+    assert np.array_equal(s.goal_pos, s0.goal_pos) and s.goal_yaw == s0.goal_yaw and s.t == s0.t
+    assert not s.f.any() and not s.u.any()
+    resid, scale, contact, worst = _balance(w, 40, 0.3)
+    assert worst <= TOL and contact > 0
+    s = w.rebuild(s.agent_pos[1:], s.agent_yaw[1:])           # one leaves; the rest at rest
+    assert w.n == n and not s.agent_vel.any()
+    assert w.step(pusher(s)).agent_pos.shape == (n, 2)

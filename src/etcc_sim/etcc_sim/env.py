@@ -167,7 +167,7 @@ class BatchEnv:
         a = self.clip_action(action)
         u = np.ascontiguousarray(a[..., :2])
         for b, w in enumerate(self.worlds):
-            w._advance(u[b])
+            w.advance(u[b])
         batch = finish_batch(self.worlds, u)
         self.t += 1
         st = {k: batch[k] for k in _FIELDS}

@@ -4,6 +4,10 @@
 floor, ``N`` circular agents driven by unicycle velocity commands, and nothing else (no walls).
 ``reset(seed) -> WorldState`` draws an initial state; ``step(u) -> WorldState`` advances one
 control period ``dT`` in ``task.physics.substeps`` fixed sub-steps of ``h = dT / substeps``.
+The rest of the public interface (docs/design.md, "Physics API"): ``clip(u)``, ``advance(u)`` +
+``finish_batch(worlds, u)`` (a step split in two, so a batch of worlds is read in one numpy pass),
+``rebuild(agent_pos, agent_yaw, agent_vel)`` (other agents, the same payload: robots joining or
+leaving), ``current_state()`` and ``state``.
 
 Physics choices (reasons beside the values in the task files):
 
@@ -40,7 +44,7 @@ Physics choices (reasons beside the values in the task files):
   centre of mass (``r x J``, ``r`` from the centre of mass at that sub-step to the contact point on
   the payload's surface, where pymunk applied the impulse). ``collision_persistence = 1`` keeps
   Chipmunk from re-using a stale arbiter, whose ``total_impulse`` would over-report (see
-  ``_build``). ``finish_batch`` does this bookkeeping for many worlds in one numpy pass.
+  ``_new_space``). ``finish_batch`` does this bookkeeping for many worlds in one numpy pass.
 * Elasticity 0 everywhere (pushing, no bouncing); no gravity (top-down); no damping; sleeping off.
 
 Arrays follow docs/design.md: one world, ``[N, ...]``; SI units; yaw wrapped to (-pi, pi].
@@ -228,8 +232,7 @@ class World:
         self.goal_yaw = goal_yaw
         self._build(ppos, pyaw, apos, ayaw)
         self.t = 0.0
-        z = np.zeros
-        self.state = self._make_state(z((self.n, 3)), z(3), z(3), z(2), z((self.n, 2)))
+        self.state = self.current_state()
         return self.state
 
     def _spawn(self):
@@ -287,9 +290,17 @@ class World:
         self.space = None
 
     def _build(self, ppos, pyaw, apos, ayaw):
-        t = self.task
-        ph, ag, pl = t.physics, t.agent, t.payload
+        """A new space with the payload at ``(ppos, pyaw)`` and ``self.n`` agents at
+        ``(apos [N, 2], ayaw [N])``, all at rest (``reset`` and ``rebuild`` call it)."""
         self._release_space()
+        self.space = self._new_space()
+        self._add_payload(ppos, pyaw)
+        self._add_ground_joints()
+        self._add_agents(apos, ayaw)
+        self._cache_handles()
+
+    def _new_space(self) -> pymunk.Space:
+        ph = self.task.physics
         space = pymunk.Space()
         space.gravity = (0.0, 0.0)
         space.damping = 1.0
@@ -301,28 +312,35 @@ class World:
         # (seen as a momentum imbalance in tests/test_physics.py). Persistence 1 drops the
         # arbiter after one step without contact; warm starting of continuing contacts is kept.
         space.collision_persistence = 1
-        self.space = space
-        g = ph.gravity
+        return space
 
-        # payload
+    def _friction_coefficients(self) -> tuple[float, float]:
+        """(agent shape, payload shape) friction: pymunk multiplies the two shapes'
+        coefficients, agent-agent = fa^2 and agent-payload = fa * fp; so fa = sqrt(mu_aa),
+        fp = mu_ap / fa."""
+        fa = math.sqrt(self.task.agent.friction)
+        return fa, (self.contact_mu / fa if fa > 0 else 0.0)
+
+    def _add_payload(self, ppos, pyaw) -> None:
         body = pymunk.Body(self.mass, self.moment)
         body.position = (float(ppos[0]), float(ppos[1]))
         body.angle = float(pyaw)
         shape = pymunk.Poly(body, [tuple(v) for v in self._verts], radius=0.0)
-        # pymunk multiplies the two shapes' coefficients: agent-agent = fa^2 and
-        # agent-payload = fa * fp; choose fa = sqrt(mu_aa), fp = mu_ap / fa.
-        fa = math.sqrt(ag.friction)
-        shape.friction = self.contact_mu / fa if fa > 0 else 0.0
+        shape.friction = self._friction_coefficients()[1]
         shape.elasticity = 0.0
         shape.collision_type = _PAYLOAD_TYPE
-        space.add(body, shape)
+        self.space.add(body, shape)
         self.payload, self.payload_shape = body, shape
 
+    def _add_ground_joints(self) -> None:
+        """The ground probe and the payload's friction (and pin) joints (module docstring)."""
+        pl, g, body = self.task.payload, self.task.physics.gravity, self.payload
         probe = pymunk.Body(PROBE_MASS, PROBE_MASS)
         anchor = pl.pin if pl.pin is not None else (0.0, 0.0)
         probe.position = (float(anchor[0]), float(anchor[1]))
-        space.add(probe)
+        self.space.add(probe)
         self.probe = probe
+        self._probe_home = (float(anchor[0]), float(anchor[1]))
         joints = []
         if pl.pin is None:
             lin = pymunk.PivotJoint(body, probe, (0, 0), (0, 0))
@@ -339,9 +357,12 @@ class World:
         rot.max_force = self.ground_mu * self.mass * g * pl.friction_radius
         rot.collide_bodies = False
         joints.append(rot)
-        space.add(*joints)
+        self.space.add(*joints)
 
-        # agents
+    def _add_agents(self, apos, ayaw) -> None:
+        """Each agent: a disc driven by a kinematic control body (module docstring)."""
+        ag = self.task.agent
+        fa = self._friction_coefficients()[0]
         self.agents, self.controls, self.drives, self.yaw_drives = [], [], [], []
         self._shape_index = {}
         for i in range(self.n):
@@ -360,17 +381,20 @@ class World:
             yaw = pymunk.GearJoint(ctl, b, 0.0, 1.0)
             yaw.max_bias = 0.0
             yaw.max_force = ag.drive_torque
-            space.add(b, c, ctl, drive, yaw)
+            self.space.add(b, c, ctl, drive, yaw)
             self.agents.append(b)
             self.controls.append(ctl)
             self.drives.append(drive)
             self.yaw_drives.append(yaw)
             self._shape_index[c] = i
-        # raw chipmunk handles for the hot loop (pymunk's property setters cost ~0.5 us each)
+
+    def _cache_handles(self) -> None:
+        """Raw chipmunk handles for the hot loop (pymunk's property setters cost ~0.5 us each)
+        and the pymunk.batch buffers of the arbiter and body records."""
+        space, body, probe = self.space, self.payload, self.probe
         self._space_ptr = space._space
         self._payload_ptr = body._body
         self._probe_ptr = probe._body
-        self._probe_home = (float(anchor[0]), float(anchor[1]))
         self._agent_ptrs = [b._body for b in self.agents]
         self._ctl_ptrs = [c._body for c in self.controls]
         self._drive_ptrs = [d._constraint for d in self.drives]
@@ -408,6 +432,40 @@ class World:
             raise ImportError(f"unexpected pymunk.batch body layout {lay.fields}")
         self._marks = np.zeros(self.substeps, dtype=np.int64)
         self._sub_pos = np.zeros((self.substeps, 2))
+
+    def rebuild(self, agent_pos, agent_yaw, agent_vel=None) -> WorldState:
+        """Replace the agents (a robot joins or leaves mid-episode): a new space with the agents
+        at ``agent_pos [M, 2]``, ``agent_yaw [M]`` moving at ``agent_vel [M, 2]`` (default: at
+        rest; their yaw rate is 0), the payload keeping its pose and twist, the goal, the
+        episode's payload parameters, ``t`` and the generator unchanged. ``n`` becomes ``M``
+        (not checked against the task's ``n_range``: the caller decides who may join).
+
+        Returns:
+            The new ``state`` (no contact, no command yet: ``current_state()``).
+        """
+        apos = np.asarray(agent_pos, float).reshape(-1, 2)
+        ayaw = np.asarray(agent_yaw, float).reshape(-1)
+        if len(ayaw) != len(apos):
+            raise ValueError(f"rebuild: {len(apos)} positions but {len(ayaw)} yaws")
+        avel = (np.zeros_like(apos) if agent_vel is None
+                else np.asarray(agent_vel, float).reshape(-1, 2))
+        pl = self.payload
+        ppos, pyaw = np.array(pl.position), float(pl.angle)
+        pvel, pw = tuple(pl.velocity), float(pl.angular_velocity)
+        self.n = len(apos)
+        self._build(ppos, pyaw, apos, ayaw)
+        self.payload.velocity, self.payload.angular_velocity = pvel, pw
+        for b, v in zip(self.agents, avel):
+            b.velocity = (float(v[0]), float(v[1]))
+        self.state = self.current_state()
+        return self.state
+
+    def current_state(self) -> WorldState:
+        """A ``WorldState`` of the bodies as they are now, with the period quantities (contact
+        and friction impulses, ``f``, ``tau``, ``u``) zero: the state a reset or ``rebuild``
+        starts from. It does not change ``state``."""
+        z = np.zeros
+        return self._make_state(z((self.n, 3)), z(3), z(3), z(2), z((self.n, 2)))
 
     # ------------------------------------------------------------------------------------------
     # stepping
@@ -465,13 +523,18 @@ class World:
             The new ``WorldState`` (also ``self.state``).
         """
         u = self.clip(u)
-        self._advance(u, substep_hook)
+        self.advance(u, substep_hook)
         finish_batch([self], u[None])
         return self.state
 
-    def _advance(self, u: np.ndarray, substep_hook=None):
-        """Command, then run the sub-steps, recording arbiters and the payload position after
-        each; the period's results are read by ``finish_batch``."""
+    def advance(self, u: np.ndarray, substep_hook=None) -> None:
+        """Run one control period with commands ``u [N, 2]`` that are already within the limits
+        (``clip``), without reading its results: ``finish_batch(worlds, u[B])`` reads them for
+        many worlds in one numpy pass and sets each world's ``state`` (``etcc_sim.env.BatchEnv``
+        does this). ``step`` is ``clip`` + ``advance`` + ``finish_batch([self])``.
+
+        Each sub-step records the space's arbiters and the payload's position; ``t`` grows by
+        ``dT``."""
         self._command(u)
         L = lib
         pr = self._probe_ptr
@@ -642,7 +705,7 @@ def _state_from_batch(world, batch: dict, b: int) -> WorldState:
 
 
 def finish_batch(worlds, u) -> dict:
-    """Read the control period that ``World._advance`` just ran in each of ``worlds``.
+    """Read the control period that ``World.advance`` just ran in each of ``worlds``.
 
     All worlds must share task and N. Returns the stacked state arrays (``payload_pos [B, 2]``,
     ``agent_pos [B, N, 2]``, ``f [B, N, 2]``, ``tau [B, N]``, ... the ``WorldState`` fields with a

@@ -60,20 +60,6 @@ def _quat(yaw: float):
     return 0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0)
 
 
-def resize_world(world: World, apos: np.ndarray, ayaw: np.ndarray, avel: np.ndarray) -> None:
-    """Rebuild `world` with a new set of agents, keeping the payload's pose and twist."""
-    pl = world.payload
-    ppos, pyaw = np.array(pl.position), float(pl.angle)
-    pvel, pw = tuple(pl.velocity), float(pl.angular_velocity)
-    world.n = len(apos)
-    world._build(ppos, pyaw, np.asarray(apos, float).reshape(-1, 2), np.asarray(ayaw, float).reshape(-1))
-    world.payload.velocity, world.payload.angular_velocity = pvel, pw
-    for b, v in zip(world.agents, np.asarray(avel, float).reshape(-1, 2)):
-        b.velocity = (float(v[0]), float(v[1]))
-    z = np.zeros
-    world.state = world._make_state(z((world.n, 3)), z(3), z(3), z(2), z((world.n, 2)))
-
-
 class SimNode(Node):
     def __init__(self):
         super().__init__("etcc_sim")
@@ -218,7 +204,7 @@ class SimNode(Node):
         apos = np.vstack([st.agent_pos, [[req.x, req.y]]])
         ayaw = np.append(st.agent_yaw, req.yaw)
         avel = np.vstack([st.agent_vel, [[0.0, 0.0]]])
-        resize_world(self.world, apos, ayaw, avel)
+        self.world.rebuild(apos, ayaw, avel)
         self.robots.append(name)
         self._robot_interfaces(name)
         res.success, res.message = True, f"added {name} at ({req.x:.2f}, {req.y:.2f})"
@@ -235,7 +221,7 @@ class SimNode(Node):
         i = self.robots.index(req.name)
         st = self.world.state
         keep = [j for j in range(len(self.robots)) if j != i]
-        resize_world(self.world, st.agent_pos[keep], st.agent_yaw[keep], st.agent_vel[keep])
+        self.world.rebuild(st.agent_pos[keep], st.agent_yaw[keep], st.agent_vel[keep])
         self.robots.pop(i)
         self._drop_robot_interfaces(req.name)
         res.success, res.message = True, f"removed {req.name}"
