@@ -2,7 +2,7 @@
 
     etcc evaluate [--policies policies] [--runs runs] [--out DIR] [--force] [--trials 1000]
                   [--rotation-trials M] [--tasks transport rotation] [--update-manifests]
-                  [--variants DIR ...] [--workers 2]
+                  [--variants DIR ...] [--workers 2] [--robustness | --robustness-only]
 
 Output: the full evaluation (default trials, tasks, N and policies) writes to ``results/``; any
 other run (fewer trials, one task, ...) to ``out/evaluate/<time>/`` unless ``--out`` says
@@ -15,6 +15,14 @@ Variants: earlier or alternative training variants (another preset, observation 
 are kept as policy directories under ``policies/variants/`` and evaluated on the same seeds (the
 task's training N only), so that each improvement stands beside the configuration it improves on
 in the report's "Variants" table.
+
+Robustness (``--robustness``; ``--robustness-only --merge`` adds it to an existing report
+without re-running the rest): the shipped Ours, Full and Nocom policies with one payload
+parameter off nominal (``ROBUSTNESS``; issues 10 and 11): transport at N = 2 with payload mass
+x0.7 and x1.3 and floor friction x0.6 and x1.3, rotation at N = 3 with bar mass x1.3 and floor
+friction x0.6 and x1.25 (``scaled_task``: a mass factor scales mass and moment of inertia, the
+friction factor the payload-floor coefficient; randomisation off), on the main table's seeds and
+M, each Ours row against its target (>= 90 % transport, >= 85 % rotation).
 
 Uses only the torch-free export (``core.policy.load_policy``): what is evaluated is exactly what
 the agent node loads. Trial ``m`` runs on world seed ``10^9 + m`` (``train.EVAL_SEED_BASE``);
@@ -115,11 +123,14 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
 
 
 def _job(arg):
-    """One (task, scheme, N) evaluation in a worker process."""
-    (task_name, scheme, _ps, n, M, rec), pol_path, batch = arg
+    """One (task, scheme, N) evaluation in a worker process; a fourth element ``(field,
+    factor)`` runs it on ``scaled_task`` (a robustness condition)."""
+    (task_name, scheme, _ps, n, M, rec), pol_path, batch, *cond = arg
     t0 = time.time()
-    r, recs = run_trials(load_task(task_name), load_policy(pol_path), scheme, n, M, batch,
-                         record=rec)
+    task = load_task(task_name)
+    if cond and cond[0]:
+        task = scaled_task(task, *cond[0])
+    r, recs = run_trials(task, load_policy(pol_path), scheme, n, M, batch, record=rec)
     return _summ(r), recs, time.time() - t0
 
 
@@ -276,13 +287,49 @@ def _fmt(m: dict, key: str, scale: float = 1.0, digits: int = 3) -> str:
 
 
 def variant_label(manifest: dict) -> str:
-    """``preset, obs <layout>, guide <g>|no guide`` from a policy manifest's provenance."""
+    """What trained a policy, from its manifest's provenance.
+
+    MADDPG (``training.preset``): ``preset, obs <layout>, guide <g>|no guide``. Behaviour cloning
+    with DAgger (``training.method: dagger``; its ``preset`` is only the config it was built
+    from, not what trained it): ``dagger (teacher <class>), obs <layout>, <layers>x<width>``."""
     tr = manifest.get("training") or {}
     cfg = tr.get("config") or {}
-    layout = (manifest.get("observation") or {}).get("name") or cfg.get("obs_layout", "world")
+    layout = (manifest.get("observation") or {}).get("name") or cfg.get("obs_layout") or "world"
+    if tr.get("method") == "dagger":
+        teacher = str((tr.get("teacher") or {}).get("class") or "?").rsplit(".", 1)[-1]
+        return f"dagger (teacher {teacher}), obs {layout}, {_net_label(manifest)}"
     guided = (cfg.get("guide_fraction", 0) or 0) > 0 or (cfg.get("guide_all_episodes", 0) or 0) > 0
     g = f"guide {cfg.get('guide', 'pusher')}" if guided else "no guide"
     return f"{tr.get('preset') or '?'}, obs {layout}, {g}"
+
+
+def _net_label(manifest: dict) -> str:
+    """``4x256`` for four hidden layers of 256, ``256-128`` for unequal ones, ``?`` if unknown."""
+    hidden = [int(h) for h in (manifest.get("network") or {}).get("hidden") or ()]
+    if not hidden:
+        return "?"
+    if len(set(hidden)) == 1:
+        return f"{len(hidden)}x{hidden[0]}"
+    return "-".join(map(str, hidden))
+
+
+def is_paper_preset(prov: dict) -> bool:
+    """A policy trained by MADDPG with ``--preset paper`` (a report's provenance entry; entries
+    of reports written before ``preset`` was recorded: their label)."""
+    if prov.get("method") == "dagger":
+        return False
+    if "preset" in prov:
+        return prov["preset"] == "paper"
+    return str(prov.get("variant", "")).startswith("paper,")
+
+
+def actor_sha(path) -> str:
+    """First 12 hex digits of the sha256 of ``actor.npz`` (which weights a row measured)."""
+    import hashlib
+    try:
+        return hashlib.sha256((Path(path) / "actor.npz").read_bytes()).hexdigest()[:12]
+    except OSError:
+        return "?"
 
 
 def _prov(pol) -> dict:
@@ -291,7 +338,142 @@ def _prov(pol) -> dict:
             "episodes": tr.get("episodes", "?"),
             "wall_min": round(float(tr.get("wall_time_s", 0.0)) / 60, 1),
             "updates": tr.get("gradient_updates", "?"), "run_dir": tr.get("run_dir"),
-            "command": tr.get("command", "")}
+            "command": tr.get("command", ""), "method": tr.get("method", "maddpg"),
+            "preset": tr.get("preset"), "actor_sha256": actor_sha(pol.path)}
+
+
+# ----------------------------------------------------------------------------------------------
+# robustness: the shipped policies under fixed off-nominal payload conditions (issues 10, 11)
+# ----------------------------------------------------------------------------------------------
+#: Per task: the team size (None: the task's training N), the success Ours must keep under
+#: every condition, and the conditions, each one payload parameter times a factor.
+ROBUSTNESS = {
+    "transport": {"n": None, "target": 0.90,
+                  "conditions": (("mass", 0.7), ("mass", 1.3), ("ground_friction", 0.6),
+                                 ("ground_friction", 1.3))},
+    "rotation": {"n": 3, "target": 0.85,
+                 "conditions": (("mass", 1.3), ("ground_friction", 0.6),
+                                ("ground_friction", 1.25))},
+}
+#: Schemes run under every condition: Ours, with Full and Nocom beside it for comparison.
+ROBUST_SCHEMES = ("ours", "full", "nocom")
+_PAYLOAD_NAME = {"transport": "payload", "rotation": "bar"}
+
+
+def condition_label(task_name: str, field: str, factor: float) -> str:
+    """``payload mass x1.3`` (transport), ``bar mass x1.3`` (rotation), ``floor friction x0.6``."""
+    if field == "mass":
+        return f"{_PAYLOAD_NAME.get(task_name, 'payload')} mass x{factor:g}"
+    if field == "ground_friction":
+        return f"floor friction x{factor:g}"
+    raise ValueError(f"unknown robustness field {field!r} (mass, ground_friction)")
+
+
+def scaled_task(task, field: str, factor: float):
+    """``task`` with one payload parameter scaled and per-episode randomisation off.
+
+    ``mass``: the payload's mass and moment of inertia together (the same shape, denser: the
+    physics' friction limits ``mu m g`` follow the mass). ``ground_friction``: the payload-floor
+    Coulomb coefficient (linear and torsional limit alike, ``etcc_sim.physics.World``)."""
+    from dataclasses import replace
+    condition_label("", field, factor)          # the field's check
+    if not factor > 0:
+        raise ValueError(f"robustness factor must be positive, got {factor!r}")
+    pl = task.payload
+    if field == "mass":
+        pl = replace(pl, mass=pl.mass * factor, moment=pl.moment * factor)
+    else:
+        pl = replace(pl, ground_friction=pl.ground_friction * factor)
+    return replace(task, payload=pl).with_randomization(False)
+
+
+def robustness_jobs(tasks, pols: dict, Mt: int, Mr: int) -> list:
+    """``[((task, scheme, scheme, N, M, 0), (field, factor))]``: every condition of ROBUSTNESS
+    for each task in ``tasks`` and each of ROBUST_SCHEMES that has a shipped policy."""
+    out = []
+    for t in tasks:
+        spec = ROBUSTNESS[t]
+        n = spec["n"] or load_task(t).team.n_default
+        M = Mt if t == "transport" else Mr
+        for cond in spec["conditions"]:
+            out += [((t, s, s, n, M, 0), tuple(cond)) for s in ROBUST_SCHEMES if (t, s) in pols]
+    return out
+
+
+def robustness_section(rjobs, outs, pols, meta: dict) -> dict:
+    """``{task: {n, trials, target, command, time, git_commit, actors, conditions: {label:
+    {field, factor, results: {scheme: summary}}}}}`` from the finished robustness jobs."""
+    rob: dict = {}
+    for (job, (field, factor)), (summ, _recs, _secs) in zip(rjobs, outs):
+        t, s, _ps, n, M, _rec = job
+        r = rob.setdefault(t, dict(meta, n=n, trials=M, target=ROBUSTNESS[t]["target"],
+                                   actors={}, conditions={}))
+        r["actors"][s] = actor_sha(pols[(t, s)].path)
+        c = r["conditions"].setdefault(condition_label(t, field, factor),
+                                       {"field": field, "factor": factor, "results": {}})
+        c["results"][s] = summ
+    return rob
+
+
+def _robust_lines(report: dict) -> list[str]:
+    """The report's "Robustness" section (markdown lines)."""
+    rob = report.get("robustness") or {}
+    if not rob:
+        return []
+    L = ["## Robustness (payload parameters off nominal)", "",
+         "The shipped policies with one payload parameter scaled and everything else as in the "
+         "task file (randomisation off), on the main table's world seeds (10^9 + m): a mass "
+         "factor scales the payload's mass and moment of inertia together (the same shape, "
+         "denser), a floor friction factor the payload-floor Coulomb coefficient. Targets "
+         "(issues 10 and 11): Ours keeps >= 90 % success in transport (N = 2) and >= 85 % in "
+         "rotation at N = 3 under every condition; Full and Nocom are shown beside it. "
+         "`nominal` repeats the main table's row.", "",
+         "| task | N | condition | scheme | success | E | C | P [s] | target (Ours) |",
+         "|---|---|---|---|---|---|---|---|---|"]
+    for t, r in rob.items():
+        ek, dg, unit = ("E", 3, "m") if t == "transport" else ("E_deg", 1, "deg")
+        nominal = report.get(t, {})
+        rows = [("nominal", {s: (nominal.get(s) if t == "transport" else
+                                 (nominal.get(s) or {}).get(str(r["n"]))) for s in ROBUST_SCHEMES})]
+        rows += [(lab, c["results"]) for lab, c in r["conditions"].items()]
+        for lab, res in rows:
+            for s in ROBUST_SCHEMES:
+                m = res.get(s)
+                if not m:
+                    continue
+                tgt = "-"
+                if s == "ours" and lab != "nominal":
+                    S = m["success"]["mean"]
+                    tgt = f">= {100 * r['target']:.0f} %: " + (
+                        "met" if S >= r["target"] else
+                        f"missed by {100 * (r['target'] - S):.1f} points")
+                L.append(f"| {t} | {r['n']} | {lab} | {s} | {_fmt(m, 'success')} | "
+                         f"{_fmt(m, ek, digits=dg)} {unit} | {_fmt(m, 'C', digits=0)} | "
+                         f"{_fmt(m, 'P', digits=2)} | {tgt} |")
+    L.append("")
+    for t, r in rob.items():
+        L.append(f"- {t}: M = {r['trials']} per scheme and condition, by `{r['command']}` at "
+                 f"{r['time']} (git {r['git_commit']}).")
+        for s, sha in r.get("actors", {}).items():
+            pv = report.get("provenance", {}).get(f"{t}_{s}") or {}
+            if pv.get("actor_sha256") not in (None, "?", sha):
+                L.append(f"  - {t}_{s}: these rows measured actor {sha}, the main table "
+                         f"{pv['actor_sha256']} (the policy changed in between).")
+    return L + [""]
+
+
+def _robust_targets(report: dict) -> list[str]:
+    lines = []
+    for t, r in (report.get("robustness") or {}).items():
+        for lab, c in r["conditions"].items():
+            m = c["results"].get("ours")
+            if m:
+                S = m["success"]["mean"]
+                lines.append(f"- {t} N={r['n']} Ours >= {100 * r['target']:.0f} % with {lab}: "
+                             f"{100 * S:.1f} % -> " + ("met" if S >= r["target"] else
+                                                       f"missed by {100 * (r['target'] - S):.1f} "
+                                                       "points"))
+    return lines
 
 
 def _targets(report: dict) -> list[str]:
@@ -327,94 +509,148 @@ def _targets(report: dict) -> list[str]:
     return lines
 
 
+def _paper_rows(report: dict, task: str) -> list:
+    """``[(name, variant entry)]``: the variants of ``task`` trained with ``--preset paper``."""
+    return [(n, v) for n, v in (report.get("variants") or {}).items()
+            if v.get("task") == task and is_paper_preset(v)]
+
+
+def _transport_lines(report: dict) -> list[str]:
+    L = ["## Transport (N = 2, K = 1)", "",
+         "| scheme | episodes trained | E [m] | C | success | P [s] | paper E | paper C |",
+         "|---|---|---|---|---|---|---|---|"]
+    for s, m in report["transport"].items():
+        pe = PAPER["transport"].get(s, {})
+        L.append(f"| {s} | {report['trained'].get('transport_' + s, '?')} | {_fmt(m, 'E')} | "
+                 f"{_fmt(m, 'C', digits=0)} | {_fmt(m, 'success')} | {_fmt(m, 'P', digits=2)} "
+                 f"| {pe.get('E', '-')} | {pe.get('C', '-')} |")
+    paper = _paper_rows(report, "transport")
+    for name, v in paper:
+        m, pe = v["summary"], PAPER["transport"].get(v["scheme"], {})
+        L.append(f"| {v['scheme']}, paper preset (`variants/{name}`) | {v['episodes']} | "
+                 f"{_fmt(m, 'E')} | {_fmt(m, 'C', digits=0)} | {_fmt(m, 'success')} | "
+                 f"{_fmt(m, 'P', digits=2)} | {pe.get('E', '-')} | {pe.get('C', '-')} |")
+    L.append("")
+    L.append(_paper_note(report, "transport", paper))
+    return L + [""]
+
+
+def _paper_note(report: dict, task: str, paper: list) -> str:
+    what = "shipped policies (how each was trained: the Policies table)"
+    if paper:
+        names = ", ".join(f"`variants/{n}`" for n, _ in paper)
+        return (f"Rows named by scheme are the {what}. The paper-preset row(s) ({names}) are "
+                "MADDPG from the reward alone with `etcc train --preset paper` (the paper's "
+                "hyper-parameters), on the same seeds; the exact command is in the manifest.")
+    return (f"Rows are the {what}. No {task} policy trained with `etcc train --preset paper` "
+            "was evaluated (none under `policies/variants/`), so this table has no "
+            "paper-preset row.")
+
+
+def _rotation_lines(report: dict) -> list[str]:
+    L = ["## Rotation (trained N = 5, K = 2; run at N = 3..8)", "",
+         "E = |yaw error| at T [deg]; success = within 10 deg at T; P = time after which the "
+         "yaw error stays within 10 deg (trials that never settle left out, counted as "
+         "n/total); C = Eq. (com); R_c = appendix connectivity ratio. The paper plots these "
+         "(no table) except R_c.", "",
+         "| scheme | N | E [deg] | success | P [s] | C | R_c |", "|---|---|---|---|---|---|---|"]
+    for s, per_n in report["rotation"].items():
+        for n, m in sorted(per_n.items(), key=lambda kv: int(kv[0])):
+            L.append(f"| {s} | {n} | {_fmt(m, 'E_deg', digits=1)} | {_fmt(m, 'success')} | "
+                     f"{_fmt(m, 'P', digits=2)} | {_fmt(m, 'C', digits=0)} | "
+                     f"{_fmt(m, 'R_c', digits=2)} |")
+    paper = _paper_rows(report, "rotation")
+    for name, v in paper:
+        m = v["summary"]
+        L.append(f"| {v['scheme']}, paper preset (`variants/{name}`) | {v.get('n_trained')} | "
+                 f"{_fmt(m, 'E_deg', digits=1)} | {_fmt(m, 'success')} | "
+                 f"{_fmt(m, 'P', digits=2)} | {_fmt(m, 'C', digits=0)} | "
+                 f"{_fmt(m, 'R_c', digits=2)} |")
+    L += ["", _paper_note(report, "rotation", paper), "",
+          "R_c at N = 5 beside the paper's Table IV:", "",
+          "| scheme | R_c (ours, N=5) | paper |", "|---|---|---|"]
+    for s in ("nocom", "etc", "random", "ours"):
+        if s in report["rotation"] and "5" in report["rotation"][s]:
+            L.append(f"| {s} | {_fmt(report['rotation'][s]['5'], 'R_c', digits=2)} | "
+                     f"{PAPER['rotation_Rc'][s]} |")
+    return L + [""]
+
+
+def _variant_lines(report: dict) -> list[str]:
+    L = ["## Variants", "",
+         "Each training variant on the same seeds at the task's training N (transport N = 2; "
+         "rotation N = 5), beside the shipped policy of the same task and scheme. E: metres "
+         "(transport), degrees (rotation).", "",
+         "| policy | task | scheme | variant | episodes | wall [min] | E | success | C |",
+         "|---|---|---|---|---|---|---|---|---|"]
+    rows = [(v["task"], v["scheme"], f"variants/{name}", v)
+            for name, v in report["variants"].items()]
+    for key, pv in report.get("provenance", {}).items():
+        t, sch = key.split("_", 1)
+        if any(r[0] == t and r[1] == sch for r in rows):
+            nd = str(pv.get("n_trained") or load_task(t).team.n_default)
+            m = report.get(t, {}).get(sch)
+            m = m if t == "transport" else (m or {}).get(nd)
+            if m:
+                rows.append((t, sch, f"{key} (shipped)", dict(pv, summary=m)))
+    for t, sch, name, v in sorted(rows, key=lambda r: (r[0], r[1], r[2])):
+        m = v["summary"]
+        ek, dg = ("E", 3) if t == "transport" else ("E_deg", 1)
+        L.append(f"| {name} | {t} | {sch} | {v['variant']} | {v['episodes']} | "
+                 f"{v['wall_min']} | {_fmt(m, ek, digits=dg)} | {_fmt(m, 'success')} | "
+                 f"{_fmt(m, 'C', digits=0)} |")
+    return L + [""]
+
+
+def _provenance_lines(report: dict) -> list[str]:
+    L = ["## Policies", "", "| policy | variant | episodes | gradient updates | wall [min] |",
+         "|---|---|---|---|---|"]
+    for key, pv in report["provenance"].items():
+        L.append(f"| {key} | {pv['variant']} | {pv['episodes']} | {pv['updates']} | "
+                 f"{pv['wall_min']} |")
+    return L + ["", "The exact training command of each is in its `manifest.yaml` "
+                "(`training.command`).", ""]
+
+
+def _spread_lines(report: dict) -> list[str]:
+    L = ["## Spread over training seeds", "",
+         "Every finished seed of the sweep(s), each at its training N on the same world seeds "
+         "(M per seed below); success and E per seed, their mean +- standard deviation and "
+         "range, and the seed shipped: the median by validation (run seed 99's range, never "
+         "these seeds), not the best.", "",
+         "| task | scheme | seeds | M per seed | success per seed | success mean +- sd [min, max] "
+         "| E mean +- sd | C mean | median seed (shipped?) |", "|---|---|---|---|---|---|---|---|---|"]
+    for key, sp in report["seeds_spread"].items():
+        t, sch = key.split("/", 1)
+        unit = "m" if t == "transport" else "deg"
+        per = ", ".join(f"{100 * x:.1f}" for x in sp["success"])
+        L.append(f"| {t} | {sch} | {sp['n_seeds']} | {sp['trials']} | {per} % | "
+                 f"{100 * sp['success_mean']:.1f} +- {100 * sp['success_sd']:.1f} % "
+                 f"[{100 * min(sp['success']):.1f}, {100 * max(sp['success']):.1f}] | "
+                 f"{sp['E_mean']:.3f} +- {sp['E_sd']:.3f} {unit} | {sp['C_mean']:.0f} | "
+                 f"{sp['median_run']} ({'yes' if sp['shipped_is_median'] else 'no'}) |")
+    return L + [""]
+
+
 def write_report(report: dict, out: Path) -> Path:
+    tr = report.get("trials") or {}
     L = ["# etcc evaluation report", "",
          f"Generated by `{report['command']}` at {report['time']} (git {report['git_commit']}).",
-         f"Trials: transport M = {report['trials']['transport']}, rotation M = "
-         f"{report['trials']['rotation']} per scheme and N; world seeds {EVAL_SEED_BASE} + m "
+         f"Trials: transport M = {tr.get('transport', '?')}, rotation M = "
+         f"{tr.get('rotation', '?')} per scheme and N; world seeds {EVAL_SEED_BASE} + m "
          "(training uses seeds below 10^9). Policies: the torch-free exports in "
-         f"`{report['policies']}`.", ""]
-    if report.get("transport"):
-        L += ["## Transport (N = 2, K = 1)", "",
-              "| scheme | episodes trained | E [m] | C | success | P [s] | paper E | paper C |",
-              "|---|---|---|---|---|---|---|---|"]
-        for s, m in report["transport"].items():
-            pe = PAPER["transport"].get(s, {})
-            L.append(f"| {s} | {report['trained'].get('transport_' + s, '?')} | {_fmt(m, 'E')} | "
-                     f"{_fmt(m, 'C', digits=0)} | {_fmt(m, 'success')} | {_fmt(m, 'P', digits=2)} "
-                     f"| {pe.get('E', '-')} | {pe.get('C', '-')} |")
-        L.append("")
-    if report.get("rotation"):
-        L += ["## Rotation (trained N = 5, K = 2; run at N = 3..8)", "",
-              "E = |yaw error| at T [deg]; success = within 10 deg at T; P = time after which the "
-              "yaw error stays within 10 deg (trials that never settle left out, counted as "
-              "n/total); C = Eq. (com); R_c = appendix connectivity ratio. The paper plots these "
-              "(no table) except R_c.", "",
-              "| scheme | N | E [deg] | success | P [s] | C | R_c |", "|---|---|---|---|---|---|---|"]
-        for s, per_n in report["rotation"].items():
-            for n, m in sorted(per_n.items(), key=lambda kv: int(kv[0])):
-                L.append(f"| {s} | {n} | {_fmt(m, 'E_deg', digits=1)} | {_fmt(m, 'success')} | "
-                         f"{_fmt(m, 'P', digits=2)} | {_fmt(m, 'C', digits=0)} | "
-                         f"{_fmt(m, 'R_c', digits=2)} |")
-        L += ["", "R_c at N = 5 beside the paper's Table IV:", "",
-              "| scheme | R_c (ours, N=5) | paper |", "|---|---|---|"]
-        for s in ("nocom", "etc", "random", "ours"):
-            if s in report["rotation"] and "5" in report["rotation"][s]:
-                L.append(f"| {s} | {_fmt(report['rotation'][s]['5'], 'R_c', digits=2)} | "
-                         f"{PAPER['rotation_Rc'][s]} |")
-        L.append("")
-    if report.get("variants"):
-        L += ["## Variants", "",
-              "Each training variant on the same seeds at the task's training N (transport N = 2; "
-              "rotation N = 5), beside the shipped policy of the same task and scheme. E: metres "
-              "(transport), degrees (rotation).", "",
-              "| policy | task | scheme | variant | episodes | wall [min] | E | success | C |",
-              "|---|---|---|---|---|---|---|---|---|"]
-        rows = []
-        for name, v in report["variants"].items():
-            rows.append((v["task"], v["scheme"], f"variants/{name}", v))
-        for key, pv in report.get("provenance", {}).items():
-            t, sch = key.split("_", 1)
-            if any(r[0] == t and r[1] == sch for r in rows):
-                nd = str(pv.get("n_trained") or load_task(t).team.n_default)
-                m = report.get(t, {}).get(sch)
-                m = m if t == "transport" else (m or {}).get(nd)
-                if m:
-                    rows.append((t, sch, f"{key} (shipped)", dict(pv, summary=m)))
-        for t, sch, name, v in sorted(rows, key=lambda r: (r[0], r[1], r[2])):
-            m = v["summary"]
-            ek, dg = ("E", 3) if t == "transport" else ("E_deg", 1)
-            L.append(f"| {name} | {t} | {sch} | {v['variant']} | {v['episodes']} | "
-                     f"{v['wall_min']} | {_fmt(m, ek, digits=dg)} | {_fmt(m, 'success')} | "
-                     f"{_fmt(m, 'C', digits=0)} |")
-        L.append("")
-    if report.get("provenance"):
-        L += ["## Policies", "", "| policy | variant | episodes | gradient updates | wall [min] |",
-              "|---|---|---|---|---|"]
-        for key, pv in report["provenance"].items():
-            L.append(f"| {key} | {pv['variant']} | {pv['episodes']} | {pv['updates']} | "
-                     f"{pv['wall_min']} |")
-        L += ["", "The exact training command of each is in its `manifest.yaml` "
-              "(`training.command`).", ""]
-    if report.get("seeds_spread"):
-        L += ["## Spread over training seeds", "",
-              "Every finished seed of the sweep(s), each at its training N on the same world seeds "
-              "(M per seed below); success and E per seed, their mean +- standard deviation and "
-              "range, and the seed shipped: the median by validation (run seed 99's range, never "
-              "these seeds), not the best.", "",
-              "| task | scheme | seeds | M per seed | success per seed | success mean +- sd [min, max] "
-              "| E mean +- sd | C mean | median seed (shipped?) |", "|---|---|---|---|---|---|---|---|---|"]
-        for key, sp in report["seeds_spread"].items():
-            t, sch = key.split("/", 1)
-            unit = "m" if t == "transport" else "deg"
-            per = ", ".join(f"{100 * x:.1f}" for x in sp["success"])
-            L.append(f"| {t} | {sch} | {sp['n_seeds']} | {sp['trials']} | {per} % | "
-                     f"{100 * sp['success_mean']:.1f} +- {100 * sp['success_sd']:.1f} % "
-                     f"[{100 * min(sp['success']):.1f}, {100 * max(sp['success']):.1f}] | "
-                     f"{sp['E_mean']:.3f} +- {sp['E_sd']:.3f} {unit} | {sp['C_mean']:.0f} | "
-                     f"{sp['median_run']} ({'yes' if sp['shipped_is_median'] else 'no'}) |")
-        L.append("")
-    L += ["## Targets", ""] + _targets(report) + [""]
+         f"`{report.get('policies', 'policies')}`.", ""]
+    for k, e in (report.get("earlier") or {}).items():
+        if e and e.get("command") and e.get("command") != report["command"]:
+            L += [f"The {k} results were kept from `{e['command']}` at {e.get('time')} "
+                  f"(git {e.get('git_commit')}).", ""]
+    sections = (("transport", _transport_lines), ("rotation", _rotation_lines),
+                ("robustness", _robust_lines), ("variants", _variant_lines),
+                ("provenance", _provenance_lines), ("seeds_spread", _spread_lines))
+    for key, fn in sections:
+        if report.get(key):
+            L += fn(report)
+    L += ["## Targets", ""] + _targets(report) + _robust_targets(report) + [""]
     if report.get("figures"):
         L += ["## Figures", ""] + [f"![{f}]({f})" for f in report["figures"]] + [""]
     p = out / "evaluation.md"
@@ -500,7 +736,8 @@ def default_out(a, root: Path = Path(".")) -> Path:
     committed report by accident."""
     full = (a.trials == DEFAULT_TRIALS and a.rotation_trials in (None, DEFAULT_TRIALS)
             and sorted(a.tasks) == sorted(TASKS) and tuple(a.ns) == DEFAULT_NS
-            and a.policies == "policies" and a.variants is None)
+            and a.policies == "policies" and a.variants is None
+            and not getattr(a, "robustness_only", False))
     return root / "results" if full else root / "out" / "evaluate" / time.strftime("%Y%m%d-%H%M%S")
 
 
@@ -549,11 +786,7 @@ def main(argv=None) -> int:
         return 2
 
 
-def _main(argv) -> int:
-    import yaml
-
-    from .train import git_commit
-
+def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="etcc evaluate", description=__doc__.split("\n")[0])
     ap.add_argument("--policies", default="policies")
     ap.add_argument("--runs", default="runs", help="training run folders (for training curves)")
@@ -569,7 +802,9 @@ def _main(argv) -> int:
                     help="rotation team sizes (default 3..8)")
     ap.add_argument("--batch", type=int, default=100, help="worlds stepped together")
     ap.add_argument("--merge", action="store_true",
-                    help="keep the results of tasks not evaluated now from OUT/evaluation.json")
+                    help="keep from OUT/evaluation.json what this run does not evaluate (the "
+                         "other task's tables; with --robustness-only everything but the "
+                         "robustness rows of --tasks)")
     ap.add_argument("--workers", type=int, default=1, help="processes (one job per scheme and N)")
     ap.add_argument("--variants", nargs="*", metavar="DIR",
                     help="extra policy directories to compare (default: POLICIES/variants/*)")
@@ -584,52 +819,51 @@ def _main(argv) -> int:
     ap.add_argument("--ship-median", action="store_true",
                     help="copy each (task, scheme)'s median seed of --sweep into POLICIES/"
                          "<task>_<scheme> (replacing what is there) before evaluating")
-    a = ap.parse_args(argv)
+    ap.add_argument("--robustness", action="store_true",
+                    help="also run the Robustness table: the shipped ours/full/nocom policies "
+                         "under fixed off-nominal payloads on the same seeds and M (transport "
+                         "N = 2: payload mass x0.7, x1.3, floor friction x0.6, x1.3; rotation "
+                         "N = 3: bar mass x1.3, floor friction x0.6, x1.25)")
+    ap.add_argument("--robustness-only", action="store_true",
+                    help="run only the Robustness table (no main table, variants or seeds); "
+                         "with --merge it is added to the report already in --out")
+    return ap
+
+
+def _check_args(a) -> None:
     bad = [t for t in a.tasks if t not in TASKS]
     if bad:
         raise UsageError(f"--tasks {' '.join(bad)}: unknown task (known: {', '.join(TASKS)})")
     a.tasks = list(dict.fromkeys(a.tasks))
-    for name in ("trials", "rotation_trials", "batch", "workers"):
+    for name in ("trials", "rotation_trials", "batch", "workers", "seed_trials"):
         v = getattr(a, name)
         if v is not None and v < 1:
             raise UsageError(f"--{name.replace('_', '-')} {v}: must be at least 1")
-    if "rotation" in a.tasks:
+    if "rotation" in a.tasks and not a.robustness_only:
         team = load_task("rotation").team
         out_of = [n for n in a.ns if not team.n_min <= n <= team.n_max]
         if out_of:
             raise UsageError(f"--ns {' '.join(map(str, out_of))}: outside rotation's "
                              f"{team.n_min}..{team.n_max}")
-    pol_dir = Path(a.policies)
-    if not pol_dir.is_dir():
-        raise UsageError(f"--policies {pol_dir}: no such directory")
-    if a.seed_trials < 1:
-        raise UsageError(f"--seed-trials {a.seed_trials}: must be at least 1")
+    if not Path(a.policies).is_dir():
+        raise UsageError(f"--policies {a.policies}: no such directory")
     if a.ship_median and not a.sweep:
         raise UsageError("--ship-median needs --sweep DIR")
-    seed_sets = sweep_seed_sets(a.sweep, a.tasks)
-    if a.ship_median:
-        for (task_name, s), info in seed_sets.items():
-            ship_policy(info["median"], pol_dir / f"{task_name}_{s}")
-            print(f"etcc evaluate: shipped {info['median']} -> {pol_dir / f'{task_name}_{s}'} "
-                  f"(median of {len(info['dirs'])} seeds by validation)", flush=True)
+    if a.robustness_only and (a.sweep or a.variants or a.update_manifests):
+        raise UsageError("--robustness-only runs the robustness rows alone: drop --sweep, "
+                         "--variants and --update-manifests")
+    a.robustness = a.robustness or a.robustness_only
+    a.main_tasks = [] if a.robustness_only else list(a.tasks)
     for v in a.variants or ():
         if not Path(v).is_dir():
             raise UsageError(f"--variants {v}: no such directory")
-    out = Path(a.out) if a.out else default_out(a)
-    have = [f for f in ("evaluation.md", "evaluation.json") if (out / f).exists()]
-    if have and not a.force:
-        raise UsageError(f"{out} already holds a report ({', '.join(have)}): add --force to "
-                         "replace it, or give another --out")
-    if a.merge and not (out / "evaluation.json").exists():
-        raise UsageError(f"--merge: no {out / 'evaluation.json'} to merge with")
-    Mt, Mr = a.trials, a.rotation_trials or a.trials
-    report = {"command": "etcc evaluate " + " ".join(argv),
-              "time": time.strftime("%Y-%m-%d %H:%M:%S"), "git_commit": git_commit(Path.cwd()),
-              "policies": str(pol_dir), "trials": {"transport": Mt, "rotation": Mr},
-              "seeds": [EVAL_SEED_BASE, EVAL_SEED_BASE + max(Mt, Mr) - 1], "trained": {},
-              "provenance": {}, "figures": []}
+
+
+def _load_shipped(tasks, pol_dir: Path, report: dict) -> dict:
+    """``{(task, scheme): Policy}`` of ``pol_dir/<task>_<scheme>``; fills the report's
+    ``trained`` and ``provenance``."""
     pols = {}
-    for task_name in a.tasks:
+    for task_name in tasks:
         for s in ("ours", "full", "nocom", "etc"):
             d = pol_dir / f"{task_name}_{s}"
             if d.is_dir():
@@ -641,6 +875,12 @@ def _main(argv) -> int:
                 tr = pols[(task_name, s)].manifest.get("training", {})
                 report["trained"][f"{task_name}_{s}"] = tr.get("episodes", "?")
                 report["provenance"][f"{task_name}_{s}"] = _prov(pols[(task_name, s)])
+    return pols
+
+
+def _load_variants(a, pol_dir: Path) -> dict:
+    if a.robustness_only:
+        return {}
     var_dirs = ([Path(v) for v in a.variants] if a.variants is not None else
                 sorted(d for d in (pol_dir / "variants").glob("*") if d.is_dir()))
     variants = {}
@@ -654,49 +894,32 @@ def _main(argv) -> int:
             continue
         if vp.task in a.tasks:
             variants[d.name] = vp
-    if not pols and not variants:
-        raise UsageError(f"no policy to evaluate for {', '.join(a.tasks)} in {pol_dir} "
-                         f"(expected {pol_dir}/<task>_<scheme>/manifest.yaml)")
-    if not Path(a.runs).is_dir():
-        print(f"etcc evaluate: warning: --runs {a.runs}: no such directory; training curves "
-              "only from the manifests' run_dir", file=sys.stderr)
-    out.mkdir(parents=True, exist_ok=True)
-    print(f"etcc evaluate: report -> {out}", flush=True)
-    t0 = time.time()
-    jobs = []          # (task, scheme, policy scheme, N, M, record)
-    if "transport" in a.tasks:
+    return variants
+
+
+def _main_jobs(a, pols: dict, Mt: int, Mr: int) -> list:
+    """(task, scheme, policy scheme, N, M, record) of the main tables."""
+    jobs = []
+    if "transport" in a.main_tasks:
         nd = load_task("transport").team.n_default
         jobs += [("transport", s, s, nd, Mt, int(s == "ours")) for s in ("full", "nocom", "ours")
                  if ("transport", s) in pols]
-    if "rotation" in a.tasks:
+    if "rotation" in a.main_tasks:
         nd = load_task("rotation").team.n_default
         for s in ("full", "nocom", "etc", "ours", "random"):
             ps = "ours" if s == "random" else s
             if ("rotation", ps) in pols:
                 jobs += [("rotation", s, ps, n, Mr, int(s == "ours" and n == nd)) for n in a.ns]
-    args = [(j, str(pols[(j[0], j[2])].path), a.batch) for j in jobs]
-    labels = [f"{j[0]} {j[1]} N={j[3]}" for j in jobs]
-    vjobs = []
-    for name, vp in variants.items():
-        n_tr = int(vp.manifest.get("n_agents_trained") or load_task(vp.task).team.n_default)
-        vjobs.append(name)
-        args.append(((vp.task, vp.scheme, vp.scheme, n_tr, Mt if vp.task == "transport" else Mr,
-                      0), str(vp.path), a.batch))
-        labels.append(f"variant {name}")
-    sjobs = []
-    for (task_name, s), info in seed_sets.items():
-        for d in info["dirs"]:
-            sp = load_policy(d)
-            n_tr = int(sp.manifest.get("n_agents_trained") or load_task(task_name).team.n_default)
-            sjobs.append((task_name, s, d))
-            args.append(((task_name, s, s, n_tr, a.seed_trials, 0), str(d), a.batch))
-            labels.append(f"seed policy {task_name} {s} {d.parent.name}")
-    prog = JobProgress([job_work(x[0]) for x in args], labels, a.workers)
+    return jobs
+
+
+def _run_jobs(args, labels, workers: int) -> list:
+    prog = JobProgress([job_work(x[0]) for x in args], labels, workers)
     print(prog.start_line(), flush=True)
     outs = [None] * len(args)
-    if a.workers > 1:
+    if workers > 1:
         import multiprocessing as mp
-        with mp.get_context("fork").Pool(a.workers) as pool:
+        with mp.get_context("fork").Pool(workers) as pool:
             for i, res in pool.imap_unordered(_indexed_job, list(enumerate(args))):
                 outs[i] = res
                 prog.finished(i, res[2])
@@ -704,20 +927,10 @@ def _main(argv) -> int:
         for i, x in enumerate(args):
             outs[i] = _job(x)
             prog.finished(i, outs[i][2])
-    for (task_name, s, d), (summ, _recs, secs) in zip(sjobs, outs[len(jobs) + len(vjobs):]):
-        info = seed_sets[(task_name, s)]
-        info.setdefault("results", {})[str(d)] = summ
-    if seed_sets:
-        report["seeds_spread"] = seed_spread(seed_sets, pol_dir, a.seed_trials)
-    outs = outs[:len(jobs) + len(vjobs)]
-    for name, (summ, _recs, secs) in zip(vjobs, outs[len(jobs):]):
-        vp = variants[name]
-        report.setdefault("variants", {})[name] = dict(_prov(vp), task=vp.task, scheme=vp.scheme,
-                                                       summary=summ)
-        ek, unit = ("E", "m") if vp.task == "transport" else ("E_deg", "deg")
-        print(f"variant {name}: E={summ[ek]['mean']:.3f} {unit} success="
-              f"{100 * summ['success']['mean']:.1f} % C={summ['C']['mean']:.0f} ({secs:.0f} s)")
-    outs = outs[:len(jobs)]
+    return outs
+
+
+def _record_main(report: dict, jobs, outs, out: Path) -> None:
     for (task_name, s, ps, n, M, rec), (summ, recs, secs) in zip(jobs, outs):
         task = load_task(task_name)
         if task_name == "transport":
@@ -732,58 +945,174 @@ def _main(argv) -> int:
         if recs:
             report["figures"].append(fig_trajectory(task, recs[0], out, f"{task_name}_ours"))
             report["figures"].append(fig_estimates(task, recs[0], out, f"{task_name}_ours"))
+
+
+def _record_variants(report: dict, variants: dict, vjobs, outs) -> None:
+    for name, (summ, _recs, secs) in zip(vjobs, outs):
+        vp = variants[name]
+        report.setdefault("variants", {})[name] = dict(_prov(vp), task=vp.task, scheme=vp.scheme,
+                                                       summary=summ)
+        ek, unit = ("E", "m") if vp.task == "transport" else ("E_deg", "deg")
+        print(f"variant {name}: E={summ[ek]['mean']:.3f} {unit} success="
+              f"{100 * summ['success']['mean']:.1f} % C={summ['C']['mean']:.0f} ({secs:.0f} s)")
+
+
+def _figures_after(report: dict, a, out: Path) -> None:
     if report.get("rotation"):
         report["figures"].append(fig_scalability(report["rotation"], out))
     for task_name, schemes in (("transport", ("full", "nocom", "ours")),
                                ("rotation", ("full", "nocom", "etc", "ours"))):
-        if task_name in a.tasks:
+        if task_name in a.main_tasks:
             rds = {s: (report["provenance"].get(f"{task_name}_{s}") or {}).get("run_dir")
                    for s in schemes}
             f = fig_training(Path(a.runs), task_name, out, schemes, rds)
             if f:
                 report["figures"].append(f)
+
+
+def merge_report(report: dict, old: dict, main_tasks, robust_tasks) -> None:
+    """Keep from ``old`` (the evaluation.json already in --out) what this run did not evaluate:
+    tables, trials, variants, figures and seed spread of the tasks not in ``main_tasks``, and
+    the robustness rows of the tasks not in ``robust_tasks``. A shipped policy's provenance is
+    re-read from its manifest now unless the old entry measured other weights (actor hash)."""
+    for k in TASKS:
+        if k in main_tasks or k not in old:
+            continue
+        report[k] = old[k]
+        report["trials"][k] = old["trials"][k]
+        for n, v in old.get("trained", {}).items():
+            if n.startswith(k):
+                report["trained"].setdefault(n, v)
+        for n, v in old.get("provenance", {}).items():
+            new = report["provenance"].get(n)
+            if n.startswith(k) and (new is None or v.get("actor_sha256") not in
+                                    (None, new.get("actor_sha256"))):
+                report["provenance"][n] = v
+        report.setdefault("variants", {}).update(
+            {n: v for n, v in old.get("variants", {}).items() if v.get("task") == k})
+        report["figures"] = [f for f in old.get("figures", [])
+                             if f.startswith(k)] + report["figures"]
+        report.setdefault("seeds_spread", {}).update(
+            {n: v for n, v in (old.get("seeds_spread") or {}).items() if n.startswith(k + "/")})
+        report.setdefault("earlier", {})[k] = (old.get("earlier") or {}).get(k) or {
+            x: old.get(x) for x in ("command", "time", "git_commit")}
+    for k, v in (old.get("robustness") or {}).items():
+        if k not in robust_tasks:
+            report.setdefault("robustness", {}).setdefault(k, v)
+
+
+def _update_manifests(report: dict, pols: dict, tasks, Mt: int, Mr: int) -> None:
+    import yaml
+    for (task_name, s), pol in pols.items():
+        ev = {"command": report["command"], "time": report["time"], "seeds": report["seeds"]}
+        if task_name not in tasks:
+            continue
+        if task_name == "transport" and s in report.get("transport", {}):
+            m = report["transport"][s]
+            ev.update({"trials": Mt, **{k: m[k]["mean"] for k in ("E", "C", "success")},
+                       "P": m["P"]["mean"]})
+        elif task_name == "rotation" and s in report.get("rotation", {}):
+            ev.update({"trials_per_N": Mr, "per_N": {
+                n: {"E_deg": m["E_deg"]["mean"], "success": m["success"]["mean"],
+                    "C": m["C"]["mean"], "P": m["P"]["mean"], "R_c": m["R_c"]["mean"]}
+                for n, m in report["rotation"][s].items()}})
+        else:
+            continue
+        mp = Path(pol.path) / "manifest.yaml"
+        man = yaml.safe_load(mp.read_text())
+        man["evaluation"] = json.loads(json.dumps(ev, default=float))
+        tmp = mp.with_name("manifest.yaml.tmp")
+        tmp.write_text(yaml.safe_dump(man, sort_keys=False, width=100))
+        tmp.replace(mp)
+
+
+def _prepare(a, argv):
+    """Checks, shipping, the report's head and the policies: (out, report, pols, variants,
+    seed_sets)."""
+    from .train import git_commit
+    pol_dir = Path(a.policies)
+    seed_sets = sweep_seed_sets(a.sweep, a.tasks)
+    if a.ship_median:
+        for (task_name, s), info in seed_sets.items():
+            ship_policy(info["median"], pol_dir / f"{task_name}_{s}")
+            print(f"etcc evaluate: shipped {info['median']} -> {pol_dir / f'{task_name}_{s}'} "
+                  f"(median of {len(info['dirs'])} seeds by validation)", flush=True)
+    out = Path(a.out) if a.out else default_out(a)
+    have = [f for f in ("evaluation.md", "evaluation.json") if (out / f).exists()]
+    if have and not a.force:
+        raise UsageError(f"{out} already holds a report ({', '.join(have)}): add --force to "
+                         "replace it, or give another --out")
+    if a.merge and not (out / "evaluation.json").exists():
+        raise UsageError(f"--merge: no {out / 'evaluation.json'} to merge with")
+    Mt, Mr = a.trials, a.rotation_trials or a.trials
+    report = {"command": "etcc evaluate " + " ".join(argv),
+              "time": time.strftime("%Y-%m-%d %H:%M:%S"), "git_commit": git_commit(Path.cwd()),
+              "policies": str(pol_dir), "trials": {"transport": Mt, "rotation": Mr},
+              "seeds": [EVAL_SEED_BASE, EVAL_SEED_BASE + max(Mt, Mr) - 1], "trained": {},
+              "provenance": {}, "figures": []}
+    pols = _load_shipped(a.tasks, pol_dir, report)
+    variants = _load_variants(a, pol_dir)
+    if not pols and not variants:
+        raise UsageError(f"no policy to evaluate for {', '.join(a.tasks)} in {pol_dir} "
+                         f"(expected {pol_dir}/<task>_<scheme>/manifest.yaml)")
+    if not Path(a.runs).is_dir() and a.main_tasks:
+        print(f"etcc evaluate: warning: --runs {a.runs}: no such directory; training curves "
+              "only from the manifests' run_dir", file=sys.stderr)
+    return out, report, pols, variants, seed_sets
+
+
+def _main(argv) -> int:
+    a = _parser().parse_args(argv)
+    _check_args(a)
+    out, report, pols, variants, seed_sets = _prepare(a, argv)
+    Mt, Mr = report["trials"]["transport"], report["trials"]["rotation"]
+    out.mkdir(parents=True, exist_ok=True)
+    print(f"etcc evaluate: report -> {out}", flush=True)
+    t0 = time.time()
+    jobs = _main_jobs(a, pols, Mt, Mr)
+    args = [(j, str(pols[(j[0], j[2])].path), a.batch) for j in jobs]
+    labels = [f"{j[0]} {j[1]} N={j[3]}" for j in jobs]
+    vjobs = list(variants)
+    for name, vp in variants.items():
+        n_tr = int(vp.manifest.get("n_agents_trained") or load_task(vp.task).team.n_default)
+        args.append(((vp.task, vp.scheme, vp.scheme, n_tr, Mt if vp.task == "transport" else Mr,
+                      0), str(vp.path), a.batch))
+        labels.append(f"variant {name}")
+    sjobs = [(t, s, d) for (t, s), info in seed_sets.items() for d in info["dirs"]]
+    for task_name, s, d in sjobs:
+        sp = load_policy(d)
+        n_tr = int(sp.manifest.get("n_agents_trained") or load_task(task_name).team.n_default)
+        args.append(((task_name, s, s, n_tr, a.seed_trials, 0), str(d), a.batch))
+        labels.append(f"seed policy {task_name} {s} {d.parent.name}")
+    rjobs = robustness_jobs(a.tasks, pols, Mt, Mr) if a.robustness else []
+    for job, cond in rjobs:
+        args.append((job, str(pols[(job[0], job[2])].path), a.batch, cond))
+        labels.append(f"robustness {job[0]} {job[1]} N={job[3]} "
+                      f"{condition_label(job[0], *cond)}")
+    outs = _run_jobs(args, labels, a.workers)
+    i1, i2, i3 = len(jobs), len(jobs) + len(vjobs), len(jobs) + len(vjobs) + len(sjobs)
+    for (task_name, s, d), (summ, _recs, _secs) in zip(sjobs, outs[i2:i3]):
+        seed_sets[(task_name, s)].setdefault("results", {})[str(d)] = summ
+    if seed_sets:
+        report["seeds_spread"] = seed_spread(seed_sets, Path(a.policies), a.seed_trials)
+    _record_variants(report, variants, vjobs, outs[i1:i2])
+    _record_main(report, jobs, outs[:i1], out)
+    if rjobs:
+        meta = {x: report[x] for x in ("command", "time", "git_commit")}
+        report["robustness"] = robustness_section(rjobs, outs[i3:], pols, meta)
+    _figures_after(report, a, out)
     report["eval_seconds"] = round(time.time() - t0, 1)
-    old_p = out / "evaluation.json"
-    if a.merge and old_p.exists():     # keep the other task's results of an earlier run
-        old = json.loads(old_p.read_text())
-        for k in ("transport", "rotation"):
-            if k not in a.tasks and k in old:
-                report[k] = old[k]
-                report["trials"][k] = old["trials"][k]
-                report["trained"].update({n: v for n, v in old.get("trained", {}).items()
-                                          if n.startswith(k)})
-                report["provenance"].update({n: v for n, v in old.get("provenance", {}).items()
-                                             if n.startswith(k)})
-                report.setdefault("variants", {}).update(
-                    {n: v for n, v in old.get("variants", {}).items() if v.get("task") == k})
-                report["figures"] = [f for f in old.get("figures", [])
-                                     if f.startswith(k)] + report["figures"]
-                report.setdefault("earlier", {})[k] = {x: old.get(x) for x in
-                                                       ("command", "time", "git_commit")}
+    if a.merge:
+        old = json.loads((out / "evaluation.json").read_text())
+        merge_report(report, old, a.main_tasks, [j[0][0] for j in rjobs])
+        if not a.main_tasks:      # robustness rows alone: the report's head stays the old one
+            for x in ("command", "time", "git_commit", "policies", "seeds", "eval_seconds"):
+                report[x] = old.get(x, report[x])
     (out / "evaluation.json").write_text(json.dumps(report, indent=1, default=float))
     p = write_report(report, out)
     print(f"wrote {p} and {out / 'evaluation.json'}")
     if a.update_manifests:
-        for (task_name, s), pol in pols.items():
-            ev = {"command": report["command"], "time": report["time"],
-                  "seeds": report["seeds"]}
-            if task_name == "transport" and s in report.get("transport", {}):
-                m = report["transport"][s]
-                ev.update({"trials": Mt, **{k: m[k]["mean"] for k in ("E", "C", "success")},
-                           "P": m["P"]["mean"]})
-            elif task_name == "rotation" and s in report.get("rotation", {}):
-                ev.update({"trials_per_N": Mr, "per_N": {
-                    n: {"E_deg": m["E_deg"]["mean"], "success": m["success"]["mean"],
-                        "C": m["C"]["mean"], "P": m["P"]["mean"], "R_c": m["R_c"]["mean"]}
-                    for n, m in report["rotation"][s].items()}})
-            else:
-                continue
-            mp = Path(pol.path) / "manifest.yaml"
-            man = yaml.safe_load(mp.read_text())
-            man["evaluation"] = json.loads(json.dumps(ev, default=float))
-            tmp = mp.with_name("manifest.yaml.tmp")
-            tmp.write_text(yaml.safe_dump(man, sort_keys=False, width=100))
-            tmp.replace(mp)
+        _update_manifests(report, pols, a.main_tasks, Mt, Mr)
     return 0
 
 
