@@ -18,7 +18,7 @@ Its output is compared with the simulator's true contact wrench of the same peri
 2. **Effect on trained policies** (every ``policies/<task>_<scheme>`` present): the same episodes
    (seeds 10^9 + m, as ``etcc evaluate``) with the policy observing c computed from the true f/tau,
    and from the estimate; E, success and C side by side. The loop follows
-   ``etcc_agent.training.envs.CoreBatchEnv`` (step, K-nearest, trigger, consensus, observation);
+   ``etcc_sim.env.BatchEnv.step`` (step, K-nearest, trigger, consensus, observation);
    everything but f/tau (poses, velocities) is the truth in both, so the difference is the
    estimator's alone.
 

@@ -80,11 +80,6 @@ class ControlSpec:
         ``consensus.period_ratio``; per scheme: ``consensus.rounds_for(scheme, dT, dt)``."""
         return period_ratio(self.dT, self.dt)
 
-    @property
-    def horizon(self) -> float:
-        """Episode duration ``steps * dT`` [s]."""
-        return self.steps * self.dT
-
 
 @dataclass(frozen=True)
 class PhysicsSpec:

@@ -342,7 +342,7 @@ class MADDPG:
 
     def bc_update(self, obs: np.ndarray, act: np.ndarray) -> float:
         """One actor-only behaviour-cloning step towards ``act[..., :2]`` (alpha untouched);
-        the target actor is copied afterwards by the caller (``sync_targets``)."""
+        the caller copies the actor into the target actor after the last one."""
         o = torch.as_tensor(obs, device=self.device)
         a = torch.as_tensor(act, device=self.device)
         loss = ((self.actor(o)[..., :2] - a[..., :2]) ** 2).sum(-1).mean()
@@ -350,10 +350,6 @@ class MADDPG:
         loss.backward()
         self.opt_a.step()
         return float(loss.detach())
-
-    def sync_targets(self) -> None:
-        self.actor_t.load_state_dict(self.actor.state_dict())
-        self.critic_t.load_state_dict(self.critic.state_dict())
 
     # ---------------------------------------------------------------------------------------
     def state_dict(self) -> dict:

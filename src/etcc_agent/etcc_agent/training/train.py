@@ -163,9 +163,8 @@ def export_policy(agent, cfg, task, n_agents: int, out_dir: Path, training: dict
                     "outputs": len(ACTION_LAYOUT)},
         "training": training,
     }
-    old = Path(out_dir) / "manifest.yaml"
-    if old.exists():   # keep evaluation figures of an earlier export of the same weights? no:
-        pass           # a new export invalidates them; `etcc evaluate` writes them again
+    # a manifest of an earlier export is replaced whole: its evaluation figures belong to other
+    # weights (`etcc evaluate --update-manifests` writes them again)
     save_policy(out_dir, arrays, manifest)
     return Path(out_dir)
 
