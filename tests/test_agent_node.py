@@ -101,7 +101,7 @@ def rig(agent_world):
             return self.cmds[-1][1:]
 
     r = Rig()
-    r.agent, r.ex, r.AgentTelemetry, r.Bool = agent, ex, AgentTelemetry, Bool
+    r.agent, r.world, r.ex, r.AgentTelemetry, r.Bool = agent, world, ex, AgentTelemetry, Bool
     # let discovery settle
     for _ in range(50):
         ex.spin_once(timeout_sec=0.02)
@@ -286,3 +286,25 @@ def test_stale_pose_stops_at_the_first_step_older_than_stale_after(rig):
             seen["stale"] += 1
     assert seen["ok"] >= 1 and seen["stale"] >= 2, seen
     assert rig.cmds[c0:] and rig.last_cmd() == (0.0, 0.0)
+
+
+def test_discovery_goes_on_after_a_burst_of_timer_calls(rig):
+    """A CI failure (an agent never tracked a robot added 11 s before the end): rclpy's
+    EventsExecutor can dispatch a due timer several times at once, and each rcl_timer_call moves
+    that timer's next call one period on (a 1 s discovery timer went silent for as many seconds
+    as the burst was long). Here every running timer of the agent gets such a burst of 8 calls;
+    a robot whose pose topic appears after it must still be tracked within 2.5 s."""
+    import time
+    from geometry_msgs.msg import PoseStamped
+    from etcc_agent import topics
+    from etcc_agent.qos import profile
+    for t in rig.agent.timers:
+        if not t.is_canceled():
+            for _ in range(8):
+                with t.handle:
+                    t.handle.call_timer()
+    rig.world.create_publisher(PoseStamped, topics.mocap_pose("tb3_7"), profile("mocap"))
+    end = time.monotonic() + 2.5
+    while time.monotonic() < end and "tb3_7" not in rig.agent.pose_subs:
+        rig.ex.spin_once(timeout_sec=0.01)
+    assert "tb3_7" in rig.agent.pose_subs and "tb3_7" in rig.agent.pair_pubs

@@ -54,6 +54,12 @@ MAX_WRENCH = 1e4   # |force| [N], |torque| [N m]; also bounds an estimate c (a m
 EARLY_STEPS = 50   # link messages for at most this many steps ahead are kept for later
 WATCHDOG_PERIOD = 0.02  # [s] wall clock: how often staleness is checked between steps
 DEADLINE_CHECK = 0.01    # [s] periodic check of the running phase's deadline (backs the one-shot)
+# [s] wall clock: how often the graph is searched for new robots. Timed by the agent itself, not by
+# a timer of that period: under rclpy's EventsExecutor a timer due while its queue is busy can be
+# dispatched several times at once (every timer-manager update enqueues it again), and each call
+# moves rcl's next call time one period on, so a burst of n silenced a 1 s discovery timer for
+# n s (a CI failure: an agent never saw a robot added 11 s before the end)
+DISCOVER_PERIOD = 1.0
 SIM_NODE = "etcc_sim"   # asked for its `mode`: lockstep turns the wall-clock staleness check off
 REPLAY_WIDTH = 8   # authentic link messages older than the sender's newest step - this are refused
 LINK_QUEUE = 1000  # reader queue of a pair topic: 1 s of a 1 kHz flood before real messages are pushed out
@@ -183,8 +189,7 @@ class AgentNode(Node):
         self.pair_pubs: dict[str, tuple] = {}
         self._subscribe_pose(topics.PAYLOAD)
         self._subscribe_pose(self.robot)
-        self._discover()
-        self.create_timer(1.0, self._discover, clock=self.wall)
+        self._discover()     # and again every DISCOVER_PERIOD, from _housekeeping and _tick
         # The step starts when ROS time crosses k*dT: on every /clock message under sim time
         # (exact, lockstep-safe), else from a wall timer at dT/10.
         if self.get_parameter("use_sim_time").value:
@@ -199,7 +204,7 @@ class AgentNode(Node):
         # ... and a coarse periodic check of the same deadline: a re-armed one-shot timer was
         # seen not to fire (agents silent for 2 s until the simulator went on without them,
         # after a partner was SIGKILLed); this bounds such a miss to DEADLINE_CHECK
-        self.create_timer(DEADLINE_CHECK, self._check_deadline, clock=self.wall)
+        self.create_timer(DEADLINE_CHECK, self._housekeeping, clock=self.wall)
         self.deadline = -math.inf
         self.t_tick = time.monotonic()
         self.prof = Counter()        # profile: seconds per phase, CPU seconds, counts
@@ -273,6 +278,7 @@ class AgentNode(Node):
             self.get_logger().warning(text)
 
     def _discover(self) -> None:
+        self.next_discover = time.monotonic() + DISCOVER_PERIOD
         for name, _types in self.get_topic_names_and_types():
             m = POSE_RE.match(name)
             if m and m.group(1) not in self.pose_subs:
@@ -545,6 +551,8 @@ class AgentNode(Node):
         k = int(math.floor(now / self.dT + 1e-6))
         if k <= self.step_k:
             return
+        if time.monotonic() >= self.next_discover + DISCOVER_PERIOD:   # the timer fell behind
+            self._discover()
         if self.phase != "idle":
             self._warn_once("overrun", f"control step {self.step_k} still running at step {k}: "
                             "finishing it with what arrived (raise dT or lower the timeouts)")
@@ -582,7 +590,11 @@ class AgentNode(Node):
         left = self.t_tick + b - time.monotonic()
         return max(self.round_timeout, left / max(1, self.rounds - self.buf.current_round))
 
-    def _check_deadline(self) -> None:
+    def _housekeeping(self) -> None:
+        """Every DEADLINE_CHECK: the running phase's deadline, and discovery when it is due (a
+        burst of this timer pushes it on by DEADLINE_CHECK each, not by a whole second)."""
+        if time.monotonic() >= self.next_discover:
+            self._discover()
         if self.phase != "idle" and time.monotonic() >= self.deadline:
             self.prof["deadline_checks"] += 1
             self._advance()
