@@ -990,12 +990,13 @@ def merge_report(report: dict, old: dict, main_tasks, robust_tasks) -> None:
                 report["provenance"][n] = v
         report.setdefault("variants", {}).update(
             {n: v for n, v in old.get("variants", {}).items() if v.get("task") == k})
-        report["figures"] = [f for f in old.get("figures", [])
-                             if f.startswith(k)] + report["figures"]
         report.setdefault("seeds_spread", {}).update(
             {n: v for n, v in (old.get("seeds_spread") or {}).items() if n.startswith(k + "/")})
         report.setdefault("earlier", {})[k] = (old.get("earlier") or {}).get(k) or {
             x: old.get(x) for x in ("command", "time", "git_commit")}
+    kept = [k for k in TASKS if k not in main_tasks and k in old]
+    report["figures"] = [f for f in old.get("figures", [])         # in the old order
+                         if any(f.startswith(k) for k in kept)] + report["figures"]
     for k, v in (old.get("robustness") or {}).items():
         if k not in robust_tasks:
             report.setdefault("robustness", {}).setdefault(k, v)
