@@ -1,6 +1,7 @@
 # DAgger from the transport teacher (python -m etcc_agent.training.dagger), three seeds per
 # scheme; a run is finished when its run dir holds policy/manifest.yaml (a DAgger run has no
-# checkpoint: an unfinished one starts again from the beginning).
+# checkpoint: an unfinished one starts again from the beginning). One grid per seed, so that a
+# sweep cut short has every scheme at the lower seeds.
 #
 #   ./etcc sweep config/sweeps/transport_dagger.yaml
 sweep_dir: runs/sweeps/transport_dagger
@@ -8,5 +9,15 @@ grids:
   - trainer: dagger
     tasks: [transport]
     schemes: [ours, full, nocom]
-    seeds: [0, 1, 2]
-    args: [--iterations, "4", --episodes, "300", --fit-steps, "6000"]
+    seeds: [0]
+    args: &args [--iterations, "4", --episodes, "300", --fit-steps, "6000"]
+  - trainer: dagger
+    tasks: [transport]
+    schemes: [ours, full, nocom]
+    seeds: [1]
+    args: *args
+  - trainer: dagger
+    tasks: [transport]
+    schemes: [ours, full, nocom]
+    seeds: [2]
+    args: *args
