@@ -328,8 +328,12 @@ def test_message_from_an_unknown_robot_is_ignored(rig, capfd, kind):
         else:
             rig.send_estimate("tb3_9", "tb3_1", k, 0, [500.0, 0.0, 0.0])
     rig.spin(0.2)
-    m = _ok(rig, 2)
-    assert "tb3_9" not in m.neighbors and np.abs(np.asarray(m.c)).max() < 100
+    _ok(rig, 2)
+    m = next(t for t in rig.tel if t.step == k)        # the step the stranger wrote for
+    assert "tb3_9" not in m.neighbors and list(m.neighbors) == ["tb3_2"]
+    # only the real peer's estimates entered: c_500 from tb3_9 in one round would move c_x by k * 500
+    want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
+    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6), "the stranger's message was used"
     assert rig.agent.dropped[f"{kind}:unknown_sender"] == 3
     assert len(_lines(capfd.readouterr().err, f"dropping {kind} from 'tb3_9'")) == 1
 
@@ -383,7 +387,8 @@ def test_estimate_impersonating_the_peer_is_dropped_and_the_real_one_used(rig, c
     rig.run_steps(1)
     m = rig.last()
     assert m.step == k and m.status == rig.AgentTelemetry.STATUS_OK and list(m.gamma) == [True]
-    assert np.abs(np.asarray(m.c)).max() < 100, "a forged estimate was used"
+    want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
+    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6), "a forged estimate was used"
     assert m.messages_received == rig.agent.rounds, "the real estimates were not used"
     assert m.forged_dropped == rig.agent.rounds and m.estimates_dropped == 0
     why = {"unsigned": "carries no proof of origin", "other_key": "MAC does not verify"}[forgery]

@@ -24,12 +24,15 @@ def test_estop_command_reaches_the_agents_of_an_episode(tmp_path):
     import random
 
     from etcc_agent import estop
+    from etcc_msgs.msg import AgentTelemetry
     from etcc_tools.episode import EpisodeConfig, EpisodeRun
+    from etcc_tools.safety import Probe
 
     domain = random.randint(20, 99)
     cfg = EpisodeConfig(n_agents=3, policy="idle", mode="realtime", time_limit=90, domain_id=domain)
     run = EpisodeRun(cfg, log_dir=tmp_path / "logs").start()
     sock = estop.socket_path(domain)
+    robots = cfg.robot_names()
     try:
         answer, end = "", time.monotonic() + 60
         while time.monotonic() < end:       # until the node serves and every agent matched it
@@ -41,7 +44,24 @@ def test_estop_command_reaches_the_agents_of_an_episode(tmp_path):
                 break
             time.sleep(0.3)
         assert answer.startswith("ok unset") and int(answer.rsplit("=", 1)[1]) >= 3, answer
-        assert estop.request("on", sock).startswith("ok engaged")
+        # the agents themselves say so: every one's telemetry turns to STATUS_ESTOP, and back
+        # after "off" (how fast:
+        # test_safety_stops.py::test_estop_command_reaches_every_agent_at_once;
+        # here 5 s only proves that it arrived; the agents of this episode run at 10 Hz)
+        probe = Probe(robots, domain)
+        ESTOP = AgentTelemetry.STATUS_ESTOP
+
+        def status_is_estop(want: bool) -> bool:
+            return all(probe.tel[r] and (probe.tel[r][-1][2] == ESTOP) == want for r in robots)
+        try:
+            assert probe.spin_until(lambda: status_is_estop(False), 30), probe.tel
+            assert estop.request("on", sock).startswith("ok engaged")
+            last = lambda: {r: probe.tel[r][-3:] for r in robots}  # noqa: E731
+            assert probe.spin_until(lambda: status_is_estop(True), 5), last()
+            assert estop.request("off", sock).startswith("ok released")
+            assert probe.spin_until(lambda: status_is_estop(False), 5), last()
+        finally:
+            probe.close()
     finally:
         run.launcher.request_stop("test done")
         run.wait(60)

@@ -2,6 +2,8 @@
 ``policies/variants/`` loads with the torch-free ``core.policy`` and runs a short rollout on
 ``etcc_sim.env.BatchEnv`` (``M`` trials on the evaluation's first world seeds, at the training N),
 whose figures must agree with the manifest's ``evaluation`` block within a confidence interval.
+The shipped rotation policies, evaluated at every N = 3..8 (``per_N``), are also run at the
+smallest N of that block other than the training N, with the same comparison.
 
 What is compared, and why that way (the expectations are read from the manifests, never written
 here, so the test holds when the lead replaces the policies):
@@ -100,11 +102,40 @@ def test_every_shipped_policy_is_found():
 
 @pytest.mark.parametrize("pdir", _policies(), ids=lambda p: str(p.relative_to(ROOT / "policies")))
 def test_policy_rollout_agrees_with_its_manifest(pdir):
+    _check_rollout(pdir, int(load_policy(pdir).manifest["n_agents_trained"]))
+
+
+def _other_n(pdir) -> int | None:
+    """The smallest N of the manifest's per-N evaluation other than the training N (the cheapest
+    rollout), or None when the evaluation has no other N."""
+    man = yaml.safe_load((pdir / "manifest.yaml").read_text())
+    per_n = (man.get("evaluation") or {}).get("per_N") or {}
+    others = sorted(int(k) for k in per_n if int(k) != int(man["n_agents_trained"]))
+    return others[0] if others else None
+
+
+def _shipped_rotation():
+    return [p for p in _policies()
+            if p.parent.name == "policies" and p.name.startswith("rotation_")]
+
+
+@pytest.mark.parametrize("pdir", _shipped_rotation(), ids=lambda p: p.name)
+def test_rotation_policy_at_another_n_agrees_with_its_manifest(pdir):
+    """The shipped rotation policies run at every N = 3..8 (docs/training.md; the README's status
+    quotes their figures over N), trained at one: the same comparison at the manifest's smallest
+    other N (N = 3 for the shipped ones: where Nocom and Full differ most from Ours)."""
+    n = _other_n(pdir)
+    if n is None:
+        pytest.skip(f"{pdir.name}: the manifest's evaluation has no N other than the training N")
+    _check_rollout(pdir, n)
+
+
+def _check_rollout(pdir, n: int):
+    """M trials of the policy at N = n against the manifest's figures for that N."""
     assert envs.env_backend() == "etcc_sim.env.BatchEnv"
     pol = load_policy(pdir)
     man = pol.manifest
     task = load_task(man["task"])
-    n = int(man["n_agents_trained"])
     r, _ = evaluate.run_trials(task, pol, man["scheme"], n, M, batch=M, seed_base=EVAL_SEED_BASE)
     for k in ("E", "C", "success"):
         assert r[k].shape == (M,) and np.all(np.isfinite(r[k])), (k, r[k])
@@ -112,6 +143,8 @@ def test_policy_rollout_agrees_with_its_manifest(pdir):
     if not ev:
         pytest.skip(f"{pdir.name}: manifest.yaml has no evaluation block (loaded and ran only)")
     assert ev["seeds"][0] == EVAL_SEED_BASE, "the manifest was evaluated on other seeds"
+    if "per_N" not in ev:
+        assert n == int(man["n_agents_trained"]), "a single-N evaluation is of the training N"
     fig = ev["per_N"][str(n)] if "per_N" in ev else ev
     keys = {"success": "success", "C": "C", "P": "P", "R_c": "R_c",
             "E_deg" if "per_N" in ev else "E": "E_deg" if "per_N" in ev else "E"}
