@@ -57,6 +57,25 @@ def test_brakes_before_the_goal(task):
     assert v == pytest.approx(math.sqrt(2 * 0.8 * 0.035), rel=1e-3)
 
 
+def test_keeps_pushing_its_edge_within_the_hysteresis(task):
+    # an agent pushing the base (inward normal +x) with the goal at angle a from +x. The long
+    # edges' inward normals are at +-(90 + asin(0.2 / 1.0)) = +-101.54 deg (sides 1, 1, 0.4), so
+    # for a > 50.77 deg the lower long edge is the best; with edge_hyst_deg = 45 the agent keeps
+    # the base while a < 101.54 - a + 45, i.e. a < 73.27 deg, and pushes on (v > 0); beyond, or
+    # with no hysteresis, it backs off to travel round (v < 0).
+    x_touch = 2.5 - 0.32659863 - task.agent.radius
+
+    def v_at(deg, hyst):
+        g = (2.5 + 0.8 * math.cos(math.radians(deg)), 2.5 + 0.8 * math.sin(math.radians(deg)))
+        t = TransportTeacher(task, edge_hyst_deg=hyst)
+        return t.act(_obs((2.5, 2.5), (x_touch, 2.5 + 0.11), 0.0, g), g, 0.0)[0]
+
+    assert v_at(45.0, 0.0) > 0.1                   # the base is the best edge: push
+    assert v_at(60.0, 0.0) < 0.0                   # lower edge best, no hysteresis: leave
+    assert v_at(60.0, 45.0) > 0.1 and v_at(72.5, 45.0) > 0.1
+    assert v_at(74.0, 45.0) < 0.0
+
+
 def test_partner_seen_in_the_estimate_frees_the_slot(task):
     # agent 0.5 m behind the base, not touching, on the centre line. If its estimate says the
     # partner pushes the base (force along +x) with a positive torque, the partner is at the

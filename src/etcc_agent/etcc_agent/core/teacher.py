@@ -59,7 +59,7 @@ class TeacherParams:
     """Gains and margins (reasons beside each).
 
     Attributes:
-        k_heading: yaw-rate gain [1/s]; saturates at w_max beyond 0.67 rad.
+        k_heading: yaw-rate gain [1/s]; saturates at w_max beyond 0.4 rad.
         turn_deg: turn first while the best edge normal is more than this off the goal [deg].
         turn_release_dist: closer than this [m] no turning: push the nearest-aligned edge.
         lateral: push slots at +-this [m] from the torque-free point along the edge.
@@ -77,8 +77,19 @@ class TeacherParams:
         touch_gap: an agent within this gap [m] of the payload counts as touching.
         talk_range: alpha = +1 within this distance [m] of the payload when not touching.
         steer_gain: slow-down of the non-steering pusher per radian of misalignment.
+        slow_at_goal_only: travel slows down near the stand-off point only (True), not at
+            every waypoint of the path around the payload (False, the first version: the
+            waypoints lie a few cm apart on the inflated outline, so agents crept at 0.3 v_max
+            all the way round; dev seeds 1000..1099 at 15 s: 81 -> 86 %).
+            (``k_heading`` 5.0, was 3.0: a faster turn towards the path, 86 -> 92 %; 8.0
+            gives the same 92 %; reversing within 70 deg, ``reverse_deg``, 55 %.)
+        edge_hyst_deg: an agent touching an edge keeps pushing it while that edge's normal is
+            within this many degrees of the best one's (hysteresis): without it the payload's
+            own turn under the push flips the best edge and both agents leave to travel round
+            to the new one, 3-4 s each time (92 -> 98 % at 45 deg; 15 deg 94 %, 30 deg 96 %,
+            60 deg 98 %).
     """
-    k_heading: float = 3.0
+    k_heading: float = 5.0
     turn_deg: float = 90.0
     hold_deg: float = 90.0
     cone_deg: float = 20.0
@@ -100,6 +111,8 @@ class TeacherParams:
     partner_torque: float = 0.3
     touch_gap: float = 0.02
     talk_range: float = 0.45
+    slow_at_goal_only: bool = True
+    edge_hyst_deg: float = 45.0
 
 
 def _wrap(a: float) -> float:
@@ -219,15 +232,17 @@ class TransportTeacher:
             return 0.0, 0.0, -1.0
         gbx, gby = (c * dgx + s * dgy) / dist, (-s * dgx + c * dgy) / dist
         # 1. which edge: inward normal closest to g
-        best, delta = None, None
-        for k, (A, T, n, L, foot) in enumerate(self.edges):
-            d = math.atan2(_cross(-n[0], -n[1], gbx, gby), -n[0] * gbx - n[1] * gby)
-            if best is None or abs(d) < abs(delta):
-                best, delta = k, d
+        deltas = [math.atan2(_cross(-n[0], -n[1], gbx, gby), -n[0] * gbx - n[1] * gby)
+                  for (A, T, n, L, foot) in self.edges]
+        best = min(range(len(deltas)), key=lambda k: abs(deltas[k]))
         # agent in the payload frame, its gap to the polygon and the edge it touches
         abx, aby = w2b(ax, ay)
         gap, touch_k, touch_t = self._gap(abx, aby)
         touching = gap < p.touch_gap
+        # hysteresis: an agent pushing an edge keeps it while it is nearly as good as the best
+        if touching and abs(deltas[touch_k]) < abs(deltas[best]) + math.radians(p.edge_hyst_deg):
+            best = touch_k
+        delta = deltas[best]
         # partner seen through the estimate (meaningful when this agent is not touching)
         cfx, cfy, cT = float(o[_CFX]), float(o[_CFY]), float(o[_CT])
         cfbx, cfby = c * cfx + s * cfy, -s * cfx + c * cfy
@@ -306,7 +321,8 @@ class TransportTeacher:
             wx, wy = self._waypoint(abx, aby, sx, sy)
             hx, hy = wx - abx, wy - aby
             dw = math.hypot(hx, hy)
-            speed = self.v_max * min(1.0, max(0.3, dw / 0.15))
+            slow = math.hypot(sx - abx, sy - aby) if p.slow_at_goal_only else dw
+            speed = self.v_max * min(1.0, max(0.3, slow / 0.15))
             far = dw > p.far_dist
         alpha = 1.0 if (not touching and gap < p.talk_range) else -1.0
         hwx, hwy = vb2w(hx, hy)
