@@ -14,7 +14,9 @@ payload against its 9.8 N floor friction, two can; one agent off-centre can turn
 1. **Which edge.** Each edge's inward normal is a push direction through the centroid (no
    torque at the foot of the perpendicular from the centroid). The edge whose normal is closest
    to the goal direction ``g`` is the pushing edge; ``delta`` is the signed angle from its normal
-   to ``g``.
+   to ``g``. An agent already touching an edge keeps it while its normal is within
+   ``edge_hyst_deg`` of the best one's (else the payload's own turn under the push flips the
+   choice and both agents travel round for nothing).
 2. **Turn** while ``|delta| > turn_deg``: the two long edges give a couple. On the edge whose
    apex-side push turns the payload the wanted way, the slot is at ``turn_apex`` along it; on
    the other long edge the slot is near the base end. Each agent takes the slot with the shorter
