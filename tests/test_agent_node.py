@@ -108,6 +108,14 @@ def rig(agent_world):
     return r
 
 
+def test_status_codes_of_the_core_are_the_messages(rig):
+    from etcc_agent.core import control_step as cs
+    S = rig.AgentTelemetry
+    assert (cs.OK, cs.WAITING, cs.STALE_POSE, cs.INVALID_INPUT, cs.INVALID_OUTPUT, cs.ESTOP) == (
+        S.STATUS_OK, S.STATUS_WAITING, S.STATUS_STALE_POSE, S.STATUS_INVALID_INPUT,
+        S.STATUS_INVALID_OUTPUT, S.STATUS_ESTOP)
+
+
 def test_drives_from_valid_input(rig):
     rig.run_steps(4)
     ok = [m for m in rig.tel if m.status == rig.AgentTelemetry.STATUS_OK]
@@ -204,15 +212,15 @@ def test_exception_in_a_step_stops_the_robot_with_invalid_output(rig):
 def test_non_finite_observation_stops_the_robot_with_invalid_input(rig, monkeypatch):
     """docs/safety.md: a non-finite observation (inputs pass their checks, the observation built
     from them does not) -> zero, INVALID_INPUT; the controller is not asked."""
-    from etcc_agent import agent_node
+    from etcc_agent.core import control_step
     rig.run_steps(3)
-    real = agent_node.observation.build
+    real = control_step.observation.build
 
     def nan_c(*a, **kw):
         o = real(*a, **kw)
         o[..., 9] = np.nan
         return o
-    monkeypatch.setattr(agent_node.observation, "build", nan_c)
+    monkeypatch.setattr(control_step.observation, "build", nan_c)
     asked = []
     rig.agent.controller.act = lambda obs, goal: asked.append(obs) or np.array([0.1, 0.5, 1.0])
     rig.run_steps(3)

@@ -144,8 +144,9 @@ def wd_sim(request):
                 nxt = time.monotonic() + 0.1
             ex.spin_once(timeout_sec=0.01)
     end = time.monotonic() + 10
-    while time.monotonic() < end and node._sim_timer.is_canceled() is False:
+    while time.monotonic() < end and not node.sim_query.answered:
         spin(0.1)
+    assert node.sim_query.answered and node.sim_query.timer.is_canceled(), "the simulator's mode was not read"
     yield request.param, node, spin, cmds
     for n in (sim, node, peer):
         n.destroy_node()

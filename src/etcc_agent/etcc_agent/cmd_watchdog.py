@@ -37,10 +37,7 @@ from std_msgs.msg import Bool
 from etcc_agent import topics
 from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry
-from etcc_agent.rosnode import check_parameters, param_from_args, run_node
-
-
-SIM_NODE = "etcc_sim"    # asked for its `mode` under use_sim_time
+from etcc_agent.rosnode import SimModeQuery, check_parameters, param_from_args, run_node
 
 
 def watchdog_node_name(robot) -> str:
@@ -78,12 +75,7 @@ class CmdWatchdog(Node):
         self.create_subscription(Bool, topics.ESTOP, self._on_estop, profile("latched"))
         self.last_heard: float | None = None   # _now() of the last telemetry
         self.sim_mode = None      # the simulator's mode under use_sim_time; lockstep: ROS time
-        if self.get_parameter("use_sim_time").value:
-            from rclpy.parameter_client import AsyncParameterClient
-            self._sim_params = AsyncParameterClient(self, SIM_NODE)
-            self._sim_query = None
-            self._sim_timer = self.create_timer(0.2, self._ask_sim_mode,
-                                                clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.sim_query = SimModeQuery(self, self._on_sim_mode) if self.get_parameter("use_sim_time").value else None
         self.tripped = False
         self.zeros_left = 0
         self.estop = False
@@ -99,20 +91,7 @@ class CmdWatchdog(Node):
             return self.get_clock().now().nanoseconds * 1e-9
         return time.monotonic()
 
-    def _ask_sim_mode(self) -> None:
-        q = self._sim_query
-        if q is None:
-            if self._sim_params.services_are_ready():
-                self._sim_query = self._sim_params.get_parameters(["mode"])
-            return
-        if not q.done():
-            return
-        self._sim_timer.cancel()
-        try:
-            vals = q.result().values
-            mode = vals[0].string_value if vals else None
-        except Exception:  # noqa: BLE001 - no answer: keep the wall clock
-            mode = None
+    def _on_sim_mode(self, mode: str | None) -> None:
         if mode == "lockstep":
             self.sim_mode = mode
             if self.last_heard is not None:

@@ -165,6 +165,41 @@ def run_node(prog: str, make: Callable[[], object], errors: tuple = (ValueError,
             signal.signal(sig, h)
 
 
+SIM_NODE = "etcc_sim"   # the simulator node, asked for its `mode` parameter (SimModeQuery)
+
+
+class SimModeQuery:
+    """Ask the simulator for its `mode` without blocking (the agent and the watchdog under
+    use_sim_time): a wall-clock timer polls every `period` s until the parameter service of
+    `SIM_NODE` is up and has answered, then calls `on_mode(mode)` once (None when the answer
+    holds no mode or the call failed) and stops. `answered`: whether that happened."""
+
+    def __init__(self, node, on_mode, period: float = 0.2, sim_node: str = SIM_NODE):
+        from rclpy.clock import Clock, ClockType
+        from rclpy.parameter_client import AsyncParameterClient
+        self._client = AsyncParameterClient(node, sim_node)
+        self._future = None
+        self._on_mode = on_mode
+        self.answered = False
+        self.timer = node.create_timer(period, self._poll, clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def _poll(self) -> None:
+        if self._future is None:
+            if self._client.services_are_ready():
+                self._future = self._client.get_parameters(["mode"])
+            return
+        if self.answered or not self._future.done():
+            return
+        self.timer.cancel()
+        self.answered = True
+        try:
+            vals = self._future.result().values
+            mode = vals[0].string_value if vals else None
+        except Exception:  # noqa: BLE001 - no answer: as if there were no simulator
+            mode = None
+        self._on_mode(mode)
+
+
 _IGNORE_LOCAL_XML = """<?xml version="1.0" encoding="UTF-8" ?>
 <!-- written by etcc_agent.rosnode.ignore_local_endpoints: a node's own writers do not match its own
      readers (etcc agents share each pair topic with the other end: no echo of their own messages) -->
