@@ -219,6 +219,20 @@ def test_robustness_only_merges_into_the_report_and_names_rows_by_the_physics(
     assert "| transport | 2 | nominal | ours |" in rows
     assert "Ours >= 90 % with payload mass x1.3" in section(md, "## Targets")
     assert "[8/8] robustness transport nocom N=2 floor friction x1.3" in out
+    assert "transport_robustness.png" in rep["figures"]
+    assert set(rep0["figures"]) <= set(rep["figures"])
+    assert (project / "rep" / "transport_robustness.png").stat().st_size > 1000
+
+
+def test_the_robustness_figure_draws_each_rate():
+    import math
+
+    from etcc_sim.figures import robustness
+    fig = robustness(["nominal", "mass x1.3"], {"ours": [0.9, 0.5], "nocom": [0.6, math.nan]},
+                     target=0.85)
+    heights = sorted(round(p.get_height(), 6) for p in fig.axes[0].patches)
+    assert heights == [0.0, 50.0, 60.0, 90.0]              # NaN: an empty bar
+    assert any(abs(ln.get_ydata()[0] - 85.0) < 1e-9 for ln in fig.axes[0].lines)
 
 
 def test_robustness_without_merge_writes_only_its_table(project, capsys):

@@ -10,6 +10,8 @@
 * ``snapshot_rgb(world, gamma)``: the snapshot as an ``uint8 [H, W, 3]`` array (PettingZoo render).
 * ``estimates(rec, task, path=None)``: estimated vs true resultant per agent for a record of
   ``etcc evaluate`` (a grid for rotation's many agents).
+* ``robustness(conditions, success, target, path=None)``: success per condition and scheme as
+  grouped bars with the target as a dashed line (``etcc evaluate --robustness``).
 * ``mark_start_end_goal(ax, start, end, goal)``: labelled start/end/goal markers with legend entries.
 * ``record_episode(world, controller, steps, scheme=...)``: run a world with a controller
   (``act(payload_pos, payload_yaw, goal_pos, goal_yaw, agent_pos, agent_yaw) -> [N, 3]``) and keep
@@ -32,7 +34,7 @@ from matplotlib.patches import Circle, Polygon  # noqa: E402
 from etcc_agent.core import grouping, trigger  # noqa: E402
 
 __all__ = ["snapshot", "snapshot_rgb", "trajectory", "estimates", "mark_start_end_goal",
-           "record_episode", "AGENT_COLORS"]
+           "record_episode", "robustness", "AGENT_COLORS"]
 
 AGENT_COLORS = plt.get_cmap("tab10").colors
 #: sizes for a figure shown at the width of a paper column or a README (about 1000-2000 px)
@@ -290,6 +292,37 @@ def estimates(rec: dict, task, path=None, title: Optional[str] = None):
                bbox_to_anchor=(0.5, -0.01))
     fig.suptitle(title or f"{task.name}: estimated vs true resultant, N = {N}", fontsize=FONT + 1)
     fig.tight_layout(rect=(0, 0.05, 1, 1))
+    if path is not None:
+        fig.savefig(path, dpi=DPI)
+    return fig
+
+
+def robustness(conditions, success: dict, target: Optional[float] = None, path=None,
+               title: Optional[str] = None):
+    """Grouped bars: ``success[scheme][k]`` (a rate in [0, 1], NaN: not run) for condition
+    ``conditions[k]``, one colour per scheme, each bar labelled in percent; ``target`` a dashed
+    line. Returns the figure (saved to ``path`` when given)."""
+    conditions = list(conditions)
+    schemes = list(success)
+    fig, ax = plt.subplots(figsize=(max(6.0, 1.6 * len(conditions) + 2), 4.2))
+    w = 0.8 / max(1, len(schemes))
+    x = np.arange(len(conditions))
+    for j, s in enumerate(schemes):
+        v = np.asarray(success[s], float) * 100
+        bars = ax.bar(x - 0.4 + w * (j + 0.5), np.nan_to_num(v), w, label=s)
+        for b, val in zip(bars, v):
+            if np.isfinite(val):
+                ax.text(b.get_x() + b.get_width() / 2, val + 1, f"{val:.0f}", ha="center",
+                        va="bottom", fontsize=FONT - 4)
+    if target is not None:
+        ax.axhline(100 * target, ls="--", color="k", lw=1,
+                   label=f"target {100 * target:.0f} %")
+    ax.set_xticks(x, conditions, fontsize=FONT - 2)
+    ax.set(ylabel="success [%]", ylim=(0, 122))
+    ax.set_title(title or "success under off-nominal payloads", fontsize=FONT)
+    ax.legend(fontsize=FONT - 3, loc="upper center", ncol=len(schemes) + 1, framealpha=0.9)
+    ax.grid(True, axis="y", lw=0.3)
+    fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=DPI)
     return fig

@@ -462,6 +462,30 @@ def _robust_lines(report: dict) -> list[str]:
     return L + [""]
 
 
+def fig_robustness(report: dict, task_name: str, out: Path) -> str:
+    """Success of each scheme at nominal (the main table, when there) and under each condition
+    (``etcc_sim.figures.robustness``), Ours' target dashed."""
+    plt = _plt()
+    from etcc_sim.figures import robustness
+    r = report["robustness"][task_name]
+    nominal = report.get(task_name) or {}
+    if task_name != "transport":
+        nominal = {s: v.get(str(r["n"])) for s, v in nominal.items()}
+    labels = ["nominal"] + list(r["conditions"])
+    succ = {}
+    for s in ROBUST_SCHEMES:
+        vals = [((nominal.get(s) or {}).get("success") or {}).get("mean", math.nan)]
+        vals += [(c["results"].get(s) or {}).get("success", {}).get("mean", math.nan)
+                 for c in r["conditions"].values()]
+        if any(math.isfinite(v) for v in vals):
+            succ[s] = vals
+    f = out / f"{task_name}_robustness.png"
+    fig = robustness(labels, succ, r["target"], path=f,
+                     title=f"{task_name} (N = {r['n']}, M = {r['trials']}): success off nominal")
+    plt.close(fig)
+    return f.name
+
+
 def _robust_targets(report: dict) -> list[str]:
     lines = []
     for t, r in (report.get("robustness") or {}).items():
@@ -995,8 +1019,11 @@ def merge_report(report: dict, old: dict, main_tasks, robust_tasks) -> None:
         report.setdefault("earlier", {})[k] = (old.get("earlier") or {}).get(k) or {
             x: old.get(x) for x in ("command", "time", "git_commit")}
     kept = [k for k in TASKS if k not in main_tasks and k in old]
-    report["figures"] = [f for f in old.get("figures", [])         # in the old order
-                         if any(f.startswith(k) for k in kept)] + report["figures"]
+    kept_rob = [f"{k}_robustness.png" for k in (old.get("robustness") or {})
+                if k not in robust_tasks]
+    figs = [f for f in old.get("figures", [])         # in the old order
+            if any(f.startswith(k) for k in kept) or f in kept_rob] + report["figures"]
+    report["figures"] = list(dict.fromkeys(figs))
     for k, v in (old.get("robustness") or {}).items():
         if k not in robust_tasks:
             report.setdefault("robustness", {}).setdefault(k, v)
@@ -1109,6 +1136,13 @@ def _main(argv) -> int:
         if not a.main_tasks:      # robustness rows alone: the report's head stays the old one
             for x in ("command", "time", "git_commit", "policies", "seeds", "eval_seconds"):
                 report[x] = old.get(x, report[x])
+    for t in dict.fromkeys(j[0][0] for j in rjobs):
+        r = report["robustness"][t]
+        if report.get(t) and report["trials"][t] != r["trials"]:
+            print(f"etcc evaluate: warning: robustness {t} M = {r['trials']}, the main table's "
+                  f"M = {report['trials'][t]}", file=sys.stderr)
+        report["figures"] = list(dict.fromkeys(report["figures"] + [
+            fig_robustness(report, t, out)]))
     (out / "evaluation.json").write_text(json.dumps(report, indent=1, default=float))
     p = write_report(report, out)
     print(f"wrote {p} and {out / 'evaluation.json'}")
