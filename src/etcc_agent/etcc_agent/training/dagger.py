@@ -48,7 +48,10 @@ def make_teacher(task):
 
 def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layout: str,
             n_agents: int | None = None):
-    """Episodes on ``seeds``; returns inputs [M, 12] (actor layout), labels [M, 3], success."""
+    """Episodes on ``seeds``; returns inputs [M, 12] (actor layout), labels [M, 3], success
+    [E] and per-episode figures: ``reward1`` (sum over steps of -||e||, Eq. (reward)'s first
+    term, as train.py's progress.csv), ``error`` (final ||e||) and ``talk`` (share of
+    agent-steps whose executed alpha >= 0)."""
     from etcc_sim.env import BatchEnv
 
     from ..core.observation import policy_input
@@ -58,6 +61,8 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
     st = env.state
     X, Y = [], []
     use_teacher = rng.random(len(seeds)) < beta
+    r1 = np.zeros(len(seeds))
+    talk = np.zeros(len(seeds))
     for _ in range(task.control.steps):
         gp, gy = st["goal_pos"], st["goal_yaw"]
         lab = np.asarray(teacher.act(obs, gp[:, None, :], gy[:, None]), float)   # physical
@@ -68,9 +73,12 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
         if policy_fn is not None and not use_teacher.all():
             pa = policy_fn(x) * scale
             a[~use_teacher] = pa[~use_teacher]
+        talk += (a[..., 2] >= 0).mean(-1) / task.control.steps
         obs, _, _, st = env.step(a)
+        r1 -= np.linalg.norm(st["e"], axis=-1)
     ok = np.asarray(task.success.check(st["e"]), bool)
-    return np.concatenate(X).astype(np.float32), np.concatenate(Y).astype(np.float32), ok
+    figs = {"reward1": r1, "error": np.linalg.norm(st["e"], axis=-1), "talk": talk}
+    return np.concatenate(X).astype(np.float32), np.concatenate(Y).astype(np.float32), ok, figs
 
 
 def fit(agent, X, Y, steps: int, batch: int, rng, lr: float) -> float:
@@ -155,8 +163,8 @@ def main(argv=None) -> int:
         seeds = [world_seed(a.seed, ep + i) for i in range(a.episodes)]
         ep += a.episodes
         beta = 1.0 if it == 0 else a.beta * 0.5 ** (it - 1)
-        X, Y, ok = rollout(task, teacher, None if it == 0 else policy_fn, a.scheme, seeds, beta,
-                           rng, cfg.obs_layout, N)
+        X, Y, ok, rf = rollout(task, teacher, None if it == 0 else policy_fn, a.scheme, seeds,
+                               beta, rng, cfg.obs_layout, N)
         X_all.append(X)
         Y_all.append(Y)
         Xc, Yc = np.concatenate(X_all), np.concatenate(Y_all)
@@ -164,11 +172,14 @@ def main(argv=None) -> int:
             agent.norm.update(Xc.reshape(-1, 1, Xc.shape[-1]))
             agent.sync_norm()
         loss = fit(agent, Xc, Yc, a.fit_steps, a.batch, rng, a.lr)
-        _, _, vok = rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
-                            cfg.obs_layout, N)
-        row = {"iteration": it, "beta": beta, "samples": int(len(Xc)),
-               "rollout_success": float(ok.mean()), "fit_loss": loss,
-               "val_success": float(vok.mean()), "wall_s": round(time.time() - t0, 1)}
+        _, _, vok, vf = rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
+                                cfg.obs_layout, N)
+        row = {"iteration": it, "beta": beta, "samples": int(len(Xc)), "episodes": ep,
+               "rollout_success": float(ok.mean()),
+               "rollout_reward1": float(rf["reward1"].mean()), "fit_loss": loss,
+               "val_success": float(vok.mean()), "val_reward1": float(vf["reward1"].mean()),
+               "val_error": float(vf["error"].mean()), "val_talk": float(vf["talk"].mean()),
+               "wall_s": round(time.time() - t0, 1)}
         log.append(row)
         print(f"iteration {it}/{a.iterations}: beta {beta:.2f}, {len(Xc)} samples, fit loss "
               f"{loss:.4f}, rollout success {100 * ok.mean():.0f} %, validation success "
