@@ -51,9 +51,10 @@ REPLAY_WIDTH = 8   # authentic link messages older than the sender's newest step
 LINK_QUEUE = 1000  # reader queue of a pair topic: 1 s of a 1 kHz flood before real messages are pushed out
 LINK_DRAIN = 200   # queued link messages taken per executor wake-up
 #: state of the control step that the node shows under its own name (tests and tools read them)
-STEP_ATTRS = ("controller", "scheme", "rounds", "k", "K", "dT", "dt", "stale_after", "wall_stale_after",
-              "step_budget", "estop", "bad_inputs", "step_k", "phase", "hs", "buf", "early_req",
-              "early_est", "dropped", "prof", "tracks", "sim_mode", "last_cmd", "budget", "profile_summary")
+STEP_ATTRS = ("controller", "scheme", "rounds", "k", "K", "dT", "dt", "v_max", "w_max", "stale_after",
+              "wall_stale_after", "step_budget", "budget_given", "estop", "bad_inputs", "step_k", "phase",
+              "hs", "buf", "early_req", "early_est", "dropped", "prof", "tracks", "sim_mode", "last_cmd",
+              "deadline", "t_tick", "budget", "profile_summary", "_set_deadline")
 
 
 def agent_node_name(robot) -> str:

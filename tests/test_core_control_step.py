@@ -1,0 +1,287 @@
+"""core.control_step.ControlStep without ROS or DDS: the agent's control step fed by hand with
+inputs, link messages and the two clocks, asserting the actions it returns.
+
+Agent "a" at (1, 0), payload at (0, 0), peers "b" at (2, 0) and "c" at (5, 0), all yaw 0; own
+contact wrench (1.5, 0, 0); dT = 0.1, dt = 0.02 (5 rounds for "ours"), consensus gain 0.25.
+"""
+from types import SimpleNamespace as NS
+
+import numpy as np
+import pytest
+
+from etcc_agent.core import control_step as cs
+from etcc_agent.core.task import load_task, task_path
+
+TASK = load_task(task_path("rotation"))
+POS = {"a": (1.0, 0.0), "payload": (0.0, 0.0), "b": (2.0, 0.0), "c": (5.0, 0.0)}
+C_B = [0.5, 1.0, 0.0]      # what b sends in every round
+
+
+class Fixed:
+    kind, scheme, name = "test", None, "fixed"
+
+    def __init__(self):
+        self.out = np.array([0.1, 0.5, 1.0])
+
+    def act(self, obs, goal):
+        return self.out
+
+
+class Rig:
+    def __init__(self, **kw):
+        self.ros, self.wall = 0.0, 100.0
+        self.ctl = Fixed()
+        opts = dict(dT=0.1, dt=0.02, gain=0.25, K=2, scheme="ours", n_param=3, wall_stale_after=0.0)
+        opts.update(kw)
+        self.sm = cs.ControlStep("a", TASK, self.ctl, ros_now=lambda: self.ros,
+                                 wall_now=lambda: self.wall, **opts)
+        self.sm.add_peer("b")
+        self.sm.add_peer("c")
+        self.sm.on_goal(0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+
+    def inputs(self, t, bodies=("a", "payload")):
+        self.sm.on_payload_twist(0.0, 0.0, 0.0, t)
+        self.sm.on_wrench(1.5, 0.0, 0.0, t)
+        for body in bodies:
+            self.sm.on_pose(body, *POS[body], 0.0, 0.0, 0.0, 1.0, t)
+
+    def step(self, t, bodies=("a", "payload")):
+        """Inputs stamped t, then ROS time reaches t: the actions."""
+        self.ros = t
+        self.inputs(t, bodies)
+        self.sm.take()
+        self.sm.tick(t)
+        return self.sm.take()
+
+    def later(self, seconds):
+        """The wall clock moves on; the periodic deadline check runs."""
+        self.wall += seconds
+        self.sm.check_deadline()
+        return self.sm.take()
+
+
+def request(step, on=True, ack=True, sender="b"):
+    return NS(sender=sender, receiver="a", step=step, seq=0, on=on, ack=ack, key_epoch=0, mac=[])
+
+
+def estimate(step, rnd, c=C_B, sender="b"):
+    return NS(sender=sender, receiver="a", step=step, round=rnd, c=list(c), n_assumed=3,
+              key_epoch=0, mac=[])
+
+
+def of(kind, actions):
+    return [a for a in actions if isinstance(a, kind)]
+
+
+def telemetry(actions):
+    (t,) = of(cs.Telemetry, actions)
+    return t.fields
+
+
+def test_alone_it_acts_at_once_and_clips_to_the_limits():
+    r = Rig()
+    out = r.step(1.0)
+    assert of(cs.Command, out) == [cs.Command(0.1, 0.5)]
+    f = telemetry(out)
+    assert f["status"] == cs.OK and f["step"] == 10 and f["neighbors"] == [] and f["n_assumed"] == 3
+    assert f["c_reset"] == [1.5, 0.0, 0.0] and f["c"] == [1.5, 0.0, 0.0]
+    assert r.sm.phase == "idle" and of(cs.Wake, out)[-1] == cs.Wake(None)
+    r.ctl.out = np.array([5.0, -9.0, 1.0])
+    out = r.step(1.1)
+    assert of(cs.Command, out) == [cs.Command(0.21, -2.6)]
+    assert telemetry(out)["u_policy"] == [5.0, -9.0]
+
+
+def test_a_stale_own_pose_stops_the_robot():
+    """stale_after 0.3: the own pose last stamped 1.0 still drives at 1.2, stops at 1.4 (at
+    exactly 0.3 s old either may happen: 0.1 s steps in floating point)."""
+    r = Rig()
+    r.step(1.0)
+    for t in (1.1, 1.2, 1.3):
+        r.step(t, bodies=("payload",))      # the own pose stops coming: the frame wait ends
+        out = r.later(0.021)                # ... at frame_wait (0.02 s)
+        if t < 1.25:
+            assert of(cs.Command, out) == [cs.Command(0.1, 0.5)], t
+    r.step(1.4, bodies=("payload",))
+    out = r.later(0.021)
+    assert of(cs.Command, out) == [cs.Command(0.0, 0.0)]
+    f = telemetry(out)
+    assert f["status"] == cs.STALE_POSE and np.all(np.isnan(f["error"]))
+
+
+def test_the_frame_wait_ends_when_the_own_and_payload_poses_arrive():
+    r = Rig()
+    r.ros = 1.0
+    r.sm.tick(1.0)
+    assert r.sm.phase == "frame" and not of(cs.Command, r.sm.take())
+    r.inputs(1.0)
+    assert of(cs.Command, r.sm.take()) == [cs.Command(0.1, 0.5)]
+
+
+def test_a_link_is_live_only_when_both_ends_say_on():
+    r = Rig()
+    out = r.step(1.0, bodies=("a", "payload", "b"))
+    assert of(cs.SendRequest, out) == [cs.SendRequest("b", 10, True, False)]   # alpha unknown: on
+    r.sm.on_request(request(10, on=False), "b")       # b says off (and heard me)
+    out = r.sm.take()
+    assert not of(cs.SendEstimate, out)
+    f = telemetry(out)
+    assert f["neighbors"] == ["b"] and f["requested"] == [True] and f["gamma"] == [False]
+    assert f["c"] == [1.5, 0.0, 0.0] and f["messages_received"] == 0
+
+
+def test_consensus_rounds_over_a_live_link_by_hand():
+    """Each round c <- c + 0.25 (c_b - c): from (1.5, 0, 0) towards c_b = (0.5, 1, 0), after 5
+    rounds c = c_b + 0.75^5 (c0 - c_b) = (0.5 + 0.2373046875, 1 - 0.2373046875, 0)."""
+    r = Rig()
+    r.step(1.0, bodies=("a", "payload", "b"))
+    r.sm.on_request(request(10), "b")
+    out = r.sm.take()
+    assert cs.SendRequest("b", 10, True, True) in out          # my answer: on, heard you
+    assert of(cs.SendEstimate, out) == [cs.SendEstimate("b", 10, 0, [1.5, 0.0, 0.0], 3)]
+    for rnd in range(5):
+        r.sm.on_estimate(estimate(10, rnd), "b")
+        out = r.sm.take()
+        if rnd == 0:
+            assert of(cs.SendEstimate, out) == [cs.SendEstimate("b", 10, 1, [1.25, 0.25, 0.0], 3)]
+    f = telemetry(out)
+    assert f["gamma"] == [True] and f["rounds_exchanged"] == [5] and f["messages_received"] == 5
+    assert f["messages_sent"] == 5
+    assert f["c"] == pytest.approx([0.7373046875, 0.7626953125, 0.0], abs=1e-12)
+
+
+def test_the_handshake_deadline_finishes_the_phase_and_closes_the_link_i_offered():
+    r = Rig()
+    r.step(1.0, bodies=("a", "payload", "b"))       # b never answers
+    assert r.sm.phase == "handshake"
+    assert r.later(0.02) == [] and r.sm.phase == "handshake"    # handshake_timeout 0.03
+    out = r.later(0.011)
+    assert cs.SendRequest("b", 10, False, True) in out     # told "on" before: now "closed, off"
+    assert of(cs.Command, out) == [cs.Command(0.1, 0.5)] and telemetry(out)["gamma"] == [False]
+    assert r.sm.prof["handshake_deadline"] == 1
+
+
+def test_early_messages_are_queued_and_used_at_their_step():
+    r = Rig()
+    r.step(1.0)
+    r.sm.on_request(request(11), "b")          # step 11 has not begun here
+    r.sm.on_estimate(estimate(11, 0), "b")
+    assert list(r.sm.early_req) == [11] and list(r.sm.early_est) == [11] and r.sm.take() == []
+    out = r.step(1.1, bodies=("a", "payload", "b"))
+    # the queued request made the link live at once, the queued round-0 estimate closed round 0
+    assert of(cs.SendEstimate, out) == [cs.SendEstimate("b", 11, 0, [1.5, 0.0, 0.0], 3),
+                                        cs.SendEstimate("b", 11, 1, [1.25, 0.25, 0.0], 3)]
+    assert r.sm.early_req == {} and r.sm.early_est == {} and r.sm.phase == "rounds"
+
+
+def test_far_future_and_foreign_link_messages_are_dropped():
+    r = Rig()
+    r.step(1.0)
+    r.sm.on_request(request(10 + cs.EARLY_STEPS + 1), "b")
+    r.sm.on_estimate(estimate(11, 0, sender="c"), "b")       # c writing on the pair topic of b
+    assert r.sm.early_req == {} and r.sm.early_est == {}
+    assert r.sm.dropped["request:future"] == 1 and r.sm.dropped["estimate:unknown_sender"] == 1
+
+
+def test_a_request_from_an_untracked_robot_is_answered_off():
+    r = Rig()
+    r.step(1.0, bodies=("a", "payload", "b"))    # c has no fresh pose
+    r.sm.on_request(request(10, ack=False, sender="c"), "c")
+    assert of(cs.SendRequest, r.sm.take()) == [cs.SendRequest("c", 10, False, True)]
+    assert r.sm.dropped["request:untracked"] == 1
+
+
+def test_the_k_nearest_are_grouped_and_n_counts_the_tracked():
+    r = Rig(K=1, n_mode="tracked")
+    out = r.step(1.0, bodies=("a", "payload", "b", "c"))
+    assert of(cs.SendRequest, out) == [cs.SendRequest("b", 10, True, False)]   # b at 1 m, c at 4 m
+    assert r.sm.n_assumed == 3 and r.sm.tracked_now == {"b", "c"}
+
+
+def test_an_off_from_a_live_peer_drops_the_link_at_my_end_too():
+    r = Rig()
+    r.step(1.0, bodies=("a", "payload", "b"))
+    r.sm.on_request(request(10), "b")
+    r.sm.take()
+    r.sm.on_request(request(10, on=False), "b")    # b closed its handshake without the link
+    out = r.sm.take()
+    assert telemetry(out)["gamma"] == [False] and r.sm.prof["links_dropped_late"] == 1
+
+
+def test_estop_stops_at_once_and_holds_until_released():
+    r = Rig()
+    r.step(1.0)
+    r.sm.on_estop(True)
+    out = r.sm.take()
+    assert of(cs.Command, out) == [cs.Command(0.0, 0.0)] and of(cs.Log, out)[0].level == "warning"
+    out = r.step(1.1)
+    assert telemetry(out)["status"] == cs.ESTOP and of(cs.Command, out) == [cs.Command(0.0, 0.0)]
+    r.sm.on_estop(False)
+    assert telemetry(r.step(1.2))["status"] == cs.OK
+
+
+def test_invalid_inputs_are_dropped_and_counted():
+    r = Rig()
+    r.sm.on_pose("a", float("nan"), 0.0, 0.0, 0.0, 0.0, 1.0, 1.0)
+    r.sm.on_wrench(1e5, 0.0, 0.0, 1.0)
+    r.sm.on_goal(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)      # zero quaternion: the old goal stays
+    assert r.sm.bad_inputs == 3 and "a" not in r.sm.tracks and r.sm.wrench is None
+    assert r.sm.goal is not None
+
+
+def test_no_input_yet_is_waiting():
+    r = Rig()
+    r.ros = 1.0
+    r.sm.tick(1.0)
+    out = r.later(0.021)
+    assert telemetry(out)["status"] == cs.WAITING and of(cs.Command, out) == [cs.Command(0.0, 0.0)]
+
+
+def test_an_exception_in_the_step_stops_the_robot():
+    r = Rig()
+
+    def boom(obs, goal):
+        raise RuntimeError("bug")
+    r.ctl.act = boom
+    out = r.step(1.0)
+    assert telemetry(out)["status"] == cs.INVALID_OUTPUT
+    assert of(cs.Command, out) == [cs.Command(0.0, 0.0)]
+    assert of(cs.Log, out)[0].level == "error"
+
+
+def test_the_watchdog_stops_a_robot_whose_pose_stopped_arriving():
+    r = Rig(wall_stale_after=0.2)
+    r.step(1.0)
+    r.wall += 0.15
+    r.sm.watchdog()
+    assert r.sm.take() == []
+    r.wall += 0.1
+    r.sm.watchdog()
+    out = r.sm.take()
+    assert of(cs.Command, out) == [cs.Command(0.0, 0.0)] and r.sm.last_cmd == (0.0, 0.0)
+
+
+def test_the_step_budget_caps_the_waits():
+    """step_budget 0.04 s after the tick (wall 100.0): the handshake waits its 0.03 s; b answers
+    at 100.035, so the first round's 0.012 s would end at 100.047: cut to 100.04, and at the
+    budget every round closes with what arrived (nothing) and the robot acts."""
+    r = Rig(step_budget=0.04)
+    out = r.step(1.0, bodies=("a", "payload", "b"))
+    assert of(cs.Wake, out)[-1] == cs.Wake(pytest.approx(100.03))
+    r.wall += 0.035
+    r.sm.on_request(request(10), "b")
+    out = r.sm.take()
+    assert r.sm.phase == "rounds" and of(cs.Wake, out)[-1] == cs.Wake(pytest.approx(100.04))
+    assert r.sm.prof["budget_capped"] == 1
+    out = r.later(0.006)
+    f = telemetry(out)
+    assert f["gamma"] == [True] and f["rounds_exchanged"] == [0] and f["c"] == [1.5, 0.0, 0.0]
+    assert r.sm.prof["round_deadline"] == 5
+
+
+def test_a_new_tick_finishes_a_step_still_running():
+    r = Rig()
+    r.step(1.0, bodies=("a", "payload", "b"))      # waits for b
+    out = r.step(1.1, bodies=("a", "payload", "b"))
+    statuses = [t.fields["step"] for t in of(cs.Telemetry, out)]
+    assert statuses == [10] and r.sm.step_k == 11 and r.sm.prof["overruns"] == 1
