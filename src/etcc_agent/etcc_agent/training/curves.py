@@ -1,0 +1,99 @@
+"""Training curves of a DAgger sweep: every seed of every scheme in one figure (the paper's
+training figure shows the first reward term per episode for its three schemes).
+
+    fig_dagger_training(sweep_dir, "transport", out_dir)  ->  "<task>_training.png" or None
+
+A DAgger run (``training/dagger.py``) logs one row per iteration in ``dagger_log.json``:
+``episodes`` (cumulative training episodes), ``val_reward1`` (mean over the validation episodes
+of sum_t -||e||, Eq. (reward)'s first term), ``val_success`` and ``val_talk`` (share of
+agent-steps with alpha >= 0). Logs written before those keys existed have only
+``val_success``; a panel leaves out the runs that lack its key. The validation episodes (run
+seed 99's range) are the same for every run and iteration, so the curves compare like with like.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+PANELS = (("val_reward1", "validation sum_t -||e|| (first reward term)"),
+          ("val_success", "validation success"),
+          ("val_talk", "validation share of agent-steps with alpha >= 0"))
+COLORS = {"ours": "tab:green", "full": "tab:blue", "nocom": "tab:orange", "etc": "tab:purple",
+          "random": "tab:gray"}
+
+
+def read_logs(sweep_dir, task: str) -> dict:
+    """``{scheme: [(seed, rows), ...]}`` of the sweep's finished DAgger runs of ``task``."""
+    sweep_dir = Path(sweep_dir)
+    index = json.loads((sweep_dir / "sweep.json").read_text())
+    out: dict = {}
+    for r in sorted(index["runs"], key=lambda r: (r["scheme"], r["seed"])):
+        if Path(r["task"]).stem != task or r.get("status") != "done":
+            continue
+        log = sweep_dir / r["run_dir"] / "dagger_log.json"
+        if not log.is_file():
+            continue
+        rows = json.loads(log.read_text())
+        if rows:
+            out.setdefault(r["scheme"], []).append((int(r["seed"]), rows))
+    return out
+
+
+def _x(rows) -> tuple[np.ndarray, bool]:
+    """Cumulative training episodes after each iteration, True; logs written before the
+    ``episodes`` key existed: the iteration number (each adds the same episodes), False."""
+    if all("episodes" in r for r in rows):
+        return np.array([r["episodes"] for r in rows], float), True
+    return np.array([r["iteration"] for r in rows], float), False
+
+
+def curve_data(runs, key: str):
+    """``([(x, y) per seed], (x, mean over seeds) or None)`` of one scheme's runs for one
+    logged key; runs without the key are left out, the mean covers the iterations all have."""
+    curves = [(_x(rows)[0], np.array([r[key] for r in rows], float))
+              for _s, rows in runs if all(key in r for r in rows)]
+    n = min((len(y) for _x0, y in curves), default=0)
+    if not n:
+        return curves, None
+    return curves, (curves[0][0][:n], np.mean([y[:n] for _x0, y in curves], 0))
+
+
+def fig_dagger_training(sweep_dir, task: str, out: Path) -> str | None:
+    """One panel per logged quantity, a thin line per seed and a thick line for the scheme's
+    mean over seeds; returns the file name written into ``out`` (None: no DAgger logs)."""
+    logs = read_logs(sweep_dir, task)
+    if not logs:
+        return None
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    panels = [(k, lab) for k, lab in PANELS
+              if any(k in rows[0] for runs in logs.values() for _s, rows in runs)]
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.0 * len(panels), 4.2), squeeze=False)
+    for ax, (key, label) in zip(axes[0], panels):
+        by_episode = True
+        for scheme, runs in logs.items():
+            col = COLORS.get(scheme)
+            curves, mean = curve_data(runs, key)
+            by_episode &= all(_x(rows)[1] for _s, rows in runs)
+            for x, y in curves:
+                ax.plot(x, y, color=col, lw=0.8, alpha=0.45)
+            if mean is not None:
+                ax.plot(*mean, color=col, lw=2.2, marker="o", ms=3.5,
+                        label=f"{scheme} ({len(curves)} seeds)")
+        ax.set(xlabel="training episodes" if by_episode else "DAgger iteration (equal episodes each)",
+               ylabel=label)
+        ax.grid(alpha=0.3)
+        if key != "val_reward1":
+            ax.set_ylim(-0.03, 1.03)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"{task}: DAgger, each seed (thin), mean over seeds (thick)", fontsize=10)
+    fig.tight_layout()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    name = f"{task}_training.png"
+    fig.savefig(out / name, dpi=130)
+    plt.close(fig)
+    return name

@@ -1,0 +1,58 @@
+"""DAgger training curves (training/curves.py): which runs are read, the mean over seeds by hand."""
+import json
+
+import numpy as np
+import pytest
+
+from etcc_agent.training.curves import curve_data, fig_dagger_training, read_logs
+
+
+def _sweep(tmp_path, runs):
+    """A sweep dir: runs = [(task, scheme, seed, status, rows)]."""
+    index = {"format": "etcc-sweep/1", "runs": []}
+    for task, scheme, seed, status, rows in runs:
+        name = f"{task}_{scheme}_s{seed}"
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "dagger_log.json").write_text(json.dumps(rows))
+        index["runs"].append({"name": name, "task": task, "scheme": scheme, "seed": seed,
+                              "status": status, "run_dir": name})
+    (tmp_path / "sweep.json").write_text(json.dumps(index))
+    return tmp_path
+
+
+def _rows(succ, r1=None):
+    return [dict(iteration=i, samples=100 * (i + 1), val_success=s, episodes=300 * (i + 1),
+                 **({} if r1 is None else {"val_reward1": r1[i]})) for i, s in enumerate(succ)]
+
+
+def test_mean_over_seeds_and_what_is_left_out(tmp_path):
+    d = _sweep(tmp_path, [
+        ("transport", "ours", 0, "done", _rows([0.2, 0.6, 0.8], [-50, -30, -20])),
+        ("transport", "ours", 1, "done", _rows([0.4, 0.8], [-40, -20])),     # one iteration less
+        ("transport", "ours", 2, "failed", _rows([1.0, 1.0, 1.0])),          # not finished: out
+        ("rotation", "ours", 0, "done", _rows([0.9])),                       # other task: out
+        ("transport", "nocom", 0, "done", _rows([0.1, 0.3])),                # no val_reward1
+    ])
+    logs = read_logs(d, "transport")
+    assert sorted(logs) == ["nocom", "ours"] and [s for s, _ in logs["ours"]] == [0, 1]
+    curves, (x, mean) = curve_data(logs["ours"], "val_success")
+    assert len(curves) == 2
+    assert x.tolist() == [300, 600] and mean == pytest.approx([0.3, 0.7])   # (0.2+0.4)/2, (0.6+0.8)/2
+    _c, (x, mean) = curve_data(logs["ours"], "val_reward1")
+    assert mean == pytest.approx([-45, -25])
+    curves, mean = curve_data(logs["nocom"], "val_reward1")
+    assert curves == [] and mean is None
+
+
+def test_figure_written_or_none(tmp_path):
+    d = _sweep(tmp_path / "s" if (tmp_path / "s").mkdir() is None else None,
+               [("transport", "ours", 0, "done", _rows([0.2, 0.6], [-50, -30]))])
+    assert fig_dagger_training(d, "transport", tmp_path / "out") == "transport_training.png"
+    assert (tmp_path / "out" / "transport_training.png").stat().st_size > 10_000
+    assert fig_dagger_training(d, "rotation", tmp_path / "out") is None
+
+
+def test_old_logs_fall_back_to_iterations():
+    rows = [dict(iteration=i, samples=10 * (i + 1), val_success=0.5) for i in range(3)]
+    curves, (x, mean) = curve_data([(0, rows)], "val_success")
+    assert x.tolist() == [0, 1, 2] and np.allclose(mean, 0.5)
