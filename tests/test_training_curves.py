@@ -45,8 +45,8 @@ def test_mean_over_seeds_and_what_is_left_out(tmp_path):
 
 
 def test_figure_written_or_none(tmp_path):
-    d = _sweep(tmp_path / "s" if (tmp_path / "s").mkdir() is None else None,
-               [("transport", "ours", 0, "done", _rows([0.2, 0.6], [-50, -30]))])
+    (tmp_path / "s").mkdir()
+    d = _sweep(tmp_path / "s", [("transport", "ours", 0, "done", _rows([0.2, 0.6], [-50, -30]))])
     assert fig_dagger_training(d, "transport", tmp_path / "out") == "transport_training.png"
     assert (tmp_path / "out" / "transport_training.png").stat().st_size > 10_000
     assert fig_dagger_training(d, "rotation", tmp_path / "out") is None
