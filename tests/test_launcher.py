@@ -239,3 +239,31 @@ def test_children_get_default_sigint_even_when_the_launcher_ignores_it():
     finally:
         signal.signal(signal.SIGINT, old)
     assert la.procs[1].returncode == -signal.SIGINT, la.procs[1].returncode
+
+
+def test_agents_without_key_or_auth_get_one_per_run_team_key(tmp_path):
+    """docs/security.md: an agent_node given neither key_file nor auth gets the launch's per-run
+    team key (one for all, 0600 in a 0700 folder, named in the output); one given either keeps it."""
+    import stat
+
+    from etcc_agent.core import auth
+
+    own = tmp_path / "own.key"
+    agent = ("etcc_agent", "agent_node")
+    specs = [ProcessSpec("a1", run=agent, params={"robot": "tb3_1"}),
+             ProcessSpec("a2", run=agent, params={"robot": "tb3_2"}),
+             ProcessSpec("keyed", run=agent, params={"robot": "tb3_3", "key_file": str(own)}),
+             ProcessSpec("plain", run=agent, params={"robot": "tb3_4", "auth": "none"}),
+             ProcessSpec("args", run=agent, ros_args=["-p", "auth:=none"]),
+             ProcessSpec("sim", run=("etcc_sim", "sim_node"), params={"robots": ["tb3_1"]})]
+    la = Launcher(specs, time_limit=1, out=(out := io.StringIO()))
+    assert "key_file" in specs[0].params, specs[0].params
+    key = Path(specs[0].params["key_file"])
+    assert specs[1].params["key_file"] == str(key)
+    assert stat.S_IMODE(key.stat().st_mode) == 0o600 and stat.S_IMODE(key.parent.stat().st_mode) == 0o700
+    assert auth.load_key_file(key).key_for("tb3_1", "tb3_2") is not None
+    assert f"per-run team key for the agents: {key}" in out.getvalue()
+    assert specs[2].params["key_file"] == str(own)
+    assert "key_file" not in specs[3].params and "key_file" not in specs[4].params
+    assert "key_file" not in specs[5].params
+    la._tmp.cleanup()       # (run() removes it at the end; this launch never runs)

@@ -232,9 +232,67 @@ def test_estop_command_reaches_every_agent_at_once(rig, tmp_path):
     assert p.returncode == 1 and "no estop_node" in p.stderr, p.stderr
 
 
+def test_second_estop_node_refuses_and_the_command_falls_back_without_one(rig, tmp_path):
+    """docs/safety.md: a second estop_node on the same socket refuses to start (exit 2, one line)
+    and leaves the first serving; with no estop_node, `./etcc estop on|off` publishes from a fresh
+    publisher of its own (slow: DDS discovery) and still reaches every agent."""
+    import os
+    import subprocess
+
+    from etcc_agent import estop
+
+    sock = tmp_path / "estop.sock"
+    env = dict(os.environ, ETCC_ESTOP_SOCKET=str(sock))
+    first = subprocess.Popen([R.exe("etcc_agent", "estop_node")], env=env, stdout=subprocess.PIPE,
+                             stderr=subprocess.STDOUT, text=True)
+    try:
+        end = time.monotonic() + 60
+        while time.monotonic() < end and not sock.exists():
+            time.sleep(0.1)
+        assert estop.request("status", sock).startswith("ok unset")
+        second = subprocess.Popen([R.exe("etcc_agent", "estop_node")], env=env, stdout=subprocess.PIPE,
+                                  stderr=subprocess.PIPE, text=True)
+        try:
+            _out, err = second.communicate(timeout=60)
+        except subprocess.TimeoutExpired:
+            second.kill()
+            _out, err = second.communicate()
+            pytest.fail(f"a second estop_node on {sock} kept running: {err[-1500:]}")
+        lines = [ln for ln in err.splitlines() if ln.startswith("estop_node:")]
+        assert second.returncode == 2 and len(lines) == 1 and "another estop_node already serves" in lines[0], err
+        assert "Traceback" not in err
+        assert estop.request("status", sock).startswith("ok unset"), "the first one no longer serves"
+    finally:
+        rc, out = R.stop(first)
+    assert rc == 0 and not sock.exists(), out[-2000:]
+
+    rig.feed()
+    for r in ROBOTS:
+        rig.agent(r)
+    _driving(rig, ROBOTS)
+    cli = [sys.executable, "-m", "etcc_tools.cli", "estop"]
+    t0 = time.monotonic()
+    p = subprocess.Popen(cli + ["on", "--socket", str(sock), "--wait", "10"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    rig.log.p.spin_until(lambda: p.poll() is not None, 60)      # record arrivals meanwhile
+    out, err = p.communicate()
+    assert p.returncode == 0 and "from a fresh publisher" in err and "no estop_node" in err, (out, err)
+    rig.log.p.spin(1.0)
+    assert all(rig.log.first_zero_after(r, t0) is not None for r in ROBOTS), {r: rig.log.p.cmd[r][-3:] for r in ROBOTS}
+    assert all(not rig.log.driving(r) for r in ROBOTS)
+    p = subprocess.run(cli + ["off", "--socket", str(sock), "--wait", "10"], capture_output=True, text=True,
+                       timeout=60)
+    assert p.returncode == 0 and "from a fresh publisher" in p.stderr, (p.stdout, p.stderr)
+    assert rig.log.wait_driving(ROBOTS, 20), "not released"
+
+
 def test_parameter_typo_is_an_error_unknown_parameter_a_warning():
     import subprocess
-    p = subprocess.run(R.agent_args("tb3_1", False, ["polciy:=idle"]), capture_output=True, text=True, timeout=60)
+    try:
+        p = subprocess.run(R.agent_args("tb3_1", False, ["polciy:=idle"]), capture_output=True, text=True,
+                           timeout=60)
+    except subprocess.TimeoutExpired as e:      # it started, running the default policy
+        pytest.fail(f"the agent took the typo 'polciy' and ran on: {(e.stderr or b'')[-1500:]!r}")
     assert p.returncode == 2, (p.returncode, p.stderr[-1500:])
     err = [ln for ln in p.stderr.splitlines() if ln.startswith("agent_node:")]
     assert len(err) == 1 and "'polciy'" in err[0] and "did you mean 'policy'" in err[0], p.stderr
