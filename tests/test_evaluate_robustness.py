@@ -235,12 +235,20 @@ def test_the_robustness_figure_draws_each_rate():
     assert any(abs(ln.get_ydata()[0] - 85.0) < 1e-9 for ln in fig.axes[0].lines)
 
 
-def test_robustness_without_merge_writes_only_its_table(project, capsys):
+def test_robustness_alone_or_beside_the_main_table(project, capsys):
     rc, _, err = evaluate(capsys, "--robustness-only", "--tasks", "transport", "--trials", "1",
                           "--out", "rob")
     assert rc == 0, err
     md = (project / "rob" / "evaluation.md").read_text()
     assert "## Robustness" in md and "## Transport" not in md
+    rc, _, err = evaluate(capsys, "--robustness", "--tasks", "transport", "--trials", "1",
+                          "--out", "both", "--variants")
+    assert rc == 0, err
+    rep = json.loads((project / "both" / "evaluation.json").read_text())
+    assert set(rep["transport"]) == {"ours", "nocom"} and len(
+        rep["robustness"]["transport"]["conditions"]) == 4
+    md = (project / "both" / "evaluation.md").read_text()
+    assert "## Transport" in md and "## Robustness" in md
     rc, _, err = evaluate(capsys, "--robustness-only", "--update-manifests", "--trials", "1")
     one_line_error(rc, err, "--robustness-only", "--update-manifests", code=2)
 

@@ -567,8 +567,8 @@ def _paper_note(report: dict, task: str, paper: list) -> str:
                 "MADDPG from the reward alone with `etcc train --preset paper` (the paper's "
                 "hyper-parameters), on the same seeds; the exact command is in the manifest.")
     return (f"Rows are the {what}. No {task} policy trained with `etcc train --preset paper` "
-            "was evaluated (none under `policies/variants/`), so this table has no "
-            "paper-preset row.")
+            "is among the evaluated variants (the default ones: `policies/variants/`), so this "
+            "table has no paper-preset row.")
 
 
 def _rotation_lines(report: dict) -> list[str]:
