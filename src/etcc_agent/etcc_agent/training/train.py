@@ -29,6 +29,7 @@ TD target always bootstraps). Every parallel step adds ``n_envs`` joint transiti
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 import dataclasses
 import math
@@ -40,10 +41,11 @@ import sys
 import threading
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
-from .guide import GUIDE_KEYS   # the state keys the guides read (training/guide.py)
+from .guide import GUIDE_KEYS  # the state keys the guides read (training/guide.py)
 
 TRAIN_SEED_STRIDE = 10_000_000
 EVAL_SEED_BASE = 1_000_000_000
@@ -82,6 +84,7 @@ def init_actor_from(agent, cfg, path: Path) -> None:
     import torch
     import yaml
     from torch import nn
+
     from .config import ConfigError
     path = Path(path)
     try:
@@ -90,7 +93,8 @@ def init_actor_from(agent, cfg, path: Path) -> None:
     except (OSError, ValueError, yaml.YAMLError) as e:
         raise ConfigError(f"init_actor: cannot read {path}: {e}") from None
     if man.get("observation", {}).get("name") != cfg.obs_layout:
-        raise ConfigError(f"init_actor: {path} reads layout {man.get('observation', {}).get('name')!r}, "
+        raise ConfigError(f"init_actor: {path} reads layout "
+                          f"{man.get('observation', {}).get('name')!r}, "
                           f"this run {cfg.obs_layout!r}")
     lins = [m for m in agent.actor.net if isinstance(m, nn.Linear)]
     if len(lins) != sum(1 for k in arrays if k.startswith("W")):
@@ -170,236 +174,416 @@ def export_policy(agent, cfg, task, n_agents: int, out_dir: Path, training: dict
 
 
 # ----------------------------------------------------------------------------------------------
-def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "") -> dict:
-    """Train (or continue) the run in ``run_dir``; returns a summary dict."""
+# the training loop: train() below, in the order it runs; every part is a few lines
+# ----------------------------------------------------------------------------------------------
+@dataclasses.dataclass
+class _Run:
+    """What one training run holds while ``train()`` runs: the fixed parts (config, task, agent,
+    replay buffer, env, generator) and the counters that a checkpoint saves."""
+    cfg: Any
+    run_dir: Path
+    task: Any
+    N: int
+    dev: Any
+    rng: np.random.Generator
+    agent: Any
+    buf: Any
+    teacher: Any = None
+    env: Any = None
+    episode: int = 0             # world-episodes done (the next batch starts at this one)
+    env_steps: int = 0           # joint transitions collected
+    par_steps: int = 0           # parallel steps (each adds B transitions)
+    wall_prev: float = 0.0       # run wall time of earlier sessions [s]
+    t_start: float = 0.0         # this session's start (time.time())
+    t_ckpt: float = 0.0          # the last checkpoint's time
+    t_env: float = 0.0           # this session's time in env.reset/step [s]
+    t_upd: float = 0.0           # ... in gradient updates [s]
+    n_upd_session: int = 0
+    steps_session: int = 0
+
+    @property
+    def B(self) -> int:
+        return self.cfg.n_envs
+
+    @property
+    def T(self) -> int:
+        return self.task.control.steps
+
+    @property
+    def scale(self) -> np.ndarray:
+        """Actor units [-1, 1] -> the env's physical action (u_v [m/s], u_w [rad/s], alpha)."""
+        return np.array([self.task.agent.v_max, self.task.agent.w_max, 1.0], np.float32)
+
+    @property
+    def learning_starts(self) -> int:
+        return self.cfg.learning_starts or self.cfg.batch_size * self.T
+
+    @property
+    def ckpt_path(self) -> Path:
+        return self.run_dir / "checkpoint.pt"
+
+    @property
+    def csv_path(self) -> Path:
+        return self.run_dir / "progress.csv"
+
+    def wall(self) -> float:
+        """The run's wall time so far [s] (all sessions)."""
+        return self.wall_prev + time.time() - self.t_start
+
+
+def _start_run(cfg, run_dir: Path, resume: bool, command: str) -> _Run:
+    """Seed, build the agent, replay buffer and env; restore the checkpoint on resume; write
+    ``config.yaml`` and append ``command.txt``."""
     import torch
     import yaml
-    from tqdm import tqdm
 
-    from ..core import metrics
     from ..core.task import load_task
     from .envs import make_env
-    from ..core.observation import policy_input
-    from .guide import GUIDES, draw_arms
     from .maddpg import MADDPG, ReplayBuffer
 
-    run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(cfg.threads)
     task = load_task(cfg.task).with_randomization(cfg.randomization)
     N = cfg.n_agents or task.team.n_default
     task.team.check_n(N)
-    T, B = task.control.steps, cfg.n_envs
     dev = _device(cfg.device)
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng([cfg.seed, 0xE7CC])
-    agent = MADDPG(N, cfg, dev)
-    buf = ReplayBuffer(cfg.buffer_size, N)
-    if cfg.init_actor and not (resume and (run_dir / "checkpoint.pt").exists()):
-        init_actor_from(agent, cfg, Path(cfg.init_actor))
-    teacher = None
+    run = _Run(cfg, run_dir, task, N, dev, rng, MADDPG(N, cfg, dev),
+               ReplayBuffer(cfg.buffer_size, N))
+    resuming = resume and run.ckpt_path.exists()
+    if cfg.init_actor and not resuming:
+        init_actor_from(run.agent, cfg, Path(cfg.init_actor))
     if cfg.bc_target == "teacher" or cfg.guide == "teacher":
         from ..core.teacher import TransportTeacher
-        teacher = TransportTeacher(task)
-    episode, env_steps, par_steps, wall_prev = 0, 0, 0, 0.0
-    ckpt_path, csv_path = run_dir / "checkpoint.pt", run_dir / "progress.csv"
-
-    if resume and ckpt_path.exists():
-        ck = torch.load(ckpt_path, map_location=dev, weights_only=False)
-        agent.load_state_dict(ck["agent"])
-        if ck.get("replay") is not None:
-            buf.load_state_dict(ck["replay"])
-        episode, env_steps, par_steps, wall_prev = (ck["episode"], ck["env_steps"],
-                                                    ck["par_steps"], ck["wall_s"])
-        rng.bit_generator.state = ck["rng"]
-        torch.set_rng_state(ck["torch_rng"])
-        _truncate_csv(csv_path, episode)
-    else:
-        if csv_path.exists():
-            csv_path.unlink()
+        run.teacher = TransportTeacher(task)
+    if resuming:
+        _restore(run)
+    elif run.csv_path.exists():
+        run.csv_path.unlink()
     (run_dir / "config.yaml").write_text(yaml.safe_dump(cfg.to_dict(), sort_keys=False))
     with open(run_dir / "command.txt", "a") as fh:
         fh.write(command + "\n")
-    new_csv = not csv_path.exists()
-    fcsv = open(csv_path, "a", newline="")
-    writer = csv.DictWriter(fcsv, CSV_FIELDS)
-    if new_csv:
-        writer.writeheader()
+    run.env = make_env(task, N, run.B, cfg.scheme)
+    run.t_start = run.t_ckpt = time.time()
+    run.agent.sync_norm()
+    return run
 
-    env = make_env(task, N, B, cfg.scheme)
-    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0], np.float32)
-    learning_starts = cfg.learning_starts or cfg.batch_size * T
-    t_start, t_ckpt = time.time(), time.time()
-    t_env = t_upd = 0.0
-    n_upd_session = 0
-    steps_session = 0
-    agent.sync_norm()
 
-    def wall() -> float:
-        return wall_prev + time.time() - t_start
+def _restore(run: _Run) -> None:
+    """Networks, optimisers, normaliser, replay buffer, counters and RNG states from the
+    checkpoint; progress rows written after it are dropped."""
+    import torch
+    ck = torch.load(run.ckpt_path, map_location=run.dev, weights_only=False)
+    run.agent.load_state_dict(ck["agent"])
+    if ck.get("replay") is not None:
+        run.buf.load_state_dict(ck["replay"])
+    run.episode, run.env_steps, run.par_steps, run.wall_prev = (
+        ck["episode"], ck["env_steps"], ck["par_steps"], ck["wall_s"])
+    run.rng.bit_generator.state = ck["rng"]
+    torch.set_rng_state(ck["torch_rng"])
+    _truncate_csv(run.csv_path, run.episode)
 
-    def checkpoint():
-        _atomic_save({"agent": agent.state_dict(),
-                      "replay": buf.state_dict() if cfg.checkpoint_replay else None,
-                      "episode": episode, "env_steps": env_steps, "par_steps": par_steps,
-                      "wall_s": wall(), "rng": rng.bit_generator.state,
-                      "torch_rng": torch.get_rng_state(), "config": cfg.to_dict(),
-                      "env_backend": getattr(env, "backend", type(env).__name__)}, ckpt_path)
 
-    bar = tqdm(total=cfg.episodes, initial=min(episode, cfg.episodes), unit="ep",
-               disable=not cfg.progress, dynamic_ncols=True, mininterval=2.0)
-    stopped = "episodes"
-    # SIGTERM / SIGINT (kill, Ctrl-C, a session ending): finish the current batch of episodes,
-    # then checkpoint and export as at the end (main thread only; tests call train() directly)
-    signals = {}
+def _checkpoint(run: _Run) -> None:
+    import torch
+    _atomic_save({"agent": run.agent.state_dict(),
+                  "replay": run.buf.state_dict() if run.cfg.checkpoint_replay else None,
+                  "episode": run.episode, "env_steps": run.env_steps, "par_steps": run.par_steps,
+                  "wall_s": run.wall(), "rng": run.rng.bit_generator.state,
+                  "torch_rng": torch.get_rng_state(), "config": run.cfg.to_dict(),
+                  "env_backend": _backend(run.env)}, run.ckpt_path)
+    run.t_ckpt = time.time()
+
+
+def _checkpoint_due(run: _Run) -> bool:
+    m = run.cfg.checkpoint_minutes
+    return m > 0 and time.time() - run.t_ckpt >= 60 * m
+
+
+def _backend(env) -> str:
+    return getattr(env, "backend", type(env).__name__)
+
+
+@contextlib.contextmanager
+def _stop_requests():
+    """SIGTERM / SIGINT (kill, Ctrl-C, a session ending) ask the loop to stop after the current
+    batch of episodes, then checkpoint and export as at the end. Yields a dict that holds
+    ``"signal"`` once one came (handlers only in the main thread: tests call train() directly)."""
+    got, old = {}, {}
 
     def _stop(signum, _frame):
-        signals["got"] = signal.Signals(signum).name
+        got["signal"] = signal.Signals(signum).name
 
     if threading.current_thread() is threading.main_thread():
         for sig in (signal.SIGTERM, signal.SIGINT):
-            signals[sig] = signal.signal(sig, _stop)
+            old[sig] = signal.signal(sig, _stop)
     try:
-        while episode < cfg.episodes:
-            if "got" in signals:
-                stopped = signals["got"]
-                print(f"{stopped}: stopping after episode {episode}", file=sys.stderr)
-                break
-            # ---- one batch of B episodes ------------------------------------------------
-            t0 = time.time()
-            raw = env.reset([world_seed(cfg.seed, episode + b) for b in range(B)])
-            st = dict(env.state(), obs=raw)
-            obs = policy_input(raw, st["goal_pos"], st["goal_yaw"], cfg.obs_layout)
-            t_env += time.time() - t0
-            frac = min(1.0, episode / max(1, cfg.noise_decay_episodes))
-            sigma = cfg.noise_std + frac * (cfg.noise_std_final - cfg.noise_std)
-            # OU state starts from its stationary distribution (std sigma / sqrt(2 theta))
-            ou = (sigma / math.sqrt(2 * cfg.ou_theta) * rng.standard_normal((B, N, 3))
-                  ).astype(np.float32)
-            r1 = np.zeros(B)
-            rsum = np.zeros(B)
-            links = np.zeros(B)
-            avail = np.zeros(B)
-            C = np.zeros(B)
-            random_phase = episode < cfg.random_episodes
-            n_guided = int(round(B * cfg.guide_fraction)) if episode < cfg.guide_episodes else 0
-            if episode < cfg.guide_all_episodes:
-                n_guided = B
-            guided = (np.arange(B) < n_guided).astype(np.float32)
-            if n_guided:
-                arms = draw_arms(task, B, N, rng)
-            for t in range(T):
-                if cfg.noise == "ou":   # temporally correlated: agents drive, not jitter
-                    ou += -cfg.ou_theta * ou + sigma * rng.standard_normal(ou.shape)
-                    noise = ou
-                if random_phase:        # no policy yet: uniform (gaussian) or the OU process
-                    a = (noise.copy() if cfg.noise == "ou" else rng.uniform(-1, 1, (B, N, 3)))
-                else:
-                    a = agent.act(obs) + (noise if cfg.noise == "ou"
-                                          else sigma * rng.standard_normal((B, N, 3)))
-                label = None
-                if teacher is not None and cfg.bc_target == "teacher":   # label every state
-                    label = np.clip(teacher.act(st["obs"], np.asarray(st["goal_pos"])[:, None, :],
-                                                np.asarray(st["goal_yaw"])[:, None]) / scale,
-                                    -1.0, 1.0).astype(np.float32)
-                if n_guided:     # the guides read the env's state (training/guide.py)
-                    if cfg.guide == "teacher" and label is not None:
-                        g_a = label[:n_guided]
-                    else:
-                        g_a = GUIDES[cfg.guide](task, {k: np.asarray(st[k])[:n_guided]
-                                                       for k in GUIDE_KEYS if k in st},
-                                                rng, arms[:n_guided])
-                    a[:n_guided] = g_a + cfg.guide_noise * rng.standard_normal(g_a.shape)
-                a = np.clip(a, -1.0, 1.0).astype(np.float32)
-                t0 = time.time()
-                raw, rew, info = env.step(a * scale)
-                nxt = policy_input(raw, info["goal_pos"], info["goal_yaw"], cfg.obs_layout)
-                st = dict(info, obs=raw)
-                t_env += time.time() - t0
-                buf.add(obs, a, rew, nxt, np.ones(B, np.float32) if label is not None else guided,
-                        label)
-                if cfg.obs_norm and not cfg.init_actor:    # an initial actor's stats stay
-                    agent.norm.update(obs)
-                e = info["e"]
-                r1 += -np.linalg.norm(e, axis=-1)
-                rsum += rew.mean(-1)
-                g = np.asarray(info["gamma"], bool)
-                links += g.sum((-2, -1))
-                nb = np.asarray(info["nbr"], bool)
-                avail += (nb | np.swapaxes(nb, -1, -2)).sum((-2, -1))
-                obs = nxt
-                env_steps += B
-                steps_session += B
-                par_steps += 1
-                if buf.size >= learning_starts and par_steps % cfg.update_every == 0:
-                    t0 = time.time()
-                    agent.sync_norm()
-                    for _ in range(cfg.updates_per_round):
-                        agent.update(buf.sample(cfg.batch_size, rng))
-                        n_upd_session += 1
-                    t_upd += time.time() - t0
-            if (cfg.bc_pretrain_steps > 0 and episode < cfg.guide_all_episodes
-                    <= episode + B):      # warm start: behaviour cloning of the pusher's motion
-                agent.sync_norm()
-                gidx = np.flatnonzero(buf.guided[:buf.size] > 0)
-                for _ in range(cfg.bc_pretrain_steps):
-                    j = gidx[rng.integers(0, gidx.size, cfg.batch_size)]
-                    bc_loss = agent.bc_update(buf.obs[j], buf.label[j])
-                agent.actor_t.load_state_dict(agent.actor.state_dict())
-                print(f"behaviour cloning: {cfg.bc_pretrain_steps} steps on {gidx.size} "
-                      f"guided transitions, final loss {bc_loss:.4f}", file=sys.stderr)
-            C = metrics.comm_cost_of_links(links, task.control.dT, task.control.dt)  # Eq. (com)
-            err = error_norm(task, info["e"])
-            succ = task.success.check(info["e"])
-            rate = np.divide(links, avail, out=np.zeros(B), where=avail > 0)
-            w = wall()
-            for b in range(B):
-                writer.writerow({"episode": episode + b, "env_steps": env_steps,
-                                 "updates": agent.n_updates, "wall_s": f"{w:.1f}",
-                                 "reward1": f"{r1[b]:.4f}", "reward": f"{rsum[b]:.4f}",
-                                 "error": f"{err[b]:.5f}", "comm_rate": f"{rate[b]:.4f}",
-                                 "C": f"{C[b]:.0f}", "success": int(succ[b])})
-            fcsv.flush()
-            episode += B
-            bar.update(min(B, cfg.episodes - bar.n))
-            bar.set_postfix(R1=f"{r1.mean():.1f}", err=f"{err.mean():.3f}",
-                            comm=f"{rate.mean():.2f}", sps=f"{steps_session / max(1e-9, time.time() - t_start):.0f}",
-                            ups=f"{n_upd_session / max(1e-9, time.time() - t_start):.0f}",
-                            refresh=False)
-            if cfg.checkpoint_minutes > 0 and time.time() - t_ckpt >= 60 * cfg.checkpoint_minutes:
-                checkpoint()
-                t_ckpt = time.time()
-            if cfg.max_minutes > 0 and wall() >= 60 * cfg.max_minutes:
-                stopped = "max_minutes"
-                break
+        yield got
     finally:
-        bar.close()
-        fcsv.close()
-        for sig, old in signals.items():
-            if sig != "got":
-                signal.signal(sig, old)
-    checkpoint()
-    dt = max(1e-9, time.time() - t_start)
-    summary = {"episodes": int(episode), "env_steps": int(env_steps),
-               "gradient_updates": int(agent.n_updates), "wall_time_s": round(wall(), 1),
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
+
+
+def _exploration_std(cfg, episode: int) -> float:
+    """Exploration noise std of a batch starting at ``episode``: linear from ``noise_std`` to
+    ``noise_std_final`` over ``noise_decay_episodes``."""
+    frac = min(1.0, episode / max(1, cfg.noise_decay_episodes))
+    return cfg.noise_std + frac * (cfg.noise_std_final - cfg.noise_std)
+
+
+def _n_guided(cfg, episode: int, B: int) -> int:
+    """How many of the batch's worlds (the first ones) a guide drives."""
+    if episode < cfg.guide_all_episodes:
+        return B
+    return int(round(B * cfg.guide_fraction)) if episode < cfg.guide_episodes else 0
+
+
+class _Exploration:
+    """The exploration of one batch of episodes: Gaussian or OU noise with the scheduled std,
+    random actions in the first ``random_episodes``, and the guided worlds (training/guide.py)."""
+
+    def __init__(self, cfg, task, episode: int, B: int, N: int, rng):
+        from .guide import draw_arms
+        self.cfg, self.task, self.rng = cfg, task, rng
+        self.sigma = _exploration_std(cfg, episode)
+        # OU state starts from its stationary distribution (std sigma / sqrt(2 theta))
+        self.ou = (self.sigma / math.sqrt(2 * cfg.ou_theta) * rng.standard_normal((B, N, 3))
+                   ).astype(np.float32)
+        self.random_phase = episode < cfg.random_episodes
+        self.n_guided = _n_guided(cfg, episode, B)
+        self.guided = (np.arange(B) < self.n_guided).astype(np.float32)
+        self.arms = draw_arms(task, B, N, rng) if self.n_guided else None
+
+    def action(self, agent, obs) -> np.ndarray:
+        """The actor's action plus noise (or, in the random phase, the noise alone)."""
+        cfg, rng, shape = self.cfg, self.rng, self.ou.shape
+        if cfg.noise == "ou":       # temporally correlated: agents drive, not jitter
+            self.ou += -cfg.ou_theta * self.ou + self.sigma * rng.standard_normal(shape)
+        if self.random_phase:        # no policy yet: uniform (gaussian) or the OU process
+            return self.ou.copy() if cfg.noise == "ou" else rng.uniform(-1, 1, shape)
+        return agent.act(obs) + (self.ou if cfg.noise == "ou"
+                                 else self.sigma * rng.standard_normal(shape))
+
+    def guide(self, a: np.ndarray, st: dict, label) -> None:
+        """Replace the guided worlds' actions in ``a`` by the guide's plus ``guide_noise`` (the
+        guides read the env's state; the teacher guide its labels)."""
+        from .guide import GUIDES
+        n, cfg = self.n_guided, self.cfg
+        if not n:
+            return
+        if cfg.guide == "teacher" and label is not None:
+            g_a = label[:n]
+        else:
+            g_a = GUIDES[cfg.guide](self.task, {k: np.asarray(st[k])[:n]
+                                                for k in GUIDE_KEYS if k in st},
+                                    self.rng, self.arms[:n])
+        a[:n] = g_a + cfg.guide_noise * self.rng.standard_normal(g_a.shape)
+
+
+def _teacher_label(run: _Run, st: dict):
+    """``bc_target: teacher``: the teacher's action for every world, in actor units; else None."""
+    if run.teacher is None or run.cfg.bc_target != "teacher":
+        return None
+    act = run.teacher.act(st["obs"], np.asarray(st["goal_pos"])[:, None, :],
+                          np.asarray(st["goal_yaw"])[:, None])
+    return np.clip(act / run.scale, -1.0, 1.0).astype(np.float32)
+
+
+def _act(run: _Run, obs, st: dict, explore: _Exploration):
+    """The batch's action in actor units [-1, 1] and its BC label (None: the action itself)."""
+    a = explore.action(run.agent, obs)
+    label = _teacher_label(run, st)
+    explore.guide(a, st, label)
+    return np.clip(a, -1.0, 1.0).astype(np.float32), label
+
+
+def _learn(run: _Run) -> None:
+    """``updates_per_round`` gradient updates every ``update_every`` parallel steps, once the
+    buffer holds ``learning_starts`` transitions."""
+    cfg = run.cfg
+    if run.buf.size < run.learning_starts or run.par_steps % cfg.update_every:
+        return
+    t0 = time.time()
+    run.agent.sync_norm()
+    for _ in range(cfg.updates_per_round):
+        run.agent.update(run.buf.sample(cfg.batch_size, run.rng))
+        run.n_upd_session += 1
+    run.t_upd += time.time() - t0
+
+
+@dataclasses.dataclass
+class _BatchStats:
+    """Per-world sums over one batch of episodes ``[B]``: R1 (-||e|| per step), the mean reward
+    over agents, the links used and the links available (the K-nearest, symmetrised)."""
+    r1: np.ndarray
+    reward: np.ndarray
+    links: np.ndarray
+    avail: np.ndarray
+
+    @classmethod
+    def zeros(cls, B: int) -> "_BatchStats":
+        return cls(*(np.zeros(B) for _ in range(4)))
+
+    def add(self, info: dict, rew: np.ndarray) -> None:
+        self.r1 += -np.linalg.norm(info["e"], axis=-1)
+        self.reward += rew.mean(-1)
+        self.links += np.asarray(info["gamma"], bool).sum((-2, -1))
+        nb = np.asarray(info["nbr"], bool)
+        self.avail += (nb | np.swapaxes(nb, -1, -2)).sum((-2, -1))
+
+
+def _run_batch(run: _Run):
+    """B episodes side by side over the task's horizon: act, step, store, learn. Returns their
+    ``_BatchStats`` and the last step's info."""
+    from ..core.observation import policy_input
+    cfg, B, env = run.cfg, run.B, run.env
+    t0 = time.time()
+    raw = env.reset([world_seed(cfg.seed, run.episode + b) for b in range(B)])
+    st = dict(env.state(), obs=raw)
+    obs = policy_input(raw, st["goal_pos"], st["goal_yaw"], cfg.obs_layout)
+    run.t_env += time.time() - t0
+    explore = _Exploration(cfg, run.task, run.episode, B, run.N, run.rng)
+    stats = _BatchStats.zeros(B)
+    for _ in range(run.T):
+        a, label = _act(run, obs, st, explore)
+        t0 = time.time()
+        raw, rew, info = env.step(a * run.scale)
+        nxt = policy_input(raw, info["goal_pos"], info["goal_yaw"], cfg.obs_layout)
+        st = dict(info, obs=raw)
+        run.t_env += time.time() - t0
+        run.buf.add(obs, a, rew, nxt,
+                    np.ones(B, np.float32) if label is not None else explore.guided, label)
+        if cfg.obs_norm and not cfg.init_actor:    # an initial actor's stats stay
+            run.agent.norm.update(obs)
+        stats.add(info, rew)
+        obs = nxt
+        run.env_steps += B
+        run.steps_session += B
+        run.par_steps += 1
+        _learn(run)
+    return stats, info
+
+
+def _bc_warm_start(run: _Run) -> None:
+    """After the batch that ends the all-guided episodes: ``bc_pretrain_steps`` actor-only
+    behaviour-cloning steps on the guided transitions (a warm start of the pusher's motion)."""
+    cfg, agent, buf = run.cfg, run.agent, run.buf
+    if not (cfg.bc_pretrain_steps > 0 and run.episode < cfg.guide_all_episodes
+            <= run.episode + run.B):
+        return
+    agent.sync_norm()
+    gidx = np.flatnonzero(buf.guided[:buf.size] > 0)
+    for _ in range(cfg.bc_pretrain_steps):
+        j = gidx[run.rng.integers(0, gidx.size, cfg.batch_size)]
+        bc_loss = agent.bc_update(buf.obs[j], buf.label[j])
+    agent.actor_t.load_state_dict(agent.actor.state_dict())
+    print(f"behaviour cloning: {cfg.bc_pretrain_steps} steps on {gidx.size} "
+          f"guided transitions, final loss {bc_loss:.4f}", file=sys.stderr)
+
+
+class _ProgressLog:
+    """``progress.csv`` (one row per world-episode, flushed after each batch) and the tqdm bar."""
+
+    def __init__(self, run: _Run):
+        from tqdm import tqdm
+        new = not run.csv_path.exists()
+        self.fh = open(run.csv_path, "a", newline="")
+        self.writer = csv.DictWriter(self.fh, CSV_FIELDS)
+        if new:
+            self.writer.writeheader()
+        cfg = run.cfg
+        self.bar = tqdm(total=cfg.episodes, initial=min(run.episode, cfg.episodes), unit="ep",
+                        disable=not cfg.progress, dynamic_ncols=True, mininterval=2.0)
+
+    def __enter__(self) -> "_ProgressLog":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.bar.close()
+        self.fh.close()
+
+    def write(self, run: _Run, stats: _BatchStats, info: dict) -> None:
+        """The rows of the batch that starts at ``run.episode``, and the bar."""
+        from ..core import metrics
+        task, B = run.task, run.B
+        C = metrics.comm_cost_of_links(stats.links, task.control.dT, task.control.dt)  # Eq. (com)
+        err = error_norm(task, info["e"])
+        succ = task.success.check(info["e"])
+        rate = np.divide(stats.links, stats.avail, out=np.zeros(B), where=stats.avail > 0)
+        w = run.wall()
+        for b in range(B):
+            self.writer.writerow({
+                "episode": run.episode + b, "env_steps": run.env_steps,
+                "updates": run.agent.n_updates, "wall_s": f"{w:.1f}",
+                "reward1": f"{stats.r1[b]:.4f}", "reward": f"{stats.reward[b]:.4f}",
+                "error": f"{err[b]:.5f}", "comm_rate": f"{rate[b]:.4f}", "C": f"{C[b]:.0f}",
+                "success": int(succ[b])})
+        self.fh.flush()
+        dt = max(1e-9, time.time() - run.t_start)
+        self.bar.update(min(B, run.cfg.episodes - self.bar.n))
+        self.bar.set_postfix(R1=f"{stats.r1.mean():.1f}", err=f"{err.mean():.3f}",
+                             comm=f"{rate.mean():.2f}", sps=f"{run.steps_session / dt:.0f}",
+                             ups=f"{run.n_upd_session / dt:.0f}", refresh=False)
+
+
+def _finish(run: _Run, stopped: str, command: str, preset: str) -> dict:
+    """Export the policy (``policy/``, with its provenance) and write ``summary.yaml``; returns
+    the summary."""
+    import yaml
+    cfg, dt = run.cfg, max(1e-9, time.time() - run.t_start)
+    summary = {"episodes": int(run.episode), "env_steps": int(run.env_steps),
+               "gradient_updates": int(run.agent.n_updates), "wall_time_s": round(run.wall(), 1),
                "stopped_by": stopped,
-               "session": {"seconds": round(dt, 1), "env_steps_per_s": round(steps_session / dt, 1),
-                           "updates_per_s": round(n_upd_session / dt, 2),
-                           "env_seconds": round(t_env, 1), "update_seconds": round(t_upd, 1),
-                           "env_only_steps_per_s": round(steps_session / max(1e-9, t_env), 1),
-                           "update_only_per_s": round(n_upd_session / max(1e-9, t_upd), 2)}}
+               "session": {"seconds": round(dt, 1),
+                           "env_steps_per_s": round(run.steps_session / dt, 1),
+                           "updates_per_s": round(run.n_upd_session / dt, 2),
+                           "env_seconds": round(run.t_env, 1),
+                           "update_seconds": round(run.t_upd, 1),
+                           "env_only_steps_per_s": round(run.steps_session / max(1e-9, run.t_env),
+                                                         1),
+                           "update_only_per_s": round(run.n_upd_session / max(1e-9, run.t_upd),
+                                                      2)}}
     training = {"command": command, "preset": preset, "config": cfg.to_dict(),
                 "episodes": summary["episodes"], "env_steps": summary["env_steps"],
                 "gradient_updates": summary["gradient_updates"],
                 "wall_time_s": summary["wall_time_s"], "seed": cfg.seed,
-                "train_world_seeds": [world_seed(cfg.seed, 0), world_seed(cfg.seed, max(0, episode - 1))],
+                "train_world_seeds": [world_seed(cfg.seed, 0),
+                                      world_seed(cfg.seed, max(0, run.episode - 1))],
                 "git_commit": git_commit(Path(__file__).resolve().parents[4]),
-                "env_backend": getattr(env, "backend", type(env).__name__),
-                "device": str(dev), "run_dir": str(run_dir)}
-    export_policy(agent, cfg, task, N, run_dir / "policy", training)
-    with open(run_dir / "summary.yaml", "w") as fh:
+                "env_backend": _backend(run.env), "device": str(run.dev),
+                "run_dir": str(run.run_dir)}
+    export_policy(run.agent, cfg, run.task, run.N, run.run_dir / "policy", training)
+    with open(run.run_dir / "summary.yaml", "w") as fh:
         yaml.safe_dump(summary, fh, sort_keys=False)
     return summary
+
+
+def train(cfg, run_dir, resume: bool = False, command: str = "", preset: str = "") -> dict:
+    """Train (or continue) the run in ``run_dir``; returns a summary dict.
+
+    The whole loop: batches of ``n_envs`` episodes until ``episodes`` (or ``max_minutes``, or a
+    SIGTERM/SIGINT); each batch explores, steps, stores and learns (``_run_batch``), then logs;
+    a checkpoint every ``checkpoint_minutes`` and at the end, then the policy is exported."""
+    run = _start_run(cfg, Path(run_dir), resume, command)
+    stopped = "episodes"
+    with _stop_requests() as got, _ProgressLog(run) as log:
+        while run.episode < cfg.episodes:
+            if got:
+                stopped = got["signal"]
+                print(f"{stopped}: stopping after episode {run.episode}", file=sys.stderr)
+                break
+            stats, info = _run_batch(run)          # B episodes: act, step, store, learn
+            _bc_warm_start(run)                    # once, after the all-guided episodes
+            log.write(run, stats, info)            # progress.csv rows, the bar
+            run.episode += run.B
+            if _checkpoint_due(run):
+                _checkpoint(run)
+            if cfg.max_minutes > 0 and run.wall() >= 60 * cfg.max_minutes:
+                stopped = "max_minutes"
+                break
+    _checkpoint(run)
+    return _finish(run, stopped, command, preset)
 
 
 def _load_agent_from_run(run_dir: Path):
@@ -558,7 +742,8 @@ class ProgressReporter(threading.Thread):
             rate = ep / max(1e-9, time.time() - self.t0)
         limit = f" of {cfg.max_minutes:g}" if cfg.max_minutes > 0 else ""
         return (f"etcc train: episode {ep} of {cfg.episodes}, {steps} env steps, "
-                f"{wall / 60:.1f}{limit} min, {eta_text(ep, cfg.episodes, wall, cfg.max_minutes, rate)}")
+                f"{wall / 60:.1f}{limit} min, "
+                f"{eta_text(ep, cfg.episodes, wall, cfg.max_minutes, rate)}")
 
     def emit(self) -> None:
         self._read()
@@ -629,11 +814,8 @@ def main(argv=None) -> int:
         return 2
 
 
-def _main(argv) -> int:
-    import yaml
-
-    from .config import PRESETS, ConfigError, make_config, parse_set
-
+def _parser() -> argparse.ArgumentParser:
+    from .config import PRESETS
     p = argparse.ArgumentParser(prog="etcc train", description=__doc__.split("\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--task", help="transport | rotation | path to a task YAML")
@@ -656,53 +838,67 @@ def _main(argv) -> int:
     p.add_argument("--export-only", metavar="RUN_DIR",
                    help="export RUN_DIR's last checkpoint (needs --export-to) and exit")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
-    a = p.parse_args(argv)
-    command = "etcc train " + " ".join(shlex.quote(x) for x in argv)
-    if a.export_to:
-        check_export_target(Path(a.export_to), a.force)
-    if a.export_only:
-        if not a.export_to:
-            p.error("--export-only needs --export-to")
-        rd = Path(a.export_only)
-        if not (rd / "checkpoint.pt").is_file():
-            raise UsageError(f"--export-only {rd}: no checkpoint.pt there (not a run dir, or the "
-                             "run wrote no checkpoint yet)")
-        agent, cfg, task, N, ck = _load_agent_from_run(rd)
-        export_policy(agent, cfg, task, N, Path(a.export_to), training_meta(cfg, ck, rd, agent))
-        print(f"etcc train: exported {rd} (episode {ck['episode']}) -> {a.export_to}")
-        return 0
+    return p
 
+
+def _export_only(a) -> int:
+    """``--export-only RUN_DIR --export-to DIR``: the run's last checkpoint as a policy."""
+    rd = Path(a.export_only)
+    if not (rd / "checkpoint.pt").is_file():
+        raise UsageError(f"--export-only {rd}: no checkpoint.pt there (not a run dir, or the "
+                         "run wrote no checkpoint yet)")
+    agent, cfg, task, N, ck = _load_agent_from_run(rd)
+    export_policy(agent, cfg, task, N, Path(a.export_to), training_meta(cfg, ck, rd, agent))
+    print(f"etcc train: exported {rd} (episode {ck['episode']}) -> {a.export_to}")
+    return 0
+
+
+def _resumed_config(a, overrides: dict):
+    """``--resume RUN_DIR``: the run's ``config.yaml`` with ``--config``/``--set`` over it
+    (keys that fix the networks or the task cannot change)."""
+    import yaml
+
+    from .config import make_config
+    rd = Path(a.resume)
+    if a.run_dir and Path(a.run_dir) != rd:
+        raise UsageError(f"--run-dir {a.run_dir} and --resume {rd} name different run dirs")
+    if a.preset:
+        raise UsageError(f"--preset {a.preset} does not apply to --resume (the run's "
+                         "config.yaml is continued; --set changes single keys)")
+    if not (rd / "config.yaml").is_file():
+        raise UsageError(f"--resume {rd}: no config.yaml there (not a run dir)")
+    if not (rd / "checkpoint.pt").is_file():
+        raise UsageError(f"--resume {rd}: no checkpoint.pt there, nothing to continue "
+                         f"(start over with --run-dir {rd} --force)")
+    base = yaml.safe_load((rd / "config.yaml").read_text())
+    if not isinstance(base, dict):
+        raise UsageError(f"{rd / 'config.yaml'}: expected a mapping of training keys")
+    for k in ("task", "scheme", "n_agents", "obs_layout", "hidden", "layers"):
+        if k in overrides and k in base and overrides[k] != base[k]:
+            raise UsageError(f"--resume {rd}: the run has {k}={base[k]!r}; it cannot "
+                             f"continue with {k}={overrides[k]!r}")
+    return make_config(base=base, yaml_path=a.config, overrides=overrides), rd
+
+
+def _resolve_config(a):
+    """``(cfg, run_dir, preset, resume)`` from the command line: where every value of the
+    run's config comes from (docs/training.md, "Where a config value comes from")."""
+    import yaml
+
+    from .config import ConfigError, make_config, parse_set
+    rd = Path(a.resume or a.run_dir or ".")
     try:
         overrides = parse_set(a.set)
         for k in ("task", "scheme", "seed", "device"):
             if getattr(a, k) is not None:
                 overrides[k] = getattr(a, k)
         if a.resume:
-            rd = Path(a.resume)
-            if a.run_dir and Path(a.run_dir) != rd:
-                raise UsageError(f"--run-dir {a.run_dir} and --resume {rd} name different run dirs")
-            if a.preset:
-                raise UsageError(f"--preset {a.preset} does not apply to --resume (the run's "
-                                 "config.yaml is continued; --set changes single keys)")
-            if not (rd / "config.yaml").is_file():
-                raise UsageError(f"--resume {rd}: no config.yaml there (not a run dir)")
-            if not (rd / "checkpoint.pt").is_file():
-                raise UsageError(f"--resume {rd}: no checkpoint.pt there, nothing to continue "
-                                 f"(start over with --run-dir {rd} --force)")
-            base = yaml.safe_load((rd / "config.yaml").read_text())
-            if not isinstance(base, dict):
-                raise UsageError(f"{rd / 'config.yaml'}: expected a mapping of training keys")
-            for k in ("task", "scheme", "n_agents", "obs_layout", "hidden", "layers"):
-                if k in overrides and k in base and overrides[k] != base[k]:
-                    raise UsageError(f"--resume {rd}: the run has {k}={base[k]!r}; it cannot "
-                                     f"continue with {k}={overrides[k]!r}")
-            cfg = make_config(base=base, yaml_path=a.config, overrides=overrides)
-            preset, resume = "", True
-        else:
-            preset = a.preset or "fast"
-            cfg = make_config(preset, a.config, overrides)
-            rd = Path(a.run_dir or f"runs/{Path(cfg.task).stem}_{cfg.scheme}_s{cfg.seed}")
-            resume = False
+            cfg, rd = _resumed_config(a, overrides)
+            return cfg, rd, "", True
+        preset = a.preset or "fast"
+        cfg = make_config(preset, a.config, overrides)
+        rd = Path(a.run_dir or f"runs/{Path(cfg.task).stem}_{cfg.scheme}_s{cfg.seed}")
+        return cfg, rd, preset, False
     except ConfigError as e:
         raise UsageError(_config_message(e)) from None
     except yaml.YAMLError as e:
@@ -710,24 +906,52 @@ def _main(argv) -> int:
                          f"{_one_line(e)}") from None
     except OSError as e:
         raise UsageError(f"{e.filename or a.config}: {e.strerror or e}") from None
+
+
+def _claim_run_dir(rd: Path, force: bool) -> None:
+    """A new run's dir must not hold a run; with ``--force`` the old run's files go first, so
+    nothing of it mixes into the new one."""
+    if rd.exists() and not rd.is_dir():
+        raise UsageError(f"--run-dir {rd}: exists and is not a directory")
+    held = _holds_a_run(rd) if rd.is_dir() else []
+    if held and not force:
+        raise UsageError(f"run dir {rd} holds a run ({', '.join(held)}): --resume {rd} "
+                         "continues it, --force starts it over (deletes its progress), or "
+                         "give another --run-dir")
+    if held:
+        import shutil
+        for f in held:
+            (shutil.rmtree if (rd / f).is_dir() else os.unlink)(rd / f)
+        print(f"etcc train: --force: deleted {', '.join(held)} of the run in {rd}",
+              file=sys.stderr)
+
+
+def _copy_policy(rd: Path, dst: Path) -> None:
+    import shutil
+    dst.mkdir(parents=True, exist_ok=True)
+    for f in ("actor.npz", "manifest.yaml"):
+        shutil.copy2(rd / "policy" / f, dst / (f + ".tmp"))
+        os.replace(dst / (f + ".tmp"), dst / f)
+
+
+def _main(argv) -> int:
+    p = _parser()
+    a = p.parse_args(argv)
+    command = "etcc train " + " ".join(shlex.quote(x) for x in argv)
+    if a.export_to:
+        check_export_target(Path(a.export_to), a.force)
+    if a.export_only:
+        if not a.export_to:
+            p.error("--export-only needs --export-to")
+        return _export_only(a)
+    cfg, rd, preset, resume = _resolve_config(a)
     check_task(cfg)
-    if not resume:
-        if rd.exists() and not rd.is_dir():
-            raise UsageError(f"--run-dir {rd}: exists and is not a directory")
-        held = _holds_a_run(rd) if rd.is_dir() else []
-        if held and not a.force:
-            raise UsageError(f"run dir {rd} holds a run ({', '.join(held)}): --resume {rd} "
-                             "continues it, --force starts it over (deletes its progress), or "
-                             "give another --run-dir")
-        if held:      # --force: the old run's files go, so nothing of it mixes into the new one
-            import shutil
-            for f in held:
-                (shutil.rmtree if (rd / f).is_dir() else os.unlink)(rd / f)
-            print(f"etcc train: --force: deleted {', '.join(held)} of the run in {rd}",
-                  file=sys.stderr)
     if resume:
-        prev = (rd / "command.txt").read_text().splitlines() if (rd / "command.txt").exists() else []
+        cmd_file = rd / "command.txt"
+        prev = cmd_file.read_text().splitlines() if cmd_file.exists() else []
         command = " && ".join([c for c in prev if c] + [command])
+    else:
+        _claim_run_dir(rd, a.force)
     reporter = None
     if not a.quiet:
         print(f"etcc train: {cfg.task} / {cfg.scheme}, preset {preset or '(resumed)'}, run dir "
@@ -744,12 +968,7 @@ def _main(argv) -> int:
         if reporter:
             reporter.stop()
     if a.export_to:
-        import shutil
-        dst = Path(a.export_to)
-        dst.mkdir(parents=True, exist_ok=True)
-        for f in ("actor.npz", "manifest.yaml"):
-            shutil.copy2(rd / "policy" / f, dst / (f + ".tmp"))
-            os.replace(dst / (f + ".tmp"), dst / f)
+        _copy_policy(rd, Path(a.export_to))
     print(summary_text(summary, rd, a.export_to))
     return 0
 
