@@ -404,10 +404,11 @@ def robustness_section(rjobs, outs, pols, meta: dict) -> dict:
     """``{task: {n, trials, target, command, time, git_commit, actors, conditions: {label:
     {field, factor, results: {scheme: summary}}}}}`` from the finished robustness jobs."""
     rob: dict = {}
-    for (job, (field, factor)), (summ, _recs, _secs) in zip(rjobs, outs):
+    for (job, (field, factor)), (summ, _recs, secs) in zip(rjobs, outs):
         t, s, _ps, n, M, _rec = job
         r = rob.setdefault(t, dict(meta, n=n, trials=M, target=ROBUSTNESS[t]["target"],
-                                   actors={}, conditions={}))
+                                   actors={}, conditions={}, job_seconds=0.0))
+        r["job_seconds"] = round(r["job_seconds"] + secs, 1)
         r["actors"][s] = actor_sha(pols[(t, s)].path)
         c = r["conditions"].setdefault(condition_label(t, field, factor),
                                        {"field": field, "factor": factor, "results": {}})
@@ -452,8 +453,9 @@ def _robust_lines(report: dict) -> list[str]:
                          f"{_fmt(m, 'P', digits=2)} | {tgt} |")
     L.append("")
     for t, r in rob.items():
+        secs = f"; its jobs took {r['job_seconds']:.0f} s" if "job_seconds" in r else ""
         L.append(f"- {t}: M = {r['trials']} per scheme and condition, by `{r['command']}` at "
-                 f"{r['time']} (git {r['git_commit']}).")
+                 f"{r['time']} (git {r['git_commit']}){secs}.")
         for s, sha in r.get("actors", {}).items():
             pv = report.get("provenance", {}).get(f"{t}_{s}") or {}
             if pv.get("actor_sha256") not in (None, "?", sha):
