@@ -31,7 +31,7 @@ class Rig:
     def __init__(self, **kw):
         self.ros, self.wall = 0.0, 100.0
         self.ctl = Fixed()
-        opts = dict(dT=0.1, dt=0.02, gain=0.25, K=2, scheme="ours", n_param=3, wall_stale_after=0.0)
+        opts = dict(dT=0.1, dt=0.02, k=0.25, K=2, scheme="ours", n_agents=3, wall_stale_after=0.0)
         opts.update(kw)
         self.sm = cs.ControlStep("a", TASK, self.ctl, ros_now=lambda: self.ros,
                                  wall_now=lambda: self.wall, **opts)
@@ -285,3 +285,26 @@ def test_a_new_tick_finishes_a_step_still_running():
     out = r.step(1.1, bodies=("a", "payload", "b"))
     statuses = [t.fields["step"] for t in of(cs.Telemetry, out)]
     assert statuses == [10] and r.sm.step_k == 11 and r.sm.prof["overruns"] == 1
+
+
+def test_link_messages_are_signed_and_forged_ones_refused(tmp_path):
+    """With a team key, a's requests carry a MAC that b's verifier takes; an estimate whose MAC
+    does not verify is counted as forged and never reaches the step (nor its early queue)."""
+    from etcc_agent.core import auth
+    key = auth.write_key_file(tmp_path / "team.key", auth.team_document("t", ["a", "b"]))
+    verifier, said = cs.link_auth("a", "hmac", str(key), 8)
+    assert said.level == "info"
+    r = Rig(verifier=verifier)
+    out = r.step(1.0, bodies=("a", "payload", "b"))
+    (req,) = of(cs.SendRequest, out)
+    assert req.key_epoch == verifier.epoch and len(req.mac) == 32
+    at_b = auth.Verifier(auth.load_key_file(key), "b")
+    assert at_b.check_request("a", "b", req.step, req.seq, req.on, req.ack, req.key_epoch,
+                              req.mac) is None
+    forged = estimate(11, 0)
+    forged.key_epoch, forged.mac = verifier.epoch, [0] * 32
+    r.sm.on_estimate(forged, "b")
+    assert r.sm.early_est == {} and r.sm.forged_since == 1 and r.sm.dropped["estimate:mac"] == 1
+    with pytest.raises(ValueError, match="no team key"):
+        cs.link_auth("a", "hmac", "", 8)
+    assert cs.link_auth("a", "none", "", 8)[0] is None

@@ -3,18 +3,13 @@
     ros2 run etcc_agent agent_node --ros-args -p robot:=tb3_1 -p task:=rotation \
         -p policy:=policies/rotation_ours -p use_sim_time:=true
 
-The control step itself (frame wait, input checks, grouping, handshake, dT/dt consensus rounds,
-policy, telemetry content) is `etcc_agent.core.control_step.ControlStep`, ROS-free; this node is
-its adapter: it declares the parameters, turns messages into the plain values the step takes,
-feeds it ROS time (every /clock message under sim time, else a wall timer at dT/10) and its
-wall-clock timers, and publishes the actions it returns as messages (signing link messages).
-
-Safety: zero velocity on stale or invalid input, on invalid policy output, on e-stop (latched
-/etcc/estop, true stops, false releases), on any exception in a step, and on shutdown (SIGINT,
-SIGTERM: zero three times, then exit 0; etcc_agent.rosnode). Staleness is judged twice: on the
-stamps in ROS time (`stale_after`) and on the wall-clock time since the own and the payload pose
-last *arrived* (`wall_stale_after`, checked every 20 ms also between steps), so a dead pose source
-or a frozen /clock stops the robot (docs/safety.md). The node is named `etcc_agent_<robot>`.
+The control step (frame wait, input checks, grouping, handshake, consensus rounds, policy, the
+stop decisions, telemetry content) is `etcc_agent.core.control_step.ControlStep`, ROS-free; this
+node is its adapter: parameters, discovery of robots, messages in as plain values, ROS time in
+(every /clock message under sim time, else a wall timer at dT/10), wall-clock timers (deadlines,
+the 20 ms staleness watchdog), and the actions out as messages. On shutdown (SIGINT, SIGTERM) it
+sends zero three times, then exits 0 (etcc_agent.rosnode; docs/safety.md). The node is named
+`etcc_agent_<robot>`.
 """
 from __future__ import annotations
 
@@ -30,7 +25,7 @@ from std_msgs.msg import Bool
 
 from etcc_agent import topics
 from etcc_agent.controller import ControllerError, load_controller
-from etcc_agent.core import auth, control_step as cs
+from etcc_agent.core import control_step as cs
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.msgconv import stamp_s
 from etcc_agent.qos import profile
@@ -41,11 +36,9 @@ from etcc_agent.rosnode import (EXECUTORS, SimModeQuery, check_parameters, ignor
 POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
 WATCHDOG_PERIOD = 0.02  # [s] wall clock: how often staleness is checked between steps
 DEADLINE_CHECK = 0.01    # [s] periodic check of the running phase's deadline (backs the one-shot)
-# [s] wall clock: how often the graph is searched for new robots. Timed by the agent itself, not by
-# a timer of that period: under rclpy's EventsExecutor a timer due while its queue is busy can be
-# dispatched several times at once (every timer-manager update enqueues it again), and each call
-# moves rcl's next call time one period on, so a burst of n silenced a 1 s discovery timer for
-# n s (a CI failure: an agent never saw a robot added 11 s before the end)
+# [s] wall clock: how often the graph is searched for new robots, timed here, not by a 1 s timer:
+# rclpy's EventsExecutor can dispatch a due timer n times at once, each rcl call moving it one
+# period on (a CI failure: discovery silent for n s, a robot added late never seen)
 DISCOVER_PERIOD = 1.0
 REPLAY_WIDTH = 8   # authentic link messages older than the sender's newest step - this are refused
 LINK_QUEUE = 1000  # reader queue of a pair topic: 1 s of a 1 kHz flood before real messages are pushed out
@@ -78,6 +71,9 @@ class AgentNode(Node):
         self.cmd_pub = self.create_publisher(TwistStamped if self.cmd_is_stamped else Twist,
                                              topics.cmd_vel(self.robot), profile("cmd_vel"))
         self.tel_pub = self.create_publisher(AgentTelemetry, topics.telemetry(self.robot), profile("telemetry"))
+        self._do = {cs.SendRequest: self._send_link, cs.SendEstimate: self._send_link,
+                    cs.Command: self._send_cmd, cs.Telemetry: self._publish_telemetry,
+                    cs.Wake: self._arm_pump, cs.Log: self._log}
         sm, sub = self.sm, self.create_subscription
         sub(WrenchStamped, topics.contact_wrench(self.robot), lambda m: self._feed(
             sm.on_wrench, m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z, stamp_s(m.header.stamp)),
@@ -87,25 +83,21 @@ class AgentNode(Node):
             stamp_s(m.header.stamp)), profile("mocap"))
         sub(PoseStamped, topics.GOAL, lambda m: self._feed(sm.on_goal, *_pose_values(m)), profile("latched"))
         sub(Bool, topics.ESTOP, lambda m: self._feed(sm.on_estop, bool(m.data)), profile("latched"))
-        self.pose_subs: dict[str, object] = {}
-        self.pair_pubs: dict[str, tuple] = {}
+        self.pose_subs, self.pair_pubs = {}, {}   # body -> pose sub; peer -> (request, estimate) pubs
         self._subscribe_pose(topics.PAYLOAD)
         self._subscribe_pose(self.robot)
         self._discover()     # and again every DISCOVER_PERIOD, from _housekeeping and _tick
-        # The step starts when ROS time crosses k*dT: on every /clock message under sim time
-        # (exact, lockstep-safe), else from a wall timer at dT/10.
+        # ROS time in: every /clock message under sim time (exact, lockstep-safe), else dT/10
         if sm.use_sim_time:
             from rosgraph_msgs.msg import Clock as ClockMsg
             sub(ClockMsg, topics.CLOCK, lambda m: self._tick(stamp_s(m.clock)), 10)
         else:
             self.create_timer(sm.dT / 10.0, self._tick, clock=self.wall)
-        # one-shot wake-up at the running phase's deadline (cs.Wake); messages advance the step
-        # themselves, so nothing polls while the agent waits
+        # one-shot wake-up at the running phase's deadline (cs.Wake; messages advance the step
+        # themselves), and a periodic check of it: a re-armed one-shot was seen not to fire
+        # (agents silent for 2 s after a partner was SIGKILLed); this bounds a miss to 10 ms
         self.pump = self.create_timer(1.0, self._on_pump, clock=self.wall)
         self.pump.cancel()
-        # ... and a coarse periodic check of the same deadline: a re-armed one-shot timer was
-        # seen not to fire (agents silent for 2 s until the simulator went on without them,
-        # after a partner was SIGKILLed); this bounds such a miss to DEADLINE_CHECK
         self.create_timer(DEADLINE_CHECK, self._housekeeping, clock=self.wall)
         self.create_timer(WATCHDOG_PERIOD, lambda: self._feed(sm.watchdog), clock=self.wall)
         self.sim_query = None
@@ -123,71 +115,32 @@ class AgentNode(Node):
             raise ValueError("parameter 'robot' is required (e.g. -p robot:=tb3_1)")
         robot = topics.check_name(robot)
         task = load_task(task_path(p("task", "rotation").value))
-        ctl = task.control
-        num = {name: p(name, default).value for name, default in (
-            ("dT", ctl.dT), ("dt", ctl.dt), ("k", ctl.k), ("K", task.team.K),
-            ("v_max", 0.21),                  # TurtleBot3 Burger firmware clamp
-            ("w_max", 2.6), ("stale_after", 0.3),
-            # wall seconds since the own or the payload pose last arrived (0: off); under a
-            # lockstep simulator off unless given (sim time, and the world, stand still there)
-            ("wall_stale_after", 0.2),
-            # waits of one step (wall clock), each capped by the step budget: the step is over
-            # step_budget after its tick (0: no cap; off under a lockstep simulator unless given)
-            ("frame_wait", 0.02), ("handshake_timeout", 0.03), ("round_timeout", 0.012),
-            ("step_budget", 0.085), ("quiet_after", 3), ("seed", 0), ("n_agents", 0))}
-        n_mode = p("n_mode", "param").value           # "param" | "tracked"
+        settings = {name: p(name, default).value for name, default in cs.settings_for(task).items()}
         self.executor_kind = p("executor", "events").value      # rosnode.EXECUTORS
         prof = bool(p("profile", False).value)        # PROFILE line (where the periods went) at exit
-        missing = p("missing", "skip").value
         cmd_type = p("cmd_vel_type", "TwistStamped").value
         policy = p("policy", "scripted").value
         if cmd_type not in ("Twist", "TwistStamped"):
             raise ValueError(f"cmd_vel_type must be Twist or TwistStamped, got {cmd_type!r}")
-        cs.check_settings(float(num["dT"]), n_mode, missing, float(num["step_budget"]))
+        cs.check_settings(float(settings["dT"]), settings["n_mode"], settings["missing"],
+                          float(settings["step_budget"]))
         if self.executor_kind not in EXECUTORS:
             raise ValueError(f"executor must be one of {EXECUTORS}, got {self.executor_kind!r}")
         controller = load_controller(policy, task)
         scheme = p("scheme", controller.scheme or "ours").value
         self.cmd_is_stamped = cmd_type == "TwistStamped"
         self.wall_stale_given = "wall_stale_after" in self._parameter_overrides
-        verifier = self._load_keys(robot, p("auth", "hmac").value, p("key_file", "").value)
-        ros_now = lambda: self.get_clock().now().nanoseconds * 1e-9    # noqa: E731
+        verifier, said = cs.link_auth(robot, p("auth", "hmac").value, p("key_file", "").value, REPLAY_WIDTH)
         sm = cs.ControlStep(
-            robot, task, controller, ros_now=ros_now, payload=topics.PAYLOAD, dT=num["dT"], dt=num["dt"],
-            gain=num["k"], K=num["K"], scheme=scheme, n_mode=n_mode, n_param=num["n_agents"],
-            stale_after=num["stale_after"], wall_stale_after=num["wall_stale_after"],
-            frame_wait=num["frame_wait"], hs_timeout=num["handshake_timeout"],
-            round_timeout=num["round_timeout"], step_budget=num["step_budget"],
-            budget_given="step_budget" in self._parameter_overrides,
-            use_sim_time=bool(self.get_parameter("use_sim_time").value), quiet_after=num["quiet_after"],
-            seed=num["seed"], missing=missing, v_max=num["v_max"], w_max=num["w_max"], verifier=verifier,
-            profile=prof)
+            robot, task, controller, ros_now=lambda: self.get_clock().now().nanoseconds * 1e-9,
+            payload=topics.PAYLOAD, scheme=scheme, budget_given="step_budget" in self._parameter_overrides,
+            use_sim_time=bool(self.get_parameter("use_sim_time").value), verifier=verifier, profile=prof,
+            **settings)
         self.get_logger().info(
             f"{robot}: task {task.name}, controller {controller.name} ({controller.kind}), scheme {scheme}, "
-            f"K={sm.K}, {sm.rounds} rounds/period, limits {sm.v_max} m/s {sm.w_max} rad/s, N from {n_mode}")
+            f"K={sm.K}, {sm.rounds} rounds/period, limits {sm.v_max} m/s {sm.w_max} rad/s, N from {sm.n_mode}")
+        self._log(said)
         return sm
-
-    def _load_keys(self, robot: str, mode: str, key_file: str):
-        """Proof of origin of link traffic (docs/security.md): `auth` hmac (default) needs a
-        key file; `auth:=none` runs unauthenticated, said once at start. Returns the verifier."""
-        self.signer = None
-        if mode in ("none", "off"):    # "off" in-process only: YAML and `-p auth:=off` read it as false
-            self.get_logger().warning(
-                f"{robot}: link traffic is NOT authenticated (auth:=none): any node on this ROS "
-                "domain can impersonate a robot and steer the team (docs/security.md)")
-            return None
-        if mode != "hmac":
-            raise ValueError(f"auth must be 'hmac' (default) or 'none', got {mode!r}")
-        if not key_file:
-            raise ValueError("no team key: give -p key_file:=PATH (made by `./etcc keys generate`), or "
-                             "-p auth:=none to run unauthenticated (anyone on the ROS domain can then steer "
-                             "the team; docs/security.md)")
-        ring = auth.load_key_file(key_file)     # auth.KeyFileError (a ValueError): exit 2, one line
-        verifier = auth.Verifier(ring, robot, width=REPLAY_WIDTH)
-        self.signer = verifier.signer
-        self.get_logger().info(f"{robot}: link traffic signed and checked with team {ring.team!r} "
-                               f"key epoch {ring.epoch} ({ring.scope} key {key_file})")
-        return verifier
 
     # ------------------------------------------------------------------ discovery
     def _discover(self) -> None:
@@ -203,14 +156,13 @@ class AgentNode(Node):
             lambda m, b=body: self._feed(self.sm.on_pose, b, *_pose_values(m), stamp_s(m.header.stamp)),
             profile("mocap"))
         if body not in (topics.PAYLOAD, self.robot):
-            key = topics.pair_key(self.robot, body)
             req = self.create_publisher(LinkRequest, topics.pair_request(self.robot, body), profile("link"))
             est = self.create_publisher(Estimate, topics.pair_estimate(self.robot, body), profile("link"))
             self._link_sub(LinkRequest, topics.pair_request(self.robot, body), self.sm.on_request, body)
             self._link_sub(Estimate, topics.pair_estimate(self.robot, body), self.sm.on_estimate, body)
             self.pair_pubs[body] = (req, est)
             self.sm.add_peer(body)
-            self.get_logger().info(f"tracking {body} (pair {key})")
+            self.get_logger().info(f"tracking {body} (pair {topics.pair_key(self.robot, body)})")
 
     def _link_sub(self, cls, topic: str, handler, partner: str) -> None:
         """A pair-topic subscription that, once woken, takes every message already queued
@@ -257,21 +209,13 @@ class AgentNode(Node):
         """Hand one input to the control step, then publish the actions it returns."""
         fn(*args)
         for a in self.sm.take():
-            if isinstance(a, cs.SendRequest):
-                self._send_request(a)
-            elif isinstance(a, cs.SendEstimate):
-                self._send_estimate(a)
-            elif isinstance(a, cs.Command):
-                self._send_cmd(a.v, a.w)
-            elif isinstance(a, cs.Telemetry):
-                m = AgentTelemetry(**a.fields)
-                m.header.stamp = rclpy.time.Time(seconds=a.stamp).to_msg()
-                m.header.frame_id = topics.WORLD_FRAME
-                self.tel_pub.publish(m)
-            elif isinstance(a, cs.Wake):
-                self._arm_pump(a.at)
-            else:
-                self._log(a)
+            self._do[type(a)](a)
+
+    def _publish_telemetry(self, a: cs.Telemetry) -> None:
+        m = AgentTelemetry(**a.fields)
+        m.header.stamp = rclpy.time.Time(seconds=a.stamp).to_msg()
+        m.header.frame_id = topics.WORLD_FRAME
+        self.tel_pub.publish(m)
 
     def _log(self, a: cs.Log) -> None:
         log = self.get_logger()     # one call site per severity (rclpy refuses a change)
@@ -282,44 +226,34 @@ class AgentNode(Node):
         else:
             log.info(a.text)
 
-    def _arm_pump(self, at: float | None) -> None:
-        if at is None:
+    def _arm_pump(self, a: cs.Wake) -> None:
+        if a.at is None:
             self.pump.cancel()
             return
-        self.pump.timer_period_ns = max(200_000, int((at - time.monotonic()) * 1e9))
+        self.pump.timer_period_ns = max(200_000, int((a.at - time.monotonic()) * 1e9))
         self.pump.reset()
 
-    def _send_request(self, a: cs.SendRequest) -> None:
-        pubs = self.pair_pubs.get(a.peer)
-        if pubs is None:
-            return
-        msg = LinkRequest(sender=self.robot, receiver=a.peer, step=a.step, on=a.on, ack=a.ack)
-        if self.signer is not None:
-            msg.seq = self.signer.next_seq(a.peer)
-            msg.key_epoch = self.signer.epoch
-            msg.mac = list(self.signer.request(a.peer, a.step, msg.seq, a.on, a.ack))
-        msg.header.stamp = self.get_clock().now().to_msg()
-        pubs[0].publish(msg)
-
-    def _send_estimate(self, a: cs.SendEstimate) -> None:
-        msg = Estimate(sender=self.robot, receiver=a.peer, step=a.step, round=a.round, c=a.c,
-                       n_assumed=a.n_assumed)
-        if self.signer is not None:
-            msg.key_epoch = self.signer.epoch
-            msg.mac = list(self.signer.estimate(a.peer, a.step, a.round, a.c, a.n_assumed))
-        msg.header.stamp = self.get_clock().now().to_msg()
-        self.pair_pubs[a.peer][1].publish(msg)
+    def _send_link(self, a) -> None:
+        """A SendRequest or SendEstimate as a message on the pair topic with `a.peer`."""
+        f = a._asdict()
+        peer, mac = f.pop("peer"), f.pop("mac")
+        cls, i = (LinkRequest, 0) if isinstance(a, cs.SendRequest) else (Estimate, 1)
+        m = cls(sender=self.robot, receiver=peer, **f)
+        if mac:
+            m.mac = list(mac)
+        m.header.stamp = self.get_clock().now().to_msg()
+        self.pair_pubs[peer][i].publish(m)
 
     # ------------------------------------------------------------------ safety
-    def _send_cmd(self, v: float, w: float) -> None:
+    def _send_cmd(self, a: cs.Command) -> None:
         if self.cmd_is_stamped:
             m = TwistStamped()
             m.header.stamp = self.get_clock().now().to_msg()
             m.header.frame_id = f"{self.robot}/base_footprint"
-            m.twist.linear.x, m.twist.angular.z = float(v), float(w)
+            m.twist.linear.x, m.twist.angular.z = a.v, a.w
         else:
             m = Twist()
-            m.linear.x, m.angular.z = float(v), float(w)
+            m.linear.x, m.angular.z = a.v, a.w
         self.cmd_pub.publish(m)
 
     def stop_robot(self, times: int = 3, gap: float = 0.01, ack_timeout: float = 0.1) -> bool:
@@ -328,7 +262,7 @@ class AgentNode(Node):
         for i in range(times):
             if i:
                 time.sleep(gap)
-            self._send_cmd(0.0, 0.0)
+            self._send_cmd(cs.Command(0.0, 0.0))
         self.sm.last_cmd = (0.0, 0.0)
         return self.cmd_pub.wait_for_all_acked(rclpy.duration.Duration(seconds=ack_timeout))
 

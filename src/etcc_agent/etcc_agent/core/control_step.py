@@ -51,6 +51,9 @@ class SendRequest(NamedTuple):
     step: int
     on: bool
     ack: bool
+    seq: int = 0  # seq, key_epoch, mac: the proof of origin (0, 0, () unsigned)
+    key_epoch: int = 0
+    mac: tuple = ()
 
 
 class SendEstimate(NamedTuple):
@@ -59,6 +62,8 @@ class SendEstimate(NamedTuple):
     round: int
     c: list
     n_assumed: int
+    key_epoch: int = 0
+    mac: tuple = ()
 
 
 class Command(NamedTuple):
@@ -97,6 +102,60 @@ def _valid_pose(vals) -> bool:
     )
 
 
+def link_auth(robot: str, mode: str, key_file: str, width: int):
+    """Proof of origin of link traffic (docs/security.md): (verifier or None, Log to say once).
+    `mode` hmac needs a key file (ValueError without, auth.KeyFileError on a bad one); none (or
+    off) runs unauthenticated."""
+    if mode in ("none", "off"):  # "off" in-process only: YAML and `-p auth:=off` read it as false
+        return None, Log(
+            "warning",
+            f"{robot}: link traffic is NOT authenticated (auth:=none): any node "
+            "on this ROS domain can impersonate a robot and steer the team (docs/security.md)",
+        )
+    if mode != "hmac":
+        raise ValueError(f"auth must be 'hmac' (default) or 'none', got {mode!r}")
+    if not key_file:
+        raise ValueError(
+            "no team key: give -p key_file:=PATH (made by `./etcc keys generate`), or "
+            "-p auth:=none to run unauthenticated (anyone on the ROS domain can then steer "
+            "the team; docs/security.md)"
+        )
+    ring = auth.load_key_file(key_file)
+    return auth.Verifier(ring, robot, width=width), Log(
+        "info",
+        f"{robot}: link traffic signed and checked with team {ring.team!r} key epoch "
+        f"{ring.epoch} ({ring.scope} key {key_file})",
+    )
+
+
+def settings_for(task) -> dict:
+    """The step's settings, named as the agent node's parameters, with their defaults for `task`."""
+    c = task.control
+    return {
+        "dT": c.dT,
+        "dt": c.dt,
+        "k": c.k,  # the consensus gain
+        "K": task.team.K,
+        "v_max": 0.21,  # [m/s] TurtleBot3 Burger firmware clamp
+        "w_max": 2.6,  # [rad/s]
+        "n_mode": "param",  # N from n_agents ("param") or 1 + the robots tracked ("tracked")
+        "n_agents": 0,  # 0: the task's n_default
+        "stale_after": 0.3,  # [s] ROS time: an input older than this stops the robot
+        # [s] wall clock since the own or the payload pose last arrived (0: off); the node turns
+        # it off under a lockstep simulator unless given (the world stands still there)
+        "wall_stale_after": 0.2,
+        # waits of one step [s, wall clock], each capped by the step budget: the step is over
+        # step_budget after its tick (0: no cap; off under a lockstep simulator unless given)
+        "frame_wait": 0.02,
+        "handshake_timeout": 0.03,
+        "round_timeout": 0.012,
+        "step_budget": 0.085,
+        "quiet_after": 3,  # steps without an answer after which a peer is not waited for
+        "seed": 0,  # of the random scheme's coins
+        "missing": "skip",  # consensus.MISSING: a missing estimate sits out, or counts as zero
+    }
+
+
 def check_settings(dT: float, n_mode: str, missing: str, step_budget: float) -> None:
     """ValueError on a setting ControlStep refuses (the node checks before it loads a policy)."""
     if n_mode not in ("param", "tracked"):
@@ -129,46 +188,33 @@ class ControlStep:
         ros_now: Callable[[], float],
         wall_now: Callable[[], float] = time.monotonic,
         payload: str = "payload",
-        dT=None,
-        dt=None,
-        gain=None,
-        K=None,
-        scheme="ours",
-        n_mode="param",
-        n_param=0,
-        stale_after=0.3,
-        wall_stale_after=0.2,
-        frame_wait=0.02,
-        hs_timeout=0.03,
-        round_timeout=0.012,
-        step_budget=0.085,
-        budget_given=True,
-        use_sim_time=False,
-        quiet_after=3,
-        seed=0,
-        missing="skip",
-        v_max=0.21,
-        w_max=2.6,
+        scheme: str = "ours",
+        budget_given: bool = True,
+        use_sim_time: bool = False,
         verifier=None,
-        profile=False,
+        profile: bool = False,
+        **settings,
     ):
-        ctl = task.control
+        s = settings_for(task)
+        unknown = sorted(set(settings) - set(s))
+        if unknown:
+            raise TypeError(f"ControlStep: unknown settings {unknown}")
+        s.update(settings)
         self.robot, self.task, self.controller, self.payload = robot, task, controller, payload
         self.ros_now, self.wall_now = ros_now, wall_now
-        self.dT = float(ctl.dT if dT is None else dT)
-        self.dt = float(ctl.dt if dt is None else dt)
-        self.k = float(ctl.k if gain is None else gain)  # consensus gain
-        self.K = int(task.team.K if K is None else K)
-        self.scheme, self.n_mode, self.missing = scheme, n_mode, missing
-        self.n_param = int(n_param) or task.team.n_default
-        check_settings(self.dT, n_mode, missing, step_budget)
+        self.dT, self.dt = float(s["dT"]), float(s["dt"])
+        self.k, self.K = float(s["k"]), int(s["K"])  # consensus gain, group size
+        self.scheme, self.n_mode, self.missing = scheme, s["n_mode"], s["missing"]
+        self.n_param = int(s["n_agents"]) or task.team.n_default
+        check_settings(self.dT, self.n_mode, self.missing, s["step_budget"])
         self.rounds = consensus.rounds_for(scheme, self.dT, self.dt)
-        self.stale_after, self.wall_stale_after = float(stale_after), float(wall_stale_after)
-        self.frame_wait, self.hs_timeout = float(frame_wait), float(hs_timeout)
-        self.round_timeout, self.step_budget = float(round_timeout), float(step_budget)
+        self.stale_after = float(s["stale_after"])
+        self.wall_stale_after = float(s["wall_stale_after"])
+        self.frame_wait, self.hs_timeout = float(s["frame_wait"]), float(s["handshake_timeout"])
+        self.round_timeout, self.step_budget = float(s["round_timeout"]), float(s["step_budget"])
         self.budget_given, self.use_sim_time = budget_given, use_sim_time
-        self.quiet_after, self.seed = int(quiet_after), int(seed)
-        self.v_max, self.w_max = float(v_max), float(w_max)
+        self.quiet_after, self.seed = int(s["quiet_after"]), int(s["seed"])
+        self.v_max, self.w_max = float(s["v_max"]), float(s["w_max"])
         self.verifier, self.profile = verifier, profile
         self.flood = auth.FloodMeter(limit=100)
         self.sim_mode = None  # the simulator's mode, once known (set_sim_mode)
@@ -516,14 +562,23 @@ class ControlStep:
         self._drop("estimate", why, m.sender, text)
         return False
 
+    def _request(self, peer: str, step: int, on: bool, ack: bool) -> None:
+        if peer not in self.peers:
+            return
+        sg = self.verifier.signer if self.verifier is not None else None
+        if sg is None:
+            self._out.append(SendRequest(peer, step, on, ack))
+            return
+        seq = sg.next_seq(peer)
+        mac = tuple(sg.request(peer, step, seq, on, ack))
+        self._out.append(SendRequest(peer, step, on, ack, seq, sg.epoch, mac))
+
     def _send_requests(self) -> None:
         for peer, on, ack in self.hs.outgoing():
-            if peer in self.peers:
-                self._out.append(SendRequest(peer, self.step_k, on, ack))
+            self._request(peer, self.step_k, on, ack)
 
     def _reply_closed(self, peer: str, step: int) -> None:
-        if peer in self.peers:
-            self._out.append(SendRequest(peer, step, False, True))
+        self._request(peer, step, False, True)
 
     def _tell_closed(self, peer: str) -> None:
         """'closed, off' for the running step, once per peer and step."""
@@ -546,9 +601,14 @@ class ControlStep:
             self._advance()
 
     def _send_estimates(self, rnd: int) -> None:
-        c = [float(x) for x in self.c]
+        c, n = [float(x) for x in self.c], self.n_assumed
+        sg = self.verifier.signer if self.verifier is not None else None
         for peer in self.buf.live:
-            self._out.append(SendEstimate(peer, self.step_k, rnd, c, self.n_assumed))
+            if sg is None:
+                self._out.append(SendEstimate(peer, self.step_k, rnd, c, n))
+            else:
+                mac = tuple(sg.estimate(peer, self.step_k, rnd, c, n))
+                self._out.append(SendEstimate(peer, self.step_k, rnd, c, n, sg.epoch, mac))
             self.sent += 1
 
     # ------------------------------------------------------------------ time
