@@ -120,3 +120,17 @@ def test_solves_most_transport_episodes(task):
     ok = np.linalg.norm(st["e"][:, :2], axis=-1) <= task.success.position_tol
     # benchmark: 75.5 % on seeds 0..199; a broken rule (e.g. pushing away) scores ~0
     assert ok.sum() >= 11, ok
+
+
+def test_teacher_eval_conditions_scale_the_payload(task):
+    from etcc_sim.teacher_eval import main, scaled
+    heavy = scaled(task, "mass=1.3")
+    assert heavy.payload.mass == pytest.approx(13.0)
+    assert heavy.payload.moment == pytest.approx(0.078)
+    assert heavy.payload.ground_friction == task.payload.ground_friction
+    slippery = scaled(task, "friction=0.6")
+    assert slippery.payload.ground_friction == pytest.approx(0.06)
+    assert slippery.payload.mass == task.payload.mass
+    with pytest.raises(ValueError, match="mass=F or friction=F"):
+        scaled(task, "colour=2")
+    assert main(["--conditions", "colour=2", "--seeds", "0:1"]) == 2

@@ -37,7 +37,8 @@ def test_mean_over_seeds_and_what_is_left_out(tmp_path):
     assert sorted(logs) == ["nocom", "ours"] and [s for s, _ in logs["ours"]] == [0, 1]
     curves, (x, mean) = curve_data(logs["ours"], "val_success")
     assert len(curves) == 2
-    assert x.tolist() == [300, 600] and mean == pytest.approx([0.3, 0.7])   # (0.2+0.4)/2, (0.6+0.8)/2
+    # (0.2 + 0.4) / 2, (0.6 + 0.8) / 2
+    assert x.tolist() == [300, 600] and mean == pytest.approx([0.3, 0.7])
     _c, (x, mean) = curve_data(logs["ours"], "val_reward1")
     assert mean == pytest.approx([-45, -25])
     curves, mean = curve_data(logs["nocom"], "val_reward1")

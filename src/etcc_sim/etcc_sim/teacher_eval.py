@@ -3,6 +3,8 @@
     python -m etcc_sim.teacher_eval                        # seeds 0..199, full and nocom, 150 steps
     python -m etcc_sim.teacher_eval --steps 150 300        # also the 30 s ceiling
     python -m etcc_sim.teacher_eval --seeds 1000:1100      # development seeds
+    python -m etcc_sim.teacher_eval --schemes full --conditions mass=0.7 mass=1.3 \
+        friction=0.6 friction=1.3 --out benchmarks/teacher_transport_robustness
 
 The teacher acts on each agent's own observation o_i and the goal only; the scheme decides what
 its estimate c_i holds: ``full`` = the pair's mean force/torque (the partner is visible),
@@ -36,6 +38,22 @@ def _seeds(spec: str) -> list[int]:
         a, b = spec.split(":")
         return list(range(int(a), int(b)))
     return [int(x) for x in spec.split(",")]
+
+
+def scaled(task, cond: str):
+    """The task with one payload property scaled: ``mass=F`` (mass and moment x F) or
+    ``friction=F`` (payload-floor friction x F)."""
+    import dataclasses as dc
+    key, _, f = cond.partition("=")
+    f = float(f)
+    pl = task.payload
+    if key == "mass":
+        pl = dc.replace(pl, mass=pl.mass * f, moment=pl.moment * f)
+    elif key == "friction":
+        pl = dc.replace(pl, ground_friction=pl.ground_friction * f)
+    else:
+        raise ValueError(f"condition {cond!r}: use mass=F or friction=F")
+    return dc.replace(task, payload=pl)
 
 
 def rollout(task, teacher, scheme: str, seeds, steps: int, batch: int = 50) -> dict:
@@ -81,10 +99,12 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, nargs="*", help="horizons (default: the task's)")
     ap.add_argument("--seeds", default="0:200", help="'a:b' (range) or 'a,b,c' (default 0:200)")
     ap.add_argument("--out", help="output stem (default benchmarks/teacher_<task>)")
+    ap.add_argument("--conditions", nargs="*", default=["nominal"],
+                    help="payload conditions, each 'nominal', 'mass=F' or 'friction=F'")
     args = ap.parse_args(argv)
     try:
         task = load_task(args.task)
-        teacher = TransportTeacher(task)
+        teacher = TransportTeacher(task)            # its params go into the report
         seeds = _seeds(args.seeds)
     except (OSError, ValueError) as e:
         print(f"teacher_eval: {e}", file=sys.stderr)
@@ -93,15 +113,19 @@ def main(argv=None) -> int:
     res = {"task": task.name, "seeds": [min(seeds), max(seeds)], "episodes": len(seeds),
            "criterion_m": task.success.position_tol, "params": teacher.p.__dict__, "results": []}
     t0 = time.perf_counter()
-    for T in steps:
-        for sch in args.schemes:
-            r = rollout(task, teacher, sch, seeds, T)
-            r.update(scheme=sch, steps=T)
-            res["results"].append(r)
-            print(f"{sch:6s} {T * task.control.dT:4.0f} s: {r['successes']}/{r['episodes']} = "
-                  f"{100 * r['success_rate']:.1f} %  median final error "
-                  f"{r['final_error_median_m']:.3f} m  ({time.perf_counter() - t0:.0f} s)",
-                  flush=True)
+    try:
+        tasks = {c: task if c == "nominal" else scaled(task, c) for c in args.conditions}
+    except ValueError as e:
+        print(f"teacher_eval: {e}", file=sys.stderr)
+        return 2
+    for (cond, tk), T, sch in ((c, T, s) for c in tasks.items() for T in steps
+                               for s in args.schemes):
+        r = rollout(tk, TransportTeacher(tk), sch, seeds, T)
+        r.update(scheme=sch, steps=T, condition=cond)
+        res["results"].append(r)
+        print(f"{cond:12s} {sch:6s} {T * task.control.dT:4.0f} s: {r['successes']}/"
+              f"{r['episodes']} = {100 * r['success_rate']:.1f} %  median final error "
+              f"{r['final_error_median_m']:.3f} m  ({time.perf_counter() - t0:.0f} s)", flush=True)
     try:
         commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
                                 capture_output=True, text=True, timeout=10).stdout.strip()
@@ -117,17 +141,19 @@ def main(argv=None) -> int:
              f"(commit {commit or '?'})", "",
              f"Success: final position error <= {task.success.position_tol} m; seeds "
              f"{res['seeds']} ({len(seeds)} episodes), never tuned on (gains chosen on 1000..1099).",
-             "", "| scheme | horizon [s] | success | median final error [m] | median first "
-             "arrival [s] | alpha >= 0 share | both pushing share |", "|---|---|---|---|---|---|---|"]
+             "", "| condition | scheme | horizon [s] | success | median final error [m] | median "
+             "first arrival [s] | alpha >= 0 share | both pushing share |",
+             "|---|---|---|---|---|---|---|---|"]
     for r in res["results"]:
         fa = r["first_arrival_median_s"]
-        lines.append(f"| {r['scheme']} | {r['steps'] * task.control.dT:.0f} | {r['successes']}/"
+        lines.append(f"| {r['condition']} | {r['scheme']} | {r['steps'] * task.control.dT:.0f} | {r['successes']}/"
                      f"{r['episodes']} = {100 * r['success_rate']:.1f} % | "
                      f"{r['final_error_median_m']:.3f} | {'-' if fa is None else f'{fa:.1f}'} | "
                      f"{r['alpha_on_share']:.2f} | {r['both_pushing_share']:.2f} |")
     lines += ["", "full: c_i is the pair's mean (the partner is visible to the rule); nocom: c_i "
               "is the agent's own force/torque. alpha >= 0 share: the teacher's own trigger "
-              "(near the payload, not yet pushing).", ""]
+              "(near the payload, not yet pushing). condition: mass=F scales the payload's mass "
+              "and moment, friction=F its floor friction.", ""]
     stem.with_suffix(".md").write_text("\n".join(lines))
     print(f"wrote {stem.with_suffix('.json')} and .md")
     return 0

@@ -83,8 +83,8 @@ def fig_dagger_training(sweep_dir, task: str, out: Path) -> str | None:
             if mean is not None:
                 ax.plot(*mean, color=col, lw=2.2, marker="o", ms=3.5,
                         label=f"{scheme} ({len(curves)} seeds)")
-        ax.set(xlabel="training episodes" if by_episode else "DAgger iteration (equal episodes each)",
-               ylabel=label)
+        xlabel = "training episodes" if by_episode else "DAgger iteration (equal episodes each)"
+        ax.set(xlabel=xlabel, ylabel=label)
         ax.grid(alpha=0.3)
         if key != "val_reward1":
             ax.set_ylim(-0.03, 1.03)

@@ -97,7 +97,7 @@ def fit(agent, X, Y, steps: int, batch: int, rng, lr: float) -> float:
     return loss
 
 
-def main(argv=None) -> int:
+def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m etcc_agent.training.dagger",
                                  description=__doc__.split("\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -120,7 +120,11 @@ def main(argv=None) -> int:
     ap.add_argument("--n-agents", type=int, help="N of the rollouts (default: the task's)")
     ap.add_argument("--run-dir", required=True)
     ap.add_argument("--force", action="store_true", help="overwrite a run dir holding a policy")
-    a = ap.parse_args(argv)
+    return ap
+
+
+def main(argv=None) -> int:
+    a = _parser().parse_args(argv)
     import torch
 
     from ..core.task import load_task
