@@ -2,6 +2,7 @@
 episode, writes its CSV, and its export loads with the torch-free core.policy (agreeing with the
 torch actor to 1e-5). Tiny sizes (preset ``smoke``): a few seconds on one core."""
 import csv
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -223,6 +224,55 @@ def test_config_overrides():
         make_config("fast", overrides={"scheme": "bogus"})
     with pytest.raises(ConfigError, match="unknown preset"):
         make_config("nope")
+
+
+#: What each kept preset sets over the dataclass defaults: the values of the shipped policies'
+#: runs (their manifests' training.config), written out so a change of a preset fails here.
+_FAST = dict(n_envs=16, obs_norm=True, twin_critic=True, policy_delay=2, target_noise=0.2,
+             lr_actor=1e-3, lr_critic=1e-3, batch_size=512, buffer_size=300_000,
+             learning_starts=5_000, update_every=1, updates_per_round=1, noise_std=0.3,
+             noise_std_final=0.05, noise_decay_episodes=4_000, random_episodes=32, tau=0.005,
+             grad_clip=1.0)
+_FAST_GUIDED = dict(_FAST, noise="ou", ou_theta=0.05, noise_std=0.05, noise_std_final=0.02,
+                    noise_decay_episodes=3_000, random_episodes=0, guide_fraction=0.25,
+                    guide_episodes=1_500, guide_noise=0.05, guide_all_episodes=128,
+                    bc_pretrain_steps=5_000, bc_weight=2.5)
+PRESET_VALUES = {
+    "paper": {}, "fast": _FAST, "fast_guided": _FAST_GUIDED,
+    "fast_guided_ego": dict(_FAST_GUIDED, obs_layout="ego"),
+    "smoke": dict(n_envs=2, batch_size=32, buffer_size=2_000, learning_starts=64, update_every=1,
+                  updates_per_round=1, episodes=4, hidden=16, lr_actor=1e-3, lr_critic=1e-3,
+                  obs_norm=True, twin_critic=True, policy_delay=2, target_noise=0.2,
+                  checkpoint_minutes=0.0, progress=False)}
+
+
+@pytest.mark.parametrize("preset", sorted(PRESET_VALUES))
+def test_presets_keep_their_values(preset):
+    from etcc_agent.training.config import TrainConfig
+    assert make_config(preset) == TrainConfig(**PRESET_VALUES[preset]).validate()
+
+
+def test_every_preset_is_used_and_derives_from_another():
+    """A preset that no shipped policy, sweep file or test uses goes (issue 15); each names the
+    preset it derives from and changes only keys that differ from it."""
+    import re
+
+    import yaml
+
+    from etcc_agent.training.config import PRESET_BASES, PRESETS, TrainConfig
+    root = Path(__file__).resolve().parents[1]
+    used = {"paper", "smoke"}                      # the paper's values; the tests
+    for m in [*root.glob("policies/*/manifest.yaml"), *root.glob("policies/variants/*/manifest.yaml"),
+              *root.glob("policies/sweeps/*/*/policy/manifest.yaml")]:
+        used.add((yaml.safe_load(m.read_text()).get("training") or {}).get("preset"))
+    for f in root.glob("config/sweeps/*.yaml"):
+        used.update(re.findall(r"^\s*preset:\s*(\S+)", f.read_text(), re.M))
+    assert set(PRESETS) <= used, f"presets nothing uses: {sorted(set(PRESETS) - used)}"
+    assert sorted(PRESETS) == sorted(PRESET_BASES)
+    for name, (base, changes) in PRESET_BASES.items():
+        parent = TrainConfig(**PRESETS[base]) if base else TrainConfig()
+        same = [k for k, v in changes.items() if getattr(parent, k) == v]
+        assert not same, f"{name} repeats {same} of {base}"
 
 
 def test_guided_pusher_turns_the_bar():

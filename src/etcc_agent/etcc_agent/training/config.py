@@ -18,9 +18,6 @@ Presets
     into the exported policy), TD3-style twin critics + target-policy smoothing + delayed actor
     updates, lr 1e-3, batch 512, one gradient update per parallel step (16 worlds), decaying
     Gaussian exploration. Exploration starts with uniformly random actions.
-``fast_big``
-    ``fast`` with batch 1024 and 2 gradient updates per parallel step: for a machine with more
-    cores/CUDA where gradient updates are cheap relative to physics.
 ``fast_guided`` (rotation)
     ``fast`` with small temporally correlated (OU, stationary std 0.16 -> 0.06) exploration and
     guided exploration: every world of the first 128 episodes and a quarter of the worlds up to episode 1500 are driven by the hand-written pusher of
@@ -30,18 +27,18 @@ Presets
     5000 behaviour-cloning steps (actor only, (u_v, u_w) only) on the pusher's samples, a cheap
     warm start before the TD3 updates take over. Random exploration almost never turns the bar
     (it needs two agents pushing the same way), so without it a CPU budget sees no reward signal.
-``fast_ego``, ``fast_guided_ego``
-    ``fast`` / ``fast_guided`` with the egocentric actor input (``obs_layout: ego``,
+``fast_guided_ego``
+    ``fast_guided`` with the egocentric actor input (``obs_layout: ego``,
     ``core.observation.policy_input``): the world observation re-expressed in the agent's body
     frame, with the payload's centroid and yaw relative to the agent. Same information, no new
     sensor; the world layout hides where the payload is from a transport agent. Guided
     exploration works for both tasks (the pusher reads the env's state).
-``fast_bc``
-    ``fast_guided_ego`` with fewer, larger gradient updates (32 worlds, 2 updates of batch 2048
-    every 4 parallel steps: the same 32 replayed transitions per env step as ``fast``) and fused
-    Adam; cheaper per env step (``benchmarks/trainer_throughput.md``).
 ``smoke``
     Tiny sizes for the test suite (a few episodes in seconds). Not for results.
+
+Each preset names the preset it derives from and only the keys it changes (``PRESET_BASES``);
+only presets that a shipped policy, a sweep file (``config/sweeps/``) or the tests use are kept.
+Where a run's config value comes from: docs/training.md, "Where a config value comes from".
 """
 from __future__ import annotations
 
@@ -50,7 +47,7 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any, Mapping
 
-__all__ = ["TrainConfig", "PRESETS", "make_config", "parse_set", "ConfigError"]
+__all__ = ["TrainConfig", "PRESETS", "PRESET_BASES", "make_config", "parse_set", "ConfigError"]
 
 
 class ConfigError(ValueError):
@@ -152,52 +149,38 @@ class TrainConfig:
         return dataclasses.asdict(self)
 
 
-PRESETS: dict[str, dict[str, Any]] = {
-    "paper": {},
-    "fast": dict(n_envs=16, obs_norm=True, twin_critic=True, policy_delay=2, target_noise=0.2,
-                 lr_actor=1e-3, lr_critic=1e-3, batch_size=512, buffer_size=300_000,
-                 learning_starts=5_000, update_every=1, updates_per_round=1,
-                 noise_std=0.3, noise_std_final=0.05, noise_decay_episodes=4_000,
-                 random_episodes=32, tau=0.005, grad_clip=1.0),
-    "fast_big": dict(n_envs=16, obs_norm=True, twin_critic=True, policy_delay=2,
-                     target_noise=0.2, lr_actor=1e-3, lr_critic=1e-3, batch_size=1024,
-                     buffer_size=1_000_000, learning_starts=10_000, update_every=1,
-                     updates_per_round=2, noise_std=0.3, noise_std_final=0.05,
-                     noise_decay_episodes=20_000, random_episodes=64, tau=0.005, grad_clip=1.0),
-    "fast_guided": dict(n_envs=16, obs_norm=True, twin_critic=True, policy_delay=2,
-                        target_noise=0.2, lr_actor=1e-3, lr_critic=1e-3, batch_size=512,
-                        buffer_size=300_000, learning_starts=5_000, update_every=1,
-                        updates_per_round=1, noise="ou", ou_theta=0.05, noise_std=0.05,
-                        noise_std_final=0.02, noise_decay_episodes=3_000, random_episodes=0,
-                        tau=0.005, grad_clip=1.0, guide_fraction=0.25, guide_episodes=1_500,
-                        guide_noise=0.05, guide_all_episodes=128, bc_pretrain_steps=5_000,
-                        bc_weight=2.5),
-    # the same variants with the egocentric actor input (observation.policy_input, layout "ego")
-    "fast_ego": dict(obs_layout="ego"),            # filled in below from "fast"
-    "fast_guided_ego": dict(obs_layout="ego"),     # ... from "fast_guided"
-    "smoke": dict(n_envs=2, batch_size=32, buffer_size=2_000, learning_starts=64, update_every=1,
-                  updates_per_round=1, episodes=4, hidden=16, lr_actor=1e-3, lr_critic=1e-3,
-                  obs_norm=True, twin_critic=True, policy_delay=2, target_noise=0.2,
-                  checkpoint_minutes=0.0, progress=False),
+#: Each preset: (the preset it derives from, or None for the dataclass defaults; the keys it
+#: changes). Only presets that a shipped policy, a sweep file or the tests use are kept.
+PRESET_BASES: dict[str, tuple[str | None, dict[str, Any]]] = {
+    "paper": (None, {}),
+    "fast": ("paper", dict(n_envs=16, obs_norm=True, twin_critic=True, policy_delay=2,
+                           target_noise=0.2, lr_actor=1e-3, lr_critic=1e-3, batch_size=512,
+                           buffer_size=300_000, learning_starts=5_000, update_every=1,
+                           noise_std=0.3, noise_std_final=0.05,
+                           noise_decay_episodes=4_000, random_episodes=32, tau=0.005,
+                           grad_clip=1.0)),
+    "fast_guided": ("fast", dict(noise="ou", ou_theta=0.05, noise_std=0.05, noise_std_final=0.02,
+                                 noise_decay_episodes=3_000, random_episodes=0,
+                                 guide_fraction=0.25, guide_episodes=1_500,
+                                 guide_all_episodes=128, bc_pretrain_steps=5_000, bc_weight=2.5)),
+    # the egocentric actor input (observation.policy_input, layout "ego")
+    "fast_guided_ego": ("fast_guided", dict(obs_layout="ego")),
+    "smoke": ("paper", dict(n_envs=2, batch_size=32, buffer_size=2_000, learning_starts=64,
+                            update_every=1, episodes=4, hidden=16,
+                            lr_actor=1e-3, lr_critic=1e-3, obs_norm=True, twin_critic=True,
+                            policy_delay=2, target_noise=0.2, checkpoint_minutes=0.0,
+                            progress=False)),
 }
 
-PRESETS["fast_ego"] = {**PRESETS["fast"], **PRESETS["fast_ego"]}
-PRESETS["fast_guided_ego"] = {**PRESETS["fast_guided"], **PRESETS["fast_guided_ego"]}
-# fast_bc: fast_guided_ego with fewer, larger updates (benchmarks/trainer_throughput.md): 32
-# worlds, 2 updates of batch 2048 every 4 parallel steps = 32 replayed transitions per env step,
-# as fast's 512 per 16; a quarter of fast's gradient steps per env step. Guide/BC fields inherited.
-PRESETS["fast_bc"] = {**PRESETS["fast_guided_ego"],
-                      **dict(n_envs=32, batch_size=2048, update_every=4, updates_per_round=2,
-                             learning_starts=16_384, adam="fused")}
-# fast_teacher (transport): fast_bc with the decentralised teacher (core/teacher.py) as guide and
-# as the BC label of every transition, a 4 x 256 actor/critic (4 x 64 cannot fit the teacher:
-# docs/training.md), alpha imitated at half weight; start it from a DAgger actor with
-# --set init_actor=RUN/policy
-PRESETS["fast_teacher"] = {**PRESETS["fast_bc"],
-                           **dict(guide="teacher", bc_target="teacher", bc_weight=2.5,
-                                  bc_alpha_weight=0.5, hidden=256, guide_fraction=0.25,
-                                  guide_episodes=10**7, guide_all_episodes=64,
-                                  bc_pretrain_steps=1250)}
+
+def _resolve_preset(name: str) -> dict[str, Any]:
+    """The keys a preset sets over the dataclass defaults (its base's, then its own)."""
+    base, changes = PRESET_BASES[name]
+    return {**(_resolve_preset(base) if base is not None else {}), **changes}
+
+
+#: preset name -> every key it sets over the dataclass defaults (resolved ``PRESET_BASES``)
+PRESETS: dict[str, dict[str, Any]] = {name: _resolve_preset(name) for name in PRESET_BASES}
 
 _FIELDS = {f.name: f for f in fields(TrainConfig)}
 

@@ -798,7 +798,7 @@ def main(argv=None) -> int:
         return 2
 
 
-def _main(argv) -> int:
+def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="etcc sweep", description=__doc__.split("\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
                                 epilog="The sweep file's format: docs/training.md, 'Sweeps', and "
@@ -819,7 +819,10 @@ def _main(argv) -> int:
                    help="seconds between progress lines (default 60)")
     p.add_argument("--dry-run", action="store_true", help="list what would start, resume and "
                                                           "skip, and exit")
-    a = p.parse_args(argv)
+    return p
+
+
+def _check_args(p: argparse.ArgumentParser, a) -> None:
     if not a.interval > 0:
         p.error("--interval must be > 0")
     if a.max_concurrent is not None and a.max_concurrent < 1:
@@ -834,26 +837,29 @@ def _main(argv) -> int:
         except ImportError:
             raise UsageError("--backend ray needs Ray, an optional extra: ./etcc setup --with "
                              "ray (requirements-ray.in)") from None
-    sweep = load_sweep(a.file, a.sweep_dir, a.backend)
-    runs = [r for r in sweep.runs if not a.only or any(fnmatch.fnmatch(r.name, g) for g in a.only)]
-    if not runs:
-        raise UsageError(f"--only {' '.join(a.only)}: matches none of the {len(sweep.runs)} runs")
-    sd = sweep.sweep_dir
-    plan = [(r, *run_state(r, sd / r.name)) for r in runs]
-    if a.dry_run:
-        for r, state, why in plan:
-            print(f"{r.name}: {'skip' if state == 'done' else state}{' (' + why + ')' if why else ''}")
-            if state != "done":
-                print("    " + shlex.join(build_argv(r, sd / r.name, state, "python")))
-        return 0
-    sd.mkdir(parents=True, exist_ok=True)
+
+
+def _print_dry_run(plan, sd: Path) -> int:
+    for r, state, why in plan:
+        print(f"{r.name}: {'skip' if state == 'done' else state}{' (' + why + ')' if why else ''}")
+        if state != "done":
+            print("    " + shlex.join(build_argv(r, sd / r.name, state, "python")))
+    return 0
+
+
+def _lock_sweep_dir(sd: Path):
+    """An exclusive lock on the sweep dir (the open file: keep it until the sweep ends)."""
     import fcntl
     lock = open(sd / "sweep.lock", "w")
     try:
         fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:
         raise UsageError(f"{sd}: another etcc sweep is running on this sweep dir") from None
-    index = Index(sweep, a.backend)
+    return lock
+
+
+def _mark_plan(index: "Index", plan):
+    """Index every planned run as done or pending; returns (runs to do, skip lines)."""
     todo, skipped = [], []
     for r, state, why in plan:
         index.refresh(r)
@@ -864,6 +870,12 @@ def _main(argv) -> int:
             index.runs[r.name]["status"] = "pending"
             todo.append(r)
     index.write()
+    return todo, skipped
+
+
+def _make_runner(a, sweep: "Sweep", index: "Index", todo):
+    """The local or Ray runner, with its limit of runs at once (``--max-concurrent``, the sweep
+    file's, or the cores (cluster CPUs) // the runs' threads)."""
     threads = max([r.threads for r in todo] or [1])
     if a.backend == "ray":
         runner = RayRunner(sweep, index, todo, 1, a.interval, address=a.address,
@@ -876,12 +888,11 @@ def _main(argv) -> int:
         limit = a.max_concurrent or sweep.max_concurrent or max(1, (os.cpu_count() or 1) // threads)
         runner = LocalRunner(sweep, index, todo, limit, a.interval)
     runner.limit = limit
-    print(f"etcc sweep: {len(runs)} runs in {sd} ({len(runs) - len(todo)} finished, {len(todo)} to "
-          f"run), at most {limit} at once, backend {a.backend}"
-          + (f" at {a.address}" if a.backend == "ray" else ""))
-    for line in skipped:
-        print(line)
-    sys.stdout.flush()
+    return runner
+
+
+def _run_forwarding_signals(runner, todo) -> None:
+    """Run the runs; SIGINT/SIGTERM go to ``runner.on_signal`` meanwhile."""
     old = {}
     for sig in (signal.SIGINT, signal.SIGTERM):
         old[sig] = signal.signal(sig, runner.on_signal)
@@ -891,6 +902,10 @@ def _main(argv) -> int:
     finally:
         for sig, h in old.items():
             signal.signal(sig, h)
+
+
+def _report(sweep: "Sweep", index: "Index", runner, plan) -> int:
+    """The summary table and the exit status (130/143 interrupted, 1 a run failed, else 0)."""
     for r, state, _ in plan:
         if r.name not in runner.results and state != "done" and runner.stopping:
             runner.results[r.name] = ("pending", "not started (interrupted)")
@@ -904,6 +919,36 @@ def _main(argv) -> int:
     if runner.stopping:
         return 130 if runner.signame == "SIGINT" else 143
     return 1 if failed else 0
+
+
+def _main(argv) -> int:
+    p = _parser()
+    a = p.parse_args(argv)
+    _check_args(p, a)
+    sweep = load_sweep(a.file, a.sweep_dir, a.backend)
+    runs = [r for r in sweep.runs if not a.only or any(fnmatch.fnmatch(r.name, g) for g in a.only)]
+    if not runs:
+        raise UsageError(f"--only {' '.join(a.only)}: matches none of the {len(sweep.runs)} runs")
+    sd = sweep.sweep_dir
+    plan = [(r, *run_state(r, sd / r.name)) for r in runs]
+    if a.dry_run:
+        return _print_dry_run(plan, sd)
+    sd.mkdir(parents=True, exist_ok=True)
+    lock = _lock_sweep_dir(sd)
+    try:
+        index = Index(sweep, a.backend)
+        todo, skipped = _mark_plan(index, plan)
+        runner = _make_runner(a, sweep, index, todo)
+        print(f"etcc sweep: {len(runs)} runs in {sd} ({len(runs) - len(todo)} finished, "
+              f"{len(todo)} to run), at most {runner.limit} at once, backend {a.backend}"
+              + (f" at {a.address}" if a.backend == "ray" else ""))
+        for line in skipped:
+            print(line)
+        sys.stdout.flush()
+        _run_forwarding_signals(runner, todo)
+        return _report(sweep, index, runner, plan)
+    finally:
+        lock.close()
 
 
 if __name__ == "__main__":
