@@ -182,3 +182,6 @@ def test_evaluate_sweep_spread_and_ship_median(tmp_path, monkeypatch):
     assert (tmp_path / "pol" / "transport_nocom" / "actor.npz").read_bytes() == (
         tmp_path / "sw" / "transport_nocom_s2" / "policy" / "actor.npz").read_bytes()
     assert "## Spread over training seeds" in (tmp_path / "rep" / "evaluation.md").read_text()
+    # the training figure is the sweep's DAgger curves (every seed), not an old progress.csv
+    assert "transport_training.png" in rep["figures"]
+    assert (tmp_path / "rep" / "transport_training.png").is_file()

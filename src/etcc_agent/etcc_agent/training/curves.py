@@ -24,11 +24,18 @@ COLORS = {"ours": "tab:green", "full": "tab:blue", "nocom": "tab:orange", "etc":
           "random": "tab:gray"}
 
 
-def read_logs(sweep_dir, task: str) -> dict:
-    """``{scheme: [(seed, rows), ...]}`` of the sweep's finished DAgger runs of ``task``."""
-    sweep_dir = Path(sweep_dir)
-    index = json.loads((sweep_dir / "sweep.json").read_text())
+def read_logs(sweep_dirs, task: str) -> dict:
+    """``{scheme: [(seed, rows), ...]}`` of the finished DAgger runs of ``task`` in one sweep
+    folder or a list of them."""
+    dirs = [sweep_dirs] if isinstance(sweep_dirs, (str, Path)) else list(sweep_dirs)
     out: dict = {}
+    for d in dirs:
+        _read_one(Path(d), task, out)
+    return out
+
+
+def _read_one(sweep_dir: Path, task: str, out: dict) -> None:
+    index = json.loads((sweep_dir / "sweep.json").read_text())
     for r in sorted(index["runs"], key=lambda r: (r["scheme"], r["seed"])):
         if Path(r["task"]).stem != task or r.get("status") != "done":
             continue
@@ -38,7 +45,6 @@ def read_logs(sweep_dir, task: str) -> dict:
         rows = json.loads(log.read_text())
         if rows:
             out.setdefault(r["scheme"], []).append((int(r["seed"]), rows))
-    return out
 
 
 def _x(rows) -> tuple[np.ndarray, bool]:
@@ -60,10 +66,10 @@ def curve_data(runs, key: str):
     return curves, (curves[0][0][:n], np.mean([y[:n] for _x0, y in curves], 0))
 
 
-def fig_dagger_training(sweep_dir, task: str, out: Path) -> str | None:
+def fig_dagger_training(sweep_dirs, task: str, out: Path) -> str | None:
     """One panel per logged quantity, a thin line per seed and a thick line for the scheme's
     mean over seeds; returns the file name written into ``out`` (None: no DAgger logs)."""
-    logs = read_logs(sweep_dir, task)
+    logs = read_logs(sweep_dirs, task)
     if not logs:
         return None
     import matplotlib

@@ -991,7 +991,11 @@ def _figures_after(report: dict, a, out: Path) -> None:
         if task_name in a.main_tasks:
             rds = {s: (report["provenance"].get(f"{task_name}_{s}") or {}).get("run_dir")
                    for s in schemes}
-            f = fig_training(Path(a.runs), task_name, out, schemes, rds)
+            f = None
+            if a.sweep:            # DAgger sweeps: every seed's validation curves (curves.py)
+                from .curves import fig_dagger_training
+                f = fig_dagger_training(a.sweep, task_name, out)
+            f = f or fig_training(Path(a.runs), task_name, out, schemes, rds)
             if f:
                 report["figures"].append(f)
 
