@@ -20,7 +20,6 @@ ROOT = Path(__file__).resolve().parents[1]
 
 #: Files others are changing now (issue 15, pending): their copies go in a later change.
 PENDING = {
-    "src/etcc_agent/etcc_agent/agent_node.py",     # _stamp_s, _yaw
     "src/etcc_tools/etcc_tools/bench_graph.py",    # _t (stamp, rounded)
 }
 

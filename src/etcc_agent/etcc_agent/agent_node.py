@@ -7,9 +7,8 @@ The control step (frame wait, input checks, grouping, handshake, consensus round
 stop decisions, telemetry content) is `etcc_agent.core.control_step.ControlStep`, ROS-free; this
 node is its adapter: parameters, discovery of robots, messages in as plain values, ROS time in
 (every /clock message under sim time, else a wall timer at dT/10), wall-clock timers (deadlines,
-the 20 ms staleness watchdog), and the actions out as messages. On shutdown (SIGINT, SIGTERM) it
-sends zero three times, then exits 0 (etcc_agent.rosnode; docs/safety.md). The node is named
-`etcc_agent_<robot>`.
+the 20 ms staleness watchdog), and the actions out as messages. On SIGINT/SIGTERM it sends zero
+three times, then exits 0 (etcc_agent.rosnode; docs/safety.md). Node name: `etcc_agent_<robot>`.
 """
 from __future__ import annotations
 
@@ -23,15 +22,13 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from std_msgs.msg import Bool
 
-from etcc_agent import topics
+from etcc_agent import rosnode, topics
 from etcc_agent.controller import ControllerError, load_controller
 from etcc_agent.core import control_step as cs
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.msgconv import stamp_s
 from etcc_agent.qos import profile
 from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
-from etcc_agent.rosnode import (EXECUTORS, SimModeQuery, check_parameters, ignore_local_endpoints,
-                                param_from_args, run_node)
 
 POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
 WATCHDOG_PERIOD = 0.02  # [s] wall clock: how often staleness is checked between steps
@@ -41,18 +38,18 @@ DEADLINE_CHECK = 0.01    # [s] periodic check of the running phase's deadline (b
 # period on (a CI failure: discovery silent for n s, a robot added late never seen)
 DISCOVER_PERIOD = 1.0
 REPLAY_WIDTH = 8   # authentic link messages older than the sender's newest step - this are refused
-LINK_QUEUE = 1000  # reader queue of a pair topic: 1 s of a 1 kHz flood before real messages are pushed out
+LINK_QUEUE = 1000  # reader queue of a pair topic: 1 s of a 1 kHz flood before real ones are lost
 LINK_DRAIN = 200   # queued link messages taken per executor wake-up
 #: state of the control step that the node shows under its own name (tests and tools read them)
-STEP_ATTRS = ("controller", "scheme", "rounds", "k", "K", "dT", "dt", "v_max", "w_max", "stale_after",
-              "wall_stale_after", "step_budget", "budget_given", "estop", "bad_inputs", "step_k", "phase",
-              "hs", "buf", "early_req", "early_est", "dropped", "prof", "tracks", "sim_mode", "last_cmd",
-              "deadline", "t_tick", "budget", "profile_summary", "_set_deadline")
+STEP_ATTRS = ("controller", "scheme", "rounds", "k", "K", "dT", "dt", "v_max", "w_max",
+              "stale_after", "wall_stale_after", "step_budget", "budget_given", "estop",
+              "bad_inputs", "step_k", "phase", "hs", "buf", "early_req", "early_est", "dropped",
+              "prof", "tracks", "sim_mode", "last_cmd", "deadline", "t_tick", "budget",
+              "profile_summary", "_set_deadline")
 
 
 def agent_node_name(robot) -> str:
-    """`etcc_agent_<robot>`: every agent its own node (and parameter services); `etcc_agent` when
-    the robot is not known yet (the node then refuses to start for want of it)."""
+    """`etcc_agent_<robot>`, or `etcc_agent` without a valid robot (the node then refuses)."""
     try:
         return f"etcc_agent_{topics.check_name(robot)}"
     except ValueError:
@@ -62,7 +59,8 @@ def agent_node_name(robot) -> str:
 class AgentNode(Node):
     def __init__(self, node_name: str | None = None, **node_kwargs):
         if node_name is None:
-            given = [p.value for p in node_kwargs.get("parameter_overrides") or [] if p.name == "robot"]
+            given = [p.value for p in node_kwargs.get("parameter_overrides") or []
+                     if p.name == "robot"]
             node_name = agent_node_name(given[-1] if given else None)
         super().__init__(node_name, **node_kwargs)
         self.sm = self._make_step()
@@ -70,20 +68,22 @@ class AgentNode(Node):
         self.wall = Clock(clock_type=ClockType.STEADY_TIME)
         self.cmd_pub = self.create_publisher(TwistStamped if self.cmd_is_stamped else Twist,
                                              topics.cmd_vel(self.robot), profile("cmd_vel"))
-        self.tel_pub = self.create_publisher(AgentTelemetry, topics.telemetry(self.robot), profile("telemetry"))
+        self.tel_pub = self.create_publisher(AgentTelemetry, topics.telemetry(self.robot),
+                                             profile("telemetry"))
         self._do = {cs.SendRequest: self._send_link, cs.SendEstimate: self._send_link,
                     cs.Command: self._send_cmd, cs.Telemetry: self._publish_telemetry,
                     cs.Wake: self._arm_pump, cs.Log: self._log}
         sm, sub = self.sm, self.create_subscription
         sub(WrenchStamped, topics.contact_wrench(self.robot), lambda m: self._feed(
-            sm.on_wrench, m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z, stamp_s(m.header.stamp)),
-            profile("wrench"))
+            sm.on_wrench, m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z,
+            stamp_s(m.header.stamp)), profile("wrench"))
         sub(TwistStamped, topics.mocap_twist(topics.PAYLOAD), lambda m: self._feed(
             sm.on_payload_twist, m.twist.linear.x, m.twist.linear.y, m.twist.angular.z,
             stamp_s(m.header.stamp)), profile("mocap"))
-        sub(PoseStamped, topics.GOAL, lambda m: self._feed(sm.on_goal, *_pose_values(m)), profile("latched"))
+        sub(PoseStamped, topics.GOAL, lambda m: self._feed(sm.on_goal, *_pose_values(m)),
+            profile("latched"))
         sub(Bool, topics.ESTOP, lambda m: self._feed(sm.on_estop, bool(m.data)), profile("latched"))
-        self.pose_subs, self.pair_pubs = {}, {}   # body -> pose sub; peer -> (request, estimate) pubs
+        self.pose_subs, self.pair_pubs = {}, {}   # body -> sub; peer -> (request, estimate) pubs
         self._subscribe_pose(topics.PAYLOAD)
         self._subscribe_pose(self.robot)
         self._discover()     # and again every DISCOVER_PERIOD, from _housekeeping and _tick
@@ -103,9 +103,9 @@ class AgentNode(Node):
         self.sim_query = None
         if sm.use_sim_time and ((not self.wall_stale_given and sm.wall_stale_after > 0)
                                 or (not sm.budget_given and sm.step_budget > 0)):
-            self.sim_query = SimModeQuery(self, lambda mode: self._feed(
+            self.sim_query = rosnode.SimModeQuery(self, lambda mode: self._feed(
                 sm.set_sim_mode, mode, self.wall_stale_given))
-        check_parameters(self, "agent_node")
+        rosnode.check_parameters(self, "agent_node")
 
     def _make_step(self) -> cs.ControlStep:
         """Read the parameters and build the control step (ValueError on a bad one)."""
@@ -117,28 +117,31 @@ class AgentNode(Node):
         task = load_task(task_path(p("task", "rotation").value))
         settings = {name: p(name, default).value for name, default in cs.settings_for(task).items()}
         self.executor_kind = p("executor", "events").value      # rosnode.EXECUTORS
-        prof = bool(p("profile", False).value)        # PROFILE line (where the periods went) at exit
+        prof = bool(p("profile", False).value)        # PROFILE line (where the time went) at exit
         cmd_type = p("cmd_vel_type", "TwistStamped").value
         policy = p("policy", "scripted").value
         if cmd_type not in ("Twist", "TwistStamped"):
             raise ValueError(f"cmd_vel_type must be Twist or TwistStamped, got {cmd_type!r}")
         cs.check_settings(float(settings["dT"]), settings["n_mode"], settings["missing"],
                           float(settings["step_budget"]))
-        if self.executor_kind not in EXECUTORS:
-            raise ValueError(f"executor must be one of {EXECUTORS}, got {self.executor_kind!r}")
+        if self.executor_kind not in rosnode.EXECUTORS:
+            raise ValueError(f"executor must be one of {rosnode.EXECUTORS}, "
+                             f"got {self.executor_kind!r}")
         controller = load_controller(policy, task)
         scheme = p("scheme", controller.scheme or "ours").value
         self.cmd_is_stamped = cmd_type == "TwistStamped"
         self.wall_stale_given = "wall_stale_after" in self._parameter_overrides
-        verifier, said = cs.link_auth(robot, p("auth", "hmac").value, p("key_file", "").value, REPLAY_WIDTH)
+        verifier, said = cs.link_auth(robot, p("auth", "hmac").value, p("key_file", "").value,
+                                      REPLAY_WIDTH)
         sm = cs.ControlStep(
             robot, task, controller, ros_now=lambda: self.get_clock().now().nanoseconds * 1e-9,
-            payload=topics.PAYLOAD, scheme=scheme, budget_given="step_budget" in self._parameter_overrides,
-            use_sim_time=bool(self.get_parameter("use_sim_time").value), verifier=verifier, profile=prof,
-            **settings)
+            payload=topics.PAYLOAD, scheme=scheme, verifier=verifier, profile=prof,
+            budget_given="step_budget" in self._parameter_overrides,
+            use_sim_time=bool(self.get_parameter("use_sim_time").value), **settings)
         self.get_logger().info(
-            f"{robot}: task {task.name}, controller {controller.name} ({controller.kind}), scheme {scheme}, "
-            f"K={sm.K}, {sm.rounds} rounds/period, limits {sm.v_max} m/s {sm.w_max} rad/s, N from {sm.n_mode}")
+            f"{robot}: task {task.name}, controller {controller.name} ({controller.kind}), scheme "
+            f"{scheme}, K={sm.K}, {sm.rounds} rounds/period, limits {sm.v_max} m/s "
+            f"{sm.w_max} rad/s, N from {sm.n_mode}")
         self._log(said)
         return sm
 
@@ -153,22 +156,23 @@ class AgentNode(Node):
     def _subscribe_pose(self, body: str) -> None:
         self.pose_subs[body] = self.create_subscription(
             PoseStamped, topics.mocap_pose(body),
-            lambda m, b=body: self._feed(self.sm.on_pose, b, *_pose_values(m), stamp_s(m.header.stamp)),
+            lambda m, b=body: self._feed(self.sm.on_pose, b, *_pose_values(m),
+                                         stamp_s(m.header.stamp)),
             profile("mocap"))
         if body not in (topics.PAYLOAD, self.robot):
-            req = self.create_publisher(LinkRequest, topics.pair_request(self.robot, body), profile("link"))
-            est = self.create_publisher(Estimate, topics.pair_estimate(self.robot, body), profile("link"))
-            self._link_sub(LinkRequest, topics.pair_request(self.robot, body), self.sm.on_request, body)
-            self._link_sub(Estimate, topics.pair_estimate(self.robot, body), self.sm.on_estimate, body)
+            rq, es = topics.pair_request(self.robot, body), topics.pair_estimate(self.robot, body)
+            req = self.create_publisher(LinkRequest, rq, profile("link"))
+            est = self.create_publisher(Estimate, es, profile("link"))
+            self._link_sub(LinkRequest, rq, self.sm.on_request, body)
+            self._link_sub(Estimate, es, self.sm.on_estimate, body)
             self.pair_pubs[body] = (req, est)
             self.sm.add_peer(body)
             self.get_logger().info(f"tracking {body} (pair {topics.pair_key(self.robot, body)})")
 
     def _link_sub(self, cls, topic: str, handler, partner: str) -> None:
-        """A pair-topic subscription that, once woken, takes every message already queued
-        (up to LINK_DRAIN) without the executor's per-message dispatch: a flood of refused
-        messages then costs a take and a cheap check each, and the queue (LINK_QUEUE deep, a
-        reader-side setting) does not overflow and push real messages out (docs/security.md)."""
+        """A pair-topic subscription that, once woken, takes what is queued (up to LINK_DRAIN):
+        a flood costs a take and a cheap check per message, and the queue (LINK_QUEUE deep)
+        does not overflow and push real messages out (docs/security.md)."""
         qos = profile("link")
         qos.depth = max(qos.depth, LINK_QUEUE)
         box = []
@@ -187,15 +191,13 @@ class AgentNode(Node):
                 self._feed(handler, got[0], partner)
         box.append(self.create_subscription(cls, topic, on_message, qos))
 
-    # ------------------------------------------------------------------ time
     def _tick(self, now: float | None = None) -> None:
         if time.monotonic() >= self.next_discover + DISCOVER_PERIOD:   # the timer fell behind
             self._discover()
         self._feed(self.sm.tick, self.get_clock().now().nanoseconds * 1e-9 if now is None else now)
 
     def _housekeeping(self) -> None:
-        """Every DEADLINE_CHECK: the running phase's deadline, and discovery when it is due (a
-        burst of this timer pushes it on by DEADLINE_CHECK each, not by a whole second)."""
+        """Every DEADLINE_CHECK: the running phase's deadline, and discovery when it is due."""
         if time.monotonic() >= self.next_discover:
             self._discover()
         self._feed(self.sm.check_deadline)
@@ -228,8 +230,7 @@ class AgentNode(Node):
 
     def _arm_pump(self, a: cs.Wake) -> None:
         if a.at is None:
-            self.pump.cancel()
-            return
+            return self.pump.cancel()
         self.pump.timer_period_ns = max(200_000, int((a.at - time.monotonic()) * 1e9))
         self.pump.reset()
 
@@ -244,7 +245,6 @@ class AgentNode(Node):
         m.header.stamp = self.get_clock().now().to_msg()
         self.pair_pubs[peer][i].publish(m)
 
-    # ------------------------------------------------------------------ safety
     def _send_cmd(self, a: cs.Command) -> None:
         if self.cmd_is_stamped:
             m = TwistStamped()
@@ -257,8 +257,7 @@ class AgentNode(Node):
         self.cmd_pub.publish(m)
 
     def stop_robot(self, times: int = 3, gap: float = 0.01, ack_timeout: float = 0.1) -> bool:
-        """Zero `times` times (`gap` s apart), then wait until the subscribers acknowledged them
-        (reliable QoS; at most `ack_timeout`): the last thing an agent does on its way out."""
+        """Zero `times` times (`gap` s apart), then wait (at most `ack_timeout`) for the acks."""
         for i in range(times):
             if i:
                 time.sleep(gap)
@@ -290,9 +289,9 @@ def _stop_robot(node) -> None:
 
 def main(argv=None) -> int:
     args = sys.argv if argv is None else argv
-    name = agent_node_name(param_from_args("robot", args))
-    ignore_local_endpoints()    # no DDS echo of the agent's own link messages (rosnode)
-    return run_node("agent_node", lambda: AgentNode(node_name=name),
+    name = agent_node_name(rosnode.param_from_args("robot", args))
+    rosnode.ignore_local_endpoints()    # no DDS echo of the agent's own link messages (rosnode)
+    return rosnode.run_node("agent_node", lambda: AgentNode(node_name=name),
                     (TaskError, ControllerError, ValueError), cleanup=_stop_robot, argv=argv)
 
 
