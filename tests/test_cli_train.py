@@ -117,7 +117,8 @@ def test_export_to_an_existing_policy_needs_force(run_dir, tmp_path, capsys):
     one_line_error(rc, err, f"--export-to {dst}", "--force", code=2)
     assert (dst / "manifest.yaml").read_text() == "keep me\n"
     rc, out, err = train(capsys, "--export-only", run_dir, "--export-to", dst, "--force")
-    assert rc == 0 and "exported" in out and "format: etcc-policy-1" in (dst / "manifest.yaml").read_text()
+    assert rc == 0 and "exported" in out
+    assert "format: etcc-policy-1" in (dst / "manifest.yaml").read_text()
 
 
 def test_export_only_without_checkpoint_is_one_line(tmp_path, capsys):

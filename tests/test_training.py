@@ -262,8 +262,9 @@ def test_every_preset_is_used_and_derives_from_another():
     from etcc_agent.training.config import PRESET_BASES, PRESETS, TrainConfig
     root = Path(__file__).resolve().parents[1]
     used = {"paper", "smoke"}                      # the paper's values; the tests
-    for m in [*root.glob("policies/*/manifest.yaml"), *root.glob("policies/variants/*/manifest.yaml"),
-              *root.glob("policies/sweeps/*/*/policy/manifest.yaml")]:
+    manifests = ("policies/*/manifest.yaml", "policies/variants/*/manifest.yaml",
+                 "policies/sweeps/*/*/policy/manifest.yaml")
+    for m in [f for g in manifests for f in root.glob(g)]:
         used.add((yaml.safe_load(m.read_text()).get("training") or {}).get("preset"))
     for f in root.glob("config/sweeps/*.yaml"):
         used.update(re.findall(r"^\s*preset:\s*(\S+)", f.read_text(), re.M))
@@ -458,7 +459,8 @@ def test_export_only_carries_the_provenance(tmp_path):
 
 def _np_mlp(sd, prefix, x):
     """Forward of ``maddpg.mlp`` from its state dict (ReLU hidden layers, linear output)."""
-    ws = sorted({int(k.split(".")[-2]) for k in sd if k.startswith(prefix) and k.endswith("weight")})
+    ws = sorted({int(k.split(".")[-2]) for k in sd
+                 if k.startswith(prefix) and k.endswith("weight")})
     for j, i in enumerate(ws):
         x = x @ sd[f"{prefix}{i}.weight"].T + sd[f"{prefix}{i}.bias"]
         if j < len(ws) - 1:
@@ -468,9 +470,14 @@ def _np_mlp(sd, prefix, x):
 
 def _np_critic_loss(agent, obs, act, rew, nxt, gamma):
     """Twin-critic TD loss for N = 2 (ego views [o_i, o_j, a_i, a_j]), no target noise."""
-    f64 = lambda m: {k: v.detach().double().numpy() for k, v in m.state_dict().items()}
-    a_sd, c_sd, at_sd, ct_sd = f64(agent.actor), f64(agent.critic), f64(agent.actor_t), f64(agent.critic_t)
-    norm = lambda sd, o: np.clip((o - sd["obs_mean"]) / sd["obs_std"], -10, 10)
+    def f64(m):
+        return {k: v.detach().double().numpy() for k, v in m.state_dict().items()}
+
+    def norm(sd, o):
+        return np.clip((o - sd["obs_mean"]) / sd["obs_std"], -10, 10)
+
+    a_sd, c_sd = f64(agent.actor), f64(agent.critic)
+    at_sd, ct_sd = f64(agent.actor_t), f64(agent.critic_t)
     on, nn_ = norm(a_sd, obs.astype(float)), norm(at_sd, nxt.astype(float))
     a2 = np.tanh(_np_mlp(at_sd, "net.", nn_))
 
@@ -517,7 +524,8 @@ def test_update_lowers_the_critic_loss_and_moves_targets_by_tau(adam):
     for net, src in (("actor_t", agent.actor), ("critic_t", agent.critic)):
         online = dict(src.named_parameters())
         for n, p in getattr(agent, net).named_parameters():
-            want = (1 - cfg.tau) * before_t[f"{net}.{n}"] + cfg.tau * online[n].detach().double().numpy()
+            want = ((1 - cfg.tau) * before_t[f"{net}.{n}"]
+                    + cfg.tau * online[n].detach().double().numpy())
             np.testing.assert_allclose(p.detach().double().numpy(), want, rtol=0, atol=1e-6)
             assert not np.allclose(p.detach().numpy(), before_t[f"{net}.{n}"], atol=1e-7)
     for _ in range(150):

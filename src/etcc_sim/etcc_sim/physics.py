@@ -598,7 +598,8 @@ class World:
     def payload_momentum(self) -> np.ndarray:
         """``(m vx, m vy, I w)`` of the payload [N s, N s, N m s]."""
         v = self.payload.velocity
-        return np.array([self.mass * v[0], self.mass * v[1], self.moment * self.payload.angular_velocity])
+        return np.array([self.mass * v[0], self.mass * v[1],
+                         self.moment * self.payload.angular_velocity])
 
     def payload_vertices(self) -> np.ndarray:
         """Payload polygon in the world frame ``[V, 2]`` [m]."""
@@ -634,32 +635,32 @@ def _contact_sums_batch(worlds) -> tuple[np.ndarray, np.ndarray]:
             Fs.append(np.frombuffer(w._arb_buf.float_buf(), dtype=np.float64))
     if not Is:
         return acc.reshape(B, n, 3), other
-    I = np.concatenate(Is).reshape(-1, 3)
+    ints = np.concatenate(Is).reshape(-1, 3)
     F = np.concatenate(Fs).reshape(-1, 10)
     counts = np.array(counts)
     offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
     wi = np.repeat(np.arange(B), counts)                         # world of each record
     pids = np.array([w._payload_id for w in worlds], dtype=np.uintp)[wi]
-    a_is_p = I[:, 0] == pids
-    sel = a_is_p | (I[:, 1] == pids)
+    a_is_p = ints[:, 0] == pids
+    sel = a_is_p | (ints[:, 1] == pids)
     if not sel.any():
         return acc.reshape(B, n, 3), other
     # global sub-step index of each record (marks are cumulative record counts per sub-step)
     marks = (np.stack([w._marks for w in worlds]) // 3 + offsets[:, None]).ravel()
-    sub = np.searchsorted(marks, np.arange(len(I)), side="right")
+    sub = np.searchsorted(marks, np.arange(len(ints)), side="right")
     sub_pos = np.concatenate([w._sub_pos for w in worlds])       # [B * K, 2]
-    I, F, a_is_p, sub, wi = I[sel], F[sel], a_is_p[sel], sub[sel], wi[sel]
+    ints, F, a_is_p, sub, wi = ints[sel], F[sel], a_is_p[sel], sub[sel], wi[sel]
     # total_impulse is what body A received; take the points on the payload's own surface
     J = np.where(a_is_p[:, None], F[:, 0:2], -F[:, 0:2])
     p1 = np.where(a_is_p[:, None], F[:, 2:4], F[:, 4:6])
     p2 = np.where(a_is_p[:, None], F[:, 6:8], F[:, 8:10])
     # a disc touches a convex polygon in one point; two-point records (none in the shipped
     # scenes) are approximated by the mid-point
-    pt = np.where((I[:, 2] >= 2)[:, None], 0.5 * (p1 + p2), p1)
+    pt = np.where((ints[:, 2] >= 2)[:, None], 0.5 * (p1 + p2), p1)
     r = pt - sub_pos[np.minimum(sub, B * K - 1)]
     ang = r[:, 0] * J[:, 1] - r[:, 1] * J[:, 0]
     vals = np.concatenate([J, ang[:, None]], 1)
-    oid = np.where(a_is_p, I[:, 1], I[:, 0])
+    oid = np.where(a_is_p, ints[:, 1], ints[:, 0])
     ids = np.concatenate([w._agent_ids_sorted for w in worlds])  # per world sorted
     order = np.concatenate([b * n + w._agent_order for b, w in enumerate(worlds)])
     srt = np.argsort(ids, kind="stable")

@@ -20,8 +20,9 @@ Presets
     Gaussian exploration. Exploration starts with uniformly random actions.
 ``fast_guided`` (rotation)
     ``fast`` with small temporally correlated (OU, stationary std 0.16 -> 0.06) exploration and
-    guided exploration: every world of the first 128 episodes and a quarter of the worlds up to episode 1500 are driven by the hand-written pusher of
-    ``training/guide.py`` (``guide``; it reads the env's state) plus OU noise, and the actor loss gets a
+    guided exploration: every world of the first 128 episodes and a quarter of the worlds up to
+    episode 1500 are driven by the hand-written pusher of ``training/guide.py`` (``guide``; it
+    reads the env's state) plus OU noise, and the actor loss gets a
     TD3+BC term (Fujimoto & Gu 2021: ``-Q / mean|Q| + bc_weight * ||(u_v, u_w) - pusher||^2`` on
     guided samples only; alpha is never imitated). After the first 128 episodes the actor gets
     5000 behaviour-cloning steps (actor only, (u_v, u_w) only) on the pusher's samples, a cheap
@@ -189,7 +190,8 @@ def _coerce(key: str, value: Any) -> Any:
     if key not in _FIELDS:
         raise ConfigError(f"unknown training key {key!r} (known: {', '.join(sorted(_FIELDS))})")
     default = getattr(TrainConfig(), key)
-    if isinstance(value, str) and isinstance(default, (int, float)) and not isinstance(default, bool):
+    numeric = isinstance(default, (int, float)) and not isinstance(default, bool)
+    if isinstance(value, str) and numeric:
         try:            # YAML 1.1 reads "3e-4" as a string
             value = float(value)
         except ValueError:

@@ -28,7 +28,6 @@ bar. It needs the env's ``payload_omega`` and ``c`` (``GUIDE_KEYS``).
 """
 from __future__ import annotations
 
-
 import numpy as np
 
 from ..core.geometry import wrap_angle
@@ -110,7 +109,7 @@ def scripted_action(task, info: dict, rng: np.random.Generator, arms=None) -> np
     written for the pinned bar and moves the transport payload much less) on the privileged
     state, scaled to [-1, 1]; ``alpha`` uniform in [-1, 1] as for the pusher."""
     from ..core.scripted import ScriptedController
-    ctl = ScriptedController(task)   # stateless; building it costs microseconds, a step milliseconds
+    ctl = ScriptedController(task)   # stateless; building it costs microseconds, a step ms
     yaw_goal = info["payload_yaw"] if not task.goal.track_yaw else info.get("goal_yaw")
     a = np.asarray(ctl.act(info["payload_pos"], info["payload_yaw"], info["goal_pos"], yaw_goal,
                            info["agent_pos"], info["agent_yaw"]), dtype=float)

@@ -205,9 +205,9 @@ class ReplayBuffer:
         self.size = int(min(self.size + b, self.cap))
 
     def sample(self, batch: int, rng: np.random.Generator):
-        """``(obs, act, rew, nxt, guided, label)`` of ``batch`` uniformly drawn transitions as CPU torch
-        tensors. They are views of one buffer that the NEXT call overwrites: consume (or clone)
-        them first, as ``MADDPG.update`` does."""
+        """``(obs, act, rew, nxt, guided, label)`` of ``batch`` uniformly drawn transitions as
+        CPU torch tensors. They are views of one buffer that the NEXT call overwrites: consume
+        (or clone) them first, as ``MADDPG.update`` does."""
         idx = rng.integers(0, self.size, size=batch)
         if self._out is None or self._out.shape[0] != batch:
             self._out = torch.empty((batch, self.dim), dtype=torch.float32)
