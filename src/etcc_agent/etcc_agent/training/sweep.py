@@ -191,7 +191,8 @@ def load_sweep(path, sweep_dir=None, backend: str = "local") -> Sweep:
             for task in tasks:
                 for scheme in schemes:
                     for seed in seeds:
-                        name = f"{Path(str(task)).stem}_{scheme}_s{seed}" + (f"_{tag}" if tag else "")
+                        name = (f"{Path(str(task)).stem}_{scheme}_s{seed}"
+                                + (f"_{tag}" if tag else ""))
                         spec = RunSpec(name=name, task=str(task), scheme=str(scheme), seed=seed,
                                        tag=tag, trainer=trainer, preset=preset,
                                        overrides=dict(overrides), args=args,
@@ -241,7 +242,8 @@ def run_state(spec: RunSpec, rd: Path) -> tuple[str, str]:
         summ = _read_yaml(rd / "summary.yaml")
         cfg = _read_yaml(rd / "config.yaml") or {}
         want_ep = int(spec.overrides.get("episodes", cfg.get("episodes", spec.episodes)) or 0)
-        want_mm = float(spec.overrides.get("max_minutes", cfg.get("max_minutes", spec.max_minutes)) or 0)
+        want_mm = float(spec.overrides.get("max_minutes",
+                                           cfg.get("max_minutes", spec.max_minutes)) or 0)
         if isinstance(summ, dict) and (rd / "policy" / "manifest.yaml").is_file():
             ep, wall = int(summ.get("episodes", 0)), float(summ.get("wall_time_s", 0))
             how = summ.get("stopped_by")
@@ -399,7 +401,8 @@ class Tracker:
         by_ep = (s.episodes - c.episode) / rate if s.episodes and rate > 0 else math.inf
         by_time = 60 * s.max_minutes - c.wall if s.max_minutes > 0 else math.inf
         eta = min(by_ep, by_time)
-        which = "" if not math.isfinite(eta) else (" (max_minutes)" if by_time < by_ep else " (episodes)")
+        which = ("" if not math.isfinite(eta)
+                 else " (max_minutes)" if by_time < by_ep else " (episodes)")
         return (f"{s.name}: episode {c.episode}{budget}, success (last {len(c.succ)}) "
                 f"{'-' if succ is None else f'{100 * succ:.0f} %'}, {fmt_s(c.wall)} of run time, "
                 f"ETA {fmt_s(max(0.0, eta))}{which}")
@@ -439,7 +442,8 @@ class Index:
         t.read()
         v = validation_score(spec, rd)
         self.runs[spec.name].update(episodes=t.episode if t.first else None,
-                                    success_last100=None if t.success() is None else round(t.success(), 4),
+                                    success_last100=(None if t.success() is None
+                                                     else round(t.success(), 4)),
                                     validation=v)
 
     def write(self) -> None:
@@ -456,7 +460,8 @@ def read_index(sweep_dir) -> dict:
     try:
         doc = json.loads(p.read_text())
     except FileNotFoundError:
-        raise ValueError(f"{p}: no sweep index (not a sweep dir, or the sweep never started)") from None
+        raise ValueError(f"{p}: no sweep index (not a sweep dir, or the sweep never "
+                         "started)") from None
     except ValueError as e:
         raise ValueError(f"{p}: not valid JSON: {e}") from None
     if doc.get("format") != SWEEP_INDEX_FORMAT:
@@ -470,7 +475,8 @@ def seed_policies(sweep_dir, tag: str | None = None) -> dict:
     ``tag=None`` and two tags for one (task, scheme) a ValueError says to pick one."""
     sweep_dir = Path(sweep_dir).resolve()
     out, tags = {}, collections.defaultdict(set)
-    for r in sorted(read_index(sweep_dir)["runs"], key=lambda r: (r["task"], r["scheme"], r["seed"])):
+    runs = read_index(sweep_dir)["runs"]
+    for r in sorted(runs, key=lambda r: (r["task"], r["scheme"], r["seed"])):
         if tag is not None and r.get("tag", "") != tag:
             continue
         pol = sweep_dir / r["policy_dir"]
@@ -534,7 +540,8 @@ def _last_line(p: Path) -> str:
     try:
         with open(p, "rb") as fh:
             fh.seek(max(0, os.path.getsize(p) - 4096))
-            lines = [ln.strip() for ln in fh.read().decode(errors="replace").splitlines() if ln.strip()]
+            text = fh.read().decode(errors="replace")
+            lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
         return lines[-1][:300] if lines else ""
     except OSError:
         return ""
@@ -620,7 +627,8 @@ class Runner:
             status, note = "stopped", f"stopped by {stopped_by}, checkpointed: a re-run resumes it"
         elif self.stopping and rc in (0, -signal.SIGTERM, -signal.SIGKILL, 143, 137):
             status, note = "stopped", (f"stopped (exit {rc}): a re-run continues it"
-                                       + (" from its last checkpoint" if spec.trainer == "train" else ""))
+                                       + (" from its last checkpoint"
+                                          if spec.trainer == "train" else ""))
         else:
             last = rec.get("error") or _last_line(rd / LOG_ERR) or "(no stderr)"
             status = "failed"
@@ -630,7 +638,8 @@ class Runner:
         self.index.set(spec.name, status=status, exit_code=rc, log=f"{spec.name}/{LOG_ERR}",
                        node=rec.get("node"))
         took = fmt_s(rec.get("end", time.time()) - rec.get("start", time.time()))
-        self.say(f"{status.upper() if status == 'failed' else status} {spec.name} after {took}: {note}")
+        shown = status.upper() if status == "failed" else status
+        self.say(f"{shown} {spec.name} after {took}: {note}")
 
     def progress(self, trackers) -> None:
         n_done = sum(1 for s, _ in self.results.values())
@@ -781,12 +790,13 @@ def summary_table(sweep: Sweep, index: Index, results: dict) -> str:
         st, note = results.get(spec.name, (r["status"], ""))
         succ = r.get("success_last100")
         val = (r.get("validation") or {}).get("value")
-        rows.append((spec.name, spec.trainer, st, "-" if r.get("episodes") is None else str(r["episodes"]),
+        rows.append((spec.name, spec.trainer, st,
+                     "-" if r.get("episodes") is None else str(r["episodes"]),
                      "-" if succ is None else f"{100 * succ:.0f} %",
                      "-" if val is None else f"{val:.3f}", note if st != "done" else ""))
     w = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
-    return "\n".join(("  ".join(c.ljust(w[i]) for i, c in enumerate(r[:-1])) + "  " + r[-1]).rstrip()
-                     for r in rows)
+    return "\n".join(("  ".join(c.ljust(w[i]) for i, c in enumerate(r[:-1])) + "  "
+                      + r[-1]).rstrip() for r in rows)
 
 
 def main(argv=None) -> int:
