@@ -38,11 +38,10 @@ from etcc_agent import topics
 from etcc_agent.core import metrics
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.qos import profile
+from etcc_agent.rosnode import EXECUTORS, make_executor, run_node
 from etcc_msgs.msg import AgentTelemetry, MocapStatus
 from etcc_msgs.srv import AddRobot, RemoveRobot, ResetEpisode
 from etcc_sim.physics import World
-from etcc_agent.rosnode import EXECUTORS, make_executor, run_node
-
 
 #: std_msgs/String, JSON {"step", "episode", "dropped": [robots], "why": {robot: reason}}: published
 #: (reliable) for every lockstep step the world advanced without an agent's telemetry, so the bag
@@ -80,7 +79,8 @@ class SimNode(Node):
         self.cmd_timeout = float(p("cmd_timeout", 0.5).value)
         self.lockstep_timeout = float(p("lockstep_timeout", 2.0).value)
         self.start_timeout = float(p("start_timeout", 30.0).value)
-        self.settle = float(p("settle", 1.0).value)   # wall s after all agents are up, before frame 0
+        # wall s after all agents are up, before frame 0
+        self.settle = float(p("settle", 1.0).value)
         self.wait_recorder = bool(p("wait_for_recorder", False).value)
         self.recorder_matched: dict[str, int] = {}
         if self.wait_recorder:
@@ -100,7 +100,9 @@ class SimNode(Node):
         # estimator stand in for them (the hardware path in closed loop, etcc_mocap_bridge).
         self.truth_prefix = str(p("truth_prefix", "").value).rstrip("/")
         if self.truth_prefix and not re.fullmatch(r"(/[A-Za-z][A-Za-z0-9_]*)+", self.truth_prefix):
-            raise ValueError(f"truth_prefix must be empty or like /sim/truth, got {self.truth_prefix!r}")
+            raise ValueError(
+                f"truth_prefix must be empty or like /sim/truth, got {self.truth_prefix!r}"
+            )
         if self.mode not in ("realtime", "fast", "lockstep"):
             raise ValueError(f"mode must be realtime, fast or lockstep, got {self.mode!r}")
         if self.cmd_type not in ("Twist", "TwistStamped"):
@@ -112,8 +114,9 @@ class SimNode(Node):
 
         self.clock_pub = self.create_publisher(Clock, topics.CLOCK, 10)
         self.goal_pub = self.create_publisher(PoseStamped, topics.GOAL, profile("latched"))
-        self.status_pub = self.create_publisher(MocapStatus, self.truth_prefix + topics.MOCAP_STATUS,
-                                                profile("status"))
+        self.status_pub = self.create_publisher(
+            MocapStatus, self.truth_prefix + topics.MOCAP_STATUS, profile("status")
+        )
         self.pose_pubs, self.twist_pubs, self.wrench_pubs, self.cmd_subs = {}, {}, {}, {}
         self._body_pubs(topics.PAYLOAD)
         self.cmd: dict[str, tuple[float, float, float]] = {}   # robot -> (v, w, sim time received)
@@ -124,7 +127,8 @@ class SimNode(Node):
         self._String = String
         self.dropped_pub = self.create_publisher(String, AGENTS_DROPPED, 10)
         self.cmd_timeout_pub = self.create_publisher(String, CMD_TIMEOUT, 10)
-        self.dropped_steps: dict[str, int] = {}   # robot -> steps of this episode advanced without it
+        # robot -> steps of this episode advanced without it
+        self.dropped_steps: dict[str, int] = {}
         self.dropped_now: set[str] = set()        # robots the last step went on without
         for r in self.robots:
             self._robot_interfaces(r)
@@ -137,22 +141,32 @@ class SimNode(Node):
         # and never runs backwards: a reset moves t_base past the old episode's end.
         self.t_base = float(p("time_offset", 1.0).value)
         self.history: list[np.ndarray] = []
-        self.get_logger().info(f"task {self.task.name}, robots {self.robots}, mode {self.mode}, seed {self.seed}")
+        self.get_logger().info(
+            f"task {self.task.name}, robots {self.robots}, mode {self.mode}, seed {self.seed}"
+        )
 
     # ------------------------------------------------------------------ interfaces
     def _body_pubs(self, body: str) -> None:
         pre = self.truth_prefix
-        self.pose_pubs[body] = self.create_publisher(PoseStamped, pre + topics.mocap_pose(body), profile("mocap"))
-        self.twist_pubs[body] = self.create_publisher(TwistStamped, pre + topics.mocap_twist(body), profile("mocap"))
+        self.pose_pubs[body] = self.create_publisher(
+            PoseStamped, pre + topics.mocap_pose(body), profile("mocap")
+        )
+        self.twist_pubs[body] = self.create_publisher(
+            TwistStamped, pre + topics.mocap_twist(body), profile("mocap")
+        )
 
     def _robot_interfaces(self, r: str) -> None:
         self._body_pubs(r)
-        self.wrench_pubs[r] = self.create_publisher(WrenchStamped, self.truth_prefix + topics.contact_wrench(r),
-                                                    profile("wrench"))
+        self.wrench_pubs[r] = self.create_publisher(
+            WrenchStamped, self.truth_prefix + topics.contact_wrench(r), profile("wrench")
+        )
         cls = TwistStamped if self.cmd_type == "TwistStamped" else Twist
-        self.cmd_subs[r] = self.create_subscription(cls, topics.cmd_vel(r), lambda m, r=r: self._on_cmd(r, m),
-                                                    profile("cmd_vel"))
-        self.create_subscription(AgentTelemetry, topics.telemetry(r), self._on_telemetry, profile("telemetry"))
+        self.cmd_subs[r] = self.create_subscription(
+            cls, topics.cmd_vel(r), lambda m, r=r: self._on_cmd(r, m), profile("cmd_vel")
+        )
+        self.create_subscription(
+            AgentTelemetry, topics.telemetry(r), self._on_telemetry, profile("telemetry")
+        )
 
     def _drop_robot_interfaces(self, r: str) -> None:
         for d in (self.pose_pubs, self.twist_pubs, self.wrench_pubs):
@@ -199,7 +213,10 @@ class SimNode(Node):
             return res
         st = self.world.state
         if len(self.robots) + 1 > self.task.team.n_max:
-            res.success, res.message = False, f"the task allows at most {self.task.team.n_max} robots"
+            res.success, res.message = (
+                False,
+                f"the task allows at most {self.task.team.n_max} robots",
+            )
             return res
         apos = np.vstack([st.agent_pos, [[req.x, req.y]]])
         ayaw = np.append(st.agent_yaw, req.yaw)
@@ -244,25 +261,37 @@ class SimNode(Node):
         m = PoseStamped()
         m.header.stamp, m.header.frame_id = self._stamp(), topics.WORLD_FRAME
         m.pose.position.x, m.pose.position.y = float(st.goal_pos[0]), float(st.goal_pos[1])
-        m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w = _quat(st.goal_yaw)
+        m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w = (
+            _quat(st.goal_yaw)
+        )
         self.goal_pub.publish(m)
 
     def _publish_body(self, body, pos, yaw, vel, omega, stamp) -> None:
         m = PoseStamped()
         m.header.stamp, m.header.frame_id = stamp, topics.WORLD_FRAME
         m.pose.position.x, m.pose.position.y = float(pos[0]), float(pos[1])
-        m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w = _quat(yaw)
+        m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w = (
+            _quat(yaw)
+        )
         self.pose_pubs[body].publish(m)
         t = TwistStamped()
         t.header.stamp, t.header.frame_id = stamp, topics.WORLD_FRAME
-        t.twist.linear.x, t.twist.linear.y, t.twist.angular.z = float(vel[0]), float(vel[1]), float(omega)
+        t.twist.linear.x, t.twist.linear.y, t.twist.angular.z = (
+            float(vel[0]),
+            float(vel[1]),
+            float(omega),
+        )
         self.twist_pubs[body].publish(t)
 
     def publish_frame(self) -> None:
         st, stamp = self.world.state, self._stamp()
-        self._publish_body(topics.PAYLOAD, st.payload_pos, st.payload_yaw, st.payload_vel, st.payload_omega, stamp)
+        self._publish_body(
+            topics.PAYLOAD, st.payload_pos, st.payload_yaw, st.payload_vel, st.payload_omega, stamp
+        )
         for i, r in enumerate(self.robots):
-            self._publish_body(r, st.agent_pos[i], st.agent_yaw[i], st.agent_vel[i], st.agent_omega[i], stamp)
+            self._publish_body(
+                r, st.agent_pos[i], st.agent_yaw[i], st.agent_vel[i], st.agent_omega[i], stamp
+            )
             w = WrenchStamped()
             w.header.stamp, w.header.frame_id = stamp, topics.WORLD_FRAME
             w.wrench.force.x, w.wrench.force.y = float(st.f[i, 0]), float(st.f[i, 1])
@@ -292,7 +321,9 @@ class SimNode(Node):
         self.dropped_steps, self.dropped_now = {}, set()
         self.cmd.clear()
         self._publish_goal()
-        self.get_logger().info(f"episode {self.episode} (seed {seed}): goal yaw {self.world.state.goal_yaw:+.3f} rad")
+        self.get_logger().info(
+            f"episode {self.episode} (seed {seed}): goal yaw {self.world.state.goal_yaw:+.3f} rad"
+        )
 
     def commands(self) -> np.ndarray:
         """The commands for the next period; a robot whose last cmd_vel is older than
@@ -305,7 +336,9 @@ class SimNode(Node):
                 self.timed_out.discard(r)
             elif r in self.cmd and r not in self.timed_out:
                 self.timed_out.add(r)
-                self.get_logger().warning(f"{r}: no cmd_vel for {self.sim_time() - t_rx:.2f} s: robot stopped")
+                self.get_logger().warning(
+                    f"{r}: no cmd_vel for {self.sim_time() - t_rx:.2f} s: robot stopped"
+                )
                 self.cmd_timeout_pub.publish(self._String(data=json.dumps(
                     {"episode": self.episode, "step": self.step_k, "t": round(self.sim_time(), 6),
                      "robot": r, "last_cmd": [v, w], "last_cmd_t": round(t_rx, 6)})))
@@ -313,7 +346,9 @@ class SimNode(Node):
 
     def live_agents(self) -> list[str]:
         now = time.monotonic()
-        return [r for r in self.robots if now - self.telemetry_seen.get(r, -1e9) < self.lockstep_timeout]
+        return [
+            r for r in self.robots if now - self.telemetry_seen.get(r, -1e9) < self.lockstep_timeout
+        ]
 
     def spin_for(self, executor, seconds: float) -> None:
         end = time.monotonic() + seconds
@@ -340,10 +375,13 @@ class SimNode(Node):
         why = {}
         for r in self.robots:
             if r not in self.telemetry_seen or self.telemetry_step.get(r, -1) >= k:
-                continue           # an agent never heard of (a robot added without one) is not waited for
+                continue   # an agent never heard of (a robot added without one) is not waited for
             age = now - self.telemetry_seen[r]
-            why[r] = (f"no telemetry for step {k} within {self.lockstep_timeout} s" if age < self.lockstep_timeout
-                      else f"silent for {age:.1f} s")
+            why[r] = (
+                f"no telemetry for step {k} within {self.lockstep_timeout} s"
+                if age < self.lockstep_timeout
+                else f"silent for {age:.1f} s"
+            )
         self._mark_dropped(k, why)
 
     def _mark_dropped(self, k: int, why: dict) -> None:
@@ -372,8 +410,13 @@ class SimNode(Node):
                     if self.count_publishers(topics.pair_estimate(a, b)) < 2]
             if self.wait_recorder:  # the recorder's subscriptions matched every agent publisher
                 m = self.recorder_matched
-                out += [f"recorder on {a}<->{b}" for i, a in enumerate(self.robots) for b in self.robots[i + 1:]
-                        if m.get(topics.pair_estimate(a, b), 0) < 2 or m.get(topics.pair_request(a, b), 0) < 2]
+                out += [
+                    f"recorder on {a}<->{b}"
+                    for i, a in enumerate(self.robots)
+                    for b in self.robots[i + 1 :]
+                    if m.get(topics.pair_estimate(a, b), 0) < 2
+                    or m.get(topics.pair_request(a, b), 0) < 2
+                ]
                 out += [f"recorder on {r}" for r in self.robots
                         if m.get(topics.telemetry(r), 0) < 1 or m.get(topics.cmd_vel(r), 0) < 1]
             return out
@@ -395,12 +438,22 @@ class SimNode(Node):
         e = st.error()
         yaw_err = np.array([h[2] for h in self.history]) if self.history else np.zeros(1)
         # P (time to within 10 deg) is defined for a task that tracks yaw (rotation)
-        P = metrics.transport_time(yaw_err, self.dT, 10.0) if self.task.goal.track_yaw else float("nan")
-        out = {"episode": self.episode, "task": self.task.name, "robots": list(self.robots),
-               "steps": self.step_k, "t": round(st.t, 3),
-               "error_pos": float(np.hypot(e[0], e[1])), "error_yaw_deg": float(np.degrees(abs(e[2]))),
-               "P": None if not np.isfinite(P) else float(P),
-               "success": bool(self.task.success.check(e))}
+        P = (
+            metrics.transport_time(yaw_err, self.dT, 10.0)
+            if self.task.goal.track_yaw
+            else float("nan")
+        )
+        out = {
+            "episode": self.episode,
+            "task": self.task.name,
+            "robots": list(self.robots),
+            "steps": self.step_k,
+            "t": round(st.t, 3),
+            "error_pos": float(np.hypot(e[0], e[1])),
+            "error_yaw_deg": float(np.degrees(abs(e[2]))),
+            "P": None if not np.isfinite(P) else float(P),
+            "success": bool(self.task.success.check(e)),
+        }
         if self.mode == "lockstep":  # robot -> steps the world advanced without its telemetry
             out["agents_dropped"] = dict(sorted(self.dropped_steps.items()))
         return out
@@ -417,7 +470,13 @@ class SimNode(Node):
             if self.mode == "lockstep":
                 self.wait_agents(executor)
             elif self.mode == "realtime":
-                self.spin_for(executor, max(0.0, t_wall0 + (self.world.t - sim0 + self.dT) / self.rate - time.monotonic()))
+                self.spin_for(
+                    executor,
+                    max(
+                        0.0,
+                        t_wall0 + (self.world.t - sim0 + self.dT) / self.rate - time.monotonic(),
+                    ),
+                )
             else:
                 executor.spin_once(timeout_sec=0.0)
             if self.step_k >= steps:
@@ -443,7 +502,10 @@ def _run(node) -> int:
 
 
 def main(argv=None) -> int:
-    return run_node("sim_node", SimNode, (TaskError, ValueError, RuntimeError), spin=_run, argv=argv)
+    return run_node(
+        "sim_node", SimNode, (TaskError, ValueError, RuntimeError), spin=_run, argv=argv
+    )
+
 
 if __name__ == "__main__":
     sys.exit(main())
