@@ -91,7 +91,12 @@ def test_partner_seen_in_the_estimate_frees_the_slot(task):
     # heading at yaw 0: w > 0 turns left (+y), w < 0 right (-y)
     assert a_minus[1] < 0 < a_plus[1]
     assert alone[1] * a_plus[1] < 0 or alone[1] * a_minus[1] < 0
-    assert alone[2] == 1.0          # near the payload, not touching: it asks for estimates
+    # alpha: +1 only within talk_range (0.05 m) of the payload and not touching: here the gap is
+    # 0.5 - 0.1 = 0.4 m (no talk); 0.04 m from the base it asks, 0.01 m (touching) it does not
+    assert alone[2] == -1.0
+    for gap, alpha in ((0.04, 1.0), (0.01, -1.0)):
+        near = (2.5 - 0.32659863 - task.agent.radius - gap, 2.5 + 0.1)
+        assert t.act_one(_obs((2.5, 2.5), near, 0.0, (3.3, 2.5)), (3.3, 2.5), 0.0)[2] == alpha
 
 
 def test_limits_and_batch_shape(task):

@@ -77,7 +77,10 @@ class TeacherParams:
         partner_torque: |c_T| above this [N m] tells the partner's side (a partner pushing
             near the torque-free point flips the sign of its small torque step to step).
         touch_gap: an agent within this gap [m] of the payload counts as touching.
-        talk_range: alpha = +1 within this distance [m] of the payload when not touching.
+        talk_range: alpha = +1 within this distance [m] of the payload when not touching:
+            0.05, the last few cm of the approach, where the slot is settled (0.45 had the
+            link on in 69 % of the steps under the ours scheme, dev seeds 1000..1099, with
+            98 % success; 0.1: 48 %, 97 %; 0.05: 14 %, 97 %).
         steer_gain: slow-down of the non-steering pusher per radian of misalignment.
         slow_at_goal_only: travel slows down near the stand-off point only (True), not at
             every waypoint of the path around the payload (False, the first version: the
@@ -112,7 +115,7 @@ class TeacherParams:
     partner_force: float = 1.5
     partner_torque: float = 0.3
     touch_gap: float = 0.02
-    talk_range: float = 0.45
+    talk_range: float = 0.05
     slow_at_goal_only: bool = True
     edge_hyst_deg: float = 45.0
 
