@@ -6,9 +6,8 @@ import time
 
 import pytest
 
-from rostest_util import spin_until
-
 from etcc_agent.msgconv import stamp_s
+from rostest_util import spin_until
 
 pytestmark = pytest.mark.ros
 
@@ -16,6 +15,7 @@ pytestmark = pytest.mark.ros
 @pytest.fixture
 def sim():
     import rclpy
+
     from etcc_tools.launcher import Launcher, ProcessSpec
 
     spec = ProcessSpec("sim", run=("etcc_sim", "sim_node"),
@@ -37,6 +37,7 @@ def sim():
 def test_mocap_contract_and_services(sim):
     from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
     from rclpy.qos import QoSProfile, ReliabilityPolicy
+
     from etcc_agent import topics
     from etcc_agent.qos import profile
     from etcc_msgs.msg import MocapStatus
@@ -45,12 +46,16 @@ def test_mocap_contract_and_services(sim):
     node = sim
     poses = {b: [] for b in ("payload", "tb3_1", "tb3_2", "tb3_3", "tb3_9")}
     for b in poses:
-        node.create_subscription(PoseStamped, topics.mocap_pose(b), poses[b].append, profile("mocap"))
+        node.create_subscription(
+            PoseStamped, topics.mocap_pose(b), poses[b].append, profile("mocap")
+        )
     reliable_got = []
     node.create_subscription(PoseStamped, topics.mocap_pose("payload"), reliable_got.append,
                              QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
     wrenches, status, goal = [], [], []
-    node.create_subscription(WrenchStamped, topics.contact_wrench("tb3_1"), wrenches.append, profile("wrench"))
+    node.create_subscription(
+        WrenchStamped, topics.contact_wrench("tb3_1"), wrenches.append, profile("wrench")
+    )
     node.create_subscription(MocapStatus, topics.MOCAP_STATUS, status.append, profile("status"))
     assert spin_until(node, lambda: len(poses["tb3_1"]) > 5 and status, 30)
     # latched goal reaches a late subscriber
@@ -59,11 +64,16 @@ def test_mocap_contract_and_services(sim):
     assert goal[0].header.frame_id == "world"
 
     p = poses["payload"][-1]
-    assert p.header.frame_id == "world" and math.hypot(p.pose.position.x - 2, p.pose.position.y - 2) < 1e-6
+    assert (
+        p.header.frame_id == "world"
+        and math.hypot(p.pose.position.x - 2, p.pose.position.y - 2) < 1e-6
+    )
     stamps = [stamp_s(m.header.stamp) for m in poses["tb3_1"]]
     assert all(b > a for a, b in zip(stamps, stamps[1:]))
     assert all(abs(round(s / 0.1) * 0.1 - s) < 1e-6 for s in stamps), "stamps are frame times k*dT"
-    assert reliable_got == [], "mocap poses must be best-effort (a reliable subscriber gets nothing)"
+    assert reliable_got == [], (
+        "mocap poses must be best-effort (a reliable subscriber gets nothing)"
+    )
     assert wrenches and wrenches[-1].header.frame_id == "world"
     assert list(status[-1].bodies) == ["payload", "tb3_1", "tb3_2", "tb3_3"]
 
@@ -107,4 +117,6 @@ def test_mocap_contract_and_services(sim):
     assert r.success and r.seed == 42
     t_before = stamps[-1]
     spin_until(node, lambda: False, 0.5)
-    assert stamp_s(poses["tb3_1"][-1].header.stamp) > t_before, "time never runs backwards across a reset"
+    assert stamp_s(poses["tb3_1"][-1].header.stamp) > t_before, (
+        "time never runs backwards across a reset"
+    )
