@@ -276,6 +276,17 @@ def test_every_preset_is_used_and_derives_from_another():
         assert not same, f"{name} repeats {same} of {base}"
 
 
+def test_exploration_schedule_of_a_batch():
+    """The noise std decays linearly over noise_decay_episodes; every world is guided in the
+    first guide_all_episodes, then guide_fraction of them until guide_episodes, then none."""
+    from etcc_agent.training.train import _exploration_std, _n_guided
+    cfg = make_config("fast_guided")            # 0.05 -> 0.02 over 3000; all 128, 1/4 to 1500
+    assert [_exploration_std(cfg, e) for e in (0, 1500, 3000, 9000)] == pytest.approx(
+        [0.05, 0.035, 0.02, 0.02])
+    assert [_n_guided(cfg, e, 16) for e in (0, 127, 128, 1499, 1500)] == [16, 16, 4, 4, 0]
+    assert _n_guided(make_config("fast"), 0, 16) == 0
+
+
 def test_guided_pusher_turns_the_bar():
     """The exploration pusher (rotation), on the env state as the trainer feeds it, turns the bar
     towards the goal."""
