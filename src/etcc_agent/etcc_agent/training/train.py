@@ -24,7 +24,10 @@ below 10^9; ``etcc evaluate`` uses world seeds from 10^9 up, so the two never ov
 Loop: all ``n_envs`` worlds start together and run the task's fixed horizon (time limit only: the
 TD target always bootstraps). Every parallel step adds ``n_envs`` joint transitions; every
 ``update_every`` parallel steps, ``updates_per_round`` gradient updates (once the buffer holds
-``learning_starts`` transitions).
+``learning_starts`` transitions). ``train()`` is that loop in a dozen lines; its parts follow it
+in the order they run (``_start_run``, ``_run_batch`` with ``_Exploration``, ``_act`` and
+``_learn``, ``_bc_warm_start``, ``_ProgressLog``, ``_checkpoint``, ``_finish``). Every
+hyper-parameter is a field of ``config.TrainConfig``.
 """
 from __future__ import annotations
 
