@@ -117,3 +117,58 @@ def test_every_wait_of_a_step_ends_within_the_step_budget(rig):
     rig.run_steps(2)
     assert deadlines and max(deadlines) <= 0.06 + 1e-9, deadlines
     assert rig.last().status == rig.AgentTelemetry.STATUS_OK
+
+
+
+class _NoLinks:
+    """Drives but never asks for links (alpha < 0): the agent says "on" only where the peer does."""
+    kind, scheme, name = "test", None, "no-links"
+
+    def act(self, obs, goal):
+        return np.array([0.1, 0.5, -1.0])
+
+
+@pytest.mark.ros
+def test_an_estimate_from_a_peer_not_live_here_is_answered_closed_off_once(rig):
+    """docs/ros_graph.md: an estimate from a robot that is not live here is answered "closed, off",
+    once per step. tb3_1 asks nobody (alpha < 0) and takes tb3_2's link live because tb3_2 asks;
+    tb3_3 is tracked but silent, so tb3_1 never said "on" to it and its handshake close tells it
+    nothing. While tb3_1's rounds of step k run, tb3_3 sends an estimate per round as if the link
+    were live: tb3_1 answers "closed, off" for step k once, and uses none of them."""
+    from etcc_agent import topics
+    from etcc_agent.qos import profile
+    from test_bad_input import _consensus_by_hand
+
+    rig.bodies["tb3_3"] = (1.4, 1.8)
+    end = time.monotonic() + 20
+    while time.monotonic() < end and not (
+            "tb3_3" in rig.agent.pair_pubs
+            and rig.world.count_subscribers(topics.pair_estimate("tb3_1", "tb3_3")) >= 1):
+        rig.run_steps(1)
+    rig.agent.controller = _NoLinks()
+    rig.run_steps(2)                          # alpha < 0 is in force from the next step on
+    m = rig.last()
+    assert "tb3_3" in m.tracked and [j for j, g in zip(m.neighbors, m.gamma) if g] == ["tb3_2"], m
+    answers, sent = [], []
+    target = {"k": None}
+
+    def during_rounds(e):                     # tb3_1's estimate to tb3_2: its rounds are running
+        if e.sender == "tb3_1" and e.step == target["k"]:
+            rig.send_estimate("tb3_3", "tb3_1", e.step, e.round, [500.0, 0.0, 0.0], pair="tb3_3")
+            sent.append(e.round)
+    rig.world.create_subscription(rig.LinkRequest, topics.pair_request("tb3_1", "tb3_3"),
+                                  lambda a: answers.append(a) if a.sender == "tb3_1" else None, profile("link"))
+    rig.world.create_subscription(rig.Estimate, topics.pair_estimate("tb3_1", "tb3_2"), during_rounds,
+                                  profile("link"))
+    rig.spin(0.5)
+    target["k"] = k = rig.agent.step_k + 1
+    rig.run_steps(1)
+    rig.spin(0.3)
+    assert len(sent) == rig.agent.rounds, f"tb3_1 ran {len(sent)} rounds with tb3_2 in step {k}"
+    mine = [(a.on, a.ack) for a in answers if a.step == k]
+    assert mine.count((False, True)) == 1 and not any(on for on, _ack in mine), \
+        f"not one 'closed, off' to tb3_3 for step {k}: {mine}"
+    m = rig.last()
+    assert m.step == k
+    want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
+    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6), "tb3_3's estimate was used"
