@@ -316,3 +316,51 @@ def test_discovery_goes_on_after_a_burst_of_timer_calls(rig):
     while time.monotonic() < end and "tb3_7" not in rig.agent.pose_subs:
         rig.ex.spin_once(timeout_sec=0.01)
     assert "tb3_7" in rig.agent.pose_subs and "tb3_7" in rig.agent.pair_pubs
+
+
+def test_a_step_ends_without_timers_when_the_spin_polls(rig):
+    """All of an agent's EventsExecutor timers were seen to stall for 4 s (steps waiting on a
+    deadline then never end; the lockstep simulator went on without the agents). The spin
+    (rosnode.spin_until_stopped) calls AgentNode.poll after every wake-up, which ends the waits by
+    itself. Here no timer fires (all cancelled, the one-shot never armed) and the own pose is
+    missing, so the step waits for it (frame_wait): spinning alone it stays there, poll ends it."""
+    import time
+    from etcc_agent.core import control_step as cs
+    for t in rig.agent.timers:
+        t.cancel()
+    rig.agent._do[cs.Wake] = lambda a: None
+    rig.pose_ok["tb3_1"] = False
+    rig.frame()
+    end = time.monotonic() + 0.5
+    while time.monotonic() < end:
+        rig.ex.spin_once(timeout_sec=0.01)
+    assert rig.agent.phase == "frame" and not rig.tel
+    rig.agent.poll()
+    for _ in range(20):
+        rig.ex.spin_once(timeout_sec=0.01)
+    assert rig.agent.phase == "idle" and rig.tel[-1].status == rig.AgentTelemetry.STATUS_WAITING
+
+
+def test_the_spin_polls_the_node_after_every_wake_up():
+    import threading
+    import time
+    import rclpy
+    from etcc_agent import rosnode
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    node = rclpy.create_node("poll_probe", context=ctx)
+    calls = []
+
+    def poll():
+        calls.append(time.monotonic())
+        if len(calls) == 5:
+            rclpy.try_shutdown(context=ctx)
+    node.poll = poll
+    guard = threading.Timer(5.0, rclpy.try_shutdown, kwargs=dict(context=ctx))   # never hang
+    guard.start()
+    try:
+        rosnode.spin_until_stopped(node, "single")    # nothing to do: it wakes every SPIN_WAKE
+    finally:
+        guard.cancel()
+        node.destroy_node()
+    assert len(calls) == 5 and calls[-1] - calls[0] < 5 * rosnode.SPIN_WAKE + 0.5
