@@ -86,7 +86,7 @@ class AgentNode(Node):
         self.pose_subs, self.pair_pubs = {}, {}   # body -> sub; peer -> (request, estimate) pubs
         self._subscribe_pose(topics.PAYLOAD)
         self._subscribe_pose(self.robot)
-        self._discover()     # and again every DISCOVER_PERIOD, from poll and _tick
+        self._discover()     # and again every DISCOVER_PERIOD, from _housekeeping and _tick
         # ROS time in: every /clock message under sim time (exact, lockstep-safe), else dT/10
         if sm.use_sim_time:
             from rosgraph_msgs.msg import Clock as ClockMsg
@@ -98,7 +98,7 @@ class AgentNode(Node):
         # (agents silent for 2 s after a partner was SIGKILLed); this bounds a miss to 10 ms
         self.pump = self.create_timer(1.0, self._on_pump, clock=self.wall)
         self.pump.cancel()
-        self.create_timer(DEADLINE_CHECK, self.poll, clock=self.wall)
+        self.create_timer(DEADLINE_CHECK, self._housekeeping, clock=self.wall)
         self.create_timer(WATCHDOG_PERIOD, lambda: self._feed(sm.watchdog), clock=self.wall)
         self.sim_query = None
         if sm.use_sim_time and ((not self.wall_stale_given and sm.wall_stale_after > 0)
@@ -170,8 +170,9 @@ class AgentNode(Node):
             self.get_logger().info(f"tracking {body} (pair {topics.pair_key(self.robot, body)})")
 
     def _link_sub(self, cls, topic: str, handler, partner: str) -> None:
-        """A pair-topic subscription that, once woken, takes what is queued (up to LINK_DRAIN), so
-        that a flood does not overflow the queue and push real messages out (docs/security.md)."""
+        """A pair-topic subscription that, once woken, takes what is queued (up to LINK_DRAIN):
+        a flood costs a take and a cheap check per message, and the queue (LINK_QUEUE deep)
+        does not overflow and push real messages out (docs/security.md)."""
         qos = profile("link")
         qos.depth = max(qos.depth, LINK_QUEUE)
         box = []
@@ -195,13 +196,11 @@ class AgentNode(Node):
             self._discover()
         self._feed(self.sm.tick, self.get_clock().now().nanoseconds * 1e-9 if now is None else now)
 
-    def poll(self) -> None:
-        """Every DEADLINE_CHECK and after each wake-up of the spin (rosnode), timers or not (an
-        agent's EventsExecutor timers were seen to stall 4 s): deadline, discovery, watchdog."""
+    def _housekeeping(self) -> None:
+        """Every DEADLINE_CHECK: the running phase's deadline, and discovery when it is due."""
         if time.monotonic() >= self.next_discover:
             self._discover()
         self._feed(self.sm.check_deadline)
-        self._feed(self.sm.watchdog)
 
     def _on_pump(self) -> None:
         self.pump.cancel()          # one shot; a Wake arms it again

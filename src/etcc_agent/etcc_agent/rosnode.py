@@ -116,18 +116,12 @@ def make_executor(kind: str = "single", context=None):
 
 
 def spin_until_stopped(node, executor: str = "single") -> None:
-    """Spin `node` until a signal (or a shutdown): wakes at least every SPIN_WAKE seconds, and
-    calls the node's `poll()` (if it has one) after every wake-up: checks that must go on even
-    when the executor's timers do not (the agent's deadlines; rclpy's EventsExecutor was seen to
-    fire none of an agent's timers for 4 s)."""
+    """Spin `node` until a signal (or a shutdown): wakes at least every SPIN_WAKE seconds."""
     ex = make_executor(executor, context=node.context)
     ex.add_node(node)
-    poll = getattr(node, "poll", None)
     try:
         while rclpy.ok(context=node.context):
             ex.spin_once(timeout_sec=SPIN_WAKE)
-            if poll is not None:
-                poll()
     finally:
         ex.remove_node(node)
 
