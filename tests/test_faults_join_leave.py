@@ -3,9 +3,9 @@
 A rotation episode starts with 5 robots (simulator in lockstep, one agent process per robot,
 scripted controller, N from the tracked robots: n_mode:=tracked) and the recorder. At about 5 s of
 sim time the agents of tb3_4 and tb3_5 are killed (SIGKILL) and their robots removed
-(/sim/remove_robot); at about 8 s a robot tb3_6 is added (/sim/add_robot) and a new agent process
-started for it (Launcher.add). The payload must still reach the goal (within 10 deg), and from the
-recorded telemetry every remaining agent keeps a valid neighbour set throughout:
+(/sim/remove_robot) and an agent process for a new robot tb3_6 is started (Launcher.add); at about
+8 s the robot tb3_6 is added (/sim/add_robot). The payload must still reach the goal (within 10
+deg), and from the recorded telemetry every remaining agent keeps a valid neighbour set throughout:
 
 - its neighbours are robots it tracks, and its tracked robots are robots that exist in the
   simulator (a removed robot disappears within a short grace: stale_after plus two steps);
@@ -85,12 +85,15 @@ def test_robots_leave_and_join_while_running(tmp_path):
         for r in removed:
             call(RemoveRobot, topics.SIM_REMOVE_ROBOT, "no robot", name=r)
         k_removed = max(last_step.values())
-        assert spin_until(lambda: max(last_step.values()) >= 80, 300), last_step
-        call(AddRobot, topics.SIM_ADD_ROBOT, "exists already", name="tb3_6", x=3.0, y=1.0, yaw=math.pi / 2)
-        k_added = max(last_step.values())
+        # the new robot's agent boots first (it waits, no pose of its own yet): its start-up (several
+        # wall seconds on a loaded machine, while the lockstep simulator runs on faster than real
+        # time) is not what this test measures; it once left the agent 46 steps or none before the end
         params = dict(next(s for s in run.launcher.specs if s.name == "agent_tb3_1").params, robot="tb3_6")
         run.launcher.add(ProcessSpec("agent_tb3_6", run=("etcc_agent", "agent_node"), params=params,
                                      on_exit="ignore"))
+        assert spin_until(lambda: max(last_step.values()) >= 80, 300), last_step
+        call(AddRobot, topics.SIM_ADD_ROBOT, "exists already", name="tb3_6", x=3.0, y=1.0, yaw=math.pi / 2)
+        k_added = max(last_step.values())
         rc, summaries = run.wait(400)
     finally:
         node.destroy_node()
