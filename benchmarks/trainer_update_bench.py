@@ -26,8 +26,8 @@ import torch
 
 def bench(preset: str, batches, n_agents: int, overrides: dict, warmup: int, chunks: int,
           chunk_s: float, buffer: int, seed: int = 0) -> list[dict]:
-    from etcc_agent.training.config import make_config
-    from etcc_agent.training.maddpg import MADDPG, OBS_DIM, ACT_DIM, ReplayBuffer
+    from etcc_training.config import make_config
+    from etcc_training.maddpg import MADDPG, OBS_DIM, ACT_DIM, ReplayBuffer
 
     torch.set_num_threads(1)
     rows = []
@@ -76,7 +76,7 @@ def bench(preset: str, batches, n_agents: int, overrides: dict, warmup: int, chu
 
 
 def main(argv=None) -> int:
-    from etcc_agent.training.config import parse_set
+    from etcc_training.config import parse_set
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--preset", default="fast")
     ap.add_argument("--batches", type=int, nargs="+", default=[512, 2048, 4096])

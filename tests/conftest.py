@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-for pkg in ("etcc_agent", "etcc_sim", "etcc_mocap_bridge", "etcc_tools"):
+for pkg in ("etcc_agent", "etcc_sim", "etcc_training", "etcc_mocap_bridge", "etcc_tools"):
     p = str(ROOT / "src" / pkg)
     if p not in sys.path:
         sys.path.insert(0, p)

@@ -12,15 +12,15 @@ import pytest
 torch = pytest.importorskip("torch")
 pytest.importorskip("pymunk")
 
-from etcc_agent.training import evaluate as ev  # noqa: E402
 from etcc_tools import cli  # noqa: E402
+from etcc_training import evaluate as ev  # noqa: E402
 from test_cli import one_line_error  # noqa: E402
 
 
 @pytest.fixture(scope="module")
 def smoke_policy(tmp_path_factory):
-    from etcc_agent.training.config import make_config
-    from etcc_agent.training.train import train
+    from etcc_training.config import make_config
+    from etcc_training.train import train
     d = tmp_path_factory.mktemp("pol")
     torch.set_num_threads(1)
     cfg = make_config("smoke", overrides={"task": "transport", "scheme": "ours", "episodes": 2})

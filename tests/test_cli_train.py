@@ -9,8 +9,8 @@ import pytest
 torch = pytest.importorskip("torch")
 pytest.importorskip("pymunk")
 
-from etcc_agent.training import train as T  # noqa: E402
 from etcc_tools import cli  # noqa: E402
+from etcc_training import train as T  # noqa: E402
 from test_cli import one_line_error  # noqa: E402
 
 
@@ -136,7 +136,7 @@ def test_eta_counts_max_minutes_when_it_stops_the_run():
 
 
 def test_progress_reporter_reads_the_csv_and_shows_the_max_minutes_eta(tmp_path):
-    from etcc_agent.training.config import make_config
+    from etcc_training.config import make_config
     cfg = make_config("smoke", overrides={"episodes": 1_000_000, "max_minutes": 10, "n_envs": 2})
     csv = tmp_path / "progress.csv"
     csv.write_text(",".join(T.CSV_FIELDS) + "\n")

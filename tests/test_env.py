@@ -142,7 +142,7 @@ def test_deterministic_for_a_seed():
 
 
 def test_training_adapter_uses_batch_env():
-    from etcc_agent.training.envs import env_backend, make_env
+    from etcc_training.envs import env_backend, make_env
     assert env_backend() == "etcc_sim.env.BatchEnv"
     env = make_env(load_task("rotation"), 5, 2, "ours")
     obs = env.reset([1, 2])

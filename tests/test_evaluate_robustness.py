@@ -18,9 +18,9 @@ torch = pytest.importorskip("torch")
 pymunk = pytest.importorskip("pymunk")
 
 from etcc_agent.core.task import load_task  # noqa: E402
-from etcc_agent.training import evaluate as ev  # noqa: E402
-from etcc_agent.training.envs import make_env  # noqa: E402
 from etcc_tools import cli  # noqa: E402
+from etcc_training import evaluate as ev  # noqa: E402
+from etcc_training.envs import make_env  # noqa: E402
 from test_cli import one_line_error  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -138,8 +138,8 @@ def make_pushes(env, task):
 # ----------------------------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def smoke_policy(tmp_path_factory):
-    from etcc_agent.training.config import make_config
-    from etcc_agent.training.train import train
+    from etcc_training.config import make_config
+    from etcc_training.train import train
     d = tmp_path_factory.mktemp("pol")
     torch.set_num_threads(1)
     cfg = make_config("smoke", overrides={"task": "transport", "scheme": "ours", "episodes": 2})
@@ -258,7 +258,7 @@ def test_robustness_alone_or_beside_the_main_table(project, capsys):
 # ----------------------------------------------------------------------------------------------
 def test_a_dagger_policy_is_labelled_dagger_with_its_teacher_and_net(tmp_path):
     rd = tmp_path / "dag"
-    p = subprocess.run([sys.executable, "-m", "etcc_agent.training.dagger", "--task", "transport",
+    p = subprocess.run([sys.executable, "-m", "etcc_training.dagger", "--task", "transport",
                         "--scheme", "ours", "--iterations", "0", "--episodes", "1",
                         "--val-episodes", "1", "--fit-steps", "1", "--batch", "8", "--hidden",
                         "8", "--layers", "3", "--run-dir", str(rd)],

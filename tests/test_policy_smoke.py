@@ -41,8 +41,8 @@ pytest.importorskip("pymunk")
 
 from etcc_agent.core.policy import load_policy  # noqa: E402
 from etcc_agent.core.task import load_task  # noqa: E402
-from etcc_agent.training import envs, evaluate  # noqa: E402
-from etcc_agent.training.train import EVAL_SEED_BASE  # noqa: E402
+from etcc_training import envs, evaluate  # noqa: E402
+from etcc_training.train import EVAL_SEED_BASE  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 M = 50          # trials per policy: about 4 s for rotation (N = 5), 2 s for transport on one core

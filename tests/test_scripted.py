@@ -177,7 +177,7 @@ def test_no_guide_is_given_the_direction(rotation, name):
     changes nothing it does: it is not given a direction. Under the directional reading
     (yaw_symmetry 1) the same swap flips the direction-following guides, so this test fails if
     the error a guide reads (Task.error) ever carries the drawn end again."""
-    from etcc_agent.training.guide import GUIDES, GUIDE_KEYS, draw_arms
+    from etcc_training.guide import GUIDES, GUIDE_KEYS, draw_arms
     guide = GUIDES[name]
     arms = draw_arms(rotation, 1, 5, np.random.default_rng(3))
 
@@ -194,8 +194,8 @@ def test_no_guide_is_given_the_direction(rotation, name):
 
 
 def test_agree_guide_keys_are_passed_by_the_trainer():
-    from etcc_agent.training import train as train_mod
-    from etcc_agent.training.guide import GUIDE_KEYS
+    from etcc_training import train as train_mod
+    from etcc_training.guide import GUIDE_KEYS
     assert train_mod.GUIDE_KEYS is GUIDE_KEYS
     assert {"payload_omega", "c"} <= set(GUIDE_KEYS)
 

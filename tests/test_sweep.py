@@ -1,4 +1,4 @@
-"""`etcc sweep` (etcc_agent.training.sweep) at toy size: the concurrency limit holds (each run's
+"""`etcc sweep` (etcc_training.sweep) at toy size: the concurrency limit holds (each run's
 start and end time as the trainer itself wrote them), a re-run skips what finished and repeats
 what failed, a failed run is reported and does not stop the others, SIGTERM reaches the trainers,
 the Ray backend does the same on a local 2-CPU Ray instance (127.0.0.1), and one real `etcc
@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from etcc_agent.training import sweep as sw
+from etcc_training import sweep as sw
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -129,7 +129,7 @@ def test_local_limit_failure_report_and_resume(tmp_path, capsys):
 def test_sigterm_reaches_the_trainers_and_the_sweep_waits(tmp_path):
     f = fake_sweep(tmp_path, [0, 1], sleep=60)
     sd = tmp_path / "sw"
-    p = subprocess.Popen([sys.executable, "-m", "etcc_agent.training.sweep", str(f),
+    p = subprocess.Popen([sys.executable, "-m", "etcc_training.sweep", str(f),
                           "--max-concurrent", "2"], stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, text=True)
     deadline = time.time() + 30

@@ -12,8 +12,8 @@ pytest.importorskip("pymunk")
 
 from etcc_agent.core.observation import OBS_LAYOUT  # noqa: E402
 from etcc_agent.core.policy import PolicyError, load_policy  # noqa: E402
-from etcc_agent.training.config import ConfigError, make_config, parse_set  # noqa: E402
-from etcc_agent.training.train import CSV_FIELDS, train  # noqa: E402
+from etcc_training.config import ConfigError, make_config, parse_set  # noqa: E402
+from etcc_training.train import CSV_FIELDS, train  # noqa: E402
 
 
 @pytest.fixture(autouse=True)
@@ -72,7 +72,7 @@ def test_train_checkpoint_resume_export(tmp_path):
     assert man["n_agents_trained"] == 2 and man["K_trained"] == 1
     assert man["training"]["episodes"] == 8
     assert tuple(man["observation"]["layout"]) == OBS_LAYOUT
-    from etcc_agent.training.maddpg import Actor
+    from etcc_training.maddpg import Actor
     actor = Actor(cfg.hidden, cfg.layers)
     actor.load_state_dict(torch.load(run / "checkpoint.pt", weights_only=False)["agent"]["actor"])
     obs = np.random.default_rng(0).normal(2.0, 1.5, (64, 3, 12)).astype(np.float32)
@@ -139,7 +139,7 @@ def test_evaluate_metrics_from_the_paper_definitions(monkeypatch, scheme, rounds
     """evaluate.run_trials' C, R_c, P, messages, success and E on the scripted histories above,
     each computed by hand from the paper's definitions (rotation: dT = 0.1 s, dT/dt = 5)."""
     from etcc_agent.core.task import load_task
-    from etcc_agent.training import evaluate
+    from etcc_training import evaluate
     monkeypatch.setattr(evaluate, "make_env", lambda task, n, B, scheme: _ScriptedEnv(B))
 
     class Zero:
@@ -248,7 +248,7 @@ PRESET_VALUES = {
 
 @pytest.mark.parametrize("preset", sorted(PRESET_VALUES))
 def test_presets_keep_their_values(preset):
-    from etcc_agent.training.config import TrainConfig
+    from etcc_training.config import TrainConfig
     assert make_config(preset) == TrainConfig(**PRESET_VALUES[preset]).validate()
 
 
@@ -259,7 +259,7 @@ def test_every_preset_is_used_and_derives_from_another():
 
     import yaml
 
-    from etcc_agent.training.config import PRESET_BASES, PRESETS, TrainConfig
+    from etcc_training.config import PRESET_BASES, PRESETS, TrainConfig
     root = Path(__file__).resolve().parents[1]
     used = {"paper", "smoke"}                      # the paper's values; the tests
     manifests = ("policies/*/manifest.yaml", "policies/variants/*/manifest.yaml",
@@ -279,7 +279,7 @@ def test_every_preset_is_used_and_derives_from_another():
 def test_exploration_schedule_of_a_batch():
     """The noise std decays linearly over noise_decay_episodes; every world is guided in the
     first guide_all_episodes, then guide_fraction of them until guide_episodes, then none."""
-    from etcc_agent.training.train import _exploration_std, _n_guided
+    from etcc_training.train import _exploration_std, _n_guided
     cfg = make_config("fast_guided")            # 0.05 -> 0.02 over 3000; all 128, 1/4 to 1500
     assert [_exploration_std(cfg, e) for e in (0, 1500, 3000, 9000)] == pytest.approx(
         [0.05, 0.035, 0.02, 0.02])
@@ -291,8 +291,8 @@ def test_guided_pusher_turns_the_bar():
     """The exploration pusher (rotation), on the env state as the trainer feeds it, turns the bar
     towards the goal."""
     from etcc_agent.core.task import load_task
-    from etcc_agent.training.envs import make_env
-    from etcc_agent.training.guide import GUIDES, draw_arms
+    from etcc_training.envs import make_env
+    from etcc_training.guide import GUIDES, draw_arms
     task = load_task("rotation")
     env = make_env(task, 5, 4, "nocom")
     rng = np.random.default_rng(0)
@@ -326,7 +326,7 @@ def test_ego_policy_export_and_inference(tmp_path):
     observation itself (given the goal) and agrees with the torch actor on that input; the
     transport guide 'scripted' drives the first episodes."""
     from etcc_agent.core import observation as ob
-    from etcc_agent.training.maddpg import Actor
+    from etcc_training.maddpg import Actor
     cfg = make_config("smoke", overrides={
         "task": "transport", "scheme": "ours", "episodes": 4, "obs_layout": "ego",
         "guide": "scripted", "guide_fraction": 0.5, "guide_episodes": 4, "guide_all_episodes": 2,
@@ -356,8 +356,8 @@ def test_ego_policy_export_and_inference(tmp_path):
 
 def test_scripted_guide_moves_the_transport_payload():
     from etcc_agent.core.task import load_task
-    from etcc_agent.training.envs import make_env
-    from etcc_agent.training.guide import GUIDES
+    from etcc_training.envs import make_env
+    from etcc_training.guide import GUIDES
     task = load_task("transport")
     env = make_env(task, 2, 8, "full")
     rng = np.random.default_rng(0)
@@ -385,7 +385,7 @@ def test_evaluate_report_with_variants(tmp_path):
 
     import yaml
 
-    from etcc_agent.training.evaluate import main as evaluate
+    from etcc_training.evaluate import main as evaluate
     pol = tmp_path / "policies"
     for scheme, layout in (("ours", "ego"), ("nocom", "world")):
         cfg = make_config("smoke", overrides={"task": "transport", "scheme": scheme,
@@ -428,10 +428,10 @@ def test_sigterm_stops_after_a_batch_with_checkpoint_and_export(tmp_path):
     import yaml
     root = Path(__file__).resolve().parents[1]
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-        [str(root / "src" / p) for p in ("etcc_agent", "etcc_sim")]
+        [str(root / "src" / p) for p in ("etcc_agent", "etcc_sim", "etcc_training")]
         + [os.environ.get("PYTHONPATH", "")]), OMP_NUM_THREADS="1")
     run = tmp_path / "sig"
-    cmd = [sys.executable, "-m", "etcc_agent.training.train", "--task", "transport", "--scheme",
+    cmd = [sys.executable, "-m", "etcc_training.train", "--task", "transport", "--scheme",
            "ours", "--preset", "smoke", "--set", "episodes=100000", "--run-dir", str(run)]
     p = subprocess.Popen(cmd, env=env, cwd=root, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          text=True)
@@ -455,7 +455,7 @@ def test_sigterm_stops_after_a_batch_with_checkpoint_and_export(tmp_path):
 
 
 def test_export_only_carries_the_provenance(tmp_path):
-    from etcc_agent.training.train import main
+    from etcc_training.train import main
     run, out = tmp_path / "run", tmp_path / "exported"
     assert main(["--task", "transport", "--scheme", "nocom", "--preset", "smoke", "--set",
                  "episodes=2", "--run-dir", str(run)]) == 0
@@ -502,7 +502,7 @@ def _np_critic_loss(agent, obs, act, rew, nxt, gamma):
 
 
 def _toy_agent(**over):
-    from etcc_agent.training.maddpg import MADDPG
+    from etcc_training.maddpg import MADDPG
     cfg = make_config("smoke", overrides={"twin_critic": True, "policy_delay": 1,
                                           "target_noise": 0.0, "grad_clip": 0.0, "tau": 0.05,
                                           **over})
@@ -555,7 +555,7 @@ def test_actor_step_leaves_critic_gradients_alone():
 
 
 def test_replay_sample_is_the_stored_rows_and_state_round_trips():
-    from etcc_agent.training.maddpg import ReplayBuffer
+    from etcc_training.maddpg import ReplayBuffer
     buf = ReplayBuffer(50, 2)
     data = _toy_batch(70)                       # wraps the ring once
     buf.add(*data[:4], guided=(np.arange(70) % 3 == 0).astype(np.float32))

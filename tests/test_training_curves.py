@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from etcc_agent.training.curves import curve_data, fig_dagger_training, read_logs
+from etcc_training.curves import curve_data, fig_dagger_training, read_logs
 
 
 def _sweep(tmp_path, runs):

@@ -10,10 +10,10 @@ import yaml
 
 from etcc_agent.core.policy import load_policy
 from etcc_agent.core.task import load_task
-from etcc_agent.training import dagger
-from etcc_agent.training.config import ConfigError, make_config
-from etcc_agent.training.maddpg import ReplayBuffer
-from etcc_agent.training.train import init_actor_from, train
+from etcc_training import dagger
+from etcc_training.config import ConfigError, make_config
+from etcc_training.maddpg import ReplayBuffer
+from etcc_training.train import init_actor_from, train
 
 
 def test_buffer_label_defaults_to_the_action_and_keeps_a_given_one():
@@ -44,7 +44,7 @@ def test_teacher_labels_every_transition(tmp_path, monkeypatch):
                                           "obs_layout": "world", "episodes": 2,
                                           "learning_starts": 10 ** 6})
     seen = {}
-    import etcc_agent.training.maddpg as md       # train() imports it from there at call time
+    import etcc_training.maddpg as md       # train() imports it from there at call time
     orig = md.ReplayBuffer
 
     class Spy(orig):
@@ -94,7 +94,7 @@ def test_init_actor_loads_weights_and_frozen_normaliser(tmp_path):
 def test_init_actor_rejects_a_mismatched_policy(tmp_path):
     cfg = make_config("smoke", overrides={"task": "transport", "episodes": 2})
     train(cfg, tmp_path / "a")
-    from etcc_agent.training.maddpg import MADDPG
+    from etcc_training.maddpg import MADDPG
     import torch
     big = make_config("smoke", overrides={"task": "transport", "hidden": 32})
     with pytest.raises(ConfigError, match="hidden/layers"):
@@ -152,7 +152,7 @@ def test_evaluate_sweep_spread_and_ship_median(tmp_path, monkeypatch):
     median seed by validation (here forced by writing the validation figures)."""
     import json
 
-    from etcc_agent.training import evaluate, sweep
+    from etcc_training import evaluate, sweep
     monkeypatch.chdir(tmp_path)
     (tmp_path / "sw.yaml").write_text(yaml.safe_dump({
         "sweep_dir": "sw", "grids": [{"trainer": "dagger", "tasks": ["transport"],

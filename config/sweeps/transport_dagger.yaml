@@ -1,4 +1,4 @@
-# DAgger from the transport teacher (python -m etcc_agent.training.dagger), three seeds per
+# DAgger from the transport teacher (python -m etcc_training.dagger), three seeds per
 # scheme; a run is finished when its run dir holds policy/manifest.yaml (a DAgger run has no
 # checkpoint: an unfinished one starts again from the beginning). One grid per seed, so that a
 # sweep cut short has every scheme at the lower seeds.

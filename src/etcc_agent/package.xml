@@ -3,7 +3,7 @@
 <package format="3">
   <name>etcc_agent</name>
   <version>0.1.0</version>
-  <description>The per-robot etcc agent node and the ROS-free algorithm core (grouping, trigger, consensus, observation, reward, metrics, policy inference) and the MADDPG trainer.</description>
+  <description>The per-robot etcc agent node and the ROS-free algorithm core (grouping, trigger, consensus, observation, reward, metrics, policy inference, numpy only). No simulator, no torch: the trainer is etcc_training.</description>
   <maintainer email="etcc-dev@example.org">etcc developers</maintainer>
   <license>BSD-3-Clause</license>
   <exec_depend>rclpy</exec_depend>

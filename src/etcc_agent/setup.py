@@ -20,7 +20,7 @@ setup(
     zip_safe=True,
     maintainer="etcc developers",
     maintainer_email="etcc-dev@example.org",
-    description="Per-robot agent node, ROS-free algorithm core and trainer of etcc.",
+    description="Per-robot agent node and ROS-free algorithm core of etcc.",
     license="BSD-3-Clause",
     entry_points={
         "console_scripts": [

@@ -12,6 +12,8 @@
   <exec_depend>etcc_msgs</exec_depend>
   <exec_depend>etcc_agent</exec_depend>
   <exec_depend>etcc_sim</exec_depend>
+  <!-- `etcc train`, `etcc sweep`, `etcc evaluate` run etcc_training (cli.py, imported on use) -->
+  <exec_depend>etcc_training</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>python3-pytest</test_depend>
   <export>

@@ -45,7 +45,7 @@ from etcc_agent.core.scripted import ScriptedController
 from etcc_agent.core.task import load_task, task_path
 from etcc_mocap_bridge.wrench_estimator import EstimatorParams, WrenchEstimator
 
-EVAL_SEED_BASE = 1_000_000_000          # = etcc_agent.training.train.EVAL_SEED_BASE
+EVAL_SEED_BASE = 1_000_000_000          # = etcc_training.train.EVAL_SEED_BASE
 NOISE = {"none": (0.0, 0.0), "0.2mm/0.05deg": (2e-4, math.radians(0.05)),
          "0.5mm/0.2deg": (5e-4, math.radians(0.2))}
 TASKS = (("rotation", 5), ("transport", 2))

@@ -18,7 +18,7 @@ At reset ``c = 0`` (no contact yet) and no link has been charged. Shapes: ``obs 
 (``observation.OBS_LAYOUT``), ``reward [B, N]``, ``done [B]``. Actions are physical:
 ``u_v`` [m/s], ``u_w`` [rad/s], ``alpha`` in [-1, 1]; all three are clipped.
 
-This module also satisfies ``etcc_agent.training.envs``: ``reset(seeds=...)`` and ``step`` whose
+This module also satisfies ``etcc_training.envs``: ``reset(seeds=...)`` and ``step`` whose
 last return value is the info dict.
 """
 from __future__ import annotations

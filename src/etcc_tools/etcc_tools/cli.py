@@ -30,9 +30,9 @@ COMMANDS = {
     "keys": ("etcc_tools.keys:main", "make, rotate and inspect the team keys that sign link traffic (docs/security.md)"),
     "estop": ("etcc_agent.estop:main", "engage (on) / release (off) the e-stop of every agent at once"),
     "reliability": ("etcc_tools.reliability:main", "safety figures + packet loss vs E/C/success: benchmarks/reliability.md"),
-    "train": ("etcc_agent.training.train:main", "train a policy with MADDPG (torch; see docs/training.md)"),
-    "sweep": ("etcc_agent.training.sweep:main", "a grid of training runs (task x scheme x seed), resumable, locally or on Ray"),
-    "evaluate": ("etcc_agent.training.evaluate:main", "evaluate the shipped policies: report + figures in results/"),
+    "train": ("etcc_training.train:main", "train a policy with MADDPG (torch; see docs/training.md)"),
+    "sweep": ("etcc_training.sweep:main", "a grid of training runs (task x scheme x seed), resumable, locally or on Ray"),
+    "evaluate": ("etcc_training.evaluate:main", "evaluate the shipped policies: report + figures in results/"),
     "estimator-eval": ("etcc_mocap_bridge.estimator_eval:main", "contact-wrench estimator error vs the simulator, and its effect on the policies"),
 }
 

@@ -21,7 +21,7 @@ Presets
 ``fast_guided`` (rotation)
     ``fast`` with small temporally correlated (OU, stationary std 0.16 -> 0.06) exploration and
     guided exploration: every world of the first 128 episodes and a quarter of the worlds up to
-    episode 1500 are driven by the hand-written pusher of ``training/guide.py`` (``guide``; it
+    episode 1500 are driven by the hand-written pusher of ``etcc_training/guide.py`` (``guide``; it
     reads the env's state) plus OU noise, and the actor loss gets a
     TD3+BC term (Fujimoto & Gu 2021: ``-Q / mean|Q| + bc_weight * ||(u_v, u_w) - pusher||^2`` on
     guided samples only; alpha is never imitated). After the first 128 episodes the actor gets
@@ -97,7 +97,7 @@ class TrainConfig:
     random_episodes: int = 0         # first episodes with uniformly random actions
     obs_norm: bool = False           # running mean/std input normalisation
     guide: str = "pusher"            # pusher | scripted | agree | teacher (guide.py GUIDES)
-    guide_fraction: float = 0.0      # share of worlds driven by the pusher (training/guide.py)
+    guide_fraction: float = 0.0      # share of worlds driven by the pusher (etcc_training/guide.py)
     guide_episodes: int = 0          # ... during the first this many episodes
     guide_noise: float = 0.05        # Gaussian std added to the pusher's actions
     guide_all_episodes: int = 0      # first episodes with every world driven by the pusher
@@ -118,10 +118,10 @@ class TrainConfig:
     progress: bool = True            # tqdm bar
 
     def validate(self) -> "TrainConfig":
-        from ..core.trigger import SCHEMES
+        from etcc_agent.core.trigger import SCHEMES
         if self.scheme not in SCHEMES:
             raise ConfigError(f"scheme: {self.scheme!r} not one of {SCHEMES}")
-        from ..core.observation import LAYOUTS
+        from etcc_agent.core.observation import LAYOUTS
         if self.obs_layout not in LAYOUTS:
             raise ConfigError(f"obs_layout: {self.obs_layout!r} not one of {sorted(LAYOUTS)}")
         from .guide import GUIDES

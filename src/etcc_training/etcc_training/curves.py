@@ -3,7 +3,7 @@ training figure shows the first reward term per episode for its three schemes).
 
     fig_dagger_training(sweep_dir, "transport", out_dir)  ->  "<task>_training.png" or None
 
-A DAgger run (``training/dagger.py``) logs one row per iteration in ``dagger_log.json``:
+A DAgger run (``etcc_training/dagger.py``) logs one row per iteration in ``dagger_log.json``:
 ``episodes`` (cumulative training episodes), ``val_reward1`` (mean over the validation episodes
 of sum_t -||e||, Eq. (reward)'s first term), ``val_success`` and ``val_talk`` (share of
 agent-steps with alpha >= 0). Logs written before those keys existed have only

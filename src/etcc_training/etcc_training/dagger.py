@@ -1,7 +1,7 @@
 """Behaviour cloning with DAgger from a decentralised teacher into the shipped actor format.
 
-    python -m etcc_agent.training.dagger --scheme ours --run-dir runs/transport_dagger_ours
-    python -m etcc_agent.training.dagger --scheme nocom --iterations 6 --episodes 400
+    python -m etcc_training.dagger --scheme ours --run-dir runs/transport_dagger_ours
+    python -m etcc_training.dagger --scheme nocom --iterations 6 --episodes 400
 
 The teacher -- ``core.teacher.TransportTeacher`` for transport, ``core.scripted.
 AgreeingRotationTeacher`` for rotation (never told a direction) -- is a function of agent i's own
@@ -40,9 +40,9 @@ VAL_SEED = 99
 def make_teacher(task):
     """The task's decentralised teacher (transport: free payload; rotation: pinned bar)."""
     if task.payload.pin is None:
-        from ..core.teacher import TransportTeacher
+        from etcc_agent.core.teacher import TransportTeacher
         return TransportTeacher(task)
-    from ..core.scripted import AgreeingRotationTeacher
+    from etcc_agent.core.scripted import AgreeingRotationTeacher
     return AgreeingRotationTeacher(task)
 
 
@@ -52,9 +52,8 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
     [E] and per-episode figures: ``reward1`` (sum over steps of -||e||, Eq. (reward)'s first
     term, as train.py's progress.csv), ``error`` (final ||e||) and ``talk`` (share of
     agent-steps whose executed alpha >= 0)."""
+    from etcc_agent.core.observation import policy_input
     from etcc_sim.env import BatchEnv
-
-    from ..core.observation import policy_input
     scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
     env = BatchEnv(task, n_envs=len(seeds), scheme=scheme, n_agents=n_agents)
     obs = env.reset(list(seeds))
@@ -98,7 +97,7 @@ def fit(agent, X, Y, steps: int, batch: int, rng, lr: float) -> float:
 
 
 def _parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="python -m etcc_agent.training.dagger",
+    ap = argparse.ArgumentParser(prog="python -m etcc_training.dagger",
                                  description=__doc__.split("\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--task", default="transport")
@@ -127,7 +126,8 @@ def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     import torch
 
-    from ..core.task import load_task
+    from etcc_agent.core.task import load_task
+
     from .config import make_config
     from .maddpg import MADDPG
     from .train import export_policy, git_commit, world_seed
@@ -152,7 +152,7 @@ def main(argv=None) -> int:
                                                     "n_agents": N})
     agent = MADDPG(N, cfg, torch.device("cpu"))
     rd.mkdir(parents=True, exist_ok=True)
-    cmd = "python -m etcc_agent.training.dagger " + " ".join(
+    cmd = "python -m etcc_training.dagger " + " ".join(
         shlex.quote(x) for x in (argv if argv is not None else sys.argv[1:]))
     X_all, Y_all, log = [], [], []
     ep = 0
@@ -197,7 +197,7 @@ def main(argv=None) -> int:
                 "validation_world_seeds": [val_seeds[0], val_seeds[-1]],
                 "teacher": {"class": type(teacher).__module__.replace("etcc_agent.", "")
                             + "." + type(teacher).__name__, "params": dict(teacher.p.__dict__)},
-                "git_commit": git_commit(Path(__file__).resolve().parents[4]),
+                "git_commit": git_commit(Path(__file__).resolve().parents[3]),
                 "env_backend": "etcc_sim.env.BatchEnv", "device": "cpu", "run_dir": str(rd),
                 "dagger_log": log}
     export_policy(agent, cfg, task, N, rd / "policy", training)

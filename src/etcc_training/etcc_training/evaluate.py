@@ -58,9 +58,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core import metrics
-from ..core.policy import PolicyError, load_policy
-from ..core.task import load_task
+from etcc_agent.core import metrics
+from etcc_agent.core.policy import PolicyError, load_policy
+from etcc_agent.core.task import load_task
 from .envs import make_env
 from .train import EVAL_SEED_BASE
 
@@ -141,7 +141,7 @@ def _indexed_job(item):
 
 
 def env_rounds(task, scheme: str) -> int:
-    from ..core.consensus import rounds_for
+    from etcc_agent.core.consensus import rounds_for
     return rounds_for(scheme, task.control.dT, task.control.dt)
 
 

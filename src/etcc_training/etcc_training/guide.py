@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core.geometry import wrap_angle
+from etcc_agent.core.geometry import wrap_angle
 
 
 def _rot(yaw):
@@ -108,7 +108,7 @@ def scripted_action(task, info: dict, rng: np.random.Generator, arms=None) -> np
     baseline: 32 % transport success, benchmarks/scripted_transport.md; the pusher above was
     written for the pinned bar and moves the transport payload much less) on the privileged
     state, scaled to [-1, 1]; ``alpha`` uniform in [-1, 1] as for the pusher."""
-    from ..core.scripted import ScriptedController
+    from etcc_agent.core.scripted import ScriptedController
     ctl = ScriptedController(task)   # stateless; building it costs microseconds, a step ms
     yaw_goal = info["payload_yaw"] if not task.goal.track_yaw else info.get("goal_yaw")
     a = np.asarray(ctl.act(info["payload_pos"], info["payload_yaw"], info["goal_pos"], yaw_goal,
@@ -128,8 +128,8 @@ def agree_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.nd
     side, so what it does depends on what the scheme lets it hear. Scaled to [-1, 1]; ``alpha``
     is the teacher's own (+1 while the bar is still and the error large, else -1), so the guided
     worlds talk while the direction is being settled."""
-    from ..core.observation import build
-    from ..core.scripted import AgreeingRotationTeacher
+    from etcc_agent.core.observation import build
+    from etcc_agent.core.scripted import AgreeingRotationTeacher
     ap = np.asarray(info["agent_pos"], float)
     B, N = ap.shape[:2]
     c = np.asarray(info["c"], float) if info.get("c") is not None else np.zeros((B, N, 3))
@@ -151,7 +151,7 @@ def teacher_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.
     observation ``info["obs"]`` and the goal (nothing privileged), scaled to [-1, 1], its own
     trigger as alpha. ``train.py`` passes ``obs``; the same rule labels every transition when
     ``TrainConfig.bc_target`` is ``teacher``."""
-    from ..core.teacher import TransportTeacher
+    from etcc_agent.core.teacher import TransportTeacher
     t = _TEACHERS.get(id(task))
     if t is None or t.task is not task:
         t = _TEACHERS[id(task)] = TransportTeacher(task)

@@ -34,7 +34,7 @@ import numpy as np
 import torch
 import torch.nn as nn
 
-from ..core.observation import OBS_DIM
+from etcc_agent.core.observation import OBS_DIM
 
 ACT_DIM = 3
 #: Normalised observations are clipped to +-OBS_CLIP (also applied by core.policy).

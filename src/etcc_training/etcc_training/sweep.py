@@ -72,7 +72,7 @@ STOP_FILE = ".sweep-stop"            # a Ray task SIGTERMs its trainer when this
 LOG_OUT, LOG_ERR = "sweep-stdout.log", "sweep-stderr.log"
 PY_TOKEN = "@PYTHON@"               # replaced by the Ray worker's own interpreter
 TIMES_FILE = "sweep-times.jsonl"     # one {"start", "end", "rc", "node"} line per attempt
-ROOT = Path(__file__).resolve().parents[4]
+ROOT = Path(__file__).resolve().parents[3]
 DAGGER_ITERATIONS = 5                # dagger.py's --iterations default (for its progress)
 
 _TOP_KEYS = {"sweep_dir", "max_concurrent", "ray", "grids"}
@@ -267,14 +267,14 @@ def build_argv(spec: RunSpec, rd: Path, state: str, python: str) -> list[str]:
     """The trainer's argv for this run (``python``: the interpreter to use)."""
     if spec.trainer == "train":
         sets = [a for k, v in spec.overrides.items() for a in ("--set", set_arg(k, v))]
-        mod = [python, "-m", "etcc_agent.training.train"]
+        mod = [python, "-m", "etcc_training.train"]
         if state == "resume":
             return mod + ["--resume", str(rd), *sets, *spec.args]
         return mod + ["--task", spec.task, "--scheme", spec.scheme, "--seed", str(spec.seed),
                       "--preset", spec.preset, "--run-dir", str(rd), *sets, *spec.args] + (
                           ["--force"] if state == "restart" else [])
     if spec.trainer == "dagger":
-        return [python, "-m", "etcc_agent.training.dagger", "--task", spec.task, "--scheme",
+        return [python, "-m", "etcc_training.dagger", "--task", spec.task, "--scheme",
                 spec.scheme, "--seed", str(spec.seed), "--run-dir", str(rd), *spec.args]
     subst = {"python": python, "task": spec.task, "scheme": spec.scheme, "seed": str(spec.seed),
              "run_dir": str(rd), "tag": spec.tag, "name": spec.name}

@@ -48,7 +48,7 @@ from typing import Any
 
 import numpy as np
 
-from .guide import GUIDE_KEYS  # the state keys the guides read (training/guide.py)
+from .guide import GUIDE_KEYS  # the state keys the guides read (etcc_training/guide.py)
 
 TRAIN_SEED_STRIDE = 10_000_000
 EVAL_SEED_BASE = 1_000_000_000
@@ -74,7 +74,7 @@ def git_commit(root: Path) -> str:
 
 def error_norm(task, e: np.ndarray) -> np.ndarray:
     """The task's control error ||e(T)||: position for transport, |yaw| for rotation."""
-    from ..core import metrics
+    from etcc_agent.core import metrics
     comp = "yaw" if task.goal.track_yaw and task.success.position_tol is None else (
         "position" if not task.goal.track_yaw else "all")
     return metrics.final_error(e, comp)
@@ -148,8 +148,9 @@ def _truncate_csv(path: Path, episode: int) -> None:
 
 def export_policy(agent, cfg, task, n_agents: int, out_dir: Path, training: dict) -> Path:
     """Write the actor to ``out_dir`` in the torch-free format of ``core.policy``."""
-    from ..core.observation import LAYOUTS
-    from ..core.policy import ACTION_LAYOUT, save_policy
+    from etcc_agent.core.observation import LAYOUTS
+    from etcc_agent.core.policy import ACTION_LAYOUT, save_policy
+
     from .maddpg import OBS_CLIP
 
     arrays = agent.actor_arrays()
@@ -240,7 +241,8 @@ def _start_run(cfg, run_dir: Path, resume: bool, command: str) -> _Run:
     import torch
     import yaml
 
-    from ..core.task import load_task
+    from etcc_agent.core.task import load_task
+
     from .envs import make_env
     from .maddpg import MADDPG, ReplayBuffer
 
@@ -258,7 +260,7 @@ def _start_run(cfg, run_dir: Path, resume: bool, command: str) -> _Run:
     if cfg.init_actor and not resuming:
         init_actor_from(run.agent, cfg, Path(cfg.init_actor))
     if cfg.bc_target == "teacher" or cfg.guide == "teacher":
-        from ..core.teacher import TransportTeacher
+        from etcc_agent.core.teacher import TransportTeacher
         run.teacher = TransportTeacher(task)
     if resuming:
         _restore(run)
@@ -344,7 +346,7 @@ def _n_guided(cfg, episode: int, B: int) -> int:
 
 class _Exploration:
     """The exploration of one batch of episodes: Gaussian or OU noise with the scheduled std,
-    random actions in the first ``random_episodes``, and the guided worlds (training/guide.py)."""
+    random actions in the first ``random_episodes``, and the guided worlds (guide.py)."""
 
     def __init__(self, cfg, task, episode: int, B: int, N: int, rng):
         from .guide import draw_arms
@@ -439,7 +441,7 @@ class _BatchStats:
 def _run_batch(run: _Run):
     """B episodes side by side over the task's horizon: act, step, store, learn. Returns their
     ``_BatchStats`` and the last step's info."""
-    from ..core.observation import policy_input
+    from etcc_agent.core.observation import policy_input
     cfg, B, env = run.cfg, run.B, run.env
     t0 = time.time()
     raw = env.reset([world_seed(cfg.seed, run.episode + b) for b in range(B)])
@@ -508,7 +510,7 @@ class _ProgressLog:
 
     def write(self, run: _Run, stats: _BatchStats, info: dict) -> None:
         """The rows of the batch that starts at ``run.episode``, and the bar."""
-        from ..core import metrics
+        from etcc_agent.core import metrics
         task, B = run.task, run.B
         C = metrics.comm_cost_of_links(stats.links, task.control.dT, task.control.dt)  # Eq. (com)
         err = error_norm(task, info["e"])
@@ -553,7 +555,7 @@ def _finish(run: _Run, stopped: str, command: str, preset: str) -> dict:
                 "wall_time_s": summary["wall_time_s"], "seed": cfg.seed,
                 "train_world_seeds": [world_seed(cfg.seed, 0),
                                       world_seed(cfg.seed, max(0, run.episode - 1))],
-                "git_commit": git_commit(Path(__file__).resolve().parents[4]),
+                "git_commit": git_commit(Path(__file__).resolve().parents[3]),
                 "env_backend": _backend(run.env), "device": str(run.dev),
                 "run_dir": str(run.run_dir)}
     export_policy(run.agent, cfg, run.task, run.N, run.run_dir / "policy", training)
@@ -593,7 +595,8 @@ def _load_agent_from_run(run_dir: Path):
     """(agent, cfg, task, N, summary) from a run directory's checkpoint (for --export-only)."""
     import torch
 
-    from ..core.task import load_task
+    from etcc_agent.core.task import load_task
+
     from .config import make_config
     from .maddpg import MADDPG
 
@@ -619,7 +622,7 @@ def training_meta(cfg, ck: dict, run_dir: Path, agent, backend: str = "") -> dic
             "env_steps": int(ck["env_steps"]), "gradient_updates": int(agent.n_updates),
             "wall_time_s": round(float(ck["wall_s"]), 1), "seed": cfg.seed,
             "train_world_seeds": [world_seed(cfg.seed, 0), world_seed(cfg.seed, max(0, ep - 1))],
-            "git_commit": git_commit(Path(__file__).resolve().parents[4]),
+            "git_commit": git_commit(Path(__file__).resolve().parents[3]),
             "env_backend": backend or ck.get("env_backend", "not recorded in the checkpoint"),
             "device": "cpu",
             "run_dir": str(run_dir), "exported_from": "checkpoint.pt"}
@@ -640,7 +643,7 @@ def _one_line(exc) -> str:
 
 def check_task(cfg):
     """Load the run's task file and check its N before anything is created (UsageError)."""
-    from ..core.task import TASK_NAMES, TaskError, load_task
+    from etcc_agent.core.task import TASK_NAMES, TaskError, load_task
     try:
         task = load_task(cfg.task)
     except TaskError as e:
@@ -805,7 +808,7 @@ def _config_message(e) -> str:
     near = difflib.get_close_matches(m.group(1), known, n=3, cutoff=0.6)
     return (f"unknown training key {m.group(1)!r} (--set / --config)"
             + (f"; did you mean {' or '.join(near)}?" if near else "")
-            + " Keys: TrainConfig in etcc_agent/training/config.py")
+            + " Keys: TrainConfig in etcc_training/config.py")
 
 
 def main(argv=None) -> int:
