@@ -137,6 +137,27 @@ def test_lost_estimates_are_reported_as_disagreement(tmp_path):
     assert m["R_c"] == pytest.approx(sb.ROTATION_EXPECTED["R_c"])  # telemetry still says linked
 
 
+def test_copies_in_the_bag_are_counted_as_forged_not_in_c(tmp_path):
+    """docs/security.md: estimates in the bag that the named sender's telemetry does not account
+    for (here a second copy of every message on one pair topic, as a replay would leave) are
+    `C.forged_in_bag`, not C, and not loss."""
+    src = sb.write_rotation(tmp_path / "full")
+    from etcc_tools.bag import open_bag
+    dst = tmp_path / "copies"
+    copies = 0
+    with open_bag(src) as b, BagWriter(dst, custom_data={"etcc.task": "rotation"}) as w:
+        for topic, typ, t, raw in b.messages(deserialize=False):
+            w.add_topic(topic, typ)
+            w.write(topic, t, raw)
+            if topic == sb.pair("tb3_2", "tb3_3"):
+                w.write(topic, t + 1, raw)
+                copies += 1
+    assert copies == 30                          # the pair's share of the 80 (see the test above)
+    m, _ = analyze.analyze(analyze.load_run(dst), dT=0.1, dt=0.02)
+    assert m["C"]["messages"] == 80 and m["C"]["agree"] is True
+    assert m["C"]["forged_in_bag"] == copies and m["C"]["lost"] == 0
+
+
 def test_header_stamps_align_the_series_when_receive_times_lag(rotation_bag, tmp_path):
     """Under sim time the recorder stamps a frame with the previous /clock (the simulator sends
     /clock after the frame): receive times lag one step. The header stamps are exact."""
