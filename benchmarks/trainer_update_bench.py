@@ -1,8 +1,10 @@
 """Time one MADDPG gradient update (replay sample + ``MADDPG.update``) alone, on CPU.
 
-Uses whatever ``etcc_agent`` is importable, so the same script times two source trees:
+Uses whatever ``etcc_training`` (and ``etcc_agent``) is importable, so the same script times two
+source trees (ones since issue 15, when the trainer left ``etcc_agent.training``):
 
-    PYTHONPATH=<tree>/src/etcc_agent:$PYTHONPATH python benchmarks/trainer_update_bench.py \
+    PYTHONPATH=<tree>/src/etcc_agent:<tree>/src/etcc_training:$PYTHONPATH \
+        python benchmarks/trainer_update_bench.py \
         --preset fast --batches 512 2048 4096 --json out.json
 
 The update is the trainer's own call, ``agent.update(buf.sample(batch, rng))``, on a buffer of
