@@ -38,6 +38,7 @@ def test_late_publishers_get_their_offered_qos_in_the_bag(tmp_path):
     node.create_subscription(Bool, "/etcc/estop", lambda m: None, profile("latched"))
     node.create_subscription(PoseStamped, "/etcc/goal", lambda m: None, profile("latched"))
     node.create_subscription(LinkRequest, "/etcc/pair/tb3_1__tb3_7/request", lambda m: None, profile("link"))
+    node.create_subscription(LinkRequest, "/etcc/pair/tb3_1__tb3_8/request", lambda m: None, profile("link"))
     out = io.StringIO()
     launcher = Launcher([ProcessSpec(name="recorder", run=("etcc_tools", "recorder"),
                                      params={"output": str(bag), "rescan_period": 0.2})],
@@ -48,13 +49,21 @@ def test_late_publishers_get_their_offered_qos_in_the_bag(tmp_path):
         def subscribed(topics):
             return all(any(s.node_name == "recorder" for s in node.get_subscriptions_info_by_topic(t))
                        for t in topics)
-        _wait(lambda: subscribed(["/etcc/estop", "/etcc/goal", "/etcc/pair/tb3_1__tb3_7/request"]), 30,
+        _wait(lambda: subscribed(["/etcc/estop", "/etcc/goal", "/etcc/pair/tb3_1__tb3_7/request",
+                                  "/etcc/pair/tb3_1__tb3_8/request"]), 30,
               node, "the recorder to subscribe to the publisher-less topics")
         time.sleep(0.5)
         # now the operator's e-stop, the goal and a late robot's telemetry appear
         estop = node.create_publisher(Bool, "/etcc/estop", profile("latched"))
         goal = node.create_publisher(PoseStamped, "/etcc/goal", profile("latched"))
         tel = node.create_publisher(AgentTelemetry, "/tb3_9/etcc/telemetry", profile("telemetry"))
+        # a late publisher offering other than the contract (transient local on a volatile topic,
+        # still matched): the bag keeps what was offered, not the contract's profile
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        odd = node.create_publisher(LinkRequest, "/etcc/pair/tb3_1__tb3_8/request",
+                                    QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                                               durability=DurabilityPolicy.TRANSIENT_LOCAL))
+        _wait(lambda: odd.get_subscription_count() >= 2, 30, node, "the recorder to match the odd publisher")
         _wait(lambda: all(p.get_subscription_count() >= 2 if p is not tel else p.get_subscription_count() >= 1
                           for p in (estop, goal, tel)), 30, node, "the recorder to match the late publishers")
         estop.publish(Bool(data=True))
@@ -88,6 +97,8 @@ def test_late_publishers_get_their_offered_qos_in_the_bag(tmp_path):
         "the later publisher's profile is missing"
     q = offered("/tb3_9/etcc/telemetry")
     assert q and q[0]["reliability"] == "reliable", q     # (depth is not discovered: 0, as rosbag2 stores it)
+    q = offered("/etcc/pair/tb3_1__tb3_8/request")
+    assert q and q[0]["durability"] == "transient_local", q   # offered; the contract says volatile
     # never published: stored with the contract's profile, not an empty list
     q = offered("/etcc/pair/tb3_1__tb3_7/request")
     assert q and q[0]["reliability"] == "reliable" and tm["/etcc/pair/tb3_1__tb3_7/request"]["message_count"] == 0
