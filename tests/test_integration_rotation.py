@@ -171,7 +171,9 @@ def test_killing_one_agent_leaves_the_others_running_and_its_robot_stopped(tmp_p
     before = [(s, v, w) for s, v, w in twist if t_last - 1.0 < s <= t_last]
     assert any(v >= 0.01 or w >= 0.05 for _s, v, w in before), before
     after = [(s, v, w) for s, v, w in twist if ev["t"] + 1e-6 < s <= ev["t"] + 0.3 + 1e-6]
-    assert len(after) == 3, after
+    # the recorder may miss one best-effort mocap twist under load (seen once at load 10): at
+    # least two of the three periods must be in the bag, every one of them at rest
+    assert len(after) >= 2, after
     assert all(v < 0.01 and w < 0.05 for _s, v, w in after), after
     # the others drove on: no command timeout of theirs. A known bug (docs/testing.md, "Bugs these
     # tests found"): in some runs (2 of 5 here, under load 9-12) the others stall for seconds

@@ -53,9 +53,13 @@ def specs_for(cfg: EpisodeConfig) -> list[ProcessSpec]:
         if cfg.scheme:
             params["scheme"] = cfg.scheme
         if cfg.mode == "lockstep":
-            # sim time stands still while agents talk: wait for every message rather than time
-            # out on a loaded machine (the timeouts bind only when messages are lost)
-            params.update(handshake_timeout=1.0, round_timeout=1.0, frame_wait=1.0)
+            # sim time stands still while agents talk: the waits bind only when a message is
+            # lost or a partner is dead. 0.3 s as in the launch files: a dead partner (waited for
+            # until it counts as quiet, quiet_after = 3 steps) then costs each step at most
+            # 0.3 s + rounds x 0.3 s, well inside the simulator's lockstep_timeout (4 s); with
+            # 1.0 s waits a rotation step (5 rounds) could take 6 s and the simulator went on
+            # without the live agents (the "killing one agent stalled the others" bug)
+            params.update(handshake_timeout=0.3, round_timeout=0.3, frame_wait=0.3)
         params.update(cfg.agent_params)
         specs.append(ProcessSpec(f"agent_{r}", run=("etcc_agent", "agent_node"), params=params,
                                  on_exit=cfg.agent_exit))
