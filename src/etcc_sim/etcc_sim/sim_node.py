@@ -123,6 +123,10 @@ class SimNode(Node):
         self.timed_out: set[str] = set()
         self.telemetry_step: dict[str, int] = {}
         self.telemetry_seen: dict[str, float] = {}             # robot -> wall time last heard
+        # lockstep: agents a step timed out on and that have not reported since; not waited for
+        # again until they report (judged by steps, not by the age of their last telemetry: the
+        # simulator's own wait for one hung agent ages everyone else's telemetry too)
+        self.given_up: set[str] = set()
         from std_msgs.msg import String
         self._String = String
         self.dropped_pub = self.create_publisher(String, AGENTS_DROPPED, 10)
@@ -175,6 +179,7 @@ class SimNode(Node):
         self.cmd.pop(r, None)
         self.telemetry_step.pop(r, None)
         self.telemetry_seen.pop(r, None)
+        self.given_up.discard(r)
 
     def _on_cmd(self, r: str, m) -> None:
         tw = m.twist if isinstance(m, TwistStamped) else m
@@ -188,6 +193,7 @@ class SimNode(Node):
         if m.robot in self.robots:
             self.telemetry_step[m.robot] = max(self.telemetry_step.get(m.robot, -1), int(m.step))
             self.telemetry_seen[m.robot] = time.monotonic()
+            self.given_up.discard(m.robot)
 
     # ------------------------------------------------------------------ services
     def _srv_reset(self, req, res):
@@ -345,10 +351,9 @@ class SimNode(Node):
         return u
 
     def live_agents(self) -> list[str]:
-        now = time.monotonic()
-        return [
-            r for r in self.robots if now - self.telemetry_seen.get(r, -1e9) < self.lockstep_timeout
-        ]
+        """Agents a lockstep step waits for: heard of, and not given up on (a step timed out on
+        them and they have not reported since)."""
+        return [r for r in self.robots if r in self.telemetry_seen and r not in self.given_up]
 
     def spin_for(self, executor, seconds: float) -> None:
         end = time.monotonic() + seconds
@@ -369,6 +374,7 @@ class SimNode(Node):
             if not waiting:
                 break
             if time.monotonic() - t0 > self.lockstep_timeout:
+                self.given_up.update(waiting)
                 break
             executor.spin_once(timeout_sec=0.005)
         now = time.monotonic()
@@ -378,9 +384,9 @@ class SimNode(Node):
                 continue   # an agent never heard of (a robot added without one) is not waited for
             age = now - self.telemetry_seen[r]
             why[r] = (
-                f"no telemetry for step {k} within {self.lockstep_timeout} s"
-                if age < self.lockstep_timeout
-                else f"silent for {age:.1f} s"
+                f"silent for {age:.1f} s (given up on at an earlier step)"
+                if r in self.given_up and age > self.lockstep_timeout + 0.5
+                else f"no telemetry for step {k} within {self.lockstep_timeout} s"
             )
         self._mark_dropped(k, why)
 
@@ -432,6 +438,7 @@ class SimNode(Node):
         self.spin_for(executor, self.settle)
         for r in self.robots:   # they count as live from now on (so that step 0 waits for them)
             self.telemetry_seen.setdefault(r, time.monotonic())
+        self.given_up.clear()
 
     def episode_summary(self) -> dict:
         st = self.world.state
