@@ -2,7 +2,8 @@
 start and end time as the trainer itself wrote them), a re-run skips what finished and repeats
 what failed, a failed run is reported and does not stop the others, SIGTERM reaches the trainers,
 the Ray backend does the same on a local 2-CPU Ray instance (127.0.0.1), and one real `etcc
-train` (preset smoke) goes through the sweep into sweep.json, seed_policies and median_seed."""
+train` (preset smoke) goes through the sweep into sweep.json, seed_policies and median_seed;
+`--export` copies the finished runs into a folder that `etcc evaluate --sweep` reads alone."""
 from __future__ import annotations
 
 import json
@@ -290,3 +291,108 @@ def test_ray_backend_limit_and_resume(tmp_path, capsys, local_ray):
     assert max_overlap(again) <= 1, f"more than --max-concurrent 1 at once: {again}"
     assert starts(sd)["toy_fake_s0"] == 1 and starts(sd)["toy_fake_s2"] == 2
     assert all(r["status"] == "done" for r in index(sd).values())
+
+
+# ---- --export: the finished runs into a folder to commit --------------------------------------
+SHIPPER = textwrap.dedent('''
+    import json, pathlib, shutil, sys
+    src, rd, val = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[4]
+    if (rd.parent / ("FAIL_" + rd.name)).exists():
+        sys.exit(3)
+    shutil.copytree(src, rd / "policy", dirs_exist_ok=True)
+    (rd / "dagger_log.json").write_text(json.dumps([{"iteration": 0, "episodes": 1,
+        "val_success": float(val), "rollout_success": 0.5, "fit_loss": 0.1, "wall_s": 1.0}]))
+    (rd / "progress.csv").write_text("episode,wall_s,success\\n0,0.1," + val + "\\n")
+    (rd / "big.bin").write_bytes(b"x" * 1000)      # not a file the export copies
+''')
+
+
+def shipped_sweep(tmp: Path) -> Path:
+    """A sweep of three 'command' runs that copy the shipped transport_nocom policy into their
+    run dirs (validation 0.9, 0.3, and a run that fails)."""
+    (tmp / "ship.py").write_text(SHIPPER)
+    f = tmp / "ship.yaml"
+    grids = [{"trainer": "command", "task": "transport", "scheme": "nocom", "seeds": [seed],
+              "command": ["{python}", str(tmp / "ship.py"), str(ROOT / "policies" /
+                          "transport_nocom"), "{run_dir}", "{seed}", val]}
+             for seed, val in ((0, "0.9"), (1, "0.3"), (2, "0.5"))]
+    f.write_text(yaml.safe_dump({"sweep_dir": str(tmp / "sw"), "grids": grids}))
+    (tmp / "sw").mkdir()
+    (tmp / "sw" / "FAIL_transport_nocom_s2").touch()
+    assert sw.main([str(f)]) == 1                      # s2 failed
+    return f
+
+
+def test_export_copies_the_finished_runs_refuses_to_overwrite_and_force_replaces(
+        tmp_path, capsys):
+    f = shipped_sweep(tmp_path)
+    sd, ex = tmp_path / "sw", tmp_path / "export"
+    big = sd / "transport_nocom_s1" / "progress.csv"
+    big.write_text("episode,wall_s,success\n" + "0,0.1,0.3\n" * (sw.EXPORT_CSV_MAX // 10 + 1))
+    capsys.readouterr()
+    assert sw.main([str(f), "--export", str(ex)]) == 0
+    out = capsys.readouterr().out
+    assert "exported 2 run(s)" in out and "left out transport_nocom_s2: status failed" in out
+    assert "transport_nocom_s1: progress.csv left out" in out
+    assert sorted(p.name for p in ex.iterdir()) == ["sweep.json", "transport_nocom_s0",
+                                                    "transport_nocom_s1"]
+    for run in ("transport_nocom_s0", "transport_nocom_s1"):
+        got = sorted(str(p.relative_to(ex / run)) for p in (ex / run).rglob("*"))
+        want = ["dagger_log.json", "policy", "policy/actor.npz", "policy/manifest.yaml"]
+        assert got == sorted(want + (["progress.csv"] if run.endswith("s0") else [])), got
+        assert (ex / run / "policy" / "actor.npz").read_bytes() == (
+            sd / run / "policy" / "actor.npz").read_bytes()
+    idx = {r["name"]: r for r in sw.read_index(ex)["runs"]}
+    assert sorted(idx) == ["transport_nocom_s0", "transport_nocom_s1"]
+    assert idx["transport_nocom_s0"]["policy_dir"] == "transport_nocom_s0/policy"
+    assert idx["transport_nocom_s0"]["validation"]["value"] == 0.9
+    assert idx["transport_nocom_s0"]["log"] is None          # the sweep's logs stay behind
+    # the copy stands alone: with the sweep dir gone, seed_policies and median_seed read it
+    import shutil
+    shutil.move(sd, tmp_path / "sw-gone")
+    dirs = sw.seed_policies(ex)[("transport", "nocom")]
+    assert dirs == [(ex / "transport_nocom_s0" / "policy").resolve(),
+                    (ex / "transport_nocom_s1" / "policy").resolve()]
+    assert sw.median_seed(dirs) == dirs[1]                   # 0.3 < 0.9: the lower median
+    shutil.move(tmp_path / "sw-gone", sd)
+
+    # an existing entry is not replaced without --force (one line, exit 2), and stays as it was
+    (ex / "transport_nocom_s0" / "policy" / "manifest.yaml").write_text("mine\n")
+    assert sw.main([str(f), "--export", str(ex)]) == 2
+    err = capsys.readouterr().err
+    assert "already holds transport_nocom_s0, transport_nocom_s1; add --force" in err
+    assert len(err.strip().splitlines()) == 1
+    assert (ex / "transport_nocom_s0" / "policy" / "manifest.yaml").read_text() == "mine\n"
+    with pytest.raises(SystemExit) as e:                      # --force alone: for --export
+        sw.main([str(f), "--force"])
+    assert e.value.code == 2
+    assert "--force is for --export" in capsys.readouterr().err
+    # --only: one run, --force replaces it; the other run stays indexed
+    (ex / "transport_nocom_s0" / "stale.txt").write_text("old\n")
+    assert sw.main([str(f), "--export", str(ex), "--only", "*_s0", "--force"]) == 0
+    assert "exported 1 run(s)" in capsys.readouterr().out
+    assert (ex / "transport_nocom_s0" / "policy" / "manifest.yaml").read_bytes() == (
+        sd / "transport_nocom_s0" / "policy" / "manifest.yaml").read_bytes()
+    assert not (ex / "transport_nocom_s0" / "stale.txt").exists()
+    assert sorted(r["name"] for r in sw.read_index(ex)["runs"]) == ["transport_nocom_s0",
+                                                                   "transport_nocom_s1"]
+
+
+def test_evaluate_and_the_curves_read_an_export(tmp_path, monkeypatch):
+    """`etcc evaluate --sweep EXPORT --ship-median` at toy size on the export alone (the sweep
+    dir moved away), and the DAgger curves of the export."""
+    from etcc_training import curves, evaluate
+    f = shipped_sweep(tmp_path)
+    assert sw.main([str(f), "--export", str(tmp_path / "export")]) == 0
+    (tmp_path / "sw").rename(tmp_path / "sw-gone")
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "pol").mkdir()
+    rc = evaluate.main(["--tasks", "transport", "--trials", "2", "--seed-trials", "2",
+                        "--sweep", "export", "--ship-median", "--policies", "pol", "--out",
+                        "rep", "--variants"])
+    assert rc == 0
+    rep = json.loads((tmp_path / "rep" / "evaluation.json").read_text())
+    sp = rep["seeds_spread"]["transport/nocom"]
+    assert sp["n_seeds"] == 2 and sp["median_run"] == "transport_nocom_s1"
+    assert "transport_training.png" in rep["figures"]
+    assert curves.fig_dagger_training(tmp_path / "export", "transport", tmp_path / "fig")

@@ -4,6 +4,7 @@
     etcc sweep config/sweeps/paper.yaml --max-concurrent 2 --only 'transport_*'
     etcc sweep config/sweeps/paper.yaml --backend ray --address HEAD:6379
     etcc sweep config/sweeps/paper.yaml --dry-run             # what would start/resume/skip
+    etcc sweep config/sweeps/paper.yaml --export policies/sweeps/paper   # finished runs, to commit
 
 Every run is a subprocess (``etcc train``, the DAgger trainer, or a command of the sweep file) in
 its own run dir ``<sweep_dir>/<task>_<scheme>_s<seed>[_<tag>]``. At most ``--max-concurrent``
@@ -57,6 +58,7 @@ import json
 import math
 import os
 import shlex
+import shutil
 import signal
 import socket
 import subprocess
@@ -525,6 +527,86 @@ def median_seed(policy_dirs, scores=None) -> Path:
     return ranked[(len(ranked) - 1) // 2][1]
 
 
+# ---- export: the finished runs of a sweep, into a folder to commit ------------------------------
+EXPORT_FILES = ("dagger_log.json", "summary.yaml", "config.yaml")   # copied when a run has them
+EXPORT_CSV_MAX = 1 << 20     # a MADDPG run's progress.csv up to 1 MiB is copied, else left out
+
+
+def _exportable(sd: Path, runs, only) -> tuple[list, list]:
+    """(index entries to copy, notes on the runs left out): a run is copied when its status is
+    done and its policy dir holds a manifest.yaml."""
+    keep, notes = [], []
+    for r in runs:
+        if only and not any(fnmatch.fnmatch(r["name"], g) for g in only):
+            continue
+        if r.get("status") != "done":
+            notes.append(f"left out {r['name']}: status {r.get('status')}, not done")
+        elif not (sd / r["policy_dir"] / "manifest.yaml").is_file():
+            notes.append(f"left out {r['name']}: no {r['policy_dir']}/manifest.yaml")
+        else:
+            keep.append(r)
+    return keep, notes
+
+
+def _export_run(sd: Path, dest: Path, r: dict) -> list[str]:
+    """Copy one run (its policy dir and small logs) to ``dest/<name>``, replacing what is there
+    only once the copy is complete; returns notes on files left out."""
+    name, notes = r["name"], []
+    src, tmp = sd / r["run_dir"], dest / f".{r['name']}.export-tmp"
+    shutil.rmtree(tmp, ignore_errors=True)
+    shutil.copytree(sd / r["policy_dir"], tmp / "policy")
+    for f in EXPORT_FILES:
+        if (src / f).is_file():
+            shutil.copy2(src / f, tmp / f)
+    csv = src / "progress.csv"
+    if csv.is_file() and csv.stat().st_size <= EXPORT_CSV_MAX:
+        shutil.copy2(csv, tmp / "progress.csv")
+    elif csv.is_file():
+        notes.append(f"{name}: progress.csv left out ({csv.stat().st_size / 2**20:.1f} MiB, "
+                     f"over {EXPORT_CSV_MAX / 2**20:g} MiB)")
+    shutil.rmtree(dest / name, ignore_errors=True)
+    os.replace(tmp, dest / name)
+    return notes
+
+
+def export_sweep(sweep_dir, dest, only=(), force: bool = False) -> tuple[list, list]:
+    """Copy every finished run of ``sweep_dir`` (``only``: the names matching one of these globs)
+    to ``dest/<run>/`` (``policy/`` as it is, ``dagger_log.json``, ``summary.yaml``,
+    ``config.yaml``, ``progress.csv`` up to ``EXPORT_CSV_MAX``) and index them in
+    ``dest/sweep.json`` (paths relative to ``dest``; runs already indexed there stay), so that
+    ``seed_policies``, ``etcc evaluate --sweep`` and ``curves`` read the copy. A run already in
+    ``dest`` is replaced only with ``force``. Returns (exported names, notes)."""
+    sd, dest = Path(sweep_dir), Path(dest)
+    try:
+        doc = read_index(sd)
+        old = read_index(dest)["runs"] if (dest / SWEEP_INDEX).exists() else []
+    except ValueError as e:
+        raise UsageError(" ".join(str(e).split())) from None
+    keep, notes = _exportable(sd, doc["runs"], only)
+    if not keep:
+        raise UsageError(f"{sd}: no finished run with a policy to export"
+                         + (f" ({'; '.join(notes)})" if notes else ""))
+    there = [r["name"] for r in keep if (dest / r["name"]).exists()]
+    if there and not force:
+        raise UsageError(f"--export {dest}: already holds {', '.join(there)}; add --force to "
+                         "replace them")
+    dest.mkdir(parents=True, exist_ok=True)
+    runs = {r["name"]: r for r in old}
+    for r in keep:
+        notes += _export_run(sd, dest, r)
+        runs[r["name"]] = {**r, "run_dir": r["name"],
+                           "policy_dir": f"{r['name']}/policy",
+                           "log": None}               # the sweep's stderr logs stay behind
+    out = {"format": SWEEP_INDEX_FORMAT, "sweep_file": doc.get("sweep_file"),
+           "backend": doc.get("backend"), "updated": doc.get("updated"),
+           "exported_from": str(sd), "exported": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+           "runs": list(runs.values())}
+    tmp = dest / (SWEEP_INDEX + ".tmp")
+    tmp.write_text(json.dumps(out, indent=1) + "\n")
+    os.replace(tmp, dest / SWEEP_INDEX)
+    return [r["name"] for r in keep], notes
+
+
 # ---- backends -----------------------------------------------------------------------------------
 def _pdeathsig():
     """In the child: SIGTERM when the parent (the sweep, or a Ray worker) dies, so a killed
@@ -829,12 +911,21 @@ def _parser() -> argparse.ArgumentParser:
                    help="seconds between progress lines (default 60)")
     p.add_argument("--dry-run", action="store_true", help="list what would start, resume and "
                                                           "skip, and exit")
+    p.add_argument("--export", metavar="DIR",
+                   help="run nothing: copy the sweep's finished runs (policy, small logs) and "
+                        "an index into DIR, e.g. policies/sweeps/NAME, to commit")
+    p.add_argument("--force", action="store_true",
+                   help="with --export: replace runs that DIR already holds")
     return p
 
 
 def _check_args(p: argparse.ArgumentParser, a) -> None:
     if not a.interval > 0:
         p.error("--interval must be > 0")
+    if a.force and not a.export:
+        p.error("--force is for --export (a sweep itself continues its runs, it never deletes)")
+    if a.export and a.dry_run:
+        p.error("--export runs nothing: drop --dry-run")
     if a.max_concurrent is not None and a.max_concurrent < 1:
         p.error("--max-concurrent must be >= 1")
     if a.backend == "ray" and not a.address:
@@ -854,6 +945,15 @@ def _print_dry_run(plan, sd: Path) -> int:
         print(f"{r.name}: {'skip' if state == 'done' else state}{' (' + why + ')' if why else ''}")
         if state != "done":
             print("    " + shlex.join(build_argv(r, sd / r.name, state, "python")))
+    return 0
+
+
+def _print_export(sd: Path, dest: Path, only, force: bool) -> int:
+    names, notes = export_sweep(sd, dest, only, force)
+    for n in notes:
+        print(f"etcc sweep: export: {n}")
+    print(f"etcc sweep: exported {len(names)} run(s) of {sd} to {dest} (index "
+          f"{dest / SWEEP_INDEX}): {', '.join(names)}")
     return 0
 
 
@@ -940,6 +1040,8 @@ def _main(argv) -> int:
     if not runs:
         raise UsageError(f"--only {' '.join(a.only)}: matches none of the {len(sweep.runs)} runs")
     sd = sweep.sweep_dir
+    if a.export:
+        return _print_export(sd, Path(a.export), a.only, a.force)
     plan = [(r, *run_state(r, sd / r.name)) for r in runs]
     if a.dry_run:
         return _print_dry_run(plan, sd)
