@@ -13,7 +13,6 @@ MAX_FUNCTION_LINES = 100
 #: in its own change (train(), evaluate's _main, the agent node's state machine, World._build ...).
 #: Remove a file from here once it passes.
 LONG_FUNCTIONS_PENDING = {
-    "src/etcc_agent/etcc_agent/core/teacher.py",
     "src/etcc_mocap_bridge/etcc_mocap_bridge/wrench_estimator.py",   # WrenchEstimator.update
 }
 

@@ -120,6 +120,24 @@ class TeacherParams:
     edge_hyst_deg: float = 45.0
 
 
+@dataclass(slots=True)
+class _Scene:
+    """One agent's view in the payload frame (``TransportTeacher._scene``): the payload yaw's
+    cos and sin, the distance to the goal and its unit direction, the agent's position and yaw,
+    its estimate ``c_F`` (payload frame) and ``c_T``."""
+    c: float
+    s: float
+    dist: float
+    gbx: float
+    gby: float
+    abx: float
+    aby: float
+    ayaw: float
+    cfbx: float
+    cfby: float
+    cT: float
+
+
 def _wrap(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
@@ -212,133 +230,160 @@ class TransportTeacher:
         return np.asarray(out, dtype=float).reshape(lead + (3,))
 
     def act_one(self, o, goal, goal_yaw) -> tuple[float, float, float]:
-        """One agent: ``o [12]``, ``goal [2]``, goal yaw -> ``(u_v, u_w, alpha)``."""
+        """One agent: ``o [12]``, goal ``[2]``, goal yaw -> ``(u_v, u_w, alpha)``: the five
+        steps of the module docstring, each a method below."""
         p = self.p
+        sc = self._scene(o, goal, goal_yaw)
+        if sc.dist < p.stop_dist:
+            return 0.0, 0.0, -1.0
+        gap, touch_k, touch_t = self._gap(sc.abx, sc.aby)
+        touching = gap < p.touch_gap
+        best, delta = self._pushing_edge(sc, touching, touch_k)            # 1. which edge
+        partner = (not touching) and math.hypot(sc.cfbx, sc.cfby) > p.partner_force
+        hold = touching and touch_k == best          # already pushing the best edge: keep on
+        limit = p.hold_deg if hold else p.turn_deg
+        turning = abs(delta) > math.radians(limit) and sc.dist > p.turn_release_dist
+        if turning:                                                        # 2. turn
+            slots = self._turn_slots(1.0 if delta > 0 else -1.0)
+        else:                                                              # 3. push
+            slots = self._push_slots(best, delta)
+        pick = int(np.argmin(self._slot_costs(sc, slots, partner)))       # 4. partner
+        if hold and not turning:                # pushing the best edge: keep to my own side
+            pick = 0 if touch_t >= 0.5 * (slots[0][1] + slots[1][1]) else 1
+        on_edge = hold and not turning and slots[pick][0] == touch_k
+        hx, hy, speed, far = self._heading(sc, slots[pick], on_edge, turning)  # 5. travel
+        alpha = 1.0 if (not touching and gap < p.talk_range) else -1.0
+        v, w = self._command(sc, hx, hy, speed, far)
+        return v, w, alpha
+
+    def _scene(self, o, goal, goal_yaw) -> _Scene:
+        """The payload's pose from ``e + goal``, the goal direction, the agent and its estimate
+        in the payload frame."""
         gx, gy = float(goal[0]), float(goal[1])
         px, py = float(o[_EX]) + gx, float(o[_EY]) + gy        # payload centroid
         th = float(o[OBS_INDEX["e_yaw"]]) + float(goal_yaw)    # payload yaw
-        ax, ay, ayaw = float(o[_XI]), float(o[_YI]), float(o[_YAW])
+        ax, ay = float(o[_XI]), float(o[_YI])
         c, s = math.cos(th), math.sin(th)
-
-        def w2b(x, y):                      # world point -> payload frame
-            dx, dy = x - px, y - py
-            return c * dx + s * dy, -s * dx + c * dy
-
-        def b2w(x, y):
-            return px + c * x - s * y, py + s * x + c * y
-
-        def vb2w(x, y):
-            return c * x - s * y, s * x + c * y
-
-        # goal direction in the payload frame
         dgx, dgy = gx - px, gy - py
         dist = math.hypot(dgx, dgy)
-        if dist < p.stop_dist:
-            return 0.0, 0.0, -1.0
-        gbx, gby = (c * dgx + s * dgy) / dist, (-s * dgx + c * dgy) / dist
-        # 1. which edge: inward normal closest to g
-        deltas = [math.atan2(_cross(-n[0], -n[1], gbx, gby), -n[0] * gbx - n[1] * gby)
+        gbx, gby = ((c * dgx + s * dgy) / dist, (-s * dgx + c * dgy) / dist) if dist > 0 else (
+            0.0, 0.0)
+        dx, dy = ax - px, ay - py
+        cfx, cfy = float(o[_CFX]), float(o[_CFY])
+        return _Scene(c=c, s=s, dist=dist, gbx=gbx, gby=gby, abx=c * dx + s * dy,
+                      aby=-s * dx + c * dy, ayaw=float(o[_YAW]), cfbx=c * cfx + s * cfy,
+                      cfby=-s * cfx + c * cfy, cT=float(o[_CT]))
+
+    def _pushing_edge(self, sc: _Scene, touching: bool, touch_k: int) -> tuple[int, float]:
+        """(edge, delta): the edge whose inward normal is closest to the goal direction, or
+        the touched one while it is within ``edge_hyst_deg`` of that (hysteresis); delta is the
+        signed angle from its inward normal to the goal direction."""
+        deltas = [math.atan2(_cross(-n[0], -n[1], sc.gbx, sc.gby), -n[0] * sc.gbx - n[1] * sc.gby)
                   for (A, T, n, L, foot) in self.edges]
         best = min(range(len(deltas)), key=lambda k: abs(deltas[k]))
-        # agent in the payload frame, its gap to the polygon and the edge it touches
-        abx, aby = w2b(ax, ay)
-        gap, touch_k, touch_t = self._gap(abx, aby)
-        touching = gap < p.touch_gap
-        # hysteresis: an agent pushing an edge keeps it while it is nearly as good as the best
-        if touching and abs(deltas[touch_k]) < abs(deltas[best]) + math.radians(p.edge_hyst_deg):
+        if touching and abs(deltas[touch_k]) < abs(deltas[best]) + math.radians(
+                self.p.edge_hyst_deg):
             best = touch_k
-        delta = deltas[best]
-        # partner seen through the estimate (meaningful when this agent is not touching)
-        cfx, cfy, cT = float(o[_CFX]), float(o[_CFY]), float(o[_CT])
-        cfbx, cfby = c * cfx + s * cfy, -s * cfx + c * cfy
-        partner = (not touching) and math.hypot(cfbx, cfby) > p.partner_force
-        A, T, n, L, foot = self.edges[best]
-        hold = touching and touch_k == best          # already pushing the best edge: keep on
-        limit = p.hold_deg if hold else p.turn_deg
-        turning = abs(delta) > math.radians(limit) and dist > p.turn_release_dist
-        want = 1.0 if delta > 0 else -1.0            # wanted turn sign (CCW +)
-        # 2./3. candidate slots: (edge, coordinate along it, speed factor, torque, heading)
+        return best, deltas[best]
+
+    def _turn_slots(self, want: float) -> list:
+        """Slots ``(edge, coordinate along it, speed factor, torque, push direction)`` on the
+        two long edges whose inward push turns the payload the ``want`` way (CCW +)."""
         slots = []
-        if turning:
-            for k in self.long:
-                Ak, Tk, nk, Lk, _ = self.edges[k]
-                for frac in (p.turn_apex, p.turn_base):
-                    t = frac * Lk
-                    qx, qy = Ak[0] + t * Tk[0], Ak[1] + t * Tk[1]
-                    tau = _cross(qx, qy, -nk[0], -nk[1])   # torque of an inward push there
-                    if tau * want > 0.05:
-                        slots.append((k, t, 1.0, tau, (-nk[0], -nk[1])))
-        else:
-            # push direction: the goal direction clipped into the contact's friction cone
-            cone = math.radians(p.cone_deg)
-            d_in = max(-cone, min(cone, delta))
-            m = (-n[0], -n[1])
-            hb = (math.cos(d_in) * m[0] - math.sin(d_in) * m[1],
-                  math.sin(d_in) * m[0] + math.cos(d_in) * m[1])
-            # where the line through the centroid along hb crosses the edge: no torque there
-            den = hb[0] * T[1] - hb[1] * T[0]
-            t0 = (A[0] * hb[1] - A[1] * hb[0]) / den if abs(den) > 1e-9 else foot
-            # the rest of the misalignment by rotation: shift both slots to make a torque
-            tu = _cross(T[0], T[1], hb[0], hb[1])             # torque per metre along T
-            resid = delta - d_in
-            shift = max(-p.steer_max, min(p.steer_max, p.steer_gain * resid)) * (1 if tu > 0 else -1)
-            lat = min(p.lateral, 0.5 * L - 0.05)
-            lo, hi = 0.8 * self.r + lat, L - 0.8 * self.r - lat
-            centre = min(max(t0 + shift, lo), hi) if lo < hi else 0.5 * L
-            for side in (1.0, -1.0):
-                t = centre + side * lat
-                qx, qy = A[0] + t * T[0], A[1] + t * T[1]
-                tau = _cross(qx, qy, hb[0], hb[1])
-                slots.append((best, t, 1.0, tau, hb))
-        # partner's slot: same edge as its force, same torque sign -> take another slot
-        cost = []
+        for k in self.long:
+            Ak, Tk, nk, Lk, _ = self.edges[k]
+            for frac in (self.p.turn_apex, self.p.turn_base):
+                t = frac * Lk
+                qx, qy = Ak[0] + t * Tk[0], Ak[1] + t * Tk[1]
+                tau = _cross(qx, qy, -nk[0], -nk[1])   # torque of an inward push there
+                if tau * want > 0.05:
+                    slots.append((k, t, 1.0, tau, (-nk[0], -nk[1])))
+        return slots
+
+    def _push_slots(self, best: int, delta: float) -> list:
+        """The two slots at ``+-lateral`` on the pushing edge around its torque-free point,
+        shifted to steer out the misalignment the friction cone leaves."""
+        p = self.p
+        A, T, n, L, foot = self.edges[best]
+        # push direction: the goal direction clipped into the contact's friction cone
+        cone = math.radians(p.cone_deg)
+        d_in = max(-cone, min(cone, delta))
+        m = (-n[0], -n[1])
+        hb = (math.cos(d_in) * m[0] - math.sin(d_in) * m[1],
+              math.sin(d_in) * m[0] + math.cos(d_in) * m[1])
+        # where the line through the centroid along hb crosses the edge: no torque there
+        den = hb[0] * T[1] - hb[1] * T[0]
+        t0 = (A[0] * hb[1] - A[1] * hb[0]) / den if abs(den) > 1e-9 else foot
+        # the rest of the misalignment by rotation: shift both slots to make a torque
+        tu = _cross(T[0], T[1], hb[0], hb[1])             # torque per metre along T
+        resid = delta - d_in
+        shift = max(-p.steer_max, min(p.steer_max, p.steer_gain * resid)) * (1 if tu > 0 else -1)
+        lat = min(p.lateral, 0.5 * L - 0.05)
+        lo, hi = 0.8 * self.r + lat, L - 0.8 * self.r - lat
+        centre = min(max(t0 + shift, lo), hi) if lo < hi else 0.5 * L
+        slots = []
+        for side in (1.0, -1.0):
+            t = centre + side * lat
+            qx, qy = A[0] + t * T[0], A[1] + t * T[1]
+            slots.append((best, t, 1.0, _cross(qx, qy, hb[0], hb[1]), hb))
+        return slots
+
+    def _slot_costs(self, sc: _Scene, slots: list, partner: bool) -> list:
+        """Path length to each slot's stand-off point, + 10 for the slot the partner seems to
+        push (its force along the slot's inward normal, its torque of the slot's sign)."""
+        p, cost = self.p, []
         for (k, t, f, tau, hb) in slots:
             Ak, Tk, nk, Lk, _ = self.edges[k]
             sx = Ak[0] + t * Tk[0] + nk[0] * (self.r + p.standoff)
             sy = Ak[1] + t * Tk[1] + nk[1] * (self.r + p.standoff)
-            cst = self._path_len(abx, aby, sx, sy)
+            cst = self._path_len(sc.abx, sc.aby, sx, sy)
             if partner:
-                along = (-nk[0] * cfbx - nk[1] * cfby) / math.hypot(cfbx, cfby)
-                if along > 0.8 and cT * tau > 0 and abs(cT) > p.partner_torque:
+                along = (-nk[0] * sc.cfbx - nk[1] * sc.cfby) / math.hypot(sc.cfbx, sc.cfby)
+                if along > 0.8 and sc.cT * tau > 0 and abs(sc.cT) > p.partner_torque:
                     cst += 10.0
             cost.append(cst)
-        pick = int(np.argmin(cost))
-        if hold and not turning:                # pushing the best edge: keep to my own side
-            pick = 0 if touch_t >= 0.5 * (slots[0][1] + slots[1][1]) else 1
-        k, t, f, tau, hb = slots[pick]
+        return cost
+
+    def _heading(self, sc: _Scene, slot, on_edge: bool, turning: bool):
+        """``(hx, hy, speed, far)``: the wanted direction (payload frame) and speed, pushing
+        (on the edge or in the corridor in front of the slot: push direction, braking towards
+        the goal) or travelling to the slot's stand-off point around the payload."""
+        p = self.p
+        k, t, f, tau, hb = slot
         A, T, n, L, foot = self.edges[k]
         cx, cy = A[0] + t * T[0], A[1] + t * T[1]          # contact point (payload frame)
-        rel_x, rel_y = abx - cx, aby - cy
+        rel_x, rel_y = sc.abx - cx, sc.aby - cy
         out = rel_x * n[0] + rel_y * n[1]                  # > 0 outside the edge
         off = rel_x * T[0] + rel_y * T[1]
-        on_edge = hold and not turning and k == touch_k
         if on_edge or (out > -0.02 and abs(off) < 0.5 * out + 0.04):   # corridor: push
             kl = p.k_lateral * off
-            hx, hy = hb[0] - kl * T[0], hb[1] - kl * T[1]
             if turning:
                 speed = self.v_max
             else:                                          # braking profile towards the goal
-                speed = min(self.v_max, math.sqrt(2 * p.brake_acc * max(0.0, dist - p.stop_dist)))
+                speed = min(self.v_max,
+                            math.sqrt(2 * p.brake_acc * max(0.0, sc.dist - p.stop_dist)))
                 speed = max(p.v_min_push, speed) * f
-            far = False
-        else:                                              # travel to the stand-off point
-            sx, sy = cx + n[0] * (self.r + p.standoff), cy + n[1] * (self.r + p.standoff)
-            wx, wy = self._waypoint(abx, aby, sx, sy)
-            hx, hy = wx - abx, wy - aby
-            dw = math.hypot(hx, hy)
-            slow = math.hypot(sx - abx, sy - aby) if p.slow_at_goal_only else dw
-            speed = self.v_max * min(1.0, max(0.3, slow / 0.15))
-            far = dw > p.far_dist
-        alpha = 1.0 if (not touching and gap < p.talk_range) else -1.0
-        hwx, hwy = vb2w(hx, hy)
-        err = _wrap(math.atan2(hwy, hwx) - ayaw)
+            return hb[0] - kl * T[0], hb[1] - kl * T[1], speed, False
+        sx, sy = cx + n[0] * (self.r + p.standoff), cy + n[1] * (self.r + p.standoff)
+        wx, wy = self._waypoint(sc.abx, sc.aby, sx, sy)
+        hx, hy = wx - sc.abx, wy - sc.aby
+        dw = math.hypot(hx, hy)
+        slow = math.hypot(sx - sc.abx, sy - sc.aby) if p.slow_at_goal_only else dw
+        return hx, hy, self.v_max * min(1.0, max(0.3, slow / 0.15)), dw > p.far_dist
+
+    def _command(self, sc: _Scene, hx: float, hy: float, speed: float, far: bool):
+        """``(u_v, u_w)`` towards the payload-frame direction (hx, hy): a yaw-rate P control,
+        forward speed by cos (cos^2 near the payload), backing up when it is well behind."""
+        p = self.p
+        hwx, hwy = sc.c * hx - sc.s * hy, sc.s * hx + sc.c * hy
+        err = _wrap(math.atan2(hwy, hwx) - sc.ayaw)
         sign = 1.0
         if p.reverse_deg > 0 and abs(_wrap(err + math.pi)) < math.radians(p.reverse_deg):
             err, sign = _wrap(err + math.pi), -1.0         # target clearly behind: back up
         w = max(-self.w_max, min(self.w_max, p.k_heading * err))
         cs = math.cos(err)
         v = sign * speed * (cs if far else cs * cs) if cs > 0 else 0.0
-        return v, w, alpha
+        return v, w
 
     # ------------------------------------------------------------------------------------------
     def _gap(self, x, y):
@@ -377,8 +422,8 @@ class TransportTeacher:
         pts = [(x, y, "o") for (x, y) in self._inflated()] + [(x0, y0, "a"), (x1, y1, "b")]
         # (the fixed outline's hull plus the two points: a hull of about 14 points)
         h = _hull(pts)
-        ia = next(i for i, q in enumerate(h) if q[2] == "a") if any(q[2] == "a" for q in h) else None
-        ib = next(i for i, q in enumerate(h) if q[2] == "b") if any(q[2] == "b" for q in h) else None
+        ia = next((i for i, q in enumerate(h) if q[2] == "a"), None)
+        ib = next((i for i, q in enumerate(h) if q[2] == "b"), None)
         if ia is None or ib is None:       # start or target inside the inflated outline
             return None
         n = len(h)
