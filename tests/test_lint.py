@@ -12,9 +12,7 @@ MAX_FUNCTION_LINES = 100
 #: Files with longer functions, pending (issue 15): others are changing them now, each is split
 #: in its own change (train(), evaluate's _main, the agent node's state machine, World._build ...).
 #: Remove a file from here once it passes.
-LONG_FUNCTIONS_PENDING = {
-    "src/etcc_mocap_bridge/etcc_mocap_bridge/wrench_estimator.py",   # WrenchEstimator.update
-}
+LONG_FUNCTIONS_PENDING: set[str] = set()      # none left
 
 
 def long_functions(path: Path, limit: int = MAX_FUNCTION_LINES) -> list[str]:

@@ -204,25 +204,52 @@ class WrenchEstimator:
         tau = np.zeros(self.n)
         info = {"touching": np.zeros(self.n, bool), "blocked": np.zeros(self.n, bool),
                 "gap": np.full(self.n, np.nan), "F_drive": np.zeros(self.n)}
-        prev, self._prev = self._prev, (float(t), P.copy(), R.copy())
+        period = self._advance(float(t), P, R)
+        if period is None:
+            return f, tau, info
+        R0, dT = period
+        pvel, acc = self._payload_motion(dT)
+        contacts = self._contacts(P, R, U, R0, dT, info)                 # 1. and 2.
+        if self.p.chain:
+            self._chain(R, U, R0, dT, info, contacts)
+        idx = contacts[0]
+        if not idx:
+            return f, tau, info
+        F, push, torque_arm = self._solve(contacts, pvel, acc)          # 3. and 4.
+        for k, i in enumerate(idx):
+            f[i] = F[k] * push[k]
+            tau[i] = F[k] * torque_arm[k]
+        return f, tau, info
+
+    def _advance(self, t: float, P: np.ndarray, R: np.ndarray):
+        """Start a period: ``(robot poses at its start [N, 3], dT)``, with the payload's pose
+        history extended (yaw unwrapped), or None in the first period, without a payload pose,
+        or after a gap in the data (the history starts again)."""
+        prev, self._prev = self._prev, (t, P.copy(), R.copy())
         if prev is None or not np.isfinite(P).all():
-            self._phist = [] if not np.isfinite(P).all() else [(float(t), P[0], P[1], P[2])]
-            return f, tau, info
-        dT = float(t) - prev[0]
+            self._phist = [] if not np.isfinite(P).all() else [(t, P[0], P[1], P[2])]
+            return None
+        dT = t - prev[0]
         if not 0.2 * self.dT_default < dT < 5.0 * self.dT_default:
-            self._phist = [(float(t), P[0], P[1], P[2])]   # a gap in the data: start again
-            return f, tau, info
-        p = self.p
+            self._phist = [(t, P[0], P[1], P[2])]   # a gap in the data: start again
+            return None
         h = self._phist
         yaw_u = h[-1][3] + (P[2] - h[-1][3] + np.pi) % (2 * np.pi) - np.pi if h else P[2]
-        h.append((float(t), P[0], P[1], yaw_u))
-        del h[:-max(3, p.payload_window)]
-        pvel, acc = self._payload_motion(dT)
+        h.append((t, P[0], P[1], yaw_u))
+        del h[:-max(3, self.p.payload_window)]
+        return prev[2], dT
+
+    def _contacts(self, P, R, U, R0, dT: float, info: dict):
+        """The touching robots (steps 1 and 2): ``(idx, normals, levers, F_drive, blocked)``,
+        lists over them of the robot index, the outward normal at the contact, the contact's
+        lever from the payload's centre, the drive force's normal component and whether it is
+        blocked; ``info`` filled in."""
+        p = self.p
         poly = self.payload_polygon(*P)
         centre = P[:2]
         idx, normals, levers, F_drive, blocked = [], [], [], [], []
         for i in range(self.n):
-            if not (np.isfinite(R[i]).all() and np.isfinite(prev[2][i]).all()):
+            if not (np.isfinite(R[i]).all() and np.isfinite(R0[i]).all()):
                 continue
             q, dist, n = closest_point(R[i, :2], poly)
             gap = dist - self.radius
@@ -230,8 +257,8 @@ class WrenchEstimator:
             if gap > p.contact_margin:
                 continue
             info["touching"][i] = True
-            v_cmd = self._cmd_velocity(U[i, 0], U[i, 1], prev[2][i][2], dT)
-            v_act = (R[i, :2] - prev[2][i][:2]) / dT
+            v_cmd = self._cmd_velocity(U[i, 0], U[i, 1], R0[i][2], dT)
+            v_act = (R[i, :2] - R0[i][:2]) / dT
             d = v_cmd - v_act
             dn = float(d @ -n)
             Fd = 0.0
@@ -244,64 +271,73 @@ class WrenchEstimator:
             info["F_drive"][i] = Fd
             idx.append(i)
             normals.append(n)
-            r = q - centre
-            levers.append(r)
+            levers.append(q - centre)
             F_drive.append(Fd)
             blocked.append(is_blocked)
-        if p.chain:
-            # a blocked robot that touches no payload but a touching robot pushes through it
-            for j in range(self.n):
-                if info["touching"][j] or not np.isfinite(info["gap"][j]):
-                    continue
-                v_cmd = self._cmd_velocity(U[j, 0], U[j, 1], prev[2][j][2], dT)
-                d = v_cmd - (R[j, :2] - prev[2][j][:2]) / dT
-                if np.linalg.norm(d) <= p.deficit_min:
-                    continue
-                for k, i in enumerate(idx):
-                    u = R[i, :2] - R[j, :2]
-                    dist = np.linalg.norm(u)
-                    if dist <= 2 * self.radius + p.contact_margin and d @ u > 0:
-                        dn = float(d @ u) / (np.linalg.norm(d) * dist) * float(u @ -normals[k]) / dist
-                        if dn > 0:
-                            F_drive[k] += self.drive_force * dn
-                            blocked[k] = True
-                            info["F_drive"][i] = F_drive[k]
-                            info["blocked"][i] = True
-                        break
-        if not idx:
-            return f, tau, info
+        return idx, normals, levers, F_drive, blocked
+
+    def _chain(self, R, U, R0, dT: float, info: dict, contacts) -> None:
+        """A blocked robot that touches no payload but a touching robot pushes through it: its
+        drive force (projected) is added to that robot's (``contacts`` and ``info`` updated)."""
+        p = self.p
+        idx, normals, _, F_drive, blocked = contacts
+        for j in range(self.n):
+            if info["touching"][j] or not np.isfinite(info["gap"][j]):
+                continue
+            v_cmd = self._cmd_velocity(U[j, 0], U[j, 1], R0[j][2], dT)
+            d = v_cmd - (R[j, :2] - R0[j][:2]) / dT
+            if np.linalg.norm(d) <= p.deficit_min:
+                continue
+            for k, i in enumerate(idx):
+                u = R[i, :2] - R[j, :2]
+                dist = np.linalg.norm(u)
+                if dist <= 2 * self.radius + p.contact_margin and d @ u > 0:
+                    dn = (float(d @ u) / (np.linalg.norm(d) * dist)
+                          * float(u @ -normals[k]) / dist)
+                    if dn > 0:
+                        F_drive[k] += self.drive_force * dn
+                        blocked[k] = True
+                        info["F_drive"][i] = F_drive[k]
+                        info["blocked"][i] = True
+                    break
+
+    def _solve(self, contacts, pvel, acc):
+        """Steps 3 and 4: the normal force magnitudes ``F [m]`` of the touching robots from the
+        drive prior and the payload's Newton-Euler rows, with their unit push directions
+        ``[m, 2]`` and torque per unit force ``[m]``."""
+        p = self.p
+        idx, normals, levers, F_drive, blocked = contacts
         m = len(idx)
-        N = np.array(normals)
         L = np.array(levers)
-        push = -N                                             # unit push directions [m, 2]
+        push = -np.array(normals)                             # unit push directions [m, 2]
         torque_arm = L[:, 0] * push[:, 1] - L[:, 1] * push[:, 0]   # tau per unit force
         H = p.ridge * np.eye(m)
         g = np.zeros(m)
-        # drive prior of blocked robots
-        for k in range(m):
+        for k in range(m):                                    # drive prior of blocked robots
             if blocked[k]:
                 H[k, k] += p.w_drive
                 g[k] += p.w_drive * F_drive[k]
-        # payload Newton-Euler rows (kinetic friction known only while it moves)
         if p.use_payload and acc is not None:
-            rows, rhs = [], []
-            omega = pvel[2]
-            if abs(omega) > p.moving_ang:
-                rows.append(torque_arm / self.length)
-                rhs.append((self.moment * acc[2] + self.t_fric * np.sign(omega)) / self.length)
-            if not self.pinned:
-                speed = float(np.hypot(pvel[0], pvel[1]))
-                if speed > p.moving_lin:
-                    fr = self.f_fric * pvel[:2] / speed
-                    rows += [push[:, 0], push[:, 1]]
-                    rhs += [self.mass * acc[0] + fr[0], self.mass * acc[1] + fr[1]]
-            if rows:
-                A = np.array(rows)
-                b = np.array(rhs)
+            rows = self._payload_rows(push, torque_arm, pvel, acc)
+            if rows is not None:
+                A, b = rows
                 H += p.w_payload * A.T @ A
                 g += p.w_payload * A.T @ b
-        F = _box_lsq(H, g, p.force_cap_scale * self.drive_force)
-        for k, i in enumerate(idx):
-            f[i] = F[k] * push[k]
-            tau[i] = F[k] * torque_arm[k]
-        return f, tau, info
+        return _box_lsq(H, g, p.force_cap_scale * self.drive_force), push, torque_arm
+
+    def _payload_rows(self, push, torque_arm, pvel, acc):
+        """The payload's Newton-Euler rows ``(A, b)`` (torque row divided by the bounding radius),
+        only those whose kinetic friction is known (the payload moves), or None."""
+        p = self.p
+        rows, rhs = [], []
+        omega = pvel[2]
+        if abs(omega) > p.moving_ang:
+            rows.append(torque_arm / self.length)
+            rhs.append((self.moment * acc[2] + self.t_fric * np.sign(omega)) / self.length)
+        if not self.pinned:
+            speed = float(np.hypot(pvel[0], pvel[1]))
+            if speed > p.moving_lin:
+                fr = self.f_fric * pvel[:2] / speed
+                rows += [push[:, 0], push[:, 1]]
+                rhs += [self.mass * acc[0] + fr[0], self.mass * acc[1] + fr[1]]
+        return (np.array(rows), np.array(rhs)) if rows else None
