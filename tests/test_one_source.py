@@ -19,9 +19,7 @@ from etcc_mocap_bridge import natnet
 ROOT = Path(__file__).resolve().parents[1]
 
 #: Files others are changing now (issue 15, pending): their copies go in a later change.
-PENDING = {
-    "src/etcc_tools/etcc_tools/bench_graph.py",    # _t (stamp, rounded)
-}
+PENDING: set[str] = set()      # none left
 
 
 

@@ -31,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
+from etcc_agent.msgconv import stamp_s
 from etcc_tools.episode import EpisodeConfig, EpisodeRun
 from etcc_tools.launcher import Launcher, ProcessSpec
 
@@ -40,9 +41,8 @@ PROFILE_RE = re.compile(r"^\[agent_(\S+?)\s*\] PROFILE (\{.*\})$")
 
 
 def _stamp(h) -> float:
-    """Seconds of a Header's stamp (or of a Time)."""
-    t = getattr(h, "stamp", h)
-    return round(t.sec + t.nanosec * 1e-9, 6)
+    """Seconds of a Header's stamp (or of a Time), rounded to the microsecond (a dict key)."""
+    return round(stamp_s(getattr(h, "stamp", h)), 6)
 
 
 def stats(x, scale=1e3):
