@@ -121,6 +121,15 @@ def test_export_to_an_existing_policy_needs_force(run_dir, tmp_path, capsys):
     assert "format: etcc-policy-1" in (dst / "manifest.yaml").read_text()
 
 
+def test_a_run_with_export_to_copies_its_policy(tmp_path, capsys):
+    rd, dst = tmp_path / "run", tmp_path / "shipped"
+    rc, out, err = train(capsys, *SMOKE, "--run-dir", rd, "--export-to", dst)
+    assert rc == 0, err
+    assert sorted(p.name for p in dst.iterdir()) == ["actor.npz", "manifest.yaml"]
+    for f in ("actor.npz", "manifest.yaml"):
+        assert (dst / f).read_bytes() == (rd / "policy" / f).read_bytes()
+
+
 def test_export_only_without_checkpoint_is_one_line(tmp_path, capsys):
     rc, _, err = train(capsys, "--export-only", tmp_path, "--export-to", tmp_path / "p")
     one_line_error(rc, err, "no checkpoint.pt", code=2)

@@ -50,7 +50,6 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import os
 import math
 import sys
 import time
@@ -62,7 +61,7 @@ from etcc_agent.core import metrics
 from etcc_agent.core.policy import PolicyError, load_policy
 from etcc_agent.core.task import load_task
 from .envs import make_env
-from .train import EVAL_SEED_BASE
+from .train import EVAL_SEED_BASE, copy_policy
 
 #: Paper Table III (transport) and Table IV (R_c, rotation); rotation E/P/C are plotted only.
 PAPER = {
@@ -707,15 +706,6 @@ def sweep_seed_sets(sweeps, tasks) -> dict:
     return sets
 
 
-def ship_policy(src: Path, dst: Path) -> None:
-    """Copy an exported policy (``actor.npz``, ``manifest.yaml``) to ``dst``, atomically per file."""
-    import shutil
-    dst.mkdir(parents=True, exist_ok=True)
-    for f in ("actor.npz", "manifest.yaml"):
-        shutil.copy2(Path(src) / f, dst / (f + ".tmp"))
-        os.replace(dst / (f + ".tmp"), dst / f)
-
-
 def _same_actor(a: Path, b: Path) -> bool:
     import hashlib
     try:
@@ -1068,7 +1058,7 @@ def _prepare(a, argv):
     seed_sets = sweep_seed_sets(a.sweep, a.tasks)
     if a.ship_median:
         for (task_name, s), info in seed_sets.items():
-            ship_policy(info["median"], pol_dir / f"{task_name}_{s}")
+            copy_policy(info["median"], pol_dir / f"{task_name}_{s}")
             print(f"etcc evaluate: shipped {info['median']} -> {pol_dir / f'{task_name}_{s}'} "
                   f"(median of {len(info['dirs'])} seeds by validation)", flush=True)
     out = Path(a.out) if a.out else default_out(a)

@@ -932,11 +932,13 @@ def _claim_run_dir(rd: Path, force: bool) -> None:
               file=sys.stderr)
 
 
-def _copy_policy(rd: Path, dst: Path) -> None:
+def copy_policy(src: Path, dst: Path) -> None:
+    """Copy an exported policy (``actor.npz``, ``manifest.yaml`` of the policy dir ``src``) to
+    ``dst``, atomically per file (``--export-to``, ``etcc evaluate --ship-median``)."""
     import shutil
     dst.mkdir(parents=True, exist_ok=True)
     for f in ("actor.npz", "manifest.yaml"):
-        shutil.copy2(rd / "policy" / f, dst / (f + ".tmp"))
+        shutil.copy2(Path(src) / f, dst / (f + ".tmp"))
         os.replace(dst / (f + ".tmp"), dst / f)
 
 
@@ -974,7 +976,7 @@ def _main(argv) -> int:
         if reporter:
             reporter.stop()
     if a.export_to:
-        _copy_policy(rd, Path(a.export_to))
+        copy_policy(rd / "policy", Path(a.export_to))
     print(summary_text(summary, rd, a.export_to))
     return 0
 
