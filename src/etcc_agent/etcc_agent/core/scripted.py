@@ -87,6 +87,20 @@ class ScriptedParams:
     goal_tol: float = 0.03
 
 
+def _from_obs(obs, goal_pos, goal_yaw):
+    """``(obs, goal_pos, goal_yaw, payload_pos, payload_yaw)`` as float arrays, the goal given an
+    agent axis where it lacks the one of ``obs [..., N, 12]``; the payload's pose is ``e + goal``
+    (what a decentralised controller of one agent's ``o_i`` knows)."""
+    obs = np.asarray(obs, dtype=float)
+    gp = np.asarray(goal_pos, dtype=float)
+    gy = np.asarray(goal_yaw, dtype=float)
+    if gp.ndim == obs.ndim - 1 and gp.ndim >= 2:
+        gp = gp[..., None, :]
+    if gy.ndim == obs.ndim - 2 and gy.ndim >= 1:
+        gy = gy[..., None]
+    return obs, gp, gy, obs[..., 0:2] + gp, obs[..., OBS_INDEX["e_yaw"]] + gy
+
+
 def _unit(v):
     n = np.linalg.norm(v, axis=-1, keepdims=True)
     return v / np.maximum(n, 1e-12)
@@ -129,15 +143,7 @@ class ScriptedController:
         Returns:
             ``[..., 3]`` = ``(u_v, u_w, alpha)``.
         """
-        obs = np.asarray(obs, dtype=float)
-        gp = np.asarray(goal_pos, dtype=float)
-        gy = np.asarray(goal_yaw, dtype=float)
-        if gp.ndim == obs.ndim - 1 and gp.ndim >= 2:
-            gp = gp[..., None, :]
-        if gy.ndim == obs.ndim - 2 and gy.ndim >= 1:
-            gy = gy[..., None]
-        ppos = obs[..., 0:2] + gp
-        pyaw = obs[..., 2] + gy
+        obs, gp, gy, ppos, pyaw = _from_obs(obs, goal_pos, goal_yaw)
         return self.act(ppos, pyaw, gp, gy, obs[..., 6:8], obs[..., 8], alpha=alpha)
 
     def act(self, payload_pos, payload_yaw, goal_pos, goal_yaw, agent_pos, agent_yaw,
@@ -414,9 +420,7 @@ class AgreeingRotationTeacher:
 
     def turn(self, obs, goal_pos, goal_yaw) -> np.ndarray:
         """Each agent's turning direction ``s_i`` in {-1, +1} (rules 1-3 above): ``[...]``."""
-        obs, gp, gy = self._inputs(obs, goal_pos, goal_yaw)
-        pp = obs[..., 0:2] + gp
-        pyaw = obs[..., OBS_INDEX["e_yaw"]] + gy
+        obs, gp, gy, pp, pyaw = _from_obs(obs, goal_pos, goal_yaw)
         rel = obs[..., 6:8] - pp
         rho = rel[..., 0] * np.cos(pyaw) + rel[..., 1] * np.sin(pyaw)
         mu = -rel[..., 0] * np.sin(pyaw) + rel[..., 1] * np.cos(pyaw)
@@ -425,24 +429,11 @@ class AgreeingRotationTeacher:
         return np.where(np.abs(w) > self.p.w_moving, np.sign(w),
                         np.where(np.abs(cT) > self.p.c_pushing, np.sign(cT), local))
 
-    @staticmethod
-    def _inputs(obs, goal_pos, goal_yaw):
-        obs = np.asarray(obs, dtype=float)
-        gp = np.asarray(goal_pos, dtype=float)
-        gy = np.asarray(goal_yaw, dtype=float)
-        if gp.ndim == obs.ndim - 1 and gp.ndim >= 2:
-            gp = gp[..., None, :]
-        if gy.ndim == obs.ndim - 2 and gy.ndim >= 1:
-            gy = gy[..., None]
-        return obs, gp, gy
-
     def act(self, obs, goal_pos, goal_yaw) -> np.ndarray:
         """``obs [..., 12]`` and the goal (``goal_pos [..., 2]``, ``goal_yaw [...]``, broadcast
         over the agent axis) -> ``[..., 3]`` = ``(u_v [m/s], u_w [rad/s], alpha)``."""
         s = self.turn(obs, goal_pos, goal_yaw)
-        obs, gp, gy = self._inputs(obs, goal_pos, goal_yaw)
-        pp = obs[..., 0:2] + gp
-        pyaw = obs[..., OBS_INDEX["e_yaw"]] + gy
+        obs, gp, gy, pp, pyaw = _from_obs(obs, goal_pos, goal_yaw)
         ap, ay = obs[..., 6:8], obs[..., 8]
         direction, speed = self.ctl._rotation(pp, pyaw, gy, ap, turn=s)
         u = self.ctl._track(direction, speed, ay)
