@@ -59,3 +59,18 @@ def test_error_is_well_below_the_signal(task_name, n):
     assert st["rmse_tau"] < 0.6 * st["rmse_tau_zero"], st
     assert st["rmse_f"] < 0.7 * st["rmse_f_zero"], st
     assert st["tau_sign_agreement"] > 0.85, st
+
+
+def test_a_lost_payload_pose_restarts_like_the_first_period():
+    """A period without the payload's pose, then one with it: zeros twice (no velocities yet,
+    as in the first period), then the blocked robot's drive force again (this crashed on the
+    one-pose history once)."""
+    task = load_task(task_path("rotation"))
+    est = WrenchEstimator(task, 1)
+    R = np.array([[2.8, 2.0 - 0.05 - 0.1, math.pi / 2]])
+    P, u = (2.0, 2.0, 0.0), np.array([[0.2, 0.0]])
+    for k, pose in enumerate([P, P, (np.nan,) * 3, P, P]):
+        f, tau, _ = est.update(0.1 * k, pose, R, u)
+        if k in (2, 3):
+            assert not f.any() and not tau.any(), k
+    assert f[0] == pytest.approx([0.0, task.agent.drive_force], abs=0.02)

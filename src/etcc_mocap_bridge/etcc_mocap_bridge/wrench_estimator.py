@@ -189,7 +189,8 @@ class WrenchEstimator:
         """One period ending at ``t`` [s].
 
         Args:
-            payload: ``(x, y, yaw)`` of the payload at ``t``.
+            payload: ``(x, y, yaw)`` of the payload at ``t`` (NaN: no pose; this period and
+                the next return zeros, as the first one does).
             robots: ``[N, 3]`` ``(x, y, yaw)`` per robot at ``t`` (a row of NaN: no pose).
             commands: ``[N, 2]`` ``(v, w)`` in force during the period (NaN: unknown -> 0).
 
@@ -223,10 +224,11 @@ class WrenchEstimator:
 
     def _advance(self, t: float, P: np.ndarray, R: np.ndarray):
         """Start a period: ``(robot poses at its start [N, 3], dT)``, with the payload's pose
-        history extended (yaw unwrapped), or None in the first period, without a payload pose,
-        or after a gap in the data (the history starts again)."""
+        history extended (yaw unwrapped), or None in the first period, without a payload pose
+        at its end or at its start (as in the first period), or after a gap in the data (the
+        history starts again)."""
         prev, self._prev = self._prev, (t, P.copy(), R.copy())
-        if prev is None or not np.isfinite(P).all():
+        if prev is None or not np.isfinite(P).all() or not np.isfinite(prev[1]).all():
             self._phist = [] if not np.isfinite(P).all() else [(t, P[0], P[1], P[2])]
             return None
         dT = t - prev[0]
