@@ -157,6 +157,12 @@ def node_main(argv=None) -> int:
 
 
 # ---------------------------------------------------------------------------------------- CLI
+def _agents_on_graph(node) -> int:
+    """Agents this node has discovered: telemetry topics with a publisher."""
+    return sum(1 for name, _t in node.get_topic_names_and_types()
+               if name.endswith("/etcc/telemetry") and node.count_publishers(name) > 0)
+
+
 def _fallback(on: bool, wait: float) -> int:
     """No estop_node: publish from a fresh publisher (slow: DDS discovery first)."""
     import rclpy
@@ -170,16 +176,23 @@ def _fallback(on: bool, wait: float) -> int:
     try:
         node = rclpy.create_node("etcc_estop_cli")
         pub = node.create_publisher(Bool, topics.ESTOP, profile("latched"))
-        # the subscriber set settles once no new one appeared for 0.3 s
+        # the subscriber set settles once it holds at least one subscriber per agent seen on the
+        # graph (an agent publishes its telemetry) and no new one appeared for 0.3 s; under load
+        # agents are discovered one by one, so a quiet 0.3 s alone was seen to leave one out
         n, last_change = 0, time.monotonic()
         while time.monotonic() - t0 < wait:
             c = pub.get_subscription_count()
             if c != n:
                 n, last_change = c, time.monotonic()
-            if n and time.monotonic() - last_change > 0.3:
+            if n and n >= _agents_on_graph(node) and time.monotonic() - last_change > 0.3:
                 break
             rclpy.spin_once(node, timeout_sec=0.02)
         pub.publish(Bool(data=on))
+        # latched: a subscriber discovered in the next moments still gets it while we live
+        end = time.monotonic() + 0.5
+        while time.monotonic() < end:
+            rclpy.spin_once(node, timeout_sec=0.02)
+        n = max(n, pub.get_subscription_count())
         acked = pub.wait_for_all_acked(rclpy.duration.Duration(seconds=1.0))
         took = time.monotonic() - t0
         print(f"etcc estop: no estop_node on {socket_path()}: published {'on' if on else 'off'} from a "
