@@ -66,10 +66,17 @@ goal:
   track_yaw: false # the paper controls the position only (success: within 0.1 m, Fig. versality);
                    # the reported goal yaw follows the payload's yaw, so e_yaw = 0
 
-reward:
-  lambda1: 0.02    # paper gives lambda1, lambda2, delta for the rotation task only and says the
-  lambda2: 0.1     # remaining parameters were similar: the same values are used here
-  delta: 1.2       # [m]
+reward:            # the paper gives lambda1, lambda2, delta for the rotation task only
+  lambda1: 0.02    # per link used per step: one link costs what 2 cm of payload error costs, so
+                   # Full's two links each step (0.04) stay below the error of a payload 5 cm
+                   # off, and talking pays whenever it saves that much
+  lambda2: 0.1     # an agent away from the payload costs what 10 cm of error costs
+  delta: 0.9       # [m] "away": farther from the payload's centroid than an agent working round
+                   # it ever gets. Under the transport teacher (`python benchmarks/transport_delta.py`:
+                   # dev seeds 1000..1099, every agent-step): p99 of the distance 0.85 m (the apex is 0.65 m from the
+                   # centroid, plus radius and stand-off), so delta = 0.9 fires in 0.5 % of the
+                   # steps (spawned far, or wandering off), 0.15 % after the first 3 s; rotation's
+                   # 1.2 m never fired (0 of 30 000), 0.8 m fires in 3.6 % (while pushing)
 
 success:
   position_tol: 0.1   # [m] paper, Fig. versality
