@@ -20,8 +20,6 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 from etcc_agent.core.policy import load_policy
 from etcc_agent.core.task import load_task
 from etcc_training.evaluate import run_trials
