@@ -188,12 +188,13 @@ def _fallback(on: bool, wait: float) -> int:
                 break
             rclpy.spin_once(node, timeout_sec=0.02)
         pub.publish(Bool(data=on))
-        # latched: a subscriber discovered in the next moments still gets it while we live
-        end = time.monotonic() + 0.5
+        # latched: a subscriber that matches while we live still gets it (a reader our side has
+        # matched may not have matched us yet): stay 1 s, then wait for the acknowledgements
+        end = time.monotonic() + 1.0
         while time.monotonic() < end:
             rclpy.spin_once(node, timeout_sec=0.02)
+        acked = pub.wait_for_all_acked(rclpy.duration.Duration(seconds=2.0))
         n = max(n, pub.get_subscription_count())
-        acked = pub.wait_for_all_acked(rclpy.duration.Duration(seconds=1.0))
         took = time.monotonic() - t0
         print(f"etcc estop: no estop_node on {socket_path()}: published {'on' if on else 'off'} from a "
               f"fresh publisher after {took:.2f} s (DDS discovery); {n} subscriber(s)"
