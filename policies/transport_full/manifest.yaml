@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - -0.01459401473402977
-  - -0.0006191986030898988
+  - -0.03030974604189396
+  - 0.004065670073032379
   - 0.0
-  - 0.031905416399240494
-  - -0.00012008173507638276
-  - 0.00017321293125860393
-  - 0.162786602973938
-  - 0.004531999584287405
-  - 0.046644531190395355
-  - 1.1034948825836182
-  - 0.013777872547507286
-  - -0.013673175126314163
+  - 0.03668397665023804
+  - -0.00019065223750658333
+  - -0.0007084477692842484
+  - 0.19800828397274017
+  - -0.01434287428855896
+  - 0.027085455134510994
+  - 1.175018310546875
+  - -0.022393370047211647
+  - 0.0032369615510106087
   std:
-  - 0.35125163197517395
-  - 0.2719614505767822
+  - 0.3201824724674225
+  - 0.23724845051765442
   - 0.01003333367407322
-  - 0.09977107495069504
-  - 0.029670771211385727
-  - 0.13899536430835724
-  - 0.287700891494751
-  - 0.3735199570655823
-  - 1.7366169691085815
-  - 2.3432931900024414
-  - 1.2532496452331543
-  - 0.3501647710800171
+  - 0.1060878112912178
+  - 0.03136623650789261
+  - 0.1399487555027008
+  - 0.27524587512016296
+  - 0.34144553542137146
+  - 1.7180650234222412
+  - 2.336587429046631
+  - 1.266550898551941
+  - 0.36941057443618774
   clip: 10.0
 action:
   layout:
@@ -69,7 +69,7 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_agent.training.dagger --task transport --scheme full --seed 0 --run-dir runs/sweeps/transport_dagger/transport_full_s0
+  command: python -m etcc_agent.training.dagger --task transport --scheme full --seed 2 --run-dir runs/sweeps/transport_dagger/transport_full_s2
     --iterations 4 --episodes 300 --fit-steps 6000
   preset: fast_guided_ego
   config:
@@ -77,7 +77,7 @@ training:
     scheme: full
     n_agents: 2
     randomization: false
-    seed: 0
+    seed: 2
     obs_layout: ego
     episodes: 100000
     max_minutes: 0.0
@@ -124,18 +124,18 @@ training:
   episodes: 1500
   env_steps: 225000
   gradient_updates: 30000
-  wall_time_s: 973.7
-  seed: 0
+  wall_time_s: 813.5
+  seed: 2
   train_world_seeds:
-  - 0
-  - 1499
+  - 20000000
+  - 20001499
   validation_world_seeds:
   - 990000000
   - 990000099
   teacher:
     class: core.teacher.TransportTeacher
     params:
-      k_heading: 3.0
+      k_heading: 5.0
       turn_deg: 90.0
       hold_deg: 90.0
       cone_deg: 20.0
@@ -156,56 +156,83 @@ training:
       partner_force: 1.5
       partner_torque: 0.3
       touch_gap: 0.02
-      talk_range: 0.45
-  git_commit: ef5bea7881516c6abefcbc9b38eb63539fd0e0bb
+      talk_range: 0.05
+      slow_at_goal_only: true
+      edge_hyst_deg: 45.0
+  git_commit: unknown
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_dagger/transport_full_s0
+  run_dir: runs/sweeps/transport_dagger/transport_full_s2
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 90000
-    rollout_success: 0.7533333333333333
-    fit_loss: 0.18490386009216309
-    val_success: 0.37
-    wall_s: 138.4
+    episodes: 300
+    rollout_success: 0.96
+    rollout_reward1: -39.318059433521505
+    fit_loss: 0.1593683660030365
+    val_success: 0.57
+    val_reward1: -51.81851963588968
+    val_error: 0.1757546334048351
+    val_talk: 0.11243333333333329
+    wall_s: 141.8
   - iteration: 1
     beta: 0.5
     samples: 180000
-    rollout_success: 0.5966666666666667
-    fit_loss: 0.17973223328590393
-    val_success: 0.46
-    wall_s: 281.6
+    episodes: 600
+    rollout_success: 0.7166666666666667
+    rollout_reward1: -47.96159582656382
+    fit_loss: 0.23016229271888733
+    val_success: 0.65
+    val_reward1: -49.666008402465
+    val_error: 0.1593886963337027
+    val_talk: 0.10963333333333328
+    wall_s: 274.3
   - iteration: 2
     beta: 0.25
     samples: 270000
-    rollout_success: 0.55
-    fit_loss: 0.15742288529872894
-    val_success: 0.51
-    wall_s: 439.6
+    episodes: 900
+    rollout_success: 0.7133333333333334
+    rollout_reward1: -48.15792211976818
+    fit_loss: 0.2316797971725464
+    val_success: 0.69
+    val_reward1: -51.64038611362846
+    val_error: 0.17110992466958674
+    val_talk: 0.11389999999999995
+    wall_s: 417.0
   - iteration: 3
     beta: 0.125
     samples: 360000
-    rollout_success: 0.5333333333333333
-    fit_loss: 0.14849430322647095
-    val_success: 0.53
-    wall_s: 680.3
+    episodes: 1200
+    rollout_success: 0.69
+    rollout_reward1: -49.408469669627976
+    fit_loss: 0.24570338428020477
+    val_success: 0.63
+    val_reward1: -52.087404944379934
+    val_error: 0.19038806685945633
+    val_talk: 0.11516666666666658
+    wall_s: 598.6
   - iteration: 4
     beta: 0.0625
     samples: 450000
-    rollout_success: 0.5433333333333333
-    fit_loss: 0.1773276925086975
-    val_success: 0.5
-    wall_s: 973.7
+    episodes: 1500
+    rollout_success: 0.6833333333333333
+    rollout_reward1: -49.10467588665694
+    fit_loss: 0.20722496509552002
+    val_success: 0.69
+    val_reward1: -47.666748250893335
+    val_error: 0.12830084528980462
+    val_talk: 0.11863333333333324
+    wall_s: 813.5
 evaluation:
   command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger --ship-median --seed-trials
-    500 --out results --force --update-manifests --workers 1
-  time: '2026-12-15 20:20:42'
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-15 23:25:12'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.236631
+  E: 0.172295
   C: 600.0
-  success: 0.472
-  P: 7.674788
+  success: 0.675
+  P: 8.204741

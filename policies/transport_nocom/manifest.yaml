@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - -0.01119042094796896
-  - -0.00025690224720165133
+  - -0.012360994704067707
+  - 0.0006283824914135039
   - 0.0
-  - 0.0328647643327713
-  - -6.330059841275215e-05
-  - 0.0011647058418020606
-  - 0.1649908870458603
-  - 0.0003537822049111128
-  - 0.04567437246441841
-  - 1.32810378074646
-  - -0.0019439655588939786
-  - -0.01227275375276804
+  - 0.03854507952928543
+  - -0.00013196826330386102
+  - 0.000622313644271344
+  - 0.19806896150112152
+  - 0.004252629354596138
+  - 0.03954807296395302
+  - 1.395467758178711
+  - -0.015478700399398804
+  - -0.007529115304350853
   std:
-  - 0.3479710519313812
-  - 0.26702722907066345
+  - 0.32240030169487
+  - 0.24624477326869965
   - 0.01003333367407322
-  - 0.10213696956634521
-  - 0.02774032950401306
-  - 0.14797858893871307
-  - 0.29069408774375916
-  - 0.37044385075569153
-  - 1.739768385887146
-  - 3.4482643604278564
-  - 0.6790480017662048
-  - 0.505934476852417
+  - 0.1091424897313118
+  - 0.03171949088573456
+  - 0.14915098249912262
+  - 0.2860617935657501
+  - 0.34255093336105347
+  - 1.6954752206802368
+  - 3.4780499935150146
+  - 0.8379377722740173
+  - 0.5296359658241272
   clip: 10.0
 action:
   layout:
@@ -69,13 +69,13 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_agent.training.dagger --scheme nocom --iterations 4 --episodes 300 --fit-steps
-    6000 --run-dir /work/runs/transport_dagger256_nocom_s0
+  command: python -m etcc_agent.training.dagger --task transport --scheme nocom --seed 0 --run-dir runs/sweeps/transport_dagger/transport_nocom_s0
+    --iterations 4 --episodes 300 --fit-steps 6000
   preset: fast_guided_ego
   config:
     task: transport
     scheme: nocom
-    n_agents: 0
+    n_agents: 2
     randomization: false
     seed: 0
     obs_layout: ego
@@ -112,6 +112,9 @@ training:
     guide_noise: 0.05
     guide_all_episodes: 128
     bc_pretrain_steps: 5000
+    bc_target: action
+    bc_alpha_weight: 0.0
+    init_actor: ''
     bc_weight: 2.5
     device: auto
     threads: 1
@@ -121,7 +124,7 @@ training:
   episodes: 1500
   env_steps: 225000
   gradient_updates: 30000
-  wall_time_s: 915.1
+  wall_time_s: 1189.6
   seed: 0
   train_world_seeds:
   - 0
@@ -132,7 +135,7 @@ training:
   teacher:
     class: core.teacher.TransportTeacher
     params:
-      k_heading: 3.0
+      k_heading: 5.0
       turn_deg: 90.0
       hold_deg: 90.0
       cone_deg: 20.0
@@ -151,57 +154,85 @@ training:
       stop_dist: 0.015
       v_min_push: 0.06
       partner_force: 1.5
+      partner_torque: 0.3
       touch_gap: 0.02
-      talk_range: 0.45
-  git_commit: f7e2fdcea9025c6af2b2016dd2d8307aeea9c37a
+      talk_range: 0.05
+      slow_at_goal_only: true
+      edge_hyst_deg: 45.0
+  git_commit: unknown
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: /work/runs/transport_dagger256_nocom_s0
+  run_dir: runs/sweeps/transport_dagger/transport_nocom_s0
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 90000
-    rollout_success: 0.7766666666666666
-    fit_loss: 0.1546337902545929
-    val_success: 0.38
-    wall_s: 223.2
+    episodes: 300
+    rollout_success: 0.9333333333333333
+    rollout_reward1: -40.00022140047277
+    fit_loss: 0.1820928454399109
+    val_success: 0.57
+    val_reward1: -53.115848736784294
+    val_error: 0.19851186515404082
+    val_talk: 0.11519999999999994
+    wall_s: 186.8
   - iteration: 1
     beta: 0.5
     samples: 180000
-    rollout_success: 0.5966666666666667
-    fit_loss: 0.20199458301067352
-    val_success: 0.45
-    wall_s: 420.8
+    episodes: 600
+    rollout_success: 0.76
+    rollout_reward1: -47.156611048034144
+    fit_loss: 0.21230968832969666
+    val_success: 0.71
+    val_reward1: -50.8848922183125
+    val_error: 0.17499459555596858
+    val_talk: 0.12723333333333328
+    wall_s: 457.5
   - iteration: 2
     beta: 0.25
     samples: 270000
-    rollout_success: 0.5233333333333333
-    fit_loss: 0.17497017979621887
-    val_success: 0.61
-    wall_s: 592.4
+    episodes: 900
+    rollout_success: 0.74
+    rollout_reward1: -48.75025690220643
+    fit_loss: 0.16785214841365814
+    val_success: 0.63
+    val_reward1: -48.51318289389385
+    val_error: 0.16405294807286727
+    val_talk: 0.1602333333333333
+    wall_s: 705.1
   - iteration: 3
     beta: 0.125
     samples: 360000
-    rollout_success: 0.59
-    fit_loss: 0.15564629435539246
-    val_success: 0.52
-    wall_s: 748.8
+    episodes: 1200
+    rollout_success: 0.67
+    rollout_reward1: -45.924038955000874
+    fit_loss: 0.19032610952854156
+    val_success: 0.63
+    val_reward1: -50.80025030007925
+    val_error: 0.19600233325045519
+    val_talk: 0.15349999999999997
+    wall_s: 912.7
   - iteration: 4
     beta: 0.0625
     samples: 450000
-    rollout_success: 0.5666666666666667
-    fit_loss: 0.15817996859550476
-    val_success: 0.47
-    wall_s: 915.1
+    episodes: 1500
+    rollout_success: 0.7266666666666667
+    rollout_reward1: -47.8913126507665
+    fit_loss: 0.219508096575737
+    val_success: 0.67
+    val_reward1: -48.92231153574686
+    val_error: 0.1587997212898904
+    val_talk: 0.1306
+    wall_s: 1189.6
 evaluation:
   command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger --ship-median --seed-trials
-    500 --out results --force --update-manifests --workers 1
-  time: '2026-12-15 20:20:42'
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-15 23:25:12'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.233076
+  E: 0.180635
   C: 0.0
-  success: 0.518
-  P: 7.656564
+  success: 0.655
+  P: 8.088244

@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - -0.018105803057551384
-  - 0.001885628909803927
+  - -0.024430666118860245
+  - 0.002578567946329713
   - 0.0
-  - 0.031186731532216072
-  - -7.938933413242921e-05
-  - -0.0009092264226637781
-  - 0.1671963930130005
-  - 0.0004380204190965742
-  - -0.003423705231398344
-  - 1.0913935899734497
-  - -0.006506909150630236
-  - -0.010777357034385204
+  - 0.03778823837637901
+  - 4.330851879785769e-05
+  - -0.00025798979913815856
+  - 0.20697784423828125
+  - -0.011372445151209831
+  - 0.038736484944820404
+  - 1.3023066520690918
+  - 0.012522269040346146
+  - 0.004271385259926319
   std:
-  - 0.3455674350261688
-  - 0.2760178744792938
+  - 0.317265123128891
+  - 0.23265574872493744
   - 0.01003333367407322
-  - 0.09946563094854355
-  - 0.028300559148192406
-  - 0.13347719609737396
-  - 0.28526750206947327
-  - 0.3729940354824066
-  - 1.7398494482040405
-  - 2.3902676105499268
-  - 1.2205275297164917
-  - 0.38879841566085815
+  - 0.10871576517820358
+  - 0.029842432588338852
+  - 0.14943140745162964
+  - 0.2797786295413971
+  - 0.3363451063632965
+  - 1.7085436582565308
+  - 3.2770798206329346
+  - 0.8386999368667603
+  - 0.5027467012405396
   clip: 10.0
 action:
   layout:
@@ -69,7 +69,7 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_agent.training.dagger --task transport --scheme ours --seed 1 --run-dir runs/sweeps/transport_dagger/transport_ours_s1
+  command: python -m etcc_agent.training.dagger --task transport --scheme ours --seed 2 --run-dir runs/sweeps/transport_dagger/transport_ours_s2
     --iterations 4 --episodes 300 --fit-steps 6000
   preset: fast_guided_ego
   config:
@@ -77,7 +77,7 @@ training:
     scheme: ours
     n_agents: 2
     randomization: false
-    seed: 1
+    seed: 2
     obs_layout: ego
     episodes: 100000
     max_minutes: 0.0
@@ -124,18 +124,18 @@ training:
   episodes: 1500
   env_steps: 225000
   gradient_updates: 30000
-  wall_time_s: 766.4
-  seed: 1
+  wall_time_s: 810.2
+  seed: 2
   train_world_seeds:
-  - 10000000
-  - 10001499
+  - 20000000
+  - 20001499
   validation_world_seeds:
   - 990000000
   - 990000099
   teacher:
     class: core.teacher.TransportTeacher
     params:
-      k_heading: 3.0
+      k_heading: 5.0
       turn_deg: 90.0
       hold_deg: 90.0
       cone_deg: 20.0
@@ -156,56 +156,83 @@ training:
       partner_force: 1.5
       partner_torque: 0.3
       touch_gap: 0.02
-      talk_range: 0.45
-  git_commit: 29977b8779b3bc84b9cdbc0449f08ab664dfee05
+      talk_range: 0.05
+      slow_at_goal_only: true
+      edge_hyst_deg: 45.0
+  git_commit: unknown
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_dagger/transport_ours_s1
+  run_dir: runs/sweeps/transport_dagger/transport_ours_s2
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 90000
-    rollout_success: 0.7166666666666667
-    fit_loss: 0.12194722890853882
-    val_success: 0.42
-    wall_s: 134.4
+    episodes: 300
+    rollout_success: 0.9633333333333334
+    rollout_reward1: -38.39188437823072
+    fit_loss: 0.16860640048980713
+    val_success: 0.65
+    val_reward1: -49.0842289174395
+    val_error: 0.14259508706459859
+    val_talk: 0.09736666666666662
+    wall_s: 141.0
   - iteration: 1
     beta: 0.5
     samples: 180000
-    rollout_success: 0.62
-    fit_loss: 0.14492370188236237
-    val_success: 0.41
-    wall_s: 262.4
+    episodes: 600
+    rollout_success: 0.7833333333333333
+    rollout_reward1: -46.72103612247923
+    fit_loss: 0.20691074430942535
+    val_success: 0.69
+    val_reward1: -48.486892730650716
+    val_error: 0.15304839713255702
+    val_talk: 0.12533333333333327
+    wall_s: 281.9
   - iteration: 2
     beta: 0.25
     samples: 270000
-    rollout_success: 0.55
-    fit_loss: 0.2146843671798706
-    val_success: 0.42
-    wall_s: 403.4
+    episodes: 900
+    rollout_success: 0.68
+    rollout_reward1: -48.367247166425244
+    fit_loss: 0.20308279991149902
+    val_success: 0.6
+    val_reward1: -51.42652496267625
+    val_error: 0.1903397996256649
+    val_talk: 0.09849999999999992
+    wall_s: 415.5
   - iteration: 3
     beta: 0.125
     samples: 360000
-    rollout_success: 0.52
-    fit_loss: 0.16932269930839539
-    val_success: 0.53
-    wall_s: 573.9
+    episodes: 1200
+    rollout_success: 0.73
+    rollout_reward1: -49.22280622667915
+    fit_loss: 0.22282595932483673
+    val_success: 0.59
+    val_reward1: -52.94512563515672
+    val_error: 0.20474163884418695
+    val_talk: 0.1348666666666666
+    wall_s: 595.6
   - iteration: 4
     beta: 0.0625
     samples: 450000
-    rollout_success: 0.5133333333333333
-    fit_loss: 0.19489264488220215
-    val_success: 0.52
-    wall_s: 766.4
+    episodes: 1500
+    rollout_success: 0.6633333333333333
+    rollout_reward1: -50.12073447010585
+    fit_loss: 0.26382261514663696
+    val_success: 0.68
+    val_reward1: -48.193009705467276
+    val_error: 0.1437401635809592
+    val_talk: 0.12109999999999997
+    wall_s: 810.2
 evaluation:
   command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger --ship-median --seed-trials
-    500 --out results --force --update-manifests --workers 1
-  time: '2026-12-15 20:20:42'
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-15 23:25:12'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.227258
-  C: 539.904
-  success: 0.522
-  P: 7.957088
+  E: 0.171175
+  C: 119.976
+  success: 0.688
+  P: 7.903634
