@@ -283,11 +283,7 @@ def test_second_estop_node_refuses_and_the_command_falls_back_without_one(rig, t
     p = subprocess.run(cli + ["off", "--socket", str(sock), "--wait", "10"], capture_output=True, text=True,
                        timeout=60)
     assert p.returncode == 0 and "from a fresh publisher" in p.stderr, (p.stdout, p.stderr)
-    if not rig.log.wait_driving(ROBOTS, 20):
-        # known bug (docs/testing.md, Bugs): a release from a fresh publisher is sometimes not
-        # taken by an agent (1 of 3 local runs, once in CI); the safe side (robots stay stopped),
-        # and with an estop_node running (every launch file) the release is not affected
-        pytest.xfail(f"not released by a fresh publisher: {p.stderr.strip()[-300:]}")
+    assert rig.log.wait_driving(ROBOTS, 20), f"not released: {p.stderr.strip()[-300:]}"
 
 
 def test_parameter_typo_is_an_error_unknown_parameter_a_warning():

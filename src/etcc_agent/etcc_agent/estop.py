@@ -157,12 +157,6 @@ def node_main(argv=None) -> int:
 
 
 # ---------------------------------------------------------------------------------------- CLI
-def _agents_on_graph(node) -> int:
-    """Agents this node has discovered: telemetry topics with a publisher."""
-    return sum(1 for name, _t in node.get_topic_names_and_types()
-               if name.endswith("/etcc/telemetry") and node.count_publishers(name) > 0)
-
-
 def _fallback(on: bool, wait: float) -> int:
     """No estop_node: publish from a fresh publisher (slow: DDS discovery first)."""
     import rclpy
@@ -176,28 +170,21 @@ def _fallback(on: bool, wait: float) -> int:
     try:
         node = rclpy.create_node("etcc_estop_cli")
         pub = node.create_publisher(Bool, topics.ESTOP, profile("latched"))
-        # the subscriber set settles once it holds at least one subscriber per agent seen on the
-        # graph (an agent publishes its telemetry) and no new one appeared for 0.3 s; under load
-        # agents are discovered one by one, so a quiet 0.3 s alone was seen to leave one out
-        n, last_change = 0, time.monotonic()
+        # discovery has no bound (one agent was seen matched only after 2.5 s): publish as soon as
+        # a subscriber matches and again whenever a new one does, for the whole `wait`; the
+        # sample is latched, so it also reaches a subscriber that matches in between
+        n, first = 0, None
         while time.monotonic() - t0 < wait:
             c = pub.get_subscription_count()
-            if c != n:
-                n, last_change = c, time.monotonic()
-            if n and n >= _agents_on_graph(node) and time.monotonic() - last_change > 0.3:
-                break
+            if c > n:
+                n = c
+                pub.publish(Bool(data=on))
+                first = first or time.monotonic() - t0
             rclpy.spin_once(node, timeout_sec=0.02)
-        pub.publish(Bool(data=on))
-        # latched: a subscriber that matches while we live still gets it (a reader our side has
-        # matched may not have matched us yet): stay 1 s, then wait for the acknowledgements
-        end = time.monotonic() + 1.0
-        while time.monotonic() < end:
-            rclpy.spin_once(node, timeout_sec=0.02)
-        acked = pub.wait_for_all_acked(rclpy.duration.Duration(seconds=2.0))
-        n = max(n, pub.get_subscription_count())
-        took = time.monotonic() - t0
+        acked = n > 0 and pub.wait_for_all_acked(rclpy.duration.Duration(seconds=2.0))
+        took = f"first after {first:.2f} s (DDS discovery)" if first else "to no one"
         print(f"etcc estop: no estop_node on {socket_path()}: published {'on' if on else 'off'} from a "
-              f"fresh publisher after {took:.2f} s (DDS discovery); {n} subscriber(s)"
+              f"fresh publisher, {took}; {n} subscriber(s) within {wait:.1f} s"
               + ("" if acked else ", not all acknowledged"), file=sys.stderr)
         node.destroy_node()
         return 0 if n else 1
