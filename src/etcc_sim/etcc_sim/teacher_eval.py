@@ -43,17 +43,11 @@ def _seeds(spec: str) -> list[int]:
 def scaled(task, cond: str):
     """The task with one payload property scaled: ``mass=F`` (mass and moment x F) or
     ``friction=F`` (payload-floor friction x F)."""
-    import dataclasses as dc
     key, _, f = cond.partition("=")
-    f = float(f)
-    pl = task.payload
-    if key == "mass":
-        pl = dc.replace(pl, mass=pl.mass * f, moment=pl.moment * f)
-    elif key == "friction":
-        pl = dc.replace(pl, ground_friction=pl.ground_friction * f)
-    else:
+    field = {"mass": "mass", "friction": "ground_friction"}.get(key)
+    if field is None:
         raise ValueError(f"condition {cond!r}: use mass=F or friction=F")
-    return dc.replace(task, payload=pl)
+    return task.with_payload_scaled(field, float(f))
 
 
 def rollout(task, teacher, scheme: str, seeds, steps: int, batch: int = 50) -> dict:

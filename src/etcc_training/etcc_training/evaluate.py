@@ -374,16 +374,10 @@ def scaled_task(task, field: str, factor: float):
     ``mass``: the payload's mass and moment of inertia together (the same shape, denser: the
     physics' friction limits ``mu m g`` follow the mass). ``ground_friction``: the payload-floor
     Coulomb coefficient (linear and torsional limit alike, ``etcc_sim.physics.World``)."""
-    from dataclasses import replace
     condition_label("", field, factor)          # the field's check
     if not factor > 0:
         raise ValueError(f"robustness factor must be positive, got {factor!r}")
-    pl = task.payload
-    if field == "mass":
-        pl = replace(pl, mass=pl.mass * factor, moment=pl.moment * factor)
-    else:
-        pl = replace(pl, ground_friction=pl.ground_friction * factor)
-    return replace(task, payload=pl).with_randomization(False)
+    return task.with_payload_scaled(field, factor).with_randomization(False)
 
 
 def robustness_jobs(tasks, pols: dict, Mt: int, Mr: int) -> list:

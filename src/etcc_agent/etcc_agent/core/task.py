@@ -337,6 +337,20 @@ class Task:
         """A copy with randomisation switched on/off."""
         return replace(self, randomization=replace(self.randomization, enabled=bool(enabled)))
 
+    def with_payload_scaled(self, field: str, factor: float) -> "Task":
+        """A copy with one payload parameter scaled (robustness conditions): ``mass`` scales the
+        payload's mass and moment of inertia together (the same shape, denser: the physics'
+        friction limits ``mu m g`` follow the mass); ``ground_friction`` the payload-floor
+        Coulomb coefficient."""
+        pl = self.payload
+        if field == "mass":
+            pl = replace(pl, mass=pl.mass * factor, moment=pl.moment * factor)
+        elif field == "ground_friction":
+            pl = replace(pl, ground_friction=pl.ground_friction * factor)
+        else:
+            raise ValueError(f"unknown payload field {field!r} (mass, ground_friction)")
+        return replace(self, payload=pl)
+
     @property
     def yaw_symmetry(self) -> int:
         """``goal.yaw_symmetry`` (1: directional goal yaw, 2: the goal is an axis)."""
