@@ -43,6 +43,21 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(skip)
 
 
+@pytest.fixture(scope="module")
+def smoke_policy(tmp_path_factory):
+    """A policy dir from a 2-episode `smoke` training run (transport, ours): an actor the
+    evaluation tests can load and run (test_cli_evaluate, test_evaluate_robustness)."""
+    import torch
+
+    from etcc_training.config import make_config
+    from etcc_training.train import train
+    d = tmp_path_factory.mktemp("pol")
+    torch.set_num_threads(1)
+    cfg = make_config("smoke", overrides={"task": "transport", "scheme": "ours", "episodes": 2})
+    train(cfg, d / "run", command="test", preset="smoke")
+    return d / "run" / "policy"
+
+
 @pytest.fixture
 def agent_world():
     """One agent node in-process beside a fake world node, on one executor (tests marked ros).

@@ -17,17 +17,6 @@ from etcc_training import evaluate as ev  # noqa: E402
 from test_cli import one_line_error  # noqa: E402
 
 
-@pytest.fixture(scope="module")
-def smoke_policy(tmp_path_factory):
-    from etcc_training.config import make_config
-    from etcc_training.train import train
-    d = tmp_path_factory.mktemp("pol")
-    torch.set_num_threads(1)
-    cfg = make_config("smoke", overrides={"task": "transport", "scheme": "ours", "episodes": 2})
-    train(cfg, d / "run", command="test", preset="smoke")
-    return d / "run" / "policy"
-
-
 @pytest.fixture
 def project(tmp_path, smoke_policy, monkeypatch):
     """A folder laid out like the repository: policies/transport_ours and a committed report."""

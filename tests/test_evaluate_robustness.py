@@ -136,17 +136,6 @@ def make_pushes(env, task):
 # ----------------------------------------------------------------------------------------------
 # the command: written, merged, rows named by what ran
 # ----------------------------------------------------------------------------------------------
-@pytest.fixture(scope="module")
-def smoke_policy(tmp_path_factory):
-    from etcc_training.config import make_config
-    from etcc_training.train import train
-    d = tmp_path_factory.mktemp("pol")
-    torch.set_num_threads(1)
-    cfg = make_config("smoke", overrides={"task": "transport", "scheme": "ours", "episodes": 2})
-    train(cfg, d / "run", command="test", preset="smoke")
-    return d / "run" / "policy"
-
-
 @pytest.fixture
 def project(tmp_path, smoke_policy, monkeypatch):
     """policies/transport_ours and transport_nocom (the smoke actor) in a fresh folder."""
