@@ -2,7 +2,10 @@
 analysis and the simulator report"): the step it advances without an agent's telemetry is logged
 once when it starts and once when the agent is back, published on /etcc/sim/agents_dropped (JSON),
 and counted per robot in the episode summary. Real processes: simulator + 3 agents in lockstep,
-one agent hung (SIGSTOP) for 6 s and resumed (SIGCONT)."""
+one agent hung (SIGSTOP) until the simulator has gone on without it for 1 s, then resumed
+(SIGCONT). The hang is timed by the simulator's own report, not by the clock: without the hung
+agent a step takes 17 to 120 ms (it depends on the machine), so a fixed 6 s hang let a fast CI
+machine finish the episode before the agent was back."""
 import io
 import json
 import os
@@ -51,11 +54,13 @@ def test_lockstep_sim_reports_the_agent_it_goes_on_without(tmp_path):
     out = io.StringIO()
     run = EpisodeRun(cfg, out=out, log_dir=tmp_path / "logs").start()
     try:
-        assert spin_until(lambda: min(steps.values()) >= 20, 120), (steps, out.getvalue()[-3000:])
+        # early in the episode (200 steps), so that it goes on long after the agent is back
+        assert spin_until(lambda: steps["tb3_2"] >= 3, 120), (steps, out.getvalue()[-3000:])
         hung = next(p for p in run.launcher.procs if p.spec.name == "agent_tb3_2")
         os.killpg(hung.popen.pid, signal.SIGSTOP)
-        try:
-            spin_until(lambda: False, 6.0)
+        try:   # the simulator's wait for it (lockstep_timeout, 4 s), then 1 s of going on without
+            assert spin_until(lambda: reports, 30), out.getvalue()[-3000:]
+            spin_until(lambda: False, 1.0)
         finally:
             os.killpg(hung.popen.pid, signal.SIGCONT)
         spin_until(lambda: not run.thread.is_alive(), 150)      # every report received meanwhile
