@@ -185,3 +185,31 @@ def test_evaluate_sweep_spread_and_ship_median(tmp_path, monkeypatch):
     # the training figure is the sweep's DAgger curves (every seed), not an old progress.csv
     assert "transport_training.png" in rep["figures"]
     assert (tmp_path / "rep" / "transport_training.png").is_file()
+
+
+def test_ego_trig_layout_is_ego_with_the_relative_yaw_as_sin_cos():
+    """By hand: agent at the origin facing +y (yaw pi/2), payload centroid at (1, 0) with yaw pi:
+    relative yaw pi/2, so sin 1 and cos 0 where ego has e_yaw and yaw_rel; the rest as ego."""
+    import math
+
+    from etcc_agent.core.observation import OBS_INDEX, policy_input
+    obs = np.zeros(12, np.float32)
+    obs[OBS_INDEX["e_x"]], obs[OBS_INDEX["yaw_i"]] = 1.0, math.pi / 2   # goal at the origin
+    ego = policy_input(obs, np.zeros(2), math.pi, "ego")
+    trig = policy_input(obs, np.zeros(2), math.pi, "ego_trig")
+    assert trig[2] == pytest.approx(1.0, abs=1e-6) and trig[8] == pytest.approx(0.0, abs=1e-6)
+    assert ego[8] == pytest.approx(math.pi / 2, abs=1e-6)
+    keep = [i for i in range(12) if i not in (2, 8)]
+    np.testing.assert_allclose(trig[keep], ego[keep], atol=1e-6)
+    assert trig[6] == pytest.approx(0.0, abs=1e-6) and trig[7] == pytest.approx(-1.0, abs=1e-6)
+
+
+def test_ego_trig_layout_is_refused_for_a_task_that_tracks_the_yaw(tmp_path, capsys):
+    from etcc_agent.core.observation import check_layout
+    from etcc_agent.core.task import load_task
+    check_layout("ego_trig", load_task("transport"))
+    with pytest.raises(ValueError, match="track_yaw"):
+        check_layout("ego_trig", load_task("rotation"))
+    assert dagger.main(["--task", "rotation", "--layout", "ego_trig", "--iterations", "0",
+                        "--run-dir", str(tmp_path / "r")]) == 2
+    assert "track_yaw" in capsys.readouterr().err

@@ -58,6 +58,11 @@ class PolicyDriver:
         if man.get("task") != task.name:
             raise ControllerError(f"{path}: policy trained for task {man.get('task')!r}, "
                                   f"not {task.name!r}")
+        from etcc_agent.core.observation import check_layout
+        try:
+            check_layout(self._pol.layout, task)
+        except ValueError as e:
+            raise ControllerError(f"{path}: {e}") from None
         self.name = path.name
         self.scheme = man.get("scheme")
 

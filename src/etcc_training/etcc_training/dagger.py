@@ -80,9 +80,15 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
     return np.concatenate(X).astype(np.float32), np.concatenate(Y).astype(np.float32), ok, figs
 
 
-def fit(agent, X, Y, steps: int, batch: int, rng, lr: float) -> float:
+def fit(agent, X, Y, steps: int, batch: int, rng, lr: float, schedule: str = "const") -> float:
+    """``steps`` Adam steps of the actor on (X, Y), squared error summed over the three outputs;
+    returns the last batch's loss. ``schedule``: ``const`` (lr throughout) or ``cos`` (cosine
+    from lr down to lr / 100 within this fit: measured on one round of 300 teacher episodes,
+    20 000 cosine steps fit u_w 3x closer than 6 000 constant ones, docs/training.md)."""
     import torch
     opt = torch.optim.Adam(agent.actor.parameters(), lr=lr)
+    sched = (torch.optim.lr_scheduler.CosineAnnealingLR(opt, steps, eta_min=lr / 100)
+             if schedule == "cos" else None)
     Xt, Yt = torch.as_tensor(X), torch.as_tensor(Y)
     loss = float("nan")
     for _ in range(steps):
@@ -92,6 +98,8 @@ def fit(agent, X, Y, steps: int, batch: int, rng, lr: float) -> float:
         opt.zero_grad(set_to_none=True)
         lt.backward()
         opt.step()
+        if sched is not None:
+            sched.step()
         loss = float(lt.detach())
     return loss
 
@@ -109,13 +117,16 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--fit-steps", type=int, default=3000)
     ap.add_argument("--batch", type=int, default=1024)
     ap.add_argument("--lr", type=float, default=1e-3)
+    ap.add_argument("--schedule", default="const", choices=["const", "cos"],
+                    help="learning rate within each fit: const, or cos (cosine to lr/100)")
     ap.add_argument("--beta", type=float, default=0.5, help="teacher share in iteration 1")
     ap.add_argument("--hidden", type=int, default=256,
                     help="units per hidden layer (paper: 64; 256 fits the teacher far better: "
                          "docs/training.md)")
     ap.add_argument("--layers", type=int, default=4)
     ap.add_argument("--layout", default="ego", help="actor input (observation.LAYOUTS): ego, "
-                    "ego_abs (|e_yaw|: rotation without the nearer-end convention), world")
+                    "ego_abs (|e_yaw|: rotation without the nearer-end convention), ego_trig "
+                    "(relative yaw as sin/cos; tasks that do not track the yaw), world")
     ap.add_argument("--n-agents", type=int, help="N of the rollouts (default: the task's)")
     ap.add_argument("--run-dir", required=True)
     ap.add_argument("--force", action="store_true", help="overwrite a run dir holding a policy")
@@ -126,6 +137,7 @@ def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     import torch
 
+    from etcc_agent.core.observation import check_layout
     from etcc_agent.core.task import load_task
 
     from .config import make_config
@@ -140,6 +152,7 @@ def main(argv=None) -> int:
         task = load_task(a.task)
         teacher = make_teacher(task)
         N = task.team.check_n(a.n_agents or task.team.n_default)
+        check_layout(a.layout, task)
     except (OSError, ValueError) as e:
         print(f"dagger: {e}", file=sys.stderr)
         return 2
@@ -175,7 +188,7 @@ def main(argv=None) -> int:
         if it == 0:                       # input normalisation from the teacher's data, frozen
             agent.norm.update(Xc.reshape(-1, 1, Xc.shape[-1]))
             agent.sync_norm()
-        loss = fit(agent, Xc, Yc, a.fit_steps, a.batch, rng, a.lr)
+        loss = fit(agent, Xc, Yc, a.fit_steps, a.batch, rng, a.lr, a.schedule)
         _, _, vok, vf = rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
                                 cfg.obs_layout, N)
         row = {"iteration": it, "beta": beta, "samples": int(len(Xc)), "episodes": ep,

@@ -656,6 +656,11 @@ def check_task(cfg):
         task.team.check_n(cfg.n_agents or task.team.n_default)
     except ValueError as e:
         raise UsageError(f"n_agents: {_one_line(e)}") from None
+    from etcc_agent.core.observation import check_layout
+    try:
+        check_layout(cfg.obs_layout, task)
+    except ValueError as e:
+        raise UsageError(f"obs_layout: {_one_line(e)}") from None
     return task
 
 

@@ -42,7 +42,26 @@ EGO_LAYOUT = ("e_fwd", "e_left", "e_yaw", "v_fwd", "v_left", "w",
 #: ways a team can agree on a direction.
 EGO_ABS_LAYOUT = ("e_fwd", "e_left", "abs_e_yaw", "v_fwd", "v_left", "w",
                   "p_fwd", "p_left", "yaw_rel", "c_Ffwd", "c_Fleft", "c_T")
-LAYOUTS = {"world": OBS_LAYOUT, "ego": EGO_LAYOUT, "ego_abs": EGO_ABS_LAYOUT}
+#: ``ego`` with the payload's relative yaw as ``(sin, cos)`` in place of ``(e_yaw, yaw_rel)``:
+#: the wrapped angle jumps by 2 pi where the payload points straight back at the agent, and an
+#: MLP fits the transport teacher across that jump badly (one round of 300 teacher episodes:
+#: u_w fit 0.022 -> 0.015, validation success 0.69 -> 0.75, docs/training.md). It drops
+#: ``e_yaw``, so it is only for a task whose goal does not track the yaw (``e_yaw`` is always 0:
+#: transport); ``check_layout`` refuses it elsewhere.
+EGO_TRIG_LAYOUT = ("e_fwd", "e_left", "sin_yaw_rel", "v_fwd", "v_left", "w",
+                   "p_fwd", "p_left", "cos_yaw_rel", "c_Ffwd", "c_Fleft", "c_T")
+LAYOUTS = {"world": OBS_LAYOUT, "ego": EGO_LAYOUT, "ego_abs": EGO_ABS_LAYOUT,
+           "ego_trig": EGO_TRIG_LAYOUT}
+
+
+def check_layout(layout: str, task) -> None:
+    """ValueError when policy input ``layout`` cannot serve ``task`` (unknown, or ``ego_trig``
+    for a task whose goal tracks the yaw: that layout has no ``e_yaw``)."""
+    if layout not in LAYOUTS:
+        raise ValueError(f"unknown observation layout {layout!r} (known: {sorted(LAYOUTS)})")
+    if layout == "ego_trig" and task.goal.track_yaw:
+        raise ValueError(f"observation layout 'ego_trig' has no e_yaw, and task {task.name!r} "
+                         "controls the yaw (goal.track_yaw: true)")
 
 
 def layout_name(columns) -> str | None:
@@ -61,14 +80,16 @@ def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np
     ``world``: ``obs`` unchanged (the goal is not needed). ``ego`` (``EGO_LAYOUT``), with ``R_i``
     the rotation by ``-yaw_i``: ``R_i e_xy``, ``e_yaw``, ``R_i v``, ``w``, ``R_i (x - x_i)`` (payload
     centroid seen from the agent), ``wrap(theta - yaw_i)``, ``R_i c_F``, ``c_T``. ``ego_abs``
-    (``EGO_ABS_LAYOUT``): ``ego`` with ``|e_yaw|`` in place of ``e_yaw``. float32.
+    (``EGO_ABS_LAYOUT``): ``ego`` with ``|e_yaw|`` in place of ``e_yaw``. ``ego_trig``
+    (``EGO_TRIG_LAYOUT``): ``ego`` with ``sin(theta - yaw_i)`` in place of ``e_yaw`` and
+    ``cos(theta - yaw_i)`` in place of ``yaw_rel``. float32.
     """
     x = np.asarray(obs, dtype=np.float32)
     if x.shape[-1:] != (OBS_DIM,):
         raise ValueError(f"obs must have last dimension {OBS_DIM}, got shape {x.shape}")
     if layout == "world":
         return x
-    if layout not in ("ego", "ego_abs"):
+    if layout not in ("ego", "ego_abs", "ego_trig"):
         raise ValueError(f"unknown observation layout {layout!r} (known: {sorted(LAYOUTS)})")
     if goal_pos is None or goal_yaw is None:
         raise ValueError(f"the {layout!r} observation layout needs the goal (goal_pos, goal_yaw)")
@@ -93,6 +114,8 @@ def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np
     out[..., 5] = xd[..., 5]
     out[..., 6], out[..., 7] = rot(ppos[..., 0] - xd[..., 6], ppos[..., 1] - xd[..., 7])
     out[..., 8] = wrap_angle(pyaw - yaw)
+    if layout == "ego_trig":
+        out[..., 2], out[..., 8] = np.sin(pyaw - yaw), np.cos(pyaw - yaw)
     out[..., 9], out[..., 10] = rot(xd[..., 9], xd[..., 10])
     out[..., 11] = xd[..., 11]
     out = out.astype(np.float32)

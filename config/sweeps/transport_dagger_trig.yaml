@@ -1,0 +1,26 @@
+# DAgger from the transport teacher with the ego_trig actor input (the payload's relative yaw as
+# sin/cos) and cosine-scheduled fits of 16 000 steps, 3 rounds of 300 episodes; three seeds per
+# scheme (python -m etcc_training.dagger). A run is finished when its run dir holds
+# policy/manifest.yaml (an unfinished DAgger run starts again from the beginning). One grid per
+# seed, so that a sweep cut short has every scheme at the lower seeds. Why these settings:
+# docs/training.md ("DAgger fit").
+#
+#   ./etcc sweep config/sweeps/transport_dagger_trig.yaml --max-concurrent 2
+sweep_dir: runs/sweeps/transport_dagger_trig
+grids:
+  - trainer: dagger
+    tasks: [transport]
+    schemes: [ours, full, nocom]
+    seeds: [0]
+    args: &args [--iterations, "2", --episodes, "300", --fit-steps, "16000", --schedule, cos,
+                 --layout, ego_trig]
+  - trainer: dagger
+    tasks: [transport]
+    schemes: [ours, full, nocom]
+    seeds: [1]
+    args: *args
+  - trainer: dagger
+    tasks: [transport]
+    schemes: [ours, full, nocom]
+    seeds: [2]
+    args: *args
