@@ -36,8 +36,8 @@ from std_msgs.msg import Bool
 
 from etcc_agent import topics
 from etcc_agent.qos import profile
-from etcc_msgs.msg import AgentTelemetry
 from etcc_agent.rosnode import SimModeQuery, check_parameters, param_from_args, run_node
+from etcc_msgs.msg import AgentTelemetry
 
 
 def watchdog_node_name(robot) -> str:
@@ -51,7 +51,8 @@ def watchdog_node_name(robot) -> str:
 class CmdWatchdog(Node):
     def __init__(self, node_name: str | None = None, **node_kwargs):
         if node_name is None:
-            given = [p.value for p in node_kwargs.get("parameter_overrides") or [] if p.name == "robot"]
+            given = [p.value for p in node_kwargs.get("parameter_overrides") or []
+                     if p.name == "robot"]
             node_name = watchdog_node_name(given[-1] if given else None)
         super().__init__(node_name, **node_kwargs)
         p = self.declare_parameter
@@ -75,13 +76,16 @@ class CmdWatchdog(Node):
         self.create_subscription(Bool, topics.ESTOP, self._on_estop, profile("latched"))
         self.last_heard: float | None = None   # _now() of the last telemetry
         self.sim_mode = None      # the simulator's mode under use_sim_time; lockstep: ROS time
-        self.sim_query = SimModeQuery(self, self._on_sim_mode) if self.get_parameter("use_sim_time").value else None
+        self.sim_query = (SimModeQuery(self, self._on_sim_mode)
+                          if self.get_parameter("use_sim_time").value else None)
         self.tripped = False
         self.zeros_left = 0
         self.estop = False
         self.trips = 0
-        self.create_timer(self.check_period, self._check, clock=Clock(clock_type=ClockType.STEADY_TIME))
-        self.get_logger().info(f"watching {topics.telemetry(self.robot)}: zero {topics.cmd_vel(self.robot)} "
+        self.create_timer(self.check_period, self._check,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.get_logger().info(f"watching {topics.telemetry(self.robot)}: "
+                               f"zero {topics.cmd_vel(self.robot)} "
                                f"after {self.timeout} s of silence")
         check_parameters(self, "cmd_watchdog")
 
@@ -96,8 +100,8 @@ class CmdWatchdog(Node):
             self.sim_mode = mode
             if self.last_heard is not None:
                 self.last_heard = self._now()   # restart the count on the new clock
-            self.get_logger().info(f"the simulator runs in lockstep: silence of {self.robot}'s agent "
-                                   "measured in sim time")
+            self.get_logger().info(f"the simulator runs in lockstep: silence of {self.robot}'s "
+                                   "agent measured in sim time")
 
     def _on_telemetry(self, m: AgentTelemetry) -> None:
         if m.robot and m.robot != self.robot:
@@ -132,8 +136,8 @@ class CmdWatchdog(Node):
         if not self.tripped and age > self.timeout:
             self.tripped, self.zeros_left = True, self.zero_count
             self.trips += 1
-            self.get_logger().warning(f"no telemetry from the agent of {self.robot} for {age:.2f} s: "
-                                      "robot stopped (zero cmd_vel)")
+            self.get_logger().warning(f"no telemetry from the agent of {self.robot} for "
+                                      f"{age:.2f} s: robot stopped (zero cmd_vel)")
         if self.zeros_left > 0:
             self.send_zero()
             self.zeros_left -= 1

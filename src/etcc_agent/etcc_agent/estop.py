@@ -87,14 +87,16 @@ def _node_main(argv=None) -> int:
             d = self.path.parent
             d.mkdir(mode=0o700, parents=True, exist_ok=True)
             if d.stat().st_uid != os.getuid():
-                raise ValueError(f"{d} belongs to another user: refusing to put the e-stop socket there")
+                raise ValueError(f"{d} belongs to another user: refusing to put the e-stop "
+                                 "socket there")
             if self.path.exists():
                 try:
                     request("status", self.path, timeout=0.5)
                 except OSError:
                     self.path.unlink()          # left behind by a killed node
                 else:
-                    raise ValueError(f"another estop_node already serves {self.path} (this ROS domain); "
+                    raise ValueError(f"another estop_node already serves {self.path} "
+                                     "(this ROS domain); "
                                      "set -p socket:=PATH or ETCC_ESTOP_SOCKET for a second one")
             s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
             s.bind(str(self.path))
@@ -149,7 +151,8 @@ def _node_main(argv=None) -> int:
             except OSError:
                 pass
 
-    return run_node("estop_node", EstopNode, (ValueError, OSError), cleanup=lambda n: n.close(), argv=argv)
+    return run_node("estop_node", EstopNode, (ValueError, OSError), cleanup=lambda n: n.close(),
+                    argv=argv)
 
 
 def node_main(argv=None) -> int:
@@ -183,8 +186,8 @@ def _fallback(on: bool, wait: float) -> int:
             rclpy.spin_once(node, timeout_sec=0.02)
         acked = n > 0 and pub.wait_for_all_acked(rclpy.duration.Duration(seconds=2.0))
         took = f"first after {first:.2f} s (DDS discovery)" if first else "to no one"
-        print(f"etcc estop: no estop_node on {socket_path()}: published {'on' if on else 'off'} from a "
-              f"fresh publisher, {took}; {n} subscriber(s) within {wait:.1f} s"
+        print(f"etcc estop: no estop_node on {socket_path()}: published {'on' if on else 'off'} "
+              f"from a fresh publisher, {took}; {n} subscriber(s) within {wait:.1f} s"
               + ("" if acked else ", not all acknowledged"), file=sys.stderr)
         node.destroy_node()
         return 0 if n else 1
@@ -193,8 +196,9 @@ def _fallback(on: bool, wait: float) -> int:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="etcc estop", description="engage (on) or release (off) the e-stop "
-                                 "of every agent on this ROS domain; status: the current state")
+    ap = argparse.ArgumentParser(prog="etcc estop", description="engage (on) or release (off) "
+                                 "the e-stop of every agent on this ROS domain; status: the "
+                                 "current state")
     ap.add_argument("what", nargs="?", default="status", help="on | off | status (default)")
     ap.add_argument("--socket", help=f"the estop_node's socket (default {socket_path()})")
     ap.add_argument("--wait", type=float, default=3.0,
@@ -209,7 +213,8 @@ def main(argv=None) -> int:
         ans = request(what, Path(a.socket) if a.socket else None)
     except OSError as e:
         if what == "status":
-            print(f"etcc estop: no estop_node on {a.socket or socket_path()} ({e.strerror or e})", file=sys.stderr)
+            print(f"etcc estop: no estop_node on {a.socket or socket_path()} "
+                  f"({e.strerror or e})", file=sys.stderr)
             return 1
         return _fallback(what == "on", a.wait)
     print(f"etcc estop: {ans} ({(time.monotonic() - t0) * 1000:.0f} ms)")

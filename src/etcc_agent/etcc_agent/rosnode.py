@@ -181,7 +181,8 @@ class SimModeQuery:
         self._future = None
         self._on_mode = on_mode
         self.answered = False
-        self.timer = node.create_timer(period, self._poll, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.timer = node.create_timer(period, self._poll,
+                                       clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def _poll(self) -> None:
         if self._future is None:
@@ -202,7 +203,8 @@ class SimModeQuery:
 
 _IGNORE_LOCAL_XML = """<?xml version="1.0" encoding="UTF-8" ?>
 <!-- written by etcc_agent.rosnode.ignore_local_endpoints: a node's own writers do not match its own
-     readers (etcc agents share each pair topic with the other end: no echo of their own messages) -->
+     readers (etcc agents share each pair topic with the other end: no echo of their own \
+messages) -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <participant profile_name="etcc_ignore_local_endpoints" is_default_profile="true">
@@ -231,7 +233,8 @@ def ignore_local_endpoints(env=None) -> str:
     if rmw != "rmw_fastrtps_cpp":
         return f"kept own link echoes ({rmw})"
     if env.get("FASTRTPS_DEFAULT_PROFILES_FILE"):
-        return f"kept own link echoes (FASTRTPS_DEFAULT_PROFILES_FILE={env['FASTRTPS_DEFAULT_PROFILES_FILE']})"
+        return ("kept own link echoes "
+                f"(FASTRTPS_DEFAULT_PROFILES_FILE={env['FASTRTPS_DEFAULT_PROFILES_FILE']})")
     import tempfile
     d = Path(tempfile.gettempdir()) / f"etcc-{os.getuid()}"
     d.mkdir(mode=0o700, parents=True, exist_ok=True)
@@ -301,5 +304,6 @@ def check_parameters(node, prog: str) -> None:
         close = difflib.get_close_matches(n, known, n=1, cutoff=0.75)
         if close:
             raise ValueError(f"unknown parameter {n!r}: did you mean {close[0]!r}? "
-                             f"({prog} takes: {', '.join(k for k in known if k != 'use_sim_time')})")
+                             f"({prog} takes: "
+                             f"{', '.join(k for k in known if k != 'use_sim_time')})")
         node.get_logger().warning(f"unknown parameter {n!r} ignored ({prog} does not use it)")

@@ -34,7 +34,8 @@ def check_name(name: str) -> str:
 
 
 def mocap_pose(body: str) -> str:
-    """geometry_msgs/PoseStamped in WORLD_FRAME, best-effort keep-last 1, stamped with the frame time."""
+    """geometry_msgs/PoseStamped in WORLD_FRAME, best-effort keep-last 1, stamped with the frame
+    time."""
     return f"/mocap/{check_name(body)}/pose"
 
 
@@ -44,7 +45,8 @@ def mocap_twist(body: str) -> str:
 
 
 def cmd_vel(robot: str) -> str:
-    """Twist or TwistStamped (a parameter; TurtleBot3 on Jazzy expects TwistStamped), reliable depth 10."""
+    """Twist or TwistStamped (a parameter; TurtleBot3 on Jazzy expects TwistStamped), reliable
+    depth 10."""
     return f"/{check_name(robot)}/cmd_vel"
 
 

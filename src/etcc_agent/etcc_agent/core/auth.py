@@ -74,7 +74,8 @@ def pair_id(a: str, b: str) -> str:
 
 def derive_pair_key(master: bytes, team: str, a: str, b: str, epoch: int) -> bytes:
     lo, hi = sorted((a, b))
-    info = b"\0".join([b"etcc/pair/1", team.encode(), lo.encode(), hi.encode(), str(int(epoch)).encode()])
+    info = b"\0".join([b"etcc/pair/1", team.encode(), lo.encode(), hi.encode(),
+                       str(int(epoch)).encode()])
     return hmac.new(master, info, hashlib.sha256).digest()
 
 
@@ -83,7 +84,8 @@ def _lp(s: str) -> bytes:
     return struct.pack("<H", len(b)) + b
 
 
-def encode_estimate(sender: str, receiver: str, step: int, rnd: int, c, n_assumed: int, epoch: int) -> bytes:
+def encode_estimate(sender: str, receiver: str, step: int, rnd: int, c, n_assumed: int,
+                    epoch: int) -> bytes:
     c = [float(x) for x in c]
     if len(c) != 3:
         raise ValueError("c must have 3 values")
@@ -92,10 +94,11 @@ def encode_estimate(sender: str, receiver: str, step: int, rnd: int, c, n_assume
                           int(n_assumed) & 0xFFFF, int(epoch) & 0xFFFFFFFF))
 
 
-def encode_request(sender: str, receiver: str, step: int, seq: int, on: bool, ack: bool, epoch: int) -> bytes:
+def encode_request(sender: str, receiver: str, step: int, seq: int, on: bool, ack: bool,
+                   epoch: int) -> bytes:
     return (b"R" + _lp(sender) + _lp(receiver)
-            + struct.pack("<II??I", int(step) & 0xFFFFFFFF, int(seq) & 0xFFFFFFFF, bool(on), bool(ack),
-                          int(epoch) & 0xFFFFFFFF))
+            + struct.pack("<II??I", int(step) & 0xFFFFFFFF, int(seq) & 0xFFFFFFFF, bool(on),
+                          bool(ack), int(epoch) & 0xFFFFFFFF))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -125,11 +128,11 @@ class KeyRing:
 
     def check_robot(self, robot: str) -> None:
         if self.robots and robot not in self.robots:
-            raise KeyFileError(f"key file {self.path}: robot {robot!r} is not in team {self.team!r} "
-                               f"({', '.join(self.robots)})")
+            raise KeyFileError(f"key file {self.path}: robot {robot!r} is not in team "
+                               f"{self.team!r} ({', '.join(self.robots)})")
         if self.scope == "pair" and self.owner != robot:
-            raise KeyFileError(f"key file {self.path} holds the pair keys of {self.owner!r}: no pair key "
-                               f"of robot {robot!r}")
+            raise KeyFileError(f"key file {self.path} holds the pair keys of {self.owner!r}: "
+                               f"no pair key of robot {robot!r}")
 
 
 def team_document(team: str, robots, epoch: int = 1, master: bytes | None = None) -> dict:
@@ -166,10 +169,11 @@ def pair_document(team_doc: dict, robot: str) -> dict:
     if robot not in robots:
         raise KeyFileError(f"robot {robot!r} is not in team {team_doc['team']!r}")
     master = bytes.fromhex(team_doc["key"])
-    pairs = {pair_id(robot, j): derive_pair_key(master, team_doc["team"], robot, j, team_doc["epoch"]).hex()
+    pairs = {pair_id(robot, j): derive_pair_key(master, team_doc["team"], robot, j,
+                                                team_doc["epoch"]).hex()
              for j in robots if j != robot}
-    return {"format": FORMAT, "team": team_doc["team"], "epoch": int(team_doc["epoch"]), "scope": "pair",
-            "robot": robot, "robots": robots, "pairs": pairs}
+    return {"format": FORMAT, "team": team_doc["team"], "epoch": int(team_doc["epoch"]),
+            "scope": "pair", "robot": robot, "robots": robots, "pairs": pairs}
 
 
 def write_key_file(path, doc: dict, overwrite: bool = False) -> Path:
@@ -207,8 +211,8 @@ def load_key_file(path) -> KeyRing:
     if not stat.S_ISREG(st.st_mode):
         raise KeyFileError(f"key file {path} is not a regular file")
     if st.st_mode & 0o077:
-        raise KeyFileError(f"key file {path} is accessible by group/others (mode {stat.S_IMODE(st.st_mode):04o}); "
-                           f"refusing it: chmod 600 {path}")
+        raise KeyFileError(f"key file {path} is accessible by group/others "
+                           f"(mode {stat.S_IMODE(st.st_mode):04o}); refusing it: chmod 600 {path}")
     try:
         doc = yaml.safe_load(path.read_text())
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
@@ -238,7 +242,8 @@ def load_key_file(path) -> KeyRing:
             owner = _check_name(doc["robot"], "robot")
             if any(owner not in pid.split("__") for pid in pairs):
                 raise ValueError(f"a pair key of another robot than {owner!r}")
-            return KeyRing(team, epoch, "pair", robots, pair_keys=pairs, path=str(path), owner=owner)
+            return KeyRing(team, epoch, "pair", robots, pair_keys=pairs, path=str(path),
+                           owner=owner)
         raise ValueError(f"scope must be 'team' or 'pair', got {scope!r}")
     except KeyFileError:
         raise
@@ -324,7 +329,8 @@ class Verifier:
         self.window = ReplayWindow(width)
         self.counts: dict[str, int] = defaultdict(int)
 
-    def _check(self, kind: str, sender: str, step: int, sub: int, epoch: int, mac, encode) -> str | None:
+    def _check(self, kind: str, sender: str, step: int, sub: int, epoch: int, mac,
+               encode) -> str | None:
         why = None
         mac = bytes(mac)
         if int(epoch) != self.epoch:
@@ -342,18 +348,21 @@ class Verifier:
                     return None
                 why = "mac"
             elif why == "replay" and not self._authentic(sender, mac, encode):
-                why = "mac"    # a forgery that happens to reuse a taken (step, sub): count as forged
+                # a forgery that happens to reuse a taken (step, sub): count as forged
+                why = "mac"
         self.counts[why] += 1
         return why
 
     def _authentic(self, sender, mac, encode) -> bool:
         k = self.signer.key(sender)
-        return k is not None and hmac.compare_digest(hmac.new(k, encode(), hashlib.sha256).digest(), mac)
+        return k is not None and hmac.compare_digest(
+            hmac.new(k, encode(), hashlib.sha256).digest(), mac)
 
     def check_estimate(self, sender: str, receiver: str, step: int, rnd: int, c, n_assumed: int,
                        epoch: int, mac) -> str | None:
         return self._check("estimate", sender, step, rnd, epoch, mac,
-                           lambda: encode_estimate(sender, receiver, step, rnd, c, n_assumed, epoch))
+                           lambda: encode_estimate(sender, receiver, step, rnd, c, n_assumed,
+                                                   epoch))
 
     def check_request(self, sender: str, receiver: str, step: int, seq: int, on: bool, ack: bool,
                       epoch: int, mac) -> str | None:

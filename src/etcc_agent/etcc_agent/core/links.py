@@ -15,9 +15,11 @@ agent node drives, free of ROS so they can be tested with simulated message loss
   from j. Both ends therefore know the link is live only after each has seen the other's request:
   a link is never live at one end alone unless the closing message is lost or too late, which the
   estimate rule below absorbs. An agent that has closed its handshake (it is in its rounds)
-  answers a late request with ``on=False, ack=True``: "closed, off", which ends the asker's wait. A peer not heard from before the handshake deadline is off for the
-  step; a peer that stayed silent for several steps (its agent died, its robot is still tracked)
-  is `quiet`: the handshake no longer waits for it, but answers it as soon as it speaks again. Random scheme: both ends draw the same coin from ``(seed, step, pair)``.
+  answers a late request with ``on=False, ack=True``: "closed, off", which ends the asker's wait.
+  A peer not heard from before the handshake deadline is off for the step; a peer that stayed
+  silent for several steps (its agent died, its robot is still tracked) is `quiet`: the handshake
+  no longer waits for it, but answers it as soon as it speaks again. Random scheme: both ends draw
+  the same coin from ``(seed, step, pair)``.
 
 * ``RoundBuffer``: estimates for consensus round r of step k. A live peer's estimate is used in
   round r only if it arrives before that round's deadline; a late or missing estimate means *that
@@ -133,7 +135,8 @@ class Handshake:
             p = self.peers[sender] = PeerState(in_my_group=False, want=False)
         p.heard = True
         # the random scheme keeps only links whose coin both ends drew as heads
-        p.peer_on = bool(on) and (self.scheme != "random" or random_coin(self.seed, step, self.me, sender))
+        p.peer_on = bool(on) and (self.scheme != "random"
+                                  or random_coin(self.seed, step, self.me, sender))
         p.peer_ack = bool(ack)
         return True
 

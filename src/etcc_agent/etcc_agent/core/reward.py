@@ -23,7 +23,8 @@ def error_term(e) -> np.ndarray:
 
 
 def comm_term(gamma, lambda1: float, nbr=None) -> np.ndarray:
-    """``-lambda1 * sum_j gamma_ij`` (restricted to ``nbr`` if given): ``[..., N, N] -> [..., N]``."""
+    """``-lambda1 * sum_j gamma_ij`` (restricted to ``nbr`` if given):
+    ``[..., N, N] -> [..., N]``."""
     g = np.asarray(gamma, dtype=bool)
     if nbr is not None:
         g = g & np.asarray(nbr, dtype=bool)

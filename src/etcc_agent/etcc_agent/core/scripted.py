@@ -319,7 +319,8 @@ class ScriptedController:
         # torque of a push -n at coordinate x along an edge is (x - foot_t) (t x -n = 1)
         x_turn = np.clip(foot_t + np.sign(delta)[..., None] * p.turn_lever, 0.2 * Lk, 0.8 * Lk)
         lever = (x_turn - foot_t) * np.sign(delta)[..., None]
-        contact_k = pp[..., None, :] + A + np.where(turning[..., None], x_turn, x_push)[..., None] * T
+        contact_k = (pp[..., None, :] + A
+                     + np.where(turning[..., None], x_turn, x_push)[..., None] * T)
         appr_k = contact_k + (r + p.orbit_margin) * Nout
         tgt = appr_k - pp[..., None, :]
         dang_k = np.asarray(wrap_angle(np.arctan2(tgt[..., 1], tgt[..., 0]) - ang_a[..., None]))

@@ -136,7 +136,8 @@ class TeamSpec:
     def check_n(self, n: int) -> int:
         """Return ``n`` if allowed, else raise ValueError."""
         if int(n) != n or not (self.n_min <= n <= self.n_max):
-            raise ValueError(f"n_agents={n!r} outside the task's range [{self.n_min}, {self.n_max}]")
+            raise ValueError(f"n_agents={n!r} outside the task's range "
+                             f"[{self.n_min}, {self.n_max}]")
         return int(n)
 
 
@@ -152,8 +153,8 @@ class PayloadSpec:
         mass [kg], moment [kg m^2] (about the centroid).
         ground_friction [-]: Coulomb coefficient payload-floor.
         contact_friction [-]: Coulomb coefficient agent-payload.
-        friction_radius [m]: ``r_eff`` with friction torque limit ``mu m g r_eff``; the mean distance
-            of the footprint's points from the centroid (uniform pressure) unless given.
+        friction_radius [m]: ``r_eff`` with friction torque limit ``mu m g r_eff``; the mean
+            distance of the footprint's points from the centroid (uniform pressure) unless given.
         pin: world point [m] the centroid is pinned to (rotation task), or None.
     """
     shape: str
@@ -270,7 +271,8 @@ class GoalSpec:
 
 @dataclass(frozen=True)
 class RewardSpec:
-    """Paper Eqs. (reward), (penalty): ``lambda1`` per link, ``lambda2`` penalty beyond ``delta`` [m]."""
+    """Paper Eqs. (reward), (penalty): ``lambda1`` per link, ``lambda2`` penalty beyond
+    ``delta`` [m]."""
     lambda1: float
     lambda2: float
     delta: float
@@ -647,7 +649,8 @@ def _parse(raw: Mapping, path: str) -> Task:
 
     c, b = r.section(raw, "control", ["dT", "dt", "k", "steps"])
     control = ControlSpec(dT=r.num(c, "dT", b, positive=True), dt=r.num(c, "dt", b, positive=True),
-                          k=r.num(c, "k", b, positive=True), steps=r.integer(c, "steps", b, minimum=1))
+                          k=r.num(c, "k", b, positive=True),
+                          steps=r.integer(c, "steps", b, minimum=1))
     try:
         period_ratio(control.dT, control.dt)
     except ValueError as e:
@@ -708,7 +711,8 @@ def _parse(raw: Mapping, path: str) -> Task:
                     track_yaw=track, yaw_symmetry=sym)
 
     rw, b = r.section(raw, "reward", ["lambda1", "lambda2", "delta"])
-    reward = RewardSpec(**{k: r.num(rw, k, b, nonneg=True) for k in ("lambda1", "lambda2", "delta")})
+    reward = RewardSpec(**{k: r.num(rw, k, b, nonneg=True)
+                           for k in ("lambda1", "lambda2", "delta")})
 
     sc, b = r.section(raw, "success", ["position_tol", "yaw_tol_deg"])
     pos_tol = None if sc["position_tol"] is None else r.num(sc, "position_tol", b, positive=True)

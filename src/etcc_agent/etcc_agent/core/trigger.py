@@ -59,7 +59,8 @@ def decide(alpha, nbr) -> np.ndarray:
     nbr = _check_nbr(nbr)
     alpha = np.asarray(alpha, dtype=float)
     if alpha.shape[-1:] != nbr.shape[-1:]:
-        raise ValueError(f"alpha [..., N] and nbr [..., N, N] disagree: {alpha.shape} vs {nbr.shape}")
+        raise ValueError(f"alpha [..., N] and nbr [..., N, N] disagree: {alpha.shape} vs "
+                         f"{nbr.shape}")
     return _no_diag((alpha[..., :, None] >= 0.0) & nbr)
 
 
