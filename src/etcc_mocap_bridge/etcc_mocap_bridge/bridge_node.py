@@ -38,12 +38,12 @@ from rclpy.time import Time
 
 from etcc_agent import topics
 from etcc_agent.qos import profile
+from etcc_agent.rosnode import run_node
 from etcc_mocap_bridge import natnet as nn
 from etcc_mocap_bridge.client import NatNetClient
 from etcc_mocap_bridge.robots import RobotsError, load_robots, resolve_ids, robots_path
 from etcc_mocap_bridge.tracking import STAMP_SOURCES, ClockMapper, FrameProcessor
 from etcc_msgs.msg import MocapStatus
-from etcc_agent.rosnode import run_node
 
 
 class _RosLogHandler(logging.Handler):
@@ -83,11 +83,12 @@ class BridgeNode(Node):
         self.up_axis = p("up_axis", up_default).value
         if self.up_axis not in ("y", "z"):
             raise ValueError("up_axis must be 'y' (Motive's default) or 'z' (\"Up Axis: Z\" in "
-                             f"Motive's streaming pane), got {self.up_axis!r}: set it in the robots "
-                             "file's mocap section or as a parameter")
+                             f"Motive's streaming pane), got {self.up_axis!r}: set it in the "
+                             "robots file's mocap section or as a parameter")
         self.stamp_source = p("stamp_source", "auto").value
         if self.stamp_source not in STAMP_SOURCES:
-            raise ValueError(f"stamp_source must be one of {STAMP_SOURCES}, got {self.stamp_source!r}")
+            raise ValueError(f"stamp_source must be one of {STAMP_SOURCES}, "
+                             f"got {self.stamp_source!r}")
         assume = p("assume_version", "").value
         silence = float(p("silence_timeout", 1.0).value)
         self.status_period = float(p("status_period", 0.5).value)
@@ -114,8 +115,11 @@ class BridgeNode(Node):
         self._resolve()
         self.pose_pubs, self.twist_pubs = {}, {}
         for b in self.cfg.bodies:
-            self.pose_pubs[b.name] = self.create_publisher(PoseStamped, topics.mocap_pose(b.name), profile("mocap"))
-            self.twist_pubs[b.name] = self.create_publisher(TwistStamped, topics.mocap_twist(b.name), profile("mocap"))
+            self.pose_pubs[b.name] = self.create_publisher(PoseStamped, topics.mocap_pose(b.name),
+                                                           profile("mocap"))
+            self.twist_pubs[b.name] = self.create_publisher(TwistStamped,
+                                                            topics.mocap_twist(b.name),
+                                                            profile("mocap"))
         self.status_pub = self.create_publisher(MocapStatus, topics.MOCAP_STATUS, profile("status"))
         self._last_status_wall = 0.0
         self._untracked_logged: dict[str, str] = {}

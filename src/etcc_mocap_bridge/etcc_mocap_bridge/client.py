@@ -14,9 +14,10 @@ What it does on its own, from :meth:`NatNetClient.poll`:
 * sends CONNECT (every ``connect_interval`` until SERVERINFO arrives) and decodes everything with
   the server's NatNet version from then on (``assume_version`` decodes frames before that, e.g. when
   the command port is firewalled);
-* requests MODELDEF after SERVERINFO, again while none has arrived, when a frame carries a rigid-body
-  id the definitions do not name, and when a frame says "tracked models changed" (all rate-limited
-  by ``modeldef_interval``); a MODELDEF the server sends by itself replaces the old one;
+* requests MODELDEF after SERVERINFO, again while none has arrived, when a frame carries a
+  rigid-body id the definitions do not name, and when a frame says "tracked models changed" (all
+  rate-limited by ``modeldef_interval``); a MODELDEF the server sends by itself replaces the old
+  one;
 * in unicast mode sends KEEPALIVE every ``keepalive_interval``; frames arrive on the command socket
   (multicast frames on the data socket: both are read, whatever arrives where);
 * reports silence: :attr:`silent` once no frame has arrived for ``silence_timeout`` seconds (logged,
@@ -159,7 +160,8 @@ class NatNetClient:
                 # On Linux, binding to the group keeps other traffic to the port out; Windows
                 # cannot bind to a multicast address.
                 data.bind((self.multicast_group if sys.platform != "win32" else "", self.data_port))
-                iface = self.local_address if self.local_address not in ("", "0.0.0.0") else "0.0.0.0"
+                iface = (self.local_address if self.local_address not in ("", "0.0.0.0")
+                         else "0.0.0.0")
                 data.setsockopt(socket.IPPROTO_IP, socket.IP_ADD_MEMBERSHIP,
                                 socket.inet_aton(self.multicast_group) + socket.inet_aton(iface))
                 data.setblocking(False)

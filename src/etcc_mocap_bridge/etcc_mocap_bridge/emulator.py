@@ -2,8 +2,9 @@
 
 It answers CONNECT (and DISCOVERY) with SERVERINFO for the chosen bitstream version (3.0, 3.1, 4.0,
 4.1), REQUEST_MODELDEF with MODELDEF for its rigid bodies, ECHOREQUEST, REQUEST_FRAMEOFDATA, a few
-text REQUESTs (``FrameRate``, ``AnalogSamplesPerMocapFrame``; others get UNRECOGNIZED_REQUEST as from
-Motive 2.1), and streams FRAMEOFDATA at a fixed rate from a callable that returns the current poses:
+text REQUESTs (``FrameRate``, ``AnalogSamplesPerMocapFrame``; others get UNRECOGNIZED_REQUEST as
+from Motive 2.1), and streams FRAMEOFDATA at a fixed rate from a callable that returns the current
+poses:
 
 * unicast: to every client that sent CONNECT, at the address the CONNECT came from (NatNet's
   unicast clients read frames on their command socket; see docs/natnet.md);
@@ -222,7 +223,8 @@ class NatNetEmulator:
             if self.stream_markers and b.markers:
                 world = [_add(pos, _rotate(quat, self._convert_vec(o))) for o in b.markers]
                 markersets.append(nn.MarkerSetData(b.name, tuple(world)))
-                labeled += [nn.LabeledMarker((b.id << 16) | (i + 1), w, 0.014, 0x0A, self.mean_error)
+                labeled += [nn.LabeledMarker((b.id << 16) | (i + 1), w, 0.014, 0x0A,
+                                             self.mean_error)
                             for i, w in enumerate(world)]
         with self._lock:
             self.frame_number += 1
@@ -246,8 +248,8 @@ class NatNetEmulator:
             timestamp=timestamp,
             stamp_camera_mid_exposure=stamp - int(0.004 * self.clock_frequency),
             stamp_data_received=stamp - int(0.001 * self.clock_frequency), stamp_transmit=stamp,
-            precision_timestamp_secs=prec and prec[0], precision_timestamp_frac_secs=prec and prec[1],
-            params=params)
+            precision_timestamp_secs=prec and prec[0],
+            precision_timestamp_frac_secs=prec and prec[1], params=params)
 
     # ------------------------------------------------------------------ sending
 
@@ -437,7 +439,8 @@ def circling_poses(n: int, radius: float = 1.0, period: float = 20.0,
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="NatNet server emulator: bodies circling in the arena")
     ap.add_argument("--bodies", type=int, default=3)
-    ap.add_argument("--version", default="3.0", choices=[f"{a}.{b}" for a, b in nn.SUPPORTED_VERSIONS])
+    ap.add_argument("--version", default="3.0",
+                    choices=[f"{a}.{b}" for a, b in nn.SUPPORTED_VERSIONS])
     ap.add_argument("--rate", type=float, default=120.0)
     ap.add_argument("--multicast", action="store_true")
     ap.add_argument("--group", default=DEFAULT_MULTICAST_GROUP)

@@ -1,7 +1,8 @@
 """natnet_emulator: stream the simulator's world as OptiTrack Motive would, for closed-loop tests of
 the hardware path (simulator -> NatNet packets -> bridge_node -> agents -> cmd_vel -> simulator).
 
-    ros2 run etcc_mocap_bridge natnet_emulator --ros-args -p robots:=config/robots/sim_loopback.yaml \
+    ros2 run etcc_mocap_bridge natnet_emulator --ros-args \
+        -p robots:=config/robots/sim_loopback.yaml \
         -p source_prefix:=/sim/truth -p version:=4.1 -p up_axis:=y -p use_sim_time:=true
 
 It subscribes to the simulator's poses under `source_prefix` (sim_node with `truth_prefix`
@@ -33,10 +34,10 @@ from rclpy.node import Node
 from etcc_agent import topics
 from etcc_agent.msgconv import stamp_s
 from etcc_agent.qos import profile
+from etcc_agent.rosnode import run_node
 from etcc_mocap_bridge import natnet as nn
 from etcc_mocap_bridge.emulator import EmulatedBody, NatNetEmulator
 from etcc_mocap_bridge.robots import RobotsError, load_robots, robots_path
-from etcc_agent.rosnode import run_node
 
 
 class EmulatorNode(Node):
@@ -103,7 +104,8 @@ class EmulatorNode(Node):
                 return
             for old in [t for t in self._pending if t <= s]:
                 self._pending.pop(old)
-            self._pending_since = {t: w for t, w in self._pending_since.items() if t in self._pending}
+            self._pending_since = {t: w for t, w in self._pending_since.items()
+                                   if t in self._pending}
             self._frame = {self.ids[n]: pose for n, pose in d.items()}
             self._frame_stamp = s
             self.frames_from_source += 1
@@ -114,7 +116,8 @@ class EmulatorNode(Node):
         assemble_timeout with the bodies it has; the others are streamed untracked."""
         now = time.monotonic()
         with self._lock:
-            due = sorted(s for s, w in self._pending_since.items() if now - w > self.assemble_timeout)
+            due = sorted(s for s, w in self._pending_since.items()
+                         if now - w > self.assemble_timeout)
         if due:
             self._commit(due[-1])
 

@@ -1,4 +1,5 @@
-"""How good is the force-sensor-free contact wrench estimate, and what does its error do to a policy?
+"""How good is the force-sensor-free contact wrench estimate, and what does its error do to a \
+policy?
 
     python -m etcc_mocap_bridge.estimator_eval [--episodes 50] [--policy-episodes 100]
         [--out benchmarks/wrench_estimator]
@@ -136,12 +137,14 @@ def error_stats(true_w: np.ndarray, est_w: np.ndarray) -> dict:
         "rmse_f_zero": r(np.sqrt((T[:, :2] ** 2).sum(1).mean())),
         "rmse_tau": r(np.sqrt((d[:, 2] ** 2).mean())),
         "rmse_tau_zero": r(np.sqrt((T[:, 2] ** 2).mean())),
-        "rmse_f_pushing": r(np.sqrt((d[contact_true, :2] ** 2).sum(1).mean())) if contact_true.any() else None,
+        "rmse_f_pushing": (r(np.sqrt((d[contact_true, :2] ** 2).sum(1).mean()))
+                           if contact_true.any() else None),
         "rmse_team_f": r(np.sqrt((ds[:, :2] ** 2).sum(1).mean())),
         "rmse_team_f_zero": r(np.sqrt((ST[:, :2] ** 2).sum(1).mean())),
         "rmse_team_tau": r(np.sqrt((ds[:, 2] ** 2).mean())),
         "rmse_team_tau_zero": r(np.sqrt((ST[:, 2] ** 2).mean())),
-        "tau_sign_agreement": r((np.sign(E[act, 2]) == np.sign(T[act, 2])).mean()) if act.any() else None,
+        "tau_sign_agreement": (r((np.sign(E[act, 2]) == np.sign(T[act, 2])).mean())
+                               if act.any() else None),
         "tau_sign_samples": int(act.sum()),
         "false_torque_rate": r((np.abs(E[quiet, 2]) >= 0.5).mean()) if quiet.any() else None,
         "pushing_detected": r((contact_est & contact_true).sum() / max(contact_true.sum(), 1)),
@@ -169,12 +172,13 @@ def _parse(argv):
                     help="episodes per transport policy and feed (default 100)")
     ap.add_argument("--rotation-policy-episodes", type=int,
                     default=DEFAULTS["rotation_policy_episodes"],
-                    help="episodes per rotation policy and feed (N = 5, 200 steps: slower; default 50)")
+                    help="episodes per rotation policy and feed (N = 5, 200 steps: slower; "
+                         "default 50)")
     ap.add_argument("--policies", default=None, help="policies directory (default: the repo's)")
     ap.add_argument("--out", default=None,
                     help="output prefix (default benchmarks/wrench_estimator for the full run with "
-                         "default sizes, out/estimator-eval/<time>/wrench_estimator for any other); "
-                         "an existing <out>.md/.json needs --force")
+                         "default sizes, out/estimator-eval/<time>/wrench_estimator for any "
+                         "other); an existing <out>.md/.json needs --force")
     ap.add_argument("--force", action="store_true", help="replace <out>.md/.json if they exist")
     a = ap.parse_args(argv)
     for name in DEFAULTS:
@@ -226,8 +230,10 @@ def _policy_row(d, pol, args, prog) -> dict:
         dE = Es - E_true
         row[feed] = {"E": round(float(Es.mean()), 4),
                      "dE": round(float(dE.mean()), 4),
-                     "dE_2se": round(float(2 * dE.std(ddof=1) / math.sqrt(len(dE))), 4) if len(dE) > 1 else None,
-                     "E_deg": round(float(np.degrees(Es.mean())), 3) if task.name == "rotation" else None,
+                     "dE_2se": (round(float(2 * dE.std(ddof=1) / math.sqrt(len(dE))), 4)
+                                if len(dE) > 1 else None),
+                     "E_deg": (round(float(np.degrees(Es.mean())), 3)
+                               if task.name == "rotation" else None),
                      "success": round(float(np.mean([x["success"] for x in res])), 4),
                      "C": round(float(np.mean([x["C"] for x in res])), 2)}
         if feed.startswith("estimated"):
@@ -308,18 +314,18 @@ def markdown(rep: dict, args) -> str:
          "Model: `src/etcc_mocap_bridge/etcc_mocap_bridge/wrench_estimator.py` (module docstring). "
          "Inputs per control period: float32 poses of the payload and the robots at 10 Hz (+ "
          "Gaussian mocap noise per column: position sigma / yaw sigma), the period's commands, the "
-         "task file's payload geometry, mass, moment and friction. Truth: `World.step`'s f_i, tau_i "
-         "(mean over the period, pymunk contact impulses).", "",
+         "task file's payload geometry, mass, moment and friction. Truth: `World.step`'s f_i, "
+         "tau_i (mean over the period, pymunk contact impulses).", "",
          f"## 1. Error (scripted controller, seeds 0..{args.episodes - 1}; tuned on seeds "
          "1000..1009)", "",
-         "Per robot and period; `zero` is the RMSE of an estimate that is always 0 (the size of the "
-         "signal). Team: the sum over robots (consensus drives every c_i to it / N). Sign: "
+         "Per robot and period; `zero` is the RMSE of an estimate that is always 0 (the size of "
+         "the signal). Team: the sum over robots (consensus drives every c_i to it / N). Sign: "
          "tau_est has the sign of tau_true where |tau_true| >= 0.5 N m; false: |tau_est| >= 0.5 "
          "N m where |tau_true| < 0.1 N m.", "",
-         "`payload randomised`: the world draws mass and moment (+-20 %) and frictions (+-30 %) per "
-         "episode, the estimator keeps the task file's nominal values.", "",
-         "| task | noise | RMSE f [N] (zero) | RMSE f while pushing | RMSE tau [N m] (zero) | team RMSE f (zero) "
-         "| team RMSE tau (zero) | tau sign agrees | false torque |",
+         "`payload randomised`: the world draws mass and moment (+-20 %) and frictions (+-30 %) "
+         "per episode, the estimator keeps the task file's nominal values.", "",
+         "| task | noise | RMSE f [N] (zero) | RMSE f while pushing | RMSE tau [N m] (zero) "
+         "| team RMSE f (zero) | team RMSE tau (zero) | tau sign agrees | false torque |",
          "|---|---|---|---|---|---|---|---|---|"]
     for k, s in rep["errors"].items():
         tn, nn, nk = k.split("/", 2)
@@ -328,20 +334,20 @@ def markdown(rep: dict, args) -> str:
                  f"{s['rmse_team_f']:.2f} ({s['rmse_team_f_zero']:.2f}) | {s['rmse_team_tau']:.2f} "
                  f"({s['rmse_team_tau_zero']:.2f}) | {100 * s['tau_sign_agreement']:.1f} % "
                  f"(n={s['tau_sign_samples']}) | {100 * s['false_torque_rate']:.1f} % |")
-    L += ["", f"## 2. Effect on the trained policies ({args.policy_episodes} episodes per transport "
-          f"policy, {args.rotation_policy_episodes} per rotation policy, seeds 10^9 + m as "
-          "`etcc evaluate`)", ""]
+    L += ["", f"## 2. Effect on the trained policies ({args.policy_episodes} episodes per "
+          f"transport policy, {args.rotation_policy_episodes} per rotation policy, seeds 10^9 + m "
+          "as `etcc evaluate`)", ""]
     if not rep["policies"]:
         L.append("No trained policy was found in policies/: only the error figures above.")
     else:
         L += ["The policy's consensus starts from the true f/tau, from the estimate (noise-free "
               "float32 mocap, and with 0.2 mm / 0.05 deg noise), or from zero (a control: how much "
               "the policy uses f/tau at all). Same seeds in every column. E: final error (rotation "
-              "|yaw| in degrees, transport position in metres), mean over episodes, with the paired "
-              "difference to `true` +- 2 standard errors; success: the task file's criterion at the "
-              "last step; C: links x dT/dt, mean.", "",
-              "| policy | N | E true | E estimated (diff) | E est. + noise (diff) | E zero (diff) | "
-              "success true / est. / est.+noise / zero | C true / est. / zero | RMSE tau of the "
+              "|yaw| in degrees, transport position in metres), mean over episodes, with the "
+              "paired difference to `true` +- 2 standard errors; success: the task file's "
+              "criterion at the last step; C: links x dT/dt, mean.", "",
+              "| policy | N | E true | E estimated (diff) | E est. + noise (diff) | E zero (diff) "
+              "| success true / est. / est.+noise / zero | C true / est. / zero | RMSE tau of the "
               "estimate in these episodes |",
               "|---|---|---|---|---|---|---|---|---|"]
         for name, r in rep["policies"].items():
@@ -359,8 +365,8 @@ def markdown(rep: dict, args) -> str:
             f"{k} `{v['actor_sha256']}`" for k, v in rep["policies"].items())]
         missing = [t for t, _ in TASKS if not any(r["task"] == t for r in rep["policies"].values())]
         if missing:
-            L += ["", f"No trained policy for {missing} in policies/ when this ran: for them only the "
-                  "error figures (scripted controller) above."]
+            L += ["", f"No trained policy for {missing} in policies/ when this ran: for them only "
+                  "the error figures (scripted controller) above."]
     L += ["", "Estimator parameters: `" + json.dumps(rep["params"]) + "`", ""]
     return "\n".join(L)
 

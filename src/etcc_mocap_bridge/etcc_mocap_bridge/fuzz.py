@@ -1,10 +1,11 @@
-"""Fuzz the NatNet decoder: random and mutated packets must decode or raise NatNetError, nothing else.
+"""Fuzz the NatNet decoder: random and mutated packets must decode or raise NatNetError, nothing
+else.
 
     python -m etcc_mocap_bridge.fuzz --count 100000 [--seed 0] [--testdata DIR] [--out FILE]
 
 Seeds are the real Motive 2.1 packets (shared/testdata/natnet-v3, found inside or beside the
-repository, or --testdata) and synthetic encodings of every message, for NatNet 3.0, 3.1, 4.0 and 4.1
-(4.1 frames and model definitions carry every data-set kind). Each case picks a mutation (random
+repository, or --testdata) and synthetic encodings of every message, for NatNet 3.0, 3.1, 4.0 and
+4.1 (4.1 frames and model definitions carry every data-set kind). Each case picks a mutation (random
 bytes, truncation, bit flips, byte overwrites, huge or negative counts over an int32, insertions and
 deletions, splices of two packets), usually keeps the header's length field consistent so that the
 mutation reaches the payload parser, and decodes with a random version (sometimes an unsupported
@@ -78,13 +79,18 @@ def _rich_frame(sized: bool, four: bool) -> nn.FrameOfData:
 
 def _rich_modeldef(version) -> nn.ModelDefinitions:
     four = version[0] >= 4
-    marker = lambda i: nn.RigidBodyMarkerDescription((0.01 * i, 0.02, 0.03), i, f"m{i}" if four else None)
-    rbd = nn.RigidBodyDescription("tb3_1", 1, -1, (0.0, 0.0, 0.0), tuple(marker(i) for i in range(3)))
+
+    def marker(i):
+        return nn.RigidBodyMarkerDescription((0.01 * i, 0.02, 0.03), i, f"m{i}" if four else None)
+
+    rbd = nn.RigidBodyDescription("tb3_1", 1, -1, (0.0, 0.0, 0.0),
+                                  tuple(marker(i) for i in range(3)))
     models = [
         nn.MarkerSetDescription("tb3_1", ("m0", "m1", "m2")),
         rbd,
         nn.SkeletonDescription("skel", 7, (rbd, nn.RigidBodyDescription("bone", (7 << 16) | 2, 1))),
-        nn.ForcePlateDescription(1, "FP-1", 0.4, 0.6, (0.0, 0.0, 0.0), tuple(float(i) for i in range(144)),
+        nn.ForcePlateDescription(1, "FP-1", 0.4, 0.6, (0.0, 0.0, 0.0),
+                                 tuple(float(i) for i in range(144)),
                                  tuple(float(i) for i in range(12)), 1, 2, ("Fx", "Fy", "Fz")),
         nn.DeviceDescription(2, "nidaq", "SN2", 1, 2, ("ai0", "ai1")),
         nn.CameraDescription("cam1", (1.0, 2.0, 3.0), (0.0, 0.0, 0.0, 1.0)),
@@ -104,7 +110,8 @@ def synthetic_corpus() -> List[Case]:
         bodies_only = nn.FrameOfData(1, rigid_bodies=_rich_frame(False, False).rigid_bodies)
         cases.append((nn.encode_frame(bodies_only, v), v))
         cases.append((nn.encode_model_definitions(_rich_modeldef(v), v), v))
-    info = nn.ServerInfo("Motive", (3, 1, 0, 0), (4, 1, 0, 0), 10_000_000, 1511, True, "239.255.42.99")
+    info = nn.ServerInfo("Motive", (3, 1, 0, 0), (4, 1, 0, 0), 10_000_000, 1511, True,
+                         "239.255.42.99")
     for raw in (nn.encode_server_info(info), nn.encode_connect(requested_version=(4, 1, 0, 0)),
                 nn.encode_discovery(), nn.encode_request("FrameRate"), nn.encode_response(120.0),
                 nn.encode_message_string("hello"), nn.encode_echo_request(1234),

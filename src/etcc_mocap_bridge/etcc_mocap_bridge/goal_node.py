@@ -1,6 +1,7 @@
 """goal_publisher: the operator's goal for the hardware path (the simulator publishes its own).
 
-    ros2 run etcc_mocap_bridge goal_publisher --ros-args -p task:=rotation -p goal:="[2.0, 2.0, 0.0]"
+    ros2 run etcc_mocap_bridge goal_publisher --ros-args -p task:=rotation \
+        -p goal:="[2.0, 2.0, 0.0]"
 
 Publishes /etcc/goal (PoseStamped, frame `world`, reliable + transient local, so agents that start
 later get it) once, and stays up to serve it. `goal` is [x, y, yaw] in metres and radians; empty,

@@ -34,7 +34,8 @@ def write_robots_yaml(path: Path, robots, *, up_axis="y", multicast=False, comma
                      "multicast": multicast, "command_port": command_port, "data_port": data_port,
                      "up_axis": up_axis},
            "payload": {"rigid_body": "Payload", "id": 1},
-           "robots": [{"name": r, "rigid_body": r.upper(), "id": i + 2, "cmd_vel_type": cmd_vel_type}
+           "robots": [{"name": r, "rigid_body": r.upper(), "id": i + 2,
+                       "cmd_vel_type": cmd_vel_type}
                       for i, r in enumerate(robots)]}
     path = Path(path)
     path.write_text(yaml.safe_dump(doc, sort_keys=False))

@@ -195,7 +195,8 @@ def parse_robots(doc: Any, path: str = "<robots>") -> RobotsConfig:
     robots = tuple(_body(r, d, f"robots[{i}]", robot=True) for i, d in enumerate(robots_raw))
     bodies = (payload,) + robots
     for what, get in (("name", lambda b: b.name), ("id", lambda b: b.id),
-                      ("rigid_body", lambda b: b.rigid_body), ("namespace", lambda b: getattr(b, "namespace", None))):
+                      ("rigid_body", lambda b: b.rigid_body),
+                      ("namespace", lambda b: getattr(b, "namespace", None))):
         seen: Dict[Any, str] = {}
         for i, b in enumerate(bodies):
             v = get(b)
@@ -241,7 +242,8 @@ def robots_path(spec: str) -> Path:
         for cand in (d / spec, d / f"{spec}.yaml"):
             if cand.is_file():
                 return cand
-    raise RobotsError(f"robots file {spec!r} not found (looked in {[str(d) for d in config_dirs()]})")
+    raise RobotsError(f"robots file {spec!r} not found "
+                      f"(looked in {[str(d) for d in config_dirs()]})")
 
 
 def resolve_ids(cfg: RobotsConfig, defined: Mapping[int, str]) -> Tuple[Dict[str, int], list]:

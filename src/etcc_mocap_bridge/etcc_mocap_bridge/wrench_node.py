@@ -1,9 +1,9 @@
-"""wrench_estimator: each robot's contact wrench on the payload, without a force sensor, on the topic
-the simulator publishes its true one (/<robot>/contact_wrench, WrenchStamped, frame `world`, best
-effort keep-last 1), from the mocap poses and the commanded velocities.
+"""wrench_estimator: each robot's contact wrench on the payload, without a force sensor, on the
+topic the simulator publishes its true one (/<robot>/contact_wrench, WrenchStamped, frame `world`,
+best effort keep-last 1), from the mocap poses and the commanded velocities.
 
-    ros2 run etcc_mocap_bridge wrench_estimator --ros-args -p robots:=config/robots/lab_example.yaml \
-        -p task:=rotation
+    ros2 run etcc_mocap_bridge wrench_estimator --ros-args \
+        -p robots:=config/robots/lab_example.yaml -p task:=rotation
 
 Once per control period (`period`, the task's dT by default) of mocap frames it runs
 etcc_mocap_bridge.wrench_estimator.WrenchEstimator (model and assumptions in its docstring) on the
@@ -28,9 +28,9 @@ from etcc_agent import topics
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.msgconv import stamp_s, yaw_of
 from etcc_agent.qos import profile
+from etcc_agent.rosnode import run_node
 from etcc_mocap_bridge.robots import RobotsError, load_robots, robots_path
 from etcc_mocap_bridge.wrench_estimator import EstimatorParams, WrenchEstimator
-from etcc_agent.rosnode import run_node
 
 
 class WrenchNode(Node):
@@ -99,7 +99,8 @@ class WrenchNode(Node):
             self._evaluate()
 
     def _check_timeout(self) -> None:
-        if self.pending is not None and time.monotonic() - self.pending_since > self.assemble_timeout:
+        if (self.pending is not None
+                and time.monotonic() - self.pending_since > self.assemble_timeout):
             self._evaluate()
 
     def _evaluate(self) -> None:
