@@ -12,7 +12,8 @@
   ``etcc evaluate`` (a grid for rotation's many agents).
 * ``robustness(conditions, success, target, path=None)``: success per condition and scheme as
   grouped bars with the target as a dashed line (``etcc evaluate --robustness``).
-* ``mark_start_end_goal(ax, start, end, goal)``: labelled start/end/goal markers with legend entries.
+* ``mark_start_end_goal(ax, start, end, goal)``: labelled start/end/goal markers with legend
+  entries.
 * ``record_episode(world, controller, steps, scheme=...)``: run a world with a controller
   (``act(payload_pos, payload_yaw, goal_pos, goal_yaw, agent_pos, agent_yaw) -> [N, 3]``) and keep
   what ``trajectory`` draws; links are computed like ``BatchEnv`` does.
@@ -199,7 +200,8 @@ def trajectory(ep: dict, task, path=None, title: Optional[str] = None):
         axl.imshow(img, aspect="auto", cmap="Reds", vmin=0, vmax=1, interpolation="nearest",
                    extent=(t[0] - task.control.dT, t[-1], len(pairs) - 0.5, -0.5))
         axl.set_yticks(range(len(pairs)))
-        axl.set_yticklabels([f"{i}-{j}" for i, j in pairs], fontsize=FONT - 3 if n > 5 else FONT - 2)
+        axl.set_yticklabels([f"{i}-{j}" for i, j in pairs],
+                            fontsize=FONT - 3 if n > 5 else FONT - 2)
     axl.set_ylabel("link (agent pair)")
     axl.set_title("active links (red = live)", fontsize=FONT)
 
@@ -256,7 +258,8 @@ def estimates(rec: dict, task, path=None, title: Optional[str] = None):
     T, N = c.shape[:2]
     true = np.concatenate([f.sum(1), tau.sum(1)[:, None]], -1)
     yaw_only = bool(task.goal.track_yaw)
-    comps = [(2, "torque T [N m]")] if yaw_only else [(0, "F_x [N]"), (1, "F_y [N]"), (2, "T [N m]")]
+    comps = ([(2, "torque T [N m]")] if yaw_only
+             else [(0, "F_x [N]"), (1, "F_y [N]"), (2, "T [N m]")])
     t = np.arange(1, T + 1) * task.control.dT
     if yaw_only:
         cols = min(3, N)

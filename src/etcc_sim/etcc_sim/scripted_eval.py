@@ -111,8 +111,8 @@ def rollout(task, controller, scheme: str, n: int, seeds) -> list[dict]:
                     "P": float(metrics.transport_time(errs[b, :, 2], ctl.dT,
                                                       symmetry=task.yaw_symmetry))
                     if task.goal.track_yaw else float("nan"),
-                    "C": float(C[b]), "messages": float(msgs[b]), "R_c": float(np.atleast_1d(Rc)[b]),
-                    "talk": float(talk[b])})
+                    "C": float(C[b]), "messages": float(msgs[b]),
+                    "R_c": float(np.atleast_1d(Rc)[b]), "talk": float(talk[b])})
     return out
 
 
@@ -120,7 +120,8 @@ def evaluate(task_name: str, ns, seeds, rows) -> dict:
     base = load_task(task_name)
     out = {"task": base.name, "task_file": str(Path(base.path).resolve().relative_to(ROOT))
            if Path(base.path).resolve().is_relative_to(ROOT) else base.path,
-           "criterion": ("|yaw error| <= %.1f deg at the last step" % math.degrees(base.success.yaw_tol))
+           "criterion": ("|yaw error| <= %.1f deg at the last step"
+                         % math.degrees(base.success.yaw_tol))
            if base.success.yaw_tol else ("position error <= %.2f m at the last step"
                                          % base.success.position_tol),
            "seeds": [min(seeds), max(seeds)] if seeds == list(range(min(seeds), max(seeds) + 1))
@@ -153,14 +154,16 @@ def evaluate(task_name: str, ns, seeds, rows) -> dict:
             row["results"][str(n)] = r
             print(f"{spec} N={n}: {r['successes']}/{r['episodes']} = "
                   f"{100 * r['success_rate']:.0f} %  median final {key} "
-                  f"{r[f'final_{key}_median']:.3g}  C {r['C_mean']:.0f}  ({wall:.0f} s)", flush=True)
+                  f"{r[f'final_{key}_median']:.3g}  C {r['C_mean']:.0f}  ({wall:.0f} s)",
+                  flush=True)
         out["rows"][spec] = row
     return out
 
 
 _ROW_TEXT = {
     ("scripted", 1): "scripted, direction given (`yaw_symmetry: 1`, the reading before issue 11)",
-    ("scripted", 2): "scripted, towards the nearer end of the axis (`-sign(e_yaw)`, symmetric error)",
+    ("scripted", 2): ("scripted, towards the nearer end of the axis (`-sign(e_yaw)`, symmetric "
+                      "error)"),
     ("agree", 2): "agree (never told a direction)",
     ("agree", 1): "agree, on the directional reading",
 }
@@ -194,7 +197,8 @@ def _markdown(res: dict, cmd: str) -> str:
         for n, r in row["results"].items():
             P = r["transport_time_P_mean_s"]
             failed = r["failed_seeds"]
-            fs = ", ".join(map(str, failed[:12])) + (f" (+{len(failed) - 12})" if len(failed) > 12 else "")
+            fs = (", ".join(map(str, failed[:12]))
+                  + (f" (+{len(failed) - 12})" if len(failed) > 12 else ""))
             lines.append(f"| `{spec}` | {n} | {100 * r['success_rate']:.0f} % | "
                          f"{r[f'final_{key}_median']:.3g} | {r[f'final_{key}_max']:.3g} | "
                          f"{'-' if P is None else f'{P:.1f}'} | {r['C_mean']:.0f} | "
@@ -208,13 +212,15 @@ def _markdown(res: dict, cmd: str) -> str:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--task", default="rotation")
     ap.add_argument("--n", type=int, nargs="*", help="agent counts (default: the task's range)")
     ap.add_argument("--seeds", help="'a:b' (range) or 'a,b,c' (default: rotation 5000:5100, "
                                     "transport 0:50)")
     ap.add_argument("--rows", nargs="*", help="controller/scheme[/yaw_symmetry] ... (default: "
-                                              "rotation " + " ".join(DEFAULT_ROWS["rotation"]) + ")")
+                                              "rotation " + " ".join(DEFAULT_ROWS["rotation"])
+                                              + ")")
     ap.add_argument("--out", help="output stem (default benchmarks/scripted_<task>)")
     args = ap.parse_args(argv)
     task = load_task(args.task)
