@@ -49,9 +49,17 @@ def test_mocap_contract_and_services(sim):
         node.create_subscription(
             PoseStamped, topics.mocap_pose(b), poses[b].append, profile("mocap")
         )
-    reliable_got = []
-    node.create_subscription(PoseStamped, topics.mocap_pose("payload"), reliable_got.append,
-                             QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+    twists = []
+    node.create_subscription(TwistStamped, topics.mocap_twist("tb3_1"), twists.append,
+                             profile("mocap"))
+    # best effort (docs/ros_graph.md): a reliable subscriber matches no publisher, gets nothing
+    reliable = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+    reliable_got = {t: [] for t in ("pose", "twist", "wrench", "status")}
+    for kind, cls, name in (("pose", PoseStamped, topics.mocap_pose("payload")),
+                            ("twist", TwistStamped, topics.mocap_twist("tb3_1")),
+                            ("wrench", WrenchStamped, topics.contact_wrench("tb3_1")),
+                            ("status", MocapStatus, topics.MOCAP_STATUS)):
+        node.create_subscription(cls, name, reliable_got[kind].append, reliable)
     wrenches, status, goal = [], [], []
     node.create_subscription(
         WrenchStamped, topics.contact_wrench("tb3_1"), wrenches.append, profile("wrench")
@@ -71,28 +79,43 @@ def test_mocap_contract_and_services(sim):
     stamps = [stamp_s(m.header.stamp) for m in poses["tb3_1"]]
     assert all(b > a for a, b in zip(stamps, stamps[1:]))
     assert all(abs(round(s / 0.1) * 0.1 - s) < 1e-6 for s in stamps), "stamps are frame times k*dT"
-    assert reliable_got == [], (
-        "mocap poses must be best-effort (a reliable subscriber gets nothing)"
+    assert reliable_got == {t: [] for t in reliable_got}, (
+        "mocap poses, twists, wrenches and status must be best-effort (a reliable subscriber "
+        "gets nothing)"
     )
+    assert twists and all(t.header.frame_id == "world" for t in twists)
+    assert all(abs(round(stamp_s(t.header.stamp) / 0.1) * 0.1 - stamp_s(t.header.stamp)) < 1e-6
+               for t in twists), "twists are stamped with the frame time k*dT"
     assert wrenches and wrenches[-1].header.frame_id == "world"
     assert list(status[-1].bodies) == ["payload", "tb3_1", "tb3_2", "tb3_3"]
 
-    # cmd_vel moves the robot; silence stops it (cmd_timeout)
+    # cmd_vel moves the robot; silence stops it (cmd_timeout). Backwards: away from the payload
+    # (forwards it soon pushes against the payload, whose contact stops it whatever the command)
     cmd = node.create_publisher(TwistStamped, topics.cmd_vel("tb3_1"), profile("cmd_vel"))
     start = poses["tb3_1"][-1].pose.position
     t_end = time.monotonic() + 2.0
     while time.monotonic() < t_end:
         m = TwistStamped()
-        m.twist.linear.x = 0.2
+        m.twist.linear.x = -0.2
         cmd.publish(m)
         spin_until(node, lambda: False, 0.05)
     moved = poses["tb3_1"][-1].pose.position
     assert math.hypot(moved.x - start.x, moved.y - start.y) > 0.05
+    q = poses["tb3_1"][-1].pose.orientation
+    yaw = 2 * math.atan2(q.z, q.w)
+    v = twists[-1].twist.linear
+    # the twist in the world frame: the commanded -0.2 m/s (under v_max 0.21) along the heading,
+    # reached within 0.03 s (drive_force 8.6 N on 1.1 kg); yaw 0.105 rad here, so a body-frame
+    # twist (linear.y = 0) is 0.021 m/s off
+    assert (abs(v.x + 0.2 * math.cos(yaw)) < 0.01 and abs(v.y + 0.2 * math.sin(yaw)) < 0.01
+            and abs(twists[-1].twist.angular.z) < 0.01), (yaw, twists[-1].twist)
     spin_until(node, lambda: False, 1.5)    # > cmd_timeout of sim time at rate 4
     a = poses["tb3_1"][-1].pose.position
     spin_until(node, lambda: False, 0.5)
     b = poses["tb3_1"][-1].pose.position
     assert math.hypot(b.x - a.x, b.y - a.y) < 1e-3, "robot kept driving after its commands stopped"
+    v = twists[-1].twist.linear
+    assert math.hypot(v.x, v.y) < 1e-3, "a stopped robot's mocap twist is zero"
 
     def call(srv_type, srv_name, **kw):
         cli = node.create_client(srv_type, srv_name)
