@@ -147,8 +147,7 @@ class MessageDefinitions:
         return None
 
     def _load(self, msgtype: str, depth: int = 0) -> None:
-        from rosbags.typesys import get_types_from_msg
-        from rosbags.typesys import TypesysError
+        from rosbags.typesys import TypesysError, get_types_from_msg
 
         msgtype = _normal(msgtype)
         if msgtype in self._text:
@@ -373,7 +372,8 @@ class BagWriter:
             if t is None:
                 raise ValueError(f"topic {topic!r} was not added (add_topic first)")
             if isinstance(t_ns, bool) or not isinstance(t_ns, int) or not 0 <= t_ns < 2**63:
-                raise ValueError(f"timestamp must be a non-negative int of nanoseconds, got {t_ns!r}")
+                raise ValueError(f"timestamp must be a non-negative int of nanoseconds, "
+                                 f"got {t_ns!r}")
             if not isinstance(data, (bytes, bytearray, memoryview)):
                 raise ValueError(f"data must be bytes (serialised CDR), got {type(data).__name__}")
             data = bytes(data)
@@ -405,7 +405,8 @@ class BagWriter:
 
     def _check_open(self) -> None:
         if self._w is None:
-            raise BagError(f"bag {self.path} is not open" + (" (already closed)" if self.closed else ""))
+            raise BagError(f"bag {self.path} is not open"
+                           + (" (already closed)" if self.closed else ""))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -449,7 +450,8 @@ class Bag:
         try:
             self._reader.open()
         except Exception as e:  # rosbags raises ReaderError, AnyReaderError, YAML and OS errors
-            raise BagError(f"cannot read bag {self.path}: {str(e).rstrip('.')}. If the recording was cut short, "
+            raise BagError(f"cannot read bag {self.path}: {str(e).rstrip('.')}. "
+                           "If the recording was cut short, "
                            f"try: etcc bag-repair {self.path}") from None
         r = self._reader
         self.topics = {name: (info.msgtype, info.msgcount) for name, info in r.topics.items()}
@@ -538,7 +540,7 @@ class RepairReport:
 
 
 def _rihs01_from_text(name: str, text: str) -> str:
-    from rosbags.typesys import Stores, get_typestore, get_types_from_msg
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
     ts = get_typestore(Stores.EMPTY)
     ts.register(get_types_from_msg(text, name))

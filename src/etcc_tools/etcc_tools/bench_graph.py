@@ -47,7 +47,8 @@ def _stamp(h) -> float:
 
 def stats(x, scale=1e3):
     x = np.asarray(x, dtype=float) * scale
-    return {"n": int(len(x)), "p50_ms": float(np.percentile(x, 50)), "p99_ms": float(np.percentile(x, 99)),
+    return {"n": int(len(x)), "p50_ms": float(np.percentile(x, 50)),
+            "p99_ms": float(np.percentile(x, 99)),
             "max_ms": float(x.max()), "mean_ms": float(x.mean())} if len(x) else {"n": 0}
 
 
@@ -72,7 +73,8 @@ def link_figures(tel: dict, robots: list[str]) -> dict:
     """From telemetry {step: {robot: msg}}: one-sided links, missed steps, estimates sent/used.
 
     The window runs from the first to the last step every robot reported (the probe stops while
-    the last steps are under way); a (robot, step) of the window without telemetry is a missed step."""
+    the last steps are under way); a (robot, step) of the window without telemetry is a missed
+    step."""
     full = [k for k, v in tel.items() if len(v) == len(robots)]
     if not full:
         return {"window": None}
@@ -93,17 +95,21 @@ def link_figures(tel: dict, robots: list[str]) -> dict:
             used += m.messages_received
             dropped += m.estimates_dropped
             not_ok += m.status != 0
-    return {"window": [k0, k1], "steps": k1 - k0 + 1, "directed_live": live_total, "one_sided": one_sided,
+    return {"window": [k0, k1], "steps": k1 - k0 + 1, "directed_live": live_total,
+            "one_sided": one_sided,
             "missed_steps": dict(missed), "missed_total": int(sum(missed.values())),
             "estimates_sent": sent, "estimates_used": used, "estimates_dropped": dropped,
-            "delivered_pct": 100.0 * used / sent if sent else float("nan"), "not_ok_reports": not_ok}
+            "delivered_pct": 100.0 * used / sent if sent else float("nan"),
+            "not_ok_reports": not_ok}
 
 
-def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep", scheme: str | None = None,
-                    agent_params: dict | None = None, episodes: int = 1, sim_params: dict | None = None) -> dict:
+def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep",
+                    scheme: str | None = None, agent_params: dict | None = None,
+                    episodes: int = 1, sim_params: dict | None = None) -> dict:
     import rclpy
     from geometry_msgs.msg import PoseStamped, TwistStamped
     from rosgraph_msgs.msg import Clock
+
     from etcc_agent import topics
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry
@@ -126,7 +132,8 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep", schem
     robots = cfg.robot_names()
     for r in robots:
         node.create_subscription(PoseStamped, topics.mocap_pose(r),
-                                 lambda m, r=r: pose_rx.setdefault((r, _stamp(m.header)), time.perf_counter()),
+                                 lambda m, r=r: pose_rx.setdefault((r, _stamp(m.header)),
+                                                                   time.perf_counter()),
                                  profile("mocap"))
 
         def on_cmd(m, r=r):
@@ -140,7 +147,8 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep", schem
             if m.status == 0:
                 compute.append(m.compute_time)
         node.create_subscription(AgentTelemetry, topics.telemetry(r), on_tel, profile("telemetry"))
-    node.create_subscription(Clock, topics.CLOCK, lambda m: clock.append((time.perf_counter(), _stamp(m.clock))), 100)
+    node.create_subscription(Clock, topics.CLOCK,
+                             lambda m: clock.append((time.perf_counter(), _stamp(m.clock))), 100)
     ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
     load0 = os.getloadavg()[0]
@@ -167,7 +175,8 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep", schem
         node.destroy_node()
         rclpy.shutdown(context=ctx)
     out = {"n_agents": n, "mode": mode, "scheme": scheme or "policy's", "loadavg": [load0, load1],
-           "compute_time": stats(compute), "mocap_to_cmd_vel": stats(lat), "links": link_figures(tel, robots)}
+           "compute_time": stats(compute), "mocap_to_cmd_vel": stats(lat),
+           "links": link_figures(tel, robots)}
     if cpu0 and cpu1 and cpu1[0] > cpu0[0]:     # CPU per control period, steady state (/proc)
         per = {k: 1e3 * (cpu1[1][k] - cpu0[1][k]) / (cpu1[0] - cpu0[0]) for k in cpu1[1]
                if cpu0[1].get(k) is not None and cpu1[1].get(k) is not None}
@@ -182,7 +191,8 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep", schem
         wall = np.array([c[0] for c in clock])
         sel = (sim >= w[0] * 0.1 - 1e-6) & (sim <= w[1] * 0.1 + 1e-6)
         if sel.sum() > 2:
-            out["speed_x_realtime"] = float((sim[sel][-1] - sim[sel][0]) / (wall[sel][-1] - wall[sel][0]))
+            out["speed_x_realtime"] = float((sim[sel][-1] - sim[sel][0])
+                                            / (wall[sel][-1] - wall[sel][0]))
             out["period_wall"] = stats(np.diff(wall[sel]))
     prof = collections.defaultdict(list)
     for line in lines.getvalue().splitlines():
@@ -212,7 +222,8 @@ def sim_rtf(seconds: float) -> dict:
     rclpy.init(context=ctx)
     node = rclpy.create_node("rtf_probe", context=ctx)
     samples = []
-    node.create_subscription(Clock, "/clock", lambda m: samples.append((time.perf_counter(), _stamp(m.clock))), 100)
+    node.create_subscription(Clock, "/clock",
+                             lambda m: samples.append((time.perf_counter(), _stamp(m.clock))), 100)
     ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
     while len(samples) < 2:
@@ -230,14 +241,16 @@ def sim_rtf(seconds: float) -> dict:
     return {"wall_s": w1 - w0, "sim_s": n_steps * 0.1, "rtf": n_steps * 0.1 / (w1 - w0)}
 
 
-def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted", seed: int = 0) -> dict:
+def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted",
+                   seed: int = 0) -> dict:
     """One agent's own work per control period, without DDS: what agent_node does between messages.
 
     Agent tb3_1 in a team of n (rotation, scheme full, K nearest, 5 rounds), HMAC keys on; its
     peers' messages are made here before each period's clock starts (signed as they would be) and
-    handed to the same core calls the node makes: grouping (links.k_nearest), the handshake (Handshake, signing and checking every
-    request), the consensus rounds (RoundBuffer, signing and checking every estimate), the
-    observation and the controller. Times every period with time.perf_counter."""
+    handed to the same core calls the node makes: grouping (links.k_nearest), the handshake
+    (Handshake, signing and checking every request), the consensus rounds (RoundBuffer, signing
+    and checking every estimate), the observation and the controller. Times every period with
+    time.perf_counter."""
     from etcc_agent.controller import load_controller
     from etcc_agent.core import auth, consensus, observation
     from etcc_agent.core.links import Handshake, RoundBuffer, k_nearest
@@ -306,7 +319,8 @@ def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted", se
         t4 = time.perf_counter()
         cpu.append(time.thread_time() - c0)
         times.append(t4 - t0)
-        for key, dt in (("grouping", t1 - t0), ("handshake", t2 - t1), ("rounds", t3 - t2), ("policy", t4 - t3)):
+        for key, dt in (("grouping", t1 - t0), ("handshake", t2 - t1), ("rounds", t3 - t2),
+                        ("policy", t4 - t3)):
             parts[key].append(dt)
     warm = slice(min(100, periods // 10), None)     # the first periods import and warm caches
     return {"n_agents": n, "periods": periods, "policy": controller.name, "rounds": rounds,
@@ -321,11 +335,11 @@ def _f(d, key, fmt="{:.1f}"):
 
 def render(res: dict, base: dict | None) -> list[str]:
     runs = [("before", base), ("after", res)] if base else [("", res)]
-    head = " | ".join(f"{name} " if name else "" for name, _ in runs)
     lines = ["# ROS graph benchmark", ""]
     for name, r in runs:
-        lines.append(f"{name + ': ' if name else ''}`{r['command']}` at {r.get('git', '?')}, {r['machine']}, "
-                     f"load average {r['loadavg_before'][0]:.1f} before, {r['loadavg_after'][0]:.1f} after.")
+        lines.append(f"{name + ': ' if name else ''}`{r['command']}` at {r.get('git', '?')}, "
+                     f"{r['machine']}, load average {r['loadavg_before'][0]:.1f} before, "
+                     f"{r['loadavg_after'][0]:.1f} after.")
     lines.append("")
 
     def row(label, get):
@@ -333,7 +347,8 @@ def render(res: dict, base: dict | None) -> list[str]:
     cols = " | ".join(n or "value" for n, _ in runs)
     rt = [(n, r.get("realtime")) for n, r in runs]
     if any(x for _, x in rt):
-        lines += [f"## Realtime, N = {next(x for _, x in rt if x)['n_agents']}, rotation, scheme full", "",
+        lines += [f"## Realtime, N = {next(x for _, x in rt if x)['n_agents']}, rotation, "
+                  "scheme full", "",
                   f"| figure | {cols} |", "|---|" + "---|" * len(runs)]
 
         def g(path, fmt="{:.0f}"):
@@ -343,7 +358,9 @@ def render(res: dict, base: dict | None) -> list[str]:
                     x = x.get(p, {}) if isinstance(x, dict) else {}
                 return fmt.format(x) if isinstance(x, (int, float)) else "-"
             return get
-        lines += [row("load average (1 min) at start / end", lambda r: "/".join(f"{v:.1f}" for v in (r.get("realtime") or {}).get("loadavg", []))),
+        lines += [row("load average (1 min) at start / end",
+                      lambda r: "/".join(f"{v:.1f}"
+                                         for v in (r.get("realtime") or {}).get("loadavg", []))),
                   row("steps in the window", g(("links", "steps"))),
                   row("directed live links", g(("links", "directed_live"))),
                   row("**one-sided links** (target 0)", g(("links", "one_sided"))),
@@ -353,14 +370,23 @@ def render(res: dict, base: dict | None) -> list[str]:
                   row("**delivered %** (target >= 99.9)", g(("links", "delivered_pct"), "{:.2f}")),
                   row("reports not OK (stale, waiting)", g(("links", "not_ok_reports"))),
                   row("CPU per period, one agent (mean) / all agents / simulator [ms]",
-                      lambda r: f"{g(('cpu_ms_per_period', 'agent_mean'), '{:.1f}')(r)} / {g(('cpu_ms_per_period', 'agents_total'), '{:.1f}')(r)} / {g(('cpu_ms_per_period', 'sim'), '{:.1f}')(r)}"),
-                  row("compute per period p50 / p99 [ms]", lambda r: f"{g(('compute_time', 'p50_ms'), '{:.1f}')(r)} / {g(('compute_time', 'p99_ms'), '{:.1f}')(r)}"),
-                  row("mocap-in -> cmd_vel-out p50 / p99 [ms]", lambda r: f"{g(('mocap_to_cmd_vel', 'p50_ms'), '{:.1f}')(r)} / {g(('mocap_to_cmd_vel', 'p99_ms'), '{:.1f}')(r)}")]
+                      lambda r: f"{g(('cpu_ms_per_period', 'agent_mean'), '{:.1f}')(r)} / "
+                                f"{g(('cpu_ms_per_period', 'agents_total'), '{:.1f}')(r)} / "
+                                f"{g(('cpu_ms_per_period', 'sim'), '{:.1f}')(r)}"),
+                  row("compute per period p50 / p99 [ms]",
+                      lambda r: f"{g(('compute_time', 'p50_ms'), '{:.1f}')(r)} / "
+                                f"{g(('compute_time', 'p99_ms'), '{:.1f}')(r)}"),
+                  row("mocap-in -> cmd_vel-out p50 / p99 [ms]",
+                      lambda r: f"{g(('mocap_to_cmd_vel', 'p50_ms'), '{:.1f}')(r)} / "
+                                f"{g(('mocap_to_cmd_vel', 'p99_ms'), '{:.1f}')(r)}")]
         keys = sorted({k for _, x in rt if x for k in x.get("profile", {})})
-        for k in keys:    # *_ms: mean wall ms per step; the others: counts per agent over the run (mean)
-            label = f"agent profile: {k[:-3]} [ms per step]" if k.endswith("_ms") else f"agent profile: {k} [count per agent]"
-            lines.append(row(label, lambda r, k=k: _f((r.get("realtime") or {}).get("profile", {}), k,
-                                                      "{:.2f}" if k.endswith("_ms") else "{:.0f}")))
+        # *_ms: mean wall ms per step; the others: counts per agent over the run (mean)
+        for k in keys:
+            label = (f"agent profile: {k[:-3]} [ms per step]" if k.endswith("_ms")
+                     else f"agent profile: {k} [count per agent]")
+            lines.append(row(label, lambda r, k=k: _f(
+                (r.get("realtime") or {}).get("profile", {}), k,
+                "{:.2f}" if k.endswith("_ms") else "{:.0f}")))
         lines.append("")
     eps = {n: {e["n_agents"]: e for e in r.get("episodes", [])} for n, r in runs}
     ns = sorted({k for d in eps.values() for k in d})
@@ -372,15 +398,27 @@ def render(res: dict, base: dict | None) -> list[str]:
                 e = eps[name].get(n)
                 return f(e) if e else "-"
             for label, f in (
-                    ("load average at start / end", lambda e: "/".join(f"{v:.1f}" for v in e.get("loadavg", []))),
-                    ("**speed [x real time]** (target >= 3 at N = 8)", lambda e: _f(e, "speed_x_realtime", "{:.2f}")),
-                    ("wall time per period p50 / p99 [ms]", lambda e: f"{_f(e.get('period_wall', {}), 'p50_ms')} / {_f(e.get('period_wall', {}), 'p99_ms')}"),
-                    ("compute per period p50 / p99 [ms]", lambda e: f"{_f(e['compute_time'], 'p50_ms')} / {_f(e['compute_time'], 'p99_ms')}"),
-                    ("mocap-in -> cmd_vel-out p50 / p99 [ms]", lambda e: f"{_f(e['mocap_to_cmd_vel'], 'p50_ms')} / {_f(e['mocap_to_cmd_vel'], 'p99_ms')}"),
-                    ("one-sided links / missed steps", lambda e: f"{e['links'].get('one_sided', '-')} / {e['links'].get('missed_total', '-')}"),
+                    ("load average at start / end",
+                     lambda e: "/".join(f"{v:.1f}" for v in e.get("loadavg", []))),
+                    ("**speed [x real time]** (target >= 3 at N = 8)",
+                     lambda e: _f(e, "speed_x_realtime", "{:.2f}")),
+                    ("wall time per period p50 / p99 [ms]",
+                     lambda e: f"{_f(e.get('period_wall', {}), 'p50_ms')} / "
+                               f"{_f(e.get('period_wall', {}), 'p99_ms')}"),
+                    ("compute per period p50 / p99 [ms]",
+                     lambda e: f"{_f(e['compute_time'], 'p50_ms')} / "
+                               f"{_f(e['compute_time'], 'p99_ms')}"),
+                    ("mocap-in -> cmd_vel-out p50 / p99 [ms]",
+                     lambda e: f"{_f(e['mocap_to_cmd_vel'], 'p50_ms')} / "
+                               f"{_f(e['mocap_to_cmd_vel'], 'p99_ms')}"),
+                    ("one-sided links / missed steps",
+                     lambda e: f"{e['links'].get('one_sided', '-')} / "
+                               f"{e['links'].get('missed_total', '-')}"),
                     ("CPU per period, one agent (mean) / all agents / simulator [ms]",
-                     lambda e: "/".join(_f(e.get("cpu_ms_per_period", {}), k) for k in ("agent_mean", "agents_total", "sim")))):
-                lines.append(f"| {n} | {label} | " + " | ".join(cell(name, f) for name, _ in runs) + " |")
+                     lambda e: "/".join(_f(e.get("cpu_ms_per_period", {}), k)
+                                        for k in ("agent_mean", "agents_total", "sim")))):
+                lines.append(f"| {n} | {label} | "
+                             + " | ".join(cell(name, f) for name, _ in runs) + " |")
         lines.append("")
     cores = [(n, r.get("core")) for n, r in runs]
     if any(c for _, c in cores):
@@ -388,34 +426,49 @@ def render(res: dict, base: dict | None) -> list[str]:
                   f"| figure | {cols} |", "|---|" + "---|" * len(runs)]
         for cname in sorted({k for _, c in cores if c for k in c}):
             for label, f in (("per period, wall p50 / p99 / max [ms] (target p99 <= 1)",
-                              lambda c: f"{c['per_period']['p50_ms']:.3f} / {c['per_period']['p99_ms']:.3f} / {c['per_period']['max_ms']:.3f}"),
+                              lambda c: f"{c['per_period']['p50_ms']:.3f} / "
+                                        f"{c['per_period']['p99_ms']:.3f} / "
+                                        f"{c['per_period']['max_ms']:.3f}"),
                              ("per period, thread CPU p50 / p99 / max [ms]",
-                              lambda c: f"{c['per_period_cpu']['p50_ms']:.3f} / {c['per_period_cpu']['p99_ms']:.3f} / {c['per_period_cpu']['max_ms']:.3f}"
+                              lambda c: f"{c['per_period_cpu']['p50_ms']:.3f} / "
+                                        f"{c['per_period_cpu']['p99_ms']:.3f} / "
+                                        f"{c['per_period_cpu']['max_ms']:.3f}"
                               if "per_period_cpu" in c else "-"),
-                             *[(f"  {p} p50 / p99 [ms]", lambda c, p=p: f"{c['parts'][p]['p50_ms']:.3f} / {c['parts'][p]['p99_ms']:.3f}")
+                             *[(f"  {p} p50 / p99 [ms]",
+                                lambda c, p=p: f"{c['parts'][p]['p50_ms']:.3f} / "
+                                               f"{c['parts'][p]['p99_ms']:.3f}")
                                for p in ("grouping", "handshake", "rounds", "policy")]):
-                lines.append(f"| {cname}: {label} | " + " | ".join(f(c[cname]) if c and cname in c else "-" for _, c in cores) + " |")
+                lines.append(f"| {cname}: {label} | "
+                             + " | ".join(f(c[cname]) if c and cname in c else "-"
+                                          for _, c in cores) + " |")
         lines.append("")
     fast = [(n, r.get("sim_fast_mode")) for n, r in runs]
     if any(f for _, f in fast):
         lines += ["Simulator, fast mode, rotation N=5, no agents: real-time factor "
-                  + ", ".join(f"{n + ' ' if n else ''}{f['rtf']:.1f}" for n, f in fast if f) + ".", ""]
-    lines += ["Compute time runs from the control tick to cmd_vel out and includes the handshake and",
-              "the dT/dt consensus rounds over DDS (5 rounds for rotation), i.e. mostly waiting for",
-              "the neighbours' messages; in lockstep the simulator waits for the slowest agent."]
+                  + ", ".join(f"{n + ' ' if n else ''}{f['rtf']:.1f}" for n, f in fast if f)
+                  + ".", ""]
+    lines += [
+        "Compute time runs from the control tick to cmd_vel out and includes the handshake and",
+        "the dT/dt consensus rounds over DDS (5 rounds for rotation), i.e. mostly waiting for",
+        "the neighbours' messages; in lockstep the simulator waits for the slowest agent."]
     return lines
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="etcc bench-graph", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--steps", type=int, default=150, help="control periods measured per N (lockstep)")
-    ap.add_argument("--ns", type=int, nargs="+", default=[5, 8], help="rotation team sizes (lockstep)")
-    ap.add_argument("--phases", nargs="+", default=list(PHASES), choices=PHASES, help="what to measure")
+    ap.add_argument("--steps", type=int, default=150,
+                    help="control periods measured per N (lockstep)")
+    ap.add_argument("--ns", type=int, nargs="+", default=[5, 8],
+                    help="rotation team sizes (lockstep)")
+    ap.add_argument("--phases", nargs="+", default=list(PHASES), choices=PHASES,
+                    help="what to measure")
     ap.add_argument("--realtime-n", type=int, default=8, help="team size of the realtime phase")
     ap.add_argument("--core-periods", type=int, default=3000, help="periods of the core phase")
-    ap.add_argument("--baseline", default=None, help="a graph_bench.json to show as 'before' beside this run")
-    ap.add_argument("--out", default=None, help="folder (default benchmarks/); graph_bench.md/.json "
-                                                "already there need --force")
+    ap.add_argument("--baseline", default=None,
+                    help="a graph_bench.json to show as 'before' beside this run")
+    ap.add_argument("--out", default=None,
+                    help="folder (default benchmarks/); graph_bench.md/.json already there need "
+                         "--force")
     ap.add_argument("--force", action="store_true", help="replace graph_bench.md/.json in --out")
     a = ap.parse_args(argv)
     if a.steps < 1:
@@ -439,12 +492,13 @@ def main(argv=None) -> int:
             ap.error(f"--baseline {a.baseline}: {e}")
     out.mkdir(parents=True, exist_ok=True)
     res = {"command": "./etcc bench-graph " + " ".join(argv or []),
-           "machine": f"{platform.machine()}, {os.cpu_count()} cores", "loadavg_before": os.getloadavg()}
+           "machine": f"{platform.machine()}, {os.cpu_count()} cores",
+           "loadavg_before": os.getloadavg()}
     t_start = time.monotonic()
 
     def say(text):
-        print(f"etcc bench-graph: {text} (load {os.getloadavg()[0]:.1f}, {time.monotonic() - t_start:.0f} s in)",
-              flush=True)
+        print(f"etcc bench-graph: {text} (load {os.getloadavg()[0]:.1f}, "
+              f"{time.monotonic() - t_start:.0f} s in)", flush=True)
     if "core" in a.phases:
         say(f"core, {a.core_periods} periods per controller")
         res["core"] = {"scripted": benchmark_core(8, a.core_periods, "scripted")}
@@ -455,8 +509,8 @@ def main(argv=None) -> int:
     if "realtime" in a.phases:
         say(f"realtime, N = {a.realtime_n}, two episodes of 200 periods, ETA about 50 s")
         # two episodes: the agents start while the first runs (the window begins once all report)
-        res["realtime"] = measure_episode(a.realtime_n, 10 ** 6, seed=3, mode="realtime", scheme="full",
-                                          episodes=2)
+        res["realtime"] = measure_episode(a.realtime_n, 10 ** 6, seed=3, mode="realtime",
+                                          scheme="full", episodes=2)
     if "lockstep" in a.phases:
         res["episodes"] = []
         for k, n in enumerate(a.ns):
@@ -467,8 +521,8 @@ def main(argv=None) -> int:
         res["sim_fast_mode"] = sim_rtf(10.0)
     res["loadavg_after"] = os.getloadavg()
     try:
-        res["git"] = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                                    cwd=root).stdout.strip()
+        res["git"] = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
+                                    text=True, cwd=root).stdout.strip()
     except OSError:
         pass
     (out / "graph_bench.json").write_text(json.dumps(res, indent=1))

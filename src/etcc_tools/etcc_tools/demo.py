@@ -54,7 +54,8 @@ def parse_tasks(text: str) -> list[tuple[str, int]]:
             spec.team.check_n(n)
         except ValueError as e:
             raise DemoError(f"--tasks {item}: N must be an integer in the task's range "
-                            f"{spec.team.n_min}..{spec.team.n_max} ({' '.join(str(e).split())})") from None
+                            f"{spec.team.n_min}..{spec.team.n_max} "
+                            f"({' '.join(str(e).split())})") from None
         items.append((task, n))
     return items
 
@@ -104,13 +105,15 @@ def main(argv=None) -> int:
         eta = ("" if k == 0 else
                f"; ETA {_eta(done, sum(works[k:]), time.time() - t_start)} for the rest")
         print(f"\n=== episode {k + 1} of {len(tasks)}: {task}, N = {n}, driven by {policy}"
-              + (" (scripted controller: no trained policy found)" if policy == "scripted" else " (trained policy)")
+              + (" (scripted controller: no trained policy found)" if policy == "scripted"
+                 else " (trained policy)")
               + f", seed {a.seed}{eta} ===", flush=True)
         cfg = EpisodeConfig(task=task, n_agents=n, policy=policy, seed=a.seed, record=d / "bag",
                             agent_params={} if task == "rotation" else {"v_max": 0.4, "w_max": 2.0})
         rc, summaries = EpisodeRun(cfg, log_dir=d / "logs").run()
         if rc != 0 or not summaries:
-            print(f"etcc demo: the {task} episode failed (exit {rc}); logs in {d / 'logs'}", file=sys.stderr)
+            print(f"etcc demo: the {task} episode failed (exit {rc}); logs in {d / 'logs'}",
+                  file=sys.stderr)
             rc_all = 1
             continue
         from etcc_tools import analyze

@@ -31,7 +31,8 @@ class EpisodeConfig:
     domain_id: int | None = None
     episodes: int = 1
     agent_exit: str = "stop_on_failure"   # "ignore": an agent dying does not stop the episode
-    estop: bool = True                # start estop_node, as the launch files do (`./etcc estop on|off`)
+    # start estop_node, as the launch files do (`./etcc estop on|off`)
+    estop: bool = True
 
     def robot_names(self) -> list[str]:
         return self.robots or [f"tb3_{i + 1}" for i in range(self.n_agents)]
@@ -77,11 +78,13 @@ def estop_spec() -> ProcessSpec:
 
 
 class EpisodeRun:
-    """Launch an episode; `start()` returns at once, `wait()` gives (exit code, episode summaries)."""
+    """Launch an episode; `start()` returns at once, `wait()` gives (exit code, episode
+    summaries)."""
 
     def __init__(self, cfg: EpisodeConfig, out=None, log_dir=None):
         self.cfg = cfg
-        env = {"ROS_AUTOMATIC_DISCOVERY_RANGE": os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST"),
+        env = {"ROS_AUTOMATIC_DISCOVERY_RANGE": os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE",
+                                                               "LOCALHOST"),
                "ROS_DOMAIN_ID": str(cfg.domain_id if cfg.domain_id is not None
                                     else os.environ.get("ROS_DOMAIN_ID", random.randint(20, 99)))}
         self.summaries: list[dict] = []

@@ -51,7 +51,8 @@ def cmd_generate(a) -> int:
           f"fingerprint {auth.fingerprint(ring)}")
     for f in files:
         print(f"  wrote {f} (mode 0600)")
-    print(f"agents: -p key_file:={files[0]}" + ("   (or each robot's own <robot>.key)" if a.per_pair else ""))
+    print(f"agents: -p key_file:={files[0]}"
+          + ("   (or each robot's own <robot>.key)" if a.per_pair else ""))
     return 0
 
 
@@ -63,10 +64,12 @@ def cmd_rotate(a) -> int:
     doc = auth.team_document(old.team, list(old.robots), epoch=old.epoch + 1)
     per_pair = any((d / f"{r}.key").exists() for r in old.robots)
     files = _write_set(d, doc, per_pair, force=True)
-    print(f"team {old.team!r}: epoch {old.epoch} -> {old.epoch + 1}, fingerprint {auth.fingerprint(auth.load_key_file(files[0]))}")
+    print(f"team {old.team!r}: epoch {old.epoch} -> {old.epoch + 1}, "
+          f"fingerprint {auth.fingerprint(auth.load_key_file(files[0]))}")
     for f in files:
         print(f"  wrote {f}")
-    print("restart every agent with the new files: agents of different epochs drop each other's messages")
+    print("restart every agent with the new files: agents of different epochs drop each other's "
+          "messages")
     return 0
 
 
@@ -89,7 +92,8 @@ def fastdds_libraries() -> list[Path]:
         for sub in ("", "lib"):
             d = r / sub
             if d.is_dir():
-                found += [f for f in d.glob("libfast*.so*") if f.name.startswith(("libfastrtps", "libfastdds"))]
+                found += [f for f in d.glob("libfast*.so*")
+                          if f.name.startswith(("libfastrtps", "libfastdds"))]
         for f in r.glob("*/lib/libfast*.so*") if r.is_dir() else []:
             found.append(f)
     return sorted({f.resolve() for f in found
@@ -124,8 +128,8 @@ def cmd_dds_security(_a) -> int:
         print("DDS-Security plugins present: SROS2 can be used (docs/security.md, 'SROS2'); the "
               "agents' own HMAC check stays on")
         return 0
-    print("no DDS-Security plugins (no DDS:Auth:PKI-DH) in this Fast DDS: SROS2 cannot be used on this "
-          "install; the agents' HMAC check (key_file) is the protection (docs/security.md)")
+    print("no DDS-Security plugins (no DDS:Auth:PKI-DH) in this Fast DDS: SROS2 cannot be used on "
+          "this install; the agents' HMAC check (key_file) is the protection (docs/security.md)")
     return 3
 
 
@@ -134,16 +138,21 @@ def main(argv=None) -> int:
     sub = ap.add_subparsers(dest="cmd", required=True)
     g = sub.add_parser("generate", help="a new team key (and per-robot pair-key files)")
     g.add_argument("--team", required=True, help="team name (letters, digits, '_')")
-    g.add_argument("--robots", default="", help="comma-separated robot names; empty: any name may use the key")
+    g.add_argument("--robots", default="",
+                   help="comma-separated robot names; empty: any name may use the key")
     g.add_argument("--out", required=True, help="directory to write to (made 0700)")
-    g.add_argument("--per-pair", action="store_true", help="also one file per robot with only its pair keys")
+    g.add_argument("--per-pair", action="store_true",
+                   help="also one file per robot with only its pair keys")
     g.add_argument("--epoch", type=int, default=1, help="key epoch (default 1)")
     g.add_argument("--force", action="store_true", help="replace existing key files")
-    r = sub.add_parser("rotate", help="a new key of the next epoch in DIR (team.key and robot files)")
+    r = sub.add_parser("rotate",
+                       help="a new key of the next epoch in DIR (team.key and robot files)")
     r.add_argument("--dir", required=True)
-    s = sub.add_parser("show", help="team, epoch, robots, fingerprint of a key file (never the key)")
+    s = sub.add_parser("show",
+                       help="team, epoch, robots, fingerprint of a key file (never the key)")
     s.add_argument("file")
-    sub.add_parser("dds-security", help="does this install's Fast DDS have the plugins SROS2 needs?")
+    sub.add_parser("dds-security",
+                   help="does this install's Fast DDS have the plugins SROS2 needs?")
     a = ap.parse_args(argv)
     try:
         return {"generate": cmd_generate, "rotate": cmd_rotate, "show": cmd_show,

@@ -72,9 +72,11 @@ def _unknown(keys, known, where: str) -> str | None:
     bad = sorted(set(map(str, keys)) - set(known))
     if not bad:
         return None
-    hints = [f"{k!r} (did you mean {m[0]!r}?)" if (m := difflib.get_close_matches(k, known, n=1)) else repr(k)
+    hints = [f"{k!r} (did you mean {m[0]!r}?)"
+             if (m := difflib.get_close_matches(k, known, n=1)) else repr(k)
              for k in bad]
-    return f"{where}: unknown key{'s' if len(bad) > 1 else ''} {', '.join(hints)}; known: {', '.join(known)}"
+    return (f"{where}: unknown key{'s' if len(bad) > 1 else ''} {', '.join(hints)}; "
+            f"known: {', '.join(known)}")
 
 
 
@@ -109,7 +111,8 @@ class ProcessSpec:
         if (self.cmd is None) == (self.run is None):
             raise LaunchError(f"process {self.name!r}: give exactly one of 'cmd' and 'run'")
         if self.on_exit not in ("stop_on_failure", "ignore"):
-            raise LaunchError(f"process {self.name!r}: on_exit must be 'stop_on_failure' or 'ignore'")
+            raise LaunchError(f"process {self.name!r}: on_exit must be 'stop_on_failure' or "
+                              "'ignore'")
 
 
 def find_executable(package: str, executable: str) -> str:
@@ -121,10 +124,12 @@ def find_executable(package: str, executable: str) -> str:
     try:
         prefix = get_package_prefix(package)
     except (PackageNotFoundError, ValueError):
-        raise LaunchError(f"package {package!r} not found (is the workspace built? ./etcc setup)") from None
+        raise LaunchError(f"package {package!r} not found "
+                          "(is the workspace built? ./etcc setup)") from None
     path = Path(prefix) / "lib" / package / executable
     if not (path.is_file() and os.access(path, os.X_OK)):
-        raise LaunchError(f"package {package!r} has no executable {executable!r} (looked at {path})")
+        raise LaunchError(f"package {package!r} has no executable {executable!r} "
+                          f"(looked at {path})")
     return str(path)
 
 
@@ -172,14 +177,16 @@ def load_launch_file(path: str | Path) -> tuple[list[ProcessSpec], float | None,
         raise LaunchError(f"{path}: cannot read launch file: {e}") from None
     if isinstance(doc, dict) and (why := _unknown(doc, TOP_KEYS, str(path))):
         raise LaunchError(why)
-    if not isinstance(doc, dict) or not isinstance(doc.get("processes"), list) or not doc["processes"]:
+    if (not isinstance(doc, dict) or not isinstance(doc.get("processes"), list)
+            or not doc["processes"]):
         raise LaunchError(f"{path}: needs a non-empty 'processes' list")
     blocks = _defaults_blocks(doc, path)
     specs = []
     for i, p in enumerate(doc["processes"]):
         if not isinstance(p, dict):
             raise LaunchError(f"{path}: processes[{i}] is not a mapping")
-        why = _unknown(p, [*ProcessSpec.__dataclass_fields__, "defaults"], f"{path}: processes[{i}]")
+        why = _unknown(p, [*ProcessSpec.__dataclass_fields__, "defaults"],
+                       f"{path}: processes[{i}]")
         if why:
             raise LaunchError(why)
         p = _with_defaults(p, blocks, f"{path}: processes[{i}]")
@@ -253,7 +260,8 @@ class Launcher:
         if self._run_key is None:
             from etcc_agent.core.auth import per_run_key
             self._run_key = per_run_key(self._tmp.name)
-            self.say("launch", f"per-run team key for the agents: {self._run_key} (removed at the end)")
+            self.say("launch", f"per-run team key for the agents: {self._run_key} "
+                     "(removed at the end)")
         spec.params["key_file"] = str(self._run_key)
 
     # ---- output -------------------------------------------------------------------------
@@ -281,7 +289,8 @@ class Launcher:
         ros = []
         if spec.params_file:
             if not Path(spec.params_file).is_file():
-                raise LaunchError(f"process {spec.name!r}: params_file {spec.params_file} not found")
+                raise LaunchError(f"process {spec.name!r}: params_file {spec.params_file} "
+                                  "not found")
             ros += ["--params-file", str(spec.params_file)]
         if spec.params:
             f = Path(self._tmp.name) / f"{spec.name}.params.yaml"
@@ -353,7 +362,8 @@ class Launcher:
         alive = [p for p in self.procs if p.popen.poll() is None]
         if alive:
             self.say("launch", f"stopping {len(alive)} process(es): {reason}")
-        for sig, wait in ((signal.SIGINT, self.grace), (signal.SIGTERM, 2.0), (signal.SIGKILL, 2.0)):
+        for sig, wait in ((signal.SIGINT, self.grace), (signal.SIGTERM, 2.0),
+                          (signal.SIGKILL, 2.0)):
             alive = [p for p in alive if p.popen.poll() is None]
             if not alive:
                 break
@@ -382,7 +392,8 @@ class Launcher:
         old = {}
         if install_signal_handlers and threading.current_thread() is threading.main_thread():
             for sig in (signal.SIGINT, signal.SIGTERM):
-                old[sig] = signal.signal(sig, lambda s, f: self.request_stop(signal.Signals(s).name))
+                old[sig] = signal.signal(
+                    sig, lambda s, f: self.request_stop(signal.Signals(s).name))
         t0 = time.monotonic()
         try:
             self.start()
@@ -395,8 +406,10 @@ class Launcher:
                     if p.spec.on_exit == "ignore":
                         if rc != 0:
                             self.died.append(p.spec.name)
-                            why = f"signal {signal.Signals(-rc).name}" if rc < 0 else f"exit code {rc}"
-                            self.say("launch", f"{p.spec.name} failed ({why}); the others go on (on_exit: ignore)")
+                            why = (f"signal {signal.Signals(-rc).name}" if rc < 0
+                                   else f"exit code {rc}")
+                            self.say("launch", f"{p.spec.name} failed ({why}); the others go on "
+                                     "(on_exit: ignore)")
                         else:
                             self.say("launch", f"{p.spec.name} exited (0); ignored")
                     elif rc != 0:

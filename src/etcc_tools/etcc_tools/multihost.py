@@ -34,7 +34,8 @@ def dds_profile(name: str) -> dict:
         return {}
     if name == "lossy":
         root = Path(os.environ.get("ETCC_ROOT", Path(__file__).resolve().parents[3]))
-        return {"FASTRTPS_DEFAULT_PROFILES_FILE": str(root / "config" / "dds" / "fastdds_lossy.xml")}
+        return {"FASTRTPS_DEFAULT_PROFILES_FILE":
+                str(root / "config" / "dds" / "fastdds_lossy.xml")}
     raise ValueError(f"DDS profile must be 'lossy' or 'default', got {name!r}")
 
 
@@ -69,8 +70,8 @@ def run_trial(out_dir: str | Path, loss: float, delay: float, seed: int = 0, tas
         backend_used = net.backend
     wall = time.monotonic() - t0
     row = {"loss": loss, "delay_s": delay, "seed": seed, "task": task, "n_agents": n_agents,
-           "switch": backend_used, "dds": dds, "rc": rc, "wall_s": round(wall, 1), "agent_timeouts": params,
-           "switch_stats": stats}
+           "switch": backend_used, "dds": dds, "rc": rc, "wall_s": round(wall, 1),
+           "agent_timeouts": params, "switch_stats": stats}
     if rc != 0 or not summaries:
         row.update(ok=False, why=f"episode failed (rc {rc}); logs in {out_dir / 'logs'}")
         return row

@@ -122,7 +122,8 @@ def cleanup_stale() -> list[str]:
 
 class Net:
     def __init__(self, hosts: list[str], impaired: list[str] = (), loss: float = 0.0,
-                 delay: float = 0.0, backend: str = "auto", seed: int = 0, workdir: str | Path | None = None):
+                 delay: float = 0.0, backend: str = "auto", seed: int = 0,
+                 workdir: str | Path | None = None):
         if not 1 <= len(hosts) <= MAX_HOSTS or len(set(hosts)) != len(hosts):
             raise NetError(f"need 1..{MAX_HOSTS} distinct hosts, got {hosts}")
         if not (0.0 <= loss <= 1.0 and 0.0 <= delay <= 5.0):
@@ -160,8 +161,8 @@ class Net:
         self._add_ns(self.sw)
         if self.backend == "bridge":
             _run(["ip", "-n", self.sw, "link", "add", "br0", "type", "bridge"])
-            _run(["ip", "-n", self.sw, "link", "set", "br0", "type", "bridge", "mcast_snooping", "0"],
-                 check=False)
+            _run(["ip", "-n", self.sw, "link", "set", "br0", "type", "bridge",
+                  "mcast_snooping", "0"], check=False)
             _run(["ip", "-n", self.sw, "link", "set", "br0", "up"])
         for i, h in enumerate(self.hosts):
             ns = self.ns[h]
@@ -175,9 +176,10 @@ class Net:
             if self.backend == "bridge":
                 _run(["ip", "-n", self.sw, "link", "set", f"p{i}", "master", "br0"])
             _run(["ip", "-n", self.sw, "link", "set", f"p{i}", "up"])
-            if self.backend == "bridge" and h in self.impaired and (self.loss > 0 or self.delay > 0):
-                _run(["ip", "netns", "exec", ns, "tc", "qdisc", "add", "dev", "eth0", "root", "netem",
-                      "loss", f"{self.loss * 100:g}%", "delay", f"{self.delay * 1000:g}ms",
+            if (self.backend == "bridge" and h in self.impaired
+                    and (self.loss > 0 or self.delay > 0)):
+                _run(["ip", "netns", "exec", ns, "tc", "qdisc", "add", "dev", "eth0", "root",
+                      "netem", "loss", f"{self.loss * 100:g}%", "delay", f"{self.delay * 1000:g}ms",
                       "limit", "100000"])
         if self.backend == "hub":
             self._start_hub()
@@ -199,7 +201,8 @@ class Net:
         end = time.monotonic() + 20
         while time.monotonic() < end and not self.stats_file.exists():
             if self.hub.poll() is not None:
-                raise NetError(f"the hub exited ({self.hub.returncode}); see {d / (self.prefix + '-hub.log')}")
+                raise NetError(f"the hub exited ({self.hub.returncode}); "
+                               f"see {d / (self.prefix + '-hub.log')}")
             time.sleep(0.05)
         if not self.stats_file.exists():
             raise NetError("the hub did not come up within 20 s")
@@ -231,7 +234,8 @@ class Net:
                 out[h] = {"rx": st["rx"]["packets"], "tx": st["tx"]["packets"]}
             except (ValueError, KeyError, IndexError):
                 continue
-            q = _run(["ip", "netns", "exec", ns, "tc", "-s", "-j", "qdisc", "show", "dev", "eth0"], check=False)
+            q = _run(["ip", "netns", "exec", ns, "tc", "-s", "-j", "qdisc", "show", "dev", "eth0"],
+                     check=False)
             try:
                 out[h]["dropped"] = sum(int(x.get("drops", 0)) for x in json.loads(q.stdout))
             except ValueError:
@@ -282,8 +286,8 @@ def _close_all() -> None:
 def _zero_udp_checksum(frame: bytes) -> bytes:
     """A frame read from a veth may carry a UDP checksum left for the NIC to fill in (checksum
     offload); forwarded as raw bytes the receiver would reject it. IPv4 allows 0 = no checksum."""
-    if len(frame) > 42 and frame[12:14] == b"\x08\x00" and frame[23] == 17 and (frame[20] & 0x1F) == 0 \
-            and frame[21] == 0:
+    if len(frame) > 42 and frame[12:14] == b"\x08\x00" and frame[23] == 17 \
+            and (frame[20] & 0x1F) == 0 and frame[21] == 0:
         off = 14 + (frame[14] & 0x0F) * 4 + 6
         return frame[:off] + b"\0\0" + frame[off + 2:]
     return frame
@@ -293,12 +297,14 @@ def hub_main(argv: list[str]) -> int:
     import argparse
 
     ap = argparse.ArgumentParser(prog="etcc_tools.netns hub")
-    ap.add_argument("ports", nargs="+", help="switch-end interfaces; a trailing * marks an impaired host")
+    ap.add_argument("ports", nargs="+",
+                    help="switch-end interfaces; a trailing * marks an impaired host")
     ap.add_argument("--loss", type=float, default=0.0)
     ap.add_argument("--delay", type=float, default=0.0)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--stats", required=True)
-    ap.add_argument("--max-seconds", type=float, default=3600.0, help="exit after this long (a bound)")
+    ap.add_argument("--max-seconds", type=float, default=3600.0,
+                    help="exit after this long (a bound)")
     a = ap.parse_args(argv)
     parent, t_start = os.getppid(), time.monotonic()
     rng = random.Random(a.seed)
@@ -320,7 +326,8 @@ def hub_main(argv: list[str]) -> int:
     def write_stats():
         tmp = a.stats + ".tmp"
         with open(tmp, "w") as fh:
-            json.dump({p["name"]: {k: p[k] for k in ("impaired", "rx", "dropped", "tx")} for p in ports}, fh)
+            json.dump({p["name"]: {k: p[k] for k in ("impaired", "rx", "dropped", "tx")}
+                       for p in ports}, fh)
         os.replace(tmp, a.stats)
 
     def forward(frame, src):
@@ -381,5 +388,6 @@ def hub_main(argv: list[str]) -> int:
 if __name__ == "__main__":
     if len(sys.argv) > 1 and sys.argv[1] == "hub":
         sys.exit(hub_main(sys.argv[2:]))
-    print("usage: python -m etcc_tools.netns hub [--loss P] [--delay S] --stats FILE PORT...", file=sys.stderr)
+    print("usage: python -m etcc_tools.netns hub [--loss P] [--delay S] --stats FILE PORT...",
+          file=sys.stderr)
     sys.exit(2)

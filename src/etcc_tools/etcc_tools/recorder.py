@@ -61,13 +61,12 @@ import time
 import traceback
 
 import rclpy
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.exceptions import InvalidHandle, ParameterException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
-
 from std_msgs.msg import String
 
 from etcc_agent.topics import CLOCK, QOS, RECORDER_MATCHED
@@ -124,8 +123,14 @@ _DUR = {"volatile": DurabilityPolicy.VOLATILE, "transient_local": DurabilityPoli
 
 def _bag_qos(p: QoSProfile):
     """rclpy QoSProfile -> rosbags Qos (what rosbag2 stores as offered_qos_profiles)."""
-    from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness,
-                                    QosReliability, QosTime)
+    from rosbags.interfaces import (
+        Qos,
+        QosDurability,
+        QosHistory,
+        QosLiveliness,
+        QosReliability,
+        QosTime,
+    )
 
     def enum(cls, v):
         try:
@@ -180,8 +185,10 @@ class Recorder(Node):
             custom["etcc.task"] = task
         self.bag = BagWriter(output, flush_period=flush, custom_data=custom)
         self.bag.open()
-        self.subs: dict[str, tuple] = {}      # topic -> (subscription, type, reliability, durability)
-        self.pending: dict[str, str] = {}     # subscribed, not yet in the bag (no publisher known): topic -> type
+        # topic -> (subscription, type, reliability, durability)
+        self.subs: dict[str, tuple] = {}
+        # subscribed, not yet in the bag (no publisher known): topic -> type
+        self.pending: dict[str, str] = {}
         self.skipped: dict[str, str] = {}     # topic -> why it is not recorded (logged once)
         self._warned_zero_time = False
         self.dropped: dict[str, int] = {}     # topic -> malformed messages not written
@@ -259,8 +266,9 @@ class Recorder(Node):
                     continue
                 self._offered(topic, pubs)
                 rel, dur, warn = self._profile(topic, pubs)
-                if (rel, dur) != (hrel, hdur) and (hrel == "reliable" and rel == "best_effort"
-                                                   or hdur == "transient_local" and dur == "volatile"):
+                if (rel, dur) != (hrel, hdur) and (
+                        hrel == "reliable" and rel == "best_effort"
+                        or hdur == "transient_local" and dur == "volatile"):
                     for w in warn:
                         self.get_logger().warning(w)
                     self.destroy_subscription(_sub)
@@ -290,8 +298,10 @@ class Recorder(Node):
         want = requested_qos(topic)
         if want is None:
             return []
-        return [_bag_qos(QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=int(want.get("depth", 1)),
-                                    reliability=_REL[want["reliability"]], durability=_DUR[want["durability"]]))]
+        return [_bag_qos(QoSProfile(history=HistoryPolicy.KEEP_LAST,
+                                    depth=int(want.get("depth", 1)),
+                                    reliability=_REL[want["reliability"]],
+                                    durability=_DUR[want["durability"]]))]
 
     def _offered(self, topic: str, pubs=None, final: bool = False) -> None:
         """Register a pending topic once a publisher is known (or, when ``final``, with the
@@ -313,7 +323,8 @@ class Recorder(Node):
                 self._skip(topic, str(e))
             return
         t = self.bag.topics.get(topic)
-        have = getattr(getattr(getattr(t, "connection", None), "ext", None), "offered_qos_profiles", None)
+        have = getattr(getattr(getattr(t, "connection", None), "ext", None),
+                       "offered_qos_profiles", None)
         if isinstance(have, list):
             have.extend(q for q in offered if q not in have)
 
@@ -391,7 +402,8 @@ class Recorder(Node):
         if not self.bag.is_open:
             return
         for topic in list(self.subs):
-            self._offered(topic, final=True)   # latecomers' QoS; never-published topics with the contract's
+            # latecomers' QoS; never-published topics with the contract's
+            self._offered(topic, final=True)
         for sub, *_ in list(self.subs.values()):
             try:
                 self.destroy_subscription(sub)

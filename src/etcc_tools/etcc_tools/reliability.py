@@ -27,7 +27,6 @@ import sys
 import time
 from pathlib import Path
 
-
 STOPS_MARK = "## Stops on every way out"   # section written from tests/test_safety_stops.py runs
 
 DEFAULTS = {"trials": 3, "default_dds_trials": 1, "losses": (0.0, 0.1, 0.2, 0.3), "delay": 0.02,
@@ -90,7 +89,8 @@ def summarize(rows: list[dict]) -> dict:
     ok = [r for r in rows if r.get("ok")]
     return {"trials": len(rows), "completed": len(ok),
             "success_rate": None if not ok else sum(r["success"] for r in ok) / len(ok),
-            "E_deg_mean": _mean([r["E_deg"] for r in ok]), "E_deg_sd": _sd([r["E_deg"] for r in ok]),
+            "E_deg_mean": _mean([r["E_deg"] for r in ok]),
+            "E_deg_sd": _sd([r["E_deg"] for r in ok]),
             "C_mean": _mean([r["C"] for r in ok]), "C_sd": _sd([r["C"] for r in ok]),
             "used_fraction_mean": _mean([r["used_fraction"] for r in ok]),
             "R_c_mean": _mean([r["R_c"] for r in ok]),
@@ -113,14 +113,16 @@ def markdown(doc: dict) -> str:
     if s:
         L += ["## Safety figures", "",
               "Simulator in real time (x1), rotation task, scripted controller, agents with their "
-              "default deadlines; a probe node on the same machine timestamps what it receives.", "",
+              "default deadlines; a probe node on the same machine timestamps what it "
+              "receives.", "",
               "| figure | samples | min | median | max | result |", "|---|---|---|---|---|---|"]
 
         def row(name, st, result):
             if not st or not st.get("n"):
                 L.append(f"| {name} | 0 | | | | {result} |")
             else:
-                L.append(f"| {name} | {st['n']} | {st['min']:.3f} s | {st['median']:.3f} s | {st['max']:.3f} s | {result} |")
+                L.append(f"| {name} | {st['n']} | {st['min']:.3f} s | {st['median']:.3f} s | "
+                         f"{st['max']:.3f} s | {result} |")
         sp = s.get("stale_pose")
         if sp and "error" not in sp:   # a failed one: its error below
             row("last valid pose -> zero cmd_vel (wall)", sp["pose_to_zero_wall_s"],
@@ -137,46 +139,57 @@ def markdown(doc: dict) -> str:
         if cw and "error" not in cw:   # a failed one: its error below
             row("agent SIGKILLed -> watchdog's zero cmd_vel, no timeout on the robot (wall)",
                 cw["kill_to_zero_cmd_wall_s"], "")
-            row("agent SIGKILLed -> robot at rest, cmd_watchdog 0.5 s, no timeout on the robot (sim time)",
+            row("agent SIGKILLed -> robot at rest, cmd_watchdog 0.5 s, no timeout on the robot "
+                "(sim time)",
                 cw["kill_to_rest_sim_s"], "all stopped" if cw["all_stopped"] else "NOT all stopped")
+            still = (cw.get('control_moving_3s_after')
+                     or 'none (blocked by the payload or a robot)')
             L += ["", f"Control (same run, a robot without the watchdog, its agent killed too): "
-                  f"last command still in force 3 s after the kill for {cw['control_left_driving'] or 'none'}, "
-                  f"still moving: {cw.get('control_moving_3s_after') or 'none (blocked by the payload or a robot)'}"
-                  + (": without a watchdog a TurtleBot3 keeps executing it." if cw["control_left_driving"] else ".")]
+                  f"last command still in force 3 s after the kill for "
+                  f"{cw['control_left_driving'] or 'none'}, "
+                  f"still moving: {still}"
+                  + (": without a watchdog a TurtleBot3 keeps executing it."
+                     if cw["control_left_driving"] else ".")]
         for key in ("crash_sim_timeout", "crash_watchdog"):
             if s.get(key) and s[key].get("not_moving_at_kill"):
-                L += ["", f"{key}: {s[key]['not_moving_at_kill']} stood still when killed; left out of "
-                      "the time-to-rest figure (they ended stopped too)."]
+                L += ["", f"{key}: {s[key]['not_moving_at_kill']} stood still when killed; "
+                      "left out of the time-to-rest figure (they ended stopped too)."]
         for key in ("stale_pose", "estop", "crash_sim_timeout", "crash_watchdog"):
             if s.get(key) and s[key].get("error"):
                 L += ["", f"**{key}: measurement failed:** {s[key]['error']}"]
-        L += ["", "Set-ups: " + "; ".join(f"{k}: {v['setup']}" for k, v in s.items() if v and "setup" in v), ""]
+        L += ["", "Set-ups: " + "; ".join(f"{k}: {v['setup']}" for k, v in s.items()
+                                          if v and "setup" in v), ""]
     lt = doc.get("loss_table")
     if lt:
         L += ["## Packet loss vs performance", "",
               f"Every agent on its own host (Linux network namespace, veth link, switch: "
               f"{lt['switch']}); what an agent host sends is dropped with probability *loss* and "
-              f"delayed {lt['delay_s'] * 1000:g} ms (netem semantics on its interface); the simulator's "
-              "mocap stream is not impaired. Rotation, N = "
-              f"{lt['n_agents']}, scripted controller (it does not use the estimates: E and success "
-              "show that the robots keep working, C and the used share show what loss does to the "
-              "consensus), simulator in lockstep, agent deadlines "
+              f"delayed {lt['delay_s'] * 1000:g} ms (netem semantics on its interface); the "
+              "simulator's mocap stream is not impaired. Rotation, N = "
+              f"{lt['n_agents']}, scripted controller (it does not use the estimates: E and "
+              "success show that the robots keep working, C and the used share show what loss "
+              "does to the consensus), simulator in lockstep, agent deadlines "
               f"{lt['agent_timeouts']}. E is the final |yaw error|; C the estimates sent (bag); "
               "*used* the share of sent estimates that arrived in their round.", ""]
-        for prof, title in (("lossy", "Fast DDS profile config/dds/fastdds_lossy.xml (20 ms heartbeats)"),
+        for prof, title in (("lossy",
+                             "Fast DDS profile config/dds/fastdds_lossy.xml (20 ms heartbeats)"),
                             ("default", "Fast DDS as shipped (3 s heartbeats)")):
             sets = [x for x in lt["settings"] if x["dds"] == prof]
             if not sets:
                 continue
             L += [f"### {title}", "",
-                  "| loss | trials | success | E [deg] mean (sd) | C mean (sd) | used | R_c | dropped by the switch | wall per trial |",
+                  "| loss | trials | success | E [deg] mean (sd) | C mean (sd) | used | R_c "
+                  "| dropped by the switch | wall per trial |",
                   "|---|---|---|---|---|---|---|---|---|"]
             for x in sets:
                 m = x["summary"]
-                L.append(f"| {x['loss']:.0%} | {m['completed']}/{m['trials']} | {_f(m['success_rate'], '{:.0%}')} | "
-                         f"{_f(m['E_deg_mean'])} ({_f(m['E_deg_sd'])}) | {_f(m['C_mean'], '{:.0f}')} "
+                L.append(f"| {x['loss']:.0%} | {m['completed']}/{m['trials']} | "
+                         f"{_f(m['success_rate'], '{:.0%}')} | "
+                         f"{_f(m['E_deg_mean'])} ({_f(m['E_deg_sd'])}) | "
+                         f"{_f(m['C_mean'], '{:.0f}')} "
                          f"({_f(m['C_sd'], '{:.0f}')}) | {_f(m['used_fraction_mean'], '{:.1%}')} | "
-                         f"{_f(m['R_c_mean'], '{:.3f}')} | {_f(m['measured_loss_mean'], '{:.1%}')} | "
+                         f"{_f(m['R_c_mean'], '{:.3f}')} | "
+                         f"{_f(m['measured_loss_mean'], '{:.1%}')} | "
                          f"{_f(m['wall_s_mean'], '{:.0f}')} s |")
             L.append("")
         if lt.get("notes"):
@@ -230,7 +243,8 @@ def _parse(argv):
     team = load_task("rotation").team
     if not team.n_min <= a.n_agents <= team.n_max:
         ap.error(f"--n-agents {a.n_agents}: outside rotation's {team.n_min}..{team.n_max}")
-    a.full = (a.trials == DEFAULTS["trials"] and a.default_dds_trials == DEFAULTS["default_dds_trials"]
+    a.full = (a.trials == DEFAULTS["trials"]
+              and a.default_dds_trials == DEFAULTS["default_dds_trials"]
               and tuple(a.losses) == DEFAULTS["losses"] and a.delay == DEFAULTS["delay"]
               and a.n_agents == DEFAULTS["n_agents"] and not a.skip_safety and not a.skip_loss)
     return ap, a
@@ -268,25 +282,28 @@ def loss_table(a, work: Path, say, prog: WorkProgress) -> dict:
             for i in range(trials):
                 label = f"loss {loss:.0%}, dds {prof}, trial {i + 1}/{trials}"
                 say(f"{label} ...")
-                row = multihost.run_trial(work / "loss" / f"{prof}_{int(loss * 100)}_{i}", loss, a.delay,
-                                          seed=i, n_agents=a.n_agents, dds=prof)
+                row = multihost.run_trial(work / "loss" / f"{prof}_{int(loss * 100)}_{i}", loss,
+                                          a.delay, seed=i, n_agents=a.n_agents, dds=prof)
                 switch = row.get("switch", switch)
                 row.pop("switch_stats", None)
                 rows.append(row)
-                say(f"  -> ok={row.get('ok')} success={row.get('success')} E_deg={row.get('E_deg')} "
+                say(f"  -> ok={row.get('ok')} success={row.get('success')} "
+                    f"E_deg={row.get('E_deg')} "
                     f"C={row.get('C')} used={row.get('used_fraction')} wall={row.get('wall_s')} s")
                 prog.finished(label)
             if rows:
-                settings.append({"loss": loss, "dds": prof, "summary": summarize(rows), "rows": rows})
+                settings.append({"loss": loss, "dds": prof, "summary": summarize(rows),
+                                 "rows": rows})
     notes = []
     if switch == "hub":
-        notes.append("This kernel has no sch_netem (`tc qdisc add ... netem` fails: 'Specified qdisc "
-                     "kind is unknown'), so the switch is etcc_tools.netns' user-space hub, which drops "
-                     "and delays frames with netem's semantics; on a kernel with netem the same "
-                     "code uses a kernel bridge and `tc netem` on each agent host's interface.")
-    notes.append("Reliable topics (link requests, estimates, telemetry, cmd_vel) retransmit what was "
-                 "lost; in lockstep the simulator waits for every telemetry, so loss costs wall time "
-                 "but the agents' own deadlines decide what arrives in time.")
+        notes.append("This kernel has no sch_netem (`tc qdisc add ... netem` fails: 'Specified "
+                     "qdisc kind is unknown'), so the switch is etcc_tools.netns' user-space hub, "
+                     "which drops and delays frames with netem's semantics; on a kernel with "
+                     "netem the same code uses a kernel bridge and `tc netem` on each agent "
+                     "host's interface.")
+    notes.append("Reliable topics (link requests, estimates, telemetry, cmd_vel) retransmit what "
+                 "was lost; in lockstep the simulator waits for every telemetry, so loss costs "
+                 "wall time but the agents' own deadlines decide what arrives in time.")
     return {"switch": switch, "delay_s": a.delay, "n_agents": a.n_agents,
             "agent_timeouts": multihost.AGENT_TIMEOUTS, "settings": settings, "notes": notes}
 
@@ -309,8 +326,8 @@ def main(argv=None) -> int:
         load = float("nan")
     doc = {"command": f"./etcc reliability {args}".strip(),
            "date": _dt.datetime.now().isoformat(timespec="minutes"),
-           "machine": f"{platform.machine()}, {os.cpu_count()} cores, load average {load:.1f} at start, "
-                      f"Linux {platform.release()}"}
+           "machine": f"{platform.machine()}, {os.cpu_count()} cores, "
+                      f"load average {load:.1f} at start, Linux {platform.release()}"}
 
     def say(text):
         print(f"etcc reliability: {text}", flush=True)
@@ -338,7 +355,8 @@ def main(argv=None) -> int:
                 doc["safety"][key] = fn(work / "safety" / key)
             except Exception as e:   # a failed measurement is written down, not hidden
                 doc["safety"][key] = {"error": f"{type(e).__name__}: {e}"}
-            say(f"safety: {key}: {json.dumps({k: v for k, v in doc['safety'][key].items() if k != 'samples'})}")
+            shown = {k: v for k, v in doc['safety'][key].items() if k != 'samples'}
+            say(f"safety: {key}: {json.dumps(shown)}")
             prog.finished(f"safety: {key}")
     if not a.skip_loss:
         doc["loss_table"] = loss_table(a, work, say, prog) if loss_ok else {"skipped": why}

@@ -1,4 +1,5 @@
-"""`etcc run PACKAGE EXECUTABLE [args...]`: what `ros2 run` does, for installs without the ros2 CLI."""
+"""`etcc run PACKAGE EXECUTABLE [args...]`: what `ros2 run` does, for installs without the ros2
+CLI."""
 from __future__ import annotations
 
 import os

@@ -59,6 +59,7 @@ class Probe:
         from geometry_msgs.msg import PoseStamped, TwistStamped
         from rosgraph_msgs.msg import Clock
         from std_msgs.msg import Bool
+
         from etcc_agent import topics
         from etcc_agent.msgconv import stamp_s
         from etcc_agent.qos import profile
@@ -78,16 +79,21 @@ class Probe:
         for r in robots:
             n = self.node
             n.create_subscription(TwistStamped, topics.cmd_vel(r),
-                                  lambda m, r=r: self.cmd[r].append((time.monotonic(), m.twist.linear.x, m.twist.angular.z)),
+                                  lambda m, r=r: self.cmd[r].append(
+                                      (time.monotonic(), m.twist.linear.x, m.twist.angular.z)),
                                   profile("cmd_vel"))
             n.create_subscription(PoseStamped, topics.mocap_pose(r),
-                                  lambda m, r=r: self.pose[r].append((time.monotonic(), stamp_s(m.header.stamp))), profile("mocap"))
+                                  lambda m, r=r: self.pose[r].append(
+                                      (time.monotonic(), stamp_s(m.header.stamp))),
+                                  profile("mocap"))
             n.create_subscription(TwistStamped, topics.mocap_twist(r),
                                   lambda m, r=r: self.twist[r].append(
-                                      (time.monotonic(), stamp_s(m.header.stamp), math.hypot(m.twist.linear.x, m.twist.linear.y),
+                                      (time.monotonic(), stamp_s(m.header.stamp),
+                                       math.hypot(m.twist.linear.x, m.twist.linear.y),
                                        abs(m.twist.angular.z))), profile("mocap"))
             n.create_subscription(AgentTelemetry, topics.telemetry(r),
-                                  lambda m, r=r: self.tel[r].append((time.monotonic(), m.step, m.status)),
+                                  lambda m, r=r: self.tel[r].append(
+                                      (time.monotonic(), m.step, m.status)),
                                   profile("telemetry"))
         self.node.create_subscription(Clock, topics.CLOCK,
                                       lambda m: setattr(self, "sim_t", stamp_s(m.clock)), 10)
@@ -135,8 +141,9 @@ def _start(out_dir: Path, n_agents: int, sim_params: dict, log, watchdogs=(), se
     from etcc_tools.launcher import ProcessSpec
 
     domain = random.Random(f"{os.getpid()}/{out_dir}").randint(20, 99)
-    cfg = EpisodeConfig(task=str(long_task(out_dir)), n_agents=n_agents, policy="scripted", seed=seed,
-                        mode="realtime", sim_params={"rate": 1.0, **sim_params}, time_limit=300,
+    cfg = EpisodeConfig(task=str(long_task(out_dir)), n_agents=n_agents, policy="scripted",
+                        seed=seed, mode="realtime", sim_params={"rate": 1.0, **sim_params},
+                        time_limit=300,
                         agent_exit="ignore", domain_id=domain)
     run = EpisodeRun(cfg, out=log, log_dir=out_dir / "logs")
     for r in watchdogs:
@@ -184,7 +191,8 @@ def measure_stale_pose(out_dir, n_agents: int = 5, log=None) -> dict:
             t_zero = pr.first_zero_cmd_after(r, last_pose[0])
             cmds_after = [c for c in pr.cmd[r] if c[0] > (t_zero or math.inf)]
             samples.append({"robot": r, "was_driving": driving,
-                            "pose_to_zero_wall_s": None if t_zero is None else round(t_zero - last_pose[0], 4),
+                            "pose_to_zero_wall_s": (None if t_zero is None
+                                                    else round(t_zero - last_pose[0], 4)),
                             "stayed_zero": all(v == 0 and w == 0 for _t, v, w in cmds_after)})
     finally:
         _stop(run, pr)
@@ -192,7 +200,8 @@ def measure_stale_pose(out_dir, n_agents: int = 5, log=None) -> dict:
     return {"what": "last valid pose -> zero cmd_vel (robot removed from the mocap)",
             "setup": f"sim realtime x1, rotation, {n_agents} agents, scripted, stale_after 0.3 s",
             "samples": samples, "pose_to_zero_wall_s": _stats(xs),
-            "all_stopped": all(s["pose_to_zero_wall_s"] is not None and s["stayed_zero"] for s in samples)}
+            "all_stopped": all(s["pose_to_zero_wall_s"] is not None and s["stayed_zero"]
+                               for s in samples)}
 
 
 def measure_estop(out_dir, n_agents: int = 5, repeats: int = 3, log=None) -> dict:
@@ -216,17 +225,20 @@ def measure_estop(out_dir, n_agents: int = 5, repeats: int = 3, log=None) -> dic
             rest = {r: pr.at_rest_since(r, s0) for r in robots}
             samples.append({
                 "moving_before": moving,
-                "cmd_zero_all_wall_s": None if None in zero.values() else round(max(zero.values()) - t0, 4),
-                "at_rest_all_sim_s": None if None in rest.values() else round(max(rest.values()) - s0, 4),
-                "per_robot_cmd_zero_wall_s": {r: None if z is None else round(z - t0, 4) for r, z in zero.items()}})
+                "cmd_zero_all_wall_s": (None if None in zero.values()
+                                        else round(max(zero.values()) - t0, 4)),
+                "at_rest_all_sim_s": (None if None in rest.values()
+                                      else round(max(rest.values()) - s0, 4)),
+                "per_robot_cmd_zero_wall_s": {r: None if z is None else round(z - t0, 4)
+                                              for r, z in zero.items()}})
             pr.estop_pub.publish(pr.Bool(data=False))
             pr.spin_until(lambda: pr.agents_driving(robots), 10)
             pr.spin(1.0)
     finally:
         _stop(run, pr)
     return {"what": "/etcc/estop true -> every robot commanded zero (wall) / at rest (sim)",
-            "setup": f"sim realtime x1, rotation, {n_agents} agents, scripted; rest: speed < {REST_V} m/s, "
-                     f"|w| < {REST_W} rad/s",
+            "setup": f"sim realtime x1, rotation, {n_agents} agents, scripted; "
+                     f"rest: speed < {REST_V} m/s, |w| < {REST_W} rad/s",
             "samples": samples,
             "cmd_zero_all_wall_s": _stats([s["cmd_zero_all_wall_s"] for s in samples]),
             "at_rest_all_sim_s": _stats([s["at_rest_all_sim_s"] for s in samples])}
@@ -264,7 +276,8 @@ def measure_crash(out_dir, watchdog: bool, n_agents: int = 3, log=None) -> dict:
                 "kill_to_zero_cmd_wall_s": None if t_zero is None else round(t_zero - t0, 4),
                 "kill_to_rest_sim_s": None if rest is None else round(rest - s0, 4),
                 "moving_3s_after": pr.moving(r, time.monotonic() - 0.5),
-                "last_cmd_in_force": [round(pr.cmd[r][-1][1], 3), round(pr.cmd[r][-1][2], 3)] if pr.cmd[r] else None})
+                "last_cmd_in_force": ([round(pr.cmd[r][-1][1], 3), round(pr.cmd[r][-1][2], 3)]
+                                      if pr.cmd[r] else None)})
     finally:
         _stop(run, pr)
     stopped = [s for s in samples if s["watchdog"] or not watchdog]
@@ -279,7 +292,9 @@ def measure_crash(out_dir, watchdog: bool, n_agents: int = 3, log=None) -> dict:
             "kill_to_rest_sim_s": _stats([s["kill_to_rest_sim_s"] for s in timed]),
             "kill_to_zero_cmd_wall_s": _stats([s["kill_to_zero_cmd_wall_s"] for s in stopped]),
             "not_moving_at_kill": [s["robot"] for s in stopped if not s["moving_at_kill"]],
-            "all_stopped": all(s["kill_to_rest_sim_s"] is not None and not s["moving_3s_after"] for s in stopped),
+            "all_stopped": all(s["kill_to_rest_sim_s"] is not None and not s["moving_3s_after"]
+                               for s in stopped),
             "control_left_driving": [s["robot"] for s in control
-                                     if s["last_cmd_in_force"] and any(abs(x) > 0 for x in s["last_cmd_in_force"])],
+                                     if s["last_cmd_in_force"]
+                                     and any(abs(x) > 0 for x in s["last_cmd_in_force"])],
             "control_moving_3s_after": [s["robot"] for s in control if s["moving_3s_after"]]}

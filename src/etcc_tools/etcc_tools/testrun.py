@@ -10,7 +10,6 @@ import os
 import sys
 from pathlib import Path
 
-
 HELP = """usage: etcc test [PYTEST ARGS ...]
 
 Run etcc's test suite (what .ci/run runs) with ROS isolation: its own ROS_DOMAIN_ID and
