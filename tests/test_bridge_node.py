@@ -114,14 +114,19 @@ def test_contract_tracking_loss_and_garbage(rig):
     node, ex = rig.node, rig.ex
     clock = rclpy_clock(node)
     poses = {b: [] for b in ("payload", "tb3_1", "tb3_2", "tb3_3")}
-    twists, status, reliable = [], [], []
+    twists, status = [], []
+    reliable = {"pose": [], "twist": [], "status": []}   # best effort: a reliable one gets nothing
     for b in poses:
         node.create_subscription(PoseStamped, topics.mocap_pose(b),
                                  lambda m, b=b: poses[b].append((clock(), m)), profile("mocap"))
     node.create_subscription(TwistStamped, topics.mocap_twist("payload"), twists.append, profile("mocap"))
     node.create_subscription(MocapStatus, topics.MOCAP_STATUS, status.append, profile("status"))
-    node.create_subscription(PoseStamped, topics.mocap_pose("payload"), reliable.append,
-                             QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+    rel = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+    node.create_subscription(PoseStamped, topics.mocap_pose("payload"), reliable["pose"].append,
+                             rel)
+    node.create_subscription(TwistStamped, topics.mocap_twist("payload"), reliable["twist"].append,
+                             rel)
+    node.create_subscription(MocapStatus, topics.MOCAP_STATUS, reliable["status"].append, rel)
     assert spin_until(node, lambda: len(poses["payload"]) > 20 and len(twists) > 10, 60, ex), \
         f"no poses from the bridge; logs in {rig.logs}"
 
@@ -148,7 +153,8 @@ def test_contract_tracking_loss_and_garbage(rig):
     assert list(s.bodies) == ["payload", "tb3_1", "tb3_2", "tb3_3"]
     assert list(s.tracked) == [True, True, True, False] and poses["tb3_3"] == []
     assert 25 < s.rate_hz < 80 and not s.silent and s.bad_packets == 0
-    assert reliable == [], "mocap poses must be best effort (a reliable subscriber gets nothing)"
+    assert reliable == {"pose": [], "twist": [], "status": []}, \
+        "mocap poses, twists and status must be best effort (a reliable subscriber gets nothing)"
 
     # the model set changes (a rigid body added in Motive): the bridge asks again and finds it
     rig.emu.set_bodies(BODIES + [EmulatedBody(13, "TB3_three")])
