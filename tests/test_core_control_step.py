@@ -198,6 +198,37 @@ def test_the_k_nearest_are_grouped_and_n_counts_the_tracked():
     assert r.sm.n_assumed == 3 and r.sm.tracked_now == {"b", "c"}
 
 
+def test_n_nearest_is_the_group_size_not_k():
+    """K = 2 with one other robot tracked: the group, and telemetry's n_nearest, is 1 (min(K,
+    N - 1), docs/safety.md); with b and c tracked it is 2."""
+    r = Rig(n_mode="tracked")
+    r.step(1.0, bodies=("a", "payload", "b"))
+    f = telemetry(r.later(0.031))                        # the handshake deadline (0.03 s)
+    assert f["n_nearest"] == 1 and f["neighbors"] == ["b"] and f["n_assumed"] == 2
+    r = Rig(n_mode="tracked")
+    r.step(1.0, bodies=("a", "payload", "b", "c"))
+    f = telemetry(r.later(0.031))
+    assert f["n_nearest"] == 2 and sorted(f["neighbors"]) == ["b", "c"] and f["n_assumed"] == 3
+
+
+def test_a_peer_silent_for_quiet_after_steps_is_no_longer_waited_for_but_still_asked():
+    """b is tracked but never answers (its agent died): steps 10, 11, 12 wait for it until the
+    handshake deadline (0.03 s); after quiet_after = 3 silent steps, step 13 acts at its tick
+    without waiting, still asks b (on) and, closing at once, tells it "closed, off"."""
+    r = Rig()
+    for k, t in ((10, 1.0), (11, 1.1), (12, 1.2)):
+        out = r.step(t, bodies=("a", "payload", "b"))
+        assert of(cs.SendRequest, out) == [cs.SendRequest("b", k, True, False)]
+        assert not of(cs.Command, out) and r.sm.phase == "handshake", k
+        assert of(cs.Command, r.later(0.031)) == [cs.Command(0.1, 0.5)], k
+    out = r.step(1.3, bodies=("a", "payload", "b"))
+    assert of(cs.Command, out) == [cs.Command(0.1, 0.5)] and r.sm.phase == "idle"
+    assert of(cs.SendRequest, out) == [cs.SendRequest("b", 13, True, False),
+                                       cs.SendRequest("b", 13, False, True)]
+    f = telemetry(out)
+    assert f["neighbors"] == ["b"] and f["gamma"] == [False]
+
+
 def test_an_off_from_a_live_peer_drops_the_link_at_my_end_too():
     r = Rig()
     r.step(1.0, bodies=("a", "payload", "b"))
