@@ -194,16 +194,22 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep",
             out["speed_x_realtime"] = float((sim[sel][-1] - sim[sel][0])
                                             / (wall[sel][-1] - wall[sel][0]))
             out["period_wall"] = stats(np.diff(wall[sel]))
+    prof = _profile_means(lines.getvalue())
+    if prof:
+        out["profile"] = prof
+    return out
+
+
+def _profile_means(text: str) -> dict:
+    """The mean of each figure over the agents' PROFILE lines in the launcher's output."""
     prof = collections.defaultdict(list)
-    for line in lines.getvalue().splitlines():
+    for line in text.splitlines():
         m = PROFILE_RE.match(line)
         if m:
             d = json.loads(m.group(2))
             for key, val in d.items():
                 prof[key].append(val)
-    if prof:
-        out["profile"] = {key: float(np.mean(v)) for key, v in prof.items()}
-    return out
+    return {key: float(np.mean(v)) for key, v in prof.items()}
 
 
 def sim_rtf(seconds: float) -> dict:
@@ -333,18 +339,12 @@ def _f(d, key, fmt="{:.1f}"):
     return fmt.format(v) if isinstance(v, (int, float)) else "-"
 
 
-def render(res: dict, base: dict | None) -> list[str]:
-    runs = [("before", base), ("after", res)] if base else [("", res)]
-    lines = ["# ROS graph benchmark", ""]
-    for name, r in runs:
-        lines.append(f"{name + ': ' if name else ''}`{r['command']}` at {r.get('git', '?')}, "
-                     f"{r['machine']}, load average {r['loadavg_before'][0]:.1f} before, "
-                     f"{r['loadavg_after'][0]:.1f} after.")
-    lines.append("")
+def _realtime_table(runs, cols) -> list[str]:
+    """render's realtime section ([] when no run has one)."""
+    lines = []
 
     def row(label, get):
         return f"| {label} | " + " | ".join(get(r) for _, r in runs) + " |"
-    cols = " | ".join(n or "value" for n, _ in runs)
     rt = [(n, r.get("realtime")) for n, r in runs]
     if any(x for _, x in rt):
         lines += [f"## Realtime, N = {next(x for _, x in rt if x)['n_agents']}, rotation, "
@@ -388,6 +388,19 @@ def render(res: dict, base: dict | None) -> list[str]:
                 (r.get("realtime") or {}).get("profile", {}), k,
                 "{:.2f}" if k.endswith("_ms") else "{:.0f}")))
         lines.append("")
+    return lines
+
+
+def render(res: dict, base: dict | None) -> list[str]:
+    runs = [("before", base), ("after", res)] if base else [("", res)]
+    lines = ["# ROS graph benchmark", ""]
+    for name, r in runs:
+        lines.append(f"{name + ': ' if name else ''}`{r['command']}` at {r.get('git', '?')}, "
+                     f"{r['machine']}, load average {r['loadavg_before'][0]:.1f} before, "
+                     f"{r['loadavg_after'][0]:.1f} after.")
+    lines.append("")
+    cols = " | ".join(n or "value" for n, _ in runs)
+    lines += _realtime_table(runs, cols)
     eps = {n: {e["n_agents"]: e for e in r.get("episodes", [])} for n, r in runs}
     ns = sorted({k for d in eps.values() for k in d})
     if ns:
