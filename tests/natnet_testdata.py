@@ -35,8 +35,8 @@ def natnet_dir() -> Optional[Path]:
 def require_testdata() -> Path:
     d = natnet_dir()
     if d is None:
-        pytest.skip("NatNet captures not found: expected shared/testdata/natnet-v3 inside or beside "
-                    "the repository (or set ETCC_NATNET_TESTDATA)")
+        pytest.skip("NatNet captures not found: expected shared/testdata/natnet-v3 inside or "
+                    "beside the repository (or set ETCC_NATNET_TESTDATA)")
     return d
 
 

@@ -40,7 +40,8 @@ def _value(typ: str, rnd: random.Random, name: str):
     if typ == "std_msgs/Header":
         from std_msgs.msg import Header
         h = Header()
-        h.stamp.sec, h.stamp.nanosec, h.frame_id = rnd.randint(1, 2**31 - 1), rnd.randint(0, 999_999_999), "world"
+        h.stamp.sec, h.stamp.nanosec, h.frame_id = (rnd.randint(1, 2**31 - 1),
+                                                    rnd.randint(0, 999_999_999), "world")
         return h
     m = re.fullmatch(r"(.+)\[(\d+)\]", typ)
     if m:
@@ -68,7 +69,8 @@ def messages_equal(a, b) -> bool:
         elif hasattr(x, "get_fields_and_field_types"):
             if not messages_equal(x, y):
                 return False
-        elif list(x) != list(y) if isinstance(x, (list, tuple)) or type(x).__name__ == "array" else x != y:
+        elif (list(x) != list(y) if isinstance(x, (list, tuple)) or type(x).__name__ == "array"
+              else x != y):
             return False
     return True
 

@@ -43,7 +43,8 @@ def feed(robots, clock: bool, rate: float = 10.0) -> int:
     pose = {b: node.create_publisher(PoseStamped, topics.mocap_pose(b), profile("mocap"))
             for b in ["payload", *robots]}
     twist = node.create_publisher(TwistStamped, topics.mocap_twist("payload"), profile("mocap"))
-    wrench = {r: node.create_publisher(WrenchStamped, topics.contact_wrench(r), profile("wrench")) for r in robots}
+    wrench = {r: node.create_publisher(WrenchStamped, topics.contact_wrench(r), profile("wrench"))
+              for r in robots}
     goal = node.create_publisher(PoseStamped, topics.GOAL, profile("latched"))
     clk = node.create_publisher(Clock, topics.CLOCK, 10) if clock else None
     g = PoseStamped()
@@ -60,7 +61,8 @@ def feed(robots, clock: bool, rate: float = 10.0) -> int:
             nxt = t0 + k / rate
             while time.monotonic() < nxt:
                 rclpy.spin_once(node, timeout_sec=max(0.0, nxt - time.monotonic()))
-            stamp = rclpy.time.Time(seconds=1.0 + k / rate).to_msg() if clock else node.get_clock().now().to_msg()
+            stamp = (rclpy.time.Time(seconds=1.0 + k / rate).to_msg() if clock
+                     else node.get_clock().now().to_msg())
             if clk:
                 c = Clock()
                 c.clock = stamp
@@ -70,7 +72,8 @@ def feed(robots, clock: bool, rate: float = 10.0) -> int:
                     continue
                 m = PoseStamped()
                 m.header.stamp, m.header.frame_id = stamp, topics.WORLD_FRAME
-                m.pose.position.x, m.pose.position.y = PAYLOAD_XY if b == "payload" else robot_xy(i - 1)
+                m.pose.position.x, m.pose.position.y = (PAYLOAD_XY if b == "payload"
+                                                        else robot_xy(i - 1))
                 m.pose.orientation.z, m.pose.orientation.w = math.sin(0.75), math.cos(0.75)
                 pub.publish(m)
             tw = TwistStamped()
@@ -93,15 +96,18 @@ def exe(pkg: str, name: str) -> str:
 
 
 def start_feed(robots, clock=False) -> subprocess.Popen:
-    p = subprocess.Popen([sys.executable, __file__, "feed", *robots] + (["--clock"] if clock else []),
+    p = subprocess.Popen([sys.executable, __file__, "feed", *robots]
+                         + (["--clock"] if clock else []),
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     return p
 
 
 def agent_args(robot: str, sim_time: bool, extra=()) -> list[str]:
-    args = [exe("etcc_agent", "agent_node"), "--ros-args", "-p", f"robot:={robot}", "-p", "policy:=scripted",
+    args = [exe("etcc_agent", "agent_node"), "--ros-args", "-p", f"robot:={robot}",
+            "-p", "policy:=scripted",
             "-p", f"use_sim_time:={'true' if sim_time else 'false'}", "-p", "n_agents:=2",
-            "-p", "auth:='off'"]   # link authentication (docs/security.md) is not what these tests check
+            # link authentication (docs/security.md) is not what these tests check
+            "-p", "auth:='off'"]
     for a in extra:
         args += ["-p", a]
     return args
@@ -113,7 +119,8 @@ def start_agent(robot: str, sim_time=False, extra=()) -> subprocess.Popen:
 
 
 class CmdLog:
-    """cmd_vel of every robot, pose arrivals, telemetry (wall clock of arrival), in its own context."""
+    """cmd_vel of every robot, pose arrivals, telemetry (wall clock of arrival), in its own
+    context."""
 
     def __init__(self, robots):
         from etcc_tools.safety import Probe

@@ -69,12 +69,14 @@ class Factory:
 
     def pose(self, t_ns, x, y, yaw):
         P = self.d.new(POSE)
-        Pose, Point, Q = (self.d.new(f"geometry_msgs/msg/{n}") for n in ("Pose", "Point", "Quaternion"))
+        Pose, Point, Q = (self.d.new(f"geometry_msgs/msg/{n}")
+                          for n in ("Pose", "Point", "Quaternion"))
         return P(header=self.header(t_ns), pose=Pose(position=Point(x=float(x), y=float(y), z=0.0),
                  orientation=Q(x=0.0, y=0.0, z=math.sin(yaw / 2), w=math.cos(yaw / 2))))
 
     def wrench(self, t_ns, fx, fy, tz):
-        W, Wr, V = (self.d.new(f"geometry_msgs/msg/{n}") for n in ("WrenchStamped", "Wrench", "Vector3"))
+        W, Wr, V = (self.d.new(f"geometry_msgs/msg/{n}")
+                    for n in ("WrenchStamped", "Wrench", "Vector3"))
         return W(header=self.header(t_ns), wrench=Wr(force=V(x=float(fx), y=float(fy), z=0.0),
                                                      torque=V(x=0.0, y=0.0, z=float(tz))))
 
@@ -128,7 +130,8 @@ def pair(a, b):
 # ------------------------------------------------------------------------------------------------
 ROBOTS3 = ["tb3_1", "tb3_2", "tb3_3"]
 #: undirected live links per step (steps 0..9)
-ROT_LINKS = [{("tb3_1", "tb3_2"), ("tb3_2", "tb3_3")}] * 3 + [{("tb3_1", "tb3_2")}] * 2 + [set()] * 5
+ROT_LINKS = ([{("tb3_1", "tb3_2"), ("tb3_2", "tb3_3")}] * 3 + [{("tb3_1", "tb3_2")}] * 2
+             + [set()] * 5)
 #: payload yaw at pose j (poses at 10.02 s + j * 0.1 s); the state after step k is pose j = k + 1
 ROT_YAW = [1.0, 0.8, 0.6, 0.4, 0.1, 0.3, 0.1, 0.05, 0.12, 0.05, 0.02, 0.5, 0.5]
 
@@ -203,7 +206,8 @@ TRANSPORT_EXPECTED = dict(
     C_paper=12.0,            # Eq. (com) counts dT/dt = 2 rounds
     C_expected=6,
     R_c=1.0,                 # connected whenever any agent communicates
-    P_position=0.6,          # inside 0.1 m at k = 3, out at k = 4 (0.22 m), inside from k = 5: dT + 5 dT
+    # inside 0.1 m at k = 3, out at k = 4 (0.22 m), inside from k = 5: dT + 5 dT
+    P_position=0.6,
 )
 
 

@@ -26,6 +26,7 @@ def rig(agent_world):
     from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
     from rosgraph_msgs.msg import Clock
     from std_msgs.msg import Bool
+
     from etcc_agent import topics
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry
@@ -42,15 +43,19 @@ def rig(agent_world):
         pose_override = {}
 
         def __init__(self):
-            self.pubs = {b: world.create_publisher(PoseStamped, topics.mocap_pose(b), profile("mocap"))
+            self.pubs = {b: world.create_publisher(PoseStamped, topics.mocap_pose(b),
+                                                   profile("mocap"))
                          for b in ("payload", "tb3_1")}
-            self.twist = world.create_publisher(TwistStamped, topics.mocap_twist("payload"), profile("mocap"))
-            self.wrench = world.create_publisher(WrenchStamped, topics.contact_wrench("tb3_1"), profile("wrench"))
+            self.twist = world.create_publisher(TwistStamped, topics.mocap_twist("payload"),
+                                                profile("mocap"))
+            self.wrench = world.create_publisher(WrenchStamped, topics.contact_wrench("tb3_1"),
+                                                 profile("wrench"))
             self.goal = world.create_publisher(PoseStamped, topics.GOAL, profile("latched"))
             self.estop = world.create_publisher(Bool, topics.ESTOP, profile("latched"))
             self.clock = world.create_publisher(Clock, topics.CLOCK, 10)
             world.create_subscription(TwistStamped, topics.cmd_vel("tb3_1"),
-                                      lambda m: self.cmds.append((self.t, m.twist.linear.x, m.twist.angular.z)),
+                                      lambda m: self.cmds.append((self.t, m.twist.linear.x,
+                                                                  m.twist.angular.z)),
                                       profile("cmd_vel"))
             world.create_subscription(AgentTelemetry, topics.telemetry("tb3_1"), self.tel.append,
                                       profile("telemetry"))
@@ -247,8 +252,8 @@ def test_estop_is_latched(rig):
     """docs/safety.md: /etcc/estop true is latched: one message holds every later step until
     false, and an agent started after it was sent is stopped from its first step (transient
     local QoS)."""
-    import rclpy
     from rclpy.parameter import Parameter
+
     from etcc_agent.agent_node import AgentNode
     rig.run_steps(2)
     rig.estop.publish(rig.Bool(data=True))
@@ -303,7 +308,9 @@ def test_discovery_goes_on_after_a_burst_of_timer_calls(rig):
     as the burst was long). Here every running timer of the agent gets such a burst of 8 calls;
     a robot whose pose topic appears after it must still be tracked within 2.5 s."""
     import time
+
     from geometry_msgs.msg import PoseStamped
+
     from etcc_agent import topics
     from etcc_agent.qos import profile
     for t in rig.agent.timers:

@@ -61,7 +61,8 @@ def test_rotation_per_agent_communication_and_estimation(rotation_result):
     # tb3_3 reports its own force: N c_3 - sum_j f_j = 3 f_3 - 6 f_avg (hand: Fx = 3 (1 + 0.1k))
     import numpy as np
     k = np.arange(10)
-    assert a["tb3_3"]["estimate_rmse"][0] == pytest.approx(float(np.sqrt(np.mean((3 * (1 + 0.1 * k)) ** 2))))
+    assert a["tb3_3"]["estimate_rmse"][0] == pytest.approx(
+        float(np.sqrt(np.mean((3 * (1 + 0.1 * k)) ** 2))))
     assert a["tb3_3"]["no_consensus_rmse"] == a["tb3_3"]["estimate_rmse"]
     assert m["warnings"] == []
 
@@ -69,7 +70,8 @@ def test_rotation_per_agent_communication_and_estimation(rotation_result):
 def test_rotation_writes_markdown_and_every_figure(rotation_result):
     out, m = rotation_result
     md = (out / "metrics.md").read_text()
-    assert "| E | 1.146 deg" in md and "| success | yes" in md and "| R_c | 0.7333" in md and "| agree | yes" in md
+    assert ("| E | 1.146 deg" in md and "| success | yes" in md and "| R_c | 0.7333" in md
+            and "| agree | yes" in md)
     names = ["trajectories.png", "communication.png", "error.png"] + \
             [f"estimates_{r}.png" for r in sb.ROBOTS3]
     for n in names:
@@ -116,7 +118,8 @@ def test_task_and_periods_come_from_the_telemetry(tmp_path):
                              dT=0.1, dt=0.05)
     m, _ = analyze.analyze(analyze.load_run(bag))
     assert (m["task"], m["task_source"]) == ("transport", "telemetry task")
-    assert (m["dT"], m["dT_source"], m["dt"], m["dt_source"]) == (0.1, "telemetry", 0.05, "telemetry")
+    assert ((m["dT"], m["dT_source"], m["dt"], m["dt_source"])
+            == (0.1, "telemetry", 0.05, "telemetry"))
     assert m["C"]["paper"] == pytest.approx(sb.TRANSPORT_EXPECTED["C_paper"])
 
 
@@ -220,7 +223,8 @@ def test_a_new_goal_starts_a_new_episode(tmp_path):
         for k in range(4):
             step = 10 * ep + k
             tk = t0 + k * sb.S // 10 + 50_000_000
-            w.put("/mocap/payload/pose", sb.POSE, tk + 70_000_000, f.pose(tk + 70_000_000, 2.5, 2.5, 0.0))
+            w.put("/mocap/payload/pose", sb.POSE, tk + 70_000_000,
+                  f.pose(tk + 70_000_000, 2.5, 2.5, 0.0))
             for r, o in (("tb3_1", "tb3_2"), ("tb3_2", "tb3_1")):
                 w.put(f"/{r}/etcc/telemetry", sb.TELEMETRY, tk,
                       f.telemetry(tk, r, step, "full", [o], [k < 1], [0, 0, 0], [0, 0, 0], 2))
@@ -286,7 +290,8 @@ def test_command_line_exits_1_without_traceback(tmp_path):
     with BagWriter(tmp_path / "empty"):
         pass
     env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT / "src" / p) for p in ("etcc_tools", "etcc_agent")]
+    env["PYTHONPATH"] = os.pathsep.join([str(ROOT / "src" / p)
+                                         for p in ("etcc_tools", "etcc_agent")]
                                         + [env.get("PYTHONPATH", "")])
     p = subprocess.run([sys.executable, "-m", "etcc_tools.cli", "analyze", str(tmp_path / "empty")],
                        capture_output=True, text=True, env=env, timeout=60)

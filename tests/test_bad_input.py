@@ -32,10 +32,11 @@ def rig(tmp_path, agent_world):
     import rclpy
     from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
     from rosgraph_msgs.msg import Clock
+
     from etcc_agent import topics
+    from etcc_agent.core import auth
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
-    from etcc_agent.core import auth
 
     key_file = auth.per_run_key(tmp_path)       # the fake peers sign with the team's key
     ring = auth.load_key_file(key_file)
@@ -60,21 +61,30 @@ def rig(tmp_path, agent_world):
             self.signers = {}               # sender -> auth.Signer (the team key, as a real peer)
             self.pose_pubs = {}
             for b in ("payload", "tb3_1", "tb3_2", "tb3_3"):
-                self.pose_pubs[b] = world.create_publisher(PoseStamped, topics.mocap_pose(b), profile("mocap"))
-            self.twist = world.create_publisher(TwistStamped, topics.mocap_twist("payload"), profile("mocap"))
-            self.wrench = world.create_publisher(WrenchStamped, topics.contact_wrench("tb3_1"), profile("wrench"))
+                self.pose_pubs[b] = world.create_publisher(PoseStamped, topics.mocap_pose(b),
+                                                           profile("mocap"))
+            self.twist = world.create_publisher(TwistStamped, topics.mocap_twist("payload"),
+                                                profile("mocap"))
+            self.wrench = world.create_publisher(WrenchStamped, topics.contact_wrench("tb3_1"),
+                                                 profile("wrench"))
             self.goal = world.create_publisher(PoseStamped, topics.GOAL, profile("latched"))
             self.clock = world.create_publisher(Clock, topics.CLOCK, 10)
-            self.req = {j: world.create_publisher(LinkRequest, topics.pair_request("tb3_1", j), profile("link"))
+            self.req = {j: world.create_publisher(LinkRequest, topics.pair_request("tb3_1", j),
+                                                  profile("link"))
                         for j in ("tb3_2", "tb3_3")}
-            self.est = {j: world.create_publisher(Estimate, topics.pair_estimate("tb3_1", j), profile("link"))
+            self.est = {j: world.create_publisher(Estimate, topics.pair_estimate("tb3_1", j),
+                                                  profile("link"))
                         for j in ("tb3_2", "tb3_3")}
             world.create_subscription(TwistStamped, topics.cmd_vel("tb3_1"),
-                                      lambda m: self.cmds.append((m.twist.linear.x, m.twist.angular.z)),
+                                      lambda m: self.cmds.append((m.twist.linear.x,
+                                                                  m.twist.angular.z)),
                                       profile("cmd_vel"))
-            world.create_subscription(AgentTelemetry, topics.telemetry("tb3_1"), self.tel.append, profile("telemetry"))
-            world.create_subscription(LinkRequest, topics.pair_request("tb3_1", "tb3_2"), self._peer_request, profile("link"))
-            world.create_subscription(Estimate, topics.pair_estimate("tb3_1", "tb3_2"), self._peer_estimate, profile("link"))
+            world.create_subscription(AgentTelemetry, topics.telemetry("tb3_1"), self.tel.append,
+                                      profile("telemetry"))
+            world.create_subscription(LinkRequest, topics.pair_request("tb3_1", "tb3_2"),
+                                      self._peer_request, profile("link"))
+            world.create_subscription(Estimate, topics.pair_estimate("tb3_1", "tb3_2"),
+                                      self._peer_estimate, profile("link"))
             self.publish_goal(0.0, 0.0, 0.0)
 
         # ---- the fake peer tb3_2: answers every request, echoes every round
@@ -102,7 +112,8 @@ def rig(tmp_path, agent_world):
 
         def estimate_msg(self, sender, receiver, step, rnd, c, sign=True):
             c = [float(x) for x in c]
-            m = Estimate(sender=sender, receiver=receiver, step=int(step), round=int(rnd), c=c, n_assumed=2)
+            m = Estimate(sender=sender, receiver=receiver, step=int(step), round=int(rnd), c=c,
+                         n_assumed=2)
             if sign:
                 s = self.signer(sender)
                 m.key_epoch, m.mac = s.epoch, list(s.estimate(receiver, m.step, m.round, c, 2))
@@ -171,7 +182,8 @@ def rig(tmp_path, agent_world):
     r.agent, r.world = agent, world
     end = time.monotonic() + 20       # until the agent has found tb3_2 and both ends are matched
     while time.monotonic() < end and not (
-            "tb3_2" in agent.pair_pubs and world.count_subscribers(topics.pair_estimate("tb3_1", "tb3_2")) >= 2
+            "tb3_2" in agent.pair_pubs
+            and world.count_subscribers(topics.pair_estimate("tb3_1", "tb3_2")) >= 2
             and world.count_publishers(topics.pair_estimate("tb3_1", "tb3_2")) >= 2):
         r.spin(0.05)
     r.spin(0.3)
@@ -269,18 +281,21 @@ def test_bad_estimate_values_are_dropped(rig, capfd, bad):
     assert m.messages_received == 0 and m.estimates_dropped == rig.agent.rounds
     assert list(m.c) == pytest.approx(list(m.c_reset)), "a bad estimate entered consensus"
     assert np.all(np.isfinite(m.c)) and rig.cmds[-1] == pytest.approx((0.1, 0.5))
-    assert len(_lines(capfd.readouterr().err, "dropping estimate from 'tb3_2': non-finite or huge c")) == 1
+    assert len(_lines(capfd.readouterr().err,
+                      "dropping estimate from 'tb3_2': non-finite or huge c")) == 1
 
 
 def test_estimate_from_a_robot_that_is_not_a_live_neighbour_is_dropped(rig, capfd):
     rig.bodies["tb3_3"] = (1.4, 1.8)      # tracked, but its agent never answers: never live
     end = time.monotonic() + 20
     while time.monotonic() < end and not (
-            "tb3_3" in rig.agent.pair_pubs and rig.world.count_subscribers("/etcc/pair/tb3_1__tb3_3/estimate") >= 1):
+            "tb3_3" in rig.agent.pair_pubs
+            and rig.world.count_subscribers("/etcc/pair/tb3_1__tb3_3/estimate") >= 1):
         rig.run_steps(1)
     rig.spin(0.5)
     _ok(rig)
-    assert "tb3_3" in rig.last().tracked and "tb3_3" not in [j for j, g in zip(rig.last().neighbors, rig.last().gamma) if g]
+    assert "tb3_3" in rig.last().tracked and "tb3_3" not in [
+        j for j, g in zip(rig.last().neighbors, rig.last().gamma) if g]
     k = rig.agent.step_k + 1
     for r in range(3):
         rig.send_estimate("tb3_3", "tb3_1", k, r, [500.0, 500.0, 500.0], pair="tb3_3")
@@ -289,9 +304,11 @@ def test_estimate_from_a_robot_that_is_not_a_live_neighbour_is_dropped(rig, capf
     m = rig.last()
     assert m.step == k and m.status == rig.AgentTelemetry.STATUS_OK
     want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
-    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6), "the non-neighbour's estimate was used"
+    assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6), \
+        "the non-neighbour's estimate was used"
     assert m.estimates_dropped == 3
-    assert len(_lines(capfd.readouterr().err, "dropping estimate from 'tb3_3': tb3_3 is not a live neighbour")) == 1
+    assert len(_lines(capfd.readouterr().err,
+                      "dropping estimate from 'tb3_3': tb3_3 is not a live neighbour")) == 1
 
 
 def test_estimate_for_a_stale_step_or_round_is_dropped(rig, capfd):
@@ -331,7 +348,8 @@ def test_message_from_an_unknown_robot_is_ignored(rig, capfd, kind):
     _ok(rig, 2)
     m = next(t for t in rig.tel if t.step == k)        # the step the stranger wrote for
     assert "tb3_9" not in m.neighbors and list(m.neighbors) == ["tb3_2"]
-    # only the real peer's estimates entered: c_500 from tb3_9 in one round would move c_x by k * 500
+    # only the real peer's estimates entered: c_500 from tb3_9 in one round would move c_x by
+    # k * 500
     want = _consensus_by_hand(m.c_reset, rig.peer_c, rig.agent.k, rig.agent.rounds)
     assert list(m.c) == pytest.approx(want.tolist(), abs=1e-6), "the stranger's message was used"
     assert rig.agent.dropped[f"{kind}:unknown_sender"] == 3
@@ -339,7 +357,8 @@ def test_message_from_an_unknown_robot_is_ignored(rig, capfd, kind):
 
 
 def test_request_from_an_untracked_robot_gets_no_link(rig, capfd):
-    """tb3_3 has a pair topic with tb3_1, but tb3_1 has no fresh pose of it: no link, answered off."""
+    """tb3_3 has a pair topic with tb3_1, but tb3_1 has no fresh pose of it: no link, answered
+    off."""
     rig.bodies["tb3_3"] = (1.4, 1.8)
     end = time.monotonic() + 20
     while time.monotonic() < end and "tb3_3" not in rig.agent.pair_pubs:
@@ -350,7 +369,8 @@ def test_request_from_an_untracked_robot_gets_no_link(rig, capfd):
     answers = []
     from etcc_agent.qos import profile
     rig.world.create_subscription(rig.LinkRequest, "/etcc/pair/tb3_1__tb3_3/request",
-                                  lambda m: answers.append(m) if m.sender == "tb3_1" else None, profile("link"))
+                                  lambda m: answers.append(m) if m.sender == "tb3_1" else None,
+                                  profile("link"))
     rig.spin(0.5)
     k = rig.agent.step_k + 1
     rig.send_request("tb3_3", "tb3_1", k, True, False, pair="tb3_3")
@@ -358,7 +378,8 @@ def test_request_from_an_untracked_robot_gets_no_link(rig, capfd):
     m = _ok(rig, 2)
     assert "tb3_3" not in m.neighbors and list(m.neighbors) == ["tb3_2"]
     assert any(a.step == k and not a.on and a.ack for a in answers), "the asker got no 'off' answer"
-    assert len(_lines(capfd.readouterr().err, "dropping request from 'tb3_3': tb3_3 is not tracked")) == 1
+    assert len(_lines(capfd.readouterr().err,
+                      "dropping request from 'tb3_3': tb3_3 is not tracked")) == 1
 
 
 # ------------------------------------------------------------------------------------------------
@@ -372,7 +393,8 @@ def _other_team_signer(tmp_path, sender):
 
 
 @pytest.mark.parametrize("forgery", ["unsigned", "other_key"])
-def test_estimate_impersonating_the_peer_is_dropped_and_the_real_one_used(rig, capfd, tmp_path, forgery):
+def test_estimate_impersonating_the_peer_is_dropped_and_the_real_one_used(rig, capfd, tmp_path,
+                                                                          forgery):
     """Before the real tb3_2 speaks, a forger sends c = 500 as 'tb3_2' for every round of the next
     step: without the check these were used and the real estimates dropped as duplicates."""
     _ok(rig)
@@ -392,8 +414,10 @@ def test_estimate_impersonating_the_peer_is_dropped_and_the_real_one_used(rig, c
     assert m.messages_received == rig.agent.rounds, "the real estimates were not used"
     assert m.forged_dropped == rig.agent.rounds and m.estimates_dropped == 0
     why = {"unsigned": "carries no proof of origin", "other_key": "MAC does not verify"}[forgery]
-    assert len(_lines(capfd.readouterr().err, f"dropping estimate claiming to be from 'tb3_2': its {why}"
-                      if forgery == "other_key" else f"dropping estimate claiming to be from 'tb3_2': it {why}")) == 1
+    assert len(_lines(capfd.readouterr().err,
+                      f"dropping estimate claiming to be from 'tb3_2': its {why}"
+                      if forgery == "other_key"
+                      else f"dropping estimate claiming to be from 'tb3_2': it {why}")) == 1
 
 
 def test_forged_closed_off_request_does_not_close_the_link(rig, capfd):
@@ -424,7 +448,8 @@ def test_replayed_request_is_dropped(rig, capfd):
     rig.run_steps(1)
     m = rig.last()
     assert m.step == k and list(m.gamma) == [False]
-    assert rig.agent.dropped["request:replay"] == 2 and m.replays_dropped == 2 and m.forged_dropped == 0
+    assert (rig.agent.dropped["request:replay"] == 2 and m.replays_dropped == 2
+            and m.forged_dropped == 0)
     assert len(_lines(capfd.readouterr().err, "an authentic message taken already (replayed)")) == 1
 
 
@@ -514,7 +539,8 @@ def test_agent_with_auth_off_says_so(tmp_path):
     env = dict(os.environ, PYTHONUNBUFFERED="1")
     try:
         p = subprocess.run([_exe("etcc_agent", "agent_node"), "--ros-args", "-p", "robot:=tb3_1",
-                            "-p", "auth:=none"], capture_output=True, text=True, timeout=15, env=env)
+                            "-p", "auth:=none"], capture_output=True, text=True, timeout=15,
+                           env=env)
         out = p.stdout + p.stderr
     except subprocess.TimeoutExpired as e:
         out = (e.stdout or b"").decode() + (e.stderr or b"").decode()
@@ -553,9 +579,11 @@ def _good_policy(d, task="rotation"):
         w[f"W{i}"] = rng.normal(size=(sizes[i + 1], sizes[i])) * 0.1
         w[f"b{i}"] = np.zeros(sizes[i + 1])
     save_policy(d, w, {"task": task, "scheme": "ours",
-                       "observation": {"layout": list(OBS_LAYOUT), "mean": [0.0] * 12, "std": [1.0] * 12, "clip": 10.0},
+                       "observation": {"layout": list(OBS_LAYOUT), "mean": [0.0] * 12,
+                                       "std": [1.0] * 12, "clip": 10.0},
                        "action": {"layout": ["u_v", "u_w", "alpha"], "scale": [0.2, 2.0, 1.0]},
-                       "network": {"hidden": [8], "activation": "relu", "output_activation": "tanh"}})
+                       "network": {"hidden": [8], "activation": "relu",
+                                   "output_activation": "tanh"}})
 
 
 POLICY = {

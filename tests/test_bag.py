@@ -20,8 +20,15 @@ import pytest
 import yaml
 
 import synthbag as sb
-from etcc_tools.bag import (SEPARATOR, BagError, BagWriter, MessageDefinitions, bag_info,
-                            read_bag, repair_bag)
+from etcc_tools.bag import (
+    SEPARATOR,
+    BagError,
+    BagWriter,
+    MessageDefinitions,
+    bag_info,
+    read_bag,
+    repair_bag,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -250,7 +257,8 @@ KILLED_WRITER = textwrap.dedent("""
 def _env():
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(ROOT / "tests"), str(ROOT / "src" / "etcc_tools"),
-                                         str(ROOT / "src" / "etcc_agent"), env.get("PYTHONPATH", "")])
+                                         str(ROOT / "src" / "etcc_agent"),
+                                         env.get("PYTHONPATH", "")])
     return env
 
 
@@ -306,11 +314,11 @@ def test_recorder_records_every_etcc_topic_with_its_qos(tmp_path):
     import rclpy
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from rclpy.serialization import deserialize_message
-    from rostest_util import fill_message, messages_equal
 
     from etcc_agent.qos import profile
     from etcc_tools.launcher import Launcher, ProcessSpec
     from etcc_tools.rosutil import msg_type
+    from rostest_util import fill_message, messages_equal
 
     bag = tmp_path / "rec"
     contract = {  # topic -> (type, QoS kind of topics.QOS)
@@ -335,8 +343,8 @@ def test_recorder_records_every_etcc_topic_with_its_qos(tmp_path):
     for i, (topic, (typ, kind)) in enumerate(contract.items()):
         cls = msg_type(typ)
         pubs[topic] = node.create_publisher(cls, topic, profile(kind) if kind else qos_be)
-        sent[topic] = [fill_message(cls, seed=10 * i + k) if typ.startswith("etcc") else _std(cls, k)
-                       for k in range(5)]
+        sent[topic] = [fill_message(cls, seed=10 * i + k) if typ.startswith("etcc")
+                       else _std(cls, k) for k in range(5)]
     # a best-effort publisher where the contract says reliable: recorded anyway (relaxed)
     pubs["/tb3_2/cmd_vel"] = node.create_publisher(msg_type("geometry_msgs/msg/Twist"),
                                                    "/tb3_2/cmd_vel", qos_be)
@@ -466,11 +474,11 @@ def test_recorder_closes_the_bag_on_sigterm_and_after_its_duration(tmp_path):
     /clock runs it stamps with sim time."""
     import rclpy
     from rosgraph_msgs.msg import Clock
-    from rostest_util import fill_message
 
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry
     from etcc_tools.launcher import find_executable
+    from rostest_util import fill_message
 
     exe = find_executable("etcc_tools", "recorder")
     a = subprocess.Popen([exe, "--ros-args", "-p", f"output:={tmp_path / 'term'}",

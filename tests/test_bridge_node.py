@@ -4,7 +4,6 @@ server clock, velocities from successive poses; a body that loses tracking is fl
 published; garbage UDP on its socket is counted and survived; a silent server is reported and the
 poses go stale so that an agent stops its robot."""
 import math
-import os
 import random
 import socket
 import struct
@@ -70,6 +69,7 @@ class Source:
 @pytest.fixture
 def rig(tmp_path):
     import rclpy
+
     from etcc_tools.launcher import Launcher, ProcessSpec
 
     src = Source()
@@ -81,7 +81,8 @@ def rig(tmp_path):
     spec = ProcessSpec("bridge", run=("etcc_mocap_bridge", "bridge_node"),
                        params=dict(robots=str(yaml_path), server_address="127.0.0.1",
                                    command_port=emu.command_address[1], local_address="127.0.0.1",
-                                   silence_timeout=0.5, connect_interval=0.2, modeldef_interval=0.2))
+                                   silence_timeout=0.5, connect_interval=0.2,
+                                   modeldef_interval=0.2))
     la = Launcher([spec], time_limit=150, grace=3.0, log_dir=tmp_path / "logs")
     th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
     th.start()
@@ -107,6 +108,7 @@ def rig(tmp_path):
 def test_contract_tracking_loss_and_garbage(rig):
     from geometry_msgs.msg import PoseStamped, TwistStamped
     from rclpy.qos import QoSProfile, ReliabilityPolicy
+
     from etcc_agent import topics
     from etcc_agent.qos import profile
     from etcc_msgs.msg import MocapStatus
@@ -119,7 +121,8 @@ def test_contract_tracking_loss_and_garbage(rig):
     for b in poses:
         node.create_subscription(PoseStamped, topics.mocap_pose(b),
                                  lambda m, b=b: poses[b].append((clock(), m)), profile("mocap"))
-    node.create_subscription(TwistStamped, topics.mocap_twist("payload"), twists.append, profile("mocap"))
+    node.create_subscription(TwistStamped, topics.mocap_twist("payload"), twists.append,
+                             profile("mocap"))
     node.create_subscription(MocapStatus, topics.MOCAP_STATUS, status.append, profile("status"))
     rel = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
     node.create_subscription(PoseStamped, topics.mocap_pose("payload"), reliable["pose"].append,
@@ -158,13 +161,16 @@ def test_contract_tracking_loss_and_garbage(rig):
 
     # the model set changes (a rigid body added in Motive): the bridge asks again and finds it
     rig.emu.set_bodies(BODIES + [EmulatedBody(13, "TB3_three")])
-    assert spin_until(node, lambda: len(poses["tb3_3"]) > 5, 15, ex), "new rigid body never published"
+    assert spin_until(node, lambda: len(poses["tb3_3"]) > 5, 15, ex), \
+        "new rigid body never published"
     assert list(status[-1].tracked) == [True] * 4
 
     # tracking lost: flagged in the status, its pose no longer published; back when found again
     with rig.src.lock:
         rig.src.hide.add(12)
-    assert spin_until(node, lambda: status and list(status[-1].tracked) == [True, True, False, True], 10, ex)
+    assert spin_until(node,
+                      lambda: status and list(status[-1].tracked) == [True, True, False, True],
+                      10, ex)
     spin_until(node, lambda: False, 0.3, ex)
     n2, n1 = len(poses["tb3_2"]), len(poses["tb3_1"])
     spin_until(node, lambda: False, 1.0, ex)
@@ -215,9 +221,9 @@ def rclpy_clock(node):
 def test_silent_server_is_reported_and_the_agent_stops(rig):
     """The server goes silent: /mocap/status says so, poses stop, an agent's inputs go stale and it
     commands zero."""
-    import rclpy
-    from rclpy.parameter import Parameter
     from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
+    from rclpy.parameter import Parameter
+
     from etcc_agent import topics
     from etcc_agent.agent_node import AgentNode
     from etcc_agent.qos import profile
@@ -240,15 +246,18 @@ def test_silent_server_is_reported_and_the_agent_stops(rig):
         clock = rclpy_clock(node)
         status, tel, cmds = [], [], []
         node.create_subscription(MocapStatus, topics.MOCAP_STATUS, status.append, profile("status"))
-        node.create_subscription(AgentTelemetry, topics.telemetry("tb3_1"), tel.append, profile("telemetry"))
+        node.create_subscription(AgentTelemetry, topics.telemetry("tb3_1"), tel.append,
+                                 profile("telemetry"))
         node.create_subscription(TwistStamped, topics.cmd_vel("tb3_1"),
-                                 lambda m: cmds.append((clock(), m.twist.linear.x)), profile("cmd_vel"))
+                                 lambda m: cmds.append((clock(), m.twist.linear.x)),
+                                 profile("cmd_vel"))
         goal = node.create_publisher(PoseStamped, topics.GOAL, profile("latched"))
         g = PoseStamped()
         g.header.frame_id = "world"
         g.pose.position.x, g.pose.position.y, g.pose.orientation.w = 2.5, 2.5, 1.0
         goal.publish(g)
-        wrench = node.create_publisher(WrenchStamped, topics.contact_wrench("tb3_1"), profile("wrench"))
+        wrench = node.create_publisher(WrenchStamped, topics.contact_wrench("tb3_1"),
+                                       profile("wrench"))
 
         def pub_wrench():
             w = WrenchStamped()
@@ -264,7 +273,8 @@ def test_silent_server_is_reported_and_the_agent_stops(rig):
 
         rig.emu.stop()                      # Motive stops streaming (sockets stay open)
         t_stop = clock()
-        assert spin_until(node, lambda: status and status[-1].silent, 10, ex), "silence not reported"
+        assert spin_until(node, lambda: status and status[-1].silent, 10, ex), \
+            "silence not reported"
         s = status[-1]
         assert list(s.tracked) == [False] * 4 and s.seconds_since_frame >= 0.5
         stale = lambda: tel and tel[-1].status == AgentTelemetry.STATUS_STALE_POSE  # noqa: E731
@@ -307,6 +317,7 @@ def test_multicast_natnet_3_0_z_up(tmp_path):
     """Motive's default transmission (multicast), an old bitstream (3.0) and a Z-up stream."""
     import rclpy
     from geometry_msgs.msg import PoseStamped
+
     from etcc_agent import topics
     from etcc_agent.qos import profile
     from etcc_mocap_bridge.loop import free_udp_port
@@ -316,7 +327,8 @@ def test_multicast_natnet_3_0_z_up(tmp_path):
     if not _multicast_works(group):
         pytest.skip("this machine does not deliver IPv4 multicast on the loopback interface")
     port = free_udp_port()
-    emu = NatNetEmulator(BODIES, lambda: {7: ((1.5, -0.5, 0.0), (0.0, 0.0, math.sin(0.2), math.cos(0.2)))},
+    emu = NatNetEmulator(BODIES,
+                         lambda: {7: ((1.5, -0.5, 0.0), (0.0, 0.0, math.sin(0.2), math.cos(0.2)))},
                          version=(3, 0), rate_hz=50.0, command_port=0, up_axis="z", multicast=True,
                          multicast_group=group, data_port=port)
     emu.start()
@@ -333,7 +345,8 @@ def test_multicast_natnet_3_0_z_up(tmp_path):
     rclpy.init(context=ctx)
     node = rclpy.create_node("mcast_probe", context=ctx)
     got = []
-    node.create_subscription(PoseStamped, topics.mocap_pose("payload"), got.append, profile("mocap"))
+    node.create_subscription(PoseStamped, topics.mocap_pose("payload"), got.append,
+                             profile("mocap"))
     ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
     try:

@@ -4,7 +4,6 @@ Each test fails if the behaviour it names is removed. Commands are called in-pro
 `etcc_tools.cli.main` (what `./etcc <command>` runs) unless the shell script itself is the subject;
 toy sizes only.
 """
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -85,7 +84,8 @@ def test_setup_help_prints_help_and_does_not_set_up(tmp_path):
 def test_setup_rejects_unknown_arguments():
     p = subprocess.run([sys.executable, str(ROOT / "tools" / "setup_workspace.py"), "--bogus"],
                        capture_output=True, text=True, timeout=60)
-    assert p.returncode == 2 and "unknown argument" in p.stderr and "workspace ready" not in p.stdout
+    assert (p.returncode == 2 and "unknown argument" in p.stderr
+            and "workspace ready" not in p.stdout)
 
 
 def test_test_help_is_etccs_own_and_short(capsys):
@@ -95,7 +95,8 @@ def test_test_help_is_etccs_own_and_short(capsys):
 
 
 def test_test_help_through_the_script_skips_setup():
-    p = subprocess.run([str(ROOT / "etcc"), "test", "-h"], capture_output=True, text=True, timeout=60)
+    p = subprocess.run([str(ROOT / "etcc"), "test", "-h"], capture_output=True, text=True,
+                       timeout=60)
     assert p.returncode == 0 and p.stdout.startswith("usage: etcc test")
     assert "workspace ready" not in p.stdout
 

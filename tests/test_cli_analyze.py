@@ -45,7 +45,8 @@ def test_truncated_bag_is_flagged_and_success_undetermined(rotation_bag, tmp_pat
     m = json.loads((tmp_path / "a" / "metrics.json").read_text())
     assert m["success"] is None and m["truncated"] == {"steps": 5, "of": STEPS}
     assert any(w.startswith(f"truncated at step 5 of {STEPS}") for w in m["warnings"])
-    assert "| success | undetermined: truncated at step 5 of 10" in (tmp_path / "a" / "metrics.md").read_text()
+    assert ("| success | undetermined: truncated at step 5 of 10"
+            in (tmp_path / "a" / "metrics.md").read_text())
 
 
 def test_a_whole_episode_is_not_truncated(rotation_bag, tmp_path, capsys):
@@ -83,7 +84,8 @@ def test_a_task_against_the_data_of_an_unnamed_bag_is_said(tmp_path, capsys):
 
 
 def test_printed_figures_have_units(rotation_bag, tmp_path, capsys):
-    rc, out, _ = main(capsys, rotation_bag, "--out", tmp_path / "r", "--no-figures", "--steps", STEPS)
+    rc, out, _ = main(capsys, rotation_bag, "--out", tmp_path / "r", "--no-figures", "--steps",
+                      STEPS)
     assert rc == 0 and "E = 1.146 deg (yaw error)" in out and "dT = 0.1 s" in out
     md = (tmp_path / "r" / "metrics.md").read_text()
     assert "| E | 1.146 deg |" in md and "yaw = 1.146 deg" in md
@@ -99,7 +101,8 @@ def test_bad_steps_is_one_line(rotation_bag, capsys):
     one_line_error(rc, capsys.readouterr().err, "--steps", "positive", code=2)
 
 
-def test_the_trajectory_figure_labels_start_end_goal_at_readable_size(rotation_bag, tmp_path, capsys):
+def test_the_trajectory_figure_labels_start_end_goal_at_readable_size(rotation_bag, tmp_path,
+                                                                      capsys):
     import struct
     rc, _, _ = main(capsys, rotation_bag, "--out", tmp_path / "f", "--steps", STEPS)
     assert rc == 0
@@ -113,8 +116,8 @@ def test_the_trajectory_figure_labels_start_end_goal_at_readable_size(rotation_b
         captured[Path(p).name] = [t.get_text() for ax in self.axes if ax.get_legend()
                                   for t in ax.get_legend().get_texts()]
         return orig(self, p, *a, **k)
-    from pathlib import Path
     import unittest.mock as um
+    from pathlib import Path
     with um.patch.object(plt.Figure, "savefig", keep):
         main(capsys, rotation_bag, "--out", tmp_path / "g", "--steps", STEPS)
     labels = captured["trajectories.png"]

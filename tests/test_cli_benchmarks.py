@@ -55,17 +55,19 @@ def fake_measurements(monkeypatch):
     return ran
 
 
-def test_reliability_refuses_to_replace_the_committed_benchmark(capsys, monkeypatch, no_measurement):
+def test_reliability_refuses_to_replace_the_committed_benchmark(capsys, monkeypatch,
+                                                                no_measurement):
     monkeypatch.setenv("ETCC_ROOT", str(ROOT))
-    before = [(ROOT / "benchmarks" / f).read_bytes() for f in ("reliability.md", "reliability.json")]
+    before = [(ROOT / "benchmarks" / f).read_bytes()
+              for f in ("reliability.md", "reliability.json")]
     rc, _, err = run(capsys, "reliability")
     one_line_error(rc, err, "etcc reliability: error:", "reliability.md", "--force", code=2)
     assert [(ROOT / "benchmarks" / f).read_bytes()
             for f in ("reliability.md", "reliability.json")] == before
 
 
-def test_reliability_with_non_default_sizes_writes_into_its_work_folder(capsys, monkeypatch, tmp_path,
-                                                                       fake_measurements):
+def test_reliability_with_non_default_sizes_writes_into_its_work_folder(
+        capsys, monkeypatch, tmp_path, fake_measurements):
     monkeypatch.setenv("ETCC_ROOT", str(tmp_path))
     (tmp_path / "benchmarks").mkdir()
     (tmp_path / "benchmarks" / "reliability.md").write_text("the committed report\n")
@@ -81,8 +83,8 @@ def test_reliability_with_non_default_sizes_writes_into_its_work_folder(capsys, 
     assert fake_measurements == [("trial", 0.0, "lossy", 0), ("trial", 0.2, "lossy", 0)]
 
 
-def test_reliability_force_replaces_the_report_and_keeps_the_stops_section(capsys, monkeypatch,
-                                                                          tmp_path, fake_measurements):
+def test_reliability_force_replaces_the_report_and_keeps_the_stops_section(
+        capsys, monkeypatch, tmp_path, fake_measurements):
     monkeypatch.setenv("ETCC_ROOT", str(tmp_path))
     (tmp_path / "benchmarks").mkdir()
     (tmp_path / "benchmarks" / "reliability.md").write_text(
@@ -113,8 +115,8 @@ def test_reliability_bad_options_are_one_line(capsys, monkeypatch, tmp_path, no_
     assert not (tmp_path / "out").exists()
 
 
-def test_reliability_prints_a_progress_line_with_an_eta_after_each_item(capsys, monkeypatch,
-                                                                        tmp_path, fake_measurements):
+def test_reliability_prints_a_progress_line_with_an_eta_after_each_item(
+        capsys, monkeypatch, tmp_path, fake_measurements):
     monkeypatch.setenv("ETCC_ROOT", str(tmp_path))
     rc, out, err = run(capsys, "reliability", "--trials", "2", "--default-dds-trials", "0",
                        "--losses", "0.1")
@@ -211,5 +213,6 @@ def test_estimator_eval_prints_a_progress_line_with_an_eta_after_each_block(caps
     rc, out, err = run(capsys, "estimator-eval", "--episodes", "1", "--policies", tmp_path)
     assert rc == 0, err
     lines = [ln for ln in out.splitlines() if ln.startswith("etcc estimator-eval: [")]
-    assert [ln.split("]")[0] for ln in lines] == [f"etcc estimator-eval: [{k}/8" for k in range(1, 9)]
+    assert [ln.split("]")[0] for ln in lines] == [f"etcc estimator-eval: [{k}/8"
+                                                   for k in range(1, 9)]
     assert all("ETA" in ln for ln in lines[:-1]) and lines[-1].endswith("done"), lines

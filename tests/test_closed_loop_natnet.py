@@ -5,8 +5,6 @@ and every pose the bridge published equals the simulator's, rounded to float32, 
 stamp (etcc_mocap_bridge.loop)."""
 import collections
 import io
-import math
-import os
 import threading
 
 import numpy as np
@@ -22,6 +20,7 @@ ROBOTS = ["tb3_1", "tb3_2", "tb3_3"]
 def test_rotation_through_natnet_reaches_the_goal(tmp_path):
     import rclpy
     from geometry_msgs.msg import PoseStamped, WrenchStamped
+
     from etcc_agent import topics
     from etcc_agent.qos import profile
     from etcc_mocap_bridge import loop
@@ -43,7 +42,8 @@ def test_rotation_through_natnet_reaches_the_goal(tmp_path):
             pass
     la = Launcher(specs, time_limit=420, grace=5.0, out=Out(), log_dir=tmp_path / "logs")
     rc = []
-    th = threading.Thread(target=lambda: rc.append(la.run(install_signal_handlers=False)), daemon=True)
+    th = threading.Thread(target=lambda: rc.append(la.run(install_signal_handlers=False)),
+                          daemon=True)
 
     ctx = rclpy.Context()
     rclpy.init(context=ctx)
@@ -59,16 +59,20 @@ def test_rotation_through_natnet_reaches_the_goal(tmp_path):
             store[b][round(stamp_s(m.header.stamp), 6)] = (p.x, p.y, p.z, q.x, q.y, q.z, q.w)
         return cb
     for b in ["payload"] + ROBOTS:
-        node.create_subscription(PoseStamped, loop.TRUTH + topics.mocap_pose(b), pose(truth, b), profile("mocap"))
-        node.create_subscription(PoseStamped, topics.mocap_pose(b), pose(bridged, b), profile("mocap"))
+        node.create_subscription(PoseStamped, loop.TRUTH + topics.mocap_pose(b), pose(truth, b),
+                                 profile("mocap"))
+        node.create_subscription(PoseStamped, topics.mocap_pose(b), pose(bridged, b),
+                                 profile("mocap"))
     for r in ROBOTS:
         node.create_subscription(WrenchStamped, loop.TRUTH + topics.contact_wrench(r),
-                                 lambda m, r=r: w_true.__setitem__((r, round(stamp_s(m.header.stamp), 6)),
-                                                                   (m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z)),
+                                 lambda m, r=r: w_true.__setitem__(
+                                     (r, round(stamp_s(m.header.stamp), 6)),
+                                     (m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z)),
                                  profile("wrench"))
         node.create_subscription(WrenchStamped, topics.contact_wrench(r),
-                                 lambda m, r=r: w_est.__setitem__((r, round(stamp_s(m.header.stamp), 6)),
-                                                                  (m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z)),
+                                 lambda m, r=r: w_est.__setitem__(
+                                     (r, round(stamp_s(m.header.stamp), 6)),
+                                     (m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z)),
                                  profile("wrench"))
     node.create_subscription(MocapStatus, topics.MOCAP_STATUS, status.append, profile("status"))
     ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
@@ -83,7 +87,8 @@ def test_rotation_through_natnet_reaches_the_goal(tmp_path):
         ex.shutdown()
         rclpy.try_shutdown(context=ctx)
     text = log.getvalue()
-    assert rc == [0] and summaries, f"episode failed (rc {rc}); logs in {tmp_path / 'logs'}\n{text[-3000:]}"
+    assert rc == [0] and summaries, \
+        f"episode failed (rc {rc}); logs in {tmp_path / 'logs'}\n{text[-3000:]}"
     s = summaries[-1]
     assert s["steps"] == 200
     assert s["success"] and s["error_yaw_deg"] <= 10.0, f"payload did not reach the goal: {s}"
@@ -117,6 +122,6 @@ def test_rotation_through_natnet_reaches_the_goal(tmp_path):
     E = np.array([w_est[k] for k in keys])
     rmse_tau = float(np.sqrt(((E[:, 2] - T[:, 2]) ** 2).mean()))
     zero_tau = float(np.sqrt((T[:, 2] ** 2).mean()))
-    print(f"closed loop: {compared} poses compared, wrench pairs {len(keys)}, RMSE tau {rmse_tau:.2f} "
-          f"N m (zero estimate {zero_tau:.2f}), episode {s}")
+    print(f"closed loop: {compared} poses compared, wrench pairs {len(keys)}, "
+          f"RMSE tau {rmse_tau:.2f} N m (zero estimate {zero_tau:.2f}), episode {s}")
     assert rmse_tau < zero_tau, "the estimate is no better than saying 0"

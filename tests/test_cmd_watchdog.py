@@ -20,6 +20,7 @@ def wd():
     from geometry_msgs.msg import TwistStamped
     from rclpy.parameter import Parameter
     from std_msgs.msg import Bool
+
     from etcc_agent import topics
     from etcc_agent.cmd_watchdog import CmdWatchdog
     from etcc_agent.qos import profile
@@ -53,7 +54,8 @@ def wd():
     r = R()
     r.node = node
     peer.create_subscription(TwistStamped, topics.cmd_vel("tb3_1"),
-                             lambda m: r.cmds.append((time.monotonic(), m.twist.linear.x, m.twist.angular.z)),
+                             lambda m: r.cmds.append((time.monotonic(), m.twist.linear.x,
+                                                      m.twist.angular.z)),
                              profile("cmd_vel"))
     r.spin(1.0)
     yield r
@@ -111,6 +113,7 @@ def wd_sim(request):
     from geometry_msgs.msg import TwistStamped
     from rclpy.parameter import Parameter
     from rosgraph_msgs.msg import Clock
+
     from etcc_agent import topics
     from etcc_agent.cmd_watchdog import CmdWatchdog
     from etcc_agent.qos import profile
@@ -126,8 +129,8 @@ def wd_sim(request):
     peer = rclpy.create_node("fake_agent", context=ctx)
     tel = peer.create_publisher(AgentTelemetry, topics.telemetry("tb3_1"), profile("telemetry"))
     cmds = []
-    peer.create_subscription(TwistStamped, topics.cmd_vel("tb3_1"), lambda m: cmds.append(time.monotonic()),
-                             profile("cmd_vel"))
+    peer.create_subscription(TwistStamped, topics.cmd_vel("tb3_1"),
+                             lambda m: cmds.append(time.monotonic()), profile("cmd_vel"))
     ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
     for n in (sim, node, peer):
         ex.add_node(n)
@@ -146,7 +149,8 @@ def wd_sim(request):
     end = time.monotonic() + 10
     while time.monotonic() < end and not node.sim_query.answered:
         spin(0.1)
-    assert node.sim_query.answered and node.sim_query.timer.is_canceled(), "the simulator's mode was not read"
+    assert node.sim_query.answered and node.sim_query.timer.is_canceled(), \
+        "the simulator's mode was not read"
     yield request.param, node, spin, cmds
     for n in (sim, node, peer):
         n.destroy_node()
@@ -179,6 +183,7 @@ def test_hung_agents_robot_ends_stopped(tmp_path, monkeypatch):
     its telemetry, the watchdog's heartbeat, stops. The launcher's SIGKILL ends it afterwards."""
     import os
     import signal
+
     from etcc_tools import safety
 
     def hang(run, r):
@@ -202,6 +207,7 @@ def _watched_robots_end_stopped(r):
         assert t is not None and 0.35 < t < 1.0, s
         assert s["last_cmd_in_force"] == [0.0, 0.0], s
         assert s["kill_to_rest_sim_s"] is not None and not s["moving_3s_after"], s
-    # the control: nothing stops a robot whose agent died when it has neither a timeout nor a watchdog
+    # the control: nothing stops a robot whose agent died when it has neither a timeout nor a
+    # watchdog
     assert control[0]["kill_to_zero_cmd_wall_s"] is None
     assert control[0]["last_cmd_in_force"] != [0.0, 0.0], control[0]

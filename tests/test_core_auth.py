@@ -18,10 +18,11 @@ def team(tmp_path):
     return doc, path
 
 
-def _est(v, sender="tb3_2", receiver="tb3_1", step=10, rnd=0, c=(1.0, 2.0, 3.0), n=3, epoch=1, mac=None):
+def _est(v, sender="tb3_2", receiver="tb3_1", step=10, rnd=0, c=(1.0, 2.0, 3.0), n=3, epoch=1,
+         mac=None):
     if mac is None:
-        mac = v.signer.keys.key_for(sender, receiver) and auth.Signer(v.signer.keys, sender).estimate(
-            receiver, step, rnd, c, n)
+        mac = (v.signer.keys.key_for(sender, receiver)
+               and auth.Signer(v.signer.keys, sender).estimate(receiver, step, rnd, c, n))
     return v.check_estimate(sender, receiver, step, rnd, c, n, epoch, mac)
 
 
@@ -74,7 +75,8 @@ def test_valid_messages_verify_and_every_field_is_covered(team):
     _, path = team
     ring = auth.load_key_file(path)
     s2 = auth.Signer(ring, "tb3_2")
-    good = dict(sender="tb3_2", receiver="tb3_1", step=10, rnd=1, c=(1.0, 2.0, 3.0), n_assumed=3, epoch=1)
+    good = dict(sender="tb3_2", receiver="tb3_1", step=10, rnd=1, c=(1.0, 2.0, 3.0), n_assumed=3,
+                epoch=1)
     mac = s2.estimate("tb3_1", 10, 1, (1.0, 2.0, 3.0), 3)
     assert auth.Verifier(ring, "tb3_1").check_estimate(**good, mac=mac) is None
     changes = {"sender": "tb3_3", "step": 11, "rnd": 2, "c": (1.0, 2.0, 3.0000001), "n_assumed": 4}
@@ -82,7 +84,8 @@ def test_valid_messages_verify_and_every_field_is_covered(team):
         assert auth.Verifier(ring, "tb3_1").check_estimate(**{**good, k: v}, mac=mac) == "mac", k
     assert auth.Verifier(ring, "tb3_1").check_estimate(**{**good, "epoch": 2}, mac=mac) == "epoch"
     # the message is bound to its receiver: tb3_3 (holding the team key too) refuses it
-    assert auth.Verifier(ring, "tb3_3").check_estimate(**{**good, "receiver": "tb3_3"}, mac=mac) == "mac"
+    assert auth.Verifier(ring, "tb3_3").check_estimate(**{**good, "receiver": "tb3_3"},
+                                                       mac=mac) == "mac"
     req = dict(sender="tb3_2", receiver="tb3_1", step=10, seq=5, on=True, ack=True, epoch=1)
     rmac = s2.request("tb3_1", 10, 5, True, True)
     assert auth.Verifier(ring, "tb3_1").check_request(**req, mac=rmac) is None
@@ -95,7 +98,8 @@ def test_unsigned_and_foreign_key_messages_are_forged(team, tmp_path):
     ring = auth.load_key_file(path)
     v = auth.Verifier(ring, "tb3_1")
     assert v.check_estimate("tb3_2", "tb3_1", 1, 0, (0, 0, 0), 3, 0, bytes(32)) == "unsigned"
-    other = auth.KeyRing("lab", 1, "team", tuple(ROBOTS), master=b"x" * 32)   # same names, other key
+    # same names, other key
+    other = auth.KeyRing("lab", 1, "team", tuple(ROBOTS), master=b"x" * 32)
     mac = auth.Signer(other, "tb3_2").estimate("tb3_1", 1, 0, (0, 0, 0), 3)
     assert v.check_estimate("tb3_2", "tb3_1", 1, 0, (0, 0, 0), 3, 1, mac) == "mac"
     assert v.check_estimate("tb3_2", "tb3_1", 1, 0, (0, 0, 0), 3, 1, b"short") == "unsigned"
@@ -116,7 +120,8 @@ def test_replays_and_old_messages_are_refused(team):
     s2, v = auth.Signer(ring, "tb3_2"), auth.Verifier(ring, "tb3_1", width=4)
 
     def est(step, rnd):
-        return v.check_estimate("tb3_2", "tb3_1", step, rnd, (1, 2, 3), 3, 1, s2.estimate("tb3_1", step, rnd, (1, 2, 3), 3))
+        return v.check_estimate("tb3_2", "tb3_1", step, rnd, (1, 2, 3), 3, 1,
+                                s2.estimate("tb3_1", step, rnd, (1, 2, 3), 3))
 
     assert est(10, 0) is None and est(10, 1) is None
     assert est(10, 1) == "replay" and est(10, 0) == "replay"     # a copy, an earlier round
@@ -128,7 +133,8 @@ def test_replays_and_old_messages_are_refused(team):
     seq = [s2.next_seq("tb3_1") for _ in range(3)]
 
     def req(step, q, on, ack):
-        return v.check_request("tb3_2", "tb3_1", step, q, on, ack, 1, s2.request("tb3_1", step, q, on, ack))
+        return v.check_request("tb3_2", "tb3_1", step, q, on, ack, 1,
+                               s2.request("tb3_1", step, q, on, ack))
 
     assert req(20, seq[0], True, False) is None and req(20, seq[1], True, True) is None
     assert req(20, seq[0], True, False) == "replay"
@@ -142,8 +148,10 @@ def test_forged_messages_do_not_move_the_window(team):
     ring = auth.load_key_file(path)
     s2, v = auth.Signer(ring, "tb3_2"), auth.Verifier(ring, "tb3_1", width=4)
     assert v.check_estimate("tb3_2", "tb3_1", 1000, 0, (0, 0, 0), 3, 1, b"\1" * 32) == "mac"
-    assert v.check_estimate("tb3_2", "tb3_1", 1000, 0, (0, 0, 0), 3, 1, b"\1" * 32) == "mac"   # not "replay"
-    assert v.check_estimate("tb3_2", "tb3_1", 10, 0, (0, 0, 0), 3, 1, s2.estimate("tb3_1", 10, 0, (0, 0, 0), 3)) is None
+    # not "replay"
+    assert v.check_estimate("tb3_2", "tb3_1", 1000, 0, (0, 0, 0), 3, 1, b"\1" * 32) == "mac"
+    assert v.check_estimate("tb3_2", "tb3_1", 10, 0, (0, 0, 0), 3, 1,
+                            s2.estimate("tb3_1", 10, 0, (0, 0, 0), 3)) is None
 
 
 def test_per_pair_files_interoperate_with_the_team_key_and_hold_only_own_links(team, tmp_path):
@@ -153,7 +161,8 @@ def test_per_pair_files_interoperate_with_the_team_key_and_hold_only_own_links(t
     assert r1.scope == "pair" and sorted(r1.pair_keys) == ["tb3_1__tb3_2", "tb3_1__tb3_3"]
     assert r1.key_for("tb3_2", "tb3_3") is None                   # not its link
     mac = auth.Signer(rt, "tb3_2").estimate("tb3_1", 3, 0, (1, 1, 1), 3)
-    assert auth.Verifier(r1, "tb3_1").check_estimate("tb3_2", "tb3_1", 3, 0, (1, 1, 1), 3, 1, mac) is None
+    assert auth.Verifier(r1, "tb3_1").check_estimate("tb3_2", "tb3_1", 3, 0, (1, 1, 1), 3, 1,
+                                                     mac) is None
     with pytest.raises(auth.KeyFileError, match="no pair key"):
         auth.Signer(r1, "tb3_2")
 
@@ -164,7 +173,8 @@ def test_rotation_changes_the_key_and_the_epoch(team, tmp_path):
     doc2 = auth.team_document("lab", ROBOTS, epoch=2)
     ring2 = auth.load_key_file(auth.write_key_file(tmp_path / "t2.key", doc2))
     mac = auth.Signer(ring1, "tb3_2").estimate("tb3_1", 1, 0, (0, 0, 0), 3)
-    assert auth.Verifier(ring2, "tb3_1").check_estimate("tb3_2", "tb3_1", 1, 0, (0, 0, 0), 3, 1, mac) == "epoch"
+    assert auth.Verifier(ring2, "tb3_1").check_estimate("tb3_2", "tb3_1", 1, 0, (0, 0, 0), 3, 1,
+                                                        mac) == "epoch"
     assert auth.fingerprint(ring1) != auth.fingerprint(ring2)
 
 
@@ -184,17 +194,22 @@ def test_keys_command(tmp_path):
     """`etcc keys generate/show/rotate` through the module's main (no ROS needed)."""
     from etcc_tools import keys
     d = tmp_path / "lab"
-    assert keys.main(["generate", "--team", "lab", "--robots", "tb3_1,tb3_2", "--out", str(d), "--per-pair"]) == 0
+    assert keys.main(["generate", "--team", "lab", "--robots", "tb3_1,tb3_2", "--out", str(d),
+                      "--per-pair"]) == 0
     assert stat.S_IMODE(d.stat().st_mode) == 0o700
     for f in ("team.key", "tb3_1.key", "tb3_2.key"):
         assert stat.S_IMODE((d / f).stat().st_mode) == 0o600
     key_hex = auth.load_key_file(d / "team.key").master.hex()
-    assert keys.main(["generate", "--team", "lab", "--robots", "tb3_1", "--out", str(d)]) == 2  # exists
+    # exists
+    assert keys.main(["generate", "--team", "lab", "--robots", "tb3_1", "--out", str(d)]) == 2
     assert keys.main(["rotate", "--dir", str(d)]) == 0
     r = auth.load_key_file(d / "team.key")
-    assert r.epoch == 2 and r.master.hex() != key_hex and auth.load_key_file(d / "tb3_2.key").epoch == 2
+    assert (r.epoch == 2 and r.master.hex() != key_hex
+            and auth.load_key_file(d / "tb3_2.key").epoch == 2)
     os.chmod(d / "team.key", 0o644)
-    p = subprocess.run([sys.executable, "-c", "import sys; from etcc_tools import keys; sys.exit(keys.main(sys.argv[1:]))",
+    p = subprocess.run([sys.executable, "-c",
+                        "import sys; from etcc_tools import keys; "
+                        "sys.exit(keys.main(sys.argv[1:]))",
                         "show", str(d / "team.key")], capture_output=True, text=True,
                        env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
     assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1 and "chmod 600" in p.stderr

@@ -75,7 +75,8 @@ def test_step_agent_matches_step_matrix(gc, gain):
     expected = consensus.step_matrix(c, A, gain)
     for i in range(len(c)):
         received = [c[j] for j in np.flatnonzero(A[i])]
-        np.testing.assert_allclose(consensus.step_agent(c[i], received, gain), expected[i], atol=1e-9)
+        np.testing.assert_allclose(consensus.step_agent(c[i], received, gain), expected[i],
+                                   atol=1e-9)
 
 
 @FAST

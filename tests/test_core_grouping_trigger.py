@@ -46,7 +46,8 @@ def test_rotation_helpers():
     np.testing.assert_allclose(R[1] @ [1.0, 0.0], [0.0, 1.0], atol=1e-12)
     v = np.array([[1.0, 2.0], [-3.0, 0.5]])
     yaw = np.array([0.3, -2.0])
-    np.testing.assert_allclose(geometry.rotate(v, yaw), np.einsum("bij,bj->bi", geometry.rot2(yaw), v))
+    np.testing.assert_allclose(geometry.rotate(v, yaw),
+                               np.einsum("bij,bj->bi", geometry.rot2(yaw), v))
     np.testing.assert_allclose(geometry.to_world(geometry.to_body(v, yaw), yaw), v)
     np.testing.assert_allclose(geometry.to_body([1.0, 0.0], np.pi / 2), [0.0, -1.0], atol=1e-12)
 

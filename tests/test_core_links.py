@@ -126,7 +126,8 @@ def test_a_missing_estimate_sits_the_round_out():
     A = np.array([[0, 1, 0], [1, 0, 1], [0, 1, 0]], bool)
     c0 = np.array([[3.0, 0, 0], [0, 0, 0], [-3.0, 0, 0]])
     # tb3_1 -> tb3_2 lost in round 0: tb3_2 takes only tb3_3's term; tb3_1 still takes tb3_2's
-    got = distributed_consensus(c0, A, 0.2, 1, deliver=lambda s, r_, rnd: (s, r_) != ("tb3_1", "tb3_2"))
+    got = distributed_consensus(c0, A, 0.2, 1,
+                                deliver=lambda s, r_, rnd: (s, r_) != ("tb3_1", "tb3_2"))
     assert np.allclose(got[1], 0.2 * (c0[2] - c0[1]))
     assert np.allclose(got[0], c0[0] + 0.2 * (c0[1] - c0[0]))
     assert np.all(np.isfinite(got))

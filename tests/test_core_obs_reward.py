@@ -76,15 +76,15 @@ def test_build_columns():
     w = world(np.random.default_rng(0))
     o = ob.build(**w)
     assert o.shape == (3, 12) and o.dtype == np.float32
-    I = ob.OBS_INDEX
+    ix = ob.OBS_INDEX
     e = ob.error(w["payload_pos"], w["payload_yaw"], w["goal_pos"], w["goal_yaw"])
     for i in range(3):
-        np.testing.assert_allclose(o[i, I["e_x"]:I["e_yaw"] + 1], e, rtol=1e-6)
-        np.testing.assert_allclose(o[i, I["v_x"]:I["v_y"] + 1], w["payload_vel"], rtol=1e-6)
-        assert o[i, I["w"]] == pytest.approx(w["payload_omega"], rel=1e-6)
-        np.testing.assert_allclose(o[i, I["x_i"]:I["y_i"] + 1], w["agent_pos"][i], rtol=1e-6)
-        assert o[i, I["yaw_i"]] == pytest.approx(w["agent_yaw"][i], rel=1e-6)
-        np.testing.assert_allclose(o[i, I["c_Fx"]:], w["c"][i], rtol=1e-6)
+        np.testing.assert_allclose(o[i, ix["e_x"]:ix["e_yaw"] + 1], e, rtol=1e-6)
+        np.testing.assert_allclose(o[i, ix["v_x"]:ix["v_y"] + 1], w["payload_vel"], rtol=1e-6)
+        assert o[i, ix["w"]] == pytest.approx(w["payload_omega"], rel=1e-6)
+        np.testing.assert_allclose(o[i, ix["x_i"]:ix["y_i"] + 1], w["agent_pos"][i], rtol=1e-6)
+        assert o[i, ix["yaw_i"]] == pytest.approx(w["agent_yaw"][i], rel=1e-6)
+        np.testing.assert_allclose(o[i, ix["c_Fx"]:], w["c"][i], rtol=1e-6)
 
 
 def test_build_batched_equals_loop():

@@ -35,6 +35,7 @@ GRACE_STEPS = 5            # stale_after (0.3 s = 3 steps) + 2 steps
 
 def test_robots_leave_and_join_while_running(tmp_path):
     import rclpy
+
     from etcc_agent import topics
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry
@@ -53,7 +54,8 @@ def test_robots_leave_and_join_while_running(tmp_path):
     last_step = {}
     for r in [*cfg.robot_names(), "tb3_6"]:
         node.create_subscription(AgentTelemetry, topics.telemetry(r),
-                                 lambda m: last_step.__setitem__(m.robot, m.step), profile("telemetry"))
+                                 lambda m: last_step.__setitem__(m.robot, m.step),
+                                 profile("telemetry"))
 
     def spin_until(pred, timeout):
         end = time.monotonic() + timeout
@@ -85,14 +87,17 @@ def test_robots_leave_and_join_while_running(tmp_path):
         for r in removed:
             call(RemoveRobot, topics.SIM_REMOVE_ROBOT, "no robot", name=r)
         k_removed = max(last_step.values())
-        # the new robot's agent boots first (it waits, no pose of its own yet): its start-up (several
-        # wall seconds on a loaded machine, while the lockstep simulator runs on faster than real
-        # time) is not what this test measures; it once left the agent 46 steps or none before the end
-        params = dict(next(s for s in run.launcher.specs if s.name == "agent_tb3_1").params, robot="tb3_6")
+        # the new robot's agent boots first (it waits, no pose of its own yet): its start-up
+        # (several wall seconds on a loaded machine, while the lockstep simulator runs on faster
+        # than real time) is not what this test measures; it once left the agent 46 steps or none
+        # before the end
+        params = dict(next(s for s in run.launcher.specs if s.name == "agent_tb3_1").params,
+                      robot="tb3_6")
         run.launcher.add(ProcessSpec("agent_tb3_6", run=("etcc_agent", "agent_node"), params=params,
                                      on_exit="ignore"))
         assert spin_until(lambda: max(last_step.values()) >= 80, 300), last_step
-        call(AddRobot, topics.SIM_ADD_ROBOT, "exists already", name="tb3_6", x=3.0, y=1.0, yaw=math.pi / 2)
+        call(AddRobot, topics.SIM_ADD_ROBOT, "exists already", name="tb3_6", x=3.0, y=1.0,
+             yaw=math.pi / 2)
         k_added = max(last_step.values())
         rc, summaries = run.wait(400)
     finally:
@@ -115,7 +120,8 @@ def test_robots_leave_and_join_while_running(tmp_path):
         elif topic.startswith("/mocap/") and topic.endswith("/pose"):
             body = topic.split("/")[2]
             if body != "payload":
-                poses[int(round(stamp_s(m.header.stamp) / DT))][body] = np.array([m.pose.position.x, m.pose.position.y])
+                poses[int(round(stamp_s(m.header.stamp) / DT))][body] = np.array(
+                    [m.pose.position.x, m.pose.position.y])
     remaining = ["tb3_1", "tb3_2", "tb3_3"]
     assert set(tel) >= {*remaining, "tb3_6"}, sorted(tel)
     first = min(min(v) for v in tel.values())
@@ -138,7 +144,8 @@ def test_robots_leave_and_join_while_running(tmp_path):
             # the recorder may miss a best-effort pose: a robot is there if it was seen near k
             present = set().union(*(poses.get(kk, {}).keys() for kk in range(k - 3, k + 4)))
             if not tr <= present | ({*removed} if k <= k_rm + GRACE_STEPS else set()):
-                problems.append((r, k, "tracks a robot that is not there", sorted(tr), sorted(present)))
+                problems.append((r, k, "tracks a robot that is not there", sorted(tr),
+                                 sorted(present)))
             if k > k_rm + GRACE_STEPS and tr & set(removed):
                 problems.append((r, k, "still tracks a removed robot", sorted(tr)))
             # the K nearest by the recorded poses of this frame (or the one before)
@@ -156,7 +163,8 @@ def test_robots_leave_and_join_while_running(tmp_path):
             elif not ok:
                 problems.append((r, k, "K nearest differ from the mocap poses", nb[:m.n_nearest]))
     assert checked > 400, f"only {checked} OK telemetry messages checked"
-    assert unchecked_knn < 0.1 * checked, f"{unchecked_knn} of {checked} without the poses to check K nearest"
+    assert unchecked_knn < 0.1 * checked, \
+        f"{unchecked_knn} of {checked} without the poses to check K nearest"
     assert not problems, f"{len(problems)} problems, first: {problems[:10]}"
 
     # every remaining agent counted 5 robots before (once the first frames are in: a robot whose
@@ -169,8 +177,10 @@ def test_robots_leave_and_join_while_running(tmp_path):
         assert all("tb3_6" in m.tracked and m.n_assumed == 4 for m in end), \
             (r, [(m.step, list(m.tracked)) for m in end])
     ok6 = [m for m in tel["tb3_6"].values() if m.status == AgentTelemetry.STATUS_OK]
-    assert len(ok6) >= 50 and any(abs(m.u[0]) > 0 or abs(m.u[1]) > 0 for m in ok6), "tb3_6's agent never drove"
+    assert len(ok6) >= 50 and any(abs(m.u[0]) > 0 or abs(m.u[1]) > 0 for m in ok6), \
+        "tb3_6's agent never drove"
     assert max(tel["tb3_4"]) <= k_removed + 1 and max(tel["tb3_5"]) <= k_removed + 1
     assert last - first >= 195
     print(f"join/leave: removed {removed} at step {k_removed}, added tb3_6 at step {k_added}; "
-          f"{checked} telemetry messages checked ({unchecked_knn} without poses for K nearest); final yaw error {s['error_yaw_deg']:.2f} deg")
+          f"{checked} telemetry messages checked ({unchecked_knn} without poses for K nearest); "
+          f"final yaw error {s['error_yaw_deg']:.2f} deg")

@@ -12,7 +12,6 @@ import os
 import signal
 import time
 
-import numpy as np
 import pytest
 
 from etcc_agent.msgconv import stamp_s
@@ -60,7 +59,8 @@ def test_rotation_episode_five_agents(tmp_path):
     assert live_total > 0, "no link was ever live: the test would prove nothing"
     assert asym == 0, f"{asym} directed live links without their reverse"
     # every estimate i -> j has its j -> i in the same step and round
-    unmatched = [(k, r, i, j, c, est_pairs[(k, r, j, i)]) for (k, r, i, j), c in list(est_pairs.items())
+    unmatched = [(k, r, i, j, c, est_pairs[(k, r, j, i)])
+                 for (k, r, i, j), c in list(est_pairs.items())
                  if est_pairs[(k, r, j, i)] != c]
     assert not unmatched, f"(step, round, i, j, n i->j, n j->i): {unmatched[:20]}"
     sent = sum(m.messages_sent for v in tel.values() for m in v.values())
@@ -69,11 +69,13 @@ def test_rotation_episode_five_agents(tmp_path):
         by_sender[(k, i)] += c
     diff = [(k, i, m.messages_sent, by_sender[(k, i)]) for k, v in tel.items() for i, m in v.items()
             if m.messages_sent != by_sender[(k, i)]]
-    assert n_est == sent, f"{n_est} estimates in the bag, {sent} in the telemetry; (step, robot, telemetry, bag): {diff[:20]}"
+    assert n_est == sent, (f"{n_est} estimates in the bag, {sent} in the telemetry; "
+                           f"(step, robot, telemetry, bag): {diff[:20]}")
 
     m, _ = analyze.analyze(analyze.load_run(bag))
     assert m["success"] and m["E"] <= math.radians(10)
-    in_range = sum(c for (k, _r, _i, _j), c in est_pairs.items() if m["first_step"] <= k <= m["last_step"])
+    in_range = sum(c for (k, _r, _i, _j), c in est_pairs.items()
+                   if m["first_step"] <= k <= m["last_step"])
     assert m["C"]["messages"] == in_range > 0
 
 
@@ -105,6 +107,7 @@ def test_killing_one_agent_leaves_the_others_running_and_its_robot_stopped(tmp_p
     (a known bug, below) is an expected failure once the dead agent's checks have passed."""
     import rclpy
     from geometry_msgs.msg import TwistStamped
+
     from etcc_agent import topics
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry
@@ -122,9 +125,11 @@ def test_killing_one_agent_leaves_the_others_running_and_its_robot_stopped(tmp_p
     last_step, last_cmd = {}, {}
     for r in cfg.robot_names():
         node.create_subscription(AgentTelemetry, topics.telemetry(r),
-                                 lambda m: last_step.__setitem__(m.robot, m.step), profile("telemetry"))
+                                 lambda m: last_step.__setitem__(m.robot, m.step),
+                                 profile("telemetry"))
         node.create_subscription(TwistStamped, topics.cmd_vel(r),
-                                 lambda m, r=r: last_cmd.__setitem__(r, (m.twist.linear.x, m.twist.angular.z)),
+                                 lambda m, r=r: last_cmd.__setitem__(r, (m.twist.linear.x,
+                                                                         m.twist.angular.z)),
                                  profile("cmd_vel"))
 
     def spin_until(pred, timeout):
@@ -136,7 +141,8 @@ def test_killing_one_agent_leaves_the_others_running_and_its_robot_stopped(tmp_p
     victim_name = "tb3_3"
     others = [r for r in cfg.robot_names() if r != victim_name]
     try:
-        assert spin_until(lambda: len(last_step) == 5 and min(last_step.values()) >= 40, 200), last_step
+        assert spin_until(lambda: len(last_step) == 5 and min(last_step.values()) >= 40, 200), \
+            last_step
         # killed while driving: a robot that stood still anyway would prove nothing
         assert spin_until(lambda: last_cmd.get(victim_name, (0, 0)) != (0.0, 0.0), 60), last_cmd
         victim = next(p for p in run.launcher.procs if p.spec.name == f"agent_{victim_name}")
@@ -146,7 +152,8 @@ def test_killing_one_agent_leaves_the_others_running_and_its_robot_stopped(tmp_p
         assert victim.popen.poll() is not None
         assert last_step[victim_name] <= k_kill + 1, "the killed agent kept publishing"
         assert run.launcher.failed is None
-        assert all(p.popen.poll() is None for p in run.launcher.procs if p.spec.name != f"agent_{victim_name}")
+        assert all(p.popen.poll() is None for p in run.launcher.procs
+                   if p.spec.name != f"agent_{victim_name}")
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

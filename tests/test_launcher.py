@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from etcc_tools.launcher import LaunchError, Launcher, ProcessSpec, load_launch_file
+from etcc_tools.launcher import Launcher, LaunchError, ProcessSpec, load_launch_file
 
 PY = sys.executable
 SLEEPER = [PY, "-c", "import time, sys\nprint('up', flush=True)\nwhile True: time.sleep(0.1)"]
@@ -84,7 +84,8 @@ def test_required_process_finishing_ends_the_launch_with_success():
 
 
 def test_ignored_failure_does_not_stop_the_launch():
-    la = Launcher([ProcessSpec("probe", cmd=CRASHES, on_exit="ignore"), ProcessSpec("s", cmd=SLEEPER)],
+    la = Launcher([ProcessSpec("probe", cmd=CRASHES, on_exit="ignore"),
+                   ProcessSpec("s", cmd=SLEEPER)],
                   time_limit=1.0, out=io.StringIO())
     assert la.run(install_signal_handlers=False) == 0
     assert la.failed is None
@@ -169,7 +170,8 @@ def test_ctrl_c_to_the_launcher_command_stops_children(tmp_path):
     p = subprocess.Popen([PY, "-m", "etcc_tools.launcher", str(f)], stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, env=env)
     deadline = time.monotonic() + 20
-    while time.monotonic() < deadline and (not pidfile.exists() or len(pidfile.read_text().split()) < 2):
+    while time.monotonic() < deadline and (not pidfile.exists()
+                                           or len(pidfile.read_text().split()) < 2):
         time.sleep(0.05)
     pids = [int(x) for x in pidfile.read_text().split()]
     assert len(pids) == 2 and all(_alive(x) for x in pids)
@@ -222,8 +224,10 @@ def test_a_top_level_typo_is_an_error_naming_the_key(tmp_path, key, hint):
     with pytest.raises(LaunchError, match=f"unknown key '{key}' \\(did you mean '{hint}'\\?\\)"):
         load_launch_file(f)
     p = subprocess.run([PY, "-m", "etcc_tools.launcher", str(f)], capture_output=True, text=True,
-                       env=dict(os.environ, PYTHONPATH=str(Path(__file__).parents[1] / "src" / "etcc_tools")))
-    assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1 and key in p.stderr, p.stderr
+                       env=dict(os.environ,
+                                PYTHONPATH=str(Path(__file__).parents[1] / "src" / "etcc_tools")))
+    assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1 and key in p.stderr, \
+        p.stderr
 
 
 def test_children_get_default_sigint_even_when_the_launcher_ignores_it():
@@ -243,7 +247,8 @@ def test_children_get_default_sigint_even_when_the_launcher_ignores_it():
 
 def test_agents_without_key_or_auth_get_one_per_run_team_key(tmp_path):
     """docs/security.md: an agent_node given neither key_file nor auth gets the launch's per-run
-    team key (one for all, 0600 in a 0700 folder, named in the output); one given either keeps it."""
+    team key (one for all, 0600 in a 0700 folder, named in the output); one given either keeps
+    it."""
     import stat
 
     from etcc_agent.core import auth
@@ -260,7 +265,8 @@ def test_agents_without_key_or_auth_get_one_per_run_team_key(tmp_path):
     assert "key_file" in specs[0].params, specs[0].params
     key = Path(specs[0].params["key_file"])
     assert specs[1].params["key_file"] == str(key)
-    assert stat.S_IMODE(key.stat().st_mode) == 0o600 and stat.S_IMODE(key.parent.stat().st_mode) == 0o700
+    assert (stat.S_IMODE(key.stat().st_mode) == 0o600
+            and stat.S_IMODE(key.parent.stat().st_mode) == 0o700)
     assert auth.load_key_file(key).key_for("tb3_1", "tb3_2") is not None
     assert f"per-run team key for the agents: {key}" in out.getvalue()
     assert specs[2].params["key_file"] == str(own)

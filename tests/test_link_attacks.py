@@ -39,10 +39,12 @@ E_TOL_DEG = 0.5
 
 
 class Attacker:
-    """A foreign node: publishes and listens on every pair topic of the team; `kind` picks the attack."""
+    """A foreign node: publishes and listens on every pair topic of the team; `kind` picks the
+    attack."""
 
     def __init__(self, kind: str, domain: int, flood_pair=("tb3_1", "tb3_2"), rate_hz=1000.0):
         import rclpy
+
         from etcc_agent import topics
         from etcc_agent.qos import profile
         from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
@@ -53,22 +55,27 @@ class Attacker:
         self.node = rclpy.create_node("intruder", context=self.ctx)
         self.req_pub, self.est_pub = {}, {}
         self.sent = 0
-        self.seen_req = collections.defaultdict(list)     # (sender, receiver, step) -> valid requests
+        # (sender, receiver, step) -> valid requests
+        self.seen_req = collections.defaultdict(list)
         self.tel = collections.defaultdict(dict)          # robot -> step -> telemetry
         self.newest_step = 0
         self.flood_times: list[float] = []
         for i, a in enumerate(ROBOTS):
             for b in ROBOTS[i + 1:]:
                 key = topics.pair_key(a, b)
-                self.req_pub[key] = self.node.create_publisher(LinkRequest, topics.pair_request(a, b), profile("link"))
-                self.est_pub[key] = self.node.create_publisher(Estimate, topics.pair_estimate(a, b), profile("link"))
-                self.node.create_subscription(LinkRequest, topics.pair_request(a, b), self._on_request, profile("link"))
+                self.req_pub[key] = self.node.create_publisher(
+                    LinkRequest, topics.pair_request(a, b), profile("link"))
+                self.est_pub[key] = self.node.create_publisher(
+                    Estimate, topics.pair_estimate(a, b), profile("link"))
+                self.node.create_subscription(LinkRequest, topics.pair_request(a, b),
+                                              self._on_request, profile("link"))
                 if kind == "replay":     # (the flood must not flood this node itself)
-                    self.node.create_subscription(Estimate, topics.pair_estimate(a, b), self._on_estimate,
-                                                  profile("link"))
+                    self.node.create_subscription(Estimate, topics.pair_estimate(a, b),
+                                                  self._on_estimate, profile("link"))
         for r in ROBOTS:
             self.node.create_subscription(AgentTelemetry, topics.telemetry(r),
-                                          lambda m: self.tel[m.robot].__setitem__(m.step, m), profile("telemetry"))
+                                          lambda m: self.tel[m.robot].__setitem__(m.step, m),
+                                          profile("telemetry"))
         self.ex = rclpy.executors.SingleThreadedExecutor(context=self.ctx)
         self.ex.add_node(self.node)
         self.stop = threading.Event()
@@ -111,12 +118,14 @@ class Attacker:
             # the receiver of this request hears "its partner" say c = 900 for the next steps
             for step in (m.step + 1, m.step + 2):
                 for rnd in range(5):
-                    self._pub(self.est_pub[key], self.Estimate(sender=m.sender, receiver=m.receiver, step=step,
-                                                               round=rnd, c=[900.0, 900.0, 900.0], n_assumed=5))
+                    self._pub(self.est_pub[key],
+                              self.Estimate(sender=m.sender, receiver=m.receiver, step=step,
+                                            round=rnd, c=[900.0, 900.0, 900.0], n_assumed=5))
         elif self.kind == "handshake":
             for step in (m.step + 1, m.step + 2):
-                self._pub(self.req_pub[key], self.LinkRequest(sender=m.sender, receiver=m.receiver, step=step,
-                                                              on=False, ack=True))
+                self._pub(self.req_pub[key],
+                          self.LinkRequest(sender=m.sender, receiver=m.receiver, step=step,
+                                           on=False, ack=True))
         elif self.kind == "replay":
             seen = self.seen_req[(m.sender, m.receiver, m.step)]
             for old in seen[-2:]:      # older requests of the same step, after the newer one
@@ -152,15 +161,16 @@ class Attacker:
             if dt > 0:
                 time.sleep(dt)
             elif dt < -0.05:
-                nxt = time.monotonic()   # fell behind (loaded machine): keep the rate, not the backlog
+                # fell behind (loaded machine): keep the rate, not the backlog
+                nxt = time.monotonic()
 
 
 
 def _episode(tmp_path, name, attack=None, agent_params=None):
     from etcc_tools.episode import EpisodeConfig, EpisodeRun
     domain = random.randint(100, 200)
-    cfg = EpisodeConfig(task="rotation", n_agents=len(ROBOTS), policy=POLICY, seed=SEED, time_limit=500,
-                        domain_id=domain, agent_params=dict(agent_params or {}))
+    cfg = EpisodeConfig(task="rotation", n_agents=len(ROBOTS), policy=POLICY, seed=SEED,
+                        time_limit=500, domain_id=domain, agent_params=dict(agent_params or {}))
     logs = tmp_path / name
     atk = Attacker(attack, domain).start() if attack else None
     t0 = time.monotonic()
@@ -178,17 +188,19 @@ def _episode(tmp_path, name, attack=None, agent_params=None):
 def baseline(tmp_path_factory):
     s, atk, wall, logs = _episode(tmp_path_factory.mktemp("base"), "baseline", "listen")
     s["totals"] = _totals(atk)
-    print(f"baseline: E {s['error_yaw_deg']:.3f} deg, success {s['success']}, agents: {dict(s['totals'])}, "
-          f"{wall:.0f} s wall")
+    print(f"baseline: E {s['error_yaw_deg']:.3f} deg, success {s['success']}, "
+          f"agents: {dict(s['totals'])}, {wall:.0f} s wall")
     return s
 
 
 def _same_result(base, s, what):
     assert s["steps"] == base["steps"] == 200
-    assert s["success"] == base["success"], f"{what}: success {s['success']} vs {base['success']} unattacked"
+    assert s["success"] == base["success"], \
+        f"{what}: success {s['success']} vs {base['success']} unattacked"
     assert abs(s["error_yaw_deg"] - base["error_yaw_deg"]) <= E_TOL_DEG, (
         f"{what}: E {s['error_yaw_deg']:.2f} deg vs {base['error_yaw_deg']:.2f} deg unattacked")
-    assert not s.get("agents_dropped"), f"{what}: the simulator went on without {s.get('agents_dropped')}"
+    assert not s.get("agents_dropped"), \
+        f"{what}: the simulator went on without {s.get('agents_dropped')}"
 
 
 def _totals(atk):
@@ -213,15 +225,18 @@ def test_baseline_uses_the_links(baseline):
 def test_impersonation_changes_nothing(tmp_path, baseline):
     s, atk, wall, logs = _episode(tmp_path, "impersonate", "impersonate")
     t = _totals(atk)
-    print(f"impersonation: E {s['error_yaw_deg']:.3f} deg; attacker sent {atk.sent}; agents: {dict(t)}; {wall:.0f} s")
-    assert atk.sent > 1000 and t["forged"] > 0.5 * atk.sent, "the forged estimates did not reach the agents"
+    print(f"impersonation: E {s['error_yaw_deg']:.3f} deg; attacker sent {atk.sent}; "
+          f"agents: {dict(t)}; {wall:.0f} s")
+    assert atk.sent > 1000 and t["forged"] > 0.5 * atk.sent, \
+        "the forged estimates did not reach the agents"
     _same_result(baseline, s, "impersonation")
 
 
 def test_forged_closed_off_handshake_changes_nothing(tmp_path, baseline):
     s, atk, wall, logs = _episode(tmp_path, "handshake", "handshake")
     t = _totals(atk)
-    print(f"forged handshake: E {s['error_yaw_deg']:.3f} deg; attacker sent {atk.sent}; agents: {dict(t)}; {wall:.0f} s")
+    print(f"forged handshake: E {s['error_yaw_deg']:.3f} deg; attacker sent {atk.sent}; "
+          f"agents: {dict(t)}; {wall:.0f} s")
     assert atk.sent > 500 and t["forged"] > 0.5 * atk.sent
     _same_result(baseline, s, "forged handshake")
 
@@ -236,7 +251,8 @@ def _per_step(t) -> float:
 def test_replay_of_valid_messages_changes_nothing(tmp_path, baseline):
     s, atk, wall, logs = _episode(tmp_path, "replay", "replay")
     t = _totals(atk)
-    print(f"replay: E {s['error_yaw_deg']:.3f} deg; attacker sent {atk.sent}; agents: {dict(t)}; {wall:.0f} s")
+    print(f"replay: E {s['error_yaw_deg']:.3f} deg; attacker sent {atk.sent}; agents: {dict(t)}; "
+          f"{wall:.0f} s")
     assert atk.sent > 1000 and t["replays"] > 0.5 * atk.sent and t["forged"] == 0
     # without the window, replayed requests reset handshakes: links one-sided, estimates unused
     # (mutation check: 1882 of 2910 used, 383 s wall), even where E happens to stay close
@@ -249,13 +265,15 @@ def test_flood_at_1khz_changes_nothing_and_real_estimates_arrive(tmp_path, basel
     t = _totals(atk)
     ft = atk.flood_times
     rate = (len(ft) - 1) / (ft[-1] - ft[0]) if len(ft) > 1 else 0.0
-    print(f"flood: E {s['error_yaw_deg']:.3f} deg; {len(ft)} flood messages at {rate:.0f}/s; agents: {dict(t)}; "
-          f"{wall:.0f} s wall")
+    print(f"flood: E {s['error_yaw_deg']:.3f} deg; {len(ft)} flood messages at {rate:.0f}/s; "
+          f"agents: {dict(t)}; {wall:.0f} s wall")
     # ~1 kHz asked; a loaded 2-core machine delivered 889-976 msg/s (the attacker is one python)
     assert rate >= 800, f"the flood ran at {rate:.0f} msg/s only"
-    assert t["forged"] > 0.5 * len(ft) / 2, "the flood did not reach the agents"   # half of it to each end
+    # half of it to each end
+    assert t["forged"] > 0.5 * len(ft) / 2, "the flood did not reach the agents"
     # the real estimates: used in their rounds as often as without the flood (1 % margin: a
     # deadline that binds on a loaded machine)
     b = baseline["totals"]
-    assert _per_step(t) >= 0.99 * _per_step(b), f"real estimates lost under the flood: {dict(t)} vs {dict(b)}"
+    assert _per_step(t) >= 0.99 * _per_step(b), \
+        f"real estimates lost under the flood: {dict(t)} vs {dict(b)}"
     _same_result(baseline, s, "flood")

@@ -32,7 +32,8 @@ def test_drop_link_takes_the_peer_out_of_the_open_rounds_only():
 
 
 def test_k_nearest_orders_by_distance_then_name():
-    others = {"b": np.array([1.0, 0]), "c": np.array([0, 1.0]), "d": np.array([0.5, 0]), "e": np.array([3.0, 0])}
+    others = {"b": np.array([1.0, 0]), "c": np.array([0, 1.0]), "d": np.array([0.5, 0]),
+              "e": np.array([3.0, 0])}
     assert k_nearest(np.zeros(2), others, 2) == ["d", "b"]    # b and c tie: by name
     assert k_nearest(np.zeros(2), others, 9) == ["d", "b", "c", "e"]
     assert k_nearest(np.zeros(2), {}, 2) == [] and k_nearest(np.zeros(2), others, 0) == []
@@ -40,7 +41,11 @@ def test_k_nearest_orders_by_distance_then_name():
 
 # ---- the agent node -----------------------------------------------------------------------------
 pytest.importorskip("rclpy")
-from test_bad_input import _ok, rig  # noqa: E402,F401  (the one-agent rig and its helpers)
+import test_bad_input  # noqa: E402  (the one-agent rig and its helpers)
+
+# bound, not imported by name: an imported fixture reads as redefined (F811) by every test's
+# `rig` argument
+_ok, rig = test_bad_input._ok, test_bad_input.rig
 
 
 def _requests_from_agent(rig):
@@ -48,7 +53,8 @@ def _requests_from_agent(rig):
     from etcc_agent import topics
     from etcc_agent.qos import profile
     rig.world.create_subscription(rig.LinkRequest, topics.pair_request("tb3_1", "tb3_2"),
-                                  lambda m: got.append(m) if m.sender == "tb3_1" else None, profile("link"))
+                                  lambda m: got.append(m) if m.sender == "tb3_1" else None,
+                                  profile("link"))
     rig.spin(0.5)
     return got
 
@@ -95,7 +101,8 @@ def test_a_late_closed_off_drops_a_live_link_at_this_end_too(rig):
         rig.spin(0.01)
     m = rig.last()
     assert m.step == k and list(m.neighbors) == ["tb3_2"]
-    assert list(m.gamma) == [False], "the link stayed live at this end after the peer closed without it"
+    assert list(m.gamma) == [False], \
+        "the link stayed live at this end after the peer closed without it"
     assert m.messages_received == 0 and list(m.c) == pytest.approx(list(m.c_reset))
     assert rig.agent.prof["links_dropped_late"] == 1
 
@@ -106,7 +113,8 @@ def test_every_wait_of_a_step_ends_within_the_step_budget(rig):
     a = rig.agent
     _ok(rig)
     a.budget_given, a.step_budget = True, 0.06                  # timeouts of the rig: 0.5 / 0.4 s
-    rig.peer_c = None                                           # nothing answers: every wait runs out
+    # nothing answers: every wait runs out
+    rig.peer_c = None
     deadlines = []
     orig = a._set_deadline
 
@@ -157,9 +165,10 @@ def test_an_estimate_from_a_peer_not_live_here_is_answered_closed_off_once(rig):
             rig.send_estimate("tb3_3", "tb3_1", e.step, e.round, [500.0, 0.0, 0.0], pair="tb3_3")
             sent.append(e.round)
     rig.world.create_subscription(rig.LinkRequest, topics.pair_request("tb3_1", "tb3_3"),
-                                  lambda a: answers.append(a) if a.sender == "tb3_1" else None, profile("link"))
-    rig.world.create_subscription(rig.Estimate, topics.pair_estimate("tb3_1", "tb3_2"), during_rounds,
+                                  lambda a: answers.append(a) if a.sender == "tb3_1" else None,
                                   profile("link"))
+    rig.world.create_subscription(rig.Estimate, topics.pair_estimate("tb3_1", "tb3_2"),
+                                  during_rounds, profile("link"))
     rig.spin(0.5)
     target["k"] = k = rig.agent.step_k + 1
     rig.run_steps(1)

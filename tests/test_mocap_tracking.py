@@ -20,7 +20,8 @@ def test_auto_takes_the_least_delayed_frame_and_follows_jumps():
     m = ClockMapper("auto", offset_window=1.0, jump=0.5)
     # server clock = ROS time - 1000 s; receipt delays 3, 1, 7, 2 ms on top of a 4 ms latency
     delays = [0.003, 0.001, 0.007, 0.002]
-    stamps = [m.map(10.0 + 0.1 * k, 1010.0 + 0.1 * k + 0.004 + d, 0.004) for k, d in enumerate(delays)]
+    stamps = [m.map(10.0 + 0.1 * k, 1010.0 + 0.1 * k + 0.004 + d, 0.004)
+              for k, d in enumerate(delays)]
     assert stamps[0] == pytest.approx(1010.003)
     for k in range(1, 4):                       # the offset is the smallest delay so far: 1 ms
         assert stamps[k] == pytest.approx(1010.001 + 0.1 * k)
@@ -36,7 +37,8 @@ def test_velocity_estimator():
     v = VelocityEstimator(window=0.1)
     assert v.add(0.0, (0, 0, 0), 3.1) is None
     out = None
-    for k in range(1, 30):                      # 120 Hz, 0.2 m/s along x, yaw rate 1 rad/s across +-pi
+    # 120 Hz, 0.2 m/s along x, yaw rate 1 rad/s across +-pi
+    for k in range(1, 30):
         t = k / 120
         out = v.add(t, (0.2 * t, -0.1 * t, 0.0), math.remainder(3.1 + t, 2 * math.pi))
     assert out == pytest.approx((0.2, -0.1, 0.0, 1.0), abs=1e-9)

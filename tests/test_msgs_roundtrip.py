@@ -13,14 +13,17 @@ TYPES = ["Estimate", "LinkRequest", "AgentTelemetry", "MocapStatus"]
 def test_every_message_type_roundtrips_through_another_process():
     import rclpy
     from rclpy.qos import QoSProfile, ReliabilityPolicy
+
     import etcc_msgs.msg as m
     from etcc_tools.launcher import Launcher, ProcessSpec
 
     specs = [ProcessSpec(name=f"echo_{t}", run=("etcc_tools", "echo"),
-                         params={"type": f"etcc_msgs/msg/{t}", "in": f"/rt/{t}/in", "out": f"/rt/{t}/out"})
+                         params={"type": f"etcc_msgs/msg/{t}", "in": f"/rt/{t}/in",
+                                 "out": f"/rt/{t}/out"})
              for t in TYPES]
     launcher = Launcher(specs, time_limit=60, grace=3.0)
-    th = threading.Thread(target=launcher.run, kwargs={"install_signal_handlers": False}, daemon=True)
+    th = threading.Thread(target=launcher.run, kwargs={"install_signal_handlers": False},
+                          daemon=True)
     th.start()
     rclpy.init()
     node = rclpy.create_node("roundtrip_test")
@@ -31,7 +34,8 @@ def test_every_message_type_roundtrips_through_another_process():
             cls = getattr(m, t)
             sent[t] = fill_message(cls, seed=i)
             pubs[t] = node.create_publisher(cls, f"/rt/{t}/in", qos)
-            node.create_subscription(cls, f"/rt/{t}/out", lambda msg, t=t: got.setdefault(t, msg), qos)
+            node.create_subscription(cls, f"/rt/{t}/out", lambda msg, t=t: got.setdefault(t, msg),
+                                     qos)
 
         def republish_and_check():
             for t in TYPES:

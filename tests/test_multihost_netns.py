@@ -44,13 +44,16 @@ def test_traffic_crosses_the_emulated_network(netns_ok, tmp_path):
                 "try:\n    while True: s.recv(100); n += 1\nexcept OSError: pass\nprint(n)")
         send = ("import socket, time\ns = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)\n"
                 "for i in range(2000): s.sendto(b'x', ('10.213.0.2', 9000)); time.sleep(0.0005)")
-        rx = subprocess.Popen(net.wrap("b", [sys.executable, "-c", recv]), stdout=subprocess.PIPE, text=True)
+        rx = subprocess.Popen(net.wrap("b", [sys.executable, "-c", recv]), stdout=subprocess.PIPE,
+                              text=True)
         subprocess.run(net.wrap("a", [sys.executable, "-c", send]), timeout=60, check=True)
         got = int(rx.communicate(timeout=60)[0])
         # nothing of it in the machine's own namespace (addresses exist only inside the namespaces)
-        assert "10.213." not in subprocess.run(["ip", "addr"], capture_output=True, text=True).stdout
+        assert "10.213." not in subprocess.run(["ip", "addr"], capture_output=True,
+                                               text=True).stdout
     assert 0.6 * 2000 < got < 0.8 * 2000, f"{got} of 2000 datagrams at 30 % loss"
-    assert not any(ns in subprocess.run(["ip", "netns", "list"], capture_output=True, text=True).stdout
+    assert not any(ns in subprocess.run(["ip", "netns", "list"], capture_output=True,
+                                        text=True).stdout
                    for ns in net.ns.values()), "namespaces left behind"
 
 
@@ -62,12 +65,14 @@ def test_loss_and_delay_vs_performance(netns_ok, tmp_path):
         row = run_trial(tmp_path / f"loss{int(loss * 100)}", loss, DELAY, seed=3, n_agents=N)
         rows.append(row)
         assert row["ok"], row.get("why")
-    print("\nmulti-host (one namespace per agent, switch %s), rotation N=%d, 20 ms delay, 1 trial each"
+    print("\nmulti-host (one namespace per agent, switch %s), rotation N=%d, 20 ms delay, "
+          "1 trial each"
           % (rows[0]["switch"], N))
     print("loss   success  E [deg]  C (estimates)  used in time  frames dropped  wall [s]")
     for r in rows:
         print(f"{r['loss']:4.0%}   {str(r['success']):7}  {r['E_deg']:7.2f}  {r['C']:13d}  "
-              f"{r['used_fraction']:12.1%}  {r.get('measured_loss', float('nan')):14.1%}  {r['wall_s']:8.1f}")
+              f"{r['used_fraction']:12.1%}  {r.get('measured_loss', float('nan')):14.1%}  "
+              f"{r['wall_s']:8.1f}")
     (tmp_path / "loss_table.json").write_text(json.dumps(rows, indent=1, default=str))
     for r in rows:
         assert r["steps"] == 200, r
@@ -88,4 +93,5 @@ def test_loss_and_delay_vs_performance(netns_ok, tmp_path):
     assert worst["C"] < 0.8 * base["C"], (worst["C"], base["C"])
     assert base["C"] > 0 and base["used_fraction"] > 0.5, base
     # loss shows up as estimates that miss their round (and fewer live links), not as waiting
-    assert worst["used_fraction"] < base["used_fraction"], (worst["used_fraction"], base["used_fraction"])
+    assert worst["used_fraction"] < base["used_fraction"], (worst["used_fraction"],
+                                                            base["used_fraction"])

@@ -149,7 +149,8 @@ def test_multicast_on_loopback(version):
 def test_new_rigid_body_triggers_a_modeldef_request():
     emu, client = make((4, 1))
     try:
-        assert run_until(lambda: client.models is not None and client.counters["frames"], emu, client)
+        assert run_until(lambda: client.models is not None and client.counters["frames"], emu,
+                         client)
         requests = emu.counters["cmd_RequestModelDef"]
         emu.pose_source.poses[3] = ((1.0, 1.0, 0.0), (0.0, 0.0, 0.0, 1.0))
         emu.set_bodies(BODIES + [EmulatedBody(3, "tb3_3")])
@@ -179,7 +180,8 @@ def test_untracked_body_is_reported_as_such():
 def test_bad_packets_are_counted_never_raised():
     emu, client = make((4, 1))
     try:
-        assert run_until(lambda: client.models is not None and client.counters["frames"], emu, client)
+        assert run_until(lambda: client.models is not None and client.counters["frames"], emu,
+                         client)
         good = nn.encode_frame(emu.build_frame(), (4, 1))
         huge = bytearray(good)
         struct.pack_into("<i", huge, 8, 0x7FFFFFFF)  # markerset count
@@ -221,13 +223,15 @@ def test_server_restart_with_another_version():
     emu, client = make((3, 0))
     port = emu.command_address[1]
     try:
-        assert run_until(lambda: client.models is not None and client.counters["frames"], emu, client)
+        assert run_until(lambda: client.models is not None and client.counters["frames"], emu,
+                         client)
         emu.close()
         emu = NatNetEmulator(BODIES, Poses(), version=(4, 1), rate_hz=200, command_port=port,
                              up_axis="y").open()
         frames_before = client.counters["frames"]
         assert run_until(lambda: client.version == (4, 1) and client.models is not None
-                         and client.counters["frames"] > frames_before + 3, emu, client, timeout=3.0)
+                         and client.counters["frames"] > frames_before + 3, emu, client,
+                         timeout=3.0)
         assert client.last_frame.frame_number < 100  # the new server counts from 1
         assert client.server_info.app_version == (3, 1, 0, 0)
         check_poses(client, emu)
@@ -262,7 +266,8 @@ def test_no_server_and_a_forced_version():
                           assume_version=(3, 0)).open()
     tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     try:
-        assert run_until(lambda: client.counters["connect_sent"] >= 3 and client.silent, None, client)
+        assert run_until(lambda: client.counters["connect_sent"] >= 3 and client.silent, None,
+                         client)
         assert not client.connected
         frame = nn.FrameOfData(7, rigid_bodies=(nn.RigidBodyData(4, (1.0, 2.0, 0.0),
                                                                  (0.0, 0.0, 0.0, 1.0)),))
@@ -305,7 +310,8 @@ def test_emulator_markers_agree_with_its_model(up_axis):
 def test_streamed_but_undefined_body_is_not_requested_forever():
     emu, client = make((3, 0), modeldef_interval=0.02)
     try:
-        assert run_until(lambda: client.models is not None and client.counters["frames"], emu, client)
+        assert run_until(lambda: client.models is not None and client.counters["frames"], emu,
+                         client)
         # a body appears in the frames but never in MODELDEF (bodies list unchanged)
         emu.pose_source.poses[9] = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
         real_build = emu.build_frame

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from etcc_mocap_bridge import natnet as nn
-from natnet_testdata import packet, read_udp, require_testdata, PcapngStats
+from natnet_testdata import PcapngStats, packet, read_udp, require_testdata
 
 V3 = (3, 0)
 

@@ -3,8 +3,7 @@ quaternions; heading extraction."""
 import math
 
 import numpy as np
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
 from etcc_mocap_bridge import natnet as nn
 

@@ -1,12 +1,11 @@
 """Quick fuzz of the NatNet decoder: whatever arrives, only NatNetError may come out.
-(The long run is `python -m etcc_mocap_bridge.fuzz --count 100000`, see benchmarks/natnet_fuzz.json.)"""
+(The long run is `python -m etcc_mocap_bridge.fuzz --count 100000`, see
+benchmarks/natnet_fuzz.json.)"""
 import struct
 
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
-from etcc_mocap_bridge import fuzz
-from etcc_mocap_bridge import natnet as nn
+from etcc_mocap_bridge import fuzz, natnet as nn
 from natnet_testdata import natnet_dir, packet
 
 VERSIONS = nn.SUPPORTED_VERSIONS

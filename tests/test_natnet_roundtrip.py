@@ -3,8 +3,7 @@ and a hand-checked 4.1 frame: byte counts after every data-set count."""
 import struct
 
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
+from hypothesis import HealthCheck, given, settings, strategies as st
 
 from etcc_mocap_bridge import natnet as nn
 
@@ -20,7 +19,8 @@ small = dict(max_size=3)
 
 rigid_body = st.builds(nn.RigidBodyData, i32, vec3, quat, f32, u16)
 labeled = st.builds(nn.LabeledMarker, i32, vec3, f32, u16, f32)
-analog = st.builds(nn.AnalogData, i32, st.lists(st.lists(f32, **small).map(tuple), **small).map(tuple))
+analog = st.builds(nn.AnalogData, i32,
+                   st.lists(st.lists(f32, **small).map(tuple), **small).map(tuple))
 
 
 def frames(version):
@@ -28,16 +28,19 @@ def frames(version):
     prec = st.tuples(u32, u32) if sized else (st.one_of(st.none(), st.tuples(u32, u32))
                                               if version[0] == 4 else st.none())
     return st.builds(
-        lambda fn, ms, om, rbs, sk, assets, lms, fps, devs, tc, tcs, ts, s, p, params: nn.FrameOfData(
-            fn, tuple(ms), tuple(om), tuple(rbs), tuple(sk), tuple(assets), tuple(lms), tuple(fps),
-            tuple(devs), tc, tcs, ts, *s, *(p or (None, None)), params),
+        lambda fn, ms, om, rbs, sk, assets, lms, fps, devs, tc, tcs, ts, s, p, params: (
+            nn.FrameOfData(fn, tuple(ms), tuple(om), tuple(rbs), tuple(sk), tuple(assets),
+                           tuple(lms), tuple(fps), tuple(devs), tc, tcs, ts, *s,
+                           *(p or (None, None)), params)),
         i32,
         st.lists(st.builds(nn.MarkerSetData, name, st.lists(vec3, **small).map(tuple)), **small),
         st.lists(vec3, **small),
         st.lists(rigid_body, max_size=4),
-        st.lists(st.builds(nn.SkeletonData, i32, st.lists(rigid_body, **small).map(tuple)), **small),
+        st.lists(st.builds(nn.SkeletonData, i32, st.lists(rigid_body, **small).map(tuple)),
+                 **small),
         st.lists(st.builds(nn.AssetData, i32, st.lists(rigid_body, **small).map(tuple),
-                           st.lists(labeled, **small).map(tuple)), **small) if sized else st.just([]),
+                           st.lists(labeled, **small).map(tuple)), **small)
+        if sized else st.just([]),
         st.lists(labeled, max_size=4),
         st.lists(analog, **small),
         st.lists(analog, **small),
@@ -61,7 +64,8 @@ def model_defs(version):
                   st.lists(f32, min_size=144, max_size=144).map(tuple),
                   st.lists(f32, min_size=12, max_size=12).map(tuple), i32, i32,
                   st.lists(name, **small).map(tuple)),
-        st.builds(nn.DeviceDescription, i32, name, name, i32, i32, st.lists(name, **small).map(tuple)),
+        st.builds(nn.DeviceDescription, i32, name, name, i32, i32,
+                  st.lists(name, **small).map(tuple)),
         st.builds(nn.CameraDescription, name, vec3, quat),
         st.builds(nn.AssetDescription, name, i32, i32, st.lists(rbd, **small).map(tuple),
                   st.lists(st.builds(nn.MarkerDescription, name, i32, vec3, f32, u16),
@@ -121,7 +125,8 @@ def test_4_1_layout_by_hand():
     """Walk a 4.1 frame field by field: every data-set count is followed by its byte count, assets
     sit between skeletons and labelled markers, and the precision timestamp precedes the params."""
     rb = nn.RigidBodyData(5, (1.0, 2.0, 3.0), (0.0, 0.0, 0.0, 1.0), 2.0 ** -10, 1)
-    lm = nn.LabeledMarker((5 << 16) | 1, (1.5, 2.0, 3.0), 2.0 ** -6, 0x0A, 2.0 ** -12)  # float32-exact
+    # float32-exact
+    lm = nn.LabeledMarker((5 << 16) | 1, (1.5, 2.0, 3.0), 2.0 ** -6, 0x0A, 2.0 ** -12)
     asset = nn.AssetData(9, (rb,), (lm,))
     frame = nn.FrameOfData(
         frame_number=42, markersets=(nn.MarkerSetData("tb3_1", ((1.0, 2.0, 3.0),)),),
@@ -196,7 +201,8 @@ def test_4_1_modeldef_skips_unknown_descriptions():
                                  (nn.RigidBodyMarkerDescription((0.125, 0.0, 0.0), 0, "m1"),))
     md = nn.ModelDefinitions((nn.UnknownDescription(42, b"\x01\x02\x03"), rb))
     back = nn.decode_packet(nn.encode_model_definitions(md, (4, 1)), (4, 1))
-    assert back.rigid_bodies == (rb,) and back.models[0] == nn.UnknownDescription(42, b"\x01\x02\x03")
+    assert (back.rigid_bodies == (rb,)
+            and back.models[0] == nn.UnknownDescription(42, b"\x01\x02\x03"))
     with pytest.raises(ValueError):
         nn.encode_model_definitions(md, (3, 0))
 

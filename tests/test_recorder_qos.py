@@ -25,8 +25,9 @@ def test_late_publishers_get_their_offered_qos_in_the_bag(tmp_path):
     import io
 
     import rclpy
-    from std_msgs.msg import Bool
     from geometry_msgs.msg import PoseStamped
+    from std_msgs.msg import Bool
+
     from etcc_agent.qos import profile
     from etcc_msgs.msg import AgentTelemetry, LinkRequest
     from etcc_tools.launcher import Launcher, ProcessSpec
@@ -37,17 +38,21 @@ def test_late_publishers_get_their_offered_qos_in_the_bag(tmp_path):
     # like agents at start: subscribers only, no publisher yet
     node.create_subscription(Bool, "/etcc/estop", lambda m: None, profile("latched"))
     node.create_subscription(PoseStamped, "/etcc/goal", lambda m: None, profile("latched"))
-    node.create_subscription(LinkRequest, "/etcc/pair/tb3_1__tb3_7/request", lambda m: None, profile("link"))
-    node.create_subscription(LinkRequest, "/etcc/pair/tb3_1__tb3_8/request", lambda m: None, profile("link"))
+    node.create_subscription(LinkRequest, "/etcc/pair/tb3_1__tb3_7/request", lambda m: None,
+                             profile("link"))
+    node.create_subscription(LinkRequest, "/etcc/pair/tb3_1__tb3_8/request", lambda m: None,
+                             profile("link"))
     out = io.StringIO()
     launcher = Launcher([ProcessSpec(name="recorder", run=("etcc_tools", "recorder"),
                                      params={"output": str(bag), "rescan_period": 0.2})],
                         time_limit=60, grace=5.0, out=out)
-    th = threading.Thread(target=launcher.run, kwargs={"install_signal_handlers": False}, daemon=True)
+    th = threading.Thread(target=launcher.run, kwargs={"install_signal_handlers": False},
+                          daemon=True)
     th.start()
     try:
         def subscribed(topics):
-            return all(any(s.node_name == "recorder" for s in node.get_subscriptions_info_by_topic(t))
+            return all(any(s.node_name == "recorder"
+                           for s in node.get_subscriptions_info_by_topic(t))
                        for t in topics)
         _wait(lambda: subscribed(["/etcc/estop", "/etcc/goal", "/etcc/pair/tb3_1__tb3_7/request",
                                   "/etcc/pair/tb3_1__tb3_8/request"]), 30,
@@ -63,9 +68,12 @@ def test_late_publishers_get_their_offered_qos_in_the_bag(tmp_path):
         odd = node.create_publisher(LinkRequest, "/etcc/pair/tb3_1__tb3_8/request",
                                     QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                                                durability=DurabilityPolicy.TRANSIENT_LOCAL))
-        _wait(lambda: odd.get_subscription_count() >= 2, 30, node, "the recorder to match the odd publisher")
-        _wait(lambda: all(p.get_subscription_count() >= 2 if p is not tel else p.get_subscription_count() >= 1
-                          for p in (estop, goal, tel)), 30, node, "the recorder to match the late publishers")
+        _wait(lambda: odd.get_subscription_count() >= 2, 30, node,
+              "the recorder to match the odd publisher")
+        _wait(lambda: all(p.get_subscription_count() >= 2 if p is not tel
+                          else p.get_subscription_count() >= 1
+                          for p in (estop, goal, tel)), 30, node,
+              "the recorder to match the late publishers")
         estop.publish(Bool(data=True))
         g = PoseStamped()
         g.pose.orientation.w = 1.0
@@ -96,12 +104,14 @@ def test_late_publishers_get_their_offered_qos_in_the_bag(tmp_path):
     assert {x["durability"] for x in offered("/etcc/goal")} == {"transient_local", "volatile"}, \
         "the later publisher's profile is missing"
     q = offered("/tb3_9/etcc/telemetry")
-    assert q and q[0]["reliability"] == "reliable", q     # (depth is not discovered: 0, as rosbag2 stores it)
+    # (depth is not discovered: 0, as rosbag2 stores it)
+    assert q and q[0]["reliability"] == "reliable", q
     q = offered("/etcc/pair/tb3_1__tb3_8/request")
     assert q and q[0]["durability"] == "transient_local", q   # offered; the contract says volatile
     # never published: stored with the contract's profile, not an empty list
     q = offered("/etcc/pair/tb3_1__tb3_7/request")
-    assert q and q[0]["reliability"] == "reliable" and tm["/etcc/pair/tb3_1__tb3_7/request"]["message_count"] == 0
+    assert (q and q[0]["reliability"] == "reliable"
+            and tm["/etcc/pair/tb3_1__tb3_7/request"]["message_count"] == 0)
     # and the MCAP channel (what `ros2 bag play` reads) carries a profile too
     from mcap.reader import make_reader
     with open(next(bag.glob("*.mcap")), "rb") as f:

@@ -113,10 +113,12 @@ def test_launch_files_match_their_robots_file(launch, robots_file):
     agents = [s for s in specs if s.run == ("etcc_agent", "agent_node")]
     assert [a.params["robot"] for a in agents] == list(cfg.robot_names)
     for a in agents:
-        assert a.params.get("cmd_vel_type", "TwistStamped") == cfg.robot(a.params["robot"]).cmd_vel_type
+        assert (a.params.get("cmd_vel_type", "TwistStamped")
+                == cfg.robot(a.params["robot"]).cmd_vel_type)
         assert a.params["n_agents"] == len(cfg.robots)
     for s in specs:
         if s.run and s.run[0] == "etcc_mocap_bridge" and "robots" in s.params:
             assert Path(s.params["robots"]).name == robots_file
     runs = {s.run for s in specs}
-    assert ("etcc_mocap_bridge", "bridge_node") in runs and ("etcc_mocap_bridge", "wrench_estimator") in runs
+    assert (("etcc_mocap_bridge", "bridge_node") in runs
+            and ("etcc_mocap_bridge", "wrench_estimator") in runs)

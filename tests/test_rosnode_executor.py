@@ -18,6 +18,7 @@ pytestmark = pytest.mark.ros
 def ros():
     import rclpy
     from rclpy.signals import SignalHandlerOptions
+
     from etcc_agent import rosnode
     ctx = rclpy.Context()
     rclpy.init(context=ctx, signal_handler_options=SignalHandlerOptions.NO)
@@ -34,6 +35,7 @@ def ros():
 def test_a_signal_under_the_events_executor_stops_the_spin_after_the_callback(ros, sig):
     import rclpy
     from std_msgs.msg import String
+
     from etcc_agent import rosnode
 
     node = rclpy.create_node("sig_probe", context=ros)
@@ -74,7 +76,8 @@ def test_ignore_local_endpoints_sets_a_profile_unless_the_user_gave_one(tmp_path
     assert "kept" in rosnode.ignore_local_endpoints(mine)
     assert mine == {"FASTRTPS_DEFAULT_PROFILES_FILE": str(tmp_path / "user.xml")}
     other = {"RMW_IMPLEMENTATION": "rmw_cyclonedds_cpp"}
-    assert "kept" in rosnode.ignore_local_endpoints(other) and "FASTRTPS_DEFAULT_PROFILES_FILE" not in other
+    assert ("kept" in rosnode.ignore_local_endpoints(other)
+            and "FASTRTPS_DEFAULT_PROFILES_FILE" not in other)
 
 
 _ECHO = """
@@ -94,24 +97,28 @@ end = time.monotonic() + 3
 while time.monotonic() < end:
     pub.publish(String(data="x"))
     ex.spin_once(timeout_sec=0.05)
-print("RECEIVED", len(got), "GRAPH", n.count_publishers("/echo_probe"), n.count_subscribers("/echo_probe"))
+print("RECEIVED", len(got), "GRAPH", n.count_publishers("/echo_probe"),
+      n.count_subscribers("/echo_probe"))
 """
 
 
 def test_an_agent_process_gets_no_echo_of_its_own_messages(tmp_path):
     """With the profile a process's own writers do not match its own readers (an agent no longer
     receives every link message it sent), while the ROS graph still lists them."""
+    import random
     import subprocess
     import sys
-    import random
-    env = dict(os.environ, ROS_DOMAIN_ID=str(random.randint(100, 199)), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    env = dict(os.environ, ROS_DOMAIN_ID=str(random.randint(100, 199)),
+               ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     env.pop("FASTRTPS_DEFAULT_PROFILES_FILE", None)
     out = {}
     for mode in ("off", "on"):
-        p = subprocess.run([sys.executable, "-c", _ECHO, mode], env=env, capture_output=True, text=True, timeout=60)
+        p = subprocess.run([sys.executable, "-c", _ECHO, mode], env=env, capture_output=True,
+                           text=True, timeout=60)
         line = [ln for ln in p.stdout.splitlines() if ln.startswith("RECEIVED")]
         assert line, p.stdout + p.stderr
         out[mode] = line[0].split()
     assert int(out["off"][1]) > 10, out          # the control: without it the echo arrives
     assert int(out["on"][1]) == 0, out
-    assert out["on"][3:] == ["1", "1"], out       # graph queries (count_publishers/subscribers) unchanged
+    # graph queries (count_publishers/subscribers) unchanged
+    assert out["on"][3:] == ["1", "1"], out

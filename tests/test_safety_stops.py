@@ -160,8 +160,10 @@ def test_launcher_time_limit_and_stop_send_zero(tmp_path):
         for r in ROBOTS:
             dt = log.first_zero_after(r, t0)
             print(f"FIGURE launcher stop: {r} stop -> zero {dt} s")
-            assert dt is not None and dt < 0.3 + MARGIN, (r, dt, log.p.cmd[r][-4:], la.out.getvalue()[-2000:])
-            assert len(log.zeros_after(r, t0)) >= 3, (r, log.p.cmd[r][-5:], la.out.getvalue()[-2000:])
+            assert dt is not None and dt < 0.3 + MARGIN, (r, dt, log.p.cmd[r][-4:],
+                                                          la.out.getvalue()[-2000:])
+            assert len(log.zeros_after(r, t0)) >= 3, (r, log.p.cmd[r][-5:],
+                                                      la.out.getvalue()[-2000:])
         assert all(p.returncode == 0 for p in la.procs if p.spec.name in ROBOTS), \
             ([(p.spec.name, p.returncode) for p in la.procs], la.out.getvalue()[-3000:])
     finally:
@@ -204,18 +206,21 @@ def test_estop_command_reaches_every_agent_at_once(rig, tmp_path):
                                      stderr=subprocess.PIPE, text=True)
                 rig.log.p.spin_until(lambda: p.poll() is not None, 30)   # record arrivals meanwhile
                 p.stdout, p.stderr = p.communicate()
-                assert p.returncode == 0 and "ok engaged subscribers=" in p.stdout, (p.stdout, p.stderr)
+                assert p.returncode == 0 and "ok engaged subscribers=" in p.stdout, (p.stdout,
+                                                                                      p.stderr)
             else:                      # the request itself
                 assert estop.request("on", sock).startswith("ok engaged")
             rig.log.p.spin(1.0)
             dts = [rig.log.first_zero_after(r, t0) for r in ROBOTS]
             assert None not in dts, (how, p.stdout if how == "command" else "",
-                                     {r: [(round(c[0] - t0, 3), c[1]) for c in rig.log.p.cmd[r] if c[0] > t0 - 0.3]
+                                     {r: [(round(c[0] - t0, 3), c[1]) for c in rig.log.p.cmd[r]
+                                          if c[0] > t0 - 0.3]
                                       for r in ROBOTS})
             figures[how] = max(dts)
             assert all(not rig.log.driving(r) for r in ROBOTS)
             assert estop.request("status", sock).startswith("ok engaged")
-            p = subprocess.run(cli + ["off", "--socket", str(sock)], capture_output=True, text=True, timeout=30)
+            p = subprocess.run(cli + ["off", "--socket", str(sock)], capture_output=True, text=True,
+                               timeout=30)
             assert p.returncode == 0 and "ok released" in p.stdout, p.stdout
             assert rig.log.wait_driving(ROBOTS, 20), "not released"
         print(f"FIGURE estop: command -> every agent zero {figures['command']:.3f} s, "
@@ -227,8 +232,8 @@ def test_estop_command_reaches_every_agent_at_once(rig, tmp_path):
         out, _ = node.communicate(timeout=20)
     assert node.returncode == 0 and "ENGAGED" in out and not sock.exists(), out[-2000:]
     # no estop_node: `status` says so (exit 1); `on` would fall back to a fresh publisher
-    p = subprocess.run([sys.executable, "-m", "etcc_tools.cli", "estop", "status", "--socket", str(sock)],
-                       capture_output=True, text=True, timeout=30)
+    p = subprocess.run([sys.executable, "-m", "etcc_tools.cli", "estop", "status", "--socket",
+                        str(sock)], capture_output=True, text=True, timeout=30)
     assert p.returncode == 1 and "no estop_node" in p.stderr, p.stderr
 
 
@@ -250,8 +255,8 @@ def test_second_estop_node_refuses_and_the_command_falls_back_without_one(rig, t
         while time.monotonic() < end and not sock.exists():
             time.sleep(0.1)
         assert estop.request("status", sock).startswith("ok unset")
-        second = subprocess.Popen([R.exe("etcc_agent", "estop_node")], env=env, stdout=subprocess.PIPE,
-                                  stderr=subprocess.PIPE, text=True)
+        second = subprocess.Popen([R.exe("etcc_agent", "estop_node")], env=env,
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
             _out, err = second.communicate(timeout=60)
         except subprocess.TimeoutExpired:
@@ -259,9 +264,11 @@ def test_second_estop_node_refuses_and_the_command_falls_back_without_one(rig, t
             _out, err = second.communicate()
             pytest.fail(f"a second estop_node on {sock} kept running: {err[-1500:]}")
         lines = [ln for ln in err.splitlines() if ln.startswith("estop_node:")]
-        assert second.returncode == 2 and len(lines) == 1 and "another estop_node already serves" in lines[0], err
+        assert (second.returncode == 2 and len(lines) == 1
+                and "another estop_node already serves" in lines[0]), err
         assert "Traceback" not in err
-        assert estop.request("status", sock).startswith("ok unset"), "the first one no longer serves"
+        assert estop.request("status", sock).startswith("ok unset"), \
+            "the first one no longer serves"
     finally:
         rc, out = R.stop(first)
     assert rc == 0 and not sock.exists(), out[-2000:]
@@ -272,16 +279,18 @@ def test_second_estop_node_refuses_and_the_command_falls_back_without_one(rig, t
     _driving(rig, ROBOTS)
     cli = [sys.executable, "-m", "etcc_tools.cli", "estop"]
     t0 = time.monotonic()
-    p = subprocess.Popen(cli + ["on", "--socket", str(sock), "--wait", "10"], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(cli + ["on", "--socket", str(sock), "--wait", "10"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     rig.log.p.spin_until(lambda: p.poll() is not None, 60)      # record arrivals meanwhile
     out, err = p.communicate()
-    assert p.returncode == 0 and "from a fresh publisher" in err and "no estop_node" in err, (out, err)
+    assert p.returncode == 0 and "from a fresh publisher" in err and "no estop_node" in err, \
+        (out, err)
     rig.log.p.spin(1.0)
-    assert all(rig.log.first_zero_after(r, t0) is not None for r in ROBOTS), {r: rig.log.p.cmd[r][-3:] for r in ROBOTS}
+    assert all(rig.log.first_zero_after(r, t0) is not None for r in ROBOTS), \
+        {r: rig.log.p.cmd[r][-3:] for r in ROBOTS}
     assert all(not rig.log.driving(r) for r in ROBOTS)
-    p = subprocess.run(cli + ["off", "--socket", str(sock), "--wait", "10"], capture_output=True, text=True,
-                       timeout=60)
+    p = subprocess.run(cli + ["off", "--socket", str(sock), "--wait", "10"], capture_output=True,
+                       text=True, timeout=60)
     assert p.returncode == 0 and "from a fresh publisher" in p.stderr, (p.stdout, p.stderr)
     assert rig.log.wait_driving(ROBOTS, 20), f"not released: {p.stderr.strip()[-300:]}"
 
@@ -289,8 +298,8 @@ def test_second_estop_node_refuses_and_the_command_falls_back_without_one(rig, t
 def test_parameter_typo_is_an_error_unknown_parameter_a_warning():
     import subprocess
     try:
-        p = subprocess.run(R.agent_args("tb3_1", False, ["polciy:=idle"]), capture_output=True, text=True,
-                           timeout=60)
+        p = subprocess.run(R.agent_args("tb3_1", False, ["polciy:=idle"]), capture_output=True,
+                           text=True, timeout=60)
     except subprocess.TimeoutExpired as e:      # it started, running the default policy
         pytest.fail(f"the agent took the typo 'polciy' and ran on: {(e.stderr or b'')[-1500:]!r}")
     assert p.returncode == 2, (p.returncode, p.stderr[-1500:])
@@ -313,7 +322,8 @@ def test_parameter_typo_is_an_error_unknown_parameter_a_warning():
 def test_bridge_node_exits_0_on_ctrl_c(tmp_path):
     import subprocess
     robots = Path(__file__).parents[1] / "config" / "robots" / "sim_tb3x5.yaml"
-    p = subprocess.Popen([R.exe("etcc_mocap_bridge", "bridge_node"), "--ros-args", "-p", f"robots:={robots}"],
+    p = subprocess.Popen([R.exe("etcc_mocap_bridge", "bridge_node"), "--ros-args", "-p",
+                          f"robots:={robots}"],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     time.sleep(4.0)
     assert p.poll() is None, p.communicate()[0]
@@ -343,7 +353,8 @@ def test_one_agent_dies_the_others_go_on(tmp_path):
 
     from etcc_tools.launcher import Launcher, load_launch_file
 
-    specs, _limit, env = load_launch_file(Path(__file__).parents[1] / "launch" / "sim_rotation5.yaml")
+    specs, _limit, env = load_launch_file(Path(__file__).parents[1] / "launch"
+                                          / "sim_rotation5.yaml")
     robots = ["tb3_1", "tb3_2", "tb3_3"]
     specs = [s for s in specs if s.name in ("sim", "estop", *robots)]
     for s in specs:
@@ -358,7 +369,8 @@ def test_one_agent_dies_the_others_go_on(tmp_path):
     th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
     th.start()
     try:
-        assert log.p.spin_until(lambda: log.p.agents_driving(robots), 120), la.out.getvalue()[-3000:]
+        assert log.p.spin_until(lambda: log.p.agents_driving(robots), 120), \
+            la.out.getvalue()[-3000:]
         log.p.spin(2.0)
         victim = next(p for p in la.procs if p.spec.name == "tb3_2")
         t_kill = time.monotonic()

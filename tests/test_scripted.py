@@ -177,7 +177,7 @@ def test_no_guide_is_given_the_direction(rotation, name):
     changes nothing it does: it is not given a direction. Under the directional reading
     (yaw_symmetry 1) the same swap flips the direction-following guides, so this test fails if
     the error a guide reads (Task.error) ever carries the drawn end again."""
-    from etcc_training.guide import GUIDES, GUIDE_KEYS, draw_arms
+    from etcc_training.guide import GUIDE_KEYS, GUIDES, draw_arms
     guide = GUIDES[name]
     arms = draw_arms(rotation, 1, 5, np.random.default_rng(3))
 

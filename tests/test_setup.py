@@ -31,7 +31,8 @@ def test_a_failing_step_reports_its_name_and_reason(tmp_path, monkeypatch):
     monkeypatch.setattr(sw, "LOGDIR", tmp_path)
     with pytest.raises(sw.StepFailed) as e:
         sw._run("pip", [sys.executable, "-c", "import sys; print('noise'); "
-                        "print('ERROR: No matching distribution found for nothing==0'); sys.exit(1)"])
+                        "print('ERROR: No matching distribution found for nothing==0'); "
+                        "sys.exit(1)"])
     assert e.value.step == "pip"
     assert "No matching distribution found for nothing==0" in e.value.why
     assert "\n" not in e.value.why

@@ -6,8 +6,13 @@ import numpy as np
 import pytest
 import yaml
 
-from etcc_agent.core.task import (TaskError, load_task, mean_distance_from_centroid, task_dirs,
-                                  task_path)
+from etcc_agent.core.task import (
+    TaskError,
+    load_task,
+    mean_distance_from_centroid,
+    task_dirs,
+    task_path,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -120,7 +125,8 @@ def _del(path):
     (_set("payload.shape", {"type": "circle"}), "payload.shape.type", "triangle, box or polygon"),
     (_set("payload.pin", [2.0, 2.5]), "spawn.payload_pos", "pin"),
     (_set("goal.track_yaw", "yes"), "goal.track_yaw", "true or false"),
-    (_set("goal.yaw_symmetry", 3), "goal.yaw_symmetry", "expected 1 (the goal yaw is a direction) or 2"),
+    (_set("goal.yaw_symmetry", 3), "goal.yaw_symmetry",
+     "expected 1 (the goal yaw is a direction) or 2"),
     (_set("goal.yaw_symmetry", "axis"), "goal.yaw_symmetry", "got 'axis'"),
     (_set("goal.yaw_symmetry", True), "goal.yaw_symmetry", "expected 1"),
     (_set("success.yaw_tol_deg", 120.0), "success.yaw_tol_deg", "exceeds the largest yaw error 90"),

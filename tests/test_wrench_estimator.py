@@ -55,7 +55,8 @@ def test_error_is_well_below_the_signal(task_name, n):
     from etcc_mocap_bridge.estimator_eval import error_stats, run_episode
     task = load_task(task_path(task_name))
     rs = [run_episode(task, n, s) for s in (0, 1)]
-    st = error_stats(np.concatenate([r["true"] for r in rs]), np.concatenate([r["est"] for r in rs]))
+    st = error_stats(np.concatenate([r["true"] for r in rs]),
+                     np.concatenate([r["est"] for r in rs]))
     assert st["rmse_tau"] < 0.6 * st["rmse_tau_zero"], st
     assert st["rmse_f"] < 0.7 * st["rmse_f_zero"], st
     assert st["tau_sign_agreement"] > 0.85, st
