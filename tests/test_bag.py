@@ -312,7 +312,7 @@ def test_recorder_records_every_etcc_topic_with_its_qos(tmp_path):
     import io
 
     import rclpy
-    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
     from rclpy.serialization import deserialize_message
 
     from etcc_agent.qos import profile
@@ -377,6 +377,25 @@ def test_recorder_records_every_etcc_topic_with_its_qos(tmp_path):
         # discovery per process pair): wait for the match itself
         _wait(lambda: all(p.get_subscription_count() >= 1 for p in pubs.values()), 20, node,
               "every publisher to match the recorder")
+        # the recorder's readers request the contract's QoS (recorder.py, docs/ros_graph.md),
+        # relaxed to best effort only where a publisher offers no more (/tb3_2/cmd_vel)
+        be, rel = ("best_effort", "volatile"), ("reliable", "volatile")
+        latched = ("reliable", "transient_local")
+        want = {"/mocap/payload/pose": be, "/mocap/payload/twist": be, "/mocap/status": be,
+                "/etcc/goal": latched, "/etcc/estop": latched,
+                "/etcc/pair/tb3_1__tb3_2/estimate": rel, "/etcc/pair/tb3_1__tb3_2/request": rel,
+                "/tb3_1/etcc/telemetry": rel, "/tb3_1/contact_wrench": be, "/tb3_1/cmd_vel": rel,
+                "/clock": be, "/tb3_2/cmd_vel": be}
+        assert set(want) == set(contract)
+        rel_name = {ReliabilityPolicy.RELIABLE: "reliable",
+                    ReliabilityPolicy.BEST_EFFORT: "best_effort"}
+        dur_name = {DurabilityPolicy.VOLATILE: "volatile",
+                    DurabilityPolicy.TRANSIENT_LOCAL: "transient_local"}
+        readers = {t: [(rel_name[s.qos_profile.reliability], dur_name[s.qos_profile.durability])
+                       for s in node.get_subscriptions_info_by_topic(t)
+                       if s.node_name == "recorder"]
+                   for t in want}
+        assert readers == {t: [q] for t, q in want.items()}, readers
         # a robot joins after the recorder started
         late = node.create_publisher(msg_type("etcc_msgs/msg/AgentTelemetry"),
                                      "/tb3_9/etcc/telemetry", profile("telemetry"))
@@ -405,7 +424,10 @@ def test_recorder_records_every_etcc_topic_with_its_qos(tmp_path):
     log = out.getvalue()
     assert not th.is_alive() and launcher.failed is None, log
     assert "recorder: stopped by SIGINT; wrote" in log, log
-    assert "/tb3_2/cmd_vel: a publisher offers best effort" in log, log
+    # the only contract topic relaxed: the mocap, status, wrench and /clock readers asked for
+    # best effort themselves, as their publishers offer
+    relaxed = set(re.findall(r"(\S+): a publisher offers best effort", log))
+    assert relaxed == {"/tb3_2/cmd_vel"}, log
 
     channels, counts, payloads = mcap_contents(bag)
     assert set(channels) == set(contract), sorted(channels)
