@@ -46,12 +46,19 @@ def test_lossless_handshake_equals_vectorised_trigger(n, seed, scheme):
     pos = rng.uniform(0, 4, (n, 2))
     alpha = rng.uniform(-1, 1, n)
     K = min(2, n - 1)
-    live, hs = run_handshake(pos, alpha, scheme, K)
+    sent = []
+    live, hs = run_handshake(pos, alpha, scheme, K, drop=lambda m: sent.append(m) or False)
     A = live_matrix(live, n)
-    expected = trigger.links(scheme, alpha, grouping.knn_mask(pos, K))
+    knn = grouping.knn_mask(pos, K)
+    expected = trigger.links(scheme, alpha, knn)
     assert np.array_equal(A, expected)
     assert np.array_equal(A, A.T)
     assert all(h.done for h in hs.values())
+    # a message only when (on, heard) changes: to a peer in my group (want, not heard) and then
+    # (on, heard); to one that asked me without being in my group only (on, heard). So a pair
+    # costs 3 messages where one end groups the other and 4 where both do, on or off alike
+    mutual, one_sided = (knn & knn.T).sum() // 2, (knn ^ knn.T).sum() // 2
+    assert len(sent) == 4 * mutual + 3 * one_sided, (len(sent), mutual, one_sided)
 
 
 def test_random_scheme_both_ends_draw_the_same_coin():
