@@ -68,7 +68,11 @@ class TeacherParams:
         turn_apex: turn slot on the apex side, as a fraction of the long edge from its base end.
         turn_base: turn slot on the base side, same measure.
         margin: clearance [m] of the travel path beyond the agent's radius.
-        standoff: stand-off distance [m] of the approach point beyond the agent's radius.
+        standoff: stand-off distance [m] of the approach point beyond the agent's radius:
+            0.09 (was 0.12; dev seeds 1000..1199 at 15 s, scheme ours: 0.12 93.5 %, 0.1
+            95.5 %, 0.09 96.0 %, 0.08 96.5 %, 0.065 94.0 %, 0.05 59.5 %: closer than ~0.06 the
+            agents clip the payload on their way to the slot; 0.09 keeps away from that edge).
+            Most failures at 15 s end 0.1-0.3 m out: a shorter approach leaves more time.
         brake_acc: deceleration [m/s^2] of the braking profile; below the payload's own
             friction deceleration (mu g = 0.98) so it stays pressed against the agents.
         stop_dist: stop pushing within this distance of the goal [m].
@@ -108,7 +112,7 @@ class TeacherParams:
     turn_apex: float = 0.85
     turn_base: float = 0.12
     margin: float = 0.04
-    standoff: float = 0.12
+    standoff: float = 0.09
     brake_acc: float = 0.8
     stop_dist: float = 0.015
     v_min_push: float = 0.06
