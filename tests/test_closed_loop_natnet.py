@@ -6,6 +6,7 @@ stamp (etcc_mocap_bridge.loop)."""
 import collections
 import io
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -75,12 +76,26 @@ def test_rotation_through_natnet_reaches_the_goal(tmp_path):
                                      (m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z)),
                                  profile("wrench"))
     node.create_subscription(MocapStatus, topics.MOCAP_STATUS, status.append, profile("status"))
+    # what the agents read comes from the bridge and the estimator alone: the simulator's own
+    # mocap topics, status and true wrenches are under loop.TRUTH (its truth_prefix)
+    agent_side = {topics.MOCAP_STATUS: "etcc_mocap_bridge"}
+    for b in ["payload"] + ROBOTS:
+        agent_side[topics.mocap_pose(b)] = agent_side[topics.mocap_twist(b)] = "etcc_mocap_bridge"
+    for r in ROBOTS:
+        agent_side[topics.contact_wrench(r)] = "etcc_wrench_estimator"
+    writers = collections.defaultdict(set)     # topic -> node names seen publishing on it
     ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
     th.start()
+    next_scan = 0.0
     try:
         while th.is_alive():
             ex.spin_once(timeout_sec=0.05)
+            if time.monotonic() >= next_scan:
+                next_scan = time.monotonic() + 0.5
+                for t in agent_side:   # (a writer seen before its node's name: not counted)
+                    writers[t] |= {i.node_name for i in node.get_publishers_info_by_topic(t)
+                                   if i.node_name != "_NODE_NAME_UNKNOWN_"}
     finally:
         th.join(60)
         node.destroy_node()
@@ -112,6 +127,7 @@ def test_rotation_through_natnet_reaches_the_goal(tmp_path):
         invented = [st for st in bridged[b]
                     if abs(st / 0.1 - round(st / 0.1)) > 1e-6 or not (lo - 1e-9 <= st <= hi + 1e-9)]
         assert not invented, f"{b}: the bridge stamped frames the sim never had: {invented[:10]}"
+    assert {t: writers[t] for t in agent_side} == {t: {n} for t, n in agent_side.items()}
     assert status and list(status[-1].bodies) == ["payload"] + ROBOTS
     assert status[-1].bad_packets == 0
 
