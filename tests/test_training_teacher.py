@@ -213,3 +213,35 @@ def test_ego_trig_layout_is_refused_for_a_task_that_tracks_the_yaw(tmp_path, cap
     assert dagger.main(["--task", "rotation", "--layout", "ego_trig", "--iterations", "0",
                         "--run-dir", str(tmp_path / "r")]) == 2
     assert "track_yaw" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("select, want", [("best", 1), ("last", 2)])
+def test_dagger_select_exports_the_chosen_rounds_actor(tmp_path, monkeypatch, select, want):
+    """Validation success 0.5, 0.9, 0.2 over rounds 0-2 (forced): --select best exports round 1's
+    actor, last round 2's. Each fit marks the actor: every output bias = 0.1 x its round."""
+    import torch
+    real_rollout, val = dagger.rollout, iter([0.5, 0.9, 0.2])
+    rounds = iter(range(3))
+
+    def rollout(task, teacher, policy_fn, scheme, seeds, beta, *args, **kw):
+        X, Y, ok, figs = real_rollout(task, teacher, policy_fn, scheme, seeds, beta, *args, **kw)
+        if beta == 0.0:                                   # the validation rollout
+            ok = np.full(10, next(val))
+        return X, Y, ok, figs
+
+    def fit(agent, *args, **kw):
+        with torch.no_grad():
+            agent.actor.net[-1].bias.fill_(0.1 * next(rounds))
+        return 0.0
+
+    monkeypatch.setattr(dagger, "rollout", rollout)
+    monkeypatch.setattr(dagger, "fit", fit)
+    rd = tmp_path / select
+    assert dagger.main(["--scheme", "full", "--iterations", "2", "--episodes", "2",
+                        "--val-episodes", "2", "--hidden", "8", "--select", select,
+                        "--run-dir", str(rd)]) == 0
+    man = yaml.safe_load((rd / "policy" / "manifest.yaml").read_text())
+    assert man["training"]["selected_iteration"] == want
+    assert [r["val_success"] for r in man["training"]["dagger_log"]] == [0.5, 0.9, 0.2]
+    b = np.load(rd / "policy" / "actor.npz")["b4"]
+    np.testing.assert_allclose(b, 0.1 * want, atol=1e-6)

@@ -26,6 +26,7 @@ seed ``s``: ``s * 10^7 + episode``); validation uses run seed 99's range, never 
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import shlex
 import sys
@@ -128,6 +129,9 @@ def _parser() -> argparse.ArgumentParser:
                     "ego_abs (|e_yaw|: rotation without the nearer-end convention), ego_trig "
                     "(relative yaw as sin/cos; tasks that do not track the yaw), world")
     ap.add_argument("--n-agents", type=int, help="N of the rollouts (default: the task's)")
+    ap.add_argument("--select", default="last", choices=["last", "best"],
+                    help="the actor exported: the last round's (default), or the round's with the "
+                         "highest validation success (validation seeds only; latest on a tie)")
     ap.add_argument("--run-dir", required=True)
     ap.add_argument("--force", action="store_true", help="overwrite a run dir holding a policy")
     return ap
@@ -176,6 +180,7 @@ def main(argv=None) -> int:
             return agent.actor(torch.as_tensor(x, dtype=torch.float32)).numpy()
 
     val_seeds = [world_seed(VAL_SEED, i) for i in range(a.val_episodes)]
+    best = (-1.0, -1, None)            # (validation success, round, actor weights) exported
     for it in range(a.iterations + 1):
         seeds = [world_seed(a.seed, ep + i) for i in range(a.episodes)]
         ep += a.episodes
@@ -202,6 +207,9 @@ def main(argv=None) -> int:
               f"{loss:.4f}, rollout success {100 * ok.mean():.0f} %, validation success "
               f"{100 * vok.mean():.0f} % ({row['wall_s']:.0f} s)", flush=True)
         (rd / "dagger_log.json").write_text(json.dumps(log, indent=2) + "\n")
+        if a.select == "last" or row["val_success"] >= best[0]:
+            best = (row["val_success"], it, copy.deepcopy(agent.actor.state_dict()))
+    agent.actor.load_state_dict(best[2])
     training = {"method": "dagger", "command": cmd, "preset": "fast_guided_ego",
                 "config": cfg.to_dict(), "episodes": ep, "env_steps": ep * task.control.steps,
                 "gradient_updates": a.fit_steps * (a.iterations + 1),
@@ -211,6 +219,7 @@ def main(argv=None) -> int:
                 "teacher": {"class": type(teacher).__module__.replace("etcc_agent.", "")
                             + "." + type(teacher).__name__, "params": dict(teacher.p.__dict__)},
                 "git_commit": git_commit(Path(__file__).resolve().parents[3]),
+                "selected_iteration": best[1], "select": a.select,
                 "env_backend": "etcc_sim.env.BatchEnv", "device": "cpu", "run_dir": str(rd),
                 "dagger_log": log}
     export_policy(agent, cfg, task, N, rd / "policy", training)
