@@ -44,7 +44,7 @@ def test_teacher_labels_every_transition(tmp_path, monkeypatch):
                                           "obs_layout": "world", "episodes": 2,
                                           "learning_starts": 10 ** 6})
     seen = {}
-    import etcc_training.maddpg as md       # train() imports it from there at call time
+    import etcc_training.maddpg as md  # train() imports it from there at call time
     orig = md.ReplayBuffer
 
     class Spy(orig):
@@ -94,8 +94,9 @@ def test_init_actor_loads_weights_and_frozen_normaliser(tmp_path):
 def test_init_actor_rejects_a_mismatched_policy(tmp_path):
     cfg = make_config("smoke", overrides={"task": "transport", "episodes": 2})
     train(cfg, tmp_path / "a")
-    from etcc_training.maddpg import MADDPG
     import torch
+
+    from etcc_training.maddpg import MADDPG
     big = make_config("smoke", overrides={"task": "transport", "hidden": 32})
     with pytest.raises(ConfigError, match="hidden/layers"):
         init_actor_from(MADDPG(2, big, torch.device("cpu")), big, tmp_path / "a" / "policy")
@@ -114,7 +115,8 @@ def test_dagger_smoke_exports_a_loadable_policy(tmp_path):
     man = yaml.safe_load((rd / "policy" / "manifest.yaml").read_text())
     assert man["training"]["method"] == "dagger" and man["scheme"] == "nocom"
     assert [r["iteration"] for r in man["training"]["dagger_log"]] == [0, 1]
-    assert pol.act(np.zeros((1, 2, 12), np.float32), np.full((1, 2), 2.5), np.zeros(1)).shape == (1, 2, 3)
+    out = pol.act(np.zeros((1, 2, 12), np.float32), np.full((1, 2), 2.5), np.zeros(1))
+    assert out.shape == (1, 2, 3)
     # a second run into the same dir is refused without --force
     assert dagger.main(["--iterations", "0", "--episodes", "1", "--val-episodes", "1",
                         "--run-dir", str(rd)]) == 2

@@ -1,10 +1,11 @@
 """What drives a robot: a trained policy from policies/, or the scripted pushing controller.
 
-`load_controller(spec, task)`: spec "idle" never moves (bring-up); "scripted" gives the scripted controller (the stand-in until
-trained policies exist); anything else is a policy directory (`policies/<task>_<scheme>` or a
-path), loaded with numpy only (core.policy) so that a robot needs no torch. Every controller maps
-one agent's observation (core.observation.OBS_LAYOUT) and the goal to (u_v, u_w, alpha), and says
-which it is (`kind`), so logs and telemetry always show who is driving.
+`load_controller(spec, task)`: spec "idle" never moves (bring-up); "scripted" gives the scripted
+controller (the stand-in until trained policies exist); anything else is a policy directory
+(`policies/<task>_<scheme>` or a path), loaded with numpy only (core.policy) so that a robot
+needs no torch. Every controller maps one agent's observation (core.observation.OBS_LAYOUT) and
+the goal to (u_v, u_w, alpha), and says which it is (`kind`), so logs and telemetry always show
+who is driving.
 """
 from __future__ import annotations
 
@@ -28,7 +29,8 @@ class ScriptedDriver:
         self._ctl = ScriptedController(task)
 
     def act(self, obs, goal) -> np.ndarray:
-        return np.asarray(self._ctl.act_obs(np.asarray(obs)[None], goal[0], goal[1])[0], dtype=float)
+        out = self._ctl.act_obs(np.asarray(obs)[None], goal[0], goal[1])[0]
+        return np.asarray(out, dtype=float)
 
 
 class IdleDriver:
@@ -89,7 +91,8 @@ def resolve_policy(spec: str) -> Path:
     for d in policy_dirs():
         if (d / spec).is_dir():
             return d / spec
-    raise ControllerError(f"policy {spec!r} not found (looked in {[str(d) for d in policy_dirs()]})")
+    looked = [str(d) for d in policy_dirs()]
+    raise ControllerError(f"policy {spec!r} not found (looked in {looked})")
 
 
 def load_controller(spec: str, task):

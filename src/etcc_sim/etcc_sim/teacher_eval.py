@@ -131,16 +131,18 @@ def main(argv=None) -> int:
     stem = Path(args.out) if args.out else ROOT / "benchmarks" / f"teacher_{task.name}"
     stem.parent.mkdir(parents=True, exist_ok=True)
     stem.with_suffix(".json").write_text(json.dumps(res, indent=2) + "\n")
-    lines = [f"# Transport teacher (`core/teacher.py`), by scheme", "", f"Command: `{cmd}` "
+    lines = ["# Transport teacher (`core/teacher.py`), by scheme", "", f"Command: `{cmd}` "
              f"(commit {commit or '?'})", "",
              f"Success: final position error <= {task.success.position_tol} m; seeds "
-             f"{res['seeds']} ({len(seeds)} episodes), never tuned on (gains chosen on 1000..1099).",
+             f"{res['seeds']} ({len(seeds)} episodes), never tuned on "
+             "(gains chosen on 1000..1099).",
              "", "| condition | scheme | horizon [s] | success | median final error [m] | median "
              "first arrival [s] | alpha >= 0 share | both pushing share |",
              "|---|---|---|---|---|---|---|---|"]
     for r in res["results"]:
         fa = r["first_arrival_median_s"]
-        lines.append(f"| {r['condition']} | {r['scheme']} | {r['steps'] * task.control.dT:.0f} | {r['successes']}/"
+        horizon = r['steps'] * task.control.dT
+        lines.append(f"| {r['condition']} | {r['scheme']} | {horizon:.0f} | {r['successes']}/"
                      f"{r['episodes']} = {100 * r['success_rate']:.1f} % | "
                      f"{r['final_error_median_m']:.3f} | {'-' if fa is None else f'{fa:.1f}'} | "
                      f"{r['alpha_on_share']:.2f} | {r['both_pushing_share']:.2f} |")

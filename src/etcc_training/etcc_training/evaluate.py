@@ -60,6 +60,7 @@ import numpy as np
 from etcc_agent.core import metrics
 from etcc_agent.core.policy import PolicyError, load_policy
 from etcc_agent.core.task import load_task
+
 from .envs import make_env
 from .train import EVAL_SEED_BASE, copy_policy
 
@@ -188,7 +189,8 @@ def fig_training(runs: Path, task: str, out: Path, schemes, run_dirs=None) -> st
     if not any_:
         plt.close(fig)
         return None
-    ax[0].set(xlabel="episode", ylabel="sum_t -||e|| (first reward term)", title=f"{task}: training")
+    ax[0].set(xlabel="episode", ylabel="sum_t -||e|| (first reward term)",
+              title=f"{task}: training")
     ax[1].set(xlabel="episode", ylabel="communication rate (links / K-nearest links)",
               ylim=(-0.05, 1.05))
     ax[0].legend()
@@ -333,7 +335,8 @@ def actor_sha(path) -> str:
 
 def _prov(pol) -> dict:
     tr = pol.manifest.get("training") or {}
-    return {"variant": variant_label(pol.manifest), "n_trained": pol.manifest.get("n_agents_trained"),
+    return {"variant": variant_label(pol.manifest),
+            "n_trained": pol.manifest.get("n_agents_trained"),
             "episodes": tr.get("episodes", "?"),
             "wall_min": round(float(tr.get("wall_time_s", 0.0)) / 60, 1),
             "updates": tr.get("gradient_updates", "?"), "run_dir": tr.get("run_dir"),
@@ -638,7 +641,8 @@ def _spread_lines(report: dict) -> list[str]:
          "range, and the seed shipped: the median by validation (run seed 99's range, never "
          "these seeds), not the best.", "",
          "| task | scheme | seeds | M per seed | success per seed | success mean +- sd [min, max] "
-         "| E mean +- sd | C mean | median seed (shipped?) |", "|---|---|---|---|---|---|---|---|---|"]
+         "| E mean +- sd | C mean | median seed (shipped?) |",
+         "|---|---|---|---|---|---|---|---|---|"]
     for key, sp in report["seeds_spread"].items():
         t, sch = key.split("/", 1)
         unit = "m" if t == "transport" else "deg"
@@ -801,7 +805,8 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--policies", default="policies")
     ap.add_argument("--runs", default="runs", help="training run folders (for training curves)")
     ap.add_argument("--out", help="report folder (default: results/ for the full evaluation, "
-                                  "out/evaluate/<time>/ for any other; a report there needs --force)")
+                                  "out/evaluate/<time>/ for any other; a report there needs "
+                                  "--force)")
     ap.add_argument("--force", action="store_true",
                     help="replace the evaluation.md/.json (and figures) already in --out")
     ap.add_argument("--trials", type=int, default=DEFAULT_TRIALS, help="M per scheme (paper: 1000)")

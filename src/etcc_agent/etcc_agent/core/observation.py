@@ -78,8 +78,9 @@ def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np
     ``[12]``) and the goal (``goal_pos [..., 2]``, ``goal_yaw [...]``, shared by the N agents).
 
     ``world``: ``obs`` unchanged (the goal is not needed). ``ego`` (``EGO_LAYOUT``), with ``R_i``
-    the rotation by ``-yaw_i``: ``R_i e_xy``, ``e_yaw``, ``R_i v``, ``w``, ``R_i (x - x_i)`` (payload
-    centroid seen from the agent), ``wrap(theta - yaw_i)``, ``R_i c_F``, ``c_T``. ``ego_abs``
+    the rotation by ``-yaw_i``: ``R_i e_xy``, ``e_yaw``, ``R_i v``, ``w``, ``R_i (x - x_i)``
+    (payload centroid seen from the agent), ``wrap(theta - yaw_i)``, ``R_i c_F``, ``c_T``.
+    ``ego_abs``
     (``EGO_ABS_LAYOUT``): ``ego`` with ``|e_yaw|`` in place of ``e_yaw``. ``ego_trig``
     (``EGO_TRIG_LAYOUT``): ``ego`` with ``sin(theta - yaw_i)`` in place of ``e_yaw`` and
     ``cos(theta - yaw_i)`` in place of ``yaw_rel``. float32.
