@@ -60,6 +60,38 @@ def test_a_signal_under_the_events_executor_stops_the_spin_after_the_callback(ro
     node.destroy_node()
 
 
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_under_the_single_executor_raises_stopped_from_the_spin(ros, sig):
+    """`executor:=single`: no deferral; the handler raises Stopped where the signal lands (inside
+    the callback here), and the SingleThreadedExecutor passes it out of spin_once."""
+    import rclpy
+    from std_msgs.msg import String
+
+    from etcc_agent import rosnode
+
+    node = rclpy.create_node("sig_probe_single", context=ros)
+    pub = node.create_publisher(String, "/sig_probe_single", 10)
+    sent = []
+
+    def cb(_m):
+        if not sent:
+            sent.append(time.monotonic())
+            os.kill(os.getpid(), sig)
+            sum(range(200000))
+    node.create_subscription(String, "/sig_probe_single", cb, 10)
+    ex = rosnode.make_executor("single", context=ros)
+    ex.add_node(node)
+    end = time.monotonic() + 20
+    with pytest.raises(rosnode.Stopped) as e:
+        while time.monotonic() < end:
+            pub.publish(String(data="x"))
+            ex.spin_once(timeout_sec=0.05)
+    assert e.value.signum == sig and sent
+    assert time.monotonic() - sent[0] < 5.0, "Stopped came only long after the signal"
+    ex.shutdown()
+    node.destroy_node()
+
+
 def test_unknown_executor_is_refused():
     from etcc_agent import rosnode
     with pytest.raises(ValueError, match="executor must be one of"):
