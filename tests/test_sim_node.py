@@ -19,7 +19,7 @@ def sim():
     from etcc_tools.launcher import Launcher, ProcessSpec
 
     spec = ProcessSpec("sim", run=("etcc_sim", "sim_node"),
-                       params=dict(task="rotation", n_agents=3, mode="realtime", rate=4.0, seed=3,
+                       params=dict(task="rotation", n_agents=3, mode="realtime", rate=2.0, seed=3,
                                    cmd_vel_type="TwistStamped", cmd_timeout=0.5))
     la = Launcher([spec], time_limit=120, grace=3.0)
     th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
@@ -91,7 +91,28 @@ def test_mocap_contract_and_services(sim):
 
     # cmd_vel moves the robot; silence stops it (cmd_timeout). Backwards: away from the payload
     # (forwards it soon pushes against the payload, whose contact stops it whatever the command)
+    import json
+
+    from rclpy.qos import DurabilityPolicy
+    from std_msgs.msg import String
+    timeouts = []      # reliable volatile, as docs/ros_graph.md gives /etcc/sim/cmd_timeout
+    node.create_subscription(String, "/etcc/sim/cmd_timeout",
+                             lambda m: timeouts.append(json.loads(m.data)), reliable)
     cmd = node.create_publisher(TwistStamped, topics.cmd_vel("tb3_1"), profile("cmd_vel"))
+
+    def call(srv_type, srv_name, **kw):
+        cli = node.create_client(srv_type, srv_name)
+        assert cli.wait_for_service(timeout_sec=10)
+        fut = cli.call_async(srv_type.Request(**kw))
+        assert spin_until(node, fut.done, 10)
+        return fut.result()
+
+    # a fresh episode (20 s of sim time, 10 s of wall time at rate 2) for the 4 s below: an
+    # episode ending meanwhile would reset the robots and stop tb3_1 whatever cmd_timeout does
+    # (seen: no cmd_timeout message, the robot "stopped" by the reset)
+    assert call(ResetEpisode, topics.SIM_RESET, seed=5, n_agents=0).success
+    n0 = len(poses["tb3_1"])
+    assert spin_until(node, lambda: len(poses["tb3_1"]) > n0 + 2, 10)
     start = poses["tb3_1"][-1].pose.position
     t_end = time.monotonic() + 2.0
     while time.monotonic() < t_end:
@@ -109,20 +130,23 @@ def test_mocap_contract_and_services(sim):
     # twist (linear.y = 0) is 0.021 m/s off
     assert (abs(v.x + 0.2 * math.cos(yaw)) < 0.01 and abs(v.y + 0.2 * math.sin(yaw)) < 0.01
             and abs(twists[-1].twist.angular.z) < 0.01), (yaw, twists[-1].twist)
-    spin_until(node, lambda: False, 1.5)    # > cmd_timeout of sim time at rate 4
+    spin_until(node, lambda: False, 1.5)    # > cmd_timeout of sim time at rate 2
     a = poses["tb3_1"][-1].pose.position
     spin_until(node, lambda: False, 0.5)
     b = poses["tb3_1"][-1].pose.position
     assert math.hypot(b.x - a.x, b.y - a.y) < 1e-3, "robot kept driving after its commands stopped"
     v = twists[-1].twist.linear
     assert math.hypot(v.x, v.y) < 1e-3, "a stopped robot's mocap twist is zero"
-
-    def call(srv_type, srv_name, **kw):
-        cli = node.create_client(srv_type, srv_name)
-        assert cli.wait_for_service(timeout_sec=10)
-        fut = cli.call_async(srv_type.Request(**kw))
-        assert spin_until(node, fut.done, 10)
-        return fut.result()
+    # (more than one only where the test's own publishing stalled for 0.5 s of sim time)
+    mine = [m for m in timeouts if m["robot"] == "tb3_1"]
+    assert mine and mine[-1]["last_cmd"] == [-0.2, 0.0], timeouts
+    assert set(mine[-1]) == {"episode", "step", "t", "robot", "last_cmd", "last_cmd_t"}
+    assert 0.5 <= mine[-1]["t"] - mine[-1]["last_cmd_t"] <= 0.5 + 0.1 + 1e-6, mine  # + a period
+    for name in ("/clock", "/etcc/sim/cmd_timeout"):   # reliable, volatile (docs/ros_graph.md)
+        infos = [i for i in node.get_publishers_info_by_topic(name) if i.node_name == "etcc_sim"]
+        assert infos and all(i.qos_profile.reliability == ReliabilityPolicy.RELIABLE
+                             and i.qos_profile.durability == DurabilityPolicy.VOLATILE
+                             for i in infos), (name, [i.qos_profile for i in infos])
 
     r = call(AddRobot, topics.SIM_ADD_ROBOT, name="tb3_9", x=3.0, y=3.5, yaw=0.0)
     assert r.success, r.message
