@@ -3,7 +3,9 @@
 # scheme (python -m etcc_training.dagger). A run is finished when its run dir holds
 # policy/manifest.yaml (an unfinished DAgger run starts again from the beginning). One grid per
 # seed, so that a sweep cut short has every scheme at the lower seeds. Why these settings:
-# docs/training.md ("DAgger fit").
+# docs/training.md ("DAgger fit"). The runs exported to policies/sweeps/transport_dagger_trig
+# were made with the code of a0a9215 (teacher stand-off 0.12 m, before 26d66e7 made it 0.09 m);
+# each manifest's training.teacher.params and git_commit say so.
 #
 #   ./etcc sweep config/sweeps/transport_dagger_trig.yaml --max-concurrent 2
 sweep_dir: runs/sweeps/transport_dagger_trig
