@@ -44,7 +44,7 @@ def run_variant(name: str, episodes: int) -> dict:
     rng = np.random.default_rng(0)
     cfg = make_config("fast_guided_ego", overrides={"task": "transport", "scheme": "ours",
                                                     "seed": 0, "obs_layout": layout,
-                                                    "n_agents": N})
+                                                    "hidden": 256, "layers": 4, "n_agents": N})
     agent = MADDPG(N, cfg, torch.device("cpu"))
     X, Y, ok, _ = rollout(task, teacher, None, "ours",
                           [world_seed(0, i) for i in range(episodes)], 1.0, rng, layout, N)
