@@ -5,46 +5,46 @@ n_agents_trained: 2
 K_trained: 1
 task_file: transport.yaml
 observation:
-  name: ego
+  name: ego_trig
   layout:
   - e_fwd
   - e_left
-  - e_yaw
+  - sin_yaw_rel
   - v_fwd
   - v_left
   - w
   - p_fwd
   - p_left
-  - yaw_rel
+  - cos_yaw_rel
   - c_Ffwd
   - c_Fleft
   - c_T
   mean:
-  - -0.03030974604189396
-  - 0.004065670073032379
-  - 0.0
-  - 0.03668397665023804
-  - -0.00019065223750658333
-  - -0.0007084477692842484
-  - 0.19800828397274017
-  - -0.01434287428855896
-  - 0.027085455134510994
-  - 1.175018310546875
-  - -0.022393370047211647
-  - 0.0032369615510106087
+  - -0.022079987451434135
+  - 0.0024494179524481297
+  - -0.016520632430911064
+  - 0.037113457918167114
+  - 0.00010823613411048427
+  - -0.0025053336285054684
+  - 0.1967608481645584
+  - -0.005853777285665274
+  - 0.0772826075553894
+  - 1.183979868888855
+  - 0.008895871229469776
+  - -0.015410029329359531
   std:
-  - 0.3201824724674225
-  - 0.23724845051765442
-  - 0.01003333367407322
-  - 0.1060878112912178
-  - 0.03136623650789261
-  - 0.1399487555027008
-  - 0.27524587512016296
-  - 0.34144553542137146
-  - 1.7180650234222412
-  - 2.336587429046631
-  - 1.266550898551941
-  - 0.36941057443618774
+  - 0.32008129358291626
+  - 0.2495839148759842
+  - 0.7452924847602844
+  - 0.10727380961179733
+  - 0.03162512928247452
+  - 0.13393980264663696
+  - 0.27707239985466003
+  - 0.3431556522846222
+  - 0.6831266283988953
+  - 2.37982439994812
+  - 1.2806710004806519
+  - 0.36785396933555603
   clip: 10.0
 action:
   layout:
@@ -69,16 +69,16 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_agent.training.dagger --task transport --scheme full --seed 2 --run-dir runs/sweeps/transport_dagger/transport_full_s2
-    --iterations 4 --episodes 300 --fit-steps 6000
+  command: python -m etcc_training.dagger --task transport --scheme full --seed 1 --run-dir runs/sweeps/transport_dagger_trig/transport_full_s1
+    --iterations 2 --episodes 300 --fit-steps 16000 --schedule cos --layout ego_trig
   preset: fast_guided_ego
   config:
     task: transport
     scheme: full
     n_agents: 2
     randomization: false
-    seed: 2
-    obs_layout: ego
+    seed: 1
+    obs_layout: ego_trig
     episodes: 100000
     max_minutes: 0.0
     hidden: 256
@@ -121,14 +121,14 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 1500
-  env_steps: 225000
-  gradient_updates: 30000
-  wall_time_s: 813.5
-  seed: 2
+  episodes: 900
+  env_steps: 135000
+  gradient_updates: 48000
+  wall_time_s: 1001.3
+  seed: 1
   train_world_seeds:
-  - 20000000
-  - 20001499
+  - 10000000
+  - 10000899
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -159,80 +159,56 @@ training:
       talk_range: 0.05
       slow_at_goal_only: true
       edge_hyst_deg: 45.0
-  git_commit: unknown
+  git_commit: a0a921530ee0e574b7b809c1cd09654a75a29a23
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_dagger/transport_full_s2
+  run_dir: runs/sweeps/transport_dagger_trig/transport_full_s1
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 90000
     episodes: 300
-    rollout_success: 0.96
-    rollout_reward1: -39.318059433521505
-    fit_loss: 0.1593683660030365
-    val_success: 0.57
-    val_reward1: -51.81851963588968
-    val_error: 0.1757546334048351
-    val_talk: 0.11243333333333329
-    wall_s: 141.8
+    rollout_success: 0.95
+    rollout_reward1: -41.12016422919199
+    fit_loss: 0.038368288427591324
+    val_success: 0.72
+    val_reward1: -47.42807610905501
+    val_error: 0.11549692661975854
+    val_talk: 0.11509999999999992
+    wall_s: 332.7
   - iteration: 1
     beta: 0.5
     samples: 180000
     episodes: 600
-    rollout_success: 0.7166666666666667
-    rollout_reward1: -47.96159582656382
-    fit_loss: 0.23016229271888733
-    val_success: 0.65
-    val_reward1: -49.666008402465
-    val_error: 0.1593886963337027
-    val_talk: 0.10963333333333328
-    wall_s: 274.3
+    rollout_success: 0.8066666666666666
+    rollout_reward1: -43.71771361487109
+    fit_loss: 0.06471481174230576
+    val_success: 0.7
+    val_reward1: -50.903171741706856
+    val_error: 0.1601750592434796
+    val_talk: 0.12439999999999996
+    wall_s: 686.7
   - iteration: 2
     beta: 0.25
     samples: 270000
     episodes: 900
-    rollout_success: 0.7133333333333334
-    rollout_reward1: -48.15792211976818
-    fit_loss: 0.2316797971725464
-    val_success: 0.69
-    val_reward1: -51.64038611362846
-    val_error: 0.17110992466958674
-    val_talk: 0.11389999999999995
-    wall_s: 417.0
-  - iteration: 3
-    beta: 0.125
-    samples: 360000
-    episodes: 1200
-    rollout_success: 0.69
-    rollout_reward1: -49.408469669627976
-    fit_loss: 0.24570338428020477
-    val_success: 0.63
-    val_reward1: -52.087404944379934
-    val_error: 0.19038806685945633
-    val_talk: 0.11516666666666658
-    wall_s: 598.6
-  - iteration: 4
-    beta: 0.0625
-    samples: 450000
-    episodes: 1500
-    rollout_success: 0.6833333333333333
-    rollout_reward1: -49.10467588665694
-    fit_loss: 0.20722496509552002
-    val_success: 0.69
-    val_reward1: -47.666748250893335
-    val_error: 0.12830084528980462
-    val_talk: 0.11863333333333324
-    wall_s: 813.5
+    rollout_success: 0.7533333333333333
+    rollout_reward1: -48.256471275595636
+    fit_loss: 0.06403237581253052
+    val_success: 0.73
+    val_reward1: -47.55980277101395
+    val_error: 0.13581007628860803
+    val_talk: 0.12506666666666658
+    wall_s: 1001.3
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger --ship-median --seed-trials
-    500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-15 23:25:12'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_trig --ship-median
+    --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-22 00:06:30'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.172295
+  E: 0.13998
   C: 600.0
-  success: 0.675
-  P: 8.204741
+  success: 0.729
+  P: 8.180658

@@ -5,46 +5,46 @@ n_agents_trained: 2
 K_trained: 1
 task_file: transport.yaml
 observation:
-  name: ego
+  name: ego_trig
   layout:
   - e_fwd
   - e_left
-  - e_yaw
+  - sin_yaw_rel
   - v_fwd
   - v_left
   - w
   - p_fwd
   - p_left
-  - yaw_rel
+  - cos_yaw_rel
   - c_Ffwd
   - c_Fleft
   - c_T
   mean:
-  - -0.012360994704067707
-  - 0.0006283824914135039
-  - 0.0
-  - 0.03854507952928543
-  - -0.00013196826330386102
-  - 0.000622313644271344
-  - 0.19806896150112152
-  - 0.004252629354596138
-  - 0.03954807296395302
-  - 1.395467758178711
-  - -0.015478700399398804
-  - -0.007529115304350853
+  - -0.017750132828950882
+  - 0.001321340212598443
+  - -0.0016618090448901057
+  - 0.03807699680328369
+  - 4.786209319718182e-05
+  - -0.0022531969007104635
+  - 0.20065131783485413
+  - -0.00180358299985528
+  - 0.07825886458158493
+  - 1.4089900255203247
+  - -0.002502374118193984
+  - -0.012444582767784595
   std:
-  - 0.32240030169487
-  - 0.24624477326869965
-  - 0.01003333367407322
-  - 0.1091424897313118
-  - 0.03171949088573456
-  - 0.14915098249912262
-  - 0.2860617935657501
-  - 0.34255093336105347
-  - 1.6954752206802368
-  - 3.4780499935150146
-  - 0.8379377722740173
-  - 0.5296359658241272
+  - 0.3179287612438202
+  - 0.24736395478248596
+  - 0.7465091943740845
+  - 0.10876057296991348
+  - 0.03111247345805168
+  - 0.14865939319133759
+  - 0.28030943870544434
+  - 0.340115487575531
+  - 0.6818831562995911
+  - 3.4428861141204834
+  - 0.8858493566513062
+  - 0.5232862830162048
   clip: 10.0
 action:
   layout:
@@ -69,16 +69,16 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_agent.training.dagger --task transport --scheme nocom --seed 0 --run-dir runs/sweeps/transport_dagger/transport_nocom_s0
-    --iterations 4 --episodes 300 --fit-steps 6000
+  command: python -m etcc_training.dagger --task transport --scheme nocom --seed 1 --run-dir runs/sweeps/transport_dagger_trig/transport_nocom_s1
+    --iterations 2 --episodes 300 --fit-steps 16000 --schedule cos --layout ego_trig
   preset: fast_guided_ego
   config:
     task: transport
     scheme: nocom
     n_agents: 2
     randomization: false
-    seed: 0
-    obs_layout: ego
+    seed: 1
+    obs_layout: ego_trig
     episodes: 100000
     max_minutes: 0.0
     hidden: 256
@@ -121,14 +121,14 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 1500
-  env_steps: 225000
-  gradient_updates: 30000
-  wall_time_s: 1189.6
-  seed: 0
+  episodes: 900
+  env_steps: 135000
+  gradient_updates: 48000
+  wall_time_s: 1009.9
+  seed: 1
   train_world_seeds:
-  - 0
-  - 1499
+  - 10000000
+  - 10000899
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -159,80 +159,56 @@ training:
       talk_range: 0.05
       slow_at_goal_only: true
       edge_hyst_deg: 45.0
-  git_commit: unknown
+  git_commit: a0a921530ee0e574b7b809c1cd09654a75a29a23
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_dagger/transport_nocom_s0
+  run_dir: runs/sweeps/transport_dagger_trig/transport_nocom_s1
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 90000
     episodes: 300
-    rollout_success: 0.9333333333333333
-    rollout_reward1: -40.00022140047277
-    fit_loss: 0.1820928454399109
-    val_success: 0.57
-    val_reward1: -53.115848736784294
-    val_error: 0.19851186515404082
-    val_talk: 0.11519999999999994
-    wall_s: 186.8
+    rollout_success: 0.9266666666666666
+    rollout_reward1: -40.68666638110571
+    fit_loss: 0.03872276842594147
+    val_success: 0.68
+    val_reward1: -49.38513460395215
+    val_error: 0.15610900176187126
+    val_talk: 0.15569999999999995
+    wall_s: 343.2
   - iteration: 1
     beta: 0.5
     samples: 180000
     episodes: 600
-    rollout_success: 0.76
-    rollout_reward1: -47.156611048034144
-    fit_loss: 0.21230968832969666
-    val_success: 0.71
-    val_reward1: -50.8848922183125
-    val_error: 0.17499459555596858
-    val_talk: 0.12723333333333328
-    wall_s: 457.5
+    rollout_success: 0.8466666666666667
+    rollout_reward1: -43.18621968333037
+    fit_loss: 0.06112583354115486
+    val_success: 0.7
+    val_reward1: -47.30583777150748
+    val_error: 0.13766684818748906
+    val_talk: 0.14049999999999999
+    wall_s: 695.3
   - iteration: 2
     beta: 0.25
     samples: 270000
     episodes: 900
-    rollout_success: 0.74
-    rollout_reward1: -48.75025690220643
-    fit_loss: 0.16785214841365814
-    val_success: 0.63
-    val_reward1: -48.51318289389385
-    val_error: 0.16405294807286727
-    val_talk: 0.1602333333333333
-    wall_s: 705.1
-  - iteration: 3
-    beta: 0.125
-    samples: 360000
-    episodes: 1200
-    rollout_success: 0.67
-    rollout_reward1: -45.924038955000874
-    fit_loss: 0.19032610952854156
-    val_success: 0.63
-    val_reward1: -50.80025030007925
-    val_error: 0.19600233325045519
-    val_talk: 0.15349999999999997
-    wall_s: 912.7
-  - iteration: 4
-    beta: 0.0625
-    samples: 450000
-    episodes: 1500
-    rollout_success: 0.7266666666666667
-    rollout_reward1: -47.8913126507665
-    fit_loss: 0.219508096575737
-    val_success: 0.67
-    val_reward1: -48.92231153574686
-    val_error: 0.1587997212898904
-    val_talk: 0.1306
-    wall_s: 1189.6
+    rollout_success: 0.7933333333333333
+    rollout_reward1: -46.36337919266784
+    fit_loss: 0.058455854654312134
+    val_success: 0.77
+    val_reward1: -46.49378897465532
+    val_error: 0.11849555998942878
+    val_talk: 0.14833333333333334
+    wall_s: 1009.9
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger --ship-median --seed-trials
-    500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-15 23:25:12'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_trig --ship-median
+    --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-22 00:06:30'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.180635
+  E: 0.160526
   C: 0.0
-  success: 0.655
-  P: 8.088244
+  success: 0.723
+  P: 8.193499

@@ -5,46 +5,46 @@ n_agents_trained: 2
 K_trained: 1
 task_file: transport.yaml
 observation:
-  name: ego
+  name: ego_trig
   layout:
   - e_fwd
   - e_left
-  - e_yaw
+  - sin_yaw_rel
   - v_fwd
   - v_left
   - w
   - p_fwd
   - p_left
-  - yaw_rel
+  - cos_yaw_rel
   - c_Ffwd
   - c_Fleft
   - c_T
   mean:
-  - -0.024430666118860245
-  - 0.002578567946329713
-  - 0.0
-  - 0.03778823837637901
-  - 4.330851879785769e-05
-  - -0.00025798979913815856
-  - 0.20697784423828125
-  - -0.011372445151209831
-  - 0.038736484944820404
-  - 1.3023066520690918
-  - 0.012522269040346146
-  - 0.004271385259926319
+  - -0.017650628462433815
+  - 0.0016068863915279508
+  - -0.0035721471067517996
+  - 0.038184598088264465
+  - 5.463912384584546e-05
+  - -0.002166912890970707
+  - 0.19974949955940247
+  - -0.00224492815323174
+  - 0.07621841877698898
+  - 1.3733296394348145
+  - -0.0068449839018285275
+  - -0.012884961441159248
   std:
-  - 0.317265123128891
-  - 0.23265574872493744
-  - 0.01003333367407322
-  - 0.10871576517820358
-  - 0.029842432588338852
-  - 0.14943140745162964
-  - 0.2797786295413971
-  - 0.3363451063632965
-  - 1.7085436582565308
-  - 3.2770798206329346
-  - 0.8386999368667603
-  - 0.5027467012405396
+  - 0.31787601113319397
+  - 0.24740858376026154
+  - 0.7457929253578186
+  - 0.10892175883054733
+  - 0.031153621152043343
+  - 0.14827018976211548
+  - 0.28037795424461365
+  - 0.3403443694114685
+  - 0.6828942894935608
+  - 3.3803768157958984
+  - 0.9079192280769348
+  - 0.5124293565750122
   clip: 10.0
 action:
   layout:
@@ -69,16 +69,16 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_agent.training.dagger --task transport --scheme ours --seed 2 --run-dir runs/sweeps/transport_dagger/transport_ours_s2
-    --iterations 4 --episodes 300 --fit-steps 6000
+  command: python -m etcc_training.dagger --task transport --scheme ours --seed 1 --run-dir runs/sweeps/transport_dagger_trig/transport_ours_s1
+    --iterations 2 --episodes 300 --fit-steps 16000 --schedule cos --layout ego_trig
   preset: fast_guided_ego
   config:
     task: transport
     scheme: ours
     n_agents: 2
     randomization: false
-    seed: 2
-    obs_layout: ego
+    seed: 1
+    obs_layout: ego_trig
     episodes: 100000
     max_minutes: 0.0
     hidden: 256
@@ -121,14 +121,14 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 1500
-  env_steps: 225000
-  gradient_updates: 30000
-  wall_time_s: 810.2
-  seed: 2
+  episodes: 900
+  env_steps: 135000
+  gradient_updates: 48000
+  wall_time_s: 1092.5
+  seed: 1
   train_world_seeds:
-  - 20000000
-  - 20001499
+  - 10000000
+  - 10000899
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -159,80 +159,56 @@ training:
       talk_range: 0.05
       slow_at_goal_only: true
       edge_hyst_deg: 45.0
-  git_commit: unknown
+  git_commit: a0a921530ee0e574b7b809c1cd09654a75a29a23
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_dagger/transport_ours_s2
+  run_dir: runs/sweeps/transport_dagger_trig/transport_ours_s1
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 90000
     episodes: 300
-    rollout_success: 0.9633333333333334
-    rollout_reward1: -38.39188437823072
-    fit_loss: 0.16860640048980713
-    val_success: 0.65
-    val_reward1: -49.0842289174395
-    val_error: 0.14259508706459859
-    val_talk: 0.09736666666666662
-    wall_s: 141.0
+    rollout_success: 0.93
+    rollout_reward1: -40.68702637081373
+    fit_loss: 0.036364711821079254
+    val_success: 0.81
+    val_reward1: -45.25224062997901
+    val_error: 0.10846796579018113
+    val_talk: 0.12746666666666662
+    wall_s: 370.7
   - iteration: 1
     beta: 0.5
     samples: 180000
     episodes: 600
-    rollout_success: 0.7833333333333333
-    rollout_reward1: -46.72103612247923
-    fit_loss: 0.20691074430942535
-    val_success: 0.69
-    val_reward1: -48.486892730650716
-    val_error: 0.15304839713255702
-    val_talk: 0.12533333333333327
-    wall_s: 281.9
+    rollout_success: 0.83
+    rollout_reward1: -43.43436537610308
+    fit_loss: 0.07530324906110764
+    val_success: 0.73
+    val_reward1: -47.850595292633116
+    val_error: 0.13695555308462948
+    val_talk: 0.15123333333333325
+    wall_s: 749.9
   - iteration: 2
     beta: 0.25
     samples: 270000
     episodes: 900
-    rollout_success: 0.68
-    rollout_reward1: -48.367247166425244
-    fit_loss: 0.20308279991149902
-    val_success: 0.6
-    val_reward1: -51.42652496267625
-    val_error: 0.1903397996256649
-    val_talk: 0.09849999999999992
-    wall_s: 415.5
-  - iteration: 3
-    beta: 0.125
-    samples: 360000
-    episodes: 1200
-    rollout_success: 0.73
-    rollout_reward1: -49.22280622667915
-    fit_loss: 0.22282595932483673
-    val_success: 0.59
-    val_reward1: -52.94512563515672
-    val_error: 0.20474163884418695
-    val_talk: 0.1348666666666666
-    wall_s: 595.6
-  - iteration: 4
-    beta: 0.0625
-    samples: 450000
-    episodes: 1500
-    rollout_success: 0.6633333333333333
-    rollout_reward1: -50.12073447010585
-    fit_loss: 0.26382261514663696
-    val_success: 0.68
-    val_reward1: -48.193009705467276
-    val_error: 0.1437401635809592
-    val_talk: 0.12109999999999997
-    wall_s: 810.2
+    rollout_success: 0.7966666666666666
+    rollout_reward1: -46.93408590594788
+    fit_loss: 0.05368079990148544
+    val_success: 0.74
+    val_reward1: -47.83144907499211
+    val_error: 0.13729541090259775
+    val_talk: 0.14503333333333324
+    wall_s: 1092.5
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger --ship-median --seed-trials
-    500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-15 23:25:12'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_trig --ship-median
+    --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-22 00:06:30'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.171175
-  C: 119.976
-  success: 0.688
-  P: 7.903634
+  E: 0.137241
+  C: 136.32
+  success: 0.745
+  P: 8.194631
