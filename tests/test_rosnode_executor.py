@@ -154,3 +154,48 @@ def test_an_agent_process_gets_no_echo_of_its_own_messages(tmp_path):
     assert int(out["on"][1]) == 0, out
     # graph queries (count_publishers/subscribers) unchanged
     assert out["on"][3:] == ["1", "1"], out
+
+
+def test_sim_mode_query_asks_again_when_an_answer_is_lost(ros):
+    """The first get_parameters never completes (its response lost on the network): after
+    retry_after s the query is sent again, and the second answer is delivered once."""
+    import rclpy
+    from rclpy.task import Future
+
+    from etcc_agent import rosnode
+
+    node = rclpy.create_node("mode_probe", context=ros)
+    got, t = [], [0.0]
+    q = rosnode.SimModeQuery(node, got.append, retry_after=1.0, now=lambda: t[0])
+    q.timer.cancel()                          # driven by hand below
+
+    class Val:
+        string_value = "lockstep"
+
+    class Client:
+        def __init__(self):
+            self.futures = []
+
+        def services_are_ready(self):
+            return True
+
+        def get_parameters(self, names):
+            assert names == ["mode"]
+            self.futures.append(Future())
+            return self.futures[-1]
+    q._client = Client()
+    q._poll()                                 # request 1 sent at t = 0
+    t[0] = 0.9
+    q._poll()                                 # not answered, not yet late
+    assert len(q._client.futures) == 1 and not got
+    t[0] = 1.2
+    q._poll()                                 # late: asked again
+    assert len(q._client.futures) == 2 and q.retries == 1 and q._client.futures[0].cancelled()
+
+    class Res:
+        values = [Val()]
+    q._client.futures[1].set_result(Res())
+    q._poll()
+    q._poll()
+    assert got == ["lockstep"] and q.answered
+    node.destroy_node()

@@ -25,6 +25,7 @@ import os
 import signal
 import sys
 import threading
+import time
 from pathlib import Path
 from typing import Callable
 
@@ -172,22 +173,37 @@ class SimModeQuery:
     """Ask the simulator for its `mode` without blocking (the agent and the watchdog under
     use_sim_time): a wall-clock timer polls every `period` s until the parameter service of
     `SIM_NODE` is up and has answered, then calls `on_mode(mode)` once (None when the answer
-    holds no mode or the call failed) and stops. `answered`: whether that happened."""
+    holds no mode or the call failed) and stops. `answered`: whether that happened. A request
+    unanswered after `retry_after` s is sent again (`retries` counts them): on a lossy network
+    the service's response can be lost for good ("failed to send response (timeout)"), and an
+    agent that never learns of lockstep keeps its wall-clock staleness stop on while the world
+    stands still, so its robot never moves (the multi-host test at 10 % and 30 % loss)."""
 
-    def __init__(self, node, on_mode, period: float = 0.2, sim_node: str = SIM_NODE):
+    def __init__(self, node, on_mode, period: float = 0.2, sim_node: str = SIM_NODE,
+                 retry_after: float = 1.0, now=time.monotonic):
         from rclpy.clock import Clock, ClockType
         from rclpy.parameter_client import AsyncParameterClient
         self._client = AsyncParameterClient(node, sim_node)
         self._future = None
+        self._sent_at = 0.0
+        self._now = now
+        self.retry_after = retry_after
+        self.retries = 0
         self._on_mode = on_mode
         self.answered = False
         self.timer = node.create_timer(period, self._poll,
                                        clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def _poll(self) -> None:
+        if (self._future is not None and not self._future.done()
+                and self._now() - self._sent_at > self.retry_after):
+            self._future.cancel()           # its answer was lost: ask again
+            self._future = None
+            self.retries += 1
         if self._future is None:
             if self._client.services_are_ready():
                 self._future = self._client.get_parameters(["mode"])
+                self._sent_at = self._now()
             return
         if self.answered or not self._future.done():
             return
