@@ -31,6 +31,18 @@ def ros():
     rclpy.shutdown(context=ctx)
 
 
+def _publish_and_spin_until_stopped(ex, pub, msg_type, timeout: float = 20.0):
+    """Publish and spin until the executor's spin raises Stopped (pytest.raises' ExceptionInfo);
+    fails when nothing is raised within `timeout` s."""
+    from etcc_agent import rosnode
+    end = time.monotonic() + timeout
+    with pytest.raises(rosnode.Stopped) as e:
+        while time.monotonic() < end:
+            pub.publish(msg_type(data="x"))
+            ex.spin_once(timeout_sec=0.05)
+    return e
+
+
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_a_signal_under_the_events_executor_stops_the_spin_after_the_callback(ros, sig):
     import rclpy
@@ -50,11 +62,7 @@ def test_a_signal_under_the_events_executor_stops_the_spin_after_the_callback(ro
     node.create_subscription(String, "/sig_probe", cb, 10)
     ex = rosnode.make_executor("events", context=ros)
     ex.add_node(node)
-    end = time.monotonic() + 20
-    with pytest.raises(rosnode.Stopped) as e:
-        while time.monotonic() < end:
-            pub.publish(String(data="x"))
-            ex.spin_once(timeout_sec=0.05)
+    e = _publish_and_spin_until_stopped(ex, pub, String)
     assert e.value.signum == sig
     assert done, "the signal was raised inside the callback (it did not finish)"
     node.destroy_node()
@@ -81,11 +89,7 @@ def test_a_signal_under_the_single_executor_raises_stopped_from_the_spin(ros, si
     node.create_subscription(String, "/sig_probe_single", cb, 10)
     ex = rosnode.make_executor("single", context=ros)
     ex.add_node(node)
-    end = time.monotonic() + 20
-    with pytest.raises(rosnode.Stopped) as e:
-        while time.monotonic() < end:
-            pub.publish(String(data="x"))
-            ex.spin_once(timeout_sec=0.05)
+    e = _publish_and_spin_until_stopped(ex, pub, String)
     assert e.value.signum == sig and sent
     assert time.monotonic() - sent[0] < 5.0, "Stopped came only long after the signal"
     ex.shutdown()
