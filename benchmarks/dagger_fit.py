@@ -9,8 +9,9 @@ one fit of the 4 x 256 actor from scratch, then 100 validation episodes of the s
 (run seed 99's range, as dagger.py). Reported per variant: the mean squared error of each
 normalised output (u_v, u_w, alpha) on the training data, validation success and mean final
 error. Variants: ``const6k`` (6 000 constant-lr steps: the shipped policies' recipe until
-a0a9215), ``cos20k`` (20 000 cosine steps), ``cos40k`` and ``trig20k`` (20 000 cosine steps on
-the ``ego_trig`` input). Writes benchmarks/dagger_fit.json and .md. One training seed and 100
+a0a9215), ``cos20k`` (20 000 cosine steps), ``cos40k``, ``trig20k`` (20 000 cosine steps on
+the ``ego_trig`` input) and ``trig60k`` (60 000). Writes benchmarks/dagger_fit.json and .md. One
+training seed and 100
 validation episodes: a difference below ~10 points of success is within the noise.
 """
 from __future__ import annotations
@@ -23,7 +24,8 @@ from pathlib import Path
 import numpy as np
 
 VARIANTS = {"const6k": ("ego", 6000, "const"), "cos20k": ("ego", 20000, "cos"),
-            "cos40k": ("ego", 40000, "cos"), "trig20k": ("ego_trig", 20000, "cos")}
+            "cos40k": ("ego", 40000, "cos"), "trig20k": ("ego_trig", 20000, "cos"),
+            "trig60k": ("ego_trig", 60000, "cos")}
 HERE = Path(__file__).resolve().parent
 
 

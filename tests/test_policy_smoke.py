@@ -2,8 +2,8 @@
 ``policies/variants/`` loads with the torch-free ``core.policy`` and runs a short rollout on
 ``etcc_sim.env.BatchEnv`` (``M`` trials on the evaluation's first world seeds, at the training N),
 whose figures must agree with the manifest's ``evaluation`` block within a confidence interval.
-The shipped rotation policies, evaluated at every N = 3..8 (``per_N``), are also run at the
-smallest N of that block other than the training N, with the same comparison.
+The shipped rotation policies, evaluated at every N = 3..8 (``per_N``), are also run at every
+other N of that block, with the same comparison.
 
 What is compared, and why that way (the expectations are read from the manifests, never written
 here, so the test holds when the lead replaces the policies):
@@ -17,8 +17,11 @@ here, so the test holds when the lead replaces the policies):
   settle). A figure with no spread in the rollout (C of ``full``/``nocom``) must equal the
   manifest's to its rounding; for R_c, bounded by [0, 1], no spread in M trials still allows a
   population share of other values up to the Wilson upper bound of 0/M (0.178). The half-width
-  is at least ``FLOOR`` (E 0.05 m, E_deg 5 deg, P 1 s, R_c 0.05): 50 trials of a heavy-tailed
-  figure understate its spread.
+  is at least ``FLOOR`` (E 0.05 m, E_deg 5 deg, P 1 s, R_c 0.05), and for C at least
+  ``C_FLOOR`` (20 %) of the manifest's value: 50 trials of a heavy-tailed figure understate its
+  spread (C of rotation_etc at N = 8: std 2 265 over the evaluation's 1000 trials, mean 2 260,
+  against 724 over the first 50, whose mean 1 888 missed the manifest's by 1.1 x the 50-trial
+  half-width). A broken trigger is off by far more (0, or Full's C).
 * Rotation manifests evaluated before the goal became the bar's axis (e860c9f) are stale in P:
   a P outside its interval there is an expected failure (xfail, naming the figures) until
   ``./etcc evaluate --update-manifests`` is re-run; every other figure is still checked.
@@ -82,6 +85,7 @@ def test_wilson_interval_by_hand():
 #: rollout's own spread understates the population's (seen: E_deg 1.58 +- 0.14 vs 4.18 over
 #: 1000). A broken policy (wrong layout, weights) is off by far more than these.
 FLOOR = {"E": 0.05, "E_deg": 5.0, "P": 1.0, "R_c": 0.05}
+C_FLOOR = 0.2
 
 
 def _mean_ci(v, key: str | None = None):
@@ -105,13 +109,11 @@ def test_policy_rollout_agrees_with_its_manifest(pdir):
     _check_rollout(pdir, int(load_policy(pdir).manifest["n_agents_trained"]))
 
 
-def _other_n(pdir) -> int | None:
-    """The smallest N of the manifest's per-N evaluation other than the training N (the cheapest
-    rollout), or None when the evaluation has no other N."""
+def _other_ns(pdir) -> list[int]:
+    """The N of the manifest's per-N evaluation other than the training N."""
     man = yaml.safe_load((pdir / "manifest.yaml").read_text())
     per_n = (man.get("evaluation") or {}).get("per_N") or {}
-    others = sorted(int(k) for k in per_n if int(k) != int(man["n_agents_trained"]))
-    return others[0] if others else None
+    return sorted(int(k) for k in per_n if int(k) != int(man["n_agents_trained"]))
 
 
 def _shipped_rotation():
@@ -119,12 +121,17 @@ def _shipped_rotation():
             if p.parent.name == "policies" and p.name.startswith("rotation_")]
 
 
-@pytest.mark.parametrize("pdir", _shipped_rotation(), ids=lambda p: p.name)
-def test_rotation_policy_at_another_n_agrees_with_its_manifest(pdir):
+def _rotation_cases():
+    cases = [(p, n) for p in _shipped_rotation() for n in _other_ns(p)]
+    return cases or [(p, None) for p in _shipped_rotation()]
+
+
+@pytest.mark.parametrize("pdir,n", _rotation_cases(),
+                         ids=lambda v: v.name if isinstance(v, Path) else f"N{v}")
+def test_rotation_policy_at_another_n_agrees_with_its_manifest(pdir, n):
     """The shipped rotation policies run at every N = 3..8 (docs/training.md; the README's status
-    quotes their figures over N), trained at one: the same comparison at the manifest's smallest
-    other N (N = 3 for the shipped ones: where Nocom and Full differ most from Ours)."""
-    n = _other_n(pdir)
+    quotes their figures over N), trained at one: the same comparison at every other N of the
+    manifest's evaluation (about 3-8 s each on one core)."""
     if n is None:
         pytest.skip(f"{pdir.name}: the manifest's evaluation has no N other than the training N")
     _check_rollout(pdir, n)
@@ -166,6 +173,8 @@ def _check_rollout(pdir, n: int):
             if np.isfinite(vals).sum() < MIN_N:
                 continue
             mean, half = ci
+            if mkey == "C" and half > 0:     # no spread (full, nocom): exact, as below
+                half = max(half, C_FLOOR * abs(want))
             if half == 0 and mkey == "R_c":                 # bounded in [0, 1]
                 half = wilson(0, M)[1]
             tol = half + 1e-6 * max(1.0, abs(want))       # the manifest rounds to 6 decimals
