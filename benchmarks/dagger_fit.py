@@ -29,12 +29,12 @@ VARIANTS = {"const6k": ("ego", 6000, "const"), "cos20k": ("ego", 20000, "cos"),
 HERE = Path(__file__).resolve().parent
 
 
-def run_variant(name: str, episodes: int) -> dict:
+def run_variant(name: str, episodes: int, teacher_set=()) -> dict:
     import torch
 
     from etcc_agent.core.task import load_task
     from etcc_training.config import make_config
-    from etcc_training.dagger import VAL_SEED, fit, make_teacher, rollout
+    from etcc_training.dagger import VAL_SEED, fit, make_teacher, rollout, teacher_settings
     from etcc_training.maddpg import MADDPG
     from etcc_training.train import world_seed
 
@@ -42,7 +42,8 @@ def run_variant(name: str, episodes: int) -> dict:
     torch.manual_seed(0)
     torch.set_num_threads(1)
     task = load_task("transport")
-    teacher, N = make_teacher(task), task.team.n_default
+    teacher = make_teacher(task, teacher_settings(task, teacher_set))
+    N = task.team.n_default
     rng = np.random.default_rng(0)
     cfg = make_config("fast_guided_ego", overrides={"task": "transport", "scheme": "ours",
                                                     "seed": 0, "obs_layout": layout,
@@ -64,7 +65,8 @@ def run_variant(name: str, episodes: int) -> dict:
 
     val = [world_seed(VAL_SEED, i) for i in range(100)]
     _, _, vok, vf = rollout(task, teacher, policy_fn, "ours", val, 0.0, rng, layout, N)
-    return {"variant": name, "layout": layout, "fit_steps": steps, "schedule": schedule,
+    return {"variant": name, "teacher_set": list(teacher_set), "layout": layout,
+            "fit_steps": steps, "schedule": schedule,
             "teacher_success": float(ok.mean()),
             "mse_u_v": round(float(mse[0]), 4), "mse_u_w": round(float(mse[1]), 4),
             "mse_alpha": round(float(mse[2]), 4), "val_success": float(vok.mean()),
@@ -76,15 +78,19 @@ def main() -> None:
     ap.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
     ap.add_argument("--episodes", type=int, default=300)
     ap.add_argument("--out", default=str(HERE / "dagger_fit"))
+    ap.add_argument("--teacher-set", nargs="+", default=[], metavar="FIELD=VALUE",
+                    help="teacher parameters, as etcc_training.dagger's --teacher-set")
     a = ap.parse_args()
     rows = []
     for v in a.variants:
-        rows.append(run_variant(v, a.episodes))
+        rows.append(run_variant(v, a.episodes, a.teacher_set))
         print(json.dumps(rows[-1]), flush=True)
     out = Path(a.out)
     out.with_suffix(".json").write_text(json.dumps(rows, indent=2) + "\n")
+    ts = " --teacher-set " + " ".join(a.teacher_set) if a.teacher_set else ""
     lines = ["# One DAgger fit of the transport teacher", "",
-             f"`python benchmarks/dagger_fit.py` ({a.episodes} teacher episodes, run seed 0, "
+             f"`python benchmarks/dagger_fit.py{ts}` "
+             f"({a.episodes} teacher episodes, run seed 0, "
              "4 x 256 actor, batch 1024; validation: 100 episodes of the student alone).", "",
              "| variant | input | fit steps | lr | MSE u_v | MSE u_w | MSE alpha | val success "
              "| val error [m] | fit [s] |", "|---|---|---|---|---|---|---|---|---|---|"]

@@ -139,3 +139,29 @@ def test_teacher_eval_conditions_scale_the_payload(task):
     with pytest.raises(ValueError, match="mass=F or friction=F"):
         scaled(task, "colour=2")
     assert main(["--conditions", "colour=2", "--seeds", "0:1"]) == 2
+
+
+def test_route_takes_the_preferred_way_round_unless_the_other_is_shorter_by_the_margin(task):
+    # agent 1 m left of the payload's centroid, target 1 m right and 5 cm up (payload frame): the
+    # shorter way is over the top (clockwise, first waypoint above the x axis), the
+    # counter-clockwise way (underneath) is longer
+    a, b = (-1.0, 0.0), (1.0, 0.05)
+    short = TransportTeacher(task)._around(*a, *b)
+    ccw = TransportTeacher(task, route=1)._around(*a, *b)          # margin inf: always ccw
+    assert short[1][1] > 0 and ccw[1][1] < 0 and ccw[0] > short[0]
+    gap = ccw[0] - short[0]
+    # within the margin the preferred (longer) way is kept, beyond it the shorter one is taken
+    assert TransportTeacher(task, route=1, route_margin=gap + 0.01)._around(*a, *b) == ccw
+    assert TransportTeacher(task, route=1, route_margin=gap - 0.01)._around(*a, *b) == short
+    assert TransportTeacher(task, route=-1)._around(*a, *b) == short   # cw is the shorter here
+
+
+def test_teacher_settings_parse_by_field_type(task):
+    from etcc_training.dagger import make_teacher, teacher_settings
+
+    got = teacher_settings(task, ["route=-1", "route_margin=0.3", "slow_at_goal_only=false"])
+    assert got == {"route": -1, "route_margin": 0.3, "slow_at_goal_only": False}
+    assert make_teacher(task, got).p.route == -1
+    for bad in (["route=0.5"], ["no_such=1"], ["route"], ["slow_at_goal_only=yes"]):
+        with pytest.raises(ValueError, match="--teacher-set"):
+            teacher_settings(task, bad)

@@ -38,13 +38,40 @@ import numpy as np
 VAL_SEED = 99
 
 
-def make_teacher(task):
-    """The task's decentralised teacher (transport: free payload; rotation: pinned bar)."""
+def make_teacher(task, settings: dict | None = None):
+    """The task's decentralised teacher (transport: free payload; rotation: pinned bar), its
+    parameters overridden by ``settings`` ({field: value}, e.g. from ``--teacher-set``)."""
     if task.payload.pin is None:
         from etcc_agent.core.teacher import TransportTeacher
-        return TransportTeacher(task)
+        return TransportTeacher(task, **(settings or {}))
     from etcc_agent.core.scripted import AgreeingRotationTeacher
-    return AgreeingRotationTeacher(task)
+    return AgreeingRotationTeacher(task, **(settings or {}))
+
+
+def teacher_settings(task, pairs) -> dict:
+    """``["route=1", "route_margin=0.6"]`` -> {field: value of the field's type}; ValueError
+    naming the teacher's fields for an unknown one or a bad value."""
+    import dataclasses
+    fields = {f.name: f for f in dataclasses.fields(type(make_teacher(task).p))}
+    out = {}
+    for pair in pairs or []:
+        key, sep, raw = pair.partition("=")
+        if not sep or key not in fields:
+            raise ValueError(f"--teacher-set {pair!r}: expected FIELD=VALUE with FIELD one of "
+                             f"{sorted(fields)}")
+        default = fields[key].default
+        try:
+            if isinstance(default, bool):
+                if raw.lower() not in ("true", "false"):
+                    raise ValueError(raw)
+                val = raw.lower() == "true"
+            else:
+                val = type(default)(raw)       # int("0.5") and float("x") raise
+        except ValueError:
+            raise ValueError(f"--teacher-set {pair!r}: {raw!r} is not a "
+                             f"{type(default).__name__}") from None
+        out[key] = val
+    return out
 
 
 def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layout: str,
@@ -132,6 +159,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--select", default="last", choices=["last", "best"],
                     help="the actor exported: the last round's (default), or the round's with the "
                          "highest validation success (validation seeds only; latest on a tie)")
+    ap.add_argument("--teacher-set", nargs="+", default=[], metavar="FIELD=VALUE",
+                    help="teacher parameters (core.teacher.TeacherParams, core.scripted."
+                         "AgreeParams), e.g. route=1 route_margin=0.3; they go into the manifest")
     ap.add_argument("--run-dir", required=True)
     ap.add_argument("--force", action="store_true", help="overwrite a run dir holding a policy")
     return ap
@@ -154,7 +184,7 @@ def main(argv=None) -> int:
         return 2
     try:
         task = load_task(a.task)
-        teacher = make_teacher(task)
+        teacher = make_teacher(task, teacher_settings(task, a.teacher_set))
         N = task.team.check_n(a.n_agents or task.team.n_default)
         check_layout(a.layout, task)
     except (OSError, ValueError) as e:

@@ -97,6 +97,13 @@ class TeacherParams:
             own turn under the push flips the best edge and both agents leave to travel round
             to the new one, 3-4 s each time (92 -> 98 % at 45 deg; 15 deg 94 %, 30 deg 96 %,
             60 deg 98 %).
+        route: the way round the payload to a slot that the straight line does not reach:
+            0 (default) the shorter of the two; +1 counter-clockwise, -1 clockwise, unless the
+            other way is shorter by more than ``route_margin`` [m] (inf: always that way). The
+            shorter-way rule flips the heading by ~180 deg where the two ways tie (behind the
+            payload), which a student fit by least squares averages into standing still
+            (docs/training.md, "What is left"). Dev seeds 1000..1199, ours, 15 s: shorter way
+            96 %; +1 with margin 0.3 m 96 %, 0.6 m 95 %; always +1 85 %, always -1 84 %.
     """
     k_heading: float = 5.0
     turn_deg: float = 90.0
@@ -122,6 +129,8 @@ class TeacherParams:
     talk_range: float = 0.05
     slow_at_goal_only: bool = True
     edge_hyst_deg: float = 45.0
+    route: int = 0
+    route_margin: float = math.inf
 
 
 @dataclass(slots=True)
@@ -431,8 +440,8 @@ class TransportTeacher:
         if ia is None or ib is None:       # start or target inside the inflated outline
             return None
         n = len(h)
-        best = None
-        for step in (1, -1):
+        ways = {}
+        for step in (1, -1):                # 1: counter-clockwise (the hull's order)
             L, i, first = 0.0, ia, None
             while i != ib:
                 j = (i + step) % n
@@ -440,9 +449,11 @@ class TransportTeacher:
                 if first is None:
                     first = h[j]
                 i = j
-            if best is None or L < best[0]:
-                best = (L, first)
-        return best
+            ways[step] = (L, first)
+        pref = self.p.route
+        if pref and ways[-pref][0] >= ways[pref][0] - self.p.route_margin:
+            return ways[pref]
+        return min(ways.values(), key=lambda w: w[0])
 
     def _path_len(self, x0, y0, x1, y1) -> float:
         if not self._blocked(x0, y0, x1, y1):
