@@ -29,7 +29,7 @@ VARIANTS = {"const6k": ("ego", 6000, "const"), "cos20k": ("ego", 20000, "cos"),
 HERE = Path(__file__).resolve().parent
 
 
-def run_variant(name: str, episodes: int, teacher_set=()) -> dict:
+def run_variant(name: str, episodes: int, teacher_set=(), val_episodes: int = 100) -> dict:
     import torch
 
     from etcc_agent.core.task import load_task
@@ -63,11 +63,11 @@ def run_variant(name: str, episodes: int, teacher_set=()) -> dict:
         with torch.no_grad():
             return agent.actor(torch.as_tensor(x, dtype=torch.float32)).numpy()
 
-    val = [world_seed(VAL_SEED, i) for i in range(100)]
+    val = [world_seed(VAL_SEED, i) for i in range(val_episodes)]
     _, _, vok, vf = rollout(task, teacher, policy_fn, "ours", val, 0.0, rng, layout, N)
     return {"variant": name, "teacher_set": list(teacher_set), "layout": layout,
             "fit_steps": steps, "schedule": schedule,
-            "teacher_success": float(ok.mean()),
+            "teacher_success": float(ok.mean()), "val_episodes": val_episodes,
             "mse_u_v": round(float(mse[0]), 4), "mse_u_w": round(float(mse[1]), 4),
             "mse_alpha": round(float(mse[2]), 4), "val_success": float(vok.mean()),
             "val_error_m": round(float(vf["error"].mean()), 3), "fit_s": round(fit_s)}
@@ -78,12 +78,13 @@ def main() -> None:
     ap.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
     ap.add_argument("--episodes", type=int, default=300)
     ap.add_argument("--out", default=str(HERE / "dagger_fit"))
+    ap.add_argument("--val-episodes", type=int, default=100)
     ap.add_argument("--teacher-set", nargs="+", default=[], metavar="FIELD=VALUE",
                     help="teacher parameters, as etcc_training.dagger's --teacher-set")
     a = ap.parse_args()
     rows = []
     for v in a.variants:
-        rows.append(run_variant(v, a.episodes, a.teacher_set))
+        rows.append(run_variant(v, a.episodes, a.teacher_set, a.val_episodes))
         print(json.dumps(rows[-1]), flush=True)
     out = Path(a.out)
     out.with_suffix(".json").write_text(json.dumps(rows, indent=2) + "\n")
@@ -91,7 +92,8 @@ def main() -> None:
     lines = ["# One DAgger fit of the transport teacher", "",
              f"`python benchmarks/dagger_fit.py{ts}` "
              f"({a.episodes} teacher episodes, run seed 0, "
-             "4 x 256 actor, batch 1024; validation: 100 episodes of the student alone).", "",
+             "4 x 256 actor, batch 1024; validation: "
+             f"{a.val_episodes} episodes of the student alone).", "",
              "| variant | input | fit steps | lr | MSE u_v | MSE u_w | MSE alpha | val success "
              "| val error [m] | fit [s] |", "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
