@@ -281,11 +281,14 @@ def test_randomization_is_seeded_and_bounded():
     for seed in range(20):
         w.reset(seed)
         vals.append((w.mass, w.moment, w.ground_mu, w.contact_mu))
-        assert 0.8 * 20 <= w.mass <= 1.2 * 20
+        lo, hi = t.randomization.mass_scale
+        assert lo * 20 <= w.mass <= hi * 20            # the task file's range of the bar's 20 kg
         assert w.payload.mass == pytest.approx(w.mass)
     w.reset(3)
     assert (w.mass, w.moment, w.ground_mu, w.contact_mu) == vals[3]
     assert len({v[0] for v in vals}) == 20
+    masses = [v[0] for v in vals]           # 20 uniform draws reach into both outer tenths
+    assert min(masses) < (lo + 0.1 * (hi - lo)) * 20 and max(masses) > (hi - 0.1 * (hi - lo)) * 20
     w0 = World("rotation", n_agents=5, seed=0)                  # off by default
     assert (w0.mass, w0.moment) == (20.0, 7.3)
 

@@ -247,3 +247,39 @@ def test_dagger_select_exports_the_chosen_rounds_actor(tmp_path, monkeypatch, se
     assert [r["val_success"] for r in man["training"]["dagger_log"]] == [0.5, 0.9, 0.2]
     b = np.load(rd / "policy" / "actor.npz")["b4"]
     np.testing.assert_allclose(b, 0.1 * want, atol=1e-6)
+
+
+def test_dagger_randomize_draws_payloads_for_training_only_and_records_it(tmp_path, monkeypatch):
+    """--randomize: the training rollouts' env draws the task file's payload ranges, the
+    validation rollouts stay nominal; the manifest records the ranges and the teacher settings."""
+    from etcc_sim import env as env_mod
+    made = []
+    real = env_mod.BatchEnv
+
+    class Spy(real):
+        def __init__(self, *a, **kw):
+            super().__init__(*a, **kw)
+            made.append(self)
+
+    monkeypatch.setattr(env_mod, "BatchEnv", Spy)
+    rd = tmp_path / "rand"
+    assert dagger.main(["--scheme", "nocom", "--iterations", "0", "--episodes", "2",
+                        "--val-episodes", "1", "--fit-steps", "2", "--batch", "32",
+                        "--hidden", "8", "--randomize", "--teacher-set", "route=1",
+                        "route_margin=0.3", "--run-dir", str(rd)]) == 0
+    assert [e.task.randomization.enabled for e in made] == [True, False]   # train, validation
+    nominal = float(made[1].task.payload.mass)
+    assert all(float(w.mass) == nominal for w in made[1].worlds)
+    assert all(abs(float(w.mass) - nominal) > 1e-9 for w in made[0].worlds)
+    man = yaml.safe_load((rd / "policy" / "manifest.yaml").read_text())
+    lo, hi = man["training"]["randomization"]["mass_scale"]
+    assert (lo, hi) == tuple(load_task("transport").randomization.mass_scale)
+    assert man["training"]["teacher"]["params"]["route"] == 1
+    assert man["training"]["teacher"]["params"]["route_margin"] == 0.3
+    rd2 = tmp_path / "nominal"
+    assert dagger.main(["--scheme", "nocom", "--iterations", "0", "--episodes", "1",
+                        "--val-episodes", "1", "--fit-steps", "2", "--batch", "32",
+                        "--hidden", "8", "--run-dir", str(rd2)]) == 0
+    man2 = yaml.safe_load((rd2 / "policy" / "manifest.yaml").read_text())
+    assert man2["training"]["randomization"] is None
+    assert man2["training"]["teacher"]["params"]["route"] == 0

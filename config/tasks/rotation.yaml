@@ -80,9 +80,10 @@ success:
   position_tol: null   # the pin fixes the position
   yaw_tol_deg: 10.0    # (paper: transport time P counts from |yaw error| <= 10 deg)
 
-randomization:        # per-episode payload randomisation; off by default
+randomization:        # per-episode payload randomisation; off by default (on: dagger --randomize)
   enabled: false
-  mass_scale: [0.8, 1.2]             # +-20 %: the paper calls mass and moment "unknown"
-  moment_scale: [0.8, 1.2]           # +-20 %
-  ground_friction_scale: [0.7, 1.3]  # at 1.3: 13.4 N m, still below two agents' 13.8 N m
+  mass_scale: [0.7, 1.3]             # +-30 %: the paper calls mass and moment "unknown"; issue 11
+  moment_scale: [0.7, 1.3]           # asks for a bar 30 % heavier (was +-20 %, never trained on)
+  ground_friction_scale: [0.6, 1.3]  # floors differ (issue 11: x0.6..x1.25); at 1.3: 13.4 N m,
+                                     # still below two agents' 13.8 N m
   contact_friction_scale: [0.7, 1.3]

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import copy
+import dataclasses
 import json
 import shlex
 import sys
@@ -51,7 +52,6 @@ def make_teacher(task, settings: dict | None = None):
 def teacher_settings(task, pairs) -> dict:
     """``["route=1", "route_margin=0.6"]`` -> {field: value of the field's type}; ValueError
     naming the teacher's fields for an unknown one or a bad value."""
-    import dataclasses
     fields = {f.name: f for f in dataclasses.fields(type(make_teacher(task).p))}
     out = {}
     for pair in pairs or []:
@@ -75,7 +75,7 @@ def teacher_settings(task, pairs) -> dict:
 
 
 def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layout: str,
-            n_agents: int | None = None):
+            n_agents: int | None = None, randomize: bool = False):
     """Episodes on ``seeds``; returns inputs [M, 12] (actor layout), labels [M, 3], success
     [E] and per-episode figures: ``reward1`` (sum over steps of -||e||, Eq. (reward)'s first
     term, as train.py's progress.csv), ``error`` (final ||e||) and ``talk`` (share of
@@ -83,7 +83,7 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
     from etcc_agent.core.observation import policy_input
     from etcc_sim.env import BatchEnv
     scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
-    env = BatchEnv(task, n_envs=len(seeds), scheme=scheme, n_agents=n_agents)
+    env = BatchEnv(task, n_envs=len(seeds), scheme=scheme, n_agents=n_agents, randomize=randomize)
     obs = env.reset(list(seeds))
     st = env.state
     X, Y = [], []
@@ -159,6 +159,10 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--select", default="last", choices=["last", "best"],
                     help="the actor exported: the last round's (default), or the round's with the "
                          "highest validation success (validation seeds only; latest on a tie)")
+    ap.add_argument("--randomize", action="store_true",
+                    help="training rollouts with the task file's payload randomisation "
+                         "(randomization: mass, moment, floor and contact friction ranges); "
+                         "validation stays nominal")
     ap.add_argument("--teacher-set", nargs="+", default=[], metavar="FIELD=VALUE",
                     help="teacher parameters (core.teacher.TeacherParams, core.scripted."
                          "AgreeParams), e.g. route=1 route_margin=0.3; they go into the manifest")
@@ -216,7 +220,7 @@ def main(argv=None) -> int:
         ep += a.episodes
         beta = 1.0 if it == 0 else a.beta * 0.5 ** (it - 1)
         X, Y, ok, rf = rollout(task, teacher, None if it == 0 else policy_fn, a.scheme, seeds,
-                               beta, rng, cfg.obs_layout, N)
+                               beta, rng, cfg.obs_layout, N, randomize=a.randomize)
         X_all.append(X)
         Y_all.append(Y)
         Xc, Yc = np.concatenate(X_all), np.concatenate(Y_all)
@@ -250,6 +254,9 @@ def main(argv=None) -> int:
                             + "." + type(teacher).__name__, "params": dict(teacher.p.__dict__)},
                 "git_commit": git_commit(Path(__file__).resolve().parents[3]),
                 "selected_iteration": best[1], "select": a.select,
+                "randomization": ({k: list(v) for k, v in
+                                   dataclasses.asdict(task.randomization).items()
+                                   if k != "enabled"} if a.randomize else None),
                 "env_backend": "etcc_sim.env.BatchEnv", "device": "cpu", "run_dir": str(rd),
                 "dagger_log": log}
     export_policy(agent, cfg, task, N, rd / "policy", training)
