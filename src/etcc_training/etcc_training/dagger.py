@@ -241,9 +241,12 @@ def main(argv=None) -> int:
               f"{loss:.4f}, rollout success {100 * ok.mean():.0f} %, validation success "
               f"{100 * vok.mean():.0f} % ({row['wall_s']:.0f} s)", flush=True)
         (rd / "dagger_log.json").write_text(json.dumps(log, indent=2) + "\n")
-        if a.select == "last" or row["val_success"] >= best[0]:
+        if a.select == "best" and row["val_success"] >= best[0]:
             best = (row["val_success"], it, copy.deepcopy(agent.actor.state_dict()))
-    agent.actor.load_state_dict(best[2])
+    if a.select == "last":
+        best = (log[-1]["val_success"], a.iterations, None)
+    else:
+        agent.actor.load_state_dict(best[2])
     training = {"method": "dagger", "command": cmd, "preset": "fast_guided_ego",
                 "config": cfg.to_dict(), "episodes": ep, "env_steps": ep * task.control.steps,
                 "gradient_updates": a.fit_steps * (a.iterations + 1),

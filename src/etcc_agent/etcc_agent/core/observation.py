@@ -80,8 +80,7 @@ def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np
     ``world``: ``obs`` unchanged (the goal is not needed). ``ego`` (``EGO_LAYOUT``), with ``R_i``
     the rotation by ``-yaw_i``: ``R_i e_xy``, ``e_yaw``, ``R_i v``, ``w``, ``R_i (x - x_i)``
     (payload centroid seen from the agent), ``wrap(theta - yaw_i)``, ``R_i c_F``, ``c_T``.
-    ``ego_abs``
-    (``EGO_ABS_LAYOUT``): ``ego`` with ``|e_yaw|`` in place of ``e_yaw``. ``ego_trig``
+    ``ego_abs`` (``EGO_ABS_LAYOUT``): ``ego`` with ``|e_yaw|`` in place of ``e_yaw``. ``ego_trig``
     (``EGO_TRIG_LAYOUT``): ``ego`` with ``sin(theta - yaw_i)`` in place of ``e_yaw`` and
     ``cos(theta - yaw_i)`` in place of ``yaw_rel``. float32.
     """
@@ -90,7 +89,7 @@ def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np
         raise ValueError(f"obs must have last dimension {OBS_DIM}, got shape {x.shape}")
     if layout == "world":
         return x
-    if layout not in ("ego", "ego_abs", "ego_trig"):
+    if layout not in LAYOUTS:
         raise ValueError(f"unknown observation layout {layout!r} (known: {sorted(LAYOUTS)})")
     if goal_pos is None or goal_yaw is None:
         raise ValueError(f"the {layout!r} observation layout needs the goal (goal_pos, goal_yaw)")
