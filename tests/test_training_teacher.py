@@ -283,3 +283,44 @@ def test_dagger_randomize_draws_payloads_for_training_only_and_records_it(tmp_pa
     man2 = yaml.safe_load((rd2 / "policy" / "manifest.yaml").read_text())
     assert man2["training"]["randomization"] is None
     assert man2["training"]["teacher"]["params"]["route"] == 0
+
+
+def test_sample_rows_follows_the_weights():
+    rng = np.random.default_rng(0)
+    w = np.array([1.0, 0.0, 3.0, 0.0])             # rows 1 and 3 never, row 2 three times row 0
+    j = dagger.sample_rows(4, 40_000, rng, np.cumsum(w) / w.sum())
+    counts = np.bincount(j, minlength=4)
+    assert counts[1] == 0 and counts[3] == 0
+    assert counts[2] / counts[0] == pytest.approx(3.0, rel=0.05)
+    assert set(dagger.sample_rows(4, 1000, rng)) == {0, 1, 2, 3}
+
+
+def test_fail_weight_draws_failed_episodes_rows_more_often(tmp_path, monkeypatch):
+    """--fail-weight 5: in round 1 the rows of the episodes that failed get weight 5 (round 0's,
+    the teacher's, and the successful ones 1); the fit receives them in that order."""
+    got = []
+    real_rollout = dagger.rollout
+
+    def rollout(task, teacher, policy_fn, scheme, seeds, beta, *args, **kw):
+        X, Y, ok, figs = real_rollout(task, teacher, policy_fn, scheme, seeds, beta, *args, **kw)
+        if beta < 1.0 and beta > 0.0:               # round 1's training rollout: world 0 fails
+            ok = np.array([False] + [True] * (len(seeds) - 1))
+        return X, Y, ok, figs
+
+    def fit(agent, X, Y, *args, weights=None, **kw):
+        got.append(None if weights is None else np.asarray(weights))
+        return 0.0
+
+    monkeypatch.setattr(dagger, "rollout", rollout)
+    monkeypatch.setattr(dagger, "fit", lambda agent, X, Y, steps, batch, rng, lr, sched, w=None:
+                        fit(agent, X, Y, weights=w))
+    assert dagger.main(["--scheme", "nocom", "--iterations", "1", "--episodes", "3",
+                        "--val-episodes", "1", "--hidden", "8", "--fail-weight", "5",
+                        "--run-dir", str(tmp_path / "fw")]) == 0
+    T, N = load_task("transport").control.steps, 2
+    w0, w1 = got
+    assert w0.shape == (T * 3 * N,) and np.all(w0 == 1.0)          # round 0: the teacher's
+    r1 = w1[T * 3 * N:].reshape(T, 3, N)                            # round 1: [step][world][agent]
+    assert np.all(r1[:, 0] == 5.0) and np.all(r1[:, 1:] == 1.0)
+    assert dagger.main(["--iterations", "0", "--episodes", "1", "--fail-weight", "0",
+                        "--run-dir", str(tmp_path / "bad")]) == 2

@@ -108,19 +108,35 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
     return np.concatenate(X).astype(np.float32), np.concatenate(Y).astype(np.float32), ok, figs
 
 
-def fit(agent, X, Y, steps: int, batch: int, rng, lr: float, schedule: str = "const") -> float:
+def sample_rows(n: int, batch: int, rng, cdf=None) -> np.ndarray:
+    """``batch`` row indices of ``n``: uniform, or drawn by the cumulative weights ``cdf``
+    (``[n]``, ending at 1)."""
+    if cdf is None:
+        return rng.integers(0, n, batch)
+    return np.minimum(np.searchsorted(cdf, rng.random(batch), side="right"), n - 1)
+
+
+def fit(agent, X, Y, steps: int, batch: int, rng, lr: float, schedule: str = "const",
+        weights=None) -> float:
     """``steps`` Adam steps of the actor on (X, Y), squared error summed over the three outputs;
     returns the last batch's loss. ``schedule``: ``const`` (lr throughout) or ``cos`` (cosine
     from lr down to lr / 100 within this fit: measured on one round of 300 teacher episodes,
-    20 000 cosine steps fit u_w 3x closer than 6 000 constant ones, docs/training.md)."""
+    20 000 cosine steps fit u_w 3x closer than 6 000 constant ones, docs/training.md).
+    ``weights`` (``[len(X)]``, >= 0): rows are drawn in proportion to them (default: alike)."""
     import torch
     opt = torch.optim.Adam(agent.actor.parameters(), lr=lr)
     sched = (torch.optim.lr_scheduler.CosineAnnealingLR(opt, steps, eta_min=lr / 100)
              if schedule == "cos" else None)
     Xt, Yt = torch.as_tensor(X), torch.as_tensor(Y)
+    cdf = None
+    if weights is not None:
+        w = np.asarray(weights, dtype=float)
+        if w.shape != (len(X),) or not np.all(w >= 0) or w.sum() <= 0:
+            raise ValueError("weights must be [len(X)], >= 0, not all 0")
+        cdf = np.cumsum(w) / w.sum()
     loss = float("nan")
     for _ in range(steps):
-        j = torch.as_tensor(rng.integers(0, len(X), batch))
+        j = torch.as_tensor(sample_rows(len(X), batch, rng, cdf))
         out = agent.actor(Xt[j])
         lt = ((out - Yt[j]) ** 2).sum(-1).mean()
         opt.zero_grad(set_to_none=True)
@@ -159,6 +175,10 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--select", default="last", choices=["last", "best"],
                     help="the actor exported: the last round's (default), or the round's with the "
                          "highest validation success (validation seeds only; latest on a tie)")
+    ap.add_argument("--fail-weight", type=float, default=1.0,
+                    help="rows from the rounds >= 1 episodes that failed are drawn this many "
+                         "times as often in every later fit (1: all alike; the students stall "
+                         "where the teacher recovers: docs/training.md)")
     ap.add_argument("--randomize", action="store_true",
                     help="training rollouts with the task file's payload randomisation "
                          "(randomization: mass, moment, floor and contact friction ranges); "
@@ -190,6 +210,8 @@ def main(argv=None) -> int:
         task = load_task(a.task)
         teacher = make_teacher(task, teacher_settings(task, a.teacher_set))
         N = task.team.check_n(a.n_agents or task.team.n_default)
+        if not a.fail_weight > 0:
+            raise ValueError(f"--fail-weight must be > 0, got {a.fail_weight}")
         check_layout(a.layout, task)
     except (OSError, ValueError) as e:
         print(f"dagger: {e}", file=sys.stderr)
@@ -205,7 +227,7 @@ def main(argv=None) -> int:
     rd.mkdir(parents=True, exist_ok=True)
     cmd = "python -m etcc_training.dagger " + " ".join(
         shlex.quote(x) for x in (argv if argv is not None else sys.argv[1:]))
-    X_all, Y_all, log = [], [], []
+    X_all, Y_all, W_all, log = [], [], [], []
     ep = 0
     t0 = time.time()
 
@@ -223,11 +245,15 @@ def main(argv=None) -> int:
                                beta, rng, cfg.obs_layout, N, randomize=a.randomize)
         X_all.append(X)
         Y_all.append(Y)
+        # rows are ordered [step][world][agent]: world b's rows are every (len(seeds) * N)-th
+        per_world = np.where(ok | (it == 0), 1.0, a.fail_weight)
+        W_all.append(np.tile(np.repeat(per_world, N), len(X) // (len(seeds) * N)))
         Xc, Yc = np.concatenate(X_all), np.concatenate(Y_all)
         if it == 0:                       # input normalisation from the teacher's data, frozen
             agent.norm.update(Xc.reshape(-1, 1, Xc.shape[-1]))
             agent.sync_norm()
-        loss = fit(agent, Xc, Yc, a.fit_steps, a.batch, rng, a.lr, a.schedule)
+        loss = fit(agent, Xc, Yc, a.fit_steps, a.batch, rng, a.lr, a.schedule,
+                   None if a.fail_weight == 1.0 else np.concatenate(W_all))
         _, _, vok, vf = rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
                                 cfg.obs_layout, N)
         row = {"iteration": it, "beta": beta, "samples": int(len(Xc)), "episodes": ep,
