@@ -61,7 +61,8 @@ def test_the_table_is_read():
 
 @pytest.fixture
 def graph(tmp_path):
-    """The nodes of a simulated run and of a mocap run, built (not spun) in one process."""
+    """The nodes of a simulated run and of a mocap run, built (not spun) in one process, each in
+    a context of its own (the default context is left to other tests)."""
     import rclpy
     from rclpy.parameter import Parameter
 
@@ -84,11 +85,9 @@ def graph(tmp_path):
     def over(**kw):
         return [Parameter(k, value=v) for k, v in kw.items()]
 
-    # SimNode takes its parameters from the command line of the default context only
-    rclpy.init(args=["--ros-args", "-p", "task:=rotation", "-p", "n_agents:=3",
-                     "-p", "mode:=realtime", "-p", "wait_for_recorder:=true"])
     try:
-        made.append(SimNode())
+        made.append(SimNode(context=ctx_for(), parameter_overrides=over(
+            task="rotation", n_agents=3, mode="realtime", wait_for_recorder=True)))
         for r in ("tb3_1", "tb3_2"):
             a = AgentNode(context=ctx_for(), parameter_overrides=over(
                 robot=r, task="rotation", n_agents=3, use_sim_time=True, auth="off"))
@@ -110,7 +109,6 @@ def graph(tmp_path):
             n.destroy_node()
         for c in contexts:
             rclpy.try_shutdown(context=c)
-        rclpy.try_shutdown()
 
 
 def _endpoints(nodes):

@@ -60,8 +60,8 @@ def _quat(yaw: float):
 
 
 class SimNode(Node):
-    def __init__(self):
-        super().__init__("etcc_sim")
+    def __init__(self, **node_kwargs):
+        super().__init__("etcc_sim", **node_kwargs)
         p = self.declare_parameter
         self.task = load_task(task_path(p("task", "rotation").value))
         n = int(p("n_agents", 0).value) or self.task.team.n_default
