@@ -77,7 +77,7 @@ def test_robots_leave_and_join_while_running(tmp_path):
                 return res
         raise AssertionError(f"{srv_name} did not answer 3 requests in 60 s")
 
-    removed, k_removed, k_added = ["tb3_4", "tb3_5"], None, None
+    removed, k_removed, k_added, k_pre_add = ["tb3_4", "tb3_5"], None, None, None
     try:
         assert spin_until(lambda: len(last_step) >= 5 and min(last_step.values()) >= 50, 300), \
             f"the episode did not reach 5 s: {last_step}\n{log.getvalue()[-3000:]}"
@@ -96,6 +96,7 @@ def test_robots_leave_and_join_while_running(tmp_path):
         run.launcher.add(ProcessSpec("agent_tb3_6", run=("etcc_agent", "agent_node"), params=params,
                                      on_exit="ignore"))
         assert spin_until(lambda: max(last_step.values()) >= 80, 300), last_step
+        k_pre_add = max(last_step.values())       # no pose of tb3_6 can exist before this step
         call(AddRobot, topics.SIM_ADD_ROBOT, "exists already", name="tb3_6", x=3.0, y=1.0,
              yaw=math.pi / 2)
         k_added = max(last_step.values())
@@ -141,8 +142,13 @@ def test_robots_leave_and_join_while_running(tmp_path):
                 problems.append((r, k, "N != 1 + tracked", m.n_assumed, sorted(tr)))
             if m.n_nearest != min(K, len(tr)):
                 problems.append((r, k, "|K nearest| != min(K, N-1)", m.n_nearest, len(tr)))
-            # the recorder may miss a best-effort pose: a robot is there if it was seen near k
+            # the recorder may miss a best-effort pose: a robot is there if it was seen near k;
+            # the added robot is there from the add on (the recorder finds a new topic by its
+            # rescan and DDS matching, which lagged the agents by more than 3 steps in a CI run:
+            # tb3_1 tracked tb3_6 at step 86, its first recorded pose came later)
             present = set().union(*(poses.get(kk, {}).keys() for kk in range(k - 3, k + 4)))
+            if k_pre_add is not None and k >= k_pre_add:
+                present.add("tb3_6")
             if not tr <= present | ({*removed} if k <= k_rm + GRACE_STEPS else set()):
                 problems.append((r, k, "tracks a robot that is not there", sorted(tr),
                                  sorted(present)))
