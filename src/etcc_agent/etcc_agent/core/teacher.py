@@ -101,8 +101,9 @@ class TeacherParams:
             0 (default) the shorter of the two; +1 counter-clockwise, -1 clockwise, unless the
             other way is shorter by more than ``route_margin`` [m] (inf: always that way). The
             shorter-way rule flips the heading by ~180 deg where the two ways tie (behind the
-            payload), which a student fit by least squares averages into standing still
-            (docs/training.md, "What is left"). Dev seeds 1000..1199, ours, 15 s: shorter way
+            payload); removing the tie was tried to see whether the students fail on it, and
+            they do not (always +1: student 20 points below it, as with the default;
+            docs/training.md, "What is left"). Dev seeds 1000..1199, ours, 15 s: shorter way
             96 %; +1 with margin 0.3 m 96 %, 0.6 m 95 %; always +1 85 %, always -1 84 %.
     """
     k_heading: float = 5.0
