@@ -161,6 +161,28 @@ def test_the_handshake_deadline_finishes_the_phase_and_closes_the_link_i_offered
     assert r.sm.prof["handshake_deadline"] == 1
 
 
+def test_an_off_request_after_my_step_closed_is_answered_so_its_sender_need_not_wait():
+    """nocom: a alone finishes step 10 at once (b is not tracked, so not in a's group); b has a
+    among its nearest and asks "off, not heard you" after that. Without an answer b would sit out
+    its whole handshake timeout (0.3 s in lockstep); a answers "closed, off", and only requests
+    that have not heard from a: an answer (ack) is never answered, so no ping-pong."""
+    r = Rig(scheme="nocom")
+    out = r.step(1.0)
+    assert of(cs.Command, out) and r.sm.phase == "idle"
+    r.sm.on_request(request(10, on=False, ack=False), "b")
+    assert of(cs.SendRequest, r.sm.take()) == [cs.SendRequest("b", 10, False, True)]
+    r.sm.on_request(request(10, on=False, ack=True), "b")
+    assert of(cs.SendRequest, r.sm.take()) == []
+    # the same while a is in its rounds with another peer: b is not live there
+    r = Rig()
+    r.step(1.0, bodies=("a", "payload", "c"))
+    r.sm.on_request(request(10, sender="c"), "c")
+    r.sm.take()
+    assert r.sm.phase == "rounds"
+    r.sm.on_request(request(10, on=False, ack=False), "b")
+    assert of(cs.SendRequest, r.sm.take()) == [cs.SendRequest("b", 10, False, True)]
+
+
 def test_early_messages_are_queued_and_used_at_their_step():
     r = Rig()
     r.step(1.0)

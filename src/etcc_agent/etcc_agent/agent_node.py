@@ -33,6 +33,11 @@ from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
 POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
 WATCHDOG_PERIOD = 0.02  # [s] wall clock: how often staleness is checked between steps
 DEADLINE_CHECK = 0.01    # [s] periodic check of the running phase's deadline (backs the one-shot)
+# [s] the same checks once the simulator said it runs in lockstep (and the wall-clock staleness
+# check is off): sim time, and with it ROS-time staleness, only moves on /clock, which ticks the
+# step anyway, and a deadline there only backs a lost message. Every wake-up of an idle agent costs
+# CPU that lockstep's speed is made of (benchmarks/graph_bench.md)
+LOCKSTEP_HOUSEKEEPING = 0.05
 # [s] wall clock: how often the graph is searched for new robots, timed here, not by a 1 s timer:
 # rclpy's EventsExecutor can dispatch a due timer n times at once, each rcl call moving it one
 # period on (a CI failure: discovery silent for n s, a robot added late never seen)
@@ -98,13 +103,14 @@ class AgentNode(Node):
         # (agents silent for 2 s after a partner was SIGKILLed); this bounds a miss to 10 ms
         self.pump = self.create_timer(1.0, self._on_pump, clock=self.wall)
         self.pump.cancel()
-        self.create_timer(DEADLINE_CHECK, self._housekeeping, clock=self.wall)
-        self.create_timer(WATCHDOG_PERIOD, lambda: self._feed(sm.watchdog), clock=self.wall)
+        # one wall timer for the deadline check, the staleness watchdog (every WATCHDOG_PERIOD)
+        # and discovery (every DISCOVER_PERIOD): one wake-up instead of three
+        self.next_watchdog = 0.0
+        self.housekeeping = self.create_timer(DEADLINE_CHECK, self._housekeeping, clock=self.wall)
         self.sim_query = None
         if sm.use_sim_time and ((not self.wall_stale_given and sm.wall_stale_after > 0)
                                 or (not sm.budget_given and sm.step_budget > 0)):
-            self.sim_query = rosnode.SimModeQuery(self, lambda mode: self._feed(
-                sm.set_sim_mode, mode, self.wall_stale_given))
+            self.sim_query = rosnode.SimModeQuery(self, self._on_sim_mode)
         rosnode.check_parameters(self, "agent_node")
 
     def _make_step(self) -> cs.ControlStep:
@@ -197,10 +203,21 @@ class AgentNode(Node):
         self._feed(self.sm.tick, self.get_clock().now().nanoseconds * 1e-9 if now is None else now)
 
     def _housekeeping(self) -> None:
-        """Every DEADLINE_CHECK: the running phase's deadline, and discovery when it is due."""
-        if time.monotonic() >= self.next_discover:
+        """Every DEADLINE_CHECK (LOCKSTEP_HOUSEKEEPING in lockstep): the running phase's deadline,
+        the staleness watchdog every WATCHDOG_PERIOD, and discovery when it is due."""
+        now = time.monotonic()
+        if now >= self.next_discover:
             self._discover()
+        if now >= self.next_watchdog:
+            self.next_watchdog = now + WATCHDOG_PERIOD - 0.5 * DEADLINE_CHECK
+            self._feed(self.sm.watchdog)
         self._feed(self.sm.check_deadline)
+
+    def _on_sim_mode(self, mode) -> None:
+        self._feed(self.sm.set_sim_mode, mode, self.wall_stale_given)
+        if self.sm.sim_mode == "lockstep" and self.sm.wall_stale_after <= 0:
+            self.housekeeping.timer_period_ns = int(LOCKSTEP_HOUSEKEEPING * 1e9)
+            self.housekeeping.reset()
 
     def _on_pump(self) -> None:
         self.pump.cancel()          # one shot; a Wake arms it again

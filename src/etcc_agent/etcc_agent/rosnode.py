@@ -68,7 +68,9 @@ class _StopChecking:
     """An executor whose spin_once raises a signal's Stopped noted meanwhile (EventsExecutor)."""
 
     def __init__(self, ex):
+        from rclpy.task import Future
         self._ex = ex
+        self._never = Future()      # never completed: spin_for runs for its whole time
 
     def __getattr__(self, name):
         return getattr(self._ex, name)
@@ -81,6 +83,13 @@ class _StopChecking:
     def spin_once(self, timeout_sec: float | None = None) -> None:
         self._check()
         self._ex.spin_once(timeout_sec=-1.0 if timeout_sec is None else timeout_sec)
+        self._check()
+
+    def spin_for(self, seconds: float) -> None:
+        """Run every event that comes for `seconds` (one C++ call: no per-event return to Python,
+        which costs more than most callbacks), then raise a signal noted meanwhile."""
+        self._check()
+        self._ex.spin_until_future_complete(self._never, timeout_sec=seconds)
         self._check()
 
 
@@ -117,12 +126,17 @@ def make_executor(kind: str = "single", context=None):
 
 
 def spin_until_stopped(node, executor: str = "single") -> None:
-    """Spin `node` until a signal (or a shutdown): wakes at least every SPIN_WAKE seconds."""
+    """Spin `node` until a signal (or a shutdown): wakes at least every SPIN_WAKE seconds. Under
+    `events` the executor runs all events of SPIN_WAKE s in one call (`_StopChecking.spin_for`)."""
     ex = make_executor(executor, context=node.context)
     ex.add_node(node)
     try:
-        while rclpy.ok(context=node.context):
-            ex.spin_once(timeout_sec=SPIN_WAKE)
+        if isinstance(ex, _StopChecking):
+            while rclpy.ok(context=node.context):
+                ex.spin_for(SPIN_WAKE)
+        else:
+            while rclpy.ok(context=node.context):
+                ex.spin_once(timeout_sec=SPIN_WAKE)
     finally:
         ex.remove_node(node)
 

@@ -486,11 +486,15 @@ class ControlStep:
             elif self.buf is not None and m.sender in self.buf.live:
                 if not m.on:  # it closed its handshake without the link: off at both ends
                     self._drop_late_link(m.sender)
-            elif self.buf is not None and m.on:
-                self._reply_closed(m.sender, m.step)  # closed: the link is off this step
+            elif self.buf is not None and (m.on or not m.ack):
+                # closed: the link is off this step. Also to an "off" request that has not heard
+                # from me: its sender waits for an answer from each peer it asked, and without
+                # one it sits out its whole handshake timeout (nocom in lockstep: 0.3 s in 15 %
+                # of the steps)
+                self._reply_closed(m.sender, m.step)
         elif m.step > self.step_k or (m.step == self.step_k and self.phase == "frame"):
             self.early_req.setdefault(m.step, []).append(m)  # my step k has not begun yet
-        elif m.on and not m.ack:
+        elif not m.ack:
             self._reply_closed(m.sender, m.step)  # a step I have finished (or skipped)
 
     def _untracked_request(self, m) -> None:
