@@ -14,8 +14,9 @@ agent node drives, free of ROS so they can be tested with simulated message loss
   i takes the link as *live* once its own ``on`` is true and it has received ``on=True, ack=True``
   from j. Both ends therefore know the link is live only after each has seen the other's request:
   a link is never live at one end alone unless the closing message is lost or too late, which the
-  estimate rule below absorbs. An agent that has closed its handshake (it is in its rounds)
-  answers a late request with ``on=False, ack=True``: "closed, off", which ends the asker's wait.
+  estimate rule below absorbs. An agent that has closed its handshake (in its rounds or done)
+  answers a late request that has not heard from it (``ack=False``, "on" or "off") with
+  ``on=False, ack=True``: "closed, off", which ends the asker's wait (ControlStep.on_request).
   A peer not heard from before the handshake deadline is off for the step; a peer that stayed
   silent for several steps (its agent died, its robot is still tracked) is `quiet`: the handshake
   no longer waits for it, but answers it as soon as it speaks again. Random scheme: both ends draw
