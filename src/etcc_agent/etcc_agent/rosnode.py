@@ -85,12 +85,24 @@ class _StopChecking:
         self._ex.spin_once(timeout_sec=-1.0 if timeout_sec is None else timeout_sec)
         self._check()
 
-    def spin_for(self, seconds: float) -> None:
-        """Run every event that comes for `seconds` (one C++ call: no per-event return to Python,
-        which costs more than most callbacks), then raise a signal noted meanwhile."""
+    def spin_for(self, seconds: float, until=None) -> None:
+        """Run every event that comes for `seconds`, or until the future `until` is done (one C++
+        call: no per-event return to Python, which costs more than most callbacks), then raise a
+        signal noted meanwhile."""
         self._check()
-        self._ex.spin_until_future_complete(self._never, timeout_sec=seconds)
+        self._ex.spin_until_future_complete(until or self._never, timeout_sec=seconds)
         self._check()
+
+
+def spin_for(ex, seconds: float, until=None) -> None:
+    """Spin executor `ex` (make_executor's) for `seconds`, or until the rclpy Future `until` is
+    done; under `events` in one call (_StopChecking.spin_for)."""
+    if isinstance(ex, _StopChecking):
+        ex.spin_for(seconds, until)
+    elif until is not None:
+        ex.spin_until_future_complete(until, timeout_sec=seconds)
+    else:
+        ex.spin_once(timeout_sec=seconds)
 
 
 def install_stop_handlers() -> dict:

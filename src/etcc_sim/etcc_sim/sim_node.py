@@ -38,7 +38,7 @@ from etcc_agent import topics
 from etcc_agent.core import metrics
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.qos import profile
-from etcc_agent.rosnode import EXECUTORS, make_executor, run_node
+from etcc_agent.rosnode import EXECUTORS, make_executor, run_node, spin_for
 from etcc_msgs.msg import AgentTelemetry, MocapStatus
 from etcc_msgs.srv import AddRobot, RemoveRobot, ResetEpisode
 from etcc_sim.physics import World
@@ -122,6 +122,8 @@ class SimNode(Node):
         self.cmd: dict[str, tuple[float, float, float]] = {}   # robot -> (v, w, sim time received)
         self.timed_out: set[str] = set()
         self.telemetry_step: dict[str, int] = {}
+        self._all_in = None    # lockstep: a Future done once every live agent reported _wait_k
+        self._wait_k = -1
         self.telemetry_seen: dict[str, float] = {}             # robot -> wall time last heard
         # lockstep: agents a step timed out on and that have not reported since; not waited for
         # again until they report (judged by steps, not by the age of their last telemetry: the
@@ -194,6 +196,12 @@ class SimNode(Node):
             self.telemetry_step[m.robot] = max(self.telemetry_step.get(m.robot, -1), int(m.step))
             self.telemetry_seen[m.robot] = time.monotonic()
             self.given_up.discard(m.robot)
+            f = self._all_in
+            if f is not None and not f.done() and not self._waiting(self._wait_k):
+                f.set_result(True)      # ends wait_agents' spin at once
+
+    def _waiting(self, k: int) -> list[str]:
+        return [r for r in self.live_agents() if self.telemetry_step.get(r, -1) < k]
 
     # ------------------------------------------------------------------ services
     def _srv_reset(self, req, res):
@@ -361,22 +369,29 @@ class SimNode(Node):
             left = end - time.monotonic()
             if left <= 0:
                 break
-            executor.spin_once(timeout_sec=min(left, 0.01))
+            spin_for(executor, min(left, 0.05))    # every event until then, in one call
 
     def wait_agents(self, executor) -> None:
         """lockstep: until every live agent reported step k (or the timeout). Never silently: an
         agent the step goes on without (timed out now, or silent for longer than the timeout
         already) is logged when it happens, marked on AGENTS_DROPPED and counted in the summary."""
+        from rclpy.task import Future
+
         k = self.global_step()
         t0 = time.monotonic()
         while rclpy.ok():
-            waiting = [r for r in self.live_agents() if self.telemetry_step.get(r, -1) < k]
+            waiting = self._waiting(k)
             if not waiting:
                 break
-            if time.monotonic() - t0 > self.lockstep_timeout:
+            left = self.lockstep_timeout - (time.monotonic() - t0)
+            if left < 0:
                 self.given_up.update(waiting)
                 break
-            executor.spin_once(timeout_sec=0.005)
+            # one executor call until the last telemetry of step k is in (_on_telemetry), not
+            # one call per message: at N = 8 a lockstep period handles ~20 messages here
+            self._all_in, self._wait_k = Future(), k
+            spin_for(executor, min(left + 1e-3, 0.05), self._all_in)
+        self._all_in = None
         now = time.monotonic()
         why = {}
         for r in self.robots:
