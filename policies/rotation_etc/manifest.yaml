@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - 6.571284627554519e-10
-  - -3.4533717552243104e-10
-  - 0.5831928849220276
-  - -3.849267571354176e-09
-  - 1.916707237370474e-09
-  - -0.0026359902694821358
-  - 0.0023241257295012474
-  - -0.00856054201722145
-  - 0.051058877259492874
-  - -0.003828064538538456
-  - -0.016451988369226456
-  - -0.031365226954221725
+  - -2.0189050431440592e-10
+  - 4.2088166285481066e-10
+  - 0.623230516910553
+  - 1.0454750398736223e-09
+  - -2.4715405277930813e-09
+  - -0.0005351802101358771
+  - 0.0035714590921998024
+  - -0.02906489558517933
+  - 0.0001869421685114503
+  - -0.07838445901870728
+  - -0.00349250971339643
+  - -0.03697649762034416
   std:
-  - 0.010022364556789398
+  - 0.010022362694144249
   - 0.010022361762821674
-  - 0.62666255235672
-  - 0.01002251636236906
-  - 0.01002239715307951
-  - 0.139252170920372
-  - 0.44013094902038574
-  - 0.6953942775726318
-  - 1.6440376043319702
-  - 4.244566917419434
-  - 1.5703171491622925
-  - 3.0785348415374756
+  - 0.6402950286865234
+  - 0.010022435337305069
+  - 0.010022390633821487
+  - 0.1382097750902176
+  - 0.44258686900138855
+  - 0.6936874389648438
+  - 1.6540507078170776
+  - 4.342243671417236
+  - 1.5087926387786865
+  - 3.141216993331909
   clip: 10.0
 action:
   layout:
@@ -69,8 +69,8 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_agent.training.dagger --task rotation --scheme etc --seed 1 --run-dir runs/sweeps/rotation_dagger/rotation_etc_s1
-    --layout ego_abs --iterations 3 --episodes 200 --fit-steps 4000
+  command: python -m etcc_training.dagger --task rotation --scheme etc --seed 1 --run-dir runs/sweeps/rotation_dagger_cos/rotation_etc_s1
+    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize
   preset: fast_guided_ego
   config:
     task: rotation
@@ -121,14 +121,14 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 800
-  env_steps: 160000
-  gradient_updates: 16000
-  wall_time_s: 355.2
+  episodes: 600
+  env_steps: 120000
+  gradient_updates: 48000
+  wall_time_s: 1549.2
   seed: 1
   train_world_seeds:
   - 10000000
-  - 10000799
+  - 10000599
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -138,81 +138,59 @@ training:
       w_moving: 0.005
       c_pushing: 0.3
       talk_until_deg: 10.0
-  git_commit: ce1328f3d03cab5d995f335217f974c132f6ec13
+  git_commit: e4fb1c1338b12a7af3082f4c51c8fcf3f74853da
+  selected_iteration: 2
+  select: last
+  randomization:
+    mass_scale:
+    - 0.7
+    - 1.3
+    moment_scale:
+    - 0.7
+    - 1.3
+    ground_friction_scale:
+    - 0.6
+    - 1.3
+    contact_friction_scale:
+    - 0.7
+    - 1.3
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/rotation_dagger/rotation_etc_s1
+  run_dir: runs/sweeps/rotation_dagger_cos/rotation_etc_s1
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 200000
-    rollout_success: 0.93
-    fit_loss: 0.031189877539873123
-    val_success: 0.61
-    wall_s: 94.8
+    episodes: 200
+    rollout_success: 0.89
+    rollout_reward1: -123.42076324292526
+    fit_loss: 0.014067496173083782
+    val_success: 0.88
+    val_reward1: -122.74046054937486
+    val_error: 0.15950233036047903
+    val_talk: 0.1856500000000001
+    wall_s: 363.4
   - iteration: 1
     beta: 0.5
     samples: 400000
-    rollout_success: 0.77
-    fit_loss: 0.04059601575136185
-    val_success: 0.86
-    wall_s: 189.4
+    episodes: 400
+    rollout_success: 0.87
+    rollout_reward1: -130.0904520718572
+    fit_loss: 0.006955113727599382
+    val_success: 0.95
+    val_reward1: -113.03008413463631
+    val_error: 0.08230357942116732
+    val_talk: 0.15814000000000006
+    wall_s: 1167.1
   - iteration: 2
     beta: 0.25
     samples: 600000
-    rollout_success: 0.875
-    fit_loss: 0.03674342855811119
-    val_success: 0.93
-    wall_s: 279.9
-  - iteration: 3
-    beta: 0.125
-    samples: 800000
-    rollout_success: 0.885
-    fit_loss: 0.027848385274410248
-    val_success: 0.94
-    wall_s: 355.2
-evaluation:
-  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger --ship-median --seed-trials
-    500 --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-15 20:28:46'
-  seeds:
-  - 1000000000
-  - 1000000999
-  trials_per_N: 1000
-  per_N:
-    '3':
-      E_deg: 16.924115
-      success: 0.778
-      C: 2198.33
-      P: 11.342031
-      R_c: 1.0
-    '4':
-      E_deg: 6.997128
-      success: 0.921
-      C: 2262.09
-      P: 10.440282
-      R_c: 0.996486
-    '5':
-      E_deg: 7.469576
-      success: 0.923
-      C: 2427.07
-      P: 9.803467
-      R_c: 0.997109
-    '6':
-      E_deg: 7.063832
-      success: 0.928
-      C: 2439.26
-      P: 9.453556
-      R_c: 0.558508
-    '7':
-      E_deg: 3.801289
-      success: 0.968
-      C: 2253.12
-      P: 9.265909
-      R_c: 0.262304
-    '8':
-      E_deg: 2.619277
-      success: 0.983
-      C: 2259.59
-      P: 9.026857
-      R_c: 0.10662
+    episodes: 600
+    rollout_success: 0.94
+    rollout_reward1: -115.95579752617257
+    fit_loss: 0.004605930298566818
+    val_success: 0.95
+    val_reward1: -113.76792575825097
+    val_error: 0.09838545678504121
+    val_talk: 0.16568000000000008
+    wall_s: 1549.2

@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - 1.3769198003998895e-09
-  - -3.2212599254677343e-10
-  - 0.54133141040802
-  - -8.134375839574659e-09
-  - 1.7618140280006855e-09
-  - 0.004958112258464098
-  - 0.015978367999196053
-  - -0.007876867428421974
-  - 0.09884566068649292
-  - 0.050134219229221344
-  - -0.030901741236448288
-  - 0.04453074559569359
+  - -1.4871497366897302e-09
+  - 9.560577884926147e-10
+  - 0.5358364582061768
+  - 8.694095221528642e-09
+  - -5.669154035103929e-09
+  - -0.00405165133997798
+  - -0.013223381713032722
+  - 0.021812038496136665
+  - -0.08043131232261658
+  - -0.07591173052787781
+  - 0.029016731306910515
+  - -0.06132614612579346
   std:
-  - 0.010022362694144249
   - 0.010022361762821674
-  - 0.6097416281700134
-  - 0.010022420436143875
-  - 0.010022391565144062
-  - 0.14316484332084656
-  - 0.43414556980133057
-  - 0.6938058137893677
-  - 1.6560815572738647
-  - 2.081939458847046
-  - 1.017932653427124
-  - 1.4449442625045776
+  - 0.0100223608314991
+  - 0.6050482988357544
+  - 0.010022388771176338
+  - 0.01002237107604742
+  - 0.14409223198890686
+  - 0.4401792585849762
+  - 0.6888582110404968
+  - 1.6543774604797363
+  - 2.0263657569885254
+  - 1.0033726692199707
+  - 1.4538980722427368
   clip: 10.0
 action:
   layout:
@@ -69,15 +69,15 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_agent.training.dagger --task rotation --scheme full --seed 2 --run-dir runs/sweeps/rotation_dagger/rotation_full_s2
-    --layout ego_abs --iterations 3 --episodes 200 --fit-steps 4000
+  command: python -m etcc_training.dagger --task rotation --scheme full --seed 0 --run-dir runs/sweeps/rotation_dagger_cos/rotation_full_s0
+    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize
   preset: fast_guided_ego
   config:
     task: rotation
     scheme: full
     n_agents: 5
     randomization: false
-    seed: 2
+    seed: 0
     obs_layout: ego_abs
     episodes: 100000
     max_minutes: 0.0
@@ -121,14 +121,14 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 800
-  env_steps: 160000
-  gradient_updates: 16000
-  wall_time_s: 312.1
-  seed: 2
+  episodes: 600
+  env_steps: 120000
+  gradient_updates: 48000
+  wall_time_s: 1205.8
+  seed: 0
   train_world_seeds:
-  - 20000000
-  - 20000799
+  - 0
+  - 599
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -138,81 +138,59 @@ training:
       w_moving: 0.005
       c_pushing: 0.3
       talk_until_deg: 10.0
-  git_commit: 629d595c82fdbfb3d2a0e204899485ee6efc6e9b
+  git_commit: 771f9a5a90e317a8622c428bd688daa0bd83f909
+  selected_iteration: 2
+  select: last
+  randomization:
+    mass_scale:
+    - 0.7
+    - 1.3
+    moment_scale:
+    - 0.7
+    - 1.3
+    ground_friction_scale:
+    - 0.6
+    - 1.3
+    contact_friction_scale:
+    - 0.7
+    - 1.3
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/rotation_dagger/rotation_full_s2
+  run_dir: runs/sweeps/rotation_dagger_cos/rotation_full_s0
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 200000
+    episodes: 200
     rollout_success: 0.99
-    fit_loss: 0.024826398119330406
-    val_success: 0.37
-    wall_s: 81.7
+    rollout_reward1: -105.80442435485587
+    fit_loss: 0.008076009340584278
+    val_success: 0.47
+    val_reward1: -143.79972112711474
+    val_error: 0.5886176238496901
+    val_talk: 0.20059000000000013
+    wall_s: 475.1
   - iteration: 1
     beta: 0.5
     samples: 400000
-    rollout_success: 0.625
-    fit_loss: 0.04169701784849167
-    val_success: 0.59
-    wall_s: 165.7
+    episodes: 400
+    rollout_success: 0.65
+    rollout_reward1: -138.17056735581377
+    fit_loss: 0.014505364000797272
+    val_success: 0.96
+    val_reward1: -116.11546608599144
+    val_error: 0.06205383378996073
+    val_talk: 0.1680200000000001
+    wall_s: 844.2
   - iteration: 2
     beta: 0.25
     samples: 600000
-    rollout_success: 0.63
-    fit_loss: 0.051695816218853
-    val_success: 0.83
-    wall_s: 243.5
-  - iteration: 3
-    beta: 0.125
-    samples: 800000
-    rollout_success: 0.825
-    fit_loss: 0.03405242785811424
-    val_success: 0.95
-    wall_s: 312.1
-evaluation:
-  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger --ship-median --seed-trials
-    500 --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-15 20:28:46'
-  seeds:
-  - 1000000000
-  - 1000000999
-  trials_per_N: 1000
-  per_N:
-    '3':
-      E_deg: 10.964515
-      success: 0.849
-      C: 6000.0
-      P: 11.385041
-      R_c: 1.0
-    '4':
-      E_deg: 3.281251
-      success: 0.964
-      C: 9987.89
-      P: 10.645643
-      R_c: 1.0
-    '5':
-      E_deg: 3.948999
-      success: 0.961
-      C: 12647.42
-      P: 10.106868
-      R_c: 1.0
-    '6':
-      E_deg: 39.957363
-      success: 0.519
-      C: 14062.55
-      P: 9.381696
-      R_c: 0.51347
-    '7':
-      E_deg: 46.932595
-      success: 0.402
-      C: 16535.0
-      P: 10.248756
-      R_c: 0.246875
-    '8':
-      E_deg: 37.60373
-      success: 0.525
-      C: 19365.07
-      P: 11.001143
-      R_c: 0.11949
+    episodes: 600
+    rollout_success: 0.94
+    rollout_reward1: -118.59386402467779
+    fit_loss: 0.011463905684649944
+    val_success: 0.99
+    val_reward1: -109.31225146478592
+    val_error: 0.02649363453552765
+    val_talk: 0.14133000000000007
+    wall_s: 1205.8

@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - 1.2656780068454054e-09
-  - -2.5009632143024874e-09
-  - 0.5907161235809326
-  - -7.464309170757133e-09
-  - 1.5268957653802318e-08
-  - 0.004902468994259834
-  - 0.015079725533723831
-  - -0.018992165103554726
-  - 0.035759337246418
-  - 0.050252765417099
-  - -0.04325791448354721
-  - 0.04873678460717201
+  - 5.088831023236651e-10
+  - -4.702194189576403e-10
+  - 0.6308048367500305
+  - -3.0996560873575163e-09
+  - 2.8421183184690335e-09
+  - -0.005459851585328579
+  - 0.00045451681944541633
+  - -0.012074587866663933
+  - 0.052549879997968674
+  - -0.083640456199646
+  - -0.023204190656542778
+  - -0.03210994228720665
   std:
-  - 0.010022364556789398
-  - 0.010022362694144249
-  - 0.6294015049934387
-  - 0.01002250611782074
-  - 0.010022428818047047
-  - 0.1374218910932541
-  - 0.44525763392448425
-  - 0.7014330625534058
-  - 1.6578515768051147
-  - 4.700639247894287
-  - 1.6858313083648682
-  - 3.708362102508545
+  - 0.0100223608314991
+  - 0.0100223608314991
+  - 0.6397627592086792
+  - 0.010022374801337719
+  - 0.010022365488111973
+  - 0.13531678915023804
+  - 0.4433276355266571
+  - 0.7037559151649475
+  - 1.6380698680877686
+  - 4.992292404174805
+  - 1.6869975328445435
+  - 3.9630279541015625
   clip: 10.0
 action:
   layout:
@@ -69,8 +69,8 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_agent.training.dagger --task rotation --scheme nocom --seed 2 --run-dir runs/sweeps/rotation_dagger/rotation_nocom_s2
-    --layout ego_abs --iterations 3 --episodes 200 --fit-steps 4000
+  command: python -m etcc_training.dagger --task rotation --scheme nocom --seed 2 --run-dir runs/sweeps/rotation_dagger_cos/rotation_nocom_s2
+    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize
   preset: fast_guided_ego
   config:
     task: rotation
@@ -121,14 +121,14 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 800
-  env_steps: 160000
-  gradient_updates: 16000
-  wall_time_s: 230.1
+  episodes: 600
+  env_steps: 120000
+  gradient_updates: 48000
+  wall_time_s: 1111.9
   seed: 2
   train_world_seeds:
   - 20000000
-  - 20000799
+  - 20000599
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -138,81 +138,59 @@ training:
       w_moving: 0.005
       c_pushing: 0.3
       talk_until_deg: 10.0
-  git_commit: 629d595c82fdbfb3d2a0e204899485ee6efc6e9b
+  git_commit: e4fb1c1338b12a7af3082f4c51c8fcf3f74853da
+  selected_iteration: 2
+  select: last
+  randomization:
+    mass_scale:
+    - 0.7
+    - 1.3
+    moment_scale:
+    - 0.7
+    - 1.3
+    ground_friction_scale:
+    - 0.6
+    - 1.3
+    contact_friction_scale:
+    - 0.7
+    - 1.3
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/rotation_dagger/rotation_nocom_s2
+  run_dir: runs/sweeps/rotation_dagger_cos/rotation_nocom_s2
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 200000
-    rollout_success: 0.93
-    fit_loss: 0.02019384875893593
-    val_success: 0.44
-    wall_s: 57.0
+    episodes: 200
+    rollout_success: 0.87
+    rollout_reward1: -124.95330443900114
+    fit_loss: 0.005256598815321922
+    val_success: 0.7
+    val_reward1: -138.63667476733335
+    val_error: 0.36245273694594127
+    val_talk: 0.25365000000000015
+    wall_s: 386.8
   - iteration: 1
     beta: 0.5
     samples: 400000
-    rollout_success: 0.68
-    fit_loss: 0.03749511018395424
-    val_success: 0.77
-    wall_s: 116.0
+    episodes: 400
+    rollout_success: 0.81
+    rollout_reward1: -123.16442809800624
+    fit_loss: 0.007657812908291817
+    val_success: 0.91
+    val_reward1: -121.24806273472831
+    val_error: 0.1536464128948577
+    val_talk: 0.1973500000000001
+    wall_s: 739.7
   - iteration: 2
     beta: 0.25
     samples: 600000
-    rollout_success: 0.8
-    fit_loss: 0.02795262634754181
-    val_success: 0.87
-    wall_s: 173.7
-  - iteration: 3
-    beta: 0.125
-    samples: 800000
-    rollout_success: 0.885
-    fit_loss: 0.027211027219891548
-    val_success: 0.89
-    wall_s: 230.1
-evaluation:
-  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger --ship-median --seed-trials
-    500 --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-15 20:28:46'
-  seeds:
-  - 1000000000
-  - 1000000999
-  trials_per_N: 1000
-  per_N:
-    '3':
-      E_deg: 31.143018
-      success: 0.622
-      C: 0.0
-      P: 10.216559
-      R_c: 0.0
-    '4':
-      E_deg: 13.981392
-      success: 0.841
-      C: 0.0
-      P: 9.916766
-      R_c: 0.0
-    '5':
-      E_deg: 11.819826
-      success: 0.871
-      C: 0.0
-      P: 9.66992
-      R_c: 0.0
-    '6':
-      E_deg: 6.519736
-      success: 0.936
-      C: 0.0
-      P: 9.429167
-      R_c: 0.0
-    '7':
-      E_deg: 5.723139
-      success: 0.947
-      C: 0.0
-      P: 9.217318
-      R_c: 0.0
-    '8':
-      E_deg: 4.060859
-      success: 0.968
-      C: 0.0
-      P: 8.998967
-      R_c: 0.0
+    episodes: 600
+    rollout_success: 0.93
+    rollout_reward1: -115.45752837683092
+    fit_loss: 0.0044433725997805595
+    val_success: 0.92
+    val_reward1: -117.6950731627843
+    val_error: 0.13524506241142198
+    val_talk: 0.18933000000000008
+    wall_s: 1111.9

@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - -2.7061370921899197e-09
-  - -1.806120031311309e-09
-  - 0.5417744517326355
-  - 1.6090570653659597e-08
-  - 1.0876943790094629e-08
-  - -0.002948356792330742
-  - -0.014461491256952286
-  - -0.012176617980003357
-  - 0.09805534780025482
-  - -0.10933735221624374
-  - -0.02224525436758995
-  - -0.04670706391334534
+  - -1.412161165781356e-09
+  - 5.636274225118143e-10
+  - 0.5314230918884277
+  - 8.184419364454243e-09
+  - -3.217404564992421e-09
+  - -0.0029113914351910353
+  - -0.011808376759290695
+  - 0.019971506670117378
+  - -0.07765495032072067
+  - -0.08436675369739532
+  - 0.04629157856106758
+  - -0.04956365004181862
   std:
-  - 0.010022363625466824
-  - 0.010022361762821674
-  - 0.6088123917579651
-  - 0.010022472590208054
-  - 0.010022416710853577
-  - 0.1435563564300537
-  - 0.43722471594810486
-  - 0.6945047378540039
-  - 1.653016448020935
-  - 3.8818933963775635
-  - 1.4928162097930908
-  - 2.8189926147460938
+  - 0.0100223608314991
+  - 0.0100223608314991
+  - 0.6028649210929871
+  - 0.010022375732660294
+  - 0.010022367350757122
+  - 0.14438863098621368
+  - 0.44009244441986084
+  - 0.6885572075843811
+  - 1.6522886753082275
+  - 3.731588840484619
+  - 1.4257066249847412
+  - 2.767585039138794
   clip: 10.0
 action:
   layout:
@@ -69,8 +69,8 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_agent.training.dagger --task rotation --scheme ours --seed 0 --run-dir runs/sweeps/rotation_dagger/rotation_ours_s0
-    --layout ego_abs --iterations 3 --episodes 200 --fit-steps 4000
+  command: python -m etcc_training.dagger --task rotation --scheme ours --seed 0 --run-dir runs/sweeps/rotation_dagger_cos/rotation_ours_s0
+    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize
   preset: fast_guided_ego
   config:
     task: rotation
@@ -121,14 +121,14 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 800
-  env_steps: 160000
-  gradient_updates: 16000
-  wall_time_s: 372.3
+  episodes: 600
+  env_steps: 120000
+  gradient_updates: 48000
+  wall_time_s: 1212.2
   seed: 0
   train_world_seeds:
   - 0
-  - 799
+  - 599
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -138,81 +138,59 @@ training:
       w_moving: 0.005
       c_pushing: 0.3
       talk_until_deg: 10.0
-  git_commit: 82fc7ab3893b480671f4ed4cd41a2c81323839c6
+  git_commit: 771f9a5a90e317a8622c428bd688daa0bd83f909
+  selected_iteration: 2
+  select: last
+  randomization:
+    mass_scale:
+    - 0.7
+    - 1.3
+    moment_scale:
+    - 0.7
+    - 1.3
+    ground_friction_scale:
+    - 0.6
+    - 1.3
+    contact_friction_scale:
+    - 0.7
+    - 1.3
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/rotation_dagger/rotation_ours_s0
+  run_dir: runs/sweeps/rotation_dagger_cos/rotation_ours_s0
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 200000
-    rollout_success: 0.99
-    fit_loss: 0.034259214997291565
-    val_success: 0.68
-    wall_s: 98.5
+    episodes: 200
+    rollout_success: 0.995
+    rollout_reward1: -104.91461498717042
+    fit_loss: 0.01154530979692936
+    val_success: 0.73
+    val_reward1: -134.853569146359
+    val_error: 0.33790486676689113
+    val_talk: 0.2266800000000001
+    wall_s: 468.1
   - iteration: 1
     beta: 0.5
     samples: 400000
+    episodes: 400
     rollout_success: 0.83
-    fit_loss: 0.05929189920425415
-    val_success: 0.69
-    wall_s: 180.5
+    rollout_reward1: -129.2760298692202
+    fit_loss: 0.010649379342794418
+    val_success: 0.98
+    val_reward1: -110.67108851367297
+    val_error: 0.05082448960159695
+    val_talk: 0.14902000000000004
+    wall_s: 835.1
   - iteration: 2
     beta: 0.25
     samples: 600000
-    rollout_success: 0.745
-    fit_loss: 0.0328703299164772
-    val_success: 0.96
-    wall_s: 253.8
-  - iteration: 3
-    beta: 0.125
-    samples: 800000
-    rollout_success: 0.92
-    fit_loss: 0.0354391485452652
-    val_success: 0.94
-    wall_s: 372.3
-evaluation:
-  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger --ship-median --seed-trials
-    500 --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-15 20:28:46'
-  seeds:
-  - 1000000000
-  - 1000000999
-  trials_per_N: 1000
-  per_N:
-    '3':
-      E_deg: 9.488328
-      success: 0.879
-      C: 1812.39
-      P: 11.546075
-      R_c: 1.0
-    '4':
-      E_deg: 2.18916
-      success: 0.987
-      C: 1850.53
-      P: 10.72695
-      R_c: 0.996936
-    '5':
-      E_deg: 4.182631
-      success: 0.968
-      C: 2088.47
-      P: 9.988223
-      R_c: 0.997111
-    '6':
-      E_deg: 9.889091
-      success: 0.896
-      C: 2788.09
-      P: 9.539621
-      R_c: 0.553466
-    '7':
-      E_deg: 9.284329
-      success: 0.905
-      C: 3118.26
-      P: 9.288398
-      R_c: 0.252216
-    '8':
-      E_deg: 5.627292
-      success: 0.949
-      C: 2830.11
-      P: 9.038145
-      R_c: 0.102287
+    episodes: 600
+    rollout_success: 0.96
+    rollout_reward1: -115.7695372884762
+    fit_loss: 0.009922351688146591
+    val_success: 0.99
+    val_reward1: -108.10202851792725
+    val_error: 0.040727587893288925
+    val_talk: 0.13996000000000003
+    wall_s: 1212.2
