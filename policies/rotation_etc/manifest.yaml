@@ -194,3 +194,48 @@ training:
     val_error: 0.09838545678504121
     val_talk: 0.16568000000000008
     wall_s: 1549.2
+evaluation:
+  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_cos --ship-median --seed-trials
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-22 06:16:50'
+  seeds:
+  - 1000000000
+  - 1000000999
+  trials_per_N: 1000
+  per_N:
+    '3':
+      E_deg: 15.595
+      success: 0.819
+      C: 2036.16
+      P: 10.982295
+      R_c: 1.0
+    '4':
+      E_deg: 7.165976
+      success: 0.923
+      C: 2169.24
+      P: 10.056013
+      R_c: 0.99874
+    '5':
+      E_deg: 7.380496
+      success: 0.929
+      C: 2325.73
+      P: 9.571475
+      R_c: 0.999277
+    '6':
+      E_deg: 5.951105
+      success: 0.946
+      C: 2194.96
+      P: 9.238584
+      R_c: 0.562549
+    '7':
+      E_deg: 4.852
+      success: 0.959
+      C: 2323.08
+      P: 9.065798
+      R_c: 0.263274
+    '8':
+      E_deg: 2.210412
+      success: 0.992
+      C: 2007.14
+      P: 8.819859
+      R_c: 0.107798

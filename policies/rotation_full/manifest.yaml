@@ -194,3 +194,48 @@ training:
     val_error: 0.02649363453552765
     val_talk: 0.14133000000000007
     wall_s: 1205.8
+evaluation:
+  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_cos --ship-median --seed-trials
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-22 06:16:50'
+  seeds:
+  - 1000000000
+  - 1000000999
+  trials_per_N: 1000
+  per_N:
+    '3':
+      E_deg: 6.638426
+      success: 0.907
+      C: 6000.0
+      P: 11.812569
+      R_c: 1.0
+    '4':
+      E_deg: 2.596729
+      success: 0.976
+      C: 9986.26
+      P: 10.470492
+      R_c: 1.0
+    '5':
+      E_deg: 2.486156
+      success: 0.985
+      C: 12658.75
+      P: 9.872893
+      R_c: 1.0
+    '6':
+      E_deg: 31.539509
+      success: 0.618
+      C: 14152.34
+      P: 9.425566
+      R_c: 0.54516
+    '7':
+      E_deg: 37.822333
+      success: 0.522
+      C: 16690.26
+      P: 10.264559
+      R_c: 0.28993
+    '8':
+      E_deg: 33.601931
+      success: 0.559
+      C: 19550.86
+      P: 10.554741
+      R_c: 0.185555

@@ -194,3 +194,48 @@ training:
     val_error: 0.13524506241142198
     val_talk: 0.18933000000000008
     wall_s: 1111.9
+evaluation:
+  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_cos --ship-median --seed-trials
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-22 06:16:50'
+  seeds:
+  - 1000000000
+  - 1000000999
+  trials_per_N: 1000
+  per_N:
+    '3':
+      E_deg: 26.234073
+      success: 0.687
+      C: 0.0
+      P: 10.06361
+      R_c: 0.0
+    '4':
+      E_deg: 10.964987
+      success: 0.881
+      C: 0.0
+      P: 9.751078
+      R_c: 0.0
+    '5':
+      E_deg: 7.983687
+      success: 0.918
+      C: 0.0
+      P: 9.484314
+      R_c: 0.0
+    '6':
+      E_deg: 5.687263
+      success: 0.949
+      C: 0.0
+      P: 9.21138
+      R_c: 0.0
+    '7':
+      E_deg: 4.979569
+      success: 0.957
+      C: 0.0
+      P: 9.034901
+      R_c: 0.0
+    '8':
+      E_deg: 2.922851
+      success: 0.982
+      C: 0.0
+      P: 8.831466
+      R_c: 0.0

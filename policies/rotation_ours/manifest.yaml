@@ -194,3 +194,48 @@ training:
     val_error: 0.040727587893288925
     val_talk: 0.13996000000000003
     wall_s: 1212.2
+evaluation:
+  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_cos --ship-median --seed-trials
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-22 06:16:50'
+  seeds:
+  - 1000000000
+  - 1000000999
+  trials_per_N: 1000
+  per_N:
+    '3':
+      E_deg: 8.144698
+      success: 0.902
+      C: 1706.69
+      P: 11.407428
+      R_c: 1.0
+    '4':
+      E_deg: 1.693817
+      success: 0.997
+      C: 1724.66
+      P: 10.431494
+      R_c: 0.998716
+    '5':
+      E_deg: 2.67604
+      success: 0.985
+      C: 1866.29
+      P: 9.744264
+      R_c: 0.998975
+    '6':
+      E_deg: 7.45043
+      success: 0.926
+      C: 2442.31
+      P: 9.347948
+      R_c: 0.563975
+    '7':
+      E_deg: 4.835849
+      success: 0.958
+      C: 2402.58
+      P: 9.161378
+      R_c: 0.261064
+    '8':
+      E_deg: 3.338862
+      success: 0.978
+      C: 2293.96
+      P: 8.898978
+      R_c: 0.104588
