@@ -173,6 +173,12 @@ def _check_rollout(pdir, n: int):
             if np.isfinite(vals).sum() < MIN_N:
                 continue
             mean, half = ci
+            # the evaluation's own per-trial spread, where the manifest has it: the half-width
+            # of a mean of M trials drawn from those 1000 (a 50-trial sample of a heavy tail
+            # understates it: Ours at N = 8, C std 2621 over 1000 trials, 986 over the first 50)
+            sd = (fig.get("std") or {}).get(mkey)
+            if sd is not None and half > 0:
+                half = max(half, Z * float(sd) / math.sqrt(np.isfinite(vals).sum()))
             if mkey == "C" and half > 0:     # no spread (full, nocom): exact, as below
                 half = max(half, C_FLOOR * abs(want))
             if half == 0 and mkey == "R_c":                 # bounded in [0, 1]

@@ -1024,6 +1024,13 @@ def merge_report(report: dict, old: dict, main_tasks, robust_tasks) -> None:
             report.setdefault("robustness", {}).setdefault(k, v)
 
 
+def _stds(m: dict, keys) -> dict:
+    """The per-trial standard deviation of each figure over the evaluation's M trials: what a
+    check on fewer trials (tests/test_policy_smoke.py) needs to size its tolerance for a
+    heavy-tailed figure (C, E), whose spread a small sample understates."""
+    return {k: m[k]["std"] for k in keys if k in m and m[k].get("std") is not None}
+
+
 def _update_manifests(report: dict, pols: dict, tasks, Mt: int, Mr: int) -> None:
     import yaml
     for (task_name, s), pol in pols.items():
@@ -1033,11 +1040,12 @@ def _update_manifests(report: dict, pols: dict, tasks, Mt: int, Mr: int) -> None
         if task_name == "transport" and s in report.get("transport", {}):
             m = report["transport"][s]
             ev.update({"trials": Mt, **{k: m[k]["mean"] for k in ("E", "C", "success")},
-                       "P": m["P"]["mean"]})
+                       "P": m["P"]["mean"], "std": _stds(m, ("E", "C", "P"))})
         elif task_name == "rotation" and s in report.get("rotation", {}):
             ev.update({"trials_per_N": Mr, "per_N": {
                 n: {"E_deg": m["E_deg"]["mean"], "success": m["success"]["mean"],
-                    "C": m["C"]["mean"], "P": m["P"]["mean"], "R_c": m["R_c"]["mean"]}
+                    "C": m["C"]["mean"], "P": m["P"]["mean"], "R_c": m["R_c"]["mean"],
+                    "std": _stds(m, ("E_deg", "C", "P", "R_c"))}
                 for n, m in report["rotation"][s].items()}})
         else:
             continue
