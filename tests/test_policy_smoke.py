@@ -175,7 +175,7 @@ def _check_rollout(pdir, n: int):
             mean, half = ci
             # the evaluation's own per-trial spread, where the manifest has it: the half-width
             # of a mean of M trials drawn from those 1000 (a 50-trial sample of a heavy tail
-            # understates it: Ours at N = 8, C std 2621 over 1000 trials, 986 over the first 50)
+            # understates it: Ours at N = 8, C std 2621 over 1000 trials, 746 over the first 50)
             sd = (fig.get("std") or {}).get(mkey)
             if sd is not None and half > 0:
                 half = max(half, Z * float(sd) / math.sqrt(np.isfinite(vals).sum()))
