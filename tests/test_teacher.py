@@ -62,18 +62,27 @@ def test_keeps_pushing_its_edge_within_the_hysteresis(task):
     # edges' inward normals are at +-(90 + asin(0.2 / 1.0)) = +-101.54 deg (sides 1, 1, 0.4), so
     # for a > 50.77 deg the lower long edge is the best; with edge_hyst_deg = 45 the agent keeps
     # the base while a < 101.54 - a + 45, i.e. a < 73.27 deg, and pushes on (v > 0); beyond, or
-    # with no hysteresis, it backs off to travel round (v < 0).
+    # with no hysteresis, it leaves to travel round: turns on the spot (v = 0, |w| = w_max, with
+    # the default reverse_deg = 0) or, with a back-up band, backs off (v < 0).
     x_touch = 2.5 - 0.32659863 - task.agent.radius
 
-    def v_at(deg, hyst):
+    def act_at(deg, hyst, **kw):
         g = (2.5 + 0.8 * math.cos(math.radians(deg)), 2.5 + 0.8 * math.sin(math.radians(deg)))
-        t = TransportTeacher(task, edge_hyst_deg=hyst)
-        return t.act(_obs((2.5, 2.5), (x_touch, 2.5 + 0.11), 0.0, g), g, 0.0)[0]
+        t = TransportTeacher(task, edge_hyst_deg=hyst, **kw)
+        return t.act(_obs((2.5, 2.5), (x_touch, 2.5 + 0.11), 0.0, g), g, 0.0)
+
+    def v_at(deg, hyst):
+        return act_at(deg, hyst)[0]
+
+    def leaves(deg, hyst):
+        v, w, _ = act_at(deg, hyst)
+        return v <= 0.0 and abs(w) == pytest.approx(task.agent.w_max)
 
     assert v_at(45.0, 0.0) > 0.1                   # the base is the best edge: push
-    assert v_at(60.0, 0.0) < 0.0                   # lower edge best, no hysteresis: leave
+    assert leaves(60.0, 0.0)                       # lower edge best, no hysteresis: leave
+    assert act_at(60.0, 0.0, reverse_deg=45.0)[0] < 0.0    # ... backing off with the band
     assert v_at(60.0, 45.0) > 0.1 and v_at(72.5, 45.0) > 0.1
-    assert v_at(74.0, 45.0) < 0.0
+    assert leaves(74.0, 45.0)
 
 
 def test_partner_seen_in_the_estimate_frees_the_slot(task):

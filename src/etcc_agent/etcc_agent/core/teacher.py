@@ -92,6 +92,14 @@ class TeacherParams:
             all the way round; dev seeds 1000..1099 at 15 s: 81 -> 86 %).
             (``k_heading`` 5.0, was 3.0: a faster turn towards the path, 86 -> 92 %; 8.0
             gives the same 92 %; reversing within 70 deg, ``reverse_deg``, 55 %.)
+        reverse_deg: back up (instead of turning on the spot) when the target lies within this
+            many degrees of straight behind. 0 (off; was 45 until 2026-12-22): at the band's
+            edge the label jumps from "turn on the spot at +w_max" to "back up turning at
+            -w_max", which a fit averages into "stand still" (the students' stalls). One DAgger
+            fit (300 teacher episodes, 20 000 cosine steps, ego_trig, 300 validation
+            episodes; ``python benchmarks/dagger_fit.py --variants trig20k --val-episodes 300
+            [--teacher-set reverse_deg=0]``): 45 deg teacher 94 %, student 73.7 %; off teacher
+            95 %, student 82.7 %.
         edge_hyst_deg: an agent touching an edge keeps pushing it while that edge's normal is
             within this many degrees of the best one's (hysteresis): without it the payload's
             own turn under the push flips the best edge and both agents leave to travel round
@@ -105,6 +113,12 @@ class TeacherParams:
             they do not (always +1: student 20 points below it, as with the default;
             docs/training.md, "What is left"). Dev seeds 1000..1199, ours, 15 s: shorter way
             96 %; +1 with margin 0.3 m 96 %, 0.6 m 95 %; always +1 85 %, always -1 84 %.
+        back_taper_deg: turning on the spot towards a target behind the agent, the yaw rate
+            falls linearly from +-w_max to 0 over the last this many degrees before 180 (0: off,
+            the label jumps from +w_max to -w_max at 180 deg, which a fit averages to 0 in a
+            band around it). Only where the agent does not back up (``reverse_deg``). Tried
+            with ``reverse_deg=0`` (the same fit as there): 30 deg teacher 94 %, student 82.3 %
+            (without it 82.7 %): no gain, so off.
     """
     k_heading: float = 5.0
     turn_deg: float = 90.0
@@ -113,7 +127,7 @@ class TeacherParams:
     steer_gain: float = 2.0
     steer_max: float = 0.3
     k_lateral: float = 2.0
-    reverse_deg: float = 45.0
+    reverse_deg: float = 0.0
     far_dist: float = 0.1
     turn_release_dist: float = 0.12
     lateral: float = 0.11
@@ -132,6 +146,7 @@ class TeacherParams:
     edge_hyst_deg: float = 45.0
     route: int = 0
     route_margin: float = math.inf
+    back_taper_deg: float = 0.0
 
 
 @dataclass(slots=True)
@@ -395,6 +410,8 @@ class TransportTeacher:
         if p.reverse_deg > 0 and abs(_wrap(err + math.pi)) < math.radians(p.reverse_deg):
             err, sign = _wrap(err + math.pi), -1.0         # target clearly behind: back up
         w = max(-self.w_max, min(self.w_max, p.k_heading * err))
+        if p.back_taper_deg > 0 and sign > 0:          # continuous through 180 deg
+            w *= min(1.0, (math.pi - abs(err)) / math.radians(p.back_taper_deg))
         cs = math.cos(err)
         v = sign * speed * (cs if far else cs * cs) if cs > 0 else 0.0
         return v, w
