@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - -0.022079987451434135
-  - 0.0024494179524481297
-  - -0.016520632430911064
-  - 0.037113457918167114
-  - 0.00010823613411048427
-  - -0.0025053336285054684
-  - 0.1967608481645584
-  - -0.005853777285665274
-  - 0.0772826075553894
-  - 1.183979868888855
-  - 0.008895871229469776
-  - -0.015410029329359531
+  - 0.005384646821767092
+  - 0.0005510228220373392
+  - -0.007202867418527603
+  - 0.03796740621328354
+  - 2.680144643818494e-05
+  - -0.0010896422900259495
+  - 0.1948114037513733
+  - -0.002852578181773424
+  - 0.08347176015377045
+  - 1.2158311605453491
+  - 0.010673600248992443
+  - -0.00884245429188013
   std:
-  - 0.32008129358291626
-  - 0.2495839148759842
-  - 0.7452924847602844
-  - 0.10727380961179733
-  - 0.03162512928247452
-  - 0.13393980264663696
-  - 0.27707239985466003
-  - 0.3431556522846222
-  - 0.6831266283988953
-  - 2.37982439994812
-  - 1.2806710004806519
-  - 0.36785396933555603
+  - 0.3221212923526764
+  - 0.2553413212299347
+  - 0.7354820370674133
+  - 0.10697991400957108
+  - 0.03304240107536316
+  - 0.13152146339416504
+  - 0.28099560737609863
+  - 0.34276604652404785
+  - 0.6931225657463074
+  - 2.3463950157165527
+  - 1.3181912899017334
+  - 0.36717838048934937
   clip: 10.0
 action:
   layout:
@@ -69,7 +69,7 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_training.dagger --task transport --scheme full --seed 1 --run-dir runs/sweeps/transport_dagger_trig/transport_full_s1
+  command: python -m etcc_training.dagger --task transport --scheme full --seed 1 --run-dir runs/sweeps/transport_dagger_rev0/transport_full_s1
     --iterations 2 --episodes 300 --fit-steps 16000 --schedule cos --layout ego_trig
   preset: fast_guided_ego
   config:
@@ -124,7 +124,7 @@ training:
   episodes: 900
   env_steps: 135000
   gradient_updates: 48000
-  wall_time_s: 1001.3
+  wall_time_s: 894.7
   seed: 1
   train_world_seeds:
   - 10000000
@@ -142,14 +142,14 @@ training:
       steer_gain: 2.0
       steer_max: 0.3
       k_lateral: 2.0
-      reverse_deg: 45.0
+      reverse_deg: 0.0
       far_dist: 0.1
       turn_release_dist: 0.12
       lateral: 0.11
       turn_apex: 0.85
       turn_base: 0.12
       margin: 0.04
-      standoff: 0.12
+      standoff: 0.09
       brake_acc: 0.8
       stop_dist: 0.015
       v_min_push: 0.06
@@ -159,60 +159,66 @@ training:
       talk_range: 0.05
       slow_at_goal_only: true
       edge_hyst_deg: 45.0
-  git_commit: a0a921530ee0e574b7b809c1cd09654a75a29a23
+      route: 0
+      route_margin: .inf
+      back_taper_deg: 0.0
+  git_commit: 1f9ca4b180121fd5e930f2fc4b9ebc6537f15b21
+  selected_iteration: 2
+  select: last
+  randomization: null
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_dagger_trig/transport_full_s1
+  run_dir: runs/sweeps/transport_dagger_rev0/transport_full_s1
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 90000
     episodes: 300
-    rollout_success: 0.95
-    rollout_reward1: -41.12016422919199
-    fit_loss: 0.038368288427591324
+    rollout_success: 0.9266666666666666
+    rollout_reward1: -41.92098713403899
+    fit_loss: 0.03708413243293762
     val_success: 0.72
-    val_reward1: -47.42807610905501
-    val_error: 0.11549692661975854
-    val_talk: 0.11509999999999992
-    wall_s: 332.7
+    val_reward1: -45.05829221035314
+    val_error: 0.09979979684011145
+    val_talk: 0.09776666666666661
+    wall_s: 318.2
   - iteration: 1
     beta: 0.5
     samples: 180000
     episodes: 600
-    rollout_success: 0.8066666666666666
-    rollout_reward1: -43.71771361487109
-    fit_loss: 0.06471481174230576
-    val_success: 0.7
-    val_reward1: -50.903171741706856
-    val_error: 0.1601750592434796
-    val_talk: 0.12439999999999996
-    wall_s: 686.7
+    rollout_success: 0.8566666666666667
+    rollout_reward1: -42.54395290275257
+    fit_loss: 0.041613489389419556
+    val_success: 0.84
+    val_reward1: -43.14071954653614
+    val_error: 0.07941450359822044
+    val_talk: 0.08859999999999996
+    wall_s: 596.0
   - iteration: 2
     beta: 0.25
     samples: 270000
     episodes: 900
-    rollout_success: 0.7533333333333333
-    rollout_reward1: -48.256471275595636
-    fit_loss: 0.06403237581253052
-    val_success: 0.73
-    val_reward1: -47.55980277101395
-    val_error: 0.13581007628860803
-    val_talk: 0.12506666666666658
-    wall_s: 1001.3
+    rollout_success: 0.8733333333333333
+    rollout_reward1: -44.564391346702514
+    fit_loss: 0.04249833524227142
+    val_success: 0.83
+    val_reward1: -42.68446386349713
+    val_error: 0.07613330570885724
+    val_talk: 0.0900666666666666
+    wall_s: 894.7
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_trig --ship-median
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_rev0 --ship-median
     --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 00:06:30'
+  time: '2026-12-22 09:41:55'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.13998
+  E: 0.074885
   C: 600.0
-  success: 0.729
-  P: 8.180658
+  success: 0.842
+  P: 8.139549
   std:
-    E: 0.233183
+    E: 0.15498
     C: 0.0
-    P: 3.522611
+    P: 3.388954

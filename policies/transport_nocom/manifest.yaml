@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - -0.017750132828950882
-  - 0.001321340212598443
-  - -0.0016618090448901057
-  - 0.03807699680328369
-  - 4.786209319718182e-05
-  - -0.0022531969007104635
-  - 0.20065131783485413
-  - -0.00180358299985528
-  - 0.07825886458158493
-  - 1.4089900255203247
-  - -0.002502374118193984
-  - -0.012444582767784595
+  - 0.011690258979797363
+  - 0.0015980182215571404
+  - 0.013533508405089378
+  - 0.038390014320611954
+  - 0.0002454895293340087
+  - -0.00043364986777305603
+  - 0.20094577968120575
+  - -0.01332325953990221
+  - 0.06826090067625046
+  - 1.3920516967773438
+  - 0.032781802117824554
+  - -0.0012320278910920024
   std:
-  - 0.3179287612438202
-  - 0.24736395478248596
-  - 0.7465091943740845
-  - 0.10876057296991348
-  - 0.03111247345805168
-  - 0.14865939319133759
-  - 0.28030943870544434
-  - 0.340115487575531
-  - 0.6818831562995911
-  - 3.4428861141204834
-  - 0.8858493566513062
-  - 0.5232862830162048
+  - 0.31429311633110046
+  - 0.23901298642158508
+  - 0.7391250133514404
+  - 0.10850325971841812
+  - 0.03163611516356468
+  - 0.14736030995845795
+  - 0.28237390518188477
+  - 0.33692219853401184
+  - 0.690833330154419
+  - 3.2995190620422363
+  - 0.8494964838027954
+  - 0.5134444832801819
   clip: 10.0
 action:
   layout:
@@ -69,7 +69,7 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_training.dagger --task transport --scheme nocom --seed 1 --run-dir runs/sweeps/transport_dagger_trig/transport_nocom_s1
+  command: python -m etcc_training.dagger --task transport --scheme nocom --seed 2 --run-dir runs/sweeps/transport_dagger_rev0/transport_nocom_s2
     --iterations 2 --episodes 300 --fit-steps 16000 --schedule cos --layout ego_trig
   preset: fast_guided_ego
   config:
@@ -77,7 +77,7 @@ training:
     scheme: nocom
     n_agents: 2
     randomization: false
-    seed: 1
+    seed: 2
     obs_layout: ego_trig
     episodes: 100000
     max_minutes: 0.0
@@ -124,11 +124,11 @@ training:
   episodes: 900
   env_steps: 135000
   gradient_updates: 48000
-  wall_time_s: 1009.9
-  seed: 1
+  wall_time_s: 1038.7
+  seed: 2
   train_world_seeds:
-  - 10000000
-  - 10000899
+  - 20000000
+  - 20000899
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -142,14 +142,14 @@ training:
       steer_gain: 2.0
       steer_max: 0.3
       k_lateral: 2.0
-      reverse_deg: 45.0
+      reverse_deg: 0.0
       far_dist: 0.1
       turn_release_dist: 0.12
       lateral: 0.11
       turn_apex: 0.85
       turn_base: 0.12
       margin: 0.04
-      standoff: 0.12
+      standoff: 0.09
       brake_acc: 0.8
       stop_dist: 0.015
       v_min_push: 0.06
@@ -159,60 +159,66 @@ training:
       talk_range: 0.05
       slow_at_goal_only: true
       edge_hyst_deg: 45.0
-  git_commit: a0a921530ee0e574b7b809c1cd09654a75a29a23
+      route: 0
+      route_margin: .inf
+      back_taper_deg: 0.0
+  git_commit: 1f9ca4b180121fd5e930f2fc4b9ebc6537f15b21
+  selected_iteration: 2
+  select: last
+  randomization: null
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_dagger_trig/transport_nocom_s1
+  run_dir: runs/sweeps/transport_dagger_rev0/transport_nocom_s2
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 90000
     episodes: 300
-    rollout_success: 0.9266666666666666
-    rollout_reward1: -40.68666638110571
-    fit_loss: 0.03872276842594147
-    val_success: 0.68
-    val_reward1: -49.38513460395215
-    val_error: 0.15610900176187126
-    val_talk: 0.15569999999999995
-    wall_s: 343.2
+    rollout_success: 0.98
+    rollout_reward1: -38.54090670790214
+    fit_loss: 0.031394731253385544
+    val_success: 0.78
+    val_reward1: -44.071520381176796
+    val_error: 0.0921966591416628
+    val_talk: 0.09049999999999997
+    wall_s: 397.2
   - iteration: 1
     beta: 0.5
     samples: 180000
     episodes: 600
-    rollout_success: 0.8466666666666667
-    rollout_reward1: -43.18621968333037
-    fit_loss: 0.06112583354115486
-    val_success: 0.7
-    val_reward1: -47.30583777150748
-    val_error: 0.13766684818748906
-    val_talk: 0.14049999999999999
-    wall_s: 695.3
+    rollout_success: 0.8766666666666667
+    rollout_reward1: -42.62843812110559
+    fit_loss: 0.03334706649184227
+    val_success: 0.87
+    val_reward1: -43.06938569004118
+    val_error: 0.06995159585875306
+    val_talk: 0.08923333333333332
+    wall_s: 722.0
   - iteration: 2
     beta: 0.25
     samples: 270000
     episodes: 900
-    rollout_success: 0.7933333333333333
-    rollout_reward1: -46.36337919266784
-    fit_loss: 0.058455854654312134
-    val_success: 0.77
-    val_reward1: -46.49378897465532
-    val_error: 0.11849555998942878
-    val_talk: 0.14833333333333334
-    wall_s: 1009.9
+    rollout_success: 0.8866666666666667
+    rollout_reward1: -42.627589614689015
+    fit_loss: 0.05951818451285362
+    val_success: 0.86
+    val_reward1: -42.235718607569055
+    val_error: 0.06837347080111353
+    val_talk: 0.0853333333333333
+    wall_s: 1038.7
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_trig --ship-median
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_rev0 --ship-median
     --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 00:06:30'
+  time: '2026-12-22 09:41:55'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.160526
+  E: 0.076878
   C: 0.0
-  success: 0.723
-  P: 8.193499
+  success: 0.868
+  P: 8.088134
   std:
-    E: 0.258631
+    E: 0.173114
     C: 0.0
-    P: 3.574448
+    P: 3.377736

@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - -0.017650628462433815
-  - 0.0016068863915279508
-  - -0.0035721471067517996
-  - 0.038184598088264465
-  - 5.463912384584546e-05
-  - -0.002166912890970707
-  - 0.19974949955940247
-  - -0.00224492815323174
-  - 0.07621841877698898
-  - 1.3733296394348145
-  - -0.0068449839018285275
-  - -0.012884961441159248
+  - 0.011780028231441975
+  - 0.0014408972347155213
+  - 0.011616881005465984
+  - 0.03834618255496025
+  - 0.00017470939201302826
+  - -0.0007775654084980488
+  - 0.20016007125377655
+  - -0.013229026459157467
+  - 0.0679616928100586
+  - 1.369195818901062
+  - 0.028623707592487335
+  - -0.0026226802729070187
   std:
-  - 0.31787601113319397
-  - 0.24740858376026154
-  - 0.7457929253578186
-  - 0.10892175883054733
-  - 0.031153621152043343
-  - 0.14827018976211548
-  - 0.28037795424461365
-  - 0.3403443694114685
-  - 0.6828942894935608
-  - 3.3803768157958984
-  - 0.9079192280769348
-  - 0.5124293565750122
+  - 0.3143324851989746
+  - 0.23911049962043762
+  - 0.7387657761573792
+  - 0.10842642933130264
+  - 0.031546082347631454
+  - 0.1483229249715805
+  - 0.28254809975624084
+  - 0.33744409680366516
+  - 0.6912831664085388
+  - 3.253161907196045
+  - 0.8743241429328918
+  - 0.5069449543952942
   clip: 10.0
 action:
   layout:
@@ -69,7 +69,7 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_training.dagger --task transport --scheme ours --seed 1 --run-dir runs/sweeps/transport_dagger_trig/transport_ours_s1
+  command: python -m etcc_training.dagger --task transport --scheme ours --seed 2 --run-dir runs/sweeps/transport_dagger_rev0/transport_ours_s2
     --iterations 2 --episodes 300 --fit-steps 16000 --schedule cos --layout ego_trig
   preset: fast_guided_ego
   config:
@@ -77,7 +77,7 @@ training:
     scheme: ours
     n_agents: 2
     randomization: false
-    seed: 1
+    seed: 2
     obs_layout: ego_trig
     episodes: 100000
     max_minutes: 0.0
@@ -124,11 +124,11 @@ training:
   episodes: 900
   env_steps: 135000
   gradient_updates: 48000
-  wall_time_s: 1092.5
-  seed: 1
+  wall_time_s: 1040.3
+  seed: 2
   train_world_seeds:
-  - 10000000
-  - 10000899
+  - 20000000
+  - 20000899
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -142,14 +142,14 @@ training:
       steer_gain: 2.0
       steer_max: 0.3
       k_lateral: 2.0
-      reverse_deg: 45.0
+      reverse_deg: 0.0
       far_dist: 0.1
       turn_release_dist: 0.12
       lateral: 0.11
       turn_apex: 0.85
       turn_base: 0.12
       margin: 0.04
-      standoff: 0.12
+      standoff: 0.09
       brake_acc: 0.8
       stop_dist: 0.015
       v_min_push: 0.06
@@ -159,60 +159,66 @@ training:
       talk_range: 0.05
       slow_at_goal_only: true
       edge_hyst_deg: 45.0
-  git_commit: a0a921530ee0e574b7b809c1cd09654a75a29a23
+      route: 0
+      route_margin: .inf
+      back_taper_deg: 0.0
+  git_commit: 1f9ca4b180121fd5e930f2fc4b9ebc6537f15b21
+  selected_iteration: 2
+  select: last
+  randomization: null
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_dagger_trig/transport_ours_s1
+  run_dir: runs/sweeps/transport_dagger_rev0/transport_ours_s2
   dagger_log:
   - iteration: 0
     beta: 1.0
     samples: 90000
     episodes: 300
-    rollout_success: 0.93
-    rollout_reward1: -40.68702637081373
-    fit_loss: 0.036364711821079254
-    val_success: 0.81
-    val_reward1: -45.25224062997901
-    val_error: 0.10846796579018113
-    val_talk: 0.12746666666666662
-    wall_s: 370.7
+    rollout_success: 0.9766666666666667
+    rollout_reward1: -38.59199127652096
+    fit_loss: 0.03759532421827316
+    val_success: 0.85
+    val_reward1: -42.55402327373727
+    val_error: 0.06555531167975563
+    val_talk: 0.09366666666666663
+    wall_s: 336.1
   - iteration: 1
     beta: 0.5
     samples: 180000
     episodes: 600
-    rollout_success: 0.83
-    rollout_reward1: -43.43436537610308
-    fit_loss: 0.07530324906110764
-    val_success: 0.73
-    val_reward1: -47.850595292633116
-    val_error: 0.13695555308462948
-    val_talk: 0.15123333333333325
-    wall_s: 749.9
+    rollout_success: 0.88
+    rollout_reward1: -42.77867758360375
+    fit_loss: 0.04115738347172737
+    val_success: 0.83
+    val_reward1: -43.621128065388056
+    val_error: 0.08602558758781118
+    val_talk: 0.07776666666666665
+    wall_s: 682.8
   - iteration: 2
     beta: 0.25
     samples: 270000
     episodes: 900
-    rollout_success: 0.7966666666666666
-    rollout_reward1: -46.93408590594788
-    fit_loss: 0.05368079990148544
-    val_success: 0.74
-    val_reward1: -47.83144907499211
-    val_error: 0.13729541090259775
-    val_talk: 0.14503333333333324
-    wall_s: 1092.5
+    rollout_success: 0.8733333333333333
+    rollout_reward1: -42.24474857773958
+    fit_loss: 0.06441783905029297
+    val_success: 0.89
+    val_reward1: -41.9571130841629
+    val_error: 0.0683691073996571
+    val_talk: 0.0765333333333333
+    wall_s: 1040.3
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_trig --ship-median
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_rev0 --ship-median
     --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 00:06:30'
+  time: '2026-12-22 09:41:55'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.137241
-  C: 136.32
-  success: 0.745
-  P: 8.194631
+  E: 0.076023
+  C: 83.64
+  success: 0.862
+  P: 8.192459
   std:
-    E: 0.232848
-    C: 92.411717
-    P: 3.490209
+    E: 0.1635
+    C: 52.765733
+    P: 3.465513
