@@ -148,6 +148,39 @@ def test_dagger_rotation_uses_the_agreeing_teacher(tmp_path):
     assert man["observation"]["name"] == "ego_abs" and man["n_agents_trained"] == 5
 
 
+def test_dagger_at_several_n_rolls_out_and_validates_at_each(tmp_path, monkeypatch):
+    """``--n-agents 3 5``: every round rolls --episodes episodes out at N = 3 and at N = 5, on
+    disjoint world seeds, validates at both, and the manifest names the first as the trained N."""
+    calls = []
+    real = dagger.rollout
+
+    def rollout(task, teacher, policy_fn, scheme, seeds, beta, rng, layout, n_agents=None,
+                randomize=False):
+        calls.append((int(n_agents), list(seeds), beta))
+        return real(task, teacher, policy_fn, scheme, seeds, beta, rng, layout, n_agents,
+                    randomize)
+
+    monkeypatch.setattr(dagger, "rollout", rollout)
+    rd = tmp_path / "r"
+    assert dagger.main(["--task", "rotation", "--scheme", "ours", "--layout", "ego_abs",
+                        "--n-agents", "3", "5", "--iterations", "1", "--episodes", "2",
+                        "--val-episodes", "1", "--fit-steps", "2", "--batch", "32",
+                        "--hidden", "8", "--run-dir", str(rd)]) == 0
+    train = [c for c in calls if c[2] > 0]          # validation rolls out with beta 0
+    assert [c[0] for c in train] == [3, 5, 3, 5]
+    seeds = [s for c in train for s in c[1]]
+    assert len(seeds) == len(set(seeds)) == 8       # no world seen twice
+    assert sorted(c[0] for c in calls if c[2] == 0) == [3, 3, 5, 5]
+    man = yaml.safe_load((rd / "policy" / "manifest.yaml").read_text())
+    assert man["n_agents_trained"] == 3 and man["training"]["n_agents"] == [3, 5]
+    row = man["training"]["dagger_log"][-1]
+    assert set(row["val_success_n"]) == {"3", "5"}
+    assert row["val_success"] == sum(row["val_success_n"].values()) / 2
+    assert row["episodes"] == 8
+    assert dagger.main(["--task", "rotation", "--n-agents", "5", "5", "--run-dir",
+                        str(tmp_path / "x")]) == 2
+
+
 def test_evaluate_sweep_spread_and_ship_median(tmp_path, monkeypatch):
     """Three tiny DAgger seeds through `etcc sweep`, then `etcc evaluate --sweep --ship-median`:
     the report has one row per scheme with three per-seed figures, and the shipped policy is the

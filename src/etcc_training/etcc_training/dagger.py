@@ -171,7 +171,12 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--layout", default="ego", help="actor input (observation.LAYOUTS): ego, "
                     "ego_abs (|e_yaw|: rotation without the nearer-end convention), ego_trig "
                     "(relative yaw as sin/cos; tasks that do not track the yaw), world")
-    ap.add_argument("--n-agents", type=int, help="N of the rollouts (default: the task's)")
+    ap.add_argument("--n-agents", type=int, nargs="+", metavar="N",
+                    help="N of the rollouts (default: the task's). Several: every round rolls "
+                         "--episodes episodes out at each N (the actor sees only local inputs "
+                         "and c_i, so one actor serves every N) and validates at each; the "
+                         "round's val_success is their mean, val_success_n the per-N figures; "
+                         "the manifest's n_agents_trained is the first")
     ap.add_argument("--select", default="last", choices=["last", "best"],
                     help="the actor exported: the last round's (default), or the round's with the "
                          "highest validation success (validation seeds only; latest on a tie)")
@@ -209,7 +214,10 @@ def main(argv=None) -> int:
     try:
         task = load_task(a.task)
         teacher = make_teacher(task, teacher_settings(task, a.teacher_set))
-        N = task.team.check_n(a.n_agents or task.team.n_default)
+        Ns = [task.team.check_n(n) for n in (a.n_agents or [task.team.n_default])]
+        if len(set(Ns)) != len(Ns):
+            raise ValueError(f"--n-agents lists an N twice: {Ns}")
+        N = Ns[0]
         if not a.fail_weight > 0:
             raise ValueError(f"--fail-weight must be > 0, got {a.fail_weight}")
         check_layout(a.layout, task)
@@ -238,34 +246,45 @@ def main(argv=None) -> int:
     val_seeds = [world_seed(VAL_SEED, i) for i in range(a.val_episodes)]
     best = (-1.0, -1, None)            # (validation success, round, actor weights) exported
     for it in range(a.iterations + 1):
-        seeds = [world_seed(a.seed, ep + i) for i in range(a.episodes)]
-        ep += a.episodes
         beta = 1.0 if it == 0 else a.beta * 0.5 ** (it - 1)
-        X, Y, ok, rf = rollout(task, teacher, None if it == 0 else policy_fn, a.scheme, seeds,
-                               beta, rng, cfg.obs_layout, N, randomize=a.randomize)
-        X_all.append(X)
-        Y_all.append(Y)
-        # rows are ordered [step][world][agent]: world b's rows are every (len(seeds) * N)-th
-        per_world = np.where(ok | (it == 0), 1.0, a.fail_weight)
-        W_all.append(np.tile(np.repeat(per_world, N), len(X) // (len(seeds) * N)))
+        oks, r1s = [], []
+        for n in Ns:
+            seeds = [world_seed(a.seed, ep + i) for i in range(a.episodes)]
+            ep += a.episodes
+            X, Y, ok, rf = rollout(task, teacher, None if it == 0 else policy_fn, a.scheme,
+                                   seeds, beta, rng, cfg.obs_layout, n, randomize=a.randomize)
+            X_all.append(X)
+            Y_all.append(Y)
+            # rows are ordered [step][world][agent]: world b's rows are every (len(seeds) * n)-th
+            per_world = np.where(ok | (it == 0), 1.0, a.fail_weight)
+            W_all.append(np.tile(np.repeat(per_world, n), len(X) // (len(seeds) * n)))
+            oks.append(ok)
+            r1s.append(rf["reward1"])
+        ok, r1 = np.concatenate(oks), np.concatenate(r1s)
         Xc, Yc = np.concatenate(X_all), np.concatenate(Y_all)
         if it == 0:                       # input normalisation from the teacher's data, frozen
             agent.norm.update(Xc.reshape(-1, 1, Xc.shape[-1]))
             agent.sync_norm()
         loss = fit(agent, Xc, Yc, a.fit_steps, a.batch, rng, a.lr, a.schedule,
                    None if a.fail_weight == 1.0 else np.concatenate(W_all))
-        _, _, vok, vf = rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
-                                cfg.obs_layout, N)
+        val = {n: rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
+                          cfg.obs_layout, n) for n in Ns}
+        vmean = {k: float(np.mean([val[n][3][k].mean() for n in Ns]))
+                 for k in ("reward1", "error", "talk")}
         row = {"iteration": it, "beta": beta, "samples": int(len(Xc)), "episodes": ep,
                "rollout_success": float(ok.mean()),
-               "rollout_reward1": float(rf["reward1"].mean()), "fit_loss": loss,
-               "val_success": float(vok.mean()), "val_reward1": float(vf["reward1"].mean()),
-               "val_error": float(vf["error"].mean()), "val_talk": float(vf["talk"].mean()),
-               "wall_s": round(time.time() - t0, 1)}
+               "rollout_reward1": float(r1.mean()), "fit_loss": loss,
+               "val_success": float(np.mean([val[n][2].mean() for n in Ns])),
+               "val_reward1": vmean["reward1"], "val_error": vmean["error"],
+               "val_talk": vmean["talk"], "wall_s": round(time.time() - t0, 1)}
+        if len(Ns) > 1:
+            row["val_success_n"] = {str(n): float(val[n][2].mean()) for n in Ns}
         log.append(row)
         print(f"iteration {it}/{a.iterations}: beta {beta:.2f}, {len(Xc)} samples, fit loss "
               f"{loss:.4f}, rollout success {100 * ok.mean():.0f} %, validation success "
-              f"{100 * vok.mean():.0f} % ({row['wall_s']:.0f} s)", flush=True)
+              f"{100 * row['val_success']:.0f} %"
+              + ("".join(f", N = {n} {100 * v:.0f} %" for n, v in row["val_success_n"].items())
+                 if "val_success_n" in row else "") + f" ({row['wall_s']:.0f} s)", flush=True)
         (rd / "dagger_log.json").write_text(json.dumps(log, indent=2) + "\n")
         if a.select == "best" and row["val_success"] >= best[0]:
             best = (row["val_success"], it, copy.deepcopy(agent.actor.state_dict()))
@@ -276,7 +295,7 @@ def main(argv=None) -> int:
     training = {"method": "dagger", "command": cmd, "preset": "fast_guided_ego",
                 "config": cfg.to_dict(), "episodes": ep, "env_steps": ep * task.control.steps,
                 "gradient_updates": a.fit_steps * (a.iterations + 1),
-                "wall_time_s": round(time.time() - t0, 1), "seed": a.seed,
+                "wall_time_s": round(time.time() - t0, 1), "seed": a.seed, "n_agents": Ns,
                 "train_world_seeds": [world_seed(a.seed, 0), world_seed(a.seed, ep - 1)],
                 "validation_world_seeds": [val_seeds[0], val_seeds[-1]],
                 "teacher": {"class": type(teacher).__module__.replace("etcc_agent.", "")
