@@ -35,6 +35,7 @@ def feed(robots, clock: bool, rate: float = 10.0) -> int:
 
     from etcc_agent import topics
     from etcc_agent.qos import profile
+    from etcc_msgs.msg import MocapFrame
 
     drop = {"on": False}
     signal.signal(signal.SIGUSR1, lambda *_: drop.update(on=True))
@@ -43,6 +44,7 @@ def feed(robots, clock: bool, rate: float = 10.0) -> int:
     pose = {b: node.create_publisher(PoseStamped, topics.mocap_pose(b), profile("mocap"))
             for b in ["payload", *robots]}
     twist = node.create_publisher(TwistStamped, topics.mocap_twist("payload"), profile("mocap"))
+    frame = node.create_publisher(MocapFrame, topics.MOCAP_FRAME, profile("mocap"))
     wrench = {r: node.create_publisher(WrenchStamped, topics.contact_wrench(r), profile("wrench"))
               for r in robots}
     goal = node.create_publisher(PoseStamped, topics.GOAL, profile("latched"))
@@ -67,6 +69,8 @@ def feed(robots, clock: bool, rate: float = 10.0) -> int:
                 c = Clock()
                 c.clock = stamp
                 clk.publish(c)
+            fm = MocapFrame()          # as the simulator and the bridge: both forms
+            fm.header.stamp, fm.header.frame_id = stamp, topics.WORLD_FRAME
             for i, (b, pub) in enumerate(pose.items()):
                 if drop["on"] and b == robots[0]:
                     continue
@@ -76,6 +80,11 @@ def feed(robots, clock: bool, rate: float = 10.0) -> int:
                                                         else robot_xy(i - 1))
                 m.pose.orientation.z, m.pose.orientation.w = math.sin(0.75), math.cos(0.75)
                 pub.publish(m)
+                fm.bodies.append(b)
+                fm.poses.extend([m.pose.position.x, m.pose.position.y, 0.0, 0.0, 0.0,
+                                 m.pose.orientation.z, m.pose.orientation.w])
+                fm.twists.extend([0.0] * 6)
+            frame.publish(fm)
             tw = TwistStamped()
             tw.header.stamp = stamp
             twist.publish(tw)

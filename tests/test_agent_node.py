@@ -21,7 +21,10 @@ class FakeController:
 
 
 @pytest.fixture
-def rig(agent_world):
+def rig(agent_world, request):
+    """The agent beside a fake world. Poses go out as one /mocap/frame per step (the agent's
+    default pose_input), or with ``@pytest.mark.parametrize("rig", ["topics"], indirect=True)``
+    on the per-body /mocap/<body>/pose topics and the payload's /twist."""
     import rclpy
     from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
     from rosgraph_msgs.msg import Clock
@@ -29,10 +32,11 @@ def rig(agent_world):
 
     from etcc_agent import topics
     from etcc_agent.qos import profile
-    from etcc_msgs.msg import AgentTelemetry
+    from etcc_msgs.msg import AgentTelemetry, MocapFrame
 
+    pose_input = getattr(request, "param", "frame")
     agent, world, ex = agent_world(
-        dict(robot="tb3_1", policy="idle", use_sim_time=True, n_agents=3,
+        dict(robot="tb3_1", policy="idle", use_sim_time=True, n_agents=3, pose_input=pose_input,
              auth="off"),   # link authentication is not what these tests check
         FakeController())
 
@@ -43,9 +47,13 @@ def rig(agent_world):
         pose_override = {}
 
         def __init__(self):
+            self.pose_input = pose_input
             self.pubs = {b: world.create_publisher(PoseStamped, topics.mocap_pose(b),
                                                    profile("mocap"))
                          for b in ("payload", "tb3_1")}
+            self.frame_pub = world.create_publisher(MocapFrame, topics.MOCAP_FRAME,
+                                                    profile("mocap"))
+            self.extra_bodies = {}        # body -> (x, y): more bodies in the frames
             self.twist = world.create_publisher(TwistStamped, topics.mocap_twist("payload"),
                                                 profile("mocap"))
             self.wrench = world.create_publisher(WrenchStamped, topics.contact_wrench("tb3_1"),
@@ -66,20 +74,35 @@ def rig(agent_world):
         def stamp(self):
             return rclpy.time.Time(seconds=self.t).to_msg()
 
+        def body_pose(self, b):
+            x, y = (2.0, 2.0) if b == "payload" else self.extra_bodies.get(b, (1.4, 1.0))
+            return self.pose_override.get(b, x), y, math.sin(0.75), math.cos(0.75)
+
         def frame(self):
-            for b, pub in self.pubs.items():
-                if not self.pose_ok[b]:
-                    continue
-                m = PoseStamped()
-                m.header.stamp = self.stamp()
-                m.pose.position.x, m.pose.position.y = (2.0, 2.0) if b == "payload" else (1.4, 1.0)
-                m.pose.orientation.z, m.pose.orientation.w = math.sin(0.75), math.cos(0.75)
-                if b in self.pose_override:
-                    m.pose.position.x = self.pose_override[b]
-                pub.publish(m)
-            tw = TwistStamped()
-            tw.header.stamp = self.stamp()
-            self.twist.publish(tw)
+            if self.pose_input == "frame":
+                fm = MocapFrame()
+                fm.header.stamp = self.stamp()
+                bodies = [b for b in self.pubs if self.pose_ok[b]] + list(self.extra_bodies)
+                fm.bodies = bodies
+                poses = []
+                for b in bodies:
+                    x, y, qz, qw = self.body_pose(b)
+                    poses += [x, y, 0.0, 0.0, 0.0, qz, qw]
+                fm.poses, fm.twists = poses, [0.0] * (6 * len(bodies))
+                self.frame_pub.publish(fm)
+            else:
+                for b, pub in self.pubs.items():
+                    if not self.pose_ok[b]:
+                        continue
+                    m = PoseStamped()
+                    m.header.stamp = self.stamp()
+                    x, y, qz, qw = self.body_pose(b)
+                    m.pose.position.x, m.pose.position.y = x, y
+                    m.pose.orientation.z, m.pose.orientation.w = qz, qw
+                    pub.publish(m)
+                tw = TwistStamped()
+                tw.header.stamp = self.stamp()
+                self.twist.publish(tw)
             w = WrenchStamped()
             w.header.stamp = self.stamp()
             w.wrench.force.x = 1.5
@@ -121,6 +144,7 @@ def test_status_codes_of_the_core_are_the_messages(rig):
         S.STATUS_INVALID_OUTPUT, S.STATUS_ESTOP)
 
 
+@pytest.mark.parametrize("rig", ["frame", "topics"], indirect=True)
 def test_drives_from_valid_input(rig):
     rig.run_steps(4)
     ok = [m for m in rig.tel if m.status == rig.AgentTelemetry.STATUS_OK]
@@ -139,6 +163,7 @@ def test_velocity_is_clipped_to_the_robot_limits(rig):
     assert list(rig.last().u_policy) == pytest.approx([5.0, -9.0])
 
 
+@pytest.mark.parametrize("rig", ["frame", "topics"], indirect=True)
 def test_stale_own_pose_stops_the_robot(rig):
     rig.run_steps(3)
     assert rig.last_cmd() != (0.0, 0.0)
@@ -148,6 +173,7 @@ def test_stale_own_pose_stops_the_robot(rig):
     assert rig.last_cmd() == (0.0, 0.0)
 
 
+@pytest.mark.parametrize("rig", ["frame", "topics"], indirect=True)
 def test_nan_pose_is_dropped_and_the_robot_stops(rig):
     rig.run_steps(3)
     rig.pose_override["payload"] = float("nan")
@@ -275,6 +301,7 @@ def test_estop_is_latched(rig):
         late.destroy_node()
 
 
+@pytest.mark.parametrize("rig", ["frame", "topics"], indirect=True)
 def test_stale_pose_stops_at_the_first_step_older_than_stale_after(rig):
     """docs/safety.md: an input older than stale_after (default 0.3 s) stops the robot. Pinned on
     the stamps (sim time, so no wall-clock margin): every step whose own pose is at most 0.25 s
@@ -301,6 +328,7 @@ def test_stale_pose_stops_at_the_first_step_older_than_stale_after(rig):
     assert rig.cmds[c0:] and rig.last_cmd() == (0.0, 0.0)
 
 
+@pytest.mark.parametrize("rig", ["topics"], indirect=True)
 def test_discovery_goes_on_after_a_burst_of_timer_calls(rig):
     """A CI failure (an agent never tracked a robot added 11 s before the end): rclpy's
     EventsExecutor can dispatch a due timer several times at once, and each rcl_timer_call moves
@@ -323,3 +351,51 @@ def test_discovery_goes_on_after_a_burst_of_timer_calls(rig):
     while time.monotonic() < end and "tb3_7" not in rig.agent.pose_subs:
         rig.ex.spin_once(timeout_sec=0.01)
     assert "tb3_7" in rig.agent.pose_subs and "tb3_7" in rig.agent.pair_pubs
+
+
+def test_a_robot_is_found_in_the_mocap_frame(rig):
+    """pose_input:=frame (the default): a body that appears in /mocap/frame gets its pair topics
+    and is a peer; the agent subscribes to no per-body pose topic."""
+    rig.run_steps(2)
+    assert "tb3_7" not in rig.agent.pair_pubs
+    rig.extra_bodies["tb3_7"] = (1.6, 1.2)
+    rig.run_steps(2)
+    assert "tb3_7" in rig.agent.pair_pubs and "tb3_7" in rig.agent.sm.peers
+    assert "tb3_7" in rig.agent.sm.tracks
+    assert rig.agent.pose_subs == {}
+    assert rig.last().status == rig.AgentTelemetry.STATUS_OK
+
+
+def test_a_malformed_mocap_frame_is_dropped_and_the_robot_stops(rig):
+    """A frame whose pose array does not match its bodies is dropped whole and counted; a body
+    name that is not a ROS name is ignored (no pair topics); a payload twist that is NaN in one
+    component only is invalid input. Poses that stop coming stop the robot (stale)."""
+    from etcc_msgs.msg import MocapFrame
+    rig.run_steps(3)
+    assert rig.last_cmd() != (0.0, 0.0)
+    bad0 = rig.agent.bad_inputs
+    rig.extra_bodies["bad name!"] = (1.0, 1.0)
+    rig.run_steps(1)
+    assert "bad name!" not in rig.agent.pair_pubs and rig.agent.pair_pubs.keys() <= {"tb3_2"}
+    del rig.extra_bodies["bad name!"]
+    fm = MocapFrame()
+    fm.header.stamp = rig.stamp()
+    fm.bodies = ["payload", "tb3_1"]
+    fm.poses, fm.twists = [0.0] * 13, [0.0] * 12          # 13 != 2 x 7
+    real_frame = rig.frame
+    rig.frame = lambda: (rig.frame_pub.publish(fm), rig.clock.publish(
+        __import__("rosgraph_msgs.msg", fromlist=["Clock"]).Clock(clock=rig.stamp())))
+    rig.run_steps(6)
+    assert rig.agent.bad_inputs > bad0
+    assert rig.last().status == rig.AgentTelemetry.STATUS_STALE_POSE
+    assert rig.last_cmd() == (0.0, 0.0)
+    rig.frame = real_frame
+    rig.run_steps(3)
+    assert rig.last().status == rig.AgentTelemetry.STATUS_OK
+    bad1 = rig.agent.bad_inputs
+    fm.poses = [2.0, 2.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.4, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+    fm.twists = [float("nan"), 0.0, 0.0, 0.0, 0.0, 0.0] + [0.0] * 6
+    rig.frame_pub.publish(fm)
+    for _ in range(20):
+        rig.ex.spin_once(timeout_sec=0.01)
+    assert rig.agent.bad_inputs == bad1 + 1

@@ -28,7 +28,9 @@ class FakeController:
 
 
 @pytest.fixture
-def rig(tmp_path, agent_world):
+def rig(tmp_path, agent_world, request):
+    """Poses as one /mocap/frame per step (the agent's default), or with
+    ``@pytest.mark.parametrize("rig", ["topics"], indirect=True)`` on the per-body topics."""
     import rclpy
     from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
     from rosgraph_msgs.msg import Clock
@@ -36,8 +38,9 @@ def rig(tmp_path, agent_world):
     from etcc_agent import topics
     from etcc_agent.core import auth
     from etcc_agent.qos import profile
-    from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
+    from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest, MocapFrame
 
+    pose_input = getattr(request, "param", "frame")
     key_file = auth.per_run_key(tmp_path)       # the fake peers sign with the team's key
     ring = auth.load_key_file(key_file)
     agent, world, ex = agent_world(dict(
@@ -45,7 +48,7 @@ def rig(tmp_path, agent_world):
         # the fake world steps only when the agent has answered (like lockstep): no wall-clock
         # staleness, or a round that waits out its deadline would stop the robot
         wall_stale_after=0.0,
-        use_sim_time=True, n_mode="tracked",
+        use_sim_time=True, n_mode="tracked", pose_input=pose_input,
         # generous deadlines: the fake peer answers from the same (loaded) process
         handshake_timeout=0.5, round_timeout=0.4), FakeController())
 
@@ -63,6 +66,8 @@ def rig(tmp_path, agent_world):
             for b in ("payload", "tb3_1", "tb3_2", "tb3_3"):
                 self.pose_pubs[b] = world.create_publisher(PoseStamped, topics.mocap_pose(b),
                                                            profile("mocap"))
+            self.frame_pub = world.create_publisher(MocapFrame, topics.MOCAP_FRAME,
+                                                    profile("mocap"))
             self.twist = world.create_publisher(TwistStamped, topics.mocap_twist("payload"),
                                                 profile("mocap"))
             self.wrench = world.create_publisher(WrenchStamped, topics.contact_wrench("tb3_1"),
@@ -135,6 +140,9 @@ def rig(tmp_path, agent_world):
             return rclpy.time.Time(seconds=self.t).to_msg()
 
         def frame(self):
+            fm = MocapFrame()           # the same poses in one message, as sim and bridge do
+            fm.header.stamp, fm.header.frame_id = self.stamp(), "world"
+            fm.bodies = list(self.bodies)
             for b, (x, y) in self.bodies.items():
                 m = PoseStamped()
                 m.header.stamp, m.header.frame_id = self.stamp(), "world"
@@ -144,6 +152,11 @@ def rig(tmp_path, agent_world):
                     obj, attr = f.split(".")
                     setattr(getattr(m.pose, obj), attr, v)
                 self.pose_pubs[b].publish(m)
+                p, o = m.pose.position, m.pose.orientation
+                fm.poses.extend([p.x, p.y, p.z, o.x, o.y, o.z, o.w])
+                fm.twists.extend([0.0] * 5 + ([self.twist_bad] if b == "payload"
+                                              and self.twist_bad is not None else [0.0]))
+            self.frame_pub.publish(fm)
             tw = TwistStamped()
             tw.header.stamp = self.stamp()
             if self.twist_bad is not None:
@@ -210,6 +223,7 @@ def _stopped(rig, status):
 # ------------------------------------------------------------------------------------------------
 # live inputs
 # ------------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("rig", ["frame", "topics"], indirect=True)
 @pytest.mark.parametrize("body", ["payload", "tb3_1"])
 @pytest.mark.parametrize("bad", sorted(BAD))
 def test_bad_pose_is_dropped_and_stops_the_robot(rig, capfd, body, bad):
@@ -230,6 +244,7 @@ def test_zero_quaternion_pose_is_dropped_and_stops_the_robot(rig, capfd):
     assert len(_lines(capfd.readouterr().err, "dropping invalid pose of tb3_1")) == 1
 
 
+@pytest.mark.parametrize("rig", ["frame", "topics"], indirect=True)
 @pytest.mark.parametrize("bad", sorted(BAD))
 def test_bad_payload_twist_is_dropped_and_stops_the_robot(rig, capfd, bad):
     _ok(rig)

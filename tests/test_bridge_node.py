@@ -111,10 +111,12 @@ def test_contract_tracking_loss_and_garbage(rig):
 
     from etcc_agent import topics
     from etcc_agent.qos import profile
-    from etcc_msgs.msg import MocapStatus
+    from etcc_msgs.msg import MocapFrame, MocapStatus
 
     node, ex = rig.node, rig.ex
     clock = rclpy_clock(node)
+    frames = []
+    node.create_subscription(MocapFrame, topics.MOCAP_FRAME, frames.append, profile("mocap"))
     poses = {b: [] for b in ("payload", "tb3_1", "tb3_2", "tb3_3")}
     twists, status = [], []
     reliable = {"pose": [], "twist": [], "status": []}   # best effort: a reliable one gets nothing
@@ -155,6 +157,24 @@ def test_contract_tracking_loss_and_garbage(rig):
     # tb3_3's rigid body is not defined in Motive yet: flagged, not published
     assert list(s.bodies) == ["payload", "tb3_1", "tb3_2", "tb3_3"]
     assert list(s.tracked) == [True, True, True, False] and poses["tb3_3"] == []
+    # /mocap/frame: the tracked bodies with the poses and twists of their own topics
+    pose_at = {(b, stamp_s(m.header.stamp)): m for b, ms in poses.items() for _rx, m in ms}
+    tw_at = {stamp_s(m.header.stamp): m for m in twists}
+    checked = 0
+    for f in frames[-10:]:
+        t = stamp_s(f.header.stamp)
+        assert f.header.frame_id == "world" and list(f.bodies) == ["payload", "tb3_1", "tb3_2"]
+        assert len(f.poses) == 21 and len(f.twists) == 18
+        for i, b in enumerate(f.bodies):
+            if (b, t) in pose_at:
+                p, q = pose_at[(b, t)].pose.position, pose_at[(b, t)].pose.orientation
+                assert list(f.poses[7 * i: 7 * i + 7]) == [p.x, p.y, p.z, q.x, q.y, q.z, q.w]
+                checked += 1
+        if t in tw_at:
+            w = tw_at[t].twist
+            assert list(f.twists[:6]) == [w.linear.x, w.linear.y, w.linear.z, 0.0, 0.0,
+                                          w.angular.z]
+    assert checked >= 6, checked
     assert 25 < s.rate_hz < 80 and not s.silent and s.bad_packets == 0
     assert reliable == {"pose": [], "twist": [], "status": []}, \
         "mocap poses, twists and status must be best effort (a reliable subscriber gets nothing)"

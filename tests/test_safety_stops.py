@@ -59,6 +59,10 @@ def _driving(rig, robots):
     assert rig.log.wait_driving(robots, 90), {r: rig.log.p.cmd[r][-3:] for r in robots}
     rig.log.p.spin(1.0)
     assert all(rig.log.driving(r) for r in robots)
+    # the probe's own pose readers too (agents read /mocap/frame and may drive before the probe's
+    # per-body subscriptions have matched, on a loaded machine)
+    assert rig.log.p.spin_until(lambda: all(rig.log.p.pose[r] for r in robots), 30), \
+        {r: len(rig.log.p.pose[r]) for r in robots}
 
 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])

@@ -40,22 +40,27 @@ def test_mocap_contract_and_services(sim):
 
     from etcc_agent import topics
     from etcc_agent.qos import profile
-    from etcc_msgs.msg import MocapStatus
+    from etcc_msgs.msg import MocapFrame, MocapStatus
     from etcc_msgs.srv import AddRobot, RemoveRobot, ResetEpisode
 
     node = sim
+    frames = []
+    node.create_subscription(MocapFrame, topics.MOCAP_FRAME, frames.append, profile("mocap"))
+    tb3_1_twists = {}
     poses = {b: [] for b in ("payload", "tb3_1", "tb3_2", "tb3_3", "tb3_9")}
     for b in poses:
         node.create_subscription(
             PoseStamped, topics.mocap_pose(b), poses[b].append, profile("mocap")
         )
     twists = []
-    node.create_subscription(TwistStamped, topics.mocap_twist("tb3_1"), twists.append,
-                             profile("mocap"))
+    node.create_subscription(TwistStamped, topics.mocap_twist("tb3_1"),
+                             lambda m: (twists.append(m), tb3_1_twists.setdefault(
+                                 stamp_s(m.header.stamp), m)), profile("mocap"))
     # best effort (docs/ros_graph.md): a reliable subscriber matches no publisher, gets nothing
     reliable = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-    reliable_got = {t: [] for t in ("pose", "twist", "wrench", "status")}
+    reliable_got = {t: [] for t in ("pose", "twist", "wrench", "status", "frame")}
     for kind, cls, name in (("pose", PoseStamped, topics.mocap_pose("payload")),
+                            ("frame", MocapFrame, topics.MOCAP_FRAME),
                             ("twist", TwistStamped, topics.mocap_twist("tb3_1")),
                             ("wrench", WrenchStamped, topics.contact_wrench("tb3_1")),
                             ("status", MocapStatus, topics.MOCAP_STATUS)):
@@ -88,6 +93,25 @@ def test_mocap_contract_and_services(sim):
                for t in twists), "twists are stamped with the frame time k*dT"
     assert wrenches and wrenches[-1].header.frame_id == "world"
     assert list(status[-1].bodies) == ["payload", "tb3_1", "tb3_2", "tb3_3"]
+    # /mocap/frame: the same bodies, stamps and values as the per-body topics, in one message
+    by_stamp = {b: {stamp_s(m.header.stamp): m for m in ms} for b, ms in poses.items()}
+    both = [f for f in frames if stamp_s(f.header.stamp) in by_stamp["tb3_1"]
+            and stamp_s(f.header.stamp) in tb3_1_twists]
+    assert len(both) >= 3, (len(frames), len(by_stamp["tb3_1"]))
+    for f in both:
+        t = stamp_s(f.header.stamp)
+        assert f.header.frame_id == "world" and list(f.bodies) == list(status[-1].bodies)
+        assert len(f.poses) == 7 * len(f.bodies) and len(f.twists) == 6 * len(f.bodies)
+        for i, b in enumerate(f.bodies):
+            if t not in by_stamp[b]:
+                continue
+            q = by_stamp[b][t].pose
+            assert list(f.poses[7 * i: 7 * i + 7]) == [
+                q.position.x, q.position.y, q.position.z, q.orientation.x, q.orientation.y,
+                q.orientation.z, q.orientation.w], b
+        tw = tb3_1_twists[t].twist
+        assert list(f.twists[6:12]) == [tw.linear.x, tw.linear.y, tw.linear.z, tw.angular.x,
+                                        tw.angular.y, tw.angular.z]
 
     # cmd_vel moves the robot; silence stops it (cmd_timeout). Backwards: away from the payload
     # (forwards it soon pushes against the payload, whose contact stops it whatever the command)

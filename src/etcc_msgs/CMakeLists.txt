@@ -11,6 +11,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/LinkRequest.msg"
   "msg/AgentTelemetry.msg"
   "msg/MocapStatus.msg"
+  "msg/MocapFrame.msg"
   "srv/AddRobot.srv"
   "srv/RemoveRobot.srv"
   "srv/ResetEpisode.srv"

@@ -5,13 +5,15 @@
 
 The control step (frame wait, input checks, grouping, handshake, consensus rounds, policy, the
 stop decisions, telemetry content) is `etcc_agent.core.control_step.ControlStep`, ROS-free; this
-node is its adapter: parameters, discovery of robots, messages in as plain values, ROS time in
+node is its adapter: parameters, discovery of robots (from /mocap/frame, or with
+`pose_input:=topics` from the per-body /mocap/<body>/pose topics), messages in as plain values, ROS time in
 (every /clock message under sim time, else a wall timer at dT/10), wall-clock timers (deadlines,
 the 20 ms staleness watchdog), and the actions out as messages. On SIGINT/SIGTERM it sends zero
 three times, then exits 0 (etcc_agent.rosnode; docs/safety.md). Node name: `etcc_agent_<robot>`.
 """
 from __future__ import annotations
 
+import math
 import re
 import sys
 import time
@@ -28,7 +30,7 @@ from etcc_agent.core import control_step as cs
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.msgconv import stamp_s
 from etcc_agent.qos import profile
-from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest
+from etcc_msgs.msg import AgentTelemetry, Estimate, LinkRequest, MocapFrame
 
 POSE_RE = re.compile(r"^/mocap/([A-Za-z][A-Za-z0-9_]*)/pose$")
 WATCHDOG_PERIOD = 0.02  # [s] wall clock: how often staleness is checked between steps
@@ -46,6 +48,7 @@ REPLAY_WIDTH = 8   # authentic link messages older than the sender's newest step
 LINK_QUEUE = 1000  # reader queue of a pair topic: 1 s of a 1 kHz flood before real ones are lost
 LINK_DRAIN = 200   # queued link messages taken per executor wake-up
 #: state of the control step that the node shows under its own name (tests and tools read them)
+POSE_INPUTS = ("frame", "topics")   # parameter pose_input
 STEP_ATTRS = ("controller", "scheme", "rounds", "k", "K", "dT", "dt", "v_max", "w_max",
               "stale_after", "wall_stale_after", "step_budget", "budget_given", "estop",
               "bad_inputs", "step_k", "phase", "hs", "buf", "early_req", "early_est", "dropped",
@@ -82,15 +85,21 @@ class AgentNode(Node):
         sub(WrenchStamped, topics.contact_wrench(self.robot), lambda m: self._feed(
             sm.on_wrench, m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z,
             stamp_s(m.header.stamp)), profile("wrench"))
-        sub(TwistStamped, topics.mocap_twist(topics.PAYLOAD), lambda m: self._feed(
-            sm.on_payload_twist, m.twist.linear.x, m.twist.linear.y, m.twist.angular.z,
-            stamp_s(m.header.stamp)), profile("mocap"))
+        self.pose_subs, self.pair_pubs = {}, {}   # body -> sub; peer -> (request, estimate) pubs
+        self.bad_frame_bodies: set = set()         # names in /mocap/frame that are not valid
+        if self.pose_input == "frame":
+            # every body of a mocap frame in one message; robots are found in it
+            sub(MocapFrame, topics.MOCAP_FRAME, self._on_frame, profile("mocap"))
+        else:
+            sub(TwistStamped, topics.mocap_twist(topics.PAYLOAD), lambda m: self._feed(
+                sm.on_payload_twist, m.twist.linear.x, m.twist.linear.y, m.twist.angular.z,
+                stamp_s(m.header.stamp)), profile("mocap"))
         sub(PoseStamped, topics.GOAL, lambda m: self._feed(sm.on_goal, *_pose_values(m)),
             profile("latched"))
         sub(Bool, topics.ESTOP, lambda m: self._feed(sm.on_estop, bool(m.data)), profile("latched"))
-        self.pose_subs, self.pair_pubs = {}, {}   # body -> sub; peer -> (request, estimate) pubs
-        self._subscribe_pose(topics.PAYLOAD)
-        self._subscribe_pose(self.robot)
+        if self.pose_input == "topics":
+            self._subscribe_pose(topics.PAYLOAD)
+            self._subscribe_pose(self.robot)
         self._discover()     # and again every DISCOVER_PERIOD, from _housekeeping and _tick
         # ROS time in: every /clock message under sim time (exact, lockstep-safe), else dT/10
         if sm.use_sim_time:
@@ -123,6 +132,12 @@ class AgentNode(Node):
         task = load_task(task_path(p("task", "rotation").value))
         settings = {name: p(name, default).value for name, default in cs.settings_for(task).items()}
         self.executor_kind = p("executor", "events").value      # rosnode.EXECUTORS
+        # where poses come from: "frame", /mocap/frame (one message per mocap frame, every body;
+        # the simulator and etcc's bridge publish it), or "topics", /mocap/<body>/pose and the
+        # payload's /twist (a mocap driver that publishes only per-body topics)
+        self.pose_input = p("pose_input", "frame").value
+        if self.pose_input not in POSE_INPUTS:
+            raise ValueError(f"pose_input must be one of {POSE_INPUTS}, got {self.pose_input!r}")
         prof = bool(p("profile", False).value)        # PROFILE line (where the time went) at exit
         cmd_type = p("cmd_vel_type", "TwistStamped").value
         policy = p("policy", "scripted").value
@@ -156,8 +171,16 @@ class AgentNode(Node):
         self.next_discover = time.monotonic() + DISCOVER_PERIOD
         for name, _types in self.get_topic_names_and_types():
             m = POSE_RE.match(name)
-            if m and m.group(1) not in self.pose_subs:
+            if not m:
+                continue
+            if self.pose_input == "topics" and m.group(1) not in self.pose_subs:
                 self._subscribe_pose(m.group(1))
+            elif self.pose_input == "frame":
+                # the poses come in /mocap/frame, which finds robots too; the pair topics are
+                # opened here as well, as soon as a robot's pose topic exists, so that they exist
+                # before its first frame (a recorder started with the run then has them from the
+                # first step: tests/test_integration_rotation.py counts every estimate in the bag)
+                self._track(m.group(1))
 
     def _subscribe_pose(self, body: str) -> None:
         self.pose_subs[body] = self.create_subscription(
@@ -165,7 +188,40 @@ class AgentNode(Node):
             lambda m, b=body: self._feed(self.sm.on_pose, b, *_pose_values(m),
                                          stamp_s(m.header.stamp)),
             profile("mocap"))
-        if body not in (topics.PAYLOAD, self.robot):
+        self._track(body)
+
+    def _on_frame(self, m) -> None:
+        """A MocapFrame: every body's pose (and the payload's twist) into the control step, then
+        its actions out once. A robot seen for the first time gets its pair topics. A frame whose
+        arrays do not match its bodies is dropped whole (its poses then age, as a lost frame's)."""
+        sm, stamp, n = self.sm, stamp_s(m.header.stamp), len(m.bodies)
+        poses, twists = m.poses, m.twists
+        if len(poses) != topics.POSE_ROW * n or len(twists) != topics.TWIST_ROW * n:
+            sm.on_bad_input("frame:shape", f"dropping a mocap frame of {n} bodies with "
+                            f"{len(poses)} pose and {len(twists)} twist values (want "
+                            f"{topics.POSE_ROW} and {topics.TWIST_ROW} per body)")
+            return self._flush()
+        for i, body in enumerate(m.bodies):
+            if body not in self.pair_pubs and body not in (topics.PAYLOAD, self.robot):
+                if body in self.bad_frame_bodies:
+                    continue
+                try:
+                    self._track(topics.check_name(body))
+                except ValueError as e:
+                    self.bad_frame_bodies.add(body)
+                    self.get_logger().warning(f"/mocap/frame: {e}; that body is ignored")
+                    continue
+            p = poses[topics.POSE_ROW * i: topics.POSE_ROW * (i + 1)]       # x y z qx qy qz qw
+            sm.on_pose(body, p[0], p[1], p[3], p[4], p[5], p[6], stamp)
+            if body == topics.PAYLOAD:
+                t = twists[topics.TWIST_ROW * i: topics.TWIST_ROW * (i + 1)]  # vx vy vz wx wy wz
+                if not (math.isnan(t[0]) and math.isnan(t[1]) and math.isnan(t[5])):
+                    sm.on_payload_twist(t[0], t[1], t[5], stamp)   # NaN: not known yet
+        self._flush()
+
+    def _track(self, body: str) -> None:
+        """`body` is a robot other than this one: its pair topics, and a peer of the step."""
+        if body not in (topics.PAYLOAD, self.robot) and body not in self.pair_pubs:
             rq, es = topics.pair_request(self.robot, body), topics.pair_estimate(self.robot, body)
             req = self.create_publisher(LinkRequest, rq, profile("link"))
             est = self.create_publisher(Estimate, es, profile("link"))
@@ -227,6 +283,9 @@ class AgentNode(Node):
     def _feed(self, fn, *args) -> None:
         """Hand one input to the control step, then publish the actions it returns."""
         fn(*args)
+        self._flush()
+
+    def _flush(self) -> None:
         for a in self.sm.take():
             self._do[type(a)](a)
 

@@ -15,6 +15,10 @@ CLOCK = "/clock"
 GOAL = "/etcc/goal"               # geometry_msgs/PoseStamped, reliable + transient local
 ESTOP = "/etcc/estop"             # std_msgs/Bool, reliable + transient local (latched)
 MOCAP_STATUS = "/mocap/status"    # etcc_msgs/MocapStatus
+# etcc_msgs/MocapFrame: every tracked body of one mocap frame in one message (QoS "mocap"),
+# beside the per-body pose/twist topics; what agents read by default (pose_input:=frame)
+MOCAP_FRAME = "/mocap/frame"
+POSE_ROW, TWIST_ROW = 7, 6        # MocapFrame.poses: x y z qx qy qz qw; .twists: vx vy vz wx wy wz
 
 RECORDER_MATCHED = "/recorder/matched"  # std_msgs/String, JSON {topic: matched publishers}, ~4 Hz
 

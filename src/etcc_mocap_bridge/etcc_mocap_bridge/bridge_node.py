@@ -12,6 +12,8 @@ For every frame of Motive's stream (a thin adapter over etcc_mocap_bridge.client
   the agents see its pose go stale and stop;
 * /mocap/<body>/twist (TwistStamped, world frame): the velocity estimated from successive poses
   (tracking.VelocityEstimator: least-squares slope over `velocity_window` seconds of frames);
+* /mocap/frame (MocapFrame): the tracked bodies of the frame with the same poses and
+  velocities (NaN while a body's velocity is not known yet) in one message, what the agents read;
 * /mocap/status (MocapStatus): bodies in file order (payload first), tracked flags, the received
   frame rate, the bad-packet count; `silent` while the server has sent nothing for
   `silence_timeout` (then one status every `status_period` wall seconds, every body untracked).
@@ -28,6 +30,7 @@ one line naming the problem.
 from __future__ import annotations
 
 import logging
+import math
 import sys
 import time
 
@@ -43,7 +46,7 @@ from etcc_mocap_bridge import natnet as nn
 from etcc_mocap_bridge.client import NatNetClient
 from etcc_mocap_bridge.robots import RobotsError, load_robots, resolve_ids, robots_path
 from etcc_mocap_bridge.tracking import STAMP_SOURCES, ClockMapper, FrameProcessor
-from etcc_msgs.msg import MocapStatus
+from etcc_msgs.msg import MocapFrame, MocapStatus
 
 
 class _RosLogHandler(logging.Handler):
@@ -120,6 +123,7 @@ class BridgeNode(Node):
             self.twist_pubs[b.name] = self.create_publisher(TwistStamped,
                                                             topics.mocap_twist(b.name),
                                                             profile("mocap"))
+        self.frame_pub = self.create_publisher(MocapFrame, topics.MOCAP_FRAME, profile("mocap"))
         self.status_pub = self.create_publisher(MocapStatus, topics.MOCAP_STATUS, profile("status"))
         self._last_status_wall = 0.0
         self._untracked_logged: dict[str, str] = {}
@@ -164,6 +168,10 @@ class BridgeNode(Node):
         if not res.publish:
             return
         stamp = stamp_msg(res.stamp)
+        fm = MocapFrame()          # the same bodies and values as the per-body topics below
+        fm.header.stamp, fm.header.frame_id = stamp, topics.WORLD_FRAME
+        fm.frame = int(res.frame_number) & 0xFFFFFFFF
+        bodies, poses, twists = [], [], []
         for s in res.bodies:
             if not s.tracked:
                 if self._untracked_logged.get(s.name) != s.reason:
@@ -186,6 +194,12 @@ class BridgeNode(Node):
                 t.twist.linear.x, t.twist.linear.y, t.twist.linear.z = s.velocity
                 t.twist.angular.z = s.yaw_rate
                 self.twist_pubs[s.name].publish(t)
+            bodies.append(s.name)
+            poses += [*(float(v) for v in s.pos), *(float(v) for v in s.quat)]
+            twists += ([*(float(v) for v in s.velocity), 0.0, 0.0, float(s.yaw_rate)]
+                       if s.velocity is not None else [math.nan] * topics.TWIST_ROW)
+        fm.bodies, fm.poses, fm.twists = bodies, poses, twists
+        self.frame_pub.publish(fm)
         self.frames_published += 1
         self._publish_status(stamp, res.frame_number, [s.tracked for s in res.bodies], False)
 

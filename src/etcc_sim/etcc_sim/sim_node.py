@@ -39,7 +39,7 @@ from etcc_agent.core import metrics
 from etcc_agent.core.task import TaskError, load_task, task_path
 from etcc_agent.qos import profile
 from etcc_agent.rosnode import EXECUTORS, make_executor, run_node, spin_for
-from etcc_msgs.msg import AgentTelemetry, MocapStatus
+from etcc_msgs.msg import AgentTelemetry, MocapFrame, MocapStatus
 from etcc_msgs.srv import AddRobot, RemoveRobot, ResetEpisode
 from etcc_sim.physics import World
 
@@ -114,6 +114,9 @@ class SimNode(Node):
 
         self.clock_pub = self.create_publisher(Clock, topics.CLOCK, 10)
         self.goal_pub = self.create_publisher(PoseStamped, topics.GOAL, profile("latched"))
+        self.frame_pub = self.create_publisher(
+            MocapFrame, self.truth_prefix + topics.MOCAP_FRAME, profile("mocap")
+        )
         self.status_pub = self.create_publisher(
             MocapStatus, self.truth_prefix + topics.MOCAP_STATUS, profile("status")
         )
@@ -297,6 +300,23 @@ class SimNode(Node):
         )
         self.twist_pubs[body].publish(t)
 
+    def _frame_msg(self, st, stamp) -> MocapFrame:
+        """The frame as one MocapFrame: the same bodies, values and stamp as the per-body topics."""
+        m = MocapFrame()
+        m.header.stamp, m.header.frame_id = stamp, topics.WORLD_FRAME
+        m.frame = self.frame & 0xFFFFFFFF
+        m.bodies = [topics.PAYLOAD, *self.robots]
+        bodies = [(st.payload_pos, st.payload_yaw, st.payload_vel, st.payload_omega)] + [
+            (st.agent_pos[i], st.agent_yaw[i], st.agent_vel[i], st.agent_omega[i])
+            for i in range(len(self.robots))
+        ]
+        poses, twists = [], []
+        for pos, yaw, vel, omega in bodies:     # the values _publish_body puts in its messages
+            poses += [float(pos[0]), float(pos[1]), 0.0, *_quat(yaw)]
+            twists += [float(vel[0]), float(vel[1]), 0.0, 0.0, 0.0, float(omega)]
+        m.poses, m.twists = poses, twists
+        return m
+
     def publish_frame(self) -> None:
         st, stamp = self.world.state, self._stamp()
         self._publish_body(
@@ -306,6 +326,8 @@ class SimNode(Node):
             self._publish_body(
                 r, st.agent_pos[i], st.agent_yaw[i], st.agent_vel[i], st.agent_omega[i], stamp
             )
+        self.frame_pub.publish(self._frame_msg(st, stamp))
+        for i, r in enumerate(self.robots):
             w = WrenchStamped()
             w.header.stamp, w.header.frame_id = stamp, topics.WORLD_FRAME
             w.wrench.force.x, w.wrench.force.y = float(st.f[i, 0]), float(st.f[i, 1])

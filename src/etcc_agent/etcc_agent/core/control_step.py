@@ -262,6 +262,12 @@ class ControlStep:
             self._warned.add(key)
             self._out.append(Log("warning", text))
 
+    def on_bad_input(self, key: str, text: str) -> None:
+        """An input the adapter could not even take apart (e.g. a mocap frame whose arrays do not
+        match its bodies): counted, warned about once per `key`; what it carried goes stale."""
+        self.bad_inputs += 1
+        self._warn_once(key, text)
+
     def _cmd(self, v: float, w: float) -> None:
         self.last_cmd = (float(v), float(w))
         self._out.append(Command(*self.last_cmd))
