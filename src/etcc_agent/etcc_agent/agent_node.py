@@ -3,13 +3,13 @@
     ros2 run etcc_agent agent_node --ros-args -p robot:=tb3_1 -p task:=rotation \
         -p policy:=policies/rotation_ours -p use_sim_time:=true
 
-The control step (frame wait, input checks, grouping, handshake, consensus rounds, policy, the
-stop decisions, telemetry content) is `etcc_agent.core.control_step.ControlStep`, ROS-free; this
-node is its adapter: parameters, discovery of robots (from /mocap/frame, or with
-`pose_input:=topics` from the per-body /mocap/<body>/pose topics), messages in as plain values, ROS time in
-(every /clock message under sim time, else a wall timer at dT/10), wall-clock timers (deadlines,
-the 20 ms staleness watchdog), and the actions out as messages. On SIGINT/SIGTERM it sends zero
-three times, then exits 0 (etcc_agent.rosnode; docs/safety.md). Node name: `etcc_agent_<robot>`.
+The control step (frame wait, input checks, grouping, handshake, consensus rounds, policy, the stop
+decisions, telemetry content) is `etcc_agent.core.control_step.ControlStep`, ROS-free; this node is
+its adapter: parameters, discovery of robots (from /mocap/frame, or with `pose_input:=topics` from
+the per-body /mocap/<body>/pose topics), messages in as plain values, ROS time in (every /clock
+message under sim time, else a wall timer at dT/10), wall-clock timers (deadlines, the 20 ms
+staleness watchdog), and the actions out as messages. On SIGINT/SIGTERM it sends zero three times,
+then exits 0 (etcc_agent.rosnode; docs/safety.md). Node name: `etcc_agent_<robot>`.
 """
 from __future__ import annotations
 

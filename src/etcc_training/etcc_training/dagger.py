@@ -196,6 +196,40 @@ def _parser() -> argparse.ArgumentParser:
     return ap
 
 
+def _collect(task, teacher, policy_fn, a, seeds, beta, rng, layout, n, first, data):
+    """One round's rollouts at N = ``n``: their rows appended to ``data`` = (X, Y, W) lists (W:
+    the draw weight of a failed episode's rows, --fail-weight, from round 1 on); returns the
+    episodes' success and Eq. (reward)'s first term."""
+    X, Y, ok, rf = rollout(task, teacher, policy_fn, a.scheme, seeds, beta, rng, layout, n,
+                           randomize=a.randomize)
+    data[0].append(X)
+    data[1].append(Y)
+    # rows are ordered [step][world][agent]: world b's rows are every (len(seeds) * n)-th
+    per_world = np.where(ok | first, 1.0, a.fail_weight)
+    data[2].append(np.tile(np.repeat(per_world, n), len(X) // (len(seeds) * n)))
+    return ok, rf["reward1"]
+
+
+def _training_record(a, cmd, cfg, task, teacher, Ns, ep, t0, val_seeds, best, log) -> dict:
+    """The manifest's ``training`` section of a DAgger run."""
+    from .train import git_commit, world_seed
+    return {"method": "dagger", "command": cmd, "preset": "fast_guided_ego",
+            "config": cfg.to_dict(), "episodes": ep, "env_steps": ep * task.control.steps,
+            "gradient_updates": a.fit_steps * (a.iterations + 1),
+            "wall_time_s": round(time.time() - t0, 1), "seed": a.seed, "n_agents": Ns,
+            "train_world_seeds": [world_seed(a.seed, 0), world_seed(a.seed, ep - 1)],
+            "validation_world_seeds": [val_seeds[0], val_seeds[-1]],
+            "teacher": {"class": type(teacher).__module__.replace("etcc_agent.", "")
+                        + "." + type(teacher).__name__, "params": dict(teacher.p.__dict__)},
+            "git_commit": git_commit(Path(__file__).resolve().parents[3]),
+            "selected_iteration": best[1], "select": a.select,
+            "randomization": ({k: list(v) for k, v in
+                               dataclasses.asdict(task.randomization).items()
+                               if k != "enabled"} if a.randomize else None),
+            "env_backend": "etcc_sim.env.BatchEnv", "device": "cpu",
+            "run_dir": str(Path(a.run_dir)), "dagger_log": log}
+
+
 def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     import torch
@@ -205,7 +239,7 @@ def main(argv=None) -> int:
 
     from .config import make_config
     from .maddpg import MADDPG
-    from .train import export_policy, git_commit, world_seed
+    from .train import export_policy, world_seed
 
     rd = Path(a.run_dir)
     if (rd / "policy" / "manifest.yaml").exists() and not a.force:
@@ -251,15 +285,10 @@ def main(argv=None) -> int:
         for n in Ns:
             seeds = [world_seed(a.seed, ep + i) for i in range(a.episodes)]
             ep += a.episodes
-            X, Y, ok, rf = rollout(task, teacher, None if it == 0 else policy_fn, a.scheme,
-                                   seeds, beta, rng, cfg.obs_layout, n, randomize=a.randomize)
-            X_all.append(X)
-            Y_all.append(Y)
-            # rows are ordered [step][world][agent]: world b's rows are every (len(seeds) * n)-th
-            per_world = np.where(ok | (it == 0), 1.0, a.fail_weight)
-            W_all.append(np.tile(np.repeat(per_world, n), len(X) // (len(seeds) * n)))
+            ok, r1 = _collect(task, teacher, None if it == 0 else policy_fn, a, seeds, beta,
+                              rng, cfg.obs_layout, n, it == 0, (X_all, Y_all, W_all))
             oks.append(ok)
-            r1s.append(rf["reward1"])
+            r1s.append(r1)
         ok, r1 = np.concatenate(oks), np.concatenate(r1s)
         Xc, Yc = np.concatenate(X_all), np.concatenate(Y_all)
         if it == 0:                       # input normalisation from the teacher's data, frozen
@@ -292,21 +321,7 @@ def main(argv=None) -> int:
         best = (log[-1]["val_success"], a.iterations, None)
     else:
         agent.actor.load_state_dict(best[2])
-    training = {"method": "dagger", "command": cmd, "preset": "fast_guided_ego",
-                "config": cfg.to_dict(), "episodes": ep, "env_steps": ep * task.control.steps,
-                "gradient_updates": a.fit_steps * (a.iterations + 1),
-                "wall_time_s": round(time.time() - t0, 1), "seed": a.seed, "n_agents": Ns,
-                "train_world_seeds": [world_seed(a.seed, 0), world_seed(a.seed, ep - 1)],
-                "validation_world_seeds": [val_seeds[0], val_seeds[-1]],
-                "teacher": {"class": type(teacher).__module__.replace("etcc_agent.", "")
-                            + "." + type(teacher).__name__, "params": dict(teacher.p.__dict__)},
-                "git_commit": git_commit(Path(__file__).resolve().parents[3]),
-                "selected_iteration": best[1], "select": a.select,
-                "randomization": ({k: list(v) for k, v in
-                                   dataclasses.asdict(task.randomization).items()
-                                   if k != "enabled"} if a.randomize else None),
-                "env_backend": "etcc_sim.env.BatchEnv", "device": "cpu", "run_dir": str(rd),
-                "dagger_log": log}
+    training = _training_record(a, cmd, cfg, task, teacher, Ns, ep, t0, val_seeds, best, log)
     export_policy(agent, cfg, task, N, rd / "policy", training)
     print(f"exported {rd / 'policy'}")
     return 0
