@@ -195,77 +195,77 @@ training:
     val_talk: 0.16568000000000008
     wall_s: 1549.2
 evaluation:
-  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_cos --ship-median --seed-trials
+  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_mixn --ship-median --seed-trials
     500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 06:16:50'
+  time: '2026-12-22 11:40:27'
   seeds:
   - 1000000000
   - 1000000999
   trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 15.595
+      E_deg: 15.666469
       success: 0.819
-      C: 2036.16
-      P: 10.982295
+      C: 2039.2
+      P: 10.983883
       R_c: 1.0
       std:
-        E_deg: 30.281505
-        C: 1913.020204
-        P: 2.680039
+        E_deg: 30.356991
+        C: 1916.193403
+        P: 2.681984
         R_c: 0.0
     '4':
-      E_deg: 7.165976
+      E_deg: 7.296179
       success: 0.923
-      C: 2169.24
-      P: 10.056013
-      R_c: 0.99874
+      C: 2177.98
+      P: 10.062514
+      R_c: 0.998757
       std:
-        E_deg: 20.035187
-        C: 2282.410792
-        P: 1.838853
-        R_c: 0.006516
+        E_deg: 20.311695
+        C: 2298.888995
+        P: 1.859852
+        R_c: 0.006558
     '5':
-      E_deg: 7.380496
+      E_deg: 7.383862
       success: 0.929
-      C: 2325.73
-      P: 9.571475
-      R_c: 0.999277
+      C: 2328.46
+      P: 9.575242
+      R_c: 0.999271
       std:
-        E_deg: 20.972278
-        C: 2700.478967
-        P: 1.358869
-        R_c: 0.004082
+        E_deg: 20.971534
+        C: 2706.054907
+        P: 1.3838
+        R_c: 0.004092
     '6':
-      E_deg: 5.951105
-      success: 0.946
-      C: 2194.96
-      P: 9.238584
-      R_c: 0.562549
+      E_deg: 5.778752
+      success: 0.948
+      C: 2177.06
+      P: 9.247363
+      R_c: 0.562489
       std:
-        E_deg: 18.397281
-        C: 2533.952785
-        P: 1.1535
-        R_c: 0.491497
+        E_deg: 18.013156
+        C: 2498.768577
+        P: 1.167387
+        R_c: 0.491279
     '7':
-      E_deg: 4.852
+      E_deg: 4.869561
       success: 0.959
-      C: 2323.08
-      P: 9.065798
-      R_c: 0.263274
+      C: 2324.37
+      P: 9.065589
+      R_c: 0.263277
       std:
-        E_deg: 15.940957
-        C: 2882.098125
-        P: 1.162182
-        R_c: 0.439187
+        E_deg: 16.004637
+        C: 2889.161826
+        P: 1.161798
+        R_c: 0.439189
     '8':
-      E_deg: 2.210412
+      E_deg: 2.209212
       success: 0.992
-      C: 2007.14
-      P: 8.819859
-      R_c: 0.107798
+      C: 2009.09
+      P: 8.822177
+      R_c: 0.107863
       std:
-        E_deg: 7.326967
-        C: 1682.22921
-        P: 1.063351
-        R_c: 0.308343
+        E_deg: 7.3271
+        C: 1685.667923
+        P: 1.074553
+        R_c: 0.308298

@@ -195,77 +195,77 @@ training:
     val_talk: 0.14133000000000007
     wall_s: 1205.8
 evaluation:
-  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_cos --ship-median --seed-trials
+  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_mixn --ship-median --seed-trials
     500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 06:16:50'
+  time: '2026-12-22 11:40:27'
   seeds:
   - 1000000000
   - 1000000999
   trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 6.638426
-      success: 0.907
+      E_deg: 6.546778
+      success: 0.909
       C: 6000.0
-      P: 11.812569
+      P: 11.819362
       R_c: 1.0
       std:
-        E_deg: 18.013939
+        E_deg: 17.73656
         C: 0.0
-        P: 3.150114
+        P: 3.149505
         R_c: 0.0
     '4':
-      E_deg: 2.596729
+      E_deg: 2.687078
       success: 0.976
-      C: 9986.26
-      P: 10.470492
+      C: 9986.43
+      P: 10.471926
       R_c: 1.0
       std:
-        E_deg: 8.731113
-        C: 110.581376
-        P: 2.223684
+        E_deg: 9.318779
+        C: 109.849998
+        P: 2.228494
         R_c: 0.0
     '5':
-      E_deg: 2.486156
+      E_deg: 2.490952
       success: 0.985
-      C: 12658.75
-      P: 9.872893
+      C: 12659.12
+      P: 9.877563
       R_c: 1.0
       std:
-        E_deg: 9.585826
-        C: 816.883367
-        P: 1.924079
+        E_deg: 9.640776
+        C: 817.039154
+        P: 1.939652
         R_c: 0.0
     '6':
-      E_deg: 31.539509
-      success: 0.618
-      C: 14152.34
-      P: 9.425566
-      R_c: 0.54516
+      E_deg: 31.249244
+      success: 0.623
+      C: 14152.84
+      P: 9.465329
+      R_c: 0.545325
       std:
-        E_deg: 39.018669
-        C: 1945.649268
-        P: 1.801411
-        R_c: 0.469093
+        E_deg: 38.962811
+        C: 1943.369038
+        P: 1.883919
+        R_c: 0.469205
     '7':
-      E_deg: 37.822333
-      success: 0.522
-      C: 16690.26
-      P: 10.264559
-      R_c: 0.28993
+      E_deg: 37.813579
+      success: 0.526
+      C: 16694.0
+      P: 10.330228
+      R_c: 0.291905
       std:
-        E_deg: 39.494304
-        C: 1263.901887
-        P: 2.898028
-        R_c: 0.406651
+        E_deg: 39.49635
+        C: 1264.232053
+        P: 2.947951
+        R_c: 0.406304
     '8':
-      E_deg: 33.601931
-      success: 0.559
-      C: 19550.86
-      P: 10.554741
-      R_c: 0.185555
+      E_deg: 33.382103
+      success: 0.556
+      C: 19549.78
+      P: 10.566007
+      R_c: 0.186425
       std:
-        E_deg: 38.242233
-        C: 1025.050042
-        P: 2.843929
-        R_c: 0.312906
+        E_deg: 38.153552
+        C: 1022.641945
+        P: 2.866742
+        R_c: 0.314283

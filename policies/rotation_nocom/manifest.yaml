@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - 5.088831023236651e-10
-  - -4.702194189576403e-10
-  - 0.6308048367500305
-  - -3.0996560873575163e-09
-  - 2.8421183184690335e-09
-  - -0.005459851585328579
-  - 0.00045451681944541633
-  - -0.012074587866663933
-  - 0.052549879997968674
-  - -0.083640456199646
-  - -0.023204190656542778
-  - -0.03210994228720665
+  - 8.00314092774812e-10
+  - -3.88556381514249e-10
+  - 0.6903928518295288
+  - -4.761401495301243e-09
+  - 2.497703377457583e-09
+  - 0.00115798634942621
+  - 0.011954563669860363
+  - -0.02564113773405552
+  - -0.051382750272750854
+  - 0.02428954280912876
+  - 0.02108040452003479
+  - -0.024699030444025993
   std:
-  - 0.0100223608314991
-  - 0.0100223608314991
-  - 0.6397627592086792
-  - 0.010022374801337719
-  - 0.010022365488111973
-  - 0.13531678915023804
-  - 0.4433276355266571
-  - 0.7037559151649475
-  - 1.6380698680877686
-  - 4.992292404174805
-  - 1.6869975328445435
-  - 3.9630279541015625
+  - 0.010017679072916508
+  - 0.010017678141593933
+  - 0.6490458846092224
+  - 0.01001773402094841
+  - 0.01001769956201315
+  - 0.1308407038450241
+  - 0.4242745339870453
+  - 0.7187461853027344
+  - 1.6354248523712158
+  - 5.301729679107666
+  - 1.591675043106079
+  - 4.224433898925781
   clip: 10.0
 action:
   layout:
@@ -69,15 +69,16 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_training.dagger --task rotation --scheme nocom --seed 2 --run-dir runs/sweeps/rotation_dagger_cos/rotation_nocom_s2
-    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize
+  command: python -m etcc_training.dagger --task rotation --scheme nocom --seed 1 --run-dir runs/sweeps/rotation_dagger_mixn/rotation_nocom_s1
+    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize --n-agents
+    5 3
   preset: fast_guided_ego
   config:
     task: rotation
     scheme: nocom
     n_agents: 5
     randomization: false
-    seed: 2
+    seed: 1
     obs_layout: ego_abs
     episodes: 100000
     max_minutes: 0.0
@@ -121,14 +122,17 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 600
-  env_steps: 120000
+  episodes: 1200
+  env_steps: 240000
   gradient_updates: 48000
-  wall_time_s: 1111.9
-  seed: 2
+  wall_time_s: 1278.8
+  seed: 1
+  n_agents:
+  - 5
+  - 3
   train_world_seeds:
-  - 20000000
-  - 20000599
+  - 10000000
+  - 10001199
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -138,7 +142,7 @@ training:
       w_moving: 0.005
       c_pushing: 0.3
       talk_until_deg: 10.0
-  git_commit: e4fb1c1338b12a7af3082f4c51c8fcf3f74853da
+  git_commit: a4ce249d800d3098c80a030c3d84692a9320aab2
   selected_iteration: 2
   select: last
   randomization:
@@ -156,116 +160,125 @@ training:
     - 1.3
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/rotation_dagger_cos/rotation_nocom_s2
+  run_dir: runs/sweeps/rotation_dagger_mixn/rotation_nocom_s1
   dagger_log:
   - iteration: 0
     beta: 1.0
-    samples: 200000
-    episodes: 200
-    rollout_success: 0.87
-    rollout_reward1: -124.95330443900114
-    fit_loss: 0.005256598815321922
-    val_success: 0.7
-    val_reward1: -138.63667476733335
-    val_error: 0.36245273694594127
-    val_talk: 0.25365000000000015
-    wall_s: 386.8
+    samples: 320000
+    episodes: 400
+    rollout_success: 0.805
+    rollout_reward1: -140.26808779749743
+    fit_loss: 0.008635306730866432
+    val_success: 0.72
+    val_reward1: -150.0753059920335
+    val_error: 0.3664035431143024
+    val_talk: 0.3331633333333336
+    wall_s: 350.3
+    val_success_n:
+      '5': 0.88
+      '3': 0.56
   - iteration: 1
     beta: 0.5
-    samples: 400000
-    episodes: 400
-    rollout_success: 0.81
-    rollout_reward1: -123.16442809800624
-    fit_loss: 0.007657812908291817
-    val_success: 0.91
-    val_reward1: -121.24806273472831
-    val_error: 0.1536464128948577
-    val_talk: 0.1973500000000001
-    wall_s: 739.7
+    samples: 640000
+    episodes: 800
+    rollout_success: 0.7875
+    rollout_reward1: -141.2114448569148
+    fit_loss: 0.010677449405193329
+    val_success: 0.8
+    val_reward1: -141.62500120589203
+    val_error: 0.30722034047504526
+    val_talk: 0.3003283333333335
+    wall_s: 752.1
+    val_success_n:
+      '5': 0.92
+      '3': 0.68
   - iteration: 2
     beta: 0.25
-    samples: 600000
-    episodes: 600
-    rollout_success: 0.93
-    rollout_reward1: -115.45752837683092
-    fit_loss: 0.0044433725997805595
-    val_success: 0.92
-    val_reward1: -117.6950731627843
-    val_error: 0.13524506241142198
-    val_talk: 0.18933000000000008
-    wall_s: 1111.9
+    samples: 960000
+    episodes: 1200
+    rollout_success: 0.815
+    rollout_reward1: -138.43691163075346
+    fit_loss: 0.007697998080402613
+    val_success: 0.815
+    val_reward1: -139.6283137428988
+    val_error: 0.2855844997255076
+    val_talk: 0.29108500000000026
+    wall_s: 1278.8
+    val_success_n:
+      '5': 0.95
+      '3': 0.68
 evaluation:
-  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_cos --ship-median --seed-trials
+  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_mixn --ship-median --seed-trials
     500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 06:16:50'
+  time: '2026-12-22 11:40:27'
   seeds:
   - 1000000000
   - 1000000999
   trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 26.234073
-      success: 0.687
+      E_deg: 25.221178
+      success: 0.701
       C: 0.0
-      P: 10.06361
+      P: 10.096006
       R_c: 0.0
       std:
-        E_deg: 36.74855
+        E_deg: 36.20972
         C: 0.0
-        P: 1.142953
+        P: 1.171281
         R_c: 0.0
     '4':
-      E_deg: 10.964987
-      success: 0.881
+      E_deg: 11.323785
+      success: 0.878
       C: 0.0
-      P: 9.751078
+      P: 9.74123
       R_c: 0.0
       std:
-        E_deg: 25.843347
+        E_deg: 26.139411
         C: 0.0
-        P: 1.128415
+        P: 1.153631
         R_c: 0.0
     '5':
-      E_deg: 7.983687
-      success: 0.918
+      E_deg: 7.859252
+      success: 0.922
       C: 0.0
-      P: 9.484314
+      P: 9.475163
       R_c: 0.0
       std:
-        E_deg: 21.867791
+        E_deg: 21.530622
         C: 0.0
-        P: 1.210052
+        P: 1.140376
         R_c: 0.0
     '6':
-      E_deg: 5.687263
-      success: 0.949
+      E_deg: 4.659336
+      success: 0.963
       C: 0.0
-      P: 9.21138
+      P: 9.239875
       R_c: 0.0
       std:
-        E_deg: 18.060705
+        E_deg: 15.574813
         C: 0.0
-        P: 1.180492
+        P: 1.229949
         R_c: 0.0
     '7':
-      E_deg: 4.979569
-      success: 0.957
+      E_deg: 4.530829
+      success: 0.963
       C: 0.0
-      P: 9.034901
+      P: 8.981101
       R_c: 0.0
       std:
-        E_deg: 16.395333
+        E_deg: 15.138732
         C: 0.0
-        P: 1.237191
+        P: 1.061104
         R_c: 0.0
     '8':
-      E_deg: 2.922851
-      success: 0.982
+      E_deg: 3.302374
+      success: 0.979
       C: 0.0
-      P: 8.831466
+      P: 8.748315
       R_c: 0.0
       std:
-        E_deg: 10.604381
+        E_deg: 11.623359
         C: 0.0
-        P: 1.128356
+        P: 1.051284
         R_c: 0.0

@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - -1.412161165781356e-09
-  - 5.636274225118143e-10
-  - 0.5314230918884277
-  - 8.184419364454243e-09
-  - -3.217404564992421e-09
-  - -0.0029113914351910353
-  - -0.011808376759290695
-  - 0.019971506670117378
-  - -0.07765495032072067
-  - -0.08436675369739532
-  - 0.04629157856106758
-  - -0.04956365004181862
+  - -9.217567820130057e-10
+  - 3.368869350151016e-10
+  - 0.5798191428184509
+  - 5.406068481761395e-09
+  - -1.9572452547578223e-09
+  - -0.001288512721657753
+  - -0.006322233937680721
+  - -4.6798886614851654e-05
+  - -0.04056599736213684
+  - -0.03126197308301926
+  - 0.0057498496025800705
+  - -0.011141504161059856
   std:
-  - 0.0100223608314991
-  - 0.0100223608314991
-  - 0.6028649210929871
-  - 0.010022375732660294
-  - 0.010022367350757122
-  - 0.14438863098621368
-  - 0.44009244441986084
-  - 0.6885572075843811
-  - 1.6522886753082275
-  - 3.731588840484619
-  - 1.4257066249847412
-  - 2.767585039138794
+  - 0.010017678141593933
+  - 0.010017678141593933
+  - 0.6160836219787598
+  - 0.010017691180109978
+  - 0.01001768372952938
+  - 0.1428682506084442
+  - 0.4294315278530121
+  - 0.7118049263954163
+  - 1.6439192295074463
+  - 3.9926400184631348
+  - 1.510618805885315
+  - 3.037933588027954
   clip: 10.0
 action:
   layout:
@@ -69,8 +69,9 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_training.dagger --task rotation --scheme ours --seed 0 --run-dir runs/sweeps/rotation_dagger_cos/rotation_ours_s0
-    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize
+  command: python -m etcc_training.dagger --task rotation --scheme ours --seed 0 --run-dir runs/sweeps/rotation_dagger_mixn/rotation_ours_s0
+    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize --n-agents
+    5 3
   preset: fast_guided_ego
   config:
     task: rotation
@@ -121,14 +122,17 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 600
-  env_steps: 120000
+  episodes: 1200
+  env_steps: 240000
   gradient_updates: 48000
-  wall_time_s: 1212.2
+  wall_time_s: 1041.0
   seed: 0
+  n_agents:
+  - 5
+  - 3
   train_world_seeds:
   - 0
-  - 599
+  - 1199
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -138,7 +142,7 @@ training:
       w_moving: 0.005
       c_pushing: 0.3
       talk_until_deg: 10.0
-  git_commit: 771f9a5a90e317a8622c428bd688daa0bd83f909
+  git_commit: a4ce249d800d3098c80a030c3d84692a9320aab2
   selected_iteration: 2
   select: last
   randomization:
@@ -156,116 +160,125 @@ training:
     - 1.3
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/rotation_dagger_cos/rotation_ours_s0
+  run_dir: runs/sweeps/rotation_dagger_mixn/rotation_ours_s0
   dagger_log:
   - iteration: 0
     beta: 1.0
-    samples: 200000
-    episodes: 200
+    samples: 320000
+    episodes: 400
     rollout_success: 0.995
-    rollout_reward1: -104.91461498717042
-    fit_loss: 0.01154530979692936
-    val_success: 0.73
-    val_reward1: -134.853569146359
-    val_error: 0.33790486676689113
-    val_talk: 0.2266800000000001
-    wall_s: 468.1
+    rollout_reward1: -117.81562186495421
+    fit_loss: 0.014200274832546711
+    val_success: 0.77
+    val_reward1: -136.26134557435327
+    val_error: 0.24935766713004115
+    val_talk: 0.22137333333333348
+    wall_s: 323.4
+    val_success_n:
+      '5': 0.82
+      '3': 0.72
   - iteration: 1
     beta: 0.5
-    samples: 400000
-    episodes: 400
-    rollout_success: 0.83
-    rollout_reward1: -129.2760298692202
-    fit_loss: 0.010649379342794418
-    val_success: 0.98
-    val_reward1: -110.67108851367297
-    val_error: 0.05082448960159695
-    val_talk: 0.14902000000000004
-    wall_s: 835.1
+    samples: 640000
+    episodes: 800
+    rollout_success: 0.9075
+    rollout_reward1: -128.4599955134876
+    fit_loss: 0.01280345767736435
+    val_success: 0.99
+    val_reward1: -119.17247807301067
+    val_error: 0.041031210654782505
+    val_talk: 0.18356833333333344
+    wall_s: 703.8
+    val_success_n:
+      '5': 1.0
+      '3': 0.98
   - iteration: 2
     beta: 0.25
-    samples: 600000
-    episodes: 600
-    rollout_success: 0.96
-    rollout_reward1: -115.7695372884762
-    fit_loss: 0.009922351688146591
-    val_success: 0.99
-    val_reward1: -108.10202851792725
-    val_error: 0.040727587893288925
-    val_talk: 0.13996000000000003
-    wall_s: 1212.2
+    samples: 960000
+    episodes: 1200
+    rollout_success: 0.985
+    rollout_reward1: -119.48200813507938
+    fit_loss: 0.011908398009836674
+    val_success: 0.995
+    val_reward1: -119.15588522642386
+    val_error: 0.03308805424606413
+    val_talk: 0.18232500000000007
+    wall_s: 1041.0
+    val_success_n:
+      '5': 1.0
+      '3': 0.99
 evaluation:
-  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_cos --ship-median --seed-trials
+  command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_mixn --ship-median --seed-trials
     500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 06:16:50'
+  time: '2026-12-22 11:40:27'
   seeds:
   - 1000000000
   - 1000000999
   trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 8.144698
-      success: 0.902
-      C: 1706.69
-      P: 11.407428
+      E_deg: 2.397741
+      success: 0.984
+      C: 1417.18
+      P: 11.456098
       R_c: 1.0
       std:
-        E_deg: 21.180562
-        C: 1452.737068
-        P: 2.896318
+        E_deg: 7.512181
+        C: 889.006738
+        P: 2.655186
         R_c: 0.0
     '4':
-      E_deg: 1.693817
-      success: 0.997
-      C: 1724.66
-      P: 10.431494
-      R_c: 0.998716
+      E_deg: 1.56514
+      success: 0.999
+      C: 1671.92
+      P: 10.296597
+      R_c: 0.999285
       std:
-        E_deg: 3.111752
-        C: 1131.447594
-        P: 2.279151
-        R_c: 0.007361
+        E_deg: 1.222044
+        C: 976.22586
+        P: 2.045379
+        R_c: 0.005149
     '5':
-      E_deg: 2.67604
-      success: 0.985
-      C: 1866.29
-      P: 9.744264
-      R_c: 0.998975
+      E_deg: 2.791423
+      success: 0.984
+      C: 1859.82
+      P: 9.709858
+      R_c: 0.999355
       std:
-        E_deg: 9.446652
-        C: 1545.261003
-        P: 1.709672
-        R_c: 0.005902
+        E_deg: 10.198887
+        C: 1573.552489
+        P: 1.689286
+        R_c: 0.003955
     '6':
-      E_deg: 7.45043
-      success: 0.926
-      C: 2442.31
-      P: 9.347948
-      R_c: 0.563975
+      E_deg: 7.398539
+      success: 0.928
+      C: 2413.12
+      P: 9.384806
+      R_c: 0.567825
       std:
-        E_deg: 21.048581
-        C: 2858.170377
-        P: 1.454882
-        R_c: 0.490964
+        E_deg: 21.182834
+        C: 2828.155889
+        P: 1.402539
+        R_c: 0.491848
     '7':
-      E_deg: 4.835849
-      success: 0.958
-      C: 2402.58
-      P: 9.161378
-      R_c: 0.261064
+      E_deg: 6.790373
+      success: 0.935
+      C: 2676.36
+      P: 9.122032
+      R_c: 0.260447
       std:
-        E_deg: 16.017195
-        C: 2894.669282
-        P: 1.40163
-        R_c: 0.436361
+        E_deg: 20.103275
+        C: 3507.433883
+        P: 1.250219
+        R_c: 0.43549
     '8':
-      E_deg: 3.338862
-      success: 0.978
-      C: 2293.96
-      P: 8.898978
-      R_c: 0.104588
+      E_deg: 5.295289
+      success: 0.952
+      C: 2697.5
+      P: 8.88729
+      R_c: 0.10474
       std:
-        E_deg: 12.094238
-        C: 2621.164478
-        P: 1.276574
-        R_c: 0.30199
+        E_deg: 17.179366
+        C: 3678.235415
+        P: 1.150109
+        R_c: 0.304527
