@@ -173,6 +173,25 @@ def test_ray_backend_missing_is_one_line(tmp_path, capsys, monkeypatch):
     assert not (tmp_path / "sw" / "sweep.json").exists()
 
 
+def test_run_state_of_a_dagger_run_dir_with_a_round_checkpoint(tmp_path):
+    """A DAgger run stopped after a round: "resume" (the same argv; dagger.py goes on from its
+    checkpoint), not "runs again from the start"."""
+    from etcc_training import dagger
+    assert sw.DAGGER_CHECKPOINT == dagger.CHECKPOINT
+    spec = sw.RunSpec(name="rotation_ours_s0", task="rotation", scheme="ours", seed=0,
+                      trainer="dagger", args=("--iterations", "2"))
+    rd = tmp_path / spec.name
+    rd.mkdir()
+    (rd / "dagger_log.json").write_text("[]")
+    assert sw.run_state(spec, rd)[0] == "restart"
+    (rd / dagger.CHECKPOINT).write_bytes(b"x")
+    assert sw.run_state(spec, rd)[0] == "resume"
+    assert sw.build_argv(spec, rd, "resume", "python") == sw.build_argv(spec, rd, "new", "python")
+    (rd / "policy").mkdir()
+    (rd / "policy" / "manifest.yaml").write_text("{}")
+    assert sw.run_state(spec, rd)[0] == "done"
+
+
 # ---- what a train run dir says -----------------------------------------------------------------
 def test_run_state_of_train_run_dirs(tmp_path):
     spec = sw.RunSpec(name="rotation_ours_s0", task="rotation", scheme="ours", seed=0,

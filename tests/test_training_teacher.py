@@ -4,6 +4,8 @@ The labels are checked against the teacher itself recomputed on the stored obser
 states: a transition's label must be what core.teacher says at that state, not the executed
 (noisy) action.
 """
+import json
+
 import numpy as np
 import pytest
 import yaml
@@ -179,6 +181,42 @@ def test_dagger_at_several_n_rolls_out_and_validates_at_each(tmp_path, monkeypat
     assert row["episodes"] == 8
     assert dagger.main(["--task", "rotation", "--n-agents", "5", "5", "--run-dir",
                         str(tmp_path / "x")]) == 2
+
+
+def test_dagger_resumes_after_the_last_finished_round_as_if_never_stopped(tmp_path, monkeypatch):
+    """A run stopped in round 1 (here: its fit raises) and started again with the same arguments
+    goes on from round 1 and exports the actor an uninterrupted run exports; other arguments are
+    refused, --force starts over; the export removes the checkpoint."""
+    args = ["--scheme", "ours", "--iterations", "2", "--episodes", "2", "--val-episodes", "1",
+            "--fit-steps", "3", "--batch", "32", "--hidden", "8"]
+    assert dagger.main(args + ["--run-dir", str(tmp_path / "whole")]) == 0
+    real_fit, calls = dagger.fit, []
+
+    def failing_fit(*a, **kw):
+        calls.append(1)
+        if len(calls) == 2:
+            raise KeyboardInterrupt("stopped in round 1")
+        return real_fit(*a, **kw)
+
+    monkeypatch.setattr(dagger, "fit", failing_fit)
+    rd = tmp_path / "cut"
+    with pytest.raises(KeyboardInterrupt):
+        dagger.main(args + ["--run-dir", str(rd)])
+    assert (rd / dagger.CHECKPOINT).exists() and not (rd / "policy").exists()
+    calls.clear()
+    monkeypatch.setattr(dagger, "fit", lambda *a, **kw: (calls.append(1), real_fit(*a, **kw))[1])
+    assert dagger.main(args[:-1] + ["16", "--run-dir", str(rd)]) == 2     # other --hidden
+    assert dagger.main(args + ["--run-dir", str(rd)]) == 0
+    assert len(calls) == 2, "resumed: rounds 1 and 2 fit, round 0 not again"
+    assert not (rd / dagger.CHECKPOINT).exists()
+    whole = np.load(tmp_path / "whole" / "policy" / "actor.npz")
+    cut = np.load(rd / "policy" / "actor.npz")
+    assert sorted(whole.files) == sorted(cut.files)
+    for k in whole.files:
+        np.testing.assert_array_equal(whole[k], cut[k])
+    strip = lambda log: [{k: v for k, v in r.items() if k != "wall_s"} for r in log]  # noqa: E731
+    assert strip(json.loads((rd / "dagger_log.json").read_text())) == strip(
+        json.loads((tmp_path / "whole" / "dagger_log.json").read_text()))
 
 
 def test_evaluate_sweep_spread_and_ship_median(tmp_path, monkeypatch):

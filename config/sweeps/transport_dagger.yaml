@@ -1,7 +1,7 @@
 # DAgger from the transport teacher (python -m etcc_training.dagger), three seeds per
-# scheme; a run is finished when its run dir holds policy/manifest.yaml (a DAgger run has no
-# checkpoint: an unfinished one starts again from the beginning). One grid per seed, so that a
-# sweep cut short has every scheme at the lower seeds.
+# scheme; a run is finished when its run dir holds policy/manifest.yaml (an unfinished DAgger
+# run goes on after its last finished round, from dagger_checkpoint.pt). One grid per seed, so
+# that a sweep cut short has every scheme at the lower seeds.
 #
 #   ./etcc sweep config/sweeps/transport_dagger.yaml
 sweep_dir: runs/sweeps/transport_dagger

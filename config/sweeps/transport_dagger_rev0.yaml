@@ -3,8 +3,8 @@
 # up", which the fits averaged into standing still; one fit: student 73.7 -> 82.7 %,
 # benchmarks/dagger_fit_reverse0.md). Otherwise as transport_dagger_trig.yaml: the ego_trig
 # input, cosine fits of 16 000 steps, 3 rounds of 300 episodes; three seeds per scheme. A run is
-# finished when its run dir holds policy/manifest.yaml (an unfinished DAgger run starts again
-# from the beginning). One grid per seed, so that a sweep cut short has every scheme at the
+# finished when its run dir holds policy/manifest.yaml (an unfinished DAgger run goes on
+# after its last finished round). One grid per seed, so that a sweep cut short has every scheme at the
 # lower seeds.
 #
 #   ./etcc sweep config/sweeps/transport_dagger_rev0.yaml --max-concurrent 2

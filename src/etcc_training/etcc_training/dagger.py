@@ -22,6 +22,11 @@ a ``nocom`` actor is cloned from what the teacher does without the partner's inf
 result is a starting point for MADDPG (``etcc train --init-actor``) or a policy on its own; its
 manifest says which (``training.method: dagger``). World seeds follow ``train.world_seed`` (run
 seed ``s``: ``s * 10^7 + episode``); validation uses run seed 99's range, never evaluation seeds.
+
+A run checkpoints after every round (``dagger_checkpoint.pt`` in its run dir: the data gathered so
+far, the actor, the normaliser, the generators' states, the log). Started again with the same
+arguments (``etcc sweep`` does) it goes on with the next round and ends where an uninterrupted
+run would; with other arguments it refuses, ``--force`` starts over. The export removes it.
 """
 from __future__ import annotations
 
@@ -37,6 +42,7 @@ from pathlib import Path
 import numpy as np
 
 VAL_SEED = 99
+CHECKPOINT = "dagger_checkpoint.pt"   # in the run dir after every round; removed at the export
 
 
 def make_teacher(task, settings: dict | None = None):
@@ -230,6 +236,58 @@ def _training_record(a, cmd, cfg, task, teacher, Ns, ep, t0, val_seeds, best, lo
             "run_dir": str(Path(a.run_dir)), "dagger_log": log}
 
 
+def _val_figures(val: dict) -> dict:
+    """A round's validation figures from ``{N: rollout(...)}``: the means over the Ns, and the
+    per-N success where there are several."""
+    ns = list(val)
+    out = {"val_success": float(np.mean([val[n][2].mean() for n in ns]))}
+    out.update({f"val_{k}": float(np.mean([val[n][3][k].mean() for n in ns]))
+                for k in ("reward1", "error", "talk")})
+    if len(ns) > 1:
+        out["val_success_n"] = {str(n): float(val[n][2].mean()) for n in ns}
+    return out
+
+
+def _signature(a) -> dict:
+    """The arguments a checkpoint must have been made with (all but --run-dir and --force)."""
+    return {k: v for k, v in vars(a).items() if k not in ("run_dir", "force")}
+
+
+def _save_checkpoint(rd: Path, a, it: int, ep: int, data, log, best, agent, rng,
+                     elapsed: float) -> None:
+    import torch
+    state = {"args": _signature(a), "iteration": it, "episodes": ep, "data": data, "log": log,
+             "best": best, "actor": agent.actor.state_dict(), "norm": agent.norm.state_dict(),
+             "rng": rng.bit_generator.state, "torch_rng": torch.get_rng_state(),
+             "elapsed_s": elapsed}
+    tmp = rd / (CHECKPOINT + ".tmp")
+    torch.save(state, tmp)
+    tmp.replace(rd / CHECKPOINT)      # a run stopped while writing keeps the previous round's
+
+
+def _resume(rd: Path, a, agent, rng):
+    """The state of the round a checkpoint in ``rd`` ended, put back into ``agent`` and ``rng``:
+    None without one; ValueError when it was made with other arguments."""
+    path = rd / CHECKPOINT
+    if not path.exists():
+        return None
+    import torch
+    st = torch.load(path, weights_only=False)
+    if st.get("args") != _signature(a):
+        diff = sorted(k for k in set(st.get("args", {})) | set(_signature(a))
+                      if st.get("args", {}).get(k) != _signature(a).get(k))
+        raise ValueError(f"{path} was made with other arguments ({', '.join(diff)}): run with "
+                         "those, or --force to start over")
+    agent.actor.load_state_dict(st["actor"])
+    agent.norm.load_state_dict(st["norm"])
+    agent.sync_norm()
+    rng.bit_generator.state = st["rng"]
+    torch.set_rng_state(st["torch_rng"])
+    print(f"dagger: resuming {rd} after round {st['iteration']} ({st['episodes']} episodes)",
+          flush=True)
+    return st
+
+
 def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     import torch
@@ -269,17 +327,24 @@ def main(argv=None) -> int:
     rd.mkdir(parents=True, exist_ok=True)
     cmd = "python -m etcc_training.dagger " + " ".join(
         shlex.quote(x) for x in (argv if argv is not None else sys.argv[1:]))
-    X_all, Y_all, W_all, log = [], [], [], []
-    ep = 0
-    t0 = time.time()
+    if a.force:
+        (rd / CHECKPOINT).unlink(missing_ok=True)
+    try:
+        st = _resume(rd, a, agent, rng)
+    except (OSError, ValueError, RuntimeError) as e:
+        print(f"dagger: {e}", file=sys.stderr)
+        return 2
+    X_all, Y_all, W_all = st["data"] if st else ([], [], [])
+    log, ep, t0 = (st["log"], st["episodes"], time.time() - st["elapsed_s"]) if st else (
+        [], 0, time.time())
 
     def policy_fn(x):
         with torch.no_grad():
             return agent.actor(torch.as_tensor(x, dtype=torch.float32)).numpy()
 
     val_seeds = [world_seed(VAL_SEED, i) for i in range(a.val_episodes)]
-    best = (-1.0, -1, None)            # (validation success, round, actor weights) exported
-    for it in range(a.iterations + 1):
+    best = st["best"] if st else (-1.0, -1, None)   # (validation success, round, weights)
+    for it in range(st["iteration"] + 1 if st else 0, a.iterations + 1):
         beta = 1.0 if it == 0 else a.beta * 0.5 ** (it - 1)
         oks, r1s = [], []
         for n in Ns:
@@ -298,16 +363,10 @@ def main(argv=None) -> int:
                    None if a.fail_weight == 1.0 else np.concatenate(W_all))
         val = {n: rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
                           cfg.obs_layout, n) for n in Ns}
-        vmean = {k: float(np.mean([val[n][3][k].mean() for n in Ns]))
-                 for k in ("reward1", "error", "talk")}
         row = {"iteration": it, "beta": beta, "samples": int(len(Xc)), "episodes": ep,
                "rollout_success": float(ok.mean()),
-               "rollout_reward1": float(r1.mean()), "fit_loss": loss,
-               "val_success": float(np.mean([val[n][2].mean() for n in Ns])),
-               "val_reward1": vmean["reward1"], "val_error": vmean["error"],
-               "val_talk": vmean["talk"], "wall_s": round(time.time() - t0, 1)}
-        if len(Ns) > 1:
-            row["val_success_n"] = {str(n): float(val[n][2].mean()) for n in Ns}
+               "rollout_reward1": float(r1.mean()), "fit_loss": loss, **_val_figures(val),
+               "wall_s": round(time.time() - t0, 1)}
         log.append(row)
         print(f"iteration {it}/{a.iterations}: beta {beta:.2f}, {len(Xc)} samples, fit loss "
               f"{loss:.4f}, rollout success {100 * ok.mean():.0f} %, validation success "
@@ -317,12 +376,15 @@ def main(argv=None) -> int:
         (rd / "dagger_log.json").write_text(json.dumps(log, indent=2) + "\n")
         if a.select == "best" and row["val_success"] >= best[0]:
             best = (row["val_success"], it, copy.deepcopy(agent.actor.state_dict()))
+        _save_checkpoint(rd, a, it, ep, (X_all, Y_all, W_all), log, best, agent, rng,
+                         time.time() - t0)
     if a.select == "last":
         best = (log[-1]["val_success"], a.iterations, None)
     else:
         agent.actor.load_state_dict(best[2])
     training = _training_record(a, cmd, cfg, task, teacher, Ns, ep, t0, val_seeds, best, log)
     export_policy(agent, cfg, task, N, rd / "policy", training)
+    (rd / CHECKPOINT).unlink(missing_ok=True)
     print(f"exported {rd / 'policy'}")
     return 0
 

@@ -75,6 +75,7 @@ LOG_OUT, LOG_ERR = "sweep-stdout.log", "sweep-stderr.log"
 PY_TOKEN = "@PYTHON@"               # replaced by the Ray worker's own interpreter
 TIMES_FILE = "sweep-times.jsonl"     # one {"start", "end", "rc", "node"} line per attempt
 ROOT = Path(__file__).resolve().parents[3]
+DAGGER_CHECKPOINT = "dagger_checkpoint.pt"   # dagger.CHECKPOINT (tests/test_sweep.py checks)
 DAGGER_ITERATIONS = 5                # dagger.py's --iterations default (for its progress)
 
 _TOP_KEYS = {"sweep_dir", "max_concurrent", "ray", "grids"}
@@ -238,7 +239,8 @@ def _read_yaml(p: Path):
 
 
 def run_state(spec: RunSpec, rd: Path) -> tuple[str, str]:
-    """(state, why): ``done`` (skip), ``resume`` (train: continue from checkpoint.pt), ``restart``
+    """(state, why): ``done`` (skip), ``resume`` (train: continue from checkpoint.pt; dagger: from
+    dagger_checkpoint.pt, the same argv), ``restart``
     (files of an attempt that left nothing to continue: start over) or ``new``."""
     if spec.trainer == "train":
         summ = _read_yaml(rd / "summary.yaml")
@@ -260,6 +262,8 @@ def run_state(spec: RunSpec, rd: Path) -> tuple[str, str]:
         return "new", ""
     if (rd / spec.done_file).exists():
         return "done", f"finished: {spec.done_file} exists"
+    if spec.trainer == "dagger" and (rd / DAGGER_CHECKPOINT).is_file():
+        return "resume", "goes on after its last finished round (dagger_checkpoint.pt)"
     if rd.is_dir() and any(rd.iterdir()):
         return "restart", f"no {spec.done_file} yet: runs again from the start"
     return "new", ""
