@@ -300,18 +300,23 @@ class SimNode(Node):
         )
         self.twist_pubs[body].publish(t)
 
-    def _frame_msg(self, st, stamp) -> MocapFrame:
+    def _bodies(self, st) -> list:
+        """``(name, position, yaw, velocity, yaw rate)`` of the payload and every robot: what the
+        per-body topics and the frame publish, built once per frame."""
+        payload = (topics.PAYLOAD, st.payload_pos, st.payload_yaw, st.payload_vel, st.payload_omega)
+        return [payload] + [
+            (r, st.agent_pos[i], st.agent_yaw[i], st.agent_vel[i], st.agent_omega[i])
+            for i, r in enumerate(self.robots)
+        ]
+
+    def _frame_msg(self, bodies, stamp) -> MocapFrame:
         """The frame as one MocapFrame: the same bodies, values and stamp as the per-body topics."""
         m = MocapFrame()
         m.header.stamp, m.header.frame_id = stamp, topics.WORLD_FRAME
         m.frame = self.frame & 0xFFFFFFFF
-        m.bodies = [topics.PAYLOAD, *self.robots]
-        bodies = [(st.payload_pos, st.payload_yaw, st.payload_vel, st.payload_omega)] + [
-            (st.agent_pos[i], st.agent_yaw[i], st.agent_vel[i], st.agent_omega[i])
-            for i in range(len(self.robots))
-        ]
+        m.bodies = [b[0] for b in bodies]
         poses, twists = [], []
-        for pos, yaw, vel, omega in bodies:     # the values _publish_body puts in its messages
+        for _, pos, yaw, vel, omega in bodies:  # the values _publish_body puts in its messages
             poses += [float(pos[0]), float(pos[1]), 0.0, *_quat(yaw)]
             twists += [float(vel[0]), float(vel[1]), 0.0, 0.0, 0.0, float(omega)]
         m.poses, m.twists = poses, twists
@@ -319,14 +324,10 @@ class SimNode(Node):
 
     def publish_frame(self) -> None:
         st, stamp = self.world.state, self._stamp()
-        self._publish_body(
-            topics.PAYLOAD, st.payload_pos, st.payload_yaw, st.payload_vel, st.payload_omega, stamp
-        )
-        for i, r in enumerate(self.robots):
-            self._publish_body(
-                r, st.agent_pos[i], st.agent_yaw[i], st.agent_vel[i], st.agent_omega[i], stamp
-            )
-        self.frame_pub.publish(self._frame_msg(st, stamp))
+        bodies = self._bodies(st)
+        for name, pos, yaw, vel, omega in bodies:
+            self._publish_body(name, pos, yaw, vel, omega, stamp)
+        self.frame_pub.publish(self._frame_msg(bodies, stamp))
         for i, r in enumerate(self.robots):
             w = WrenchStamped()
             w.header.stamp, w.header.frame_id = stamp, topics.WORLD_FRAME
