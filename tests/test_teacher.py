@@ -174,3 +174,32 @@ def test_teacher_settings_parse_by_field_type(task):
     for bad in (["route=0.5"], ["no_such=1"], ["route"], ["slow_at_goal_only=yes"]):
         with pytest.raises(ValueError, match="--teacher-set"):
             teacher_settings(task, bad)
+
+
+@pytest.mark.parametrize("at", [0, 1])
+def test_partner_is_located_on_its_slot_even_when_both_slots_turn_the_same_way(task, at):
+    # goal 35 deg off the long edge 2's inward normal: the push leans 20 deg (cone_deg) and the
+    # rest is steered out by shifting both slots 0.3 m along the edge, so both lie on one side
+    # of the torque-free point and their torques have one sign. The partner pushes at slot `at`;
+    # the agent (not touching, 1.3 m away) reads its share of that wrench in c_i and marks that
+    # slot only (+10 path cost); the sign-of-c_T rule (partner_locate=False) marked both.
+    t = TransportTeacher(task)
+    A, T, n, L, foot = t.edges[2]
+    ang = math.atan2(-n[1], -n[0]) - math.radians(35)
+    payload, agent = (2.5, 2.5), (2.5, 1.2)
+    goal = (payload[0] + 0.8 * math.cos(ang), payload[1] + 0.8 * math.sin(ang))
+    sc0 = t._scene(_obs(payload, agent, 0.0, goal), goal, 0.0)
+    best, delta = t._pushing_edge(sc0, False, 0)
+    assert best == 2 and math.degrees(abs(delta)) == pytest.approx(35, abs=0.5)
+    slots = t._push_slots(best, delta)
+    assert slots[0][3] * slots[1][3] > 0                       # one torque sign for both
+    k, ts, f, tau, hb = slots[at]
+    F = (4.3 * hb[0], 4.3 * hb[1])
+    q = (A[0] + ts * T[0], A[1] + ts * T[1])
+    c = (0.5 * F[0], 0.5 * F[1], 0.5 * (q[0] * F[1] - q[1] * F[0]))   # two agents: c = f_j / 2
+    sc = t._scene(_obs(payload, agent, 0.0, goal, c=c), goal, 0.0)
+    free = t._slot_costs(sc, slots, False)
+    marked = np.subtract(t._slot_costs(sc, slots, True), free)
+    assert list(marked) == [10.0 if i == at else 0.0 for i in range(2)]
+    old = TransportTeacher(task, partner_locate=False)
+    assert list(np.subtract(old._slot_costs(sc, slots, True), free)) == [10.0, 10.0]

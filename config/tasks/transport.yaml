@@ -83,9 +83,11 @@ success:
   yaw_tol_deg: null   # yaw not controlled
 
 randomization:        # per-episode payload randomisation for robustness training; off by default
-  enabled: false
-  mass_scale: [0.8, 1.2]             # +-20 %: the paper calls the payload's mass "unknown"
-  moment_scale: [0.8, 1.2]           # +-20 %
-  ground_friction_scale: [0.7, 1.3]  # floors differ more than masses; at 1.3 two agents still
-                                     # out-push friction (12.8 N < 17.2 N)
+  enabled: false       # (dagger.py --randomize turns it on for the training rollouts)
+  mass_scale: [0.7, 1.3]             # +-30 %: the paper calls the payload's mass "unknown"; the
+                                     # range issue 10 asks the policy to hold over (was +-20 %)
+  moment_scale: [0.7, 1.3]           # as the mass
+  ground_friction_scale: [0.6, 1.3]  # floors differ more than masses (issue 10's range; was
+                                     # 0.7..1.3); at 1.3 two agents still out-push friction
+                                     # (12.8 N < 17.2 N)
   contact_friction_scale: [0.7, 1.3]

@@ -27,9 +27,10 @@ payload against its 9.8 N floor friction, two can; one agent off-centre can turn
    coasts 8 cm from 0.4 m/s once released, stops at the goal (braking).
 4. **Partner.** An agent not touching the payload reads its estimate: with the link on,
    ``c_i = (f_i + f_j) / 2 = f_j / 2`` (two agents, gain 0.5, ``core.consensus``), so a large
-   ``c_F`` means the partner pushes, on the edge whose normal ``c_F`` points along and on the
-   side ``sign(c_T)``; the agent then takes the other slot. Without communication ``c_i = f_i =
-   0`` and both may head for the same slot (measured: ``python -m etcc_sim.teacher_eval``).
+   ``c_F`` means the partner pushes, on the edge whose normal ``c_F`` points along, at the
+   point of that edge where a push ``c_F`` has the torque ``c_T`` (``partner_locate``); the
+   agent then takes the other slot. Without communication ``c_i = f_i = 0`` and both may head
+   for the same slot (measured: ``python -m etcc_sim.teacher_eval``).
 5. **Travel** to a slot's stand-off point along the shortest path around the payload inflated
    by the agent's radius plus a margin (a convex polygon: straight when the segment is clear,
    else via the hull of the start, the target and the inflated vertices), forward only (a
@@ -77,15 +78,37 @@ class TeacherParams:
             friction deceleration (mu g = 0.98) so it stays pressed against the agents.
         stop_dist: stop pushing within this distance of the goal [m].
         v_min_push: least pushing speed [m/s] (moves the payload against stiction).
+        cone_deg: the push direction is the goal direction clipped to within this many degrees
+            of the pushing edge's inward normal; the rest of the misalignment is steered out by
+            turning the payload (``steer_gain``). 20: a narrower cone steers more by turning,
+            which brings heavy payloads in and spins light ones off. Dev seeds 1000..1199,
+            full, 15 s, with ``partner_locate`` (nominal / mass x0.7 / x1.3 / floor friction
+            x0.6 / x1.3): 20 deg 96.0 / 95.5 / 88.0 / 92.0 / 90.0 %; 15 deg 96.0 / 92.0 / 89.0 /
+            85.0 / - %; 10 deg 98.0 / 81.5 / 91.0 / 81.0 / 91.0 %; 0 deg 88.5 % nominal. At 20
+            deg the push leans on the contact's tangential friction (mu 0.3: a 16.7 deg cone),
+            so the payload slides off the push line a little; most failures of a heavy
+            payload pass the goal 0.10-0.13 m to the side (traces of dev seeds,
+            docs/training.md).
         partner_force: |c_F| above this [N] means the partner pushes (agent not touching).
         partner_torque: |c_T| above this [N m] tells the partner's side (a partner pushing
-            near the torque-free point flips the sign of its small torque step to step).
+            near the torque-free point flips the sign of its small torque step to step); only
+            with ``partner_locate`` False.
+        partner_locate: the partner's slot is the one nearest the contact point that ``c_T /
+            c_F`` puts on the edge (``_partner_slot``; True since 2026-12-22, fourth session).
+            False: the first rule, the slots whose torque has the sign of ``c_T``; when the
+            steering shift puts both slots on one side of the torque-free point (|shift| >
+            ``lateral``) both were marked and the agent headed for the partner's, hovering
+            there for seconds. Dev seeds 1000..1199, full, 15 s (nominal / mass x0.7 / x1.3 /
+            floor friction x0.6 / x1.3): 93.0 / 93.5 / 79.5 / 89.5 / 82.0 % -> 96.0 / 95.5 /
+            88.0 / 92.0 / 90.0 %; nocom (no partner information) the same either way.
         touch_gap: an agent within this gap [m] of the payload counts as touching.
         talk_range: alpha = +1 within this distance [m] of the payload when not touching:
             0.05, the last few cm of the approach, where the slot is settled (0.45 had the
             link on in 69 % of the steps under the ours scheme, dev seeds 1000..1099, with
             98 % success; 0.1: 48 %, 97 %; 0.05: 14 %, 97 %).
-        steer_gain: slow-down of the non-steering pusher per radian of misalignment.
+        steer_gain: shift [m per rad] of both push slots along the edge, away from the torque-free
+            point, per radian of misalignment beyond ``cone_deg``: a torque that turns the
+            payload's normal towards the goal; at most ``steer_max`` [m].
         slow_at_goal_only: travel slows down near the stand-off point only (True), not at
             every waypoint of the path around the payload (False, the first version: the
             waypoints lie a few cm apart on the inflated outline, so agents crept at 0.3 v_max
@@ -147,6 +170,7 @@ class TeacherParams:
     route: int = 0
     route_margin: float = math.inf
     back_taper_deg: float = 0.0
+    partner_locate: bool = True
 
 
 @dataclass(slots=True)
@@ -366,12 +390,37 @@ class TransportTeacher:
             sx = Ak[0] + t * Tk[0] + nk[0] * (self.r + p.standoff)
             sy = Ak[1] + t * Tk[1] + nk[1] * (self.r + p.standoff)
             cst = self._path_len(sc.abx, sc.aby, sx, sy)
-            if partner:
+            if partner and not p.partner_locate:
                 along = (-nk[0] * sc.cfbx - nk[1] * sc.cfby) / math.hypot(sc.cfbx, sc.cfby)
                 if along > 0.8 and sc.cT * tau > 0 and abs(sc.cT) > p.partner_torque:
                     cst += 10.0
             cost.append(cst)
+        if partner and p.partner_locate:
+            taken = self._partner_slot(sc, slots)
+            if taken is not None:
+                cost[taken] += 10.0
         return cost
+
+    def _partner_slot(self, sc: _Scene, slots: list):
+        """The slot the partner pushes, located from the estimate: a push ``F`` at ``A + t T`` on
+        an edge has torque ``cross(A, F) + t cross(T, F)`` about the centroid, so ``c_T`` and
+        ``c_F`` (the same share of the partner's wrench, whatever the share) give ``t``; the slot
+        on an edge whose inward normal ``c_F`` points along (cos > 0.8) nearest that ``t``, or
+        None. (The first rule, ``partner_locate=False``, took the slot whose torque has the sign
+        of ``c_T``: when the steering shift puts both slots on one side of the torque-free point
+        both have that sign, both were marked, and the agent headed for the partner's.)"""
+        fx, fy = sc.cfbx, sc.cfby
+        fn = math.hypot(fx, fy)
+        best = None
+        for idx, (k, t, f, tau, hb) in enumerate(slots):
+            Ak, Tk, nk, Lk, _ = self.edges[k]
+            den = _cross(Tk[0], Tk[1], fx, fy)
+            if (-nk[0] * fx - nk[1] * fy) / fn <= 0.8 or abs(den) < 0.5 * fn:
+                continue
+            tp = (sc.cT - _cross(Ak[0], Ak[1], fx, fy)) / den
+            if best is None or abs(t - tp) < best[0]:
+                best = (abs(t - tp), idx)
+        return None if best is None else best[1]
 
     def _heading(self, sc: _Scene, slot, on_edge: bool, turning: bool):
         """``(hx, hy, speed, far)``: the wanted direction (payload frame) and speed, pushing
