@@ -12,7 +12,7 @@ Stdout only.
 """
 from __future__ import annotations
 
-import sys
+import argparse
 
 import numpy as np
 
@@ -59,4 +59,7 @@ def main(paths) -> None:
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:] or ["policies/transport_ours"])
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("policies", nargs="*", default=["policies/transport_ours"],
+                    help="policy directories (default: policies/transport_ours)")
+    main(ap.parse_args().policies)
