@@ -1,0 +1,107 @@
+"""Does training on randomised payloads keep transport students up off-nominal? (issue 10)
+
+    source .venv/bin/activate && source install/setup.bash
+    S=policies/sweeps
+    python benchmarks/transport_randomize.py \
+        --group rev0 $S/transport_dagger_rev0/transport_ours_s{0,1,2}/policy \
+        --group v3 $S/transport_dagger_v3/transport_ours_s{0,1,2}/policy \
+        --out benchmarks/transport_randomize
+
+Every policy runs M episodes (default 300) at its training N under the nominal payload and under
+the four fixed conditions of `etcc evaluate --robustness` (payload mass and moment x0.7 / x1.3,
+floor friction x0.6 / x1.3; `evaluate.scaled_task`, randomisation off), on validation seeds:
+run seed 99's range, episodes 1000.. (past the 100 DAgger validates on and the 100..299 of
+`transport_stalls.py`; never the evaluation seeds, so choosing a sweep by this does not tune the
+shipped evaluation). The same worlds for every policy and condition. Writes OUT.json and OUT.md:
+success within 0.1 m per policy and condition, and per group the mean and standard deviation
+over its seeds. A difference of two 300-trial rates near 90 % has a standard error of ~2.4 points.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+
+from etcc_agent.core.policy import load_policy
+from etcc_agent.core.task import load_task
+from etcc_training.evaluate import ROBUSTNESS, condition_label, run_trials, scaled_task
+from etcc_training.train import world_seed
+
+SEED_BASE = world_seed(99, 1000)
+
+
+def _conditions():
+    conds = ROBUSTNESS["transport"]["conditions"]
+    return [("nominal", None, None)] + [(condition_label("transport", f, x), f, x)
+                                        for f, x in conds]
+
+
+def measure(path: str, trials: int) -> dict:
+    base = load_task("transport")
+    pol = load_policy(path)
+    n = int(pol.manifest.get("n_agents_trained") or base.team.n_default)
+    out = {}
+    for label, field, factor in _conditions():
+        task = base.with_randomization(False) if field is None else scaled_task(base, field, factor)
+        res, _ = run_trials(task, pol, pol.manifest["scheme"], n, trials, seed_base=SEED_BASE)
+        out[label] = float(res["success"].mean())
+    return out
+
+
+def _md(report: dict) -> str:
+    labels = [c[0] for c in _conditions()]
+    L = ["# Transport students off-nominal: randomised training or not", "",
+         f"`{report['command']}` at {report['git_commit']}, {report['trials']} episodes per "
+         "policy and condition on validation seeds (run 99, episodes "
+         f"{report['episodes'][0]}..{report['episodes'][1]}), {report['minutes']:.0f} min.", "",
+         "Success within 0.1 m at 15 s [%]:", "",
+         "| group | policy | " + " | ".join(labels) + " |",
+         "|---" * (len(labels) + 2) + "|"]
+    for g, rows in report["groups"].items():
+        for path, r in rows.items():
+            L.append(f"| {g} | `{path}` | " + " | ".join(f"{100 * r[k]:.1f}" for k in labels)
+                     + " |")
+        m = {k: np.array([r[k] for r in rows.values()]) for k in labels}
+        L.append(f"| **{g}** | mean +- sd over {len(rows)} | "
+                 + " | ".join(f"**{100 * v.mean():.1f}** +- {100 * v.std():.1f}"
+                              for v in m.values()) + " |")
+    return "\n".join(L) + "\n"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--group", nargs="+", action="append", required=True,
+                    metavar=("NAME", "POLICY"), help="a name and its policy directories")
+    ap.add_argument("--trials", type=int, default=300)
+    ap.add_argument("--out", type=Path, default=Path("benchmarks/transport_randomize"))
+    a = ap.parse_args(argv)
+    t0 = time.time()
+    groups = {}
+    for name, *paths in a.group:
+        if not paths:
+            ap.error(f"--group {name}: no policy directories")
+        groups[name] = {}
+        for p in paths:
+            groups[name][p] = measure(p, a.trials)
+            print(f"{name} {p}: " + ", ".join(f"{k} {100 * v:.1f} %"
+                                              for k, v in groups[name][p].items()), flush=True)
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
+                            text=True).stdout.strip() or "unknown"
+    report = {"command": "python benchmarks/transport_randomize.py "
+                         + " ".join(f"--group {g} " + " ".join(r) for g, r in groups.items())
+                         + f" --trials {a.trials}",
+              "git_commit": commit, "trials": a.trials,
+              "episodes": [SEED_BASE % 10**7, SEED_BASE % 10**7 + a.trials - 1],
+              "minutes": (time.time() - t0) / 60, "groups": groups}
+    a.out.with_suffix(".json").write_text(json.dumps(report, indent=1) + "\n")
+    a.out.with_suffix(".md").write_text(_md(report))
+    print(f"-> {a.out}.json, {a.out}.md")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
