@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - -2.0189050431440592e-10
-  - 4.2088166285481066e-10
-  - 0.623230516910553
-  - 1.0454750398736223e-09
-  - -2.4715405277930813e-09
-  - -0.0005351802101358771
-  - 0.0035714590921998024
-  - -0.02906489558517933
-  - 0.0001869421685114503
-  - -0.07838445901870728
-  - -0.00349250971339643
-  - -0.03697649762034416
+  - 3.7163404298379277e-11
+  - 1.462930471207713e-11
+  - 0.6149672269821167
+  - -2.0189308558293817e-10
+  - 8.480646740416375e-12
+  - -0.0001187833258882165
+  - 0.0009450196521356702
+  - 0.0062528434209525585
+  - 0.028630180284380913
+  - -0.022594237700104713
+  - 0.023483430966734886
+  - 0.014206310734152794
   std:
-  - 0.010022362694144249
-  - 0.010022361762821674
-  - 0.6402950286865234
-  - 0.010022435337305069
-  - 0.010022390633821487
-  - 0.1382097750902176
-  - 0.44258686900138855
-  - 0.6936874389648438
-  - 1.6540507078170776
-  - 4.342243671417236
-  - 1.5087926387786865
-  - 3.141216993331909
+  - 0.010017678141593933
+  - 0.010017678141593933
+  - 0.6295081973075867
+  - 0.01001768559217453
+  - 0.010017681866884232
+  - 0.13923925161361694
+  - 0.42859888076782227
+  - 0.7120044231414795
+  - 1.6373215913772583
+  - 4.3360066413879395
+  - 1.528261661529541
+  - 3.1947333812713623
   clip: 10.0
 action:
   layout:
@@ -69,15 +69,16 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_training.dagger --task rotation --scheme etc --seed 1 --run-dir runs/sweeps/rotation_dagger_cos/rotation_etc_s1
-    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize
+  command: python -m etcc_training.dagger --task rotation --scheme etc --seed 2 --run-dir runs/sweeps/rotation_dagger_mixn/rotation_etc_s2
+    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize --n-agents
+    5 3
   preset: fast_guided_ego
   config:
     task: rotation
     scheme: etc
     n_agents: 5
     randomization: false
-    seed: 1
+    seed: 2
     obs_layout: ego_abs
     episodes: 100000
     max_minutes: 0.0
@@ -121,14 +122,17 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 600
-  env_steps: 120000
+  episodes: 1200
+  env_steps: 240000
   gradient_updates: 48000
-  wall_time_s: 1549.2
-  seed: 1
+  wall_time_s: 1417.7
+  seed: 2
+  n_agents:
+  - 5
+  - 3
   train_world_seeds:
-  - 10000000
-  - 10000599
+  - 20000000
+  - 20001199
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -138,7 +142,7 @@ training:
       w_moving: 0.005
       c_pushing: 0.3
       talk_until_deg: 10.0
-  git_commit: e4fb1c1338b12a7af3082f4c51c8fcf3f74853da
+  git_commit: c07e6dbe9a472217fa7f69627f0aa84af8fcc1cf
   selected_iteration: 2
   select: last
   randomization:
@@ -156,116 +160,125 @@ training:
     - 1.3
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/rotation_dagger_cos/rotation_etc_s1
+  run_dir: runs/sweeps/rotation_dagger_mixn/rotation_etc_s2
   dagger_log:
   - iteration: 0
     beta: 1.0
-    samples: 200000
-    episodes: 200
-    rollout_success: 0.89
-    rollout_reward1: -123.42076324292526
-    fit_loss: 0.014067496173083782
-    val_success: 0.88
-    val_reward1: -122.74046054937486
-    val_error: 0.15950233036047903
-    val_talk: 0.1856500000000001
-    wall_s: 363.4
+    samples: 320000
+    episodes: 400
+    rollout_success: 0.95
+    rollout_reward1: -122.88702927554284
+    fit_loss: 0.00957377627491951
+    val_success: 0.645
+    val_reward1: -143.90651079293087
+    val_error: 0.3877844874490709
+    val_talk: 0.25694500000000015
+    val_success_n:
+      '5': 0.7
+      '3': 0.59
+    wall_s: 464.8
   - iteration: 1
     beta: 0.5
-    samples: 400000
-    episodes: 400
-    rollout_success: 0.87
-    rollout_reward1: -130.0904520718572
-    fit_loss: 0.006955113727599382
-    val_success: 0.95
-    val_reward1: -113.03008413463631
-    val_error: 0.08230357942116732
-    val_talk: 0.15814000000000006
-    wall_s: 1167.1
+    samples: 640000
+    episodes: 800
+    rollout_success: 0.8475
+    rollout_reward1: -129.5840522132451
+    fit_loss: 0.007341661956161261
+    val_success: 0.945
+    val_reward1: -125.20124121464829
+    val_error: 0.09783604746927563
+    val_talk: 0.2158600000000001
+    val_success_n:
+      '5': 0.95
+      '3': 0.94
+    wall_s: 922.5
   - iteration: 2
     beta: 0.25
-    samples: 600000
-    episodes: 600
-    rollout_success: 0.94
-    rollout_reward1: -115.95579752617257
-    fit_loss: 0.004605930298566818
-    val_success: 0.95
-    val_reward1: -113.76792575825097
-    val_error: 0.09838545678504121
-    val_talk: 0.16568000000000008
-    wall_s: 1549.2
+    samples: 960000
+    episodes: 1200
+    rollout_success: 0.93
+    rollout_reward1: -124.92174534534927
+    fit_loss: 0.008429670706391335
+    val_success: 0.96
+    val_reward1: -122.3557817367173
+    val_error: 0.08132485967604672
+    val_talk: 0.20174666666666677
+    val_success_n:
+      '5': 0.95
+      '3': 0.97
+    wall_s: 1417.0
 evaluation:
   command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_mixn --ship-median --seed-trials
     500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 11:40:27'
+  time: '2026-12-22 15:01:02'
   seeds:
   - 1000000000
   - 1000000999
   trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 15.666469
-      success: 0.819
-      C: 2039.2
-      P: 10.983883
+      E_deg: 4.50175
+      success: 0.964
+      C: 1508.55
+      P: 11.385062
       R_c: 1.0
       std:
-        E_deg: 30.356991
-        C: 1916.193403
-        P: 2.681984
+        E_deg: 15.091111
+        C: 1124.451684
+        P: 2.624813
         R_c: 0.0
     '4':
-      E_deg: 7.296179
-      success: 0.923
-      C: 2177.98
-      P: 10.062514
-      R_c: 0.998757
+      E_deg: 4.792747
+      success: 0.954
+      C: 1967.14
+      P: 10.140356
+      R_c: 0.999069
       std:
-        E_deg: 20.311695
-        C: 2298.888995
-        P: 1.859852
-        R_c: 0.006558
+        E_deg: 15.15189
+        C: 1916.600788
+        P: 1.924465
+        R_c: 0.004788
     '5':
-      E_deg: 7.383862
+      E_deg: 7.253606
       success: 0.929
-      C: 2328.46
-      P: 9.575242
-      R_c: 0.999271
+      C: 2304.46
+      P: 9.534876
+      R_c: 0.999231
       std:
-        E_deg: 20.971534
-        C: 2706.054907
-        P: 1.3838
-        R_c: 0.004092
+        E_deg: 20.625286
+        C: 2718.638281
+        P: 1.293439
+        R_c: 0.004605
     '6':
-      E_deg: 5.778752
+      E_deg: 5.759288
       success: 0.948
-      C: 2177.06
-      P: 9.247363
-      R_c: 0.562489
+      C: 2189.81
+      P: 9.255591
+      R_c: 0.567235
       std:
-        E_deg: 18.013156
-        C: 2498.768577
-        P: 1.167387
-        R_c: 0.491279
+        E_deg: 17.991663
+        C: 2560.347798
+        P: 1.24552
+        R_c: 0.492336
     '7':
-      E_deg: 4.869561
-      success: 0.959
-      C: 2324.37
-      P: 9.065589
-      R_c: 0.263277
+      E_deg: 4.187236
+      success: 0.967
+      C: 2162.21
+      P: 9.011272
+      R_c: 0.258804
       std:
-        E_deg: 16.004637
-        C: 2889.161826
-        P: 1.161798
-        R_c: 0.439189
+        E_deg: 14.309916
+        C: 2524.512424
+        P: 1.028651
+        R_c: 0.435647
     '8':
-      E_deg: 2.209212
-      success: 0.992
-      C: 2009.09
-      P: 8.822177
-      R_c: 0.107863
+      E_deg: 3.099229
+      success: 0.981
+      C: 2173.93
+      P: 8.8
+      R_c: 0.106469
       std:
-        E_deg: 7.3271
-        C: 1685.667923
-        P: 1.074553
-        R_c: 0.308298
+        E_deg: 11.204401
+        C: 2428.890562
+        P: 1.089748
+        R_c: 0.307298

@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - -1.4871497366897302e-09
-  - 9.560577884926147e-10
-  - 0.5358364582061768
-  - 8.694095221528642e-09
-  - -5.669154035103929e-09
-  - -0.00405165133997798
-  - -0.013223381713032722
-  - 0.021812038496136665
-  - -0.08043131232261658
-  - -0.07591173052787781
-  - 0.029016731306910515
-  - -0.06132614612579346
+  - -9.67464330869916e-10
+  - 5.821813586770475e-10
+  - 0.5827639698982239
+  - 5.73046099461294e-09
+  - -3.489658562116915e-09
+  - -0.0017090797191485763
+  - -0.006995461415499449
+  - 0.0011961846612393856
+  - -0.041691746562719345
+  - -0.030635114759206772
+  - 0.0074223242700099945
+  - -0.011055422946810722
   std:
-  - 0.010022361762821674
-  - 0.0100223608314991
-  - 0.6050482988357544
-  - 0.010022388771176338
-  - 0.01002237107604742
-  - 0.14409223198890686
-  - 0.4401792585849762
-  - 0.6888582110404968
-  - 1.6543774604797363
-  - 2.0263657569885254
-  - 1.0033726692199707
-  - 1.4538980722427368
+  - 0.010017678141593933
+  - 0.010017678141593933
+  - 0.6173481941223145
+  - 0.010017701424658298
+  - 0.010017686523497105
+  - 0.1427030712366104
+  - 0.42933085560798645
+  - 0.7122012972831726
+  - 1.6451503038406372
+  - 2.3419671058654785
+  - 1.1200603246688843
+  - 1.9367656707763672
   clip: 10.0
 action:
   layout:
@@ -69,8 +69,9 @@ network:
   outputs: 3
 training:
   method: dagger
-  command: python -m etcc_training.dagger --task rotation --scheme full --seed 0 --run-dir runs/sweeps/rotation_dagger_cos/rotation_full_s0
-    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize
+  command: python -m etcc_training.dagger --task rotation --scheme full --seed 0 --run-dir runs/sweeps/rotation_dagger_mixn/rotation_full_s0
+    --layout ego_abs --iterations 2 --episodes 200 --fit-steps 16000 --schedule cos --randomize --n-agents
+    5 3
   preset: fast_guided_ego
   config:
     task: rotation
@@ -121,14 +122,17 @@ training:
     checkpoint_minutes: 5.0
     checkpoint_replay: true
     progress: true
-  episodes: 600
-  env_steps: 120000
+  episodes: 1200
+  env_steps: 240000
   gradient_updates: 48000
-  wall_time_s: 1205.8
+  wall_time_s: 5972.7
   seed: 0
+  n_agents:
+  - 5
+  - 3
   train_world_seeds:
   - 0
-  - 599
+  - 1199
   validation_world_seeds:
   - 990000000
   - 990000099
@@ -138,7 +142,7 @@ training:
       w_moving: 0.005
       c_pushing: 0.3
       talk_until_deg: 10.0
-  git_commit: 771f9a5a90e317a8622c428bd688daa0bd83f909
+  git_commit: c07e6dbe9a472217fa7f69627f0aa84af8fcc1cf
   selected_iteration: 2
   select: last
   randomization:
@@ -156,116 +160,125 @@ training:
     - 1.3
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/rotation_dagger_cos/rotation_full_s0
+  run_dir: runs/sweeps/rotation_dagger_mixn/rotation_full_s0
   dagger_log:
   - iteration: 0
     beta: 1.0
-    samples: 200000
-    episodes: 200
-    rollout_success: 0.99
-    rollout_reward1: -105.80442435485587
-    fit_loss: 0.008076009340584278
-    val_success: 0.47
-    val_reward1: -143.79972112711474
-    val_error: 0.5886176238496901
-    val_talk: 0.20059000000000013
-    wall_s: 475.1
+    samples: 320000
+    episodes: 400
+    rollout_success: 0.9925
+    rollout_reward1: -118.31019115893814
+    fit_loss: 0.01542543526738882
+    val_success: 0.42500000000000004
+    val_reward1: -149.32150175517114
+    val_error: 0.6318629394636387
+    val_talk: 0.23047833333333345
+    wall_s: 500.3
+    val_success_n:
+      '5': 0.45
+      '3': 0.4
   - iteration: 1
     beta: 0.5
-    samples: 400000
-    episodes: 400
-    rollout_success: 0.65
-    rollout_reward1: -138.17056735581377
-    fit_loss: 0.014505364000797272
-    val_success: 0.96
-    val_reward1: -116.11546608599144
-    val_error: 0.06205383378996073
-    val_talk: 0.1680200000000001
-    wall_s: 844.2
+    samples: 640000
+    episodes: 800
+    rollout_success: 0.795
+    rollout_reward1: -132.5860551109789
+    fit_loss: 0.012442263774573803
+    val_success: 0.985
+    val_reward1: -122.89315565210511
+    val_error: 0.036818612596937715
+    val_talk: 0.18943166666666675
+    wall_s: 4157.2
+    val_success_n:
+      '5': 0.99
+      '3': 0.98
   - iteration: 2
     beta: 0.25
-    samples: 600000
-    episodes: 600
-    rollout_success: 0.94
-    rollout_reward1: -118.59386402467779
-    fit_loss: 0.011463905684649944
-    val_success: 0.99
-    val_reward1: -109.31225146478592
-    val_error: 0.02649363453552765
-    val_talk: 0.14133000000000007
-    wall_s: 1205.8
+    samples: 960000
+    episodes: 1200
+    rollout_success: 0.9675
+    rollout_reward1: -121.6233905486392
+    fit_loss: 0.01283877994865179
+    val_success: 0.985
+    val_reward1: -120.63701151539782
+    val_error: 0.03609816482790663
+    val_talk: 0.18317666666666677
+    wall_s: 5972.7
+    val_success_n:
+      '5': 1.0
+      '3': 0.97
 evaluation:
   command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_mixn --ship-median --seed-trials
     500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 11:40:27'
+  time: '2026-12-22 15:01:02'
   seeds:
   - 1000000000
   - 1000000999
   trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 6.546778
-      success: 0.909
+      E_deg: 2.487055
+      success: 0.98
       C: 6000.0
-      P: 11.819362
+      P: 11.518776
       R_c: 1.0
       std:
-        E_deg: 17.73656
+        E_deg: 8.653562
         C: 0.0
-        P: 3.149505
+        P: 2.729103
         R_c: 0.0
     '4':
-      E_deg: 2.687078
-      success: 0.976
-      C: 9986.43
-      P: 10.471926
+      E_deg: 1.302232
+      success: 1.0
+      C: 9983.8
+      P: 10.3833
       R_c: 1.0
       std:
-        E_deg: 9.318779
-        C: 109.849998
-        P: 2.228494
+        E_deg: 0.20343
+        C: 128.866468
+        P: 2.092063
         R_c: 0.0
     '5':
-      E_deg: 2.490952
-      success: 0.985
-      C: 12659.12
-      P: 9.877563
+      E_deg: 2.339225
+      success: 0.986
+      C: 12651.31
+      P: 9.809432
       R_c: 1.0
       std:
-        E_deg: 9.640776
-        C: 817.039154
-        P: 1.939652
+        E_deg: 9.278333
+        C: 812.268776
+        P: 1.757878
         R_c: 0.0
     '6':
-      E_deg: 31.249244
-      success: 0.623
-      C: 14152.84
-      P: 9.465329
-      R_c: 0.545325
+      E_deg: 26.980317
+      success: 0.678
+      C: 14220.09
+      P: 9.55531
+      R_c: 0.54841
       std:
-        E_deg: 38.962811
-        C: 1943.369038
-        P: 1.883919
-        R_c: 0.469205
+        E_deg: 37.659322
+        C: 2002.933407
+        P: 1.957833
+        R_c: 0.473784
     '7':
-      E_deg: 37.813579
-      success: 0.526
-      C: 16694.0
-      P: 10.330228
-      R_c: 0.291905
+      E_deg: 29.65734
+      success: 0.642
+      C: 16661.11
+      P: 9.967445
+      R_c: 0.28795
       std:
-        E_deg: 39.49635
-        C: 1264.232053
-        P: 2.947951
-        R_c: 0.406304
+        E_deg: 38.751601
+        C: 1296.63369
+        P: 2.393448
+        R_c: 0.413318
     '8':
-      E_deg: 33.382103
-      success: 0.556
-      C: 19549.78
-      P: 10.566007
-      R_c: 0.186425
+      E_deg: 23.008397
+      success: 0.726
+      C: 19442.2
+      P: 10.034986
+      R_c: 0.16108
       std:
-        E_deg: 38.153552
-        C: 1022.641945
-        P: 2.866742
-        R_c: 0.314283
+        E_deg: 35.809399
+        C: 1117.934496
+        P: 2.300186
+        R_c: 0.316071

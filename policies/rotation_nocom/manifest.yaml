@@ -210,75 +210,75 @@ training:
 evaluation:
   command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_mixn --ship-median --seed-trials
     500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 11:40:27'
+  time: '2026-12-22 15:01:02'
   seeds:
   - 1000000000
   - 1000000999
   trials_per_N: 1000
   per_N:
     '3':
-      E_deg: 25.221178
+      E_deg: 25.221031
       success: 0.701
       C: 0.0
       P: 10.096006
       R_c: 0.0
       std:
-        E_deg: 36.20972
+        E_deg: 36.209816
         C: 0.0
         P: 1.171281
         R_c: 0.0
     '4':
-      E_deg: 11.323785
+      E_deg: 11.324245
       success: 0.878
       C: 0.0
-      P: 9.74123
+      P: 9.739636
       R_c: 0.0
       std:
-        E_deg: 26.139411
+        E_deg: 26.139239
         C: 0.0
-        P: 1.153631
+        P: 1.152164
         R_c: 0.0
     '5':
-      E_deg: 7.859252
+      E_deg: 7.853361
       success: 0.922
       C: 0.0
-      P: 9.475163
+      P: 9.474295
       R_c: 0.0
       std:
-        E_deg: 21.530622
+        E_deg: 21.514002
         C: 0.0
-        P: 1.140376
+        P: 1.138832
         R_c: 0.0
     '6':
-      E_deg: 4.659336
-      success: 0.963
+      E_deg: 4.691416
+      success: 0.962
       C: 0.0
-      P: 9.239875
+      P: 9.229314
       R_c: 0.0
       std:
-        E_deg: 15.574813
+        E_deg: 15.605193
         C: 0.0
-        P: 1.229949
+        P: 1.186647
         R_c: 0.0
     '7':
-      E_deg: 4.530829
+      E_deg: 4.531093
       success: 0.963
       C: 0.0
-      P: 8.981101
+      P: 8.980789
       R_c: 0.0
       std:
-        E_deg: 15.138732
+        E_deg: 15.138648
         C: 0.0
-        P: 1.061104
+        P: 1.059888
         R_c: 0.0
     '8':
-      E_deg: 3.302374
-      success: 0.979
+      E_deg: 3.220976
+      success: 0.98
       C: 0.0
-      P: 8.748315
+      P: 8.752959
       R_c: 0.0
       std:
-        E_deg: 11.623359
+        E_deg: 11.35966
         C: 0.0
-        P: 1.051284
+        P: 1.060943
         R_c: 0.0
