@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import time
 from pathlib import Path
 
@@ -29,7 +28,7 @@ import numpy as np
 from etcc_agent.core.policy import load_policy
 from etcc_agent.core.task import load_task
 from etcc_training.evaluate import ROBUSTNESS, condition_label, run_trials, scaled_task
-from etcc_training.train import world_seed
+from etcc_training.train import git_commit, world_seed
 
 SEED_BASE = world_seed(99, 1000)
 
@@ -89,8 +88,7 @@ def main(argv=None) -> int:
             groups[name][p] = measure(p, a.trials)
             print(f"{name} {p}: " + ", ".join(f"{k} {100 * v:.1f} %"
                                               for k, v in groups[name][p].items()), flush=True)
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                            text=True).stdout.strip() or "unknown"
+    commit = git_commit(Path(__file__).resolve().parents[1])[:7]
     report = {"command": "python benchmarks/transport_randomize.py "
                          + " ".join(f"--group {g} " + " ".join(r) for g, r in groups.items())
                          + f" --trials {a.trials}",
