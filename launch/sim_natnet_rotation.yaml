@@ -5,7 +5,8 @@
 #   ./etcc launch launch/sim_natnet_rotation.yaml   then   ./etcc analyze out/launch_natnet_rotation_bag
 # Compare with launch/sim_rotation5.yaml (the simulator publishing the mocap topics itself).
 time_limit: 300
-env: {ROS_AUTOMATIC_DISCOVERY_RANGE: LOCALHOST}
+# one host: link topics best effort, as in launch/sim_rotation5.yaml (docs/ros_graph.md)
+env: {ROS_AUTOMATIC_DISCOVERY_RANGE: LOCALHOST, ETCC_LINK_QOS: best_effort}
 defaults:
   agent:     # every agent: a process names this block and gives its robot (launcher.py)
     run: [etcc_agent, agent_node]

@@ -5,6 +5,9 @@
 time_limit: 300
 env:
   ROS_AUTOMATIC_DISCOVERY_RANGE: LOCALHOST
+  # one host: link topics best effort (shared memory loses nothing; docs/ros_graph.md). The
+  # same for every process of the team: a reliable reader does not match a best-effort writer
+  ETCC_LINK_QOS: best_effort
 defaults:
   agent:     # every agent: a process names this block and gives its robot (launcher.py)
     run: [etcc_agent, agent_node]

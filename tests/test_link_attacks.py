@@ -60,18 +60,24 @@ class Attacker:
         self.tel = collections.defaultdict(dict)          # robot -> step -> telemetry
         self.newest_step = 0
         self.flood_times: list[float] = []
+        # whatever ETCC_LINK_QOS the team runs: a reliable writer reaches reliable and
+        # best-effort readers alike, a best-effort reader hears reliable and best-effort writers
+        from rclpy.qos import ReliabilityPolicy
+        send, listen = profile("link"), profile("link")
+        send.reliability, listen.reliability = (ReliabilityPolicy.RELIABLE,
+                                                ReliabilityPolicy.BEST_EFFORT)
         for i, a in enumerate(ROBOTS):
             for b in ROBOTS[i + 1:]:
                 key = topics.pair_key(a, b)
                 self.req_pub[key] = self.node.create_publisher(
-                    LinkRequest, topics.pair_request(a, b), profile("link"))
+                    LinkRequest, topics.pair_request(a, b), send)
                 self.est_pub[key] = self.node.create_publisher(
-                    Estimate, topics.pair_estimate(a, b), profile("link"))
+                    Estimate, topics.pair_estimate(a, b), send)
                 self.node.create_subscription(LinkRequest, topics.pair_request(a, b),
-                                              self._on_request, profile("link"))
+                                              self._on_request, listen)
                 if kind == "replay":     # (the flood must not flood this node itself)
                     self.node.create_subscription(Estimate, topics.pair_estimate(a, b),
-                                                  self._on_estimate, profile("link"))
+                                                  self._on_estimate, listen)
         for r in ROBOTS:
             self.node.create_subscription(AgentTelemetry, topics.telemetry(r),
                                           lambda m: self.tel[m.robot].__setitem__(m.step, m),
@@ -175,7 +181,11 @@ def _episode(tmp_path, name, attack=None, agent_params=None):
     atk = Attacker(attack, domain).start() if attack else None
     t0 = time.monotonic()
     try:
-        rc, summaries = EpisodeRun(cfg, log_dir=logs, out=open(os.devnull, "w")).run()
+        run = EpisodeRun(cfg, log_dir=logs, out=open(os.devnull, "w"))
+        # the team as on robots (reliable link topics), where an intruder would be: a one-host
+        # best-effort team lets DDS drop part of a 1 kHz flood before the agents see it
+        run.launcher.env["ETCC_LINK_QOS"] = "reliable"
+        rc, summaries = run.run()
     finally:
         if atk:
             atk.close()

@@ -76,6 +76,7 @@ def test_loss_and_delay_vs_performance(netns_ok, tmp_path):
     (tmp_path / "loss_table.json").write_text(json.dumps(rows, indent=1, default=str))
     for r in rows:
         assert r["steps"] == 200, r
+        assert r["link_qos"] == "reliable", r      # robots: not EpisodeRun's one-host default
         if r["switch"] == "hub":   # the switch saw the agents' traffic, and dropped about `loss`
             assert r["frames_from_agents"] > 1000
             assert abs(r["measured_loss"] - r["loss"]) < 0.05, r["measured_loss"]

@@ -71,6 +71,8 @@ class AgentNode(Node):
                      if p.name == "robot"]
             node_name = agent_node_name(given[-1] if given else None)
         super().__init__(node_name, **node_kwargs)
+        # team-wide, from the environment (topics.LINK_QOS_ENV); a bad value: exit 2, one line
+        self.link_reliability = topics.link_reliability()
         self.sm = self._make_step()
         self.robot = self.sm.robot
         self.wall = Clock(clock_type=ClockType.STEADY_TIME)
@@ -121,6 +123,7 @@ class AgentNode(Node):
                                 or (not sm.budget_given and sm.step_budget > 0)):
             self.sim_query = rosnode.SimModeQuery(self, self._on_sim_mode)
         rosnode.check_parameters(self, "agent_node")
+        self.get_logger().info(f"link topics {self.link_reliability} ({topics.LINK_QOS_ENV})")
 
     def _make_step(self) -> cs.ControlStep:
         """Read the parameters and build the control step (ValueError on a bad one)."""

@@ -6,6 +6,7 @@ their names from here. See docs/topics.md for the table.
 """
 from __future__ import annotations
 
+import os
 import re
 
 WORLD_FRAME = "world"
@@ -93,3 +94,30 @@ QOS = {
     "telemetry": dict(reliability="reliable", durability="volatile", depth=50),
     "status": dict(reliability="best_effort", durability="volatile", depth=5),
 }
+
+#: Reliability of the link topics (pair requests and estimates), team-wide: ``reliable`` (the
+#: default; robots on a network, where a lost request is repaired, config/dds/fastdds_lossy.xml)
+#: or ``best_effort`` (one host: shared memory loses nothing, and reliable delivery's heartbeats
+#: and acknowledgements cost 11-19 % of an agent's CPU at N = 8, benchmarks/graph_bench.md). The
+#: simulation launch files and ``etcc_tools.episode`` set best_effort. Every process of a team
+#: must use the same: DDS does not match a best-effort writer with a reliable reader.
+LINK_QOS_ENV = "ETCC_LINK_QOS"
+LINK_RELIABILITIES = ("reliable", "best_effort")
+
+
+def link_reliability(env=None) -> str:
+    """The link topics' reliability from ``ETCC_LINK_QOS`` (unset or empty: reliable);
+    ValueError for anything else."""
+    v = (os.environ if env is None else env).get(LINK_QOS_ENV, "").strip() or "reliable"
+    if v not in LINK_RELIABILITIES:
+        raise ValueError(f"{LINK_QOS_ENV}={v!r}: use one of {', '.join(LINK_RELIABILITIES)} "
+                         "(the same for every process of the team)")
+    return v
+
+
+def qos_settings(kind: str, env=None) -> dict:
+    """``QOS[kind]`` with the link reliability of ``link_reliability`` for ``link``."""
+    s = dict(QOS[kind])
+    if kind == "link":
+        s["reliability"] = link_reliability(env)
+    return s

@@ -12,6 +12,7 @@ import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from etcc_agent.topics import LINK_QOS_ENV
 from etcc_tools.launcher import Launcher, ProcessSpec
 
 
@@ -86,7 +87,10 @@ class EpisodeRun:
         env = {"ROS_AUTOMATIC_DISCOVERY_RANGE": os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE",
                                                                "LOCALHOST"),
                "ROS_DOMAIN_ID": str(cfg.domain_id if cfg.domain_id is not None
-                                    else os.environ.get("ROS_DOMAIN_ID", random.randint(20, 99)))}
+                                    else os.environ.get("ROS_DOMAIN_ID", random.randint(20, 99))),
+               # one host (discovery range LOCALHOST): shared memory loses nothing, so the link
+               # topics go best effort unless the caller chose (etcc_agent.topics.LINK_QOS_ENV)
+               LINK_QOS_ENV: os.environ.get(LINK_QOS_ENV) or "best_effort"}
         self.summaries: list[dict] = []
         self._out = out or sys.stdout
         self.launcher = Launcher(specs_for(cfg), time_limit=cfg.time_limit, env=env,

@@ -17,6 +17,7 @@ import random
 import time
 from pathlib import Path
 
+from etcc_agent.topics import LINK_QOS_ENV
 from etcc_tools import netns
 from etcc_tools.episode import EpisodeConfig, EpisodeRun
 from etcc_tools.launcher import find_executable
@@ -59,6 +60,10 @@ def run_trial(out_dir: str | Path, loss: float, delay: float, seed: int = 0, tas
                    seed=seed, workdir=out_dir) as net:
         buf = io.StringIO()
         run = EpisodeRun(cfg, out=_Tee(buf, log), log_dir=out_dir / "logs")
+        # robots on a network: the link topics' default reliability, not the one-host best
+        # effort of EpisodeRun (docs/ros_graph.md), unless the caller chose
+        link_qos = os.environ.get(LINK_QOS_ENV) or "reliable"
+        run.launcher.env[LINK_QOS_ENV] = link_qos
         for spec in run.launcher.specs:
             host = spec.params.get("robot", "sim") if spec.name.startswith("agent_") else "sim"
             spec.cmd, spec.run = net.wrap(host, [find_executable(*spec.run)]), None
@@ -70,7 +75,8 @@ def run_trial(out_dir: str | Path, loss: float, delay: float, seed: int = 0, tas
         backend_used = net.backend
     wall = time.monotonic() - t0
     row = {"loss": loss, "delay_s": delay, "seed": seed, "task": task, "n_agents": n_agents,
-           "switch": backend_used, "dds": dds, "rc": rc, "wall_s": round(wall, 1),
+           "switch": backend_used, "dds": dds, "link_qos": link_qos, "rc": rc,
+           "wall_s": round(wall, 1),
            "agent_timeouts": params, "switch_stats": stats}
     if rc != 0 or not summaries:
         row.update(ok=False, why=f"episode failed (rc {rc}); logs in {out_dir / 'logs'}")

@@ -22,7 +22,7 @@ QoS per topic (reliability and durability from ``etcc_agent.topics.QOS``, depth 
     /<robot>/contact_wrench          wrench     best effort
     /<robot>/cmd_vel                 cmd_vel    reliable
     /<robot>/etcc/telemetry          telemetry  reliable
-    /etcc/pair/<a>__<b>/request|estimate  link  reliable
+    /etcc/pair/<a>__<b>/request|estimate  link  reliable (best effort: ETCC_LINK_QOS)
     /etcc/goal, /etcc/estop          latched    reliable + transient local (gets the last value)
     /clock (record_clock)            best effort
     anything else selected           adapted to the publishers (as rosbag2 does)
@@ -69,7 +69,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rclpy.signals import SignalHandlerOptions
 from std_msgs.msg import String
 
-from etcc_agent.topics import CLOCK, QOS, RECORDER_MATCHED
+from etcc_agent.topics import CLOCK, RECORDER_MATCHED, qos_settings
 from etcc_tools.bag import BagError, BagWriter
 from etcc_tools.rosutil import msg_type
 
@@ -104,7 +104,7 @@ def requested_qos(topic: str) -> dict | None:
     kind = qos_kind(topic)
     if kind is None:
         return None
-    return dict(_CLOCK_QOS if kind == "clock" else QOS[kind])
+    return dict(_CLOCK_QOS) if kind == "clock" else qos_settings(kind)
 
 
 def selected(topic: str, include: str, exclude: str = "", record_clock: bool = False) -> bool:
