@@ -94,9 +94,16 @@ def test_mocap_contract_and_services(sim):
     assert wrenches and wrenches[-1].header.frame_id == "world"
     assert list(status[-1].bodies) == ["payload", "tb3_1", "tb3_2", "tb3_3"]
     # /mocap/frame: the same bodies, stamps and values as the per-body topics, in one message
+
+    def matched():
+        pose_stamps = {stamp_s(m.header.stamp) for m in poses["tb3_1"]}
+        return [f for f in frames if stamp_s(f.header.stamp) in pose_stamps
+                and stamp_s(f.header.stamp) in tb3_1_twists]
+    # the frame, pose and twist readers match the publishers at different moments: wait for
+    # frames whose pose and twist came too (CI once had 2 of 5 when the poses were in)
+    spin_until(node, lambda: len(matched()) >= 3, 10)
     by_stamp = {b: {stamp_s(m.header.stamp): m for m in ms} for b, ms in poses.items()}
-    both = [f for f in frames if stamp_s(f.header.stamp) in by_stamp["tb3_1"]
-            and stamp_s(f.header.stamp) in tb3_1_twists]
+    both = matched()
     assert len(both) >= 3, (len(frames), len(by_stamp["tb3_1"]))
     for f in both:
         t = stamp_s(f.header.stamp)
