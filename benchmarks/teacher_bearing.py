@@ -23,11 +23,6 @@ import numpy as np
 BINS = [(0.0, 20.0), (20.0, 50.0), (50.0, 81.5), (81.5, 121.5), (121.5, 150.0), (150.0, 180.01)]
 
 
-def _seeds(spec: str) -> list[int]:
-    a, _, b = spec.partition(":")
-    return list(range(int(a), int(b))) if b else [int(x) for x in spec.split(",")]
-
-
 def rollout(task, scheme: str, seeds, steps: int, long_steps: int, batch: int = 50):
     """Per episode: |bearing| [deg], start distance [m], first arrival within the tolerance
     [s] (nan: none within ``long_steps``) and the error after ``steps``."""
@@ -67,7 +62,9 @@ def main(argv=None) -> int:
     ap.add_argument("--scheme", default="ours")
     ap.add_argument("--out", default="benchmarks/teacher_bearing")
     a = ap.parse_args(argv)
+    # the seed syntax ('a:b' or 'a,b,c') of teacher_eval
     from etcc_agent.core.task import load_task
+    from etcc_sim.teacher_eval import _seeds
     task = load_task("transport")
     steps = task.control.steps
     rows = rollout(task, a.scheme, _seeds(a.seeds), steps, 2 * steps)

@@ -176,16 +176,16 @@ def _episode(tmp_path, name, attack=None, agent_params=None):
     from etcc_tools.episode import EpisodeConfig, EpisodeRun
     domain = random.randint(100, 200)
     cfg = EpisodeConfig(task="rotation", n_agents=len(ROBOTS), policy=POLICY, seed=SEED,
-                        time_limit=500, domain_id=domain, agent_params=dict(agent_params or {}))
+                        time_limit=500, domain_id=domain, agent_params=dict(agent_params or {}),
+                        # the team as on robots (reliable link topics), where an intruder would
+                        # be: a one-host best-effort team lets DDS drop part of a 1 kHz flood
+                        # before the agents see it
+                        link_qos="reliable")
     logs = tmp_path / name
     atk = Attacker(attack, domain).start() if attack else None
     t0 = time.monotonic()
     try:
-        run = EpisodeRun(cfg, log_dir=logs, out=open(os.devnull, "w"))
-        # the team as on robots (reliable link topics), where an intruder would be: a one-host
-        # best-effort team lets DDS drop part of a 1 kHz flood before the agents see it
-        run.launcher.env["ETCC_LINK_QOS"] = "reliable"
-        rc, summaries = run.run()
+        rc, summaries = EpisodeRun(cfg, log_dir=logs, out=open(os.devnull, "w")).run()
     finally:
         if atk:
             atk.close()

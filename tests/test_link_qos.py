@@ -54,6 +54,8 @@ def test_episode_runs_go_best_effort_unless_the_caller_chose(monkeypatch):
     assert EpisodeRun(EpisodeConfig(n_agents=2)).launcher.env["ETCC_LINK_QOS"] == "best_effort"
     monkeypatch.setenv("ETCC_LINK_QOS", "reliable")
     assert EpisodeRun(EpisodeConfig(n_agents=2)).launcher.env["ETCC_LINK_QOS"] == "reliable"
+    cfg = EpisodeConfig(n_agents=2, link_qos="best_effort")      # the config over the caller
+    assert EpisodeRun(cfg).launcher.env["ETCC_LINK_QOS"] == "best_effort"
 
 
 def test_simulation_launch_files_are_best_effort_and_the_hardware_one_reliable():

@@ -34,6 +34,9 @@ class EpisodeConfig:
     agent_exit: str = "stop_on_failure"   # "ignore": an agent dying does not stop the episode
     # start estop_node, as the launch files do (`./etcc estop on|off`)
     estop: bool = True
+    # reliability of the link topics (etcc_agent.topics.LINK_QOS_ENV) for every process; None:
+    # the caller's ETCC_LINK_QOS, else best effort (one host: shared memory loses nothing)
+    link_qos: str | None = None
 
     def robot_names(self) -> list[str]:
         return self.robots or [f"tb3_{i + 1}" for i in range(self.n_agents)]
@@ -88,9 +91,7 @@ class EpisodeRun:
                                                                "LOCALHOST"),
                "ROS_DOMAIN_ID": str(cfg.domain_id if cfg.domain_id is not None
                                     else os.environ.get("ROS_DOMAIN_ID", random.randint(20, 99))),
-               # one host (discovery range LOCALHOST): shared memory loses nothing, so the link
-               # topics go best effort unless the caller chose (etcc_agent.topics.LINK_QOS_ENV)
-               LINK_QOS_ENV: os.environ.get(LINK_QOS_ENV) or "best_effort"}
+               LINK_QOS_ENV: cfg.link_qos or os.environ.get(LINK_QOS_ENV) or "best_effort"}
         self.summaries: list[dict] = []
         self._out = out or sys.stdout
         self.launcher = Launcher(specs_for(cfg), time_limit=cfg.time_limit, env=env,

@@ -51,8 +51,11 @@ def run_trial(out_dir: str | Path, loss: float, delay: float, seed: int = 0, tas
     bag = out_dir / "bag"
     params = dict(AGENT_TIMEOUTS)
     params.update(agent_params or {})
+    # robots on a network: the link topics' default reliability, not the one-host best effort
+    # of EpisodeRun (docs/ros_graph.md), unless the caller chose
+    link_qos = os.environ.get(LINK_QOS_ENV) or "reliable"
     cfg = EpisodeConfig(task=task, n_agents=n_agents, policy="scripted", seed=seed, record=bag,
-                        agent_params=params, time_limit=time_limit,
+                        agent_params=params, time_limit=time_limit, link_qos=link_qos,
                         domain_id=random.Random(f"{os.getpid()}/{seed}/{loss}").randint(20, 99))
     robots = cfg.robot_names()
     t0 = time.monotonic()
@@ -60,10 +63,6 @@ def run_trial(out_dir: str | Path, loss: float, delay: float, seed: int = 0, tas
                    seed=seed, workdir=out_dir) as net:
         buf = io.StringIO()
         run = EpisodeRun(cfg, out=_Tee(buf, log), log_dir=out_dir / "logs")
-        # robots on a network: the link topics' default reliability, not the one-host best
-        # effort of EpisodeRun (docs/ros_graph.md), unless the caller chose
-        link_qos = os.environ.get(LINK_QOS_ENV) or "reliable"
-        run.launcher.env[LINK_QOS_ENV] = link_qos
         for spec in run.launcher.specs:
             host = spec.params.get("robot", "sim") if spec.name.startswith("agent_") else "sim"
             spec.cmd, spec.run = net.wrap(host, [find_executable(*spec.run)]), None
