@@ -137,7 +137,8 @@ def test_consensus_rounds_over_a_live_link_by_hand():
     r.step(1.0, bodies=("a", "payload", "b"))
     r.sm.on_request(request(10), "b")
     out = r.sm.take()
-    assert cs.SendRequest("b", 10, True, True) in out          # my answer: on, heard you
+    # my answer "on, heard you" is round 0's estimate itself: no second request
+    assert of(cs.SendRequest, out) == []
     assert of(cs.SendEstimate, out) == [cs.SendEstimate("b", 10, 0, [1.5, 0.0, 0.0], 3)]
     for rnd in range(5):
         r.sm.on_estimate(estimate(10, rnd), "b")
@@ -148,6 +149,172 @@ def test_consensus_rounds_over_a_live_link_by_hand():
     assert f["gamma"] == [True] and f["rounds_exchanged"] == [5] and f["messages_received"] == 5
     assert f["messages_sent"] == 5
     assert f["c"] == pytest.approx([0.7373046875, 0.7626953125, 0.0], abs=1e-12)
+
+
+def test_an_estimate_in_my_handshake_is_the_peers_ack_and_is_answered_with_mine():
+    """b heard my request and sent round 0's estimate as its "on, heard you": the link is live
+    here, my own round-0 estimate goes back as my ack, and b's value closes round 0."""
+    r = Rig()
+    out = r.step(1.0, bodies=("a", "payload", "b"))
+    assert of(cs.SendRequest, out) == [cs.SendRequest("b", 10, True, False)]
+    r.sm.on_estimate(estimate(10, 0), "b")
+    out = r.sm.take()
+    assert of(cs.SendRequest, out) == []
+    assert of(cs.SendEstimate, out) == [cs.SendEstimate("b", 10, 0, [1.5, 0.0, 0.0], 3),
+                                        cs.SendEstimate("b", 10, 1, [1.25, 0.25, 0.0], 3)]
+    assert r.sm.phase == "rounds" and r.sm.buf.live == ["b"]
+
+
+def test_an_estimate_before_i_asked_is_no_ack():
+    """c was never asked (it is not tracked, so not in my group) and never asked me: its
+    estimate in my handshake cannot answer a request of mine; it waits and is dropped as not
+    live, and no link to c goes live."""
+    r = Rig()
+    r.step(1.0, bodies=("a", "payload", "b"))
+    r.sm.on_estimate(estimate(10, 0, sender="c"), "c")
+    assert of(cs.SendEstimate, r.sm.take()) == [] and r.sm.phase == "handshake"
+    r.sm.on_request(request(10), "b")
+    r.sm.take()
+    assert r.sm.buf.live == ["b"] and r.sm.dropped["estimate:not_live"] == 1
+
+
+def _exchange(a, b):
+    """Deliver every link message between ControlSteps a and b until both are quiet; returns
+    the actions each sent, by kind."""
+    sent = {a.robot: [], b.robot: []}
+    queue = [(a, x) for x in a.take()] + [(b, x) for x in b.take()]
+    while queue:
+        src, x = queue.pop(0)
+        sent[src.robot].append(x)
+        dst = b if src is a else a
+        if isinstance(x, cs.SendRequest):
+            dst.on_request(NS(sender=src.robot, receiver=x.peer, step=x.step, seq=x.seq, on=x.on,
+                              ack=x.ack, key_epoch=x.key_epoch, mac=x.mac), src.robot)
+        elif isinstance(x, cs.SendEstimate):
+            dst.on_estimate(NS(sender=src.robot, receiver=x.peer, step=x.step, round=x.round,
+                               c=list(x.c), n_assumed=x.n_assumed, key_epoch=x.key_epoch,
+                               mac=x.mac), src.robot)
+        else:
+            continue
+        queue += [(dst, y) for y in dst.take()]
+    return sent
+
+
+@pytest.mark.parametrize("scheme,rounds", [("full", 5), ("etc", 1), ("nocom", 0)])
+def test_one_request_and_the_rounds_per_link_end_and_period(scheme, rounds):
+    """Two agents, both on: each sends one request and `rounds` estimates a period (the ack
+    rides on round 0), and consensus runs as by hand: a pair's gap halves each round (k = 0.25),
+    c = 1 +- 0.5 * 0.5^rounds. nocom: "off", then "off, heard you" (which ends the other's wait
+    when the first was lost), no estimate."""
+    clock = {"t": 0.0}
+    sms = {}
+    for me, other in (("a", "b"), ("b", "a")):
+        sm = cs.ControlStep(me, TASK, Fixed(), ros_now=lambda: clock["t"],
+                            wall_now=lambda: 100.0, scheme=scheme, n_agents=2,
+                            wall_stale_after=0.0, dT=0.1, dt=0.02, k=0.25, K=1)
+        sm.add_peer(other)
+        sm.on_goal(0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+        sms[me] = sm
+    for step in (10, 11):
+        clock["t"] = t = step * 0.1
+        for me, sm in sms.items():
+            sm.on_payload_twist(0.0, 0.0, 0.0, t)
+            sm.on_wrench(1.5 if me == "a" else 0.5, 0.0, 0.0, t)
+            for body, xy in (("payload", (0.0, 0.0)), ("a", (1.0, 0.0)), ("b", (-1.0, 0.0))):
+                sm.on_pose(body, *xy, 0.0, 0.0, 0.0, 1.0, t)
+            sm.take()
+            sm.tick(t)
+        sent = _exchange(sms["a"], sms["b"])
+        for me in ("a", "b"):
+            assert len(of(cs.SendRequest, sent[me])) == (1 if rounds else 2)
+            assert len(of(cs.SendEstimate, sent[me])) == rounds
+            (f,) = [x.fields for x in sent[me] if isinstance(x, cs.Telemetry)]
+            assert f["gamma"] == [rounds > 0] and f["messages_sent"] == rounds
+            assert f["messages_received"] == rounds
+        ca, cb = (next(x.fields["c"] for x in sent[m] if isinstance(x, cs.Telemetry))
+                  for m in ("a", "b"))
+        gap = 0.5 * 0.5 ** rounds
+        assert ca == pytest.approx([1 + gap, 0, 0]) and cb == pytest.approx([1 - gap, 0, 0])
+
+
+class _Coin:
+    """Drives nowhere; alpha from its own coin each period (so links go on and off)."""
+    kind, scheme, name = "test", None, "coin"
+
+    def __init__(self, seed):
+        self.rng = np.random.default_rng(seed)
+
+    def act(self, obs, goal):
+        return np.array([0.0, 0.0, self.rng.choice([-1.0, 1.0])])
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_links_stay_symmetric_and_consensus_keeps_the_sum_under_any_delivery_order(seed):
+    """Five agents, K = 2, alpha from a coin, link messages delivered in a random interleaving
+    (none lost, so no deadline matters), in order per writer, i.e. per sender, receiver and
+    topic, as DDS delivers them, but requests and estimates of one sender in any order with each
+    other (two topics): each period every link is live at both ends or at neither, each end
+    used what the other sent, and the rounds keep sum_i c_i (Laplacian consensus over a
+    symmetric graph)."""
+    rng = np.random.default_rng(seed)
+    names = ["a", "b", "c", "d", "e"]
+    pos = {n: (np.cos(2 * np.pi * i / 5), np.sin(2 * np.pi * i / 5)) for i, n in enumerate(names)}
+    clock = {"t": 0.0}
+    sms = {}
+    for i, me in enumerate(names):
+        sm = cs.ControlStep(me, TASK, _Coin(100 * seed + i), ros_now=lambda: clock["t"],
+                            wall_now=lambda: 100.0, scheme="ours", n_agents=5,
+                            wall_stale_after=0.0, dT=0.1, dt=0.02, k=0.2, K=2)
+        for o in names:
+            if o != me:
+                sm.add_peer(o)
+        sm.on_goal(0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+        sms[me] = sm
+    live_links = 0
+    for step in range(10, 30):
+        clock["t"] = t = step * 0.1
+        queues: dict = {}            # (sender, receiver, kind) -> FIFO: one DDS writer -> reader
+        tel = {}
+
+        def post(src, actions):
+            for x in actions:
+                if isinstance(x, cs.Telemetry):
+                    tel[src] = x.fields
+                elif isinstance(x, (cs.SendRequest, cs.SendEstimate)):
+                    queues.setdefault((src, x.peer, type(x).__name__), []).append(x)
+        for me, sm in sms.items():
+            sm.on_payload_twist(0.0, 0.0, 0.0, t)
+            sm.on_wrench(*rng.normal(0, 1, 3), t)
+            sm.on_pose("payload", 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, t)
+            for o in names:
+                sm.on_pose(o, *pos[o], 0.0, 0.0, 0.0, 1.0, t)
+            sm.take()
+            sm.tick(t)
+            post(me, sm.take())
+        while any(queues.values()):
+            busy = sorted(k for k, q in queues.items() if q)
+            key = busy[int(rng.integers(len(busy)))]
+            src, x = key[0], queues[key].pop(0)
+            dst = sms[x.peer]
+            if isinstance(x, cs.SendRequest):
+                dst.on_request(NS(sender=src, receiver=x.peer, step=x.step, seq=x.seq, on=x.on,
+                                  ack=x.ack, key_epoch=0, mac=b""), src)
+            else:
+                dst.on_estimate(NS(sender=src, receiver=x.peer, step=x.step, round=x.round,
+                                   c=list(x.c), n_assumed=x.n_assumed, key_epoch=0, mac=b""), src)
+            post(x.peer, dst.take())
+        assert sorted(tel) == names, f"step {step}: not every agent acted"
+        live = {me: {j for j, g in zip(f["neighbors"], f["gamma"]) if g} for me, f in tel.items()}
+        for i in names:
+            for j in live[i]:
+                assert i in live[j], f"step {step}: {i}-{j} live at {i} only"
+        live_links += sum(len(v) for v in live.values())
+        assert sum(f["messages_sent"] for f in tel.values()) == \
+            sum(f["messages_received"] for f in tel.values())
+        total0 = np.sum([f["c_reset"] for f in tel.values()], 0)
+        total = np.sum([f["c"] for f in tel.values()], 0)
+        assert total == pytest.approx(total0, abs=1e-9)
+    assert live_links > 0, "no link ever went live: the test checked nothing"
 
 
 def test_the_handshake_deadline_finishes_the_phase_and_closes_the_link_i_offered():

@@ -61,8 +61,15 @@ def _requests_from_agent(rig):
 
 @pytest.mark.ros
 def test_agent_tells_a_peer_whose_answer_is_late_that_the_link_is_off(rig):
-    """tb3_2 asked (on, not ack) and never confirms: tb3_1 answered (on, ack), so tb3_2 may take
-    the link live; at its handshake deadline tb3_1 must say "closed, off" for that step, once."""
+    """tb3_2 asked (on, not ack) and never confirms: tb3_1 answered "on, ack" (its round-0
+    estimate), so tb3_2 may take the link live; at its handshake deadline tb3_1 must say "closed,
+    off" for that step, once."""
+    from etcc_agent import topics
+    from etcc_agent.qos import profile
+    acks = []
+    rig.world.create_subscription(rig.Estimate, topics.pair_estimate("tb3_1", "tb3_2"),
+                                  lambda m: acks.append((m.step, m.round))
+                                  if m.sender == "tb3_1" else None, profile("link"))
     sent = _requests_from_agent(rig)
     _ok(rig)
     rig.peer_c = None                         # the fake peer stops answering on its own
@@ -74,7 +81,8 @@ def test_agent_tells_a_peer_whose_answer_is_late_that_the_link_is_off(rig):
     rig.spin(0.3)
     mine = [(m.on, m.ack) for m in sent[n0:] if m.step == k]
     assert rig.last().step == k and list(rig.last().gamma) == [False]
-    assert (True, True) in mine, f"tb3_1 never answered the request: {mine}"
+    assert (k, 0) in acks, f"tb3_1 never answered the request: {mine}, estimates {acks}"
+    assert (True, True) not in mine, "the ack went as a request, not as round 0's estimate"
     assert mine[-1] == (False, True) and mine.count((False, True)) == 1, \
         f"no single 'closed, off' after the handshake deadline: {mine}"
 
@@ -141,8 +149,10 @@ def test_an_estimate_from_a_peer_not_live_here_is_answered_closed_off_once(rig):
     """docs/ros_graph.md: an estimate from a robot that is not live here is answered "closed, off",
     once per step. tb3_1 asks nobody (alpha < 0) and takes tb3_2's link live because tb3_2 asks;
     tb3_3 is tracked but silent, so tb3_1 never said "on" to it and its handshake close tells it
-    nothing. While tb3_1's rounds of step k run, tb3_3 sends an estimate per round as if the link
-    were live: tb3_1 answers "closed, off" for step k once, and uses none of them."""
+    nothing. While tb3_1's rounds 1.. of step k run, tb3_3 sends an estimate per round as if the
+    link were live: tb3_1 answers "closed, off" for step k once, and uses none of them. (Round
+    0's estimate to tb3_2 is tb3_1's handshake ack: an estimate then would be tb3_3's "on, heard
+    you", a link it may ask for.)"""
     from etcc_agent import topics
     from etcc_agent.qos import profile
     from test_bad_input import _consensus_by_hand
@@ -161,7 +171,7 @@ def test_an_estimate_from_a_peer_not_live_here_is_answered_closed_off_once(rig):
     target = {"k": None}
 
     def during_rounds(e):                     # tb3_1's estimate to tb3_2: its rounds are running
-        if e.sender == "tb3_1" and e.step == target["k"]:
+        if e.sender == "tb3_1" and e.step == target["k"] and e.round >= 1:
             rig.send_estimate("tb3_3", "tb3_1", e.step, e.round, [500.0, 0.0, 0.0], pair="tb3_3")
             sent.append(e.round)
     rig.world.create_subscription(rig.LinkRequest, topics.pair_request("tb3_1", "tb3_3"),
@@ -173,7 +183,8 @@ def test_an_estimate_from_a_peer_not_live_here_is_answered_closed_off_once(rig):
     target["k"] = k = rig.agent.step_k + 1
     rig.run_steps(1)
     rig.spin(0.3)
-    assert len(sent) == rig.agent.rounds, f"tb3_1 ran {len(sent)} rounds with tb3_2 in step {k}"
+    assert len(sent) == rig.agent.rounds - 1, \
+        f"tb3_1 ran {len(sent) + 1} rounds with tb3_2 in step {k}"
     mine = [(a.on, a.ack) for a in answers if a.step == k]
     assert mine.count((False, True)) == 1 and not any(on for on, _ack in mine), \
         f"not one 'closed, off' to tb3_3 for step {k}: {mine}"

@@ -18,6 +18,7 @@ import re
 import sys
 import time
 
+import numpy as np
 import rclpy
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped, WrenchStamped
 from rclpy.clock import Clock, ClockType
@@ -88,6 +89,8 @@ class AgentNode(Node):
             sm.on_wrench, m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z,
             stamp_s(m.header.stamp)), profile("wrench"))
         self.pose_subs, self.pair_pubs = {}, {}   # body -> sub; peer -> (request, estimate) pubs
+        self.link_msgs: dict = {}                 # peer -> (LinkRequest, Estimate) to fill (_send_link)
+        self._stamp = None
         self.bad_frame_bodies: set = set()         # names in /mocap/frame that are not valid
         if self.pose_input == "frame":
             # every body of a mocap frame in one message; robots are found in it
@@ -289,7 +292,11 @@ class AgentNode(Node):
         self._flush()
 
     def _flush(self) -> None:
-        for a in self.sm.take():
+        actions = self.sm.take()
+        if not actions:
+            return
+        self._stamp = None      # one "time of sending" per batch (_link_stamp)
+        for a in actions:
             self._do[type(a)](a)
 
     def _publish_telemetry(self, a: cs.Telemetry) -> None:
@@ -313,15 +320,36 @@ class AgentNode(Node):
         self.pump.timer_period_ns = max(200_000, int((a.at - time.monotonic()) * 1e9))
         self.pump.reset()
 
+    def _link_stamp(self):
+        """The header stamp of the link messages of one flush: they leave within microseconds of
+        each other, so one clock read serves the batch (a read and its Time message cost about
+        as much as filling the rest of a message)."""
+        if self._stamp is None:
+            self._stamp = self.get_clock().now().to_msg()
+        return self._stamp
+
     def _send_link(self, a) -> None:
-        """A SendRequest or SendEstimate as a message on the pair topic with `a.peer`."""
-        f = a._asdict()
-        peer, mac = f.pop("peer"), f.pop("mac")
-        cls, i = (LinkRequest, 0) if isinstance(a, cs.SendRequest) else (Estimate, 1)
-        m = cls(sender=self.robot, receiver=peer, **f)
-        if mac:
-            m.mac = list(mac)
-        m.header.stamp = self.get_clock().now().to_msg()
+        """A SendRequest or SendEstimate as a message on the pair topic with `a.peer`. Each pair
+        topic keeps one message object per kind (names, frame and defaults set once) that is
+        filled and published: publish() serializes it before it returns."""
+        peer = a.peer
+        slot = self.link_msgs.get(peer)
+        if slot is None:
+            slot = self.link_msgs[peer] = (
+                LinkRequest(sender=self.robot, receiver=peer),
+                Estimate(sender=self.robot, receiver=peer),
+            )
+        if type(a) is cs.SendEstimate:
+            m = slot[1]
+            m.step, m.round, m.c, m.n_assumed = a.step, a.round, a.c, a.n_assumed
+            i = 1
+        else:
+            m = slot[0]
+            m.step, m.on, m.ack, m.seq = a.step, a.on, a.ack, a.seq
+            i = 0
+        m.key_epoch = a.key_epoch
+        m.mac = _mac_array(a.mac)
+        m.header.stamp = self._link_stamp()
         self.pair_pubs[peer][i].publish(m)
 
     def _send_cmd(self, a: cs.Command) -> None:
@@ -351,6 +379,14 @@ def _step_attr(name: str) -> property:
 
 for _name in STEP_ATTRS:
     setattr(AgentNode, _name, _step_attr(_name))
+
+
+_NO_MAC = bytes(32)
+
+
+def _mac_array(mac) -> np.ndarray:
+    """A message's uint8[32] mac from the signer's bytes (or () unsigned: all zero)."""
+    return np.frombuffer(bytes(mac) if mac else _NO_MAC, dtype=np.uint8)
 
 
 def _pose_values(m: PoseStamped) -> tuple:

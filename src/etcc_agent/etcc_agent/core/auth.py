@@ -35,6 +35,7 @@ neither move it nor cost more than one HMAC each.
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import hmac
 import os
@@ -84,21 +85,40 @@ def _lp(s: str) -> bytes:
     return struct.pack("<H", len(b)) + b
 
 
+@functools.lru_cache(maxsize=512)
+def _head(kind: bytes, sender: str, receiver: str) -> bytes:
+    """``kind + _lp(sender) + _lp(receiver)``: the same few pairs in every message of a run."""
+    return kind + _lp(sender) + _lp(receiver)
+
+
+_EST = struct.Struct("<IHdddHI")
+_REQ = struct.Struct("<II??I")
+
+
 def encode_estimate(sender: str, receiver: str, step: int, rnd: int, c, n_assumed: int,
                     epoch: int) -> bytes:
     c = [float(x) for x in c]
     if len(c) != 3:
         raise ValueError("c must have 3 values")
-    return (b"E" + _lp(sender) + _lp(receiver)
-            + struct.pack("<IHdddHI", int(step) & 0xFFFFFFFF, int(rnd) & 0xFFFF, *c,
-                          int(n_assumed) & 0xFFFF, int(epoch) & 0xFFFFFFFF))
+    return _head(b"E", sender, receiver) + _EST.pack(
+        int(step) & 0xFFFFFFFF, int(rnd) & 0xFFFF, *c, int(n_assumed) & 0xFFFF,
+        int(epoch) & 0xFFFFFFFF)
 
 
 def encode_request(sender: str, receiver: str, step: int, seq: int, on: bool, ack: bool,
                    epoch: int) -> bytes:
-    return (b"R" + _lp(sender) + _lp(receiver)
-            + struct.pack("<II??I", int(step) & 0xFFFFFFFF, int(seq) & 0xFFFFFFFF, bool(on),
-                          bool(ack), int(epoch) & 0xFFFFFFFF))
+    return _head(b"R", sender, receiver) + _REQ.pack(
+        int(step) & 0xFFFFFFFF, int(seq) & 0xFFFFFFFF, bool(on), bool(ack),
+        int(epoch) & 0xFFFFFFFF)
+
+
+def _keyed(cache: dict, key: bytes):
+    """An HMAC-SHA256 object keyed with ``key``, to ``copy()`` per message: keying hashes the
+    padded key twice, which a copy skips (``cache``: key -> object)."""
+    h = cache.get(key)
+    if h is None:
+        h = cache[key] = hmac.new(key, digestmod=hashlib.sha256)
+    return h
 
 
 # ------------------------------------------------------------------------------------------------
@@ -292,6 +312,7 @@ class Signer:
         keys.check_robot(me)
         self.keys, self.me, self.epoch = keys, me, keys.epoch
         self._key: dict[str, bytes | None] = {}
+        self._hmacs: dict[bytes, object] = {}
         self._seq: dict[str, int] = defaultdict(int)
 
     def key(self, peer: str) -> bytes | None:
@@ -303,19 +324,22 @@ class Signer:
         self._seq[peer] = (self._seq[peer] + 1) & 0xFFFFFFFF
         return self._seq[peer]
 
-    def estimate(self, peer: str, step: int, rnd: int, c, n_assumed: int) -> bytes:
+    def mac(self, peer: str, data: bytes) -> bytes | None:
+        """HMAC-SHA256 of ``data`` with the pair key of {me, peer}; None without a key."""
         k = self.key(peer)
         if k is None:
-            return bytes(MAC_LEN)
-        return hmac.new(k, encode_estimate(self.me, peer, step, rnd, c, n_assumed, self.epoch),
-                        hashlib.sha256).digest()
+            return None
+        h = _keyed(self._hmacs, k).copy()
+        h.update(data)
+        return h.digest()
+
+    def estimate(self, peer: str, step: int, rnd: int, c, n_assumed: int) -> bytes:
+        mac = self.mac(peer, encode_estimate(self.me, peer, step, rnd, c, n_assumed, self.epoch))
+        return bytes(MAC_LEN) if mac is None else mac
 
     def request(self, peer: str, step: int, seq: int, on: bool, ack: bool) -> bytes:
-        k = self.key(peer)
-        if k is None:
-            return bytes(MAC_LEN)
-        return hmac.new(k, encode_request(self.me, peer, step, seq, on, ack, self.epoch),
-                        hashlib.sha256).digest()
+        mac = self.mac(peer, encode_request(self.me, peer, step, seq, on, ack, self.epoch))
+        return bytes(MAC_LEN) if mac is None else mac
 
 
 class Verifier:
@@ -340,10 +364,7 @@ class Verifier:
         else:
             why = self.window.verdict(sender, kind, step, sub)    # cheap, before the HMAC
             if why is None:
-                k = self.signer.key(sender)
-                good = k is not None and hmac.compare_digest(
-                    hmac.new(k, encode(), hashlib.sha256).digest(), mac)
-                if good:
+                if self._authentic(sender, mac, encode):
                     self.window.record(sender, kind, step, sub)
                     return None
                 why = "mac"
@@ -354,9 +375,8 @@ class Verifier:
         return why
 
     def _authentic(self, sender, mac, encode) -> bool:
-        k = self.signer.key(sender)
-        return k is not None and hmac.compare_digest(
-            hmac.new(k, encode(), hashlib.sha256).digest(), mac)
+        want = self.signer.mac(sender, encode())
+        return want is not None and hmac.compare_digest(want, mac)
 
     def check_estimate(self, sender: str, receiver: str, step: int, rnd: int, c, n_assumed: int,
                        epoch: int, mac) -> str | None:

@@ -51,9 +51,9 @@ class SendRequest(NamedTuple):
     step: int
     on: bool
     ack: bool
-    seq: int = 0  # seq, key_epoch, mac: the proof of origin (0, 0, () unsigned)
+    seq: int = 0  # seq, key_epoch, mac: the proof of origin (0, 0, b"" unsigned)
     key_epoch: int = 0
-    mac: tuple = ()
+    mac: bytes = b""
 
 
 class SendEstimate(NamedTuple):
@@ -63,7 +63,7 @@ class SendEstimate(NamedTuple):
     c: list
     n_assumed: int
     key_epoch: int = 0
-    mac: tuple = ()
+    mac: bytes = b""
 
 
 class Command(NamedTuple):
@@ -92,6 +92,18 @@ class Track:
 
     def __init__(self, pos, yaw, stamp, arrived):
         self.pos, self.yaw, self.stamp, self.arrived = pos, yaw, stamp, arrived
+
+
+def _estimate_values(c) -> list | None:
+    """An estimate's c as 3 floats, or None unless it has 3 finite values below MAX_WRENCH (plain
+    floats: numpy's checks cost more than the rest of a message's handling)."""
+    try:
+        vals = [float(x) for x in c]
+    except (TypeError, ValueError):
+        return None
+    if len(vals) != 3 or not all(abs(v) < MAX_WRENCH for v in vals):   # NaN compares False
+        return None
+    return vals
 
 
 def _valid_pose(vals) -> bool:
@@ -235,6 +247,8 @@ class ControlStep:
         self.early_est: dict[int, list] = {}
         self.silent_steps: dict[str, int] = {}  # peer -> consecutive steps it did not answer
         self.closed_told: set[str] = set()  # peers told "closed, off" in the running step
+        self.e0_sent: set[str] = set()  # peers sent round 0's estimate as the handshake's ack
+        self.heard_prev: tuple = (-1, set())  # (step, peers heard) of the last finished step
         self.tracked_now: set[str] = set()  # robots with a fresh pose when this step began
         self.n_assumed, self.sent, self.rounds_got = self.n_param, 0, {}
         self.c_reset, self.c = np.zeros(3), np.zeros(3)
@@ -490,8 +504,9 @@ class ControlStep:
                     self._send_requests()
                     self._advance()
             elif self.buf is not None and m.sender in self.buf.live:
-                if not m.on:  # it closed its handshake without the link: off at both ends
-                    self._drop_late_link(m.sender)
+                if not m.on and m.ack:  # it closed its handshake without the link: off at both
+                    self._drop_late_link(m.sender)  # ends (an "off, not heard you" is older
+                    # than the estimate that made the link live here: links.Handshake.receive)
             elif self.buf is not None and (m.on or not m.ack):
                 # closed: the link is off this step. Also to an "off" request that has not heard
                 # from me: its sender waits for an answer from each peer it asked, and without
@@ -500,8 +515,11 @@ class ControlStep:
                 self._reply_closed(m.sender, m.step)
         elif m.step > self.step_k or (m.step == self.step_k and self.phase == "frame"):
             self.early_req.setdefault(m.step, []).append(m)  # my step k has not begun yet
-        elif not m.ack:
-            self._reply_closed(m.sender, m.step)  # a step I have finished (or skipped)
+        elif not m.ack and not (m.step == self.heard_prev[0] and m.sender in self.heard_prev[1]):
+            # a step I have finished (or skipped). Not to a peer I heard in that step: it had my
+            # answer, and this request is older than the estimate that acked it (they travel on
+            # two topics); a "closed" now would drop a link the peer may still use
+            self._reply_closed(m.sender, m.step)
 
     def _untracked_request(self, m) -> None:
         """A request from a robot whose pose this agent does not have fresh: no link; answer
@@ -529,13 +547,13 @@ class ControlStep:
             return
         if self._unauthentic("estimate", m, partner):
             return
-        c = np.asarray(m.c, dtype=float)
-        if c.shape != (3,) or not np.all(np.isfinite(c)) or np.any(np.abs(c) >= MAX_WRENCH):
+        c = _estimate_values(m.c)
+        if c is None:
             self._drop(
                 "estimate",
                 "invalid",
                 m.sender,
-                f"non-finite or huge c {c.tolist()} (step {m.step}, round {m.round}): that link "
+                f"non-finite or huge c {list(m.c)} (step {m.step}, round {m.round}): that link "
                 "sits the round out",
             )
             return
@@ -544,6 +562,16 @@ class ControlStep:
                 self._advance()
             elif m.sender not in self.buf.live:
                 self._tell_closed(m.sender)  # it took the link live, I did not: it drops it too
+        elif (self.phase == "handshake" and m.step == self.hs.step and m.sender in self.hs.peers
+              and self.hs.peers[m.sender].last_sent is not None):
+            # an answer to my request: its sender heard me and is live, "on, ack"
+            # (_send_requests); the value waits for its round. (Before I asked, an estimate
+            # cannot be an answer: it waits, and is used only if the link goes live. A peer I
+            # spoke to is tracked: on_request answers an untracked one "off" and forgets it.)
+            if self.hs.receive(m.sender, m.receiver, m.step, True, True):
+                self.early_est.setdefault(m.step, []).append(m)
+                self._send_requests()
+                self._advance()
         elif m.step > self.step_k or (
             m.step == self.step_k and self.phase in ("frame", "handshake")
         ):
@@ -580,12 +608,23 @@ class ControlStep:
             self._out.append(SendRequest(peer, step, on, ack))
             return
         seq = sg.next_seq(peer)
-        mac = tuple(sg.request(peer, step, seq, on, ack))
+        mac = sg.request(peer, step, seq, on, ack)
         self._out.append(SendRequest(peer, step, on, ack, seq, sg.epoch, mac))
 
     def _send_requests(self) -> None:
+        """What the handshake has to say to each peer whose state changed. "On, and I heard
+        you" goes as round 0's estimate when the scheme has rounds: the estimate is the
+        acknowledgement (its receiver takes it as the request on=True, ack=True), which saves a
+        message and a hop per link and period (core.links module docstring). Not to a peer that
+        heard my "on" and still said off: it closed its step, the link is off."""
         for peer, on, ack in self.hs.outgoing():
-            self._request(peer, self.step_k, on, ack)
+            ps = self.hs.peers[peer]
+            closed = ps.peer_ack and not ps.peer_on   # it heard my "on" and said off: no link
+            if on and ack and not closed and self.rounds > 0 and peer in self.peers:
+                self._send_estimate(peer, 0)
+                self.e0_sent.add(peer)
+            else:
+                self._request(peer, self.step_k, on, ack)
 
     def _reply_closed(self, peer: str, step: int) -> None:
         self._request(peer, step, False, True)
@@ -611,15 +650,19 @@ class ControlStep:
             self._advance()
 
     def _send_estimates(self, rnd: int) -> None:
+        for peer in self.buf.live:
+            if rnd > 0 or peer not in self.e0_sent:    # round 0 may have gone as the ack
+                self._send_estimate(peer, rnd)
+
+    def _send_estimate(self, peer: str, rnd: int) -> None:
         c, n = [float(x) for x in self.c], self.n_assumed
         sg = self.verifier.signer if self.verifier is not None else None
-        for peer in self.buf.live:
-            if sg is None:
-                self._out.append(SendEstimate(peer, self.step_k, rnd, c, n))
-            else:
-                mac = tuple(sg.estimate(peer, self.step_k, rnd, c, n))
-                self._out.append(SendEstimate(peer, self.step_k, rnd, c, n, sg.epoch, mac))
-            self.sent += 1
+        if sg is None:
+            self._out.append(SendEstimate(peer, self.step_k, rnd, c, n))
+        else:
+            mac = sg.estimate(peer, self.step_k, rnd, c, n)
+            self._out.append(SendEstimate(peer, self.step_k, rnd, c, n, sg.epoch, mac))
+        self.sent += 1
 
     # ------------------------------------------------------------------ time
     def tick(self, now: float) -> None:
@@ -762,6 +805,7 @@ class ControlStep:
             else:
                 self._untracked_request(m)
         self.early_req = {s: v for s, v in self.early_req.items() if s > self.step_k}
+        self.e0_sent = set()
         f, tau, _ = self.wrench
         self.c_reset = np.array([f[0], f[1], tau], dtype=float)
         self.c = self.c_reset.copy()
@@ -870,6 +914,8 @@ class ControlStep:
             self.prof["steps"] += 1
         self.phase = "idle"
         self._out.append(Wake(None))
+        if self.hs is not None:
+            self.heard_prev = (self.hs.step, {j for j, p in self.hs.peers.items() if p.heard})
         self.hs, self.buf = None, None
 
     def _telemetry(self, status, u_policy, u, error) -> None:

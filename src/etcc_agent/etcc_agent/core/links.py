@@ -134,6 +134,10 @@ class Handshake:
         p = self.peers.get(sender)
         if p is None:  # a robot that has me among its K nearest but not vice versa
             p = self.peers[sender] = PeerState(in_my_group=False, want=False)
+        if p.peer_ack and not ack:
+            # older than an answer already taken: a peer sends "not heard you" only before it
+            # heard me, and its answer can overtake it (an estimate that acks, another topic)
+            return True
         p.heard = True
         # the random scheme keeps only links whose coin both ends drew as heads
         p.peer_on = bool(on) and (self.scheme != "random"
@@ -174,10 +178,14 @@ class RoundBuffer:
         if sender not in self.live:
             self.dropped["not_live"] += 1
             return False
-        c = np.asarray(c, dtype=float)
-        if c.shape != (3,) or not np.all(np.isfinite(c)):
+        try:                       # plain floats: numpy's checks cost more on 3 values
+            vals = [float(x) for x in c]
+        except (TypeError, ValueError):
+            vals = []
+        if len(vals) != 3 or not all(math.isfinite(v) for v in vals):
             self.dropped["invalid"] += 1
             return False
+        c = np.array(vals)
         slot = self.received.setdefault(int(rnd), {})
         if sender in slot:
             self.dropped["duplicate"] += 1
