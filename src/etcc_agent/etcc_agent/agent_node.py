@@ -89,7 +89,7 @@ class AgentNode(Node):
             sm.on_wrench, m.wrench.force.x, m.wrench.force.y, m.wrench.torque.z,
             stamp_s(m.header.stamp)), profile("wrench"))
         self.pose_subs, self.pair_pubs = {}, {}   # body -> sub; peer -> (request, estimate) pubs
-        self.link_msgs: dict = {}                 # peer -> (LinkRequest, Estimate) to fill (_send_link)
+        self.link_msgs: dict = {}   # peer -> (LinkRequest, Estimate) to fill (_send_link)
         self._stamp = None
         self.bad_frame_bodies: set = set()         # names in /mocap/frame that are not valid
         if self.pose_input == "frame":
