@@ -1,6 +1,7 @@
 # One consensus estimate sent over one live link (sender -> receiver) in one consensus round.
 # Topic: /etcc/pair/<a>__<b>/estimate (a < b alphabetically; both directions share the pair topic).
-# A bag of these alone gives C: every message is one estimate that crossed a link.
+# A bag of these alone gives C: every message is one estimate that crossed a link. Round 0's
+# estimate also acknowledges the receiver's LinkRequest of that step ("on, heard you").
 
 std_msgs/Header header    # stamp: time of sending (sim time under /clock)
 string sender             # robot name, e.g. tb3_1

@@ -14,7 +14,8 @@ One step k starts when ROS time crosses k dT:
   frame     wait (frame_wait) for this period's own and payload pose;
   handshake inputs checked (any stale or invalid: zero, a stop status, the step ends), the K nearest
             tracked robots grouped, requests exchanged (core.links.Handshake) until every peer
-            resolved or hs_timeout; requests that came early are used here;
+            resolved or hs_timeout; requests that came early are used here; "on, and I heard
+            you" goes as round 0's estimate where the scheme has rounds (_send_requests);
   rounds    dT/dt consensus rounds over the live links (core.links.RoundBuffer), each until all
             live neighbours' estimates are in or its share of the step budget is spent; early
             estimates are used here;

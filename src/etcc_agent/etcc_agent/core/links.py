@@ -20,7 +20,10 @@ agent node drives, free of ROS so they can be tested with simulated message loss
   A peer not heard from before the handshake deadline is off for the step; a peer that stayed
   silent for several steps (its agent died, its robot is still tracked) is `quiet`: the handshake
   no longer waits for it, but answers it as soon as it speaks again. Random scheme: both ends draw
-  the same coin from ``(seed, step, pair)``.
+  the same coin from ``(seed, step, pair)``. The agent (core.control_step) sends "on, ack" as
+  round 0's estimate where the scheme has rounds: ``receive`` is then fed ``(on=True, ack=True)``
+  for it, and ignores a later "not heard you" from a peer whose ack it took (an older message,
+  overtaken on the other topic).
 
 * ``RoundBuffer``: estimates for consensus round r of step k. A live peer's estimate is used in
   round r only if it arrives before that round's deadline; a late or missing estimate means *that
