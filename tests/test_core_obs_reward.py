@@ -95,6 +95,25 @@ def test_build_batched_equals_loop():
         np.testing.assert_array_equal(o[b], ob.build(**{k: v[b] for k, v in w.items()}))
 
 
+@pytest.mark.parametrize("symmetry", [1, 2])
+def test_build_one_equals_build_value_for_value(symmetry):
+    """The agent node's single-row builder gives build()'s row bit for bit, wraps included."""
+    rng = np.random.default_rng(symmetry)
+    for _ in range(2000):
+        pp, gp, vel, ap, c = (rng.normal(0, s, k) for s, k in
+                              ((3, 2), (3, 2), (0.3, 2), (3, 2), (5, 3)))
+        pyaw, gyaw, yaw = rng.uniform(-7, 7, 3)
+        om = rng.normal(0, 1)
+        want = ob.build(pp, pyaw, vel, om, gp, gyaw, ap[None], np.array([yaw]), c[None],
+                        symmetry)[0]
+        got = ob.build_one(pp, pyaw, vel, om, gp, gyaw, ap, yaw, c, symmetry)
+        assert got.dtype == want.dtype == np.float32 and got.shape == (ob.OBS_DIM,)
+        assert np.array_equal(got, want), (got, want)
+    half = math.pi / symmetry          # the closed end of the wrap
+    assert ob.build_one([0, 0], half, [0, 0], 0, [0, 0], 0, [0, 0], 0, [0, 0, 0], symmetry)[2] \
+        == np.float32(half)
+
+
 def test_build_shape_errors():
     w = world(np.random.default_rng(2))
     with pytest.raises(ValueError, match="c must have last dimension 3"):

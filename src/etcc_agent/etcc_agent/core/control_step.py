@@ -866,18 +866,10 @@ class ControlStep:
         vel, omega, _ = self.payload_twist
         # a task that does not track yaw (transport) has e_yaw = 0, as in training
         goal = (self.goal[0], self.goal[1] if self.task.goal.track_yaw else pl.yaw)
-        obs = observation.build(
-            pl.pos,
-            pl.yaw,
-            vel,
-            omega,
-            goal[0],
-            goal[1],
-            me.pos[None],
-            np.array([me.yaw]),
-            self.c[None],
+        obs = observation.build_one(
+            pl.pos, pl.yaw, vel, omega, goal[0], goal[1], me.pos, me.yaw, self.c,
             self.task.goal.yaw_symmetry,
-        )[0]
+        )
         if not observation.is_finite_obs(obs):
             self._stop(
                 INVALID_INPUT, f"non-finite observation fields {observation.nonfinite_fields(obs)}"

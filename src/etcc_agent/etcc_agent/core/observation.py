@@ -203,6 +203,20 @@ def build(payload_pos, payload_yaw, payload_vel, payload_omega, goal_pos, goal_y
     return _cat([shared[..., None, :], own], "payload vs agent batch dims")
 
 
+def build_one(payload_pos, payload_yaw, payload_vel, payload_omega, goal_pos, goal_yaw,
+              agent_pos, agent_yaw, c, symmetry: int = 1) -> np.ndarray:
+    """``build`` for one agent of one world, as the agent node calls it every period: the same
+    ``[12]`` float32 row, value for value (every entry is one float64 -> float32 cast in both;
+    tests/test_core_obs_reward.py checks them equal on random inputs), without ``build``'s
+    broadcasting, which costs ten times as much for a single row."""
+    ex = float(payload_pos[0]) - float(goal_pos[0])
+    ey = float(payload_pos[1]) - float(goal_pos[1])
+    eyaw = float(yaw_error(float(payload_yaw), float(goal_yaw), symmetry))
+    return np.array([ex, ey, eyaw, float(payload_vel[0]), float(payload_vel[1]),
+                     float(payload_omega), float(agent_pos[0]), float(agent_pos[1]),
+                     float(agent_yaw), float(c[0]), float(c[1]), float(c[2])], dtype=np.float32)
+
+
 def is_finite_obs(obs) -> np.ndarray:
     """True where a whole observation row is finite; ``[..., N, 12] -> bool [..., N]``."""
     return np.isfinite(np.asarray(obs)).all(-1)
