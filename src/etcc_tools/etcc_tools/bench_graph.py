@@ -254,9 +254,10 @@ def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted",
     Agent tb3_1 in a team of n (rotation, scheme full, K nearest, 5 rounds), HMAC keys on; its
     peers' messages are made here before each period's clock starts (signed as they would be) and
     handed to the same core calls the node makes: grouping (links.k_nearest), the handshake
-    (Handshake, signing and checking every request), the consensus rounds (RoundBuffer, signing
-    and checking every estimate), the observation and the controller. Times every period with
-    time.perf_counter."""
+    (Handshake, signing and checking every request; each side's ack is its round-0 estimate, as
+    ControlStep sends it), the consensus rounds (RoundBuffer, signing and checking every
+    estimate), the observation (observation.build_one) and the controller. Times every period
+    with time.perf_counter."""
     from etcc_agent.controller import load_controller
     from etcc_agent.core import auth, consensus, observation
     from etcc_agent.core.links import Handshake, RoundBuffer, k_nearest
@@ -281,10 +282,9 @@ def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted",
         # what the peers send this period, signed by them (not my work: made before the clock runs)
         near = k_nearest(pos[0], others, task.team.K)
         reqs = {j: [] for j in near}
-        for j in near:            # each peer's first request (on, not yet heard), then its ack
-            for ack in (False, True):
-                seq = theirs[j].signer.next_seq(me)
-                reqs[j].append((seq, ack, theirs[j].signer.request(me, step, seq, True, ack)))
+        for j in near:            # each peer's request (on, not yet heard); its ack is its
+            seq = theirs[j].signer.next_seq(me)           # round-0 estimate (checked below)
+            reqs[j].append((seq, False, theirs[j].signer.request(me, step, seq, True, False)))
         ests = {(j, rnd): (cj, theirs[j].signer.estimate(me, step, rnd, cj, n))
                 for j in near for rnd in range(rounds)
                 for cj in [[float(x) for x in rng.normal(0, 1, 3)]]}
@@ -301,8 +301,11 @@ def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted",
             for seq, ack, mac in reqs[peer]:
                 assert mine.check_request(peer, me, step, seq, True, ack, ring.epoch, mac) is None
                 hs.receive(peer, me, step, True, ack)
-                for p2, on, a2 in hs.outgoing():
-                    mine.signer.request(p2, step, mine.signer.next_seq(p2), on, a2)
+                for p2, on, a2 in hs.outgoing():   # "on, heard you": my round-0 estimate,
+                    if not (on and a2):            # signed below
+                        mine.signer.request(p2, step, mine.signer.next_seq(p2), on, a2)
+        for peer in group:        # its round-0 estimate acks my request (ControlStep)
+            hs.receive(peer, me, step, True, True)
         assert hs.done
         live = hs.live()
         t2 = time.perf_counter()
@@ -317,8 +320,8 @@ def benchmark_core(n: int = 8, periods: int = 3000, policy: str = "scripted",
                 buf.receive(peer, me, step, rnd, cj)
             c, _ = buf.close_round(c, ctl.k, "skip", len(group))
         t3 = time.perf_counter()
-        obs = observation.build(np.zeros(2), 0.1, np.zeros(2), 0.0, np.zeros(2), 1.0,
-                                pos[:1], np.array([0.3]), c[None], task.goal.yaw_symmetry)[0]
+        obs = observation.build_one(np.zeros(2), 0.1, np.zeros(2), 0.0, np.zeros(2), 1.0,
+                                    pos[0], 0.3, c, task.goal.yaw_symmetry)
         assert observation.is_finite_obs(obs)
         a = np.asarray(controller.act(obs, (np.zeros(2), 1.0)), dtype=float).reshape(-1)
         np.clip(a[0], -0.21, 0.21), np.clip(a[1], -2.6, 2.6)

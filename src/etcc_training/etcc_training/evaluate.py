@@ -79,7 +79,7 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
     ``record`` > 0 keeps the full time series of the first ``record`` trials (figures).
     """
     T, dT = task.control.steps, task.control.dT
-    out = {k: [] for k in ("E", "E_deg", "C", "success", "P", "R_c", "messages")}
+    out = {k: [] for k in ("E", "E_deg", "C", "success", "P", "P_all", "R_c", "messages")}
     recs = []
     done = 0
     env = None
@@ -112,6 +112,7 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
         out["C"] += metrics.comm_cost(g_hist, dT, task.control.dt).tolist()
         out["success"] += ok_hist[:, -1].astype(float).tolist()
         out["P"] += P.tolist()
+        out["P_all"] += settle_all(P, T * dT).tolist()
         out["R_c"] += Rc.tolist()
         out["messages"] += metrics.messages(g_hist, env_rounds(task, scheme)).tolist()
         if rec is not None:
@@ -120,6 +121,13 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
                 recs.append({k: np.stack([r[k][i] for r in rec]) for k in rec[0]})
         done += B
     return {k: np.asarray(v) for k, v in out.items()}, recs
+
+
+def settle_all(P, horizon: float) -> np.ndarray:
+    """P over every trial: a trial that never settles (NaN) counts the whole episode,
+    ``horizon`` = T dT, a lower bound of its settle time."""
+    P = np.asarray(P, dtype=float)
+    return np.where(np.isfinite(P), P, float(horizon))
 
 
 def _job(arg):
@@ -526,8 +534,56 @@ def _targets(report: dict) -> list[str]:
                 "met" if S >= 0.9 else f"missed by {100 * (0.9 - S):.1f} points")
             if "full" in rot and n in rot["full"]:
                 C, Cf = m["C"]["mean"], rot["full"][n]["C"]["mean"]
-                line += f"; C {C:.0f} vs Full {Cf:.0f} -> " + ("below" if C < Cf else "NOT below")
+                line += (f"; C <= 0.5 x Full: {C:.0f} vs 0.5 x {Cf:.0f} = {0.5 * Cf:.0f} -> "
+                         + ("met" if C <= 0.5 * Cf else "missed"))
             lines.append(line)
+        lines += _rotation_order_targets(rot)
+    return lines
+
+
+def _get(rot: dict, scheme: str, n: str, key: str):
+    m = rot.get(scheme, {}).get(n, {}).get(key)
+    return m.get("mean") if isinstance(m, dict) else None
+
+
+def _rotation_order_targets(rot: dict) -> list[str]:
+    """Issue 11's orderings against ETC and Nocom, per N: R_c at N = 5, Nocom at N = 3, ETC's C
+    below Ours' (by Eq. (C) and by what is sent) and Full's and Ours' P shorter than ETC's (over
+    the settled trials and over all)."""
+    lines = []
+    rc = _get(rot, "ours", "5", "R_c")
+    if rc is not None:
+        lines.append(f"- rotation N=5 Ours R_c >= 0.5: {rc:.2f} -> "
+                     + ("met" if rc >= 0.5 else "missed"))
+    so, sn = _get(rot, "ours", "3", "success"), _get(rot, "nocom", "3", "success")
+    if so is not None and sn is not None:
+        d = 100 * (so - sn)
+        lines.append(f"- rotation N=3 Nocom >= 10 points below Ours: {100 * sn:.1f} vs "
+                     f"{100 * so:.1f} % ({d:.1f} points) -> " + ("met" if d >= 10 else "missed"))
+    ns = sorted(set(rot.get("ours", {})) & set(rot.get("etc", {})), key=int)
+    for n in ns:
+        parts = []
+        for key, what in (("C", "Eq. (C)"), ("messages", "sent")):
+            e, o = _get(rot, "etc", n, key), _get(rot, "ours", n, key)
+            if e is not None and o is not None:
+                parts.append(f"{what} {e:.0f} vs {o:.0f} "
+                             + ("(below)" if e < o else "(NOT below)"))
+        if parts:
+            lines.append(f"- rotation N={n} ETC's C below Ours': " + "; ".join(parts))
+        parts = []
+        for key, what in (("P", "settled trials"), ("P_all", "all trials")):
+            e = _get(rot, "etc", n, key)
+            if e is None:
+                continue
+            cmp = []
+            for s in ("full", "ours"):
+                v = _get(rot, s, n, key)
+                if v is not None:
+                    cmp.append(f"{s} {v:.2f}" + (" (shorter)" if v < e else " (NOT shorter)"))
+            parts.append(f"{what}: ETC {e:.2f} s, " + ", ".join(cmp))
+        if parts:
+            lines.append(f"- rotation N={n} Full's and Ours' P shorter than ETC's: "
+                         + "; ".join(parts))
     return lines
 
 
@@ -573,13 +629,19 @@ def _rotation_lines(report: dict) -> list[str]:
     L = ["## Rotation (trained N = 5, K = 2; run at N = 3..8)", "",
          "E = |yaw error| at T [deg]; success = within 10 deg at T; P = time after which the "
          "yaw error stays within 10 deg (trials that never settle left out, counted as "
-         "n/total); C = Eq. (com); R_c = appendix connectivity ratio. The paper plots these "
-         "(no table) except R_c.", "",
-         "| scheme | N | E [deg] | success | P [s] | C | R_c |", "|---|---|---|---|---|---|---|"]
+         "n/total); P all = the same over every trial, one that never settles counted as the "
+         "whole episode (20 s; the paper's P is 'the average time ... for 1000 trials'); C = "
+         "Eq. (com), which counts dT/dt messages per live link and period for every scheme; "
+         "sent = the estimates actually sent (metrics.messages: ETC sends one per live link and "
+         "period, so its C is dT/dt = 5 times what it sends); R_c = appendix connectivity "
+         "ratio. The paper plots these (no table) except R_c.", "",
+         "| scheme | N | E [deg] | success | P [s] | P all [s] | C | sent | R_c |",
+         "|---|---|---|---|---|---|---|---|---|"]
     for s, per_n in report["rotation"].items():
         for n, m in sorted(per_n.items(), key=lambda kv: int(kv[0])):
             L.append(f"| {s} | {n} | {_fmt(m, 'E_deg', digits=1)} | {_fmt(m, 'success')} | "
-                     f"{_fmt(m, 'P', digits=2)} | {_fmt(m, 'C', digits=0)} | "
+                     f"{_fmt(m, 'P', digits=2)} | {_fmt(m, 'P_all', digits=2)} | "
+                     f"{_fmt(m, 'C', digits=0)} | {_fmt(m, 'messages', digits=0)} | "
                      f"{_fmt(m, 'R_c', digits=2)} |")
     paper = _paper_rows(report, "rotation")
     for name, v in paper:
