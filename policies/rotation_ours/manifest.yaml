@@ -210,7 +210,7 @@ training:
 evaluation:
   command: etcc evaluate --tasks rotation --sweep policies/sweeps/rotation_dagger_mixn --ship-median --seed-trials
     500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 15:01:02'
+  time: '2026-12-23 17:12:14'
   seeds:
   - 1000000000
   - 1000000999
