@@ -245,13 +245,13 @@ def test_non_finite_observation_stops_the_robot_with_invalid_input(rig, monkeypa
     from them does not) -> zero, INVALID_INPUT; the controller is not asked."""
     from etcc_agent.core import control_step
     rig.run_steps(3)
-    real = control_step.observation.build
+    real = control_step.observation.build_one     # what ControlStep._act builds with
 
     def nan_c(*a, **kw):
         o = real(*a, **kw)
         o[..., 9] = np.nan
         return o
-    monkeypatch.setattr(control_step.observation, "build", nan_c)
+    monkeypatch.setattr(control_step.observation, "build_one", nan_c)
     asked = []
     rig.agent.controller.act = lambda obs, goal: asked.append(obs) or np.array([0.1, 0.5, 1.0])
     rig.run_steps(3)
