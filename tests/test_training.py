@@ -554,6 +554,25 @@ def test_actor_step_leaves_critic_gradients_alone():
     assert all(p.grad is not None for p in agent.critic.parameters())
 
 
+def test_critic_warmup_holds_the_actor_then_lets_it_learn():
+    """critic_warmup = W: the first W updates move the critic only (a fine-tuned actor is not
+    pulled by an untrained critic); update W + 1 is the actor's first step."""
+    agent, _ = _toy_agent(adam="fused", critic_warmup=3)
+    batch = tuple(torch.as_tensor(x) for x in _toy_batch())
+    a0 = [p.detach().clone() for p in agent.actor.parameters()]
+    c0 = [p.detach().clone() for p in agent.critic.parameters()]
+    for _ in range(3):
+        agent.update(batch)
+    assert all(torch.equal(p, q) for p, q in zip(agent.actor.parameters(), a0))
+    assert not all(torch.equal(p, q) for p, q in zip(agent.critic.parameters(), c0))
+    assert np.isnan(agent.last["pi_loss"])
+    agent.update(batch)
+    assert not all(torch.equal(p, q) for p, q in zip(agent.actor.parameters(), a0))
+    assert np.isfinite(agent.last["pi_loss"])
+    with pytest.raises(ConfigError, match="critic_warmup"):
+        make_config("smoke", overrides={"critic_warmup": -1})
+
+
 def test_replay_sample_is_the_stored_rows_and_state_round_trips():
     from etcc_training.maddpg import ReplayBuffer
     buf = ReplayBuffer(50, 2)

@@ -85,6 +85,8 @@ class TrainConfig:
     update_every: int = 100          # environment (parallel) steps between update rounds
     updates_per_round: int = 1       # gradient updates per round
     policy_delay: int = 1            # actor + target update every this many critic updates
+    critic_warmup: int = 0           # critic-only updates before the actor's first step (a
+                                     # fine-tuned init_actor is not pulled by a random critic)
     target_noise: float = 0.0        # TD3 target-policy smoothing std (action units [-1, 1])
     target_noise_clip: float = 0.5
     # --- exploration ------------------------------------------------------------------------
@@ -142,6 +144,8 @@ class TrainConfig:
                   "updates_per_round", "policy_delay", "n_envs", "episodes", "threads"):
             if getattr(self, k) < 1:
                 raise ConfigError(f"{k}: must be >= 1, got {getattr(self, k)}")
+        if self.critic_warmup < 0:
+            raise ConfigError(f"critic_warmup: must be >= 0, got {self.critic_warmup}")
         if not 0 < self.tau <= 1 or not 0 <= self.gamma <= 1:
             raise ConfigError("tau must be in (0, 1] and gamma in [0, 1]")
         return self

@@ -298,6 +298,9 @@ class MADDPG:
         self.n_updates += 1
         self.last["q_loss"] = float(q_loss.detach())
 
+        if self.n_updates <= cfg.critic_warmup:    # the critic learns the actor's Q first
+            self.soft_update()
+            return
         if self.n_updates % cfg.policy_delay == 0:
             own = self.actor(on, normalized=True)
             # the actor's objective needs dQ1/da only: no Q2, no critic weight gradients (the
