@@ -50,3 +50,14 @@ def test_an_old_report_without_p_all_still_renders():
            "etc": {"3": _m(success=0.96, C=2, messages=2, P=11.4)}}
     (line,) = [x for x in ev._rotation_order_targets(rot) if " P shorter" in x]
     assert "settled trials" in line and "all trials" not in line
+
+
+def test_an_old_report_without_p_all_renders_its_table_with_a_dash():
+    """An evaluation.json written before P all / sent existed: its rotation rows show "-" there
+    (write_report raised KeyError before)."""
+    full = {"mean": 0.9, "std": 0.0, "n": 100, "n_total": 100}
+    m = {k: dict(full) for k in ("E_deg", "success", "P", "C", "R_c")}
+    lines = ev._rotation_lines({"rotation": {"ours": {"3": m}}})
+    (row,) = [x for x in lines if x.startswith("| ours | 3 |")]
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[5] == "-" and cells[7] == "-" and cells[4] == "0.90"

@@ -286,7 +286,9 @@ def fig_scalability(rot: dict, out: Path) -> str:
 
 # ----------------------------------------------------------------------------------------------
 def _fmt(m: dict, key: str, scale: float = 1.0, digits: int = 3) -> str:
-    v = m[key]
+    v = m.get(key)
+    if v is None:           # an evaluation.json written before this metric existed
+        return "-"
     if v["n"] == 0:
         return "n/a"
     s = f"{v['mean'] * scale:.{digits}f}"
