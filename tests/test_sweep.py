@@ -163,6 +163,28 @@ def test_sweep_file_errors_are_one_line(tmp_path, capsys):
         assert len(err) == 1 and what in err[0], err
 
 
+def test_set_values_take_each_runs_task_scheme_seed_and_tag(tmp_path, capsys):
+    """One grid, a per-run init_actor: string set values fill {task} {scheme} {seed} {tag};
+    other values pass as they are; an unknown placeholder is one error line."""
+    f = tmp_path / "ft.yaml"
+    f.write_text(yaml.safe_dump({"grids": [{
+        "tasks": ["rotation"], "schemes": ["ours", "full"], "seeds": [0, 2], "preset": "smoke",
+        "tag": "ft", "set": {"init_actor": "p/{task}_{scheme}_s{seed}_{tag}/policy",
+                             "lr_actor": 3e-4, "guide": "teacher"}}]}))
+    runs = {r.name: r for r in sw.load_sweep(f).runs}
+    assert sorted(runs) == ["rotation_full_s0_ft", "rotation_full_s2_ft", "rotation_ours_s0_ft",
+                            "rotation_ours_s2_ft"]
+    r = runs["rotation_full_s2_ft"]
+    assert r.overrides == {"init_actor": "p/rotation_full_s2_ft/policy", "lr_actor": 3e-4,
+                           "guide": "teacher"}
+    assert "init_actor=p/rotation_full_s2_ft/policy" in sw.build_argv(r, tmp_path, "new", "py")
+    f.write_text(yaml.safe_dump({"grids": [{"tasks": ["rotation"], "schemes": ["ours"],
+                                            "seeds": [0], "set": {"init_actor": "p/{n}"}}]}))
+    assert sw.main([str(f), "--dry-run"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "init_actor: bad placeholder 'n'" in err[0], err
+
+
 def test_ray_backend_missing_is_one_line(tmp_path, capsys, monkeypatch):
     f = fake_sweep(tmp_path, [0])
     monkeypatch.setitem(sys.modules, "ray", None)         # as if the extra were not installed

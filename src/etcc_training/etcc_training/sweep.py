@@ -30,7 +30,8 @@ The sweep file (YAML)::
         schemes: [ours, full, nocom]
         seeds: [0, 1, 2]
         preset: fast_guided_ego          # train only
-        set: {guide: scripted, max_minutes: 70}   # --set key=value of etcc train
+        set: {guide: scripted, max_minutes: 70}   # --set key=value of etcc train; a string
+                                         #   value may hold {task} {scheme} {seed} {tag}
         args: []                         # extra arguments of the trainer
         tag: bc                          # optional run-name suffix
         variants:                        # optional: a grid axis of (tag, preset, set, args)
@@ -196,9 +197,11 @@ def load_sweep(path, sweep_dir=None, backend: str = "local") -> Sweep:
                     for seed in seeds:
                         name = (f"{Path(str(task)).stem}_{scheme}_s{seed}"
                                 + (f"_{tag}" if tag else ""))
+                        subst = {"task": Path(str(task)).stem, "scheme": scheme,
+                                 "seed": seed, "tag": tag}
                         spec = RunSpec(name=name, task=str(task), scheme=str(scheme), seed=seed,
                                        tag=tag, trainer=trainer, preset=preset,
-                                       overrides=dict(overrides), args=args,
+                                       overrides=_fill(overrides, subst, where), args=args,
                                        command=[str(c) for c in grid.get("command") or []],
                                        done_file=str(grid.get("done_file", "policy/manifest.yaml")),
                                        threads=int(grid.get("threads", 1)),
@@ -215,6 +218,22 @@ def load_sweep(path, sweep_dir=None, backend: str = "local") -> Sweep:
         raise UsageError(f"{path}: max_concurrent must be an integer >= 1, got {mc!r}")
     return Sweep(file=path, sweep_dir=Path(sd), runs=runs, max_concurrent=mc,
                  etcc_root=Path(ray_cfg.get("etcc_root") or ROOT))
+
+
+def _fill(overrides: dict, subst: dict, where: str) -> dict:
+    """``set:`` string values with ``{task}``, ``{scheme}``, ``{seed}``, ``{tag}`` filled in per
+    run (e.g. ``init_actor: policies/sweeps/x/transport_{scheme}_s{seed}/policy``); other values
+    as they are."""
+    out = {}
+    for k, v in overrides.items():
+        if isinstance(v, str) and "{" in v:
+            try:
+                v = v.format(**subst)
+            except (KeyError, IndexError, ValueError) as e:
+                raise UsageError(f"{where}: set: {k}: bad placeholder {e} (known: "
+                                 f"{', '.join('{' + n + '}' for n in subst)})") from None
+        out[k] = v
+    return out
 
 
 def _resolve_train(spec: RunSpec, where: str) -> None:
