@@ -104,6 +104,19 @@ def test_resume_of_a_missing_dir_is_one_line(tmp_path, capsys):
     assert not (tmp_path / "nope").exists()
 
 
+def test_a_resumed_runs_export_keeps_its_preset(run_dir, capsys):
+    """The policy exported at the end of a resumed run names the preset the run started with
+    (it said '' before: a resume takes no --preset)."""
+    import yaml
+    rc, _, err = train(capsys, "--resume", run_dir, "--set", "episodes=4", "--quiet")
+    assert rc == 0, err
+    man = yaml.safe_load((run_dir / "policy" / "manifest.yaml").read_text())
+    assert man["training"]["preset"] == "smoke" and man["training"]["episodes"] == 4
+    assert T._preset_of("etcc train --task transport") == "fast"        # the default preset
+    assert T._preset_of("python -m etcc_training.train --preset=paper") == "paper"
+    assert T._preset_of("etcc train 'unbalanced") == ""
+
+
 def test_resume_cannot_change_the_task(run_dir, capsys):
     rc, _, err = train(capsys, "--resume", run_dir, "--task", "rotation", "--quiet")
     one_line_error(rc, err, "task='transport'", "task='rotation'", code=2)

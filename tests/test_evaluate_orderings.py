@@ -61,3 +61,24 @@ def test_an_old_report_without_p_all_renders_its_table_with_a_dash():
     (row,) = [x for x in lines if x.startswith("| ours | 3 |")]
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert cells[5] == "-" and cells[7] == "-" and cells[4] == "0.90"
+
+
+def test_variants_from_run_dirs_are_named_by_their_run_and_a_clash_is_one_error(tmp_path):
+    """--variants SWEEP/transport_ours_s0/policy SWEEP/transport_ours_s1/policy: each keeps its
+    run's name (keyed by "policy", the second replaced the first in the report before)."""
+    import argparse
+    import shutil
+    from pathlib import Path
+
+    shipped = Path(__file__).resolve().parents[1] / "policies" / "transport_ours"
+    dirs = []
+    for where in ("a/transport_ours_s0", "a/transport_ours_s1", "b/transport_ours_s1"):
+        d = tmp_path / where / "policy"
+        shutil.copytree(shipped, d)
+        dirs.append(str(d))
+    a = argparse.Namespace(robustness_only=False, tasks=["transport"], variants=dirs[:2])
+    assert sorted(ev._load_variants(a, tmp_path)) == ["transport_ours_s0", "transport_ours_s1"]
+    assert ev.variant_name(tmp_path / "variants" / "transport_ours_paper") == "transport_ours_paper"
+    a.variants = dirs[1:]
+    with pytest.raises(ev.UsageError, match="a second variant named 'transport_ours_s1'"):
+        ev._load_variants(a, tmp_path)

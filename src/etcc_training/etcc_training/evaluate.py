@@ -972,8 +972,19 @@ def _load_variants(a, pol_dir: Path) -> dict:
             print(f"etcc evaluate: warning: skipping variant {d}: {exc}", file=sys.stderr)
             continue
         if vp.task in a.tasks:
-            variants[d.name] = vp
+            name = variant_name(d)
+            if name in variants:
+                raise UsageError(f"--variants {d}: a second variant named {name!r} (the "
+                                 "report keys variants by their directory name)")
+            variants[name] = vp
     return variants
+
+
+def variant_name(d: Path) -> str:
+    """A variant's name in the report: its directory's, or for a run's or a sweep export's
+    ``RUN/policy`` the run's (``transport_ours_s0``, not ``policy``)."""
+    d = Path(d)
+    return d.parent.name if d.name == "policy" and d.parent.name else d.name
 
 
 def _main_jobs(a, pols: dict, Mt: int, Mr: int) -> list:

@@ -891,6 +891,24 @@ def _resumed_config(a, overrides: dict):
     return make_config(base=base, yaml_path=a.config, overrides=overrides), rd
 
 
+def _preset_of(command: str) -> str:
+    """The preset a recorded ``etcc train`` command line started its run with ('' when the
+    line cannot be read): a resumed run's export keeps it in its provenance."""
+    import shlex
+    try:
+        argv = shlex.split(command)
+    except ValueError:
+        return ""
+    if not argv:
+        return ""
+    for i, x in enumerate(argv):
+        if x == "--preset" and i + 1 < len(argv):
+            return argv[i + 1]
+        if x.startswith("--preset="):
+            return x.split("=", 1)[1]
+    return "" if "--resume" in argv else "fast"
+
+
 def _resolve_config(a):
     """``(cfg, run_dir, preset, resume)`` from the command line: where every value of the
     run's config comes from (docs/training.md, "Where a config value comes from")."""
@@ -963,6 +981,7 @@ def _main(argv) -> int:
         cmd_file = rd / "command.txt"
         prev = cmd_file.read_text().splitlines() if cmd_file.exists() else []
         command = " && ".join([c for c in prev if c] + [command])
+        preset = preset or _preset_of(prev[0] if prev else "")
     else:
         _claim_run_dir(rd, a.force)
     reporter = None

@@ -78,7 +78,7 @@ training:
     --set bc_weight=2.5 --set guide_episodes=10000000 --set guide_all_episodes=64 --set bc_pretrain_steps=0
     --set n_envs=32 --set batch_size=2048 --set update_every=4 --set updates_per_round=2 --set learning_starts=16384
     --set lr_actor=0.0001 --set critic_warmup=2000 --set episodes=2720 --set max_minutes=40
-  preset: ''
+  preset: fast_guided_ego
   config:
     task: transport
     scheme: ours
