@@ -224,16 +224,8 @@ def _fill(overrides: dict, subst: dict, where: str) -> dict:
     """``set:`` string values with ``{task}``, ``{scheme}``, ``{seed}``, ``{tag}`` filled in per
     run (e.g. ``init_actor: policies/sweeps/x/transport_{scheme}_s{seed}/policy``); other values
     as they are."""
-    out = {}
-    for k, v in overrides.items():
-        if isinstance(v, str) and "{" in v:
-            try:
-                v = v.format(**subst)
-            except (KeyError, IndexError, ValueError) as e:
-                raise UsageError(f"{where}: set: {k}: bad placeholder {e} (known: "
-                                 f"{', '.join('{' + n + '}' for n in subst)})") from None
-        out[k] = v
-    return out
+    return {k: _format(v, subst, f"{where}: set: {k}") if isinstance(v, str) and "{" in v else v
+            for k, v in overrides.items()}
 
 
 def _resolve_train(spec: RunSpec, where: str) -> None:
@@ -303,10 +295,15 @@ def build_argv(spec: RunSpec, rd: Path, state: str, python: str) -> list[str]:
                 spec.scheme, "--seed", str(spec.seed), "--run-dir", str(rd), *spec.args]
     subst = {"python": python, "task": spec.task, "scheme": spec.scheme, "seed": str(spec.seed),
              "run_dir": str(rd), "tag": spec.tag, "name": spec.name}
+    return [_format(c, subst, f"{spec.name}: command") for c in spec.command] + list(spec.args)
+
+
+def _format(template: str, subst: dict, what: str) -> str:
+    """``template.format(**subst)``; a placeholder outside ``subst`` is one UsageError line."""
     try:
-        return [c.format(**subst) for c in spec.command] + list(spec.args)
+        return template.format(**subst)
     except (KeyError, IndexError, ValueError) as e:
-        raise UsageError(f"{spec.name}: command: bad placeholder {e} (known: "
+        raise UsageError(f"{what}: bad placeholder {e} (known: "
                          f"{', '.join('{' + k + '}' for k in subst)})") from None
 
 

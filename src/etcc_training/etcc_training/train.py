@@ -614,10 +614,8 @@ def training_meta(cfg, ck: dict, run_dir: Path, agent, backend: str = "") -> dic
     cmd = run_dir / "command.txt"
     cmds = [c for c in cmd.read_text().splitlines() if c] if cmd.exists() else []
     ep = int(ck["episode"])
-    first = shlex.split(cmds[0]) if cmds else []
-    preset = first[first.index("--preset") + 1] if "--preset" in first[:-1] else (
-        "fast" if first else "")                     # fast: the --preset default
-    return {"command": " && ".join(cmds), "preset": preset, "config": cfg.to_dict(),
+    return {"command": " && ".join(cmds), "preset": _preset_of(cmds[0] if cmds else ""),
+            "config": cfg.to_dict(),
             "episodes": ep,
             "env_steps": int(ck["env_steps"]), "gradient_updates": int(agent.n_updates),
             "wall_time_s": round(float(ck["wall_s"]), 1), "seed": cfg.seed,
@@ -893,8 +891,8 @@ def _resumed_config(a, overrides: dict):
 
 def _preset_of(command: str) -> str:
     """The preset a recorded ``etcc train`` command line started its run with ('' when the
-    line cannot be read): a resumed run's export keeps it in its provenance."""
-    import shlex
+    line cannot be read): a resumed run's and an ``--export-only`` export keep it in their
+    provenance."""
     try:
         argv = shlex.split(command)
     except ValueError:
@@ -906,7 +904,7 @@ def _preset_of(command: str) -> str:
             return argv[i + 1]
         if x.startswith("--preset="):
             return x.split("=", 1)[1]
-    return "" if "--resume" in argv else "fast"
+    return "" if "--resume" in argv else "fast"      # fast: the --preset default
 
 
 def _resolve_config(a):
