@@ -437,3 +437,18 @@ def test_evaluate_and_the_curves_read_an_export(tmp_path, monkeypatch):
     assert sp["n_seeds"] == 2 and sp["median_run"] == "transport_nocom_s1"
     assert "transport_training.png" in rep["figures"]
     assert curves.fig_dagger_training(tmp_path / "export", "transport", tmp_path / "fig")
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in (
+    Path(__file__).resolve().parents[1] / "config" / "sweeps").glob("*.yaml")))
+def test_every_shipped_sweep_file_resolves(name, tmp_path, capsys):
+    """Each sweep of config/sweeps builds every run's training config (`--dry-run`, into an
+    empty sweep dir), and an init_actor a run starts from is a committed policy."""
+    root = Path(__file__).resolve().parents[1]
+    f = root / "config" / "sweeps" / name
+    assert sw.main([str(f), "--dry-run", "--sweep-dir", str(tmp_path / "sd")]) == 0, \
+        capsys.readouterr().err
+    for r in sw.load_sweep(f).runs:
+        init = r.overrides.get("init_actor")
+        if init:
+            assert (root / init / "manifest.yaml").is_file(), (r.name, init)

@@ -150,6 +150,26 @@ def test_teacher_eval_conditions_scale_the_payload(task):
     assert main(["--conditions", "colour=2", "--seeds", "0:1"]) == 2
 
 
+def test_teacher_eval_takes_teacher_parameters_into_its_rollouts_and_report(tmp_path, capsys):
+    import json
+
+    from etcc_sim.teacher_eval import main
+    assert main(["--teacher-set", "no_such=1", "--seeds", "0:1"]) == 2
+    assert "--teacher-set 'no_such=1'" in capsys.readouterr().err
+    stem = tmp_path / "t"
+    # talk_range 10 m: the teacher's alpha is +1 whenever it does not touch (default 0.05 m: off
+    # at spawn, 2 cm clear of the payload at least), so the rollouts must have used it
+    args = ["--schemes", "full", "--seeds", "0:2", "--steps", "3"]
+    assert main([*args, "--out", str(tmp_path / "d")]) == 0
+    assert main(["--teacher-set", "talk_range=10", "brake_acc=0.5", *args,
+                 "--out", str(stem)]) == 0
+    dflt = json.loads((tmp_path / "d.json").read_text())
+    doc = json.loads(stem.with_suffix(".json").read_text())
+    assert doc["params"]["talk_range"] == 10.0 and doc["params"]["brake_acc"] == 0.5
+    assert "--teacher-set talk_range=10 brake_acc=0.5" in doc["command"]
+    assert dflt["results"][0]["alpha_on_share"] < 0.5 < doc["results"][0]["alpha_on_share"]
+
+
 def test_route_takes_the_preferred_way_round_unless_the_other_is_shorter_by_the_margin(task):
     # agent 1 m left of the payload's centroid, target 1 m right and 5 cm up (payload frame): the
     # shorter way is over the top (clockwise, first waypoint above the x axis), the

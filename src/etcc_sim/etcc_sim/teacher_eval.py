@@ -3,6 +3,7 @@
     python -m etcc_sim.teacher_eval                        # seeds 0..199, full and nocom, 150 steps
     python -m etcc_sim.teacher_eval --steps 150 300        # also the 30 s ceiling
     python -m etcc_sim.teacher_eval --seeds 1000:1100      # development seeds
+    python -m etcc_sim.teacher_eval --teacher-set brake_acc=0.5   # a TeacherParams field changed
     python -m etcc_sim.teacher_eval --schemes full --conditions mass=0.7 mass=1.3 \
         friction=0.6 friction=1.3 --out benchmarks/teacher_transport_robustness
 
@@ -27,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from etcc_agent.core.task import load_task
-from etcc_agent.core.teacher import TransportTeacher
+from etcc_agent.core.teacher import TeacherParams, TransportTeacher, parse_overrides
 from etcc_sim.env import BatchEnv
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -95,10 +96,13 @@ def main(argv=None) -> int:
     ap.add_argument("--out", help="output stem (default benchmarks/teacher_<task>)")
     ap.add_argument("--conditions", nargs="*", default=["nominal"],
                     help="payload conditions, each 'nominal', 'mass=F' or 'friction=F'")
+    ap.add_argument("--teacher-set", nargs="+", default=[], metavar="FIELD=VALUE",
+                    help="teacher parameters (TeacherParams fields), e.g. brake_acc=0.5")
     args = ap.parse_args(argv)
     try:
         task = load_task(args.task)
-        teacher = TransportTeacher(task)            # its params go into the report
+        over = parse_overrides(TeacherParams, args.teacher_set)
+        teacher = TransportTeacher(task, **over)    # its params go into the report
         seeds = _seeds(args.seeds)
     except (OSError, ValueError) as e:
         print(f"teacher_eval: {e}", file=sys.stderr)
@@ -114,7 +118,7 @@ def main(argv=None) -> int:
         return 2
     for (cond, tk), T, sch in ((c, T, s) for c in tasks.items() for T in steps
                                for s in args.schemes):
-        r = rollout(tk, TransportTeacher(tk), sch, seeds, T)
+        r = rollout(tk, TransportTeacher(tk, **over), sch, seeds, T)
         r.update(scheme=sch, steps=T, condition=cond)
         res["results"].append(r)
         print(f"{cond:12s} {sch:6s} {T * task.control.dT:4.0f} s: {r['successes']}/"

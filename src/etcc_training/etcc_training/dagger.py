@@ -56,28 +56,11 @@ def make_teacher(task, settings: dict | None = None):
 
 
 def teacher_settings(task, pairs) -> dict:
-    """``["route=1", "route_margin=0.6"]`` -> {field: value of the field's type}; ValueError
-    naming the teacher's fields for an unknown one or a bad value."""
-    fields = {f.name: f for f in dataclasses.fields(type(make_teacher(task).p))}
-    out = {}
-    for pair in pairs or []:
-        key, sep, raw = pair.partition("=")
-        if not sep or key not in fields:
-            raise ValueError(f"--teacher-set {pair!r}: expected FIELD=VALUE with FIELD one of "
-                             f"{sorted(fields)}")
-        default = fields[key].default
-        try:
-            if isinstance(default, bool):
-                if raw.lower() not in ("true", "false"):
-                    raise ValueError(raw)
-                val = raw.lower() == "true"
-            else:
-                val = type(default)(raw)       # int("0.5") and float("x") raise
-        except ValueError:
-            raise ValueError(f"--teacher-set {pair!r}: {raw!r} is not a "
-                             f"{type(default).__name__}") from None
-        out[key] = val
-    return out
+    """``["route=1", "route_margin=0.6"]`` -> {field: value of the field's type} for the task's
+    teacher (``core.teacher.parse_overrides``); ValueError naming the teacher's fields for an
+    unknown one or a bad value."""
+    from etcc_agent.core.teacher import parse_overrides
+    return parse_overrides(type(make_teacher(task).p), pairs)
 
 
 def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layout: str,

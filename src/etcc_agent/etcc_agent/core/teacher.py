@@ -43,18 +43,44 @@ training starts from.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
 from .observation import OBS_INDEX
 
-__all__ = ["TransportTeacher", "TeacherParams"]
+__all__ = ["TransportTeacher", "TeacherParams", "parse_overrides"]
 
 _EX, _EY = OBS_INDEX["e_x"], OBS_INDEX["e_y"]
 _VX, _VY = OBS_INDEX["v_x"], OBS_INDEX["v_y"]
 _XI, _YI, _YAW = OBS_INDEX["x_i"], OBS_INDEX["y_i"], OBS_INDEX["yaw_i"]
 _CFX, _CFY, _CT = OBS_INDEX["c_Fx"], OBS_INDEX["c_Fy"], OBS_INDEX["c_T"]
+
+
+def parse_overrides(params_type, pairs, flag: str = "--teacher-set") -> dict:
+    """``["route=1", "route_margin=0.6"]`` -> {field: value of the field's type} for the
+    dataclass ``params_type`` (``TeacherParams``, or the rotation teacher's); a bool field takes
+    true/false. ValueError naming ``flag`` and the fields for an unknown field or a bad value."""
+    known = {f.name: f for f in fields(params_type)}
+    out = {}
+    for pair in pairs or []:
+        key, sep, raw = pair.partition("=")
+        if not sep or key not in known:
+            raise ValueError(f"{flag} {pair!r}: expected FIELD=VALUE with FIELD one of "
+                             f"{sorted(known)}")
+        default = known[key].default
+        try:
+            if isinstance(default, bool):
+                if raw.lower() not in ("true", "false"):
+                    raise ValueError(raw)
+                val = raw.lower() == "true"
+            else:
+                val = type(default)(raw)       # int("0.5") and float("x") raise
+        except ValueError:
+            raise ValueError(f"{flag} {pair!r}: {raw!r} is not a "
+                             f"{type(default).__name__}") from None
+        out[key] = val
+    return out
 
 
 @dataclass(frozen=True)
