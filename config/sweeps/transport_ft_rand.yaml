@@ -4,6 +4,8 @@
 # that the reward sees heavy, light, slippery and grippy payloads. Everything else is that file's:
 # each run starts from its own seed's DAgger actor (transport_dagger_rev0), which makes it an A/B
 # against transport_ft on the same start. Ours only (the scheme the robustness target is about).
+# max_minutes 55 (40 there) only so that an evaluation running beside it cannot cut a run short
+# of its 2 720 episodes.
 #
 #   ./etcc sweep config/sweeps/transport_ft_rand.yaml --max-concurrent 2
 #   ./etcc sweep config/sweeps/transport_ft_rand.yaml --export policies/sweeps/transport_ft_rand
@@ -34,4 +36,4 @@ grids:
       lr_actor: 1.0e-4
       critic_warmup: 2000
       episodes: 2720
-      max_minutes: 40
+      max_minutes: 55
