@@ -68,37 +68,41 @@ network:
   inputs: 12
   outputs: 3
 training:
-  method: dagger
-  command: python -m etcc_training.dagger --task transport --scheme full --seed 1 --run-dir runs/sweeps/transport_dagger_rev0/transport_full_s1
-    --iterations 2 --episodes 300 --fit-steps 16000 --schedule cos --layout ego_trig
+  command: etcc train --task transport --scheme full --seed 1 --preset fast_guided_ego --run-dir runs/sweeps/transport_ft/transport_full_s1
+    --set init_actor=policies/sweeps/transport_dagger_rev0/transport_full_s1/policy --set obs_layout=ego_trig
+    --set hidden=256 --set guide=teacher --set bc_target=teacher --set bc_alpha_weight=0.5 --set bc_weight=2.5
+    --set guide_episodes=10000000 --set guide_all_episodes=64 --set bc_pretrain_steps=0 --set n_envs=32
+    --set batch_size=2048 --set update_every=4 --set updates_per_round=2 --set learning_starts=16384 --set
+    lr_actor=0.0001 --set critic_warmup=2000 --set episodes=2720 --set max_minutes=40
   preset: fast_guided_ego
   config:
     task: transport
     scheme: full
-    n_agents: 2
+    n_agents: 0
     randomization: false
     seed: 1
     obs_layout: ego_trig
-    episodes: 100000
-    max_minutes: 0.0
+    episodes: 2720
+    max_minutes: 40.0
     hidden: 256
     layers: 4
     twin_critic: true
     gamma: 0.99
     tau: 0.005
-    lr_actor: 0.001
+    lr_actor: 0.0001
     lr_critic: 0.001
     grad_clip: 1.0
     adam: fused
-    batch_size: 512
+    batch_size: 2048
     buffer_size: 300000
-    learning_starts: 5000
-    update_every: 1
-    updates_per_round: 1
+    learning_starts: 16384
+    update_every: 4
+    updates_per_round: 2
     policy_delay: 2
+    critic_warmup: 2000
     target_noise: 0.2
     target_noise_clip: 0.5
-    n_envs: 16
+    n_envs: 32
     noise: ou
     noise_std: 0.05
     noise_std_final: 0.02
@@ -106,119 +110,46 @@ training:
     ou_theta: 0.05
     random_episodes: 0
     obs_norm: true
-    guide: pusher
+    guide: teacher
     guide_fraction: 0.25
-    guide_episodes: 1500
+    guide_episodes: 10000000
     guide_noise: 0.05
-    guide_all_episodes: 128
-    bc_pretrain_steps: 5000
-    bc_target: action
-    bc_alpha_weight: 0.0
-    init_actor: ''
+    guide_all_episodes: 64
+    bc_pretrain_steps: 0
+    bc_target: teacher
+    bc_alpha_weight: 0.5
+    init_actor: policies/sweeps/transport_dagger_rev0/transport_full_s1/policy
     bc_weight: 2.5
     device: auto
     threads: 1
     checkpoint_minutes: 5.0
     checkpoint_replay: true
-    progress: true
-  episodes: 900
-  env_steps: 135000
-  gradient_updates: 48000
-  wall_time_s: 894.7
+    progress: false
+  episodes: 2720
+  env_steps: 408000
+  gradient_updates: 6120
+  wall_time_s: 2209.1
   seed: 1
   train_world_seeds:
   - 10000000
-  - 10000899
-  validation_world_seeds:
-  - 990000000
-  - 990000099
-  teacher:
-    class: core.teacher.TransportTeacher
-    params:
-      k_heading: 5.0
-      turn_deg: 90.0
-      hold_deg: 90.0
-      cone_deg: 20.0
-      steer_gain: 2.0
-      steer_max: 0.3
-      k_lateral: 2.0
-      reverse_deg: 0.0
-      far_dist: 0.1
-      turn_release_dist: 0.12
-      lateral: 0.11
-      turn_apex: 0.85
-      turn_base: 0.12
-      margin: 0.04
-      standoff: 0.09
-      brake_acc: 0.8
-      stop_dist: 0.015
-      v_min_push: 0.06
-      partner_force: 1.5
-      partner_torque: 0.3
-      touch_gap: 0.02
-      talk_range: 0.05
-      slow_at_goal_only: true
-      edge_hyst_deg: 45.0
-      route: 0
-      route_margin: .inf
-      back_taper_deg: 0.0
-  git_commit: 1f9ca4b180121fd5e930f2fc4b9ebc6537f15b21
-  selected_iteration: 2
-  select: last
-  randomization: null
+  - 10002719
+  git_commit: 8f320e8a96caca01b085f03249aed5d696409a8c
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_dagger_rev0/transport_full_s1
-  dagger_log:
-  - iteration: 0
-    beta: 1.0
-    samples: 90000
-    episodes: 300
-    rollout_success: 0.9266666666666666
-    rollout_reward1: -41.92098713403899
-    fit_loss: 0.03708413243293762
-    val_success: 0.72
-    val_reward1: -45.05829221035314
-    val_error: 0.09979979684011145
-    val_talk: 0.09776666666666661
-    wall_s: 318.2
-  - iteration: 1
-    beta: 0.5
-    samples: 180000
-    episodes: 600
-    rollout_success: 0.8566666666666667
-    rollout_reward1: -42.54395290275257
-    fit_loss: 0.041613489389419556
-    val_success: 0.84
-    val_reward1: -43.14071954653614
-    val_error: 0.07941450359822044
-    val_talk: 0.08859999999999996
-    wall_s: 596.0
-  - iteration: 2
-    beta: 0.25
-    samples: 270000
-    episodes: 900
-    rollout_success: 0.8733333333333333
-    rollout_reward1: -44.564391346702514
-    fit_loss: 0.04249833524227142
-    val_success: 0.83
-    val_reward1: -42.68446386349713
-    val_error: 0.07613330570885724
-    val_talk: 0.0900666666666666
-    wall_s: 894.7
+  run_dir: runs/sweeps/transport_ft/transport_full_s1
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_rev0 --ship-median
-    --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 09:41:55'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft --ship-median --seed-trials
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-23 23:17:14'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.074885
+  E: 0.051787
   C: 600.0
-  success: 0.842
-  P: 8.139549
+  success: 0.893
+  P: 8.031579
   std:
-    E: 0.15498
+    E: 0.110095
     C: 0.0
-    P: 3.388954
+    P: 3.247022

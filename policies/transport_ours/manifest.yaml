@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - 0.011780028231441975
-  - 0.0014408972347155213
-  - 0.011616881005465984
-  - 0.03834618255496025
-  - 0.00017470939201302826
-  - -0.0007775654084980488
-  - 0.20016007125377655
-  - -0.013229026459157467
-  - 0.0679616928100586
-  - 1.369195818901062
-  - 0.028623707592487335
-  - -0.0026226802729070187
+  - 0.011784948408603668
+  - 0.0020626599434763193
+  - -0.005056213587522507
+  - 0.03913380950689316
+  - 0.0001436927414033562
+  - 0.0006467782659456134
+  - 0.20215585827827454
+  - -0.00354407774284482
+  - 0.06935736536979675
+  - 1.412298321723938
+  - 0.0024205688387155533
+  - -0.005335456691682339
   std:
-  - 0.3143324851989746
-  - 0.23911049962043762
-  - 0.7387657761573792
-  - 0.10842642933130264
-  - 0.031546082347631454
-  - 0.1483229249715805
-  - 0.28254809975624084
-  - 0.33744409680366516
-  - 0.6912831664085388
-  - 3.253161907196045
-  - 0.8743241429328918
-  - 0.5069449543952942
+  - 0.3178181052207947
+  - 0.2519772946834564
+  - 0.7412769198417664
+  - 0.10891828685998917
+  - 0.03235539421439171
+  - 0.1422388106584549
+  - 0.28114327788352966
+  - 0.3366077244281769
+  - 0.6885263323783875
+  - 3.306339979171753
+  - 0.8969545960426331
+  - 0.5025588274002075
   clip: 10.0
 action:
   layout:
@@ -68,37 +68,41 @@ network:
   inputs: 12
   outputs: 3
 training:
-  method: dagger
-  command: python -m etcc_training.dagger --task transport --scheme ours --seed 2 --run-dir runs/sweeps/transport_dagger_rev0/transport_ours_s2
-    --iterations 2 --episodes 300 --fit-steps 16000 --schedule cos --layout ego_trig
+  command: etcc train --task transport --scheme ours --preset fast_guided_ego --seed 1 --run-dir runs/exp/ft_ours_s1
+    --set obs_layout=ego_trig --set hidden=256 --set init_actor=policies/sweeps/transport_dagger_rev0/transport_ours_s1/policy
+    --set guide=teacher --set bc_target=teacher --set bc_alpha_weight=0.5 --set guide_episodes=10000000
+    --set guide_all_episodes=64 --set bc_pretrain_steps=0 --set n_envs=32 --set batch_size=2048 --set
+    update_every=4 --set updates_per_round=2 --set learning_starts=16384 --set lr_actor=1e-4 --set critic_warmup=2000
+    --set bc_weight=2.5 --set episodes=2720 --set max_minutes=40
   preset: fast_guided_ego
   config:
     task: transport
     scheme: ours
-    n_agents: 2
+    n_agents: 0
     randomization: false
-    seed: 2
+    seed: 1
     obs_layout: ego_trig
-    episodes: 100000
-    max_minutes: 0.0
+    episodes: 2720
+    max_minutes: 40.0
     hidden: 256
     layers: 4
     twin_critic: true
     gamma: 0.99
     tau: 0.005
-    lr_actor: 0.001
+    lr_actor: 0.0001
     lr_critic: 0.001
     grad_clip: 1.0
     adam: fused
-    batch_size: 512
+    batch_size: 2048
     buffer_size: 300000
-    learning_starts: 5000
-    update_every: 1
-    updates_per_round: 1
+    learning_starts: 16384
+    update_every: 4
+    updates_per_round: 2
     policy_delay: 2
+    critic_warmup: 2000
     target_noise: 0.2
     target_noise_clip: 0.5
-    n_envs: 16
+    n_envs: 32
     noise: ou
     noise_std: 0.05
     noise_std_final: 0.02
@@ -106,119 +110,46 @@ training:
     ou_theta: 0.05
     random_episodes: 0
     obs_norm: true
-    guide: pusher
+    guide: teacher
     guide_fraction: 0.25
-    guide_episodes: 1500
+    guide_episodes: 10000000
     guide_noise: 0.05
-    guide_all_episodes: 128
-    bc_pretrain_steps: 5000
-    bc_target: action
-    bc_alpha_weight: 0.0
-    init_actor: ''
+    guide_all_episodes: 64
+    bc_pretrain_steps: 0
+    bc_target: teacher
+    bc_alpha_weight: 0.5
+    init_actor: policies/sweeps/transport_dagger_rev0/transport_ours_s1/policy
     bc_weight: 2.5
     device: auto
     threads: 1
     checkpoint_minutes: 5.0
     checkpoint_replay: true
-    progress: true
-  episodes: 900
-  env_steps: 135000
-  gradient_updates: 48000
-  wall_time_s: 1040.3
-  seed: 2
+    progress: false
+  episodes: 2720
+  env_steps: 408000
+  gradient_updates: 6120
+  wall_time_s: 1903.8
+  seed: 1
   train_world_seeds:
-  - 20000000
-  - 20000899
-  validation_world_seeds:
-  - 990000000
-  - 990000099
-  teacher:
-    class: core.teacher.TransportTeacher
-    params:
-      k_heading: 5.0
-      turn_deg: 90.0
-      hold_deg: 90.0
-      cone_deg: 20.0
-      steer_gain: 2.0
-      steer_max: 0.3
-      k_lateral: 2.0
-      reverse_deg: 0.0
-      far_dist: 0.1
-      turn_release_dist: 0.12
-      lateral: 0.11
-      turn_apex: 0.85
-      turn_base: 0.12
-      margin: 0.04
-      standoff: 0.09
-      brake_acc: 0.8
-      stop_dist: 0.015
-      v_min_push: 0.06
-      partner_force: 1.5
-      partner_torque: 0.3
-      touch_gap: 0.02
-      talk_range: 0.05
-      slow_at_goal_only: true
-      edge_hyst_deg: 45.0
-      route: 0
-      route_margin: .inf
-      back_taper_deg: 0.0
-  git_commit: 1f9ca4b180121fd5e930f2fc4b9ebc6537f15b21
-  selected_iteration: 2
-  select: last
-  randomization: null
+  - 10000000
+  - 10002719
+  git_commit: bd646a332c7a4f61a48aa1217e586abe522b6148
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_dagger_rev0/transport_ours_s2
-  dagger_log:
-  - iteration: 0
-    beta: 1.0
-    samples: 90000
-    episodes: 300
-    rollout_success: 0.9766666666666667
-    rollout_reward1: -38.59199127652096
-    fit_loss: 0.03759532421827316
-    val_success: 0.85
-    val_reward1: -42.55402327373727
-    val_error: 0.06555531167975563
-    val_talk: 0.09366666666666663
-    wall_s: 336.1
-  - iteration: 1
-    beta: 0.5
-    samples: 180000
-    episodes: 600
-    rollout_success: 0.88
-    rollout_reward1: -42.77867758360375
-    fit_loss: 0.04115738347172737
-    val_success: 0.83
-    val_reward1: -43.621128065388056
-    val_error: 0.08602558758781118
-    val_talk: 0.07776666666666665
-    wall_s: 682.8
-  - iteration: 2
-    beta: 0.25
-    samples: 270000
-    episodes: 900
-    rollout_success: 0.8733333333333333
-    rollout_reward1: -42.24474857773958
-    fit_loss: 0.06441783905029297
-    val_success: 0.89
-    val_reward1: -41.9571130841629
-    val_error: 0.0683691073996571
-    val_talk: 0.0765333333333333
-    wall_s: 1040.3
+  run_dir: runs/exp/ft_ours_s1
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_dagger_rev0 --ship-median
-    --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-22 09:41:55'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft --ship-median --seed-trials
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-23 23:17:14'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.076023
-  C: 83.64
-  success: 0.862
-  P: 8.192459
+  E: 0.049231
+  C: 73.704
+  success: 0.912
+  P: 8.022478
   std:
-    E: 0.1635
-    C: 52.765733
-    P: 3.465513
+    E: 0.117774
+    C: 35.477359
+    P: 3.363282

@@ -300,7 +300,9 @@ def _fmt(m: dict, key: str, scale: float = 1.0, digits: int = 3) -> str:
 def variant_label(manifest: dict) -> str:
     """What trained a policy, from its manifest's provenance.
 
-    MADDPG (``training.preset``): ``preset, obs <layout>, guide <g>|no guide``. Behaviour cloning
+    MADDPG (``training.preset``): ``preset, obs <layout>, guide <g>|no guide``, and ``,
+    fine-tuned from <sweep>/<run>`` when it started from another policy's actor
+    (``config.init_actor``; that policy's manifest says how it was trained). Behaviour cloning
     with DAgger (``training.method: dagger``; its ``preset`` is only the config it was built
     from, not what trained it): ``dagger (teacher <class>), obs <layout>, <layers>x<width>``."""
     tr = manifest.get("training") or {}
@@ -311,7 +313,13 @@ def variant_label(manifest: dict) -> str:
         return f"dagger (teacher {teacher}), obs {layout}, {_net_label(manifest)}"
     guided = (cfg.get("guide_fraction", 0) or 0) > 0 or (cfg.get("guide_all_episodes", 0) or 0) > 0
     g = f"guide {cfg.get('guide', 'pusher')}" if guided else "no guide"
-    return f"{tr.get('preset') or '?'}, obs {layout}, {g}"
+    label = f"{tr.get('preset') or '?'}, obs {layout}, {g}"
+    init = cfg.get("init_actor")
+    if init:
+        parts = Path(str(init)).parts
+        parts = parts[:-1] if parts and parts[-1] == "policy" else parts
+        label += f", fine-tuned from {'/'.join(parts[-2:])}"
+    return label
 
 
 def _net_label(manifest: dict) -> str:
