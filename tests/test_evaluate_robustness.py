@@ -261,9 +261,9 @@ def test_a_dagger_policy_is_labelled_dagger_with_its_teacher_and_net(tmp_path):
               "training": {"preset": "paper", "config": {"guide": "pusher", "guide_fraction": 0}}}
     assert ev.variant_label(maddpg) == "paper, obs world, no guide"
     # a fine-tune names the policy it started from (its run dir, without the trailing policy/)
-    maddpg["training"]["config"]["init_actor"] = "policies/sweeps/tr_dagger/transport_ours_s1/policy"
+    maddpg["training"]["config"]["init_actor"] = "policies/sweeps/tr_dag/transport_ours_s1/policy"
     assert ev.variant_label(maddpg) == ("paper, obs world, no guide, fine-tuned from "
-                                        "tr_dagger/transport_ours_s1")
+                                        "tr_dag/transport_ours_s1")
 
 
 def summary(success: float, E: float, C: float, M: int = 100) -> dict:
