@@ -1,7 +1,9 @@
-"""Training curves of a DAgger sweep: every seed of every scheme in one figure (the paper's
-training figure shows the first reward term per episode for its three schemes).
+"""Training curves of a sweep: every seed of every scheme in one figure (the paper's training
+figure shows the first reward term per episode for its three schemes).
 
     fig_dagger_training(sweep_dir, "transport", out_dir)  ->  "<task>_training.png" or None
+    fig_maddpg_training(sweep_dir, "transport", out_dir)  ->  the same for MADDPG runs
+    fig_sweep_training(sweep_dir, "transport", out_dir)   ->  whichever the sweep holds
 
 A DAgger run (``etcc_training/dagger.py``) logs one row per iteration in ``dagger_log.json``:
 ``episodes`` (cumulative training episodes), ``val_reward1`` (mean over the validation episodes
@@ -9,9 +11,16 @@ of sum_t -||e||, Eq. (reward)'s first term), ``val_success`` and ``val_talk`` (s
 agent-steps with alpha >= 0). Logs written before those keys existed have only
 ``val_success``; a panel leaves out the runs that lack its key. The validation episodes (run
 seed 99's range) are the same for every run and iteration, so the curves compare like with like.
+
+A MADDPG run (``etcc train``, and its export) logs one row per training world-episode in
+``progress.csv`` (docs/training.md, "Files of a run"): ``reward1``, ``success``, ``comm_rate``.
+These are training episodes (exploration noise on, and the guided worlds of a guided preset
+among them), so each seed's curve is a moving mean over ``window(n)`` episodes; the scheme's
+curve is the mean of its seeds' over the episodes all of them reached.
 """
 from __future__ import annotations
 
+import csv
 import json
 from pathlib import Path
 
@@ -103,3 +112,90 @@ def fig_dagger_training(sweep_dirs, task: str, out: Path) -> str | None:
     fig.savefig(out / name, dpi=130)
     plt.close(fig)
     return name
+
+
+# ---- MADDPG runs: progress.csv --------------------------------------------------------------
+MADDPG_PANELS = (("reward1", "training sum_t -||e|| (first reward term)"),
+                 ("success", "training success"),
+                 ("comm_rate", "communication rate (links / K-nearest links)"))
+
+
+def window(n: int) -> int:
+    """Moving-mean length for a curve of ``n`` episodes: a twentieth of it, at least 16 (one
+    batch of parallel worlds or more), at most ``n``."""
+    return min(n, max(16, n // 20))
+
+
+def read_progress(sweep_dirs, task: str) -> dict:
+    """``{scheme: [(seed, {column: array}), ...]}`` of the finished MADDPG runs of ``task``
+    (those with a ``progress.csv`` and no ``dagger_log.json``) in one sweep folder or a list."""
+    dirs = [sweep_dirs] if isinstance(sweep_dirs, (str, Path)) else list(sweep_dirs)
+    out: dict = {}
+    for d in map(Path, dirs):
+        index = json.loads((d / "sweep.json").read_text())
+        for r in sorted(index["runs"], key=lambda r: (r["scheme"], r["seed"])):
+            rd = d / r["run_dir"]
+            if (Path(r["task"]).stem != task or r.get("status") != "done"
+                    or (rd / "dagger_log.json").exists() or not (rd / "progress.csv").is_file()):
+                continue
+            with open(rd / "progress.csv", newline="") as fh:
+                rows = list(csv.DictReader(fh))
+            if rows:
+                cols = {k: np.array([float(x[k]) for x in rows]) for k in
+                        ("episode", *(k for k, _l in MADDPG_PANELS))}
+                out.setdefault(r["scheme"], []).append((int(r["seed"]), cols))
+    return out
+
+
+def progress_curves(runs, key: str):
+    """``([(x, moving mean) per seed], (x, mean over seeds) or None)`` of one scheme's runs;
+    the moving mean of a run of n episodes over ``window(n)``, x its last episode; the mean
+    over seeds covers the points every seed has."""
+    curves = []
+    for _s, cols in runs:
+        y, n = cols[key], len(cols[key])
+        w = window(n)
+        curves.append((cols["episode"][w - 1:], np.convolve(y, np.ones(w) / w, "valid")))
+    n = min((len(y) for _x, y in curves), default=0)
+    if not n:
+        return curves, None
+    return curves, (curves[0][0][:n], np.mean([y[:n] for _x, y in curves], 0))
+
+
+def fig_maddpg_training(sweep_dirs, task: str, out: Path) -> str | None:
+    """One panel per progress column, a thin line per seed and a thick line for the scheme's
+    mean over seeds; returns the file name written into ``out`` (None: no MADDPG runs)."""
+    runs_by = read_progress(sweep_dirs, task)
+    if not runs_by:
+        return None
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(MADDPG_PANELS), figsize=(15.0, 4.2), squeeze=False)
+    for ax, (key, label) in zip(axes[0], MADDPG_PANELS):
+        for scheme, runs in runs_by.items():
+            col = COLORS.get(scheme)
+            curves, mean = progress_curves(runs, key)
+            for x, y in curves:
+                ax.plot(x, y, color=col, lw=0.7, alpha=0.4)
+            if mean is not None:
+                ax.plot(*mean, color=col, lw=2.0, label=f"{scheme} ({len(curves)} seeds)")
+        ax.set(xlabel="training world-episodes", ylabel=label)
+        ax.grid(alpha=0.3)
+        if key != "reward1":
+            ax.set_ylim(-0.03, 1.03)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"{task}: MADDPG training episodes, each seed (thin, moving mean), mean over "
+                 "seeds (thick)", fontsize=10)
+    fig.tight_layout()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    name = f"{task}_training.png"
+    fig.savefig(out / name, dpi=130)
+    plt.close(fig)
+    return name
+
+
+def fig_sweep_training(sweep_dirs, task: str, out: Path) -> str | None:
+    """The DAgger figure when the sweep holds DAgger runs of ``task``, else the MADDPG one."""
+    return fig_dagger_training(sweep_dirs, task, out) or fig_maddpg_training(sweep_dirs, task, out)

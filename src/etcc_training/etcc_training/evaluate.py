@@ -172,6 +172,7 @@ def _plt():
 def fig_training(runs: Path, task: str, out: Path, schemes, run_dirs=None) -> str | None:
     """Training curves of each scheme's run: ``run_dirs[scheme]`` (the policy manifest's
     ``training.run_dir``) when that folder still exists, else ``runs/<task>_<scheme>``."""
+    from .curves import window
     plt = _plt()
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     any_ = False
@@ -190,7 +191,7 @@ def fig_training(runs: Path, task: str, out: Path, schemes, run_dirs=None) -> st
         ep = np.array([int(r["episode"]) for r in rows])
         r1 = np.array([float(r["reward1"]) for r in rows])
         cr = np.array([float(r["comm_rate"]) for r in rows])
-        w = min(len(rows), max(16, len(rows) // 20))   # >= one batch of parallel worlds
+        w = window(len(rows))
         k = np.ones(w) / w
         ax[0].plot(ep[w - 1:], np.convolve(r1, k, "valid"), label=s)
         ax[1].plot(ep[w - 1:], np.convolve(cr, k, "valid"), label=s)
@@ -1064,9 +1065,9 @@ def _figures_after(report: dict, a, out: Path) -> None:
             rds = {s: (report["provenance"].get(f"{task_name}_{s}") or {}).get("run_dir")
                    for s in schemes}
             f = None
-            if a.sweep:            # DAgger sweeps: every seed's validation curves (curves.py)
-                from .curves import fig_dagger_training
-                f = fig_dagger_training(a.sweep, task_name, out)
+            if a.sweep:            # every seed's curves of the sweep (curves.py)
+                from .curves import fig_sweep_training
+                f = fig_sweep_training(a.sweep, task_name, out)
             f = f or fig_training(Path(a.runs), task_name, out, schemes, rds)
             if f:
                 report["figures"].append(f)
