@@ -603,3 +603,24 @@ def test_checkpoint_of_the_single_tensor_adam_loads_into_fused():
     assert b.opt_c.param_groups[0]["fused"] == b.adam["fused"]
     b.update(tuple(torch.as_tensor(x) for x in _toy_batch()))
     assert np.isfinite(b.last["q_loss"]) and b.n_updates == 2
+
+
+def test_randomization_reaches_the_training_worlds(tmp_path):
+    """`randomization: true` draws each training world's payload from the task file's ranges
+    (it once stopped at the env, whose randomize=False default turned it off again: a
+    randomised run trained on nominal payloads, step for step the nominal run)."""
+    from etcc_training.train import _start_run, world_seed
+    masses = {}
+    for on in (False, True):
+        cfg = make_config("smoke", overrides={"task": "transport", "scheme": "ours",
+                                              "episodes": 1, "randomization": on})
+        run = _start_run(cfg, tmp_path / f"r{on}", False, "test")
+        env = run.env.env
+        assert env.task.randomization.enabled is on
+        run.env.reset([world_seed(0, b) for b in range(env.B)] * 1)
+        masses[on] = [w.mass for w in env.worlds] + [w.ground_mu for w in env.worlds]
+    nominal = run.task.payload
+    assert masses[False] == [nominal.mass] * env.B + [nominal.ground_friction] * env.B
+    lo, hi = run.task.randomization.mass_scale
+    ms = np.array(masses[True][:env.B]) / nominal.mass
+    assert ((ms >= lo) & (ms <= hi)).all() and len(set(ms)) == env.B

@@ -62,7 +62,9 @@ class BatchEnv:
         scheme: communication scheme (``trigger.SCHEMES``): ours, full, nocom, etc, random.
         seed: base seed; world b draws its episodes from ``default_rng([seed, b])``, the
             ``random`` scheme from ``default_rng([seed, B, 1])``.
-        randomize: per-episode payload randomisation (``task.randomization``) on/off.
+        randomize: per-episode payload randomisation (``task.randomization``) on (True) or
+            off (False); None (default): as the task says (``task.randomization.enabled``,
+            e.g. a trainer's ``task.with_randomization(cfg.randomization)``).
         auto_reset: reset a world as soon as its episode ends; the returned observation is then
             the new episode's first and ``info["terminal_obs"]`` holds the last one.
         run_consensus: False skips the consensus rounds (``c = [f, tau]``): benchmarking only.
@@ -73,11 +75,12 @@ class BatchEnv:
     """
 
     def __init__(self, task, n_envs: int = 1, n_agents: Optional[int] = None,
-                 scheme: str = "ours", seed: int = 0, randomize: bool = False,
+                 scheme: str = "ours", seed: int = 0, randomize: Optional[bool] = None,
                  auto_reset: bool = False, run_consensus: bool = True):
         task = task if isinstance(task, Task) else load_task(task)
-        self.task = task.with_randomization(randomize) if randomize != task.randomization.enabled \
-            else task
+        if randomize is not None and randomize != task.randomization.enabled:
+            task = task.with_randomization(randomize)
+        self.task = task
         self.B = int(n_envs)
         if self.B < 1:
             raise ValueError(f"n_envs must be >= 1, got {n_envs!r}")

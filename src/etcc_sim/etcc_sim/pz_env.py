@@ -33,14 +33,14 @@ class EtccParallelEnv(ParallelEnv):
         task: ``Task`` or task name/path.
         n_agents: N (default: the task's ``n_default``).
         scheme: communication scheme (``ours``, ``full``, ``nocom``, ``etc``, ``random``).
-        randomize: per-episode payload randomisation.
+        randomize: per-episode payload randomisation on/off; None: as the task says.
         render_mode: None or ``"rgb_array"`` (a matplotlib snapshot, ``etcc_sim.figures``).
     """
 
     metadata = {"name": "etcc_v0", "render_modes": ["rgb_array"], "is_parallelizable": True}
 
     def __init__(self, task="rotation", n_agents: Optional[int] = None, scheme: str = "ours",
-                 randomize: bool = False, render_mode: Optional[str] = None):
+                 randomize: Optional[bool] = None, render_mode: Optional[str] = None):
         self.env = BatchEnv(task, n_envs=1, n_agents=n_agents, scheme=scheme, randomize=randomize)
         self.task = self.env.task
         self.possible_agents = [f"agent_{i}" for i in range(self.env.n)]
