@@ -69,10 +69,28 @@ def curve_data(runs, key: str):
     logged key; runs without the key are left out, the mean covers the iterations all have."""
     curves = [(_x(rows)[0], np.array([r[key] for r in rows], float))
               for _s, rows in runs if all(key in r for r in rows)]
+    return curves, _mean_over_seeds(curves)
+
+
+def _mean_over_seeds(curves):
+    """``(x, mean of y)`` over the points every curve has (the first curve's x), or None."""
     n = min((len(y) for _x0, y in curves), default=0)
     if not n:
-        return curves, None
-    return curves, (curves[0][0][:n], np.mean([y[:n] for _x0, y in curves], 0))
+        return None
+    return curves[0][0][:n], np.mean([y[:n] for _x0, y in curves], 0)
+
+
+def _save(fig, out, task: str, title: str) -> str:
+    """Title, layout, ``out/<task>_training.png``; closes the figure, returns the file name."""
+    import matplotlib.pyplot as plt
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    name = f"{task}_training.png"
+    fig.savefig(out / name, dpi=130)
+    plt.close(fig)
+    return name
 
 
 def fig_dagger_training(sweep_dirs, task: str, out: Path) -> str | None:
@@ -104,14 +122,7 @@ def fig_dagger_training(sweep_dirs, task: str, out: Path) -> str | None:
         if key != "val_reward1":
             ax.set_ylim(-0.03, 1.03)
         ax.legend(fontsize=8)
-    fig.suptitle(f"{task}: DAgger, each seed (thin), mean over seeds (thick)", fontsize=10)
-    fig.tight_layout()
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    name = f"{task}_training.png"
-    fig.savefig(out / name, dpi=130)
-    plt.close(fig)
-    return name
+    return _save(fig, out, task, f"{task}: DAgger, each seed (thin), mean over seeds (thick)")
 
 
 # ---- MADDPG runs: progress.csv --------------------------------------------------------------
@@ -156,10 +167,7 @@ def progress_curves(runs, key: str):
         y, n = cols[key], len(cols[key])
         w = window(n)
         curves.append((cols["episode"][w - 1:], np.convolve(y, np.ones(w) / w, "valid")))
-    n = min((len(y) for _x, y in curves), default=0)
-    if not n:
-        return curves, None
-    return curves, (curves[0][0][:n], np.mean([y[:n] for _x, y in curves], 0))
+    return curves, _mean_over_seeds(curves)
 
 
 def fig_maddpg_training(sweep_dirs, task: str, out: Path) -> str | None:
@@ -185,15 +193,8 @@ def fig_maddpg_training(sweep_dirs, task: str, out: Path) -> str | None:
         if key != "reward1":
             ax.set_ylim(-0.03, 1.03)
         ax.legend(fontsize=8)
-    fig.suptitle(f"{task}: MADDPG training episodes, each seed (thin, moving mean), mean over "
-                 "seeds (thick)", fontsize=10)
-    fig.tight_layout()
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    name = f"{task}_training.png"
-    fig.savefig(out / name, dpi=130)
-    plt.close(fig)
-    return name
+    return _save(fig, out, task, f"{task}: MADDPG training episodes, each seed (thin, moving "
+                 "mean), mean over seeds (thick)")
 
 
 def fig_sweep_training(sweep_dirs, task: str, out: Path) -> str | None:
