@@ -33,27 +33,27 @@ COLORS = {"ours": "tab:green", "full": "tab:blue", "nocom": "tab:orange", "etc":
           "random": "tab:gray"}
 
 
+def _done_runs(sweep_dirs, task: str):
+    """``(scheme, seed, run dir)`` of every finished run of ``task`` in one sweep folder or a
+    list of them (each folder's index ``sweep.json``, by scheme and seed)."""
+    dirs = [sweep_dirs] if isinstance(sweep_dirs, (str, Path)) else list(sweep_dirs)
+    for d in map(Path, dirs):
+        index = json.loads((d / "sweep.json").read_text())
+        for r in sorted(index["runs"], key=lambda r: (r["scheme"], r["seed"])):
+            if Path(r["task"]).stem == task and r.get("status") == "done":
+                yield r["scheme"], int(r["seed"]), d / r["run_dir"]
+
+
 def read_logs(sweep_dirs, task: str) -> dict:
     """``{scheme: [(seed, rows), ...]}`` of the finished DAgger runs of ``task`` in one sweep
     folder or a list of them."""
-    dirs = [sweep_dirs] if isinstance(sweep_dirs, (str, Path)) else list(sweep_dirs)
     out: dict = {}
-    for d in dirs:
-        _read_one(Path(d), task, out)
-    return out
-
-
-def _read_one(sweep_dir: Path, task: str, out: dict) -> None:
-    index = json.loads((sweep_dir / "sweep.json").read_text())
-    for r in sorted(index["runs"], key=lambda r: (r["scheme"], r["seed"])):
-        if Path(r["task"]).stem != task or r.get("status") != "done":
-            continue
-        log = sweep_dir / r["run_dir"] / "dagger_log.json"
-        if not log.is_file():
-            continue
-        rows = json.loads(log.read_text())
+    for scheme, seed, rd in _done_runs(sweep_dirs, task):
+        log = rd / "dagger_log.json"
+        rows = json.loads(log.read_text()) if log.is_file() else []
         if rows:
-            out.setdefault(r["scheme"], []).append((int(r["seed"]), rows))
+            out.setdefault(scheme, []).append((seed, rows))
+    return out
 
 
 def _x(rows) -> tuple[np.ndarray, bool]:
@@ -80,9 +80,17 @@ def _mean_over_seeds(curves):
     return curves[0][0][:n], np.mean([y[:n] for _x0, y in curves], 0)
 
 
+def pyplot():
+    """matplotlib's pyplot on the non-interactive Agg backend (figures go to files)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
 def _save(fig, out, task: str, title: str) -> str:
     """Title, layout, ``out/<task>_training.png``; closes the figure, returns the file name."""
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     out = Path(out)
@@ -99,9 +107,7 @@ def fig_dagger_training(sweep_dirs, task: str, out: Path) -> str | None:
     logs = read_logs(sweep_dirs, task)
     if not logs:
         return None
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     panels = [(k, lab) for k, lab in PANELS
               if any(k in rows[0] for runs in logs.values() for _s, rows in runs)]
     fig, axes = plt.subplots(1, len(panels), figsize=(5.0 * len(panels), 4.2), squeeze=False)
@@ -140,33 +146,31 @@ def window(n: int) -> int:
 def read_progress(sweep_dirs, task: str) -> dict:
     """``{scheme: [(seed, {column: array}), ...]}`` of the finished MADDPG runs of ``task``
     (those with a ``progress.csv`` and no ``dagger_log.json``) in one sweep folder or a list."""
-    dirs = [sweep_dirs] if isinstance(sweep_dirs, (str, Path)) else list(sweep_dirs)
     out: dict = {}
-    for d in map(Path, dirs):
-        index = json.loads((d / "sweep.json").read_text())
-        for r in sorted(index["runs"], key=lambda r: (r["scheme"], r["seed"])):
-            rd = d / r["run_dir"]
-            if (Path(r["task"]).stem != task or r.get("status") != "done"
-                    or (rd / "dagger_log.json").exists() or not (rd / "progress.csv").is_file()):
-                continue
-            with open(rd / "progress.csv", newline="") as fh:
-                rows = list(csv.DictReader(fh))
-            if rows:
-                cols = {k: np.array([float(x[k]) for x in rows]) for k in
-                        ("episode", *(k for k, _l in MADDPG_PANELS))}
-                out.setdefault(r["scheme"], []).append((int(r["seed"]), cols))
+    for scheme, seed, rd in _done_runs(sweep_dirs, task):
+        if (rd / "dagger_log.json").exists() or not (rd / "progress.csv").is_file():
+            continue
+        with open(rd / "progress.csv", newline="") as fh:
+            rows = list(csv.DictReader(fh))
+        if rows:
+            cols = {k: np.array([float(x[k]) for x in rows]) for k in
+                    ("episode", *(k for k, _l in MADDPG_PANELS))}
+            out.setdefault(scheme, []).append((seed, cols))
     return out
+
+
+def moving_mean(x, y):
+    """``(x, y)`` smoothed over ``window(len(y))`` points: the moving mean, each at the last x
+    of its window."""
+    w = window(len(y))
+    return np.asarray(x)[w - 1:], np.convolve(y, np.ones(w) / w, "valid")
 
 
 def progress_curves(runs, key: str):
     """``([(x, moving mean) per seed], (x, mean over seeds) or None)`` of one scheme's runs;
     the moving mean of a run of n episodes over ``window(n)``, x its last episode; the mean
     over seeds covers the points every seed has."""
-    curves = []
-    for _s, cols in runs:
-        y, n = cols[key], len(cols[key])
-        w = window(n)
-        curves.append((cols["episode"][w - 1:], np.convolve(y, np.ones(w) / w, "valid")))
+    curves = [moving_mean(cols["episode"], cols[key]) for _s, cols in runs]
     return curves, _mean_over_seeds(curves)
 
 
@@ -176,9 +180,7 @@ def fig_maddpg_training(sweep_dirs, task: str, out: Path) -> str | None:
     runs_by = read_progress(sweep_dirs, task)
     if not runs_by:
         return None
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, axes = plt.subplots(1, len(MADDPG_PANELS), figsize=(15.0, 4.2), squeeze=False)
     for ax, (key, label) in zip(axes[0], MADDPG_PANELS):
         for scheme, runs in runs_by.items():

@@ -163,16 +163,14 @@ def _summ(res: dict) -> dict:
 # figures
 # ----------------------------------------------------------------------------------------------
 def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
+    from .curves import pyplot
+    return pyplot()
 
 
 def fig_training(runs: Path, task: str, out: Path, schemes, run_dirs=None) -> str | None:
     """Training curves of each scheme's run: ``run_dirs[scheme]`` (the policy manifest's
     ``training.run_dir``) when that folder still exists, else ``runs/<task>_<scheme>``."""
-    from .curves import window
+    from .curves import moving_mean
     plt = _plt()
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     any_ = False
@@ -189,12 +187,8 @@ def fig_training(runs: Path, task: str, out: Path, schemes, run_dirs=None) -> st
             continue
         any_ = True
         ep = np.array([int(r["episode"]) for r in rows])
-        r1 = np.array([float(r["reward1"]) for r in rows])
-        cr = np.array([float(r["comm_rate"]) for r in rows])
-        w = window(len(rows))
-        k = np.ones(w) / w
-        ax[0].plot(ep[w - 1:], np.convolve(r1, k, "valid"), label=s)
-        ax[1].plot(ep[w - 1:], np.convolve(cr, k, "valid"), label=s)
+        for i, col in enumerate(("reward1", "comm_rate")):
+            ax[i].plot(*moving_mean(ep, np.array([float(r[col]) for r in rows])), label=s)
     if not any_:
         plt.close(fig)
         return None
