@@ -617,7 +617,7 @@ def test_randomization_reaches_the_training_worlds(tmp_path):
         run = _start_run(cfg, tmp_path / f"r{on}", False, "test")
         env = run.env.env
         assert env.task.randomization.enabled is on
-        run.env.reset([world_seed(0, b) for b in range(env.B)] * 1)
+        run.env.reset([world_seed(0, b) for b in range(env.B)])
         masses[on] = [w.mass for w in env.worlds] + [w.ground_mu for w in env.worlds]
     nominal = run.task.payload
     assert masses[False] == [nominal.mass] * env.B + [nominal.ground_friction] * env.B
