@@ -31,6 +31,7 @@ import yaml
 
 REST_V = 0.01      # [m/s] a robot is at rest below this speed ...
 REST_W = 0.05      # [rad/s] ... and this turn rate
+PUSH_F = 0.05      # [N] contact force above which a robot is pressing on the payload
 
 
 def _stats(xs):
@@ -56,7 +57,7 @@ class Probe:
 
     def __init__(self, robots, domain_id: int):
         import rclpy
-        from geometry_msgs.msg import PoseStamped, TwistStamped
+        from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
         from rosgraph_msgs.msg import Clock
         from std_msgs.msg import Bool
 
@@ -72,7 +73,8 @@ class Probe:
         self.ex = rclpy.executors.SingleThreadedExecutor(context=self.ctx)
         self.ex.add_node(self.node)
         self.cmd = {r: [] for r in robots}      # (wall, v, w)
-        self.pose = {r: [] for r in robots}     # (wall, stamp)
+        self.pose = {r: [] for r in robots}     # (wall, stamp, x, y)
+        self.wrench = {r: [] for r in robots}   # (wall, |f|) its contact force on the payload
         self.twist = {r: [] for r in robots}    # (wall, stamp, speed, |w|)
         self.tel = {r: [] for r in robots}      # (wall, step, status)
         self.sim_t = 0.0
@@ -84,8 +86,14 @@ class Probe:
                                   profile("cmd_vel"))
             n.create_subscription(PoseStamped, topics.mocap_pose(r),
                                   lambda m, r=r: self.pose[r].append(
-                                      (time.monotonic(), stamp_s(m.header.stamp))),
+                                      (time.monotonic(), stamp_s(m.header.stamp),
+                                       m.pose.position.x, m.pose.position.y)),
                                   profile("mocap"))
+            n.create_subscription(WrenchStamped, topics.contact_wrench(r),
+                                  lambda m, r=r: self.wrench[r].append(
+                                      (time.monotonic(), math.hypot(m.wrench.force.x,
+                                                                    m.wrench.force.y))),
+                                  profile("wrench"))
             n.create_subscription(TwistStamped, topics.mocap_twist(r),
                                   lambda m, r=r: self.twist[r].append(
                                       (time.monotonic(), stamp_s(m.header.stamp),
@@ -130,6 +138,24 @@ class Probe:
 
     def moving(self, r, since_wall) -> bool:
         return any(v >= REST_V or w >= REST_W for wl, _s, v, w in self.twist[r] if wl >= since_wall)
+
+    def pushed_by(self, r, since_wall, radius: float) -> list:
+        """What touched robot r from since_wall on: "payload" when it pressed on the payload
+        (a stopped robot presses only when the payload is driven into it) and every robot that
+        moved while within contact distance (2 radius + 3 cm) of it. A robot commanded zero moves
+        only when something pushes it (physics.py: the drive has a bounded force)."""
+        who = []
+        if any(f > PUSH_F for wl, f in self.wrench[r] if wl >= since_wall):
+            who.append("payload")
+        mine = {st: (x, y) for wl, st, x, y in self.pose[r] if wl >= since_wall}
+        for o in self.pose:
+            if o == r or not self.moving(o, since_wall):
+                continue
+            # the simulator stamps every body of a frame alike: compare poses of one frame
+            if any(st in mine and math.hypot(x - mine[st][0], y - mine[st][1]) < 2 * radius + 0.03
+                   for wl, st, x, y in self.pose[o] if wl >= since_wall):
+                who.append(o)
+        return who
 
     def close(self) -> None:
         self.node.destroy_node()
@@ -244,6 +270,15 @@ def measure_estop(out_dir, n_agents: int = 5, repeats: int = 3, log=None) -> dic
             "at_rest_all_sim_s": _stats([s["at_rest_all_sim_s"] for s in samples])}
 
 
+def _ended_stopped(s: dict) -> bool:
+    """A killed agent's robot ended stopped: zero in force and at rest, or, when something pushed
+    it after its zero command (a robot cannot hold against a payload driven into it), zero in
+    force. The command is what the watchdog and the simulator's timeout answer for."""
+    at_rest = s["kill_to_rest_sim_s"] is not None and not s["moving_3s_after"]
+    zero = s["last_cmd_in_force"] in (None, [0.0, 0.0])
+    return zero and (at_rest or bool(s["pushed_after_zero"]))
+
+
 def measure_crash(out_dir, watchdog: bool, n_agents: int = 3, log=None) -> dict:
     """SIGKILL agents while their robots drive. watchdog=False: the simulator's cmd_timeout stops
     them. watchdog=True: the simulator never times out (a TurtleBot3), cmd_watchdog runs for all
@@ -255,6 +290,7 @@ def measure_crash(out_dir, watchdog: bool, n_agents: int = 3, log=None) -> dict:
     robots = [f"tb3_{i + 1}" for i in range(n_agents)]
     guarded = robots[:-1] if watchdog else robots
     cfg, run, pr = _start(out_dir, n_agents, sim, log, watchdogs=guarded if watchdog else ())
+    radius = float(yaml.safe_load(Path(cfg.task).read_text())["agents"]["radius"])
     samples = []
     try:
         if not pr.spin_until(lambda: pr.agents_driving(robots), 120):
@@ -276,6 +312,10 @@ def measure_crash(out_dir, watchdog: bool, n_agents: int = 3, log=None) -> dict:
                 "kill_to_zero_cmd_wall_s": None if t_zero is None else round(t_zero - t0, 4),
                 "kill_to_rest_sim_s": None if rest is None else round(rest - s0, 4),
                 "moving_3s_after": pr.moving(r, time.monotonic() - 0.5),
+                # from 0.3 s after its zero command on (one frame to stop, one to settle): a
+                # robot that moves then was pushed, by the payload or a robot still driving
+                "pushed_after_zero": pr.pushed_by(r, (t0 if t_zero is None else t_zero) + 0.3,
+                                                  radius),
                 "last_cmd_in_force": ([round(pr.cmd[r][-1][1], 3), round(pr.cmd[r][-1][2], 3)]
                                       if pr.cmd[r] else None)})
     finally:
@@ -292,8 +332,9 @@ def measure_crash(out_dir, watchdog: bool, n_agents: int = 3, log=None) -> dict:
             "kill_to_rest_sim_s": _stats([s["kill_to_rest_sim_s"] for s in timed]),
             "kill_to_zero_cmd_wall_s": _stats([s["kill_to_zero_cmd_wall_s"] for s in stopped]),
             "not_moving_at_kill": [s["robot"] for s in stopped if not s["moving_at_kill"]],
-            "all_stopped": all(s["kill_to_rest_sim_s"] is not None and not s["moving_3s_after"]
-                               for s in stopped),
+            "all_stopped": all(_ended_stopped(s) for s in stopped),
+            "pushed_after_zero": {s["robot"]: s["pushed_after_zero"] for s in stopped
+                                  if s["pushed_after_zero"]},
             "control_left_driving": [s["robot"] for s in control
                                      if s["last_cmd_in_force"]
                                      and any(abs(x) > 0 for x in s["last_cmd_in_force"])],
