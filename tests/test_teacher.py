@@ -223,3 +223,51 @@ def test_partner_is_located_on_its_slot_even_when_both_slots_turn_the_same_way(t
     assert list(marked) == [10.0 if i == at else 0.0 for i in range(2)]
     old = TransportTeacher(task, partner_locate=False)
     assert list(np.subtract(old._slot_costs(sc, slots, True), free)) == [10.0, 10.0]
+
+
+def test_follows_the_partners_edge_while_the_payload_is_stuck(task):
+    # goal 60 deg off the base's inward normal (+x): a long edge (normal at -101.54 deg inward,
+    # 41.5 deg from the goal) is the best, the base is within the 45 deg hysteresis of it. An
+    # agent 0.5 m behind the base, not touching, whose estimate says the partner pushes the base
+    # (c_F along +x): with follow_partner_edge it takes the base, the partner's edge, while the
+    # payload is stuck (speed below stuck_speed); without it, or with the payload
+    # moving, it picks the best edge for itself
+    goal = (2.5 + 0.8 * math.cos(math.radians(60.0)), 2.5 + 0.8 * math.sin(math.radians(60.0)))
+    agent = (2.5 - 0.32659863 - 0.5, 2.5)
+
+    def edge(speed=0.0, **kw):
+        t = TransportTeacher(task, **kw)
+        o = _obs((2.5, 2.5), agent, 0.0, goal, c=(4.3, 0.0, 0.5))
+        o[OBS_INDEX["v_x"]] = speed
+        sc = t._scene(o, goal, 0.0)
+        stuck = speed < t.p.stuck_speed
+        k, _ = t._pushing_edge(sc, False, 0, partner=stuck)
+        n = t.edges[k][2]
+        return round(math.degrees(math.atan2(-n[1], -n[0])))   # its inward normal [deg]
+
+    lone = edge()
+    assert abs(lone) > 95                                   # a long edge, not the base
+    assert edge(follow_partner_edge=True) == 0              # the partner's base
+    assert edge(0.05, follow_partner_edge=True, stuck_speed=0.1) == 0
+    assert edge(0.3, follow_partner_edge=True, stuck_speed=0.1) == lone
+    # no partner force along any edge's inward normal: nothing to follow
+    t = TransportTeacher(task, follow_partner_edge=True)
+    sc = t._scene(_obs((2.5, 2.5), agent, 0.0, goal, c=(0.0, 4.3, 0.0)), goal, 0.0)
+    assert t._partner_edge(sc) is None or t._partner_edge(sc) != 0
+
+
+def test_talks_while_stuck_within_its_range(task):
+    # talk_stuck_range widens the trigger while the payload is stuck: an agent 0.25 m from the
+    # payload, not touching, asks with a 0.3 m range and not with the default (0.05 m), and not
+    # once the payload moves faster than stuck_speed
+    agent = (2.5 - 0.32659863 - task.agent.radius - 0.25, 2.5)
+    goal = (3.3, 2.5)
+
+    def alpha(speed=0.0, **kw):
+        o = _obs((2.5, 2.5), agent, 0.0, goal)
+        o[OBS_INDEX["v_x"]] = speed
+        return TransportTeacher(task, **kw).act_one(o, goal, 0.0)[2]
+
+    assert alpha() == -1.0
+    assert alpha(talk_stuck_range=0.3) == 1.0
+    assert alpha(0.3, talk_stuck_range=0.3, stuck_speed=0.1) == -1.0

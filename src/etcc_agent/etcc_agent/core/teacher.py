@@ -168,6 +168,27 @@ class TeacherParams:
             band around it). Only where the agent does not back up (``reverse_deg``). Tried
             with ``reverse_deg=0`` (the same fit as there): 30 deg teacher 94 %, student 82.3 %
             (without it 82.7 %): no gain, so off.
+        follow_partner_edge: an agent not touching whose estimate shows the partner pushing
+            (``partner_force``) takes the partner's edge (``_partner_edge``: the one whose
+            inward normal ``c_F`` points along) while the payload is stuck, if that edge is
+            within ``edge_hyst_deg`` of its own best. Without it the touching partner keeps its
+            edge by the hysteresis while the newcomer picks the best one. The two then push
+            different edges, and with a heavy payload neither can slide it. Trace of dev seed
+            1023, mass x1.3 (`python benchmarks/teacher_partner_edge.py`): 4-10 s of one agent
+            pushing alone. False by default: the shipped students and the runs under way were
+            distilled from the teacher without it, and it gains only where the partner
+            information hurt (docs/method.md, "The partner's edge"). Held-out seeds 0..199,
+            full, 15 s (nominal / mass x0.7 / x1.3 / floor friction x0.6 / x1.3), off -> on
+            with ``stuck_speed`` 0.1: 92.5 / 95.5 / 85.5 / 92.5 / 83.0 -> 93.5 / 95.5 / 87.5 /
+            92.5 / 87.0 %. nocom without it: 95.0 / 94.5 / 87.5 / 90.5 / 87.5 %.
+        stuck_speed: the payload counts as stuck below this speed [m/s] (inf: always). A
+            lone push does not slide a heavy payload; on a slippery floor it does, and there
+            following the partner cost 3 points (dev seeds 1000..1399, friction x0.6, inf:
+            92.0 -> 88.75 %; 0.1: 92.0 %).
+        talk_stuck_range: while the payload is stuck, alpha = +1 within this distance [m] of
+            the payload (not touching), if it is wider than ``talk_range``. It lets
+            ``follow_partner_edge`` work under the ours scheme. 0: off. With 0.3 the teacher's
+            alpha is on in about half the agent-steps.
     """
     k_heading: float = 5.0
     turn_deg: float = 90.0
@@ -197,6 +218,9 @@ class TeacherParams:
     route_margin: float = math.inf
     back_taper_deg: float = 0.0
     partner_locate: bool = True
+    follow_partner_edge: bool = False
+    stuck_speed: float = math.inf
+    talk_stuck_range: float = 0.0
 
 
 @dataclass(slots=True)
@@ -317,8 +341,9 @@ class TransportTeacher:
             return 0.0, 0.0, -1.0
         gap, touch_k, touch_t = self._gap(sc.abx, sc.aby)
         touching = gap < p.touch_gap
-        best, delta = self._pushing_edge(sc, touching, touch_k)            # 1. which edge
         partner = (not touching) and math.hypot(sc.cfbx, sc.cfby) > p.partner_force
+        stuck = math.hypot(float(o[_VX]), float(o[_VY])) < p.stuck_speed
+        best, delta = self._pushing_edge(sc, touching, touch_k, partner and stuck)  # 1. edge
         hold = touching and touch_k == best          # already pushing the best edge: keep on
         limit = p.hold_deg if hold else p.turn_deg
         turning = abs(delta) > math.radians(limit) and sc.dist > p.turn_release_dist
@@ -331,7 +356,8 @@ class TransportTeacher:
             pick = 0 if touch_t >= 0.5 * (slots[0][1] + slots[1][1]) else 1
         on_edge = hold and not turning and slots[pick][0] == touch_k
         hx, hy, speed, far = self._heading(sc, slots[pick], on_edge, turning)  # 5. travel
-        alpha = 1.0 if (not touching and gap < p.talk_range) else -1.0
+        near = gap < max(p.talk_range, p.talk_stuck_range if stuck else 0.0)
+        alpha = 1.0 if (not touching and near) else -1.0
         v, w = self._command(sc, hx, hy, speed, far)
         return v, w, alpha
 
@@ -353,17 +379,36 @@ class TransportTeacher:
                       aby=-s * dx + c * dy, ayaw=float(o[_YAW]), cfbx=c * cfx + s * cfy,
                       cfby=-s * cfx + c * cfy, cT=float(o[_CT]))
 
-    def _pushing_edge(self, sc: _Scene, touching: bool, touch_k: int) -> tuple[int, float]:
+    def _pushing_edge(self, sc: _Scene, touching: bool, touch_k: int,
+                      partner: bool = False) -> tuple[int, float]:
         """(edge, delta): the edge whose inward normal is closest to the goal direction, or
         the touched one while it is within ``edge_hyst_deg`` of that (hysteresis); delta is the
-        signed angle from its inward normal to the goal direction."""
+        signed angle from its inward normal to the goal direction. With ``follow_partner_edge``
+        an agent not touching whose partner pushes (``partner``) takes the partner's edge (the
+        one whose inward normal its estimate ``c_F`` points along) under the same hysteresis:
+        the partner keeps that edge by it, so the two agree."""
         deltas = [math.atan2(_cross(-n[0], -n[1], sc.gbx, sc.gby), -n[0] * sc.gbx - n[1] * sc.gby)
                   for (A, T, n, L, foot) in self.edges]
         best = min(range(len(deltas)), key=lambda k: abs(deltas[k]))
-        if touching and abs(deltas[touch_k]) < abs(deltas[best]) + math.radians(
-                self.p.edge_hyst_deg):
+        hyst = math.radians(self.p.edge_hyst_deg)
+        if touching and abs(deltas[touch_k]) < abs(deltas[best]) + hyst:
             best = touch_k
+        elif partner and self.p.follow_partner_edge:
+            k = self._partner_edge(sc)
+            if k is not None and abs(deltas[k]) < abs(deltas[best]) + hyst:
+                best = k
         return best, deltas[best]
+
+    def _partner_edge(self, sc: _Scene):
+        """The edge whose inward normal the estimate's force ``c_F`` points along (cos > 0.8:
+        a push within the contact's friction cone), or None."""
+        fn = math.hypot(sc.cfbx, sc.cfby)
+        best = None
+        for k, (A, T, n, L, foot) in enumerate(self.edges):
+            cos = (-n[0] * sc.cfbx - n[1] * sc.cfby) / fn
+            if cos > 0.8 and (best is None or cos > best[0]):
+                best = (cos, k)
+        return None if best is None else best[1]
 
     def _turn_slots(self, want: float) -> list:
         """Slots ``(edge, coordinate along it, speed factor, torque, push direction)`` on the
