@@ -271,3 +271,28 @@ def test_talks_while_stuck_within_its_range(task):
     assert alpha() == -1.0
     assert alpha(talk_stuck_range=0.3) == 1.0
     assert alpha(0.3, talk_stuck_range=0.3, stuck_speed=0.1) == -1.0
+
+
+def test_drift_steering_shifts_the_push_slots_against_the_payloads_drift(task):
+    # pushing the base towards a goal straight ahead (+x): no misalignment, so the two slots sit
+    # symmetric about the torque-free point. A payload drifting sideways (+y or -y) shifts both
+    # slots along the edge, opposite ways for opposite drifts, by steer_vel_gain; below
+    # steer_vel_min, or with the gain 0 (the default), nothing moves
+    x_touch = 2.5 - 0.32659863 - task.agent.radius
+    goal = (3.3, 2.5)
+
+    def centre(vy, **kw):
+        t = TransportTeacher(task, **kw)
+        o = _obs((2.5, 2.5), (x_touch, 2.5 + 0.11), 0.0, goal)
+        o[OBS_INDEX["v_x"]], o[OBS_INDEX["v_y"]] = 0.2, vy
+        sc = t._scene(o, goal, 0.0)
+        best, delta = t._pushing_edge(sc, True, t._gap(sc.abx, sc.aby)[1])
+        slots = t._push_slots(best, delta, sc)
+        return 0.5 * (slots[0][1] + slots[1][1])
+
+    still = centre(0.0)
+    assert centre(0.1) == pytest.approx(still) == centre(-0.1)          # gain 0: no change
+    up, down = (centre(v, steer_vel_gain=-0.5) for v in (0.1, -0.1))
+    # (the base is 0.4 m long: its slots can move +-1 cm before they reach its ends)
+    assert (up - still) * (down - still) < 0 and abs(up - still) > 0.005
+    assert centre(0.01, steer_vel_gain=-0.5, steer_vel_min=0.5) == pytest.approx(still)

@@ -189,6 +189,16 @@ class TeacherParams:
             the payload (not touching), if it is wider than ``talk_range``. It lets
             ``follow_partner_edge`` work under the ours scheme. 0: off. With 0.3 the teacher's
             alpha is on in about half the agent-steps.
+        steer_vel_gain: drift steering. The angle from the payload's velocity to the goal
+            direction, times this gain, is added to the misalignment that ``steer_gain`` turns
+            into a slot shift, while the payload moves faster than ``steer_vel_min`` [m/s]. It
+            corrects the sideways drift of a push that the friction cone lets slip; most heavy
+            payloads that fail pass the goal 0.11-0.16 m to the side. 0: off (the default, for
+            the same reason as ``follow_partner_edge``). The sign is negative: positive gains
+            lose 9-20 points. Dev seeds 1000..1199, full (nominal / mass x1.3 / floor friction
+            x0.6 / x1.3): 0: 96.0 / 88.0 / 92.0 / 90.0 %; -0.3: - / - / 94.5 / 90.5; -0.5:
+            96.0 / 90.5 / 96.0 / 92.0; -1: 93.5 / 89.5 / 96.0 / 89.0; -2: 92.0 / 90.0 / 94.0 /
+            90.0 %. Held-out seeds 0..199: docs/method.md, "The partner's edge".
     """
     k_heading: float = 5.0
     turn_deg: float = 90.0
@@ -220,6 +230,8 @@ class TeacherParams:
     partner_locate: bool = True
     follow_partner_edge: bool = False
     stuck_speed: float = math.inf
+    steer_vel_gain: float = 0.0
+    steer_vel_min: float = 0.05
     talk_stuck_range: float = 0.0
 
 
@@ -239,6 +251,8 @@ class _Scene:
     cfbx: float
     cfby: float
     cT: float
+    vbx: float = 0.0
+    vby: float = 0.0
 
 
 def _wrap(a: float) -> float:
@@ -350,7 +364,7 @@ class TransportTeacher:
         if turning:                                                        # 2. turn
             slots = self._turn_slots(1.0 if delta > 0 else -1.0)
         else:                                                              # 3. push
-            slots = self._push_slots(best, delta)
+            slots = self._push_slots(best, delta, sc)
         pick = int(np.argmin(self._slot_costs(sc, slots, partner)))       # 4. partner
         if hold and not turning:                # pushing the best edge: keep to my own side
             pick = 0 if touch_t >= 0.5 * (slots[0][1] + slots[1][1]) else 1
@@ -377,7 +391,9 @@ class TransportTeacher:
         cfx, cfy = float(o[_CFX]), float(o[_CFY])
         return _Scene(c=c, s=s, dist=dist, gbx=gbx, gby=gby, abx=c * dx + s * dy,
                       aby=-s * dx + c * dy, ayaw=float(o[_YAW]), cfbx=c * cfx + s * cfy,
-                      cfby=-s * cfx + c * cfy, cT=float(o[_CT]))
+                      cfby=-s * cfx + c * cfy, cT=float(o[_CT]),
+                      vbx=c * float(o[_VX]) + s * float(o[_VY]),
+                      vby=-s * float(o[_VX]) + c * float(o[_VY]))
 
     def _pushing_edge(self, sc: _Scene, touching: bool, touch_k: int,
                       partner: bool = False) -> tuple[int, float]:
@@ -424,7 +440,7 @@ class TransportTeacher:
                     slots.append((k, t, 1.0, tau, (-nk[0], -nk[1])))
         return slots
 
-    def _push_slots(self, best: int, delta: float) -> list:
+    def _push_slots(self, best: int, delta: float, sc: _Scene | None = None) -> list:
         """The two slots at ``+-lateral`` on the pushing edge around its torque-free point,
         shifted to steer out the misalignment the friction cone leaves."""
         p = self.p
@@ -441,6 +457,10 @@ class TransportTeacher:
         # the rest of the misalignment by rotation: shift both slots to make a torque
         tu = _cross(T[0], T[1], hb[0], hb[1])             # torque per metre along T
         resid = delta - d_in
+        if p.steer_vel_gain and sc is not None and math.hypot(sc.vbx, sc.vby) > p.steer_vel_min:
+            # the payload's own drift: the angle from its velocity to the goal direction
+            resid += p.steer_vel_gain * math.atan2(_cross(sc.vbx, sc.vby, sc.gbx, sc.gby),
+                                                   sc.vbx * sc.gbx + sc.vby * sc.gby)
         shift = max(-p.steer_max, min(p.steer_max, p.steer_gain * resid)) * (1 if tu > 0 else -1)
         lat = min(p.lateral, 0.5 * L - 0.05)
         lo, hi = 0.8 * self.r + lat, L - 0.8 * self.r - lat
