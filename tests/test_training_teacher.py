@@ -75,6 +75,46 @@ def test_teacher_labels_every_transition(tmp_path, monkeypatch):
     assert not np.allclose(buf.act[:n], buf.label[:n])
 
 
+def test_teacher_set_reaches_the_labels_and_a_bad_one_is_a_config_error(tmp_path, monkeypatch):
+    """`teacher_set` gives the training's teacher its parameters (dagger's --teacher-set): the
+    first label is the re-parametrised teacher's, not the default one's."""
+    with pytest.raises(ConfigError, match="teacher_set 'no_such=1'"):
+        make_config("smoke", overrides={"teacher_set": "no_such=1"})
+    with pytest.raises(ConfigError, match="is not a float"):
+        make_config("smoke", overrides={"teacher_set": "k_heading=fast"})
+    cfg = make_config("smoke", overrides={"task": "transport", "scheme": "full",
+                                          "bc_target": "teacher", "guide": "teacher",
+                                          "guide_fraction": 0.5, "guide_episodes": 10,
+                                          "obs_layout": "world", "episodes": 2,
+                                          "learning_starts": 10 ** 6,
+                                          "teacher_set": "k_heading=0.5 v_min_push=0.05"})
+    seen = {}
+    import etcc_training.maddpg as md
+    orig = md.ReplayBuffer
+
+    class Spy(orig):
+        def __init__(self, *a, **k):
+            super().__init__(*a, **k)
+            seen["buf"] = self
+    monkeypatch.setattr(md, "ReplayBuffer", Spy)
+    train(cfg, tmp_path / "run")
+    from etcc_agent.core.teacher import TransportTeacher
+    from etcc_sim.env import BatchEnv
+    task = load_task("transport")
+    env = BatchEnv(task, n_envs=1, scheme="full")
+    obs0 = env.reset([0])
+    st = env.state
+    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
+
+    def label(**kw):
+        a = TransportTeacher(task, **kw).act(obs0, st["goal_pos"][:, None, :],
+                                             st["goal_yaw"][:, None])[0]
+        return np.clip(a / scale, -1, 1)
+    got = seen["buf"].label[0]
+    np.testing.assert_allclose(got, label(k_heading=0.5, v_min_push=0.05), atol=1e-5)
+    assert not np.allclose(got, label(), atol=1e-3)
+
+
 def test_init_actor_loads_weights_and_frozen_normaliser(tmp_path):
     cfg = make_config("smoke", overrides={"task": "transport", "episodes": 2})
     train(cfg, tmp_path / "a")

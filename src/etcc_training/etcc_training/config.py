@@ -108,6 +108,9 @@ class TrainConfig:
                                      # teacher: core.teacher labels EVERY transition (transport)
                                      # and the BC term covers all samples (DAgger-style anchor)
     bc_alpha_weight: float = 0.0     # weight of alpha in the BC term (0: alpha never imitated)
+    teacher_set: str = ""            # the teacher's parameters (guide / bc_target teacher) as
+                                     # "field=value field=value" (core.teacher.TeacherParams;
+                                     # dagger's --teacher-set); "": its defaults
     init_actor: str = ""             # policy dir (e.g. a DAgger run's policy/) to start the
                                      # actor from; its normaliser is kept frozen
     bc_weight: float = 0.0           # TD3+BC-style term pulling (u_v, u_w) to the pusher's on
@@ -120,7 +123,12 @@ class TrainConfig:
     progress: bool = True            # tqdm bar
 
     def validate(self) -> "TrainConfig":
+        from etcc_agent.core.teacher import TeacherParams, parse_overrides
         from etcc_agent.core.trigger import SCHEMES
+        try:
+            parse_overrides(TeacherParams, self.teacher_set.split(), flag="teacher_set")
+        except ValueError as e:
+            raise ConfigError(str(e)) from None
         if self.scheme not in SCHEMES:
             raise ConfigError(f"scheme: {self.scheme!r} not one of {SCHEMES}")
         from etcc_agent.core.observation import LAYOUTS

@@ -260,8 +260,12 @@ def _start_run(cfg, run_dir: Path, resume: bool, command: str) -> _Run:
     if cfg.init_actor and not resuming:
         init_actor_from(run.agent, cfg, Path(cfg.init_actor))
     if cfg.bc_target == "teacher" or cfg.guide == "teacher":
-        from etcc_agent.core.teacher import TransportTeacher
-        run.teacher = TransportTeacher(task)
+        from etcc_agent.core.teacher import TeacherParams, TransportTeacher, parse_overrides
+
+        from . import guide
+        run.teacher = TransportTeacher(task, **parse_overrides(
+            TeacherParams, cfg.teacher_set.split(), flag="teacher_set"))
+        guide._TEACHERS[id(task)] = run.teacher     # the guide acts with the same parameters
     if resuming:
         _restore(run)
     elif run.csv_path.exists():
