@@ -111,7 +111,7 @@ def test_frozen_clock_stops_the_robot(rig):
     try:
         t_freeze = time.monotonic()
         rig.log.p.spin(1.5)
-        last_pose = max(w for w, _ in rig.log.p.pose["tb3_1"] if w <= t_freeze + 0.05)
+        last_pose = max(p[0] for p in rig.log.p.pose["tb3_1"] if p[0] <= t_freeze + 0.05)
         dt = rig.log.first_zero_after("tb3_1", last_pose)
         print(f"FIGURE frozen clock (SIGSTOP): last pose -> zero {dt} s")
         assert dt is not None and dt < 0.3 + MARGIN, (dt, rig.log.p.cmd["tb3_1"][-4:])
