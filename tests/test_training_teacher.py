@@ -39,23 +39,27 @@ def test_bad_bc_target_is_a_config_error():
         make_config("smoke", overrides={"bc_target": "oracle"})
 
 
+def _train_and_keep_the_buffer(cfg, run_dir, monkeypatch) -> ReplayBuffer:
+    """Train ``cfg`` into ``run_dir``; the run's replay buffer."""
+    seen = {}
+    import etcc_training.maddpg as md  # train() imports it from there at call time
+
+    class Spy(md.ReplayBuffer):
+        def __init__(self, *a, **k):
+            super().__init__(*a, **k)
+            seen["buf"] = self
+    monkeypatch.setattr(md, "ReplayBuffer", Spy)
+    train(cfg, run_dir)
+    return seen["buf"]
+
+
 def test_teacher_labels_every_transition(tmp_path, monkeypatch):
     cfg = make_config("smoke", overrides={"task": "transport", "scheme": "full",
                                           "bc_target": "teacher", "guide": "teacher",
                                           "guide_fraction": 0.5, "guide_episodes": 10,
                                           "obs_layout": "world", "episodes": 2,
                                           "learning_starts": 10 ** 6})
-    seen = {}
-    import etcc_training.maddpg as md  # train() imports it from there at call time
-    orig = md.ReplayBuffer
-
-    class Spy(orig):
-        def __init__(self, *a, **k):
-            super().__init__(*a, **k)
-            seen["buf"] = self
-    monkeypatch.setattr(md, "ReplayBuffer", Spy)
-    train(cfg, tmp_path / "run")
-    buf = seen["buf"]
+    buf = _train_and_keep_the_buffer(cfg, tmp_path / "run", monkeypatch)
     n = buf.size
     assert n == 2 * 150                               # 2 worlds x 150 steps
     task = load_task("transport")
@@ -88,16 +92,7 @@ def test_teacher_set_reaches_the_labels_and_a_bad_one_is_a_config_error(tmp_path
                                           "obs_layout": "world", "episodes": 2,
                                           "learning_starts": 10 ** 6,
                                           "teacher_set": "k_heading=0.5 v_min_push=0.05"})
-    seen = {}
-    import etcc_training.maddpg as md
-    orig = md.ReplayBuffer
-
-    class Spy(orig):
-        def __init__(self, *a, **k):
-            super().__init__(*a, **k)
-            seen["buf"] = self
-    monkeypatch.setattr(md, "ReplayBuffer", Spy)
-    train(cfg, tmp_path / "run")
+    buf = _train_and_keep_the_buffer(cfg, tmp_path / "run", monkeypatch)
     from etcc_agent.core.teacher import TransportTeacher
     from etcc_sim.env import BatchEnv
     task = load_task("transport")
@@ -110,7 +105,7 @@ def test_teacher_set_reaches_the_labels_and_a_bad_one_is_a_config_error(tmp_path
         a = TransportTeacher(task, **kw).act(obs0, st["goal_pos"][:, None, :],
                                              st["goal_yaw"][:, None])[0]
         return np.clip(a / scale, -1, 1)
-    got = seen["buf"].label[0]
+    got = buf.label[0]
     np.testing.assert_allclose(got, label(k_heading=0.5, v_min_push=0.05), atol=1e-5)
     assert not np.allclose(got, label(), atol=1e-3)
 
