@@ -193,6 +193,21 @@ def test_hung_agents_robot_ends_stopped(tmp_path, monkeypatch):
     _watched_robots_end_stopped(safety.measure_crash(tmp_path, watchdog=True, n_agents=3))
 
 
+def test_ended_stopped_excuses_a_push_only_with_the_watchdogs_zero_in_force():
+    """safety._ended_stopped: under the simulator's cmd_timeout a robot must be at rest (its
+    agent's last command stays on cmd_vel); under cmd_watchdog its zero must be in force, and
+    a push after that zero excuses motion."""
+    from etcc_tools.safety import _ended_stopped
+    rest = {"kill_to_rest_sim_s": 0.6, "moving_3s_after": False, "pushed_after_zero": []}
+    moving = {"kill_to_rest_sim_s": None, "moving_3s_after": True, "pushed_after_zero": []}
+    pushed = {**moving, "pushed_after_zero": ["tb3_3"]}
+    for s, want in ((rest, True), (moving, False), (pushed, False)):
+        assert _ended_stopped({**s, "watchdog": False, "last_cmd_in_force": [0.2, 0.0]}) is want
+    for s, want in ((rest, True), (moving, False), (pushed, True)):
+        assert _ended_stopped({**s, "watchdog": True, "last_cmd_in_force": [0.0, 0.0]}) is want
+        assert not _ended_stopped({**s, "watchdog": True, "last_cmd_in_force": [0.2, 0.0]})
+
+
 def _watched_robots_end_stopped(r):
     print(r)
     guarded = [s for s in r["samples"] if s["watchdog"]]

@@ -154,10 +154,9 @@ def markdown(doc: dict) -> str:
             if s.get(key) and s[key].get("not_moving_at_kill"):
                 L += ["", f"{key}: {s[key]['not_moving_at_kill']} stood still when killed; "
                       "left out of the time-to-rest figure (they ended stopped too)."]
-        for key in ("crash_sim_timeout", "crash_watchdog"):
-            if s.get(key) and s[key].get("pushed_after_zero"):
-                L += ["", f"{key}: pushed after their zero command (by what): "
-                      f"{s[key]['pushed_after_zero']}; counted as stopped with zero in force."]
+        if cw and cw.get("pushed_after_zero"):
+            L += ["", "crash_watchdog: pushed after their zero command (by what): "
+                  f"{cw['pushed_after_zero']}; counted as stopped with zero in force."]
         for key in ("stale_pose", "estop", "crash_sim_timeout", "crash_watchdog"):
             if s.get(key) and s[key].get("error"):
                 L += ["", f"**{key}: measurement failed:** {s[key]['error']}"]

@@ -271,10 +271,13 @@ def measure_estop(out_dir, n_agents: int = 5, repeats: int = 3, log=None) -> dic
 
 
 def _ended_stopped(s: dict) -> bool:
-    """A killed agent's robot ended stopped: zero in force and at rest, or, when something pushed
-    it after its zero command (a robot cannot hold against a payload driven into it), zero in
-    force. The command is what the watchdog and the simulator's timeout answer for."""
+    """A killed agent's robot ended stopped. Under the simulator's cmd_timeout: at rest (the
+    agent's last command stays on cmd_vel; the simulator stops the drive itself). Under
+    cmd_watchdog: its zero in force on cmd_vel, and at rest unless something pushed the robot
+    after that zero (a robot cannot hold against a payload driven into it)."""
     at_rest = s["kill_to_rest_sim_s"] is not None and not s["moving_3s_after"]
+    if not s["watchdog"]:
+        return at_rest
     zero = s["last_cmd_in_force"] in (None, [0.0, 0.0])
     return zero and (at_rest or bool(s["pushed_after_zero"]))
 
@@ -289,8 +292,9 @@ def measure_crash(out_dir, watchdog: bool, n_agents: int = 3, log=None) -> dict:
     sim = {"cmd_timeout": 1e6} if watchdog else {}
     robots = [f"tb3_{i + 1}" for i in range(n_agents)]
     guarded = robots[:-1] if watchdog else robots
+    from etcc_agent.core.task import load_task
     cfg, run, pr = _start(out_dir, n_agents, sim, log, watchdogs=guarded if watchdog else ())
-    radius = float(yaml.safe_load(Path(cfg.task).read_text())["agents"]["radius"])
+    radius = load_task(cfg.task).agent.radius
     samples = []
     try:
         if not pr.spin_until(lambda: pr.agents_driving(robots), 120):
@@ -334,7 +338,7 @@ def measure_crash(out_dir, watchdog: bool, n_agents: int = 3, log=None) -> dict:
             "not_moving_at_kill": [s["robot"] for s in stopped if not s["moving_at_kill"]],
             "all_stopped": all(_ended_stopped(s) for s in stopped),
             "pushed_after_zero": {s["robot"]: s["pushed_after_zero"] for s in stopped
-                                  if s["pushed_after_zero"]},
+                                  if s["watchdog"] and s["pushed_after_zero"]},
             "control_left_driving": [s["robot"] for s in control
                                      if s["last_cmd_in_force"]
                                      and any(abs(x) > 0 for x in s["last_cmd_in_force"])],

@@ -163,6 +163,13 @@ def teacher_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.
 
 _TEACHERS: dict = {}
 
+
+def use_teacher(task, teacher) -> None:
+    """The guide ``teacher`` acts with ``teacher`` on ``task`` from now on (a trainer's
+    ``teacher_set``), not a default ``TransportTeacher``."""
+    _TEACHERS[id(task)] = teacher
+
+
 GUIDES = {"pusher": guided_action, "scripted": scripted_action, "agree": agree_action,
           "teacher": teacher_action}
 

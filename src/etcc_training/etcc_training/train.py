@@ -265,7 +265,7 @@ def _start_run(cfg, run_dir: Path, resume: bool, command: str) -> _Run:
         from . import guide
         run.teacher = TransportTeacher(task, **parse_overrides(
             TeacherParams, cfg.teacher_set.split(), flag="teacher_set"))
-        guide._TEACHERS[id(task)] = run.teacher     # the guide acts with the same parameters
+        guide.use_teacher(task, run.teacher)        # the guide acts with the same parameters
     if resuming:
         _restore(run)
     elif run.csv_path.exists():

@@ -356,7 +356,7 @@ class TransportTeacher:
         gap, touch_k, touch_t = self._gap(sc.abx, sc.aby)
         touching = gap < p.touch_gap
         partner = (not touching) and math.hypot(sc.cfbx, sc.cfby) > p.partner_force
-        stuck = math.hypot(float(o[_VX]), float(o[_VY])) < p.stuck_speed
+        stuck = math.hypot(sc.vbx, sc.vby) < p.stuck_speed
         best, delta = self._pushing_edge(sc, touching, touch_k, partner and stuck)  # 1. edge
         hold = touching and touch_k == best          # already pushing the best edge: keep on
         limit = p.hold_deg if hold else p.turn_deg
