@@ -162,6 +162,11 @@ class TeacherParams:
             they do not (always +1: student 20 points below it, as with the default;
             docs/training.md, "What is left"). Dev seeds 1000..1199, ours, 15 s: shorter way
             96 %; +1 with margin 0.3 m 96 %, 0.6 m 95 %; always +1 85 %, always -1 84 %.
+            A stateless tie-break by the heading (each way's cost plus 0.2 m, v_max / w_max, per
+            radian the agent must turn to face its first leg; tried 2026-12-24 against the
+            to-and-fro turning of dev seed 1388) changed nothing: dev seeds 1000..1399, full,
+            15 s, with the partner and drift fixes, nominal / mass x1.3: 96.0 / 92.8 % without,
+            95.8 / 93.5 % with; not kept.
         back_taper_deg: turning on the spot towards a target behind the agent, the yaw rate
             falls linearly from +-w_max to 0 over the last this many degrees before 180 (0: off,
             the label jumps from +w_max to -w_max at 180 deg, which a fit averages to 0 in a
