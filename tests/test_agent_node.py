@@ -399,3 +399,17 @@ def test_a_malformed_mocap_frame_is_dropped_and_the_robot_stops(rig):
     for _ in range(20):
         rig.ex.spin_once(timeout_sec=0.01)
     assert rig.agent.bad_inputs == bad1 + 1
+
+
+def test_one_clock_reader_per_agent_and_its_ticks_step_the_agent(rig):
+    """Under sim time the agent ticks from rclpy's own /clock subscription (the TimeSource's):
+    one reader of /clock per agent, not two (benchmarks/graph_bench.md, 2026-12-24), and the
+    steps still run, one per /clock period."""
+    rig.run_steps(4)
+    infos = [i for i in rig.world.get_subscriptions_info_by_topic("/clock")
+             if i.node_name == rig.agent.get_name()]
+    assert len(infos) == 1, infos
+    steps = [m.step for m in rig.tel]
+    assert len(steps) >= 4 and steps == sorted(steps), steps
+    # the ROS clock is set before the tick: the telemetry's step stamp is this period's
+    assert rig.agent.get_clock().now().nanoseconds * 1e-9 == pytest.approx(rig.t - 0.1, abs=1e-6)

@@ -198,3 +198,33 @@ def test_mocap_contract_and_services(sim):
     assert stamp_s(poses["tb3_1"][-1].header.stamp) > t_before, (
         "time never runs backwards across a reset"
     )
+
+
+def test_per_body_topics_reach_a_subscriber_that_joins_late(sim):
+    """The simulator builds a per-body pose / twist and /mocap/status only while something
+    subscribes (agents read /mocap/frame): a reader that joins later gets them from the next
+    frames on, as from the bridge."""
+    from geometry_msgs.msg import PoseStamped, TwistStamped
+
+    from etcc_agent import topics
+    from etcc_agent.qos import profile
+    from etcc_msgs.msg import MocapFrame, MocapStatus
+
+    node = sim
+    frames = []
+    node.create_subscription(MocapFrame, topics.MOCAP_FRAME, frames.append, profile("mocap"))
+    assert spin_until(node, lambda: len(frames) > 5, 30)
+    poses, twists, status = [], [], []
+    node.create_subscription(PoseStamped, topics.mocap_pose("tb3_2"), poses.append,
+                             profile("mocap"))
+    node.create_subscription(TwistStamped, topics.mocap_twist("payload"), twists.append,
+                             profile("mocap"))
+    node.create_subscription(MocapStatus, topics.MOCAP_STATUS, status.append, profile("status"))
+    assert spin_until(node, lambda: len(poses) > 2 and len(twists) > 2 and len(status) > 2, 15), (
+        len(poses), len(twists), len(status))
+    f = frames[-1]
+    i = list(f.bodies).index("tb3_2")
+    last = {stamp_s(m.header.stamp): m for m in poses}
+    t = stamp_s(f.header.stamp)
+    if t in last:
+        assert last[t].pose.position.x == f.poses[7 * i]

@@ -108,8 +108,7 @@ class AgentNode(Node):
         self._discover()     # and again every DISCOVER_PERIOD, from _housekeeping and _tick
         # ROS time in: every /clock message under sim time (exact, lockstep-safe), else dT/10
         if sm.use_sim_time:
-            from rosgraph_msgs.msg import Clock as ClockMsg
-            sub(ClockMsg, topics.CLOCK, lambda m: self._tick(stamp_s(m.clock)), 10)
+            self._tick_on_clock()
         else:
             self.create_timer(sm.dT / 10.0, self._tick, clock=self.wall)
         # one-shot wake-up at the running phase's deadline (cs.Wake; messages advance the step
@@ -258,6 +257,25 @@ class AgentNode(Node):
                     return
                 self._feed(handler, got[0], partner)
         box.append(self.create_subscription(cls, topic, on_message, qos))
+
+    def _tick_on_clock(self) -> None:
+        """Tick at every /clock message, taken by rclpy's own /clock subscription (the node's
+        TimeSource, which sets the ROS clock from it): one DDS reader of /clock per agent instead
+        of two (the simulator delivers each message once per reader), and the ROS clock is set
+        before the step ticks. Where rclpy's internals are not as expected, a subscription of
+        our own, as before."""
+        ts = getattr(self, "_time_source", None)
+        sub, orig = getattr(ts, "_clock_sub", None), getattr(ts, "clock_callback", None)
+        if sub is None or orig is None or not hasattr(sub, "callback"):
+            from rosgraph_msgs.msg import Clock as ClockMsg
+            self.create_subscription(ClockMsg, topics.CLOCK,
+                                     lambda m: self._tick(stamp_s(m.clock)), 10)
+            return
+
+        def on_clock(m):
+            orig(m)
+            self._tick(stamp_s(m.clock))
+        sub.callback = on_clock
 
     def _tick(self, now: float | None = None) -> None:
         if time.monotonic() >= self.next_discover + DISCOVER_PERIOD:   # the timer fell behind

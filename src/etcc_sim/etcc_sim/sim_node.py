@@ -284,6 +284,15 @@ class SimNode(Node):
         self.goal_pub.publish(m)
 
     def _publish_body(self, body, pos, yaw, vel, omega, stamp) -> None:
+        """The body's PoseStamped and TwistStamped, each only while something subscribes to it
+        (agents read /mocap/frame; a message nobody reads costs ~18 us to build and publish, 20
+        a frame at N = 9): a subscriber that joins gets the next frame, as from the bridge."""
+        if self.pose_pubs[body].get_subscription_count():
+            self._publish_pose(body, pos, yaw, stamp)
+        if self.twist_pubs[body].get_subscription_count():
+            self._publish_twist(body, vel, omega, stamp)
+
+    def _publish_pose(self, body, pos, yaw, stamp) -> None:
         m = PoseStamped()
         m.header.stamp, m.header.frame_id = stamp, topics.WORLD_FRAME
         m.pose.position.x, m.pose.position.y = float(pos[0]), float(pos[1])
@@ -291,6 +300,8 @@ class SimNode(Node):
             _quat(yaw)
         )
         self.pose_pubs[body].publish(m)
+
+    def _publish_twist(self, body, vel, omega, stamp) -> None:
         t = TwistStamped()
         t.header.stamp, t.header.frame_id = stamp, topics.WORLD_FRAME
         t.twist.linear.x, t.twist.linear.y, t.twist.angular.z = (
@@ -334,13 +345,14 @@ class SimNode(Node):
             w.wrench.force.x, w.wrench.force.y = float(st.f[i, 0]), float(st.f[i, 1])
             w.wrench.torque.z = float(st.tau[i])
             self.wrench_pubs[r].publish(w)
-        s = MocapStatus()
-        s.header.stamp, s.header.frame_id = stamp, topics.WORLD_FRAME
-        s.frame = self.frame
-        s.bodies = [topics.PAYLOAD, *self.robots]
-        s.tracked = [True] * len(s.bodies)
-        s.rate_hz = float(1.0 / self.dT)
-        self.status_pub.publish(s)
+        if self.status_pub.get_subscription_count():
+            s = MocapStatus()
+            s.header.stamp, s.header.frame_id = stamp, topics.WORLD_FRAME
+            s.frame = self.frame
+            s.bodies = [topics.PAYLOAD, *self.robots]
+            s.tracked = [True] * len(s.bodies)
+            s.rate_hz = float(1.0 / self.dT)
+            self.status_pub.publish(s)
         c = Clock()
         c.clock = stamp
         self.clock_pub.publish(c)

@@ -107,12 +107,13 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep",
                     scheme: str | None = None, agent_params: dict | None = None,
                     episodes: int = 1, sim_params: dict | None = None) -> dict:
     import rclpy
-    from geometry_msgs.msg import PoseStamped, TwistStamped
+    from geometry_msgs.msg import TwistStamped
+    from rclpy.experimental import EventsExecutor
     from rosgraph_msgs.msg import Clock
 
     from etcc_agent import topics
     from etcc_agent.qos import profile
-    from etcc_msgs.msg import AgentTelemetry
+    from etcc_msgs.msg import AgentTelemetry, MocapFrame
 
     params = dict(agent_params or {})
     params.setdefault("profile", True)
@@ -130,14 +131,15 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep",
     tel: dict = collections.defaultdict(dict)
     clock = []                                   # (wall, sim) of every /clock message
     robots = cfg.robot_names()
+    # the probe takes what the agents take, /mocap/frame (one message a period, not a PoseStamped
+    # per robot), and runs rclpy's EventsExecutor: it shares the 2 cores with what it measures
+    # (benchmarks/graph_bench.md, 2026-12-24)
+    node.create_subscription(MocapFrame, topics.MOCAP_FRAME,
+                             lambda m: pose_rx.setdefault(_stamp(m.header), time.perf_counter()),
+                             profile("mocap"))
     for r in robots:
-        node.create_subscription(PoseStamped, topics.mocap_pose(r),
-                                 lambda m, r=r: pose_rx.setdefault((r, _stamp(m.header)),
-                                                                   time.perf_counter()),
-                                 profile("mocap"))
-
         def on_cmd(m, r=r):
-            t0 = pose_rx.get((r, _stamp(m.header)))
+            t0 = pose_rx.get(_stamp(m.header))
             if t0 is not None and (m.twist.linear.x or m.twist.angular.z):
                 lat.append(time.perf_counter() - t0)
         node.create_subscription(TwistStamped, topics.cmd_vel(r), on_cmd, profile("cmd_vel"))
@@ -149,7 +151,7 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep",
         node.create_subscription(AgentTelemetry, topics.telemetry(r), on_tel, profile("telemetry"))
     node.create_subscription(Clock, topics.CLOCK,
                              lambda m: clock.append((time.perf_counter(), _stamp(m.clock))), 100)
-    ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
+    ex = EventsExecutor(context=ctx)
     ex.add_node(node)
     load0 = os.getloadavg()[0]
     t_end = time.monotonic() + 600
