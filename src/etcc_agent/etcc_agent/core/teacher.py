@@ -153,7 +153,11 @@ class TeacherParams:
             within this many degrees of the best one's (hysteresis): without it the payload's
             own turn under the push flips the best edge and both agents leave to travel round
             to the new one, 3-4 s each time (92 -> 98 % at 45 deg; 15 deg 94 %, 30 deg 96 %,
-            60 deg 98 %).
+            60 deg 98 %). An agent not touching that picks its edge by the angle plus its own
+            path to it (1-3 rad per metre, for any edge within 60 or 90 deg of the goal
+            direction; tried 2026-12-24 to shorten the 4.5 s median approach) loses: dev seeds
+            1000..1199, full, 15 s: 97 % without; 96 % within 60 deg (the triangle's other
+            edges are almost never that close); 86.5 / 76.5 % within 90 deg. Not kept.
         route: the way round the payload to a slot that the straight line does not reach:
             0 (default) the shorter of the two; +1 counter-clockwise, -1 clockwise, unless the
             other way is shorter by more than ``route_margin`` [m] (inf: always that way). The
