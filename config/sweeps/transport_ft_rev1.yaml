@@ -2,9 +2,8 @@
 # students, anchored to their teacher: the teacher with the partner-edge fix and drift
 # steering (teacher_set, the same fields as that sweep's --teacher-set; docs/method.md, "The
 # partner's edge"). Everything else as transport_ft.yaml, so the two are an A/B of the teacher
-# through both stages. Ours only for now: its DAgger students are the ones exported (seeds
-# 0-1); add seed 2, full and nocom here once their students are in
-# policies/sweeps/transport_dagger_rev1.
+# through both stages. Ours and Full, seeds 0-1: their DAgger students are the ones exported;
+# add seed 2 and nocom here once their students are in policies/sweeps/transport_dagger_rev1.
 #
 #   ./etcc sweep config/sweeps/transport_ft_rev1.yaml --max-concurrent 2
 #   ./etcc sweep config/sweeps/transport_ft_rev1.yaml --export policies/sweeps/transport_ft_rev1
@@ -12,7 +11,7 @@ sweep_dir: runs/sweeps/transport_ft_rev1
 grids:
   - trainer: train
     tasks: [transport]
-    schemes: [ours]
+    schemes: [ours, full]
     seeds: [0]
     preset: fast_guided_ego
     set: &set
@@ -38,7 +37,7 @@ grids:
       teacher_set: follow_partner_edge=true stuck_speed=0.1 steer_vel_gain=-0.5
   - trainer: train
     tasks: [transport]
-    schemes: [ours]
+    schemes: [ours, full]
     seeds: [1]
     preset: fast_guided_ego
     set: *set
