@@ -276,6 +276,7 @@ class AgentNode(Node):
             orig(m)
             self._tick(stamp_s(m.clock))
         sub.callback = on_clock
+        ts.clock_callback = on_clock    # a re-made reader (use_sim_time set again) ticks too
 
     def _tick(self, now: float | None = None) -> None:
         if time.monotonic() >= self.next_discover + DISCOVER_PERIOD:   # the timer fell behind
