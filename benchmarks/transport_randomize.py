@@ -15,12 +15,15 @@ run seed 99's range, episodes 1000.. (past the 100 DAgger validates on and the 1
 shipped evaluation). The same worlds for every policy and condition. Writes OUT.json and OUT.md:
 success within 0.1 m per policy and condition, and per group the mean and standard deviation
 over its seeds. A difference of two 300-trial rates near 90 % has a standard error of ~2.4 points.
+`--workers 2` measures two policies at once (the same figures: each policy's worlds are fixed);
+`--title` names the comparison in OUT.md.
 """
 from __future__ import annotations
 
 import argparse
 import json
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -53,7 +56,8 @@ def measure(path: str, trials: int) -> dict:
 
 def _md(report: dict) -> str:
     labels = [c[0] for c in _conditions()]
-    L = ["# Transport students off-nominal: randomised training or not", "",
+    L = [f"# Transport students off-nominal: {report.get('title') or 'randomised training or not'}",
+         "",
          f"`{report['command']}` at {report['git_commit']}, {report['trials']} episodes per "
          "policy and condition on validation seeds (run 99, episodes "
          f"{report['episodes'][0]}..{report['episodes'][1]}), {report['minutes']:.0f} min.", "",
@@ -77,22 +81,28 @@ def main(argv=None) -> int:
                     metavar=("NAME", "POLICY"), help="a name and its policy directories")
     ap.add_argument("--trials", type=int, default=300)
     ap.add_argument("--out", type=Path, default=Path("benchmarks/transport_randomize"))
+    ap.add_argument("--workers", type=int, default=1, help="policies measured at once")
+    ap.add_argument("--title", default="", help="what the groups compare (OUT.md's title)")
     a = ap.parse_args(argv)
     t0 = time.time()
-    groups = {}
+    jobs = []
     for name, *paths in a.group:
         if not paths:
             ap.error(f"--group {name}: no policy directories")
-        groups[name] = {}
-        for p in paths:
-            groups[name][p] = measure(p, a.trials)
+        jobs += [(name, p) for p in paths]
+    groups = {name: {} for name, *_ in a.group}
+    with ProcessPoolExecutor(max_workers=max(1, a.workers)) as pool:
+        futs = [(name, p, pool.submit(measure, p, a.trials)) for name, p in jobs]
+        for name, p, fut in futs:
+            groups[name][p] = fut.result()
             print(f"{name} {p}: " + ", ".join(f"{k} {100 * v:.1f} %"
                                               for k, v in groups[name][p].items()), flush=True)
     commit = git_commit(Path(__file__).resolve().parents[1])[:7]
     report = {"command": "python benchmarks/transport_randomize.py "
                          + " ".join(f"--group {g} " + " ".join(r) for g, r in groups.items())
-                         + f" --trials {a.trials}",
-              "git_commit": commit, "trials": a.trials,
+                         + f" --trials {a.trials}"
+                         + (f" --title '{a.title}'" if a.title else ""),
+              "git_commit": commit, "trials": a.trials, "title": a.title,
               "episodes": [SEED_BASE % 10**7, SEED_BASE % 10**7 + a.trials - 1],
               "minutes": (time.time() - t0) / 60, "groups": groups}
     a.out.with_suffix(".json").write_text(json.dumps(report, indent=1) + "\n")
