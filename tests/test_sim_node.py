@@ -222,9 +222,12 @@ def test_per_body_topics_reach_a_subscriber_that_joins_late(sim):
     node.create_subscription(MocapStatus, topics.MOCAP_STATUS, status.append, profile("status"))
     assert spin_until(node, lambda: len(poses) > 2 and len(twists) > 2 and len(status) > 2, 15), (
         len(poses), len(twists), len(status))
-    f = frames[-1]
-    i = list(f.bodies).index("tb3_2")
-    last = {stamp_s(m.header.stamp): m for m in poses}
-    t = stamp_s(f.header.stamp)
-    if t in last:
-        assert last[t].pose.position.x == f.poses[7 * i]
+
+    def matched():     # frames whose tb3_2 pose also came on its own topic
+        got = {stamp_s(m.header.stamp): m for m in poses}
+        return [(f, got[stamp_s(f.header.stamp)]) for f in frames
+                if stamp_s(f.header.stamp) in got]
+    assert spin_until(node, lambda: matched(), 10), (len(frames), len(poses))
+    for f, m in matched():
+        i = list(f.bodies).index("tb3_2")
+        assert [m.pose.position.x, m.pose.position.y] == list(f.poses[7 * i: 7 * i + 2])

@@ -285,8 +285,8 @@ class SimNode(Node):
 
     def _publish_body(self, body, pos, yaw, vel, omega, stamp) -> None:
         """The body's PoseStamped and TwistStamped, each only while something subscribes to it
-        (agents read /mocap/frame; a message nobody reads costs ~18 us to build and publish, 20
-        a frame at N = 9): a subscriber that joins gets the next frame, as from the bridge."""
+        (agents read /mocap/frame; a message nobody reads costs ~18 us to build and publish, 18
+        a frame at N = 8): a subscriber that joins gets the next frame, as from the bridge."""
         if self.pose_pubs[body].get_subscription_count():
             self._publish_pose(body, pos, yaw, stamp)
         if self.twist_pubs[body].get_subscription_count():

@@ -137,11 +137,12 @@ def measure_episode(n: int, steps: int, seed: int, mode: str = "lockstep",
     node.create_subscription(MocapFrame, topics.MOCAP_FRAME,
                              lambda m: pose_rx.setdefault(_stamp(m.header), time.perf_counter()),
                              profile("mocap"))
+
+    def on_cmd(m):          # a frame's stamp -> the first cmd_vel stamped with it, every robot
+        t0 = pose_rx.get(_stamp(m.header))
+        if t0 is not None and (m.twist.linear.x or m.twist.angular.z):
+            lat.append(time.perf_counter() - t0)
     for r in robots:
-        def on_cmd(m, r=r):
-            t0 = pose_rx.get(_stamp(m.header))
-            if t0 is not None and (m.twist.linear.x or m.twist.angular.z):
-                lat.append(time.perf_counter() - t0)
         node.create_subscription(TwistStamped, topics.cmd_vel(r), on_cmd, profile("cmd_vel"))
 
         def on_tel(m):
