@@ -457,6 +457,31 @@ def test_no_input_yet_is_waiting():
     assert telemetry(out)["status"] == cs.WAITING and of(cs.Command, out) == [cs.Command(0.0, 0.0)]
 
 
+def test_each_reason_for_waiting_is_logged_once_figures_aside():
+    """A robot that waits first for its pose and then for its contact wrench says both (the log
+    once said only the first "no ..." reason); a reason that differs only in its figures (a pose
+    older each step) is one reason, logged once."""
+    r = Rig()
+    logs = []
+
+    def tick(t):
+        r.ros = t
+        r.sm.tick(t)
+        out = r.later(0.021)
+        logs.extend(x.text for x in of(cs.Log, out))
+        return telemetry(out)["status"]
+
+    assert tick(1.0) == cs.WAITING and tick(1.1) == cs.WAITING
+    r.sm.on_payload_twist(0.0, 0.0, 0.0, 1.15)
+    for body in ("a", "payload"):
+        r.sm.on_pose(body, *POS[body], 0.0, 0.0, 0.0, 1.0, 1.15)
+    assert tick(1.2) == cs.WAITING and tick(1.3) == cs.WAITING
+    assert tick(1.8) == cs.STALE_POSE and tick(1.9) == cs.STALE_POSE
+    stops = [t for t in logs if "stopped:" in t]
+    assert stops == ["a stopped: no pose of a yet", "a stopped: no contact wrench yet",
+                     "a stopped: pose of a is 0.65 s old"], logs
+
+
 def test_an_exception_in_the_step_stops_the_robot():
     r = Rig()
 

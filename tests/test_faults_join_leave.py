@@ -4,7 +4,8 @@ A rotation episode starts with 5 robots (simulator in lockstep, one agent proces
 scripted controller, N from the tracked robots: n_mode:=tracked) and the recorder. At about 5 s of
 sim time the agents of tb3_4 and tb3_5 are killed (SIGKILL) and their robots removed
 (/sim/remove_robot) and an agent process for a new robot tb3_6 is started (Launcher.add); at about
-8 s the robot tb3_6 is added (/sim/add_robot). The payload must still reach the goal (within 10
+8 s, once that agent is up, the robot tb3_6 is added (/sim/add_robot). The simulator runs no faster
+than real time (max_rate 1), as robots would. The payload must still reach the goal (within 10
 deg), and from the recorded telemetry every remaining agent keeps a valid neighbour set throughout:
 
 - its neighbours are robots it tracks, and its tracked robots are robots that exist in the
@@ -45,8 +46,13 @@ def test_robots_leave_and_join_while_running(tmp_path):
     from etcc_tools.launcher import ProcessSpec
 
     bag = tmp_path / "bag"
+    # lockstep at no more than real time: a process joining mid-run (tb3_6's agent: several wall
+    # seconds to start and discover the graph on a loaded machine) meets the run at the pace of
+    # robots. Uncapped, the simulator ran 2.5 x real time and a CI run (d32ab5e) left the new
+    # agent 47 OK steps before the end; locally 2 runs of 4 left it none
     cfg = EpisodeConfig(task="rotation", n_agents=5, policy="scripted", seed=7, record=bag,
-                        time_limit=500, agent_exit="ignore", agent_params={"n_mode": "tracked"})
+                        time_limit=500, agent_exit="ignore", agent_params={"n_mode": "tracked"},
+                        sim_params={"max_rate": 1.0})
     log = io.StringIO()
     run = EpisodeRun(cfg, out=log, log_dir=tmp_path / "logs").start()
     rclpy.init()
@@ -63,22 +69,29 @@ def test_robots_leave_and_join_while_running(tmp_path):
             rclpy.spin_once(node, timeout_sec=0.05)
         return pred()
 
+    # the service clients are made and matched while the episode starts, not in the timed window
+    # (the simulator in lockstep runs on during a call)
+    clients = {topics.SIM_REMOVE_ROBOT: node.create_client(RemoveRobot, topics.SIM_REMOVE_ROBOT),
+               topics.SIM_ADD_ROBOT: node.create_client(AddRobot, topics.SIM_ADD_ROBOT)}
+
     def call(srv_type, srv_name, done_already, **kw):
         """One service call; a response lost on a freshly matched client (a known DDS race,
         e.g. ros2/rclcpp#2760) is retried, and a retry answered with ``done_already`` (the
         first request did land) counts as that request's success."""
-        cli = node.create_client(srv_type, srv_name)
+        cli = clients[srv_name]
         assert cli.wait_for_service(timeout_sec=30)
         for attempt in range(3):
             fut = cli.call_async(srv_type.Request(**kw))
-            if spin_until(fut.done, 20):
+            if spin_until(fut.done, 5):
                 res = fut.result()
                 assert res.success or (attempt > 0 and done_already in res.message), res.message
                 return res
-        raise AssertionError(f"{srv_name} did not answer 3 requests in 60 s")
+        raise AssertionError(f"{srv_name} did not answer 3 requests in 15 s")
 
     removed, k_removed, k_added, k_pre_add = ["tb3_4", "tb3_5"], None, None, None
     try:
+        for cli in clients.values():
+            assert cli.wait_for_service(timeout_sec=60), f"no {cli.srv_name}"
         assert spin_until(lambda: len(last_step) >= 5 and min(last_step.values()) >= 50, 300), \
             f"the episode did not reach 5 s: {last_step}\n{log.getvalue()[-3000:]}"
         for r in removed:
@@ -95,7 +108,9 @@ def test_robots_leave_and_join_while_running(tmp_path):
                       robot="tb3_6")
         run.launcher.add(ProcessSpec("agent_tb3_6", run=("etcc_agent", "agent_node"), params=params,
                                      on_exit="ignore"))
-        assert spin_until(lambda: max(last_step.values()) >= 80, 300), last_step
+        # tb3_6's agent is up (it sends STATUS_WAITING telemetry) and the episode is at 8 s
+        assert spin_until(lambda: "tb3_6" in last_step and max(last_step.values()) >= 80, 300), \
+            last_step
         k_pre_add = max(last_step.values())       # no pose of tb3_6 can exist before this step
         call(AddRobot, topics.SIM_ADD_ROBOT, "exists already", name="tb3_6", x=3.0, y=1.0,
              yaw=math.pi / 2)
@@ -184,9 +199,12 @@ def test_robots_leave_and_join_while_running(tmp_path):
             (r, [(m.step, list(m.tracked)) for m in end])
     ok6 = [m for m in tel["tb3_6"].values() if m.status == AgentTelemetry.STATUS_OK]
     assert len(ok6) >= 50 and any(abs(m.u[0]) > 0 or abs(m.u[1]) > 0 for m in ok6), \
-        "tb3_6's agent never drove"
+        (f"tb3_6's agent never drove: {len(ok6)} OK steps, first "
+         f"{min((m.step for m in ok6), default=None)}; add asked at step {k_pre_add}, "
+         f"answered at {k_added}")
     assert max(tel["tb3_4"]) <= k_removed + 1 and max(tel["tb3_5"]) <= k_removed + 1
     assert last - first >= 195
-    print(f"join/leave: removed {removed} at step {k_removed}, added tb3_6 at step {k_added}; "
+    print(f"join/leave: removed {removed} at step {k_removed}, added tb3_6 at step {k_added} "
+          f"(asked at {k_pre_add}); "
           f"{checked} telemetry messages checked ({unchecked_knn} without poses for K nearest); "
           f"final yaw error {s['error_yaw_deg']:.2f} deg")

@@ -231,3 +231,49 @@ def test_per_body_topics_reach_a_subscriber_that_joins_late(sim):
     for f, m in matched():
         i = list(f.bodies).index("tb3_2")
         assert [m.pose.position.x, m.pose.position.y] == list(f.poses[7 * i: 7 * i + 2])
+
+
+def test_lockstep_max_rate_caps_sim_time_against_the_wall_clock(tmp_path):
+    """`max_rate` caps a lockstep run at that many times real time. No agent answers here, so
+    after the first step's wait the world runs as fast as it can (many times real time) unless
+    capped: at max_rate 0.5 sim time moves at most half as fast as the wall clock. Only an upper
+    bound on speed is asserted, which a loaded machine cannot break."""
+    import rclpy
+    from rosgraph_msgs.msg import Clock
+
+    from etcc_tools.launcher import Launcher, ProcessSpec
+
+    def sim_speed(max_rate):
+        spec = ProcessSpec("sim", run=("etcc_sim", "sim_node"),
+                           params=dict(task="rotation", n_agents=3, mode="lockstep", seed=3,
+                                       start_timeout=0.5, settle=0.0, lockstep_timeout=0.2,
+                                       max_rate=max_rate))
+        la = Launcher([spec], time_limit=60, grace=3.0, log_dir=tmp_path / f"logs{max_rate}")
+        th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False},
+                              daemon=True)
+        th.start()
+        node = rclpy.create_node("max_rate_probe")
+        seen = []          # (wall s, sim s)
+        node.create_subscription(Clock, "/clock",
+                                 lambda m: seen.append((time.monotonic(), stamp_s(m.clock))), 100)
+        try:
+            # from 1 s of sim time on (past the first step's wait), for 2 wall s
+            assert spin_until(node, lambda: seen and seen[-1][1] >= 1.0, 60), seen[-3:]
+            i0 = len(seen) - 1
+            spin_until(node, lambda: time.monotonic() - seen[i0][0] >= 2.0, 10)
+            (w0, s0), (w1, s1) = seen[i0], seen[-1]
+            return (s1 - s0) / (w1 - w0)
+        finally:
+            node.destroy_node()
+            la.request_stop("test done")
+            th.join(20)
+
+    rclpy.init()
+    try:
+        capped, free = sim_speed(0.5), sim_speed(0.0)
+    finally:
+        rclpy.try_shutdown()
+    # at 0.5 x real time: 2 wall s are at most 1 s of sim time and a step (the first at once)
+    assert 0.0 < capped <= 0.5 + 0.1 / 2.0, capped
+    print(f"FIGURE lockstep sim speed without agents: {free:.1f} x real time free, "
+          f"{capped:.2f} x with max_rate 0.5")

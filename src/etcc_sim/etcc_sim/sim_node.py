@@ -13,7 +13,8 @@ TurtleBot3 firmware's heartbeat, a dead agent leaves its robot stopped (marked o
 
 Modes: `realtime` (wall clock x `rate`), `fast` (as fast as it can), `lockstep` (the world advances
 to step k+1 only once every live agent has published its telemetry for step k, or after
-`lockstep_timeout` wall seconds: deterministic tests). Services: /sim/reset, /sim/add_robot,
+`lockstep_timeout` wall seconds: deterministic tests; `max_rate` > 0 caps it at that many times real
+time). Services: /sim/reset, /sim/add_robot,
 /sim/remove_robot. With `episodes` > 0 the node exits 0 after that many episodes (printing each
 episode's metrics), so a launch can end on it. With `truth_prefix` (e.g. /sim/truth) the mocap
 topics and true contact wrenches go under that prefix instead, and etcc_mocap_bridge's NatNet
@@ -71,6 +72,11 @@ class SimNode(Node):
         self.seed = int(p("seed", 0).value)
         self.mode = p("mode", "lockstep").value
         self.rate = float(p("rate", 1.0).value)
+        # lockstep: at most this many times real time (0: as fast as the agents answer). 1.0 paces
+        # a lockstep run like the robots (a viewer, or a process joining at wall-clock speed)
+        self.max_rate = float(p("max_rate", 0.0).value)
+        if not (math.isfinite(self.max_rate) and self.max_rate >= 0.0):
+            raise ValueError(f"max_rate must be >= 0 (0: no cap), got {self.max_rate!r}")
         # events (default): rclpy's EventsExecutor, half the simulator's CPU per period
         # (benchmarks/graph_bench.md); single: the SingleThreadedExecutor
         self.executor_kind = p("executor", "events").value
@@ -526,6 +532,9 @@ class SimNode(Node):
             self.publish_frame()
             if self.mode == "lockstep":
                 self.wait_agents(executor)
+                if self.max_rate > 0.0:
+                    self.spin_for(executor, t_wall0 + (self.world.t - sim0 + self.dT)
+                                  / self.max_rate - time.monotonic())
             elif self.mode == "realtime":
                 self.spin_for(
                     executor,

@@ -28,6 +28,7 @@ Every wait is capped by the step budget (`budget()`). A link is live only when b
 from __future__ import annotations
 
 import math
+import re
 import time
 import traceback
 from collections import Counter
@@ -41,6 +42,7 @@ from .links import Handshake, RoundBuffer, k_nearest
 
 # status codes: etcc_msgs/AgentTelemetry STATUS_* (tests/test_agent_node.py checks they agree)
 OK, WAITING, STALE_POSE, INVALID_INPUT, INVALID_OUTPUT, ESTOP = range(6)
+_FIGURES = re.compile(r"[-+]?\d+(\.\d+)?")   # numbers in a stop reason (_stop)
 MAX_POS = 1e6  # |position| [m] beyond which a pose (or goal) is rejected as corrupt
 MAX_TWIST = 1e3  # |velocity| [m/s, rad/s]
 MAX_WRENCH = 1e4  # |force| [N], |torque| [N m]; also bounds an estimate c (a mean of wrenches)
@@ -893,7 +895,10 @@ class ControlStep:
 
     def _stop(self, status: int, reason: str) -> None:
         self._cmd(0.0, 0.0)
-        self._warn_once(f"stop:{status}:{reason.split(' ')[0]}", f"{self.robot} stopped: {reason}")
+        # once per reason, its figures aside ("pose of tb3_2 is 0.41 s old" is one reason): a
+        # robot waiting first for its goal and then for its contact wrench says both
+        self._warn_once(f"stop:{status}:{_FIGURES.sub('#', reason)}",
+                        f"{self.robot} stopped: {reason}")
         if status == WAITING:
             self.alpha_prev = None  # not started yet: the first real period asks for links
         self._telemetry(status, np.zeros(2), np.zeros(2), np.full(3, np.nan))
