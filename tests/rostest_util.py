@@ -1,11 +1,20 @@
 """Helpers for tests that run real ROS processes."""
 from __future__ import annotations
 
+import os
 import random
 import re
 import time
 
 import numpy as np
+
+
+def fresh_domain() -> int:
+    """A ROS domain for a test's own episode: 20..101, not the run's ROS_DOMAIN_ID. Never above
+    101: on Linux, DDS ports of higher domains fall in the ephemeral range (32768-60999), where
+    another socket can hold one (ROS 2 docs, "About Domain ID": choose 0..101)."""
+    mine = os.environ.get("ROS_DOMAIN_ID")
+    return random.choice([d for d in range(20, 102) if str(d) != mine])
 
 
 def fill_message(cls, seed: int = 0):

@@ -418,6 +418,27 @@ def test_a_peer_silent_for_quiet_after_steps_is_no_longer_waited_for_but_still_a
     assert f["neighbors"] == ["b"] and f["gamma"] == [False]
 
 
+def test_a_quiet_peer_that_speaks_after_my_handshake_closed_is_waited_for_again():
+    """b was silent for quiet_after steps (quiet: my handshake closes at once). Its request for
+    step 13 comes after that, answered "closed, off". It speaks again, so step 14 waits for it
+    and the link goes live. (Before, "heard" counted only inside my handshake, so b stayed quiet
+    and the link off at every step while b answered every one.)"""
+    r = Rig()
+    for t in (1.0, 1.1, 1.2):
+        r.step(t, bodies=("a", "payload", "b"))
+        r.later(0.031)
+    r.step(1.3, bodies=("a", "payload", "b"))
+    assert r.sm.phase == "idle"                          # b quiet: step 13 acted at once
+    r.sm.on_request(request(13, ack=False), "b")         # b's request, after my close
+    assert of(cs.SendRequest, r.sm.take()) == [cs.SendRequest("b", 13, False, True)]
+    out = r.step(1.4, bodies=("a", "payload", "b"))
+    assert r.sm.phase == "handshake" and not of(cs.Command, out)   # waits for b again
+    r.sm.on_request(request(14), "b")
+    out = r.sm.take()
+    assert of(cs.SendEstimate, out)[0] == cs.SendEstimate("b", 14, 0, [1.5, 0.0, 0.0], 3)
+    assert r.sm.phase == "rounds" and r.sm.buf.live == ["b"]
+
+
 def test_an_off_from_a_live_peer_drops_the_link_at_my_end_too():
     r = Rig()
     r.step(1.0, bodies=("a", "payload", "b"))

@@ -29,6 +29,7 @@ import threading
 import time
 
 import pytest
+from rostest_util import fresh_domain
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
@@ -174,7 +175,7 @@ class Attacker:
 
 def _episode(tmp_path, name, attack=None, agent_params=None):
     from etcc_tools.episode import EpisodeConfig, EpisodeRun
-    domain = random.randint(100, 200)
+    domain = fresh_domain()
     cfg = EpisodeConfig(task="rotation", n_agents=len(ROBOTS), policy=POLICY, seed=SEED,
                         time_limit=500, domain_id=domain, agent_params=dict(agent_params or {}),
                         # the team as on robots (reliable link topics), where an intruder would

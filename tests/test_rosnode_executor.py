@@ -10,6 +10,7 @@ import signal
 import time
 
 import pytest
+from rostest_util import fresh_domain
 
 pytestmark = pytest.mark.ros
 
@@ -141,10 +142,9 @@ print("RECEIVED", len(got), "GRAPH", n.count_publishers("/echo_probe"),
 def test_an_agent_process_gets_no_echo_of_its_own_messages(tmp_path):
     """With the profile a process's own writers do not match its own readers (an agent no longer
     receives every link message it sent), while the ROS graph still lists them."""
-    import random
     import subprocess
     import sys
-    env = dict(os.environ, ROS_DOMAIN_ID=str(random.randint(100, 199)),
+    env = dict(os.environ, ROS_DOMAIN_ID=str(fresh_domain()),
                ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     env.pop("FASTRTPS_DEFAULT_PROFILES_FILE", None)
     out = {}

@@ -33,7 +33,7 @@ def main(argv=None) -> int:
     import pytest
 
     root = Path(os.environ.get("ETCC_ROOT", Path.cwd()))
-    os.environ.setdefault("ROS_DOMAIN_ID", str(10 + os.getpid() % 100))
+    os.environ.setdefault("ROS_DOMAIN_ID", str(10 + os.getpid() % 90))
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     os.environ["ETCC_REQUIRE_ROS"] = "1"
     os.environ.setdefault("MPLBACKEND", "Agg")

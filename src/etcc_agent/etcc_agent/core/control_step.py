@@ -499,6 +499,12 @@ class ControlStep:
             or self._unauthentic("request", m, partner)
         ):
             return
+        if m.step + 1 >= self.step_k:
+            # it speaks again: no longer quiet, the next handshake waits for it. Heard only in my
+            # handshake was not enough: a quiet peer's handshake closes at once, its request
+            # comes after that, and the link stayed off for good (realtime N = 8, bench-graph: an
+            # agent cut off from both its K nearest until the grouping changed, 20 s)
+            self.silent_steps[m.sender] = 0
         if self.hs is not None and m.step == self.hs.step:
             if self.phase == "handshake":
                 if m.sender not in self.tracked_now:
