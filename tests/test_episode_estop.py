@@ -21,12 +21,11 @@ def test_episode_and_closed_loop_specs_start_the_estop_node(tmp_path):
 
 @pytest.mark.ros
 def test_estop_command_reaches_the_agents_of_an_episode(tmp_path):
-    from rostest_util import fresh_domain
-
     from etcc_agent import estop
     from etcc_msgs.msg import AgentTelemetry
     from etcc_tools.episode import EpisodeConfig, EpisodeRun
     from etcc_tools.safety import Probe
+    from rostest_util import fresh_domain
 
     domain = fresh_domain()
     cfg = EpisodeConfig(n_agents=3, policy="idle", mode="realtime", time_limit=90, domain_id=domain)

@@ -29,6 +29,7 @@ import threading
 import time
 
 import pytest
+
 from rostest_util import fresh_domain
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]

@@ -10,6 +10,7 @@ import signal
 import time
 
 import pytest
+
 from rostest_util import fresh_domain
 
 pytestmark = pytest.mark.ros
