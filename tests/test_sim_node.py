@@ -277,3 +277,46 @@ def test_lockstep_max_rate_caps_sim_time_against_the_wall_clock(tmp_path):
     assert 0.0 < capped <= 0.5 + 0.1 / 2.0, capped
     print(f"FIGURE lockstep sim speed without agents: {free:.1f} x real time free, "
           f"{capped:.2f} x with max_rate 0.5")
+
+
+def test_realtime_waits_for_its_agents_only_when_asked(tmp_path):
+    """wait_for_agents in realtime: frame 0 (the first /clock) only once every robot's agent is
+    up, here never, so after start_timeout (2 s); without it the clock starts at once. An
+    episode asks for it in realtime (etcc_tools.episode.specs_for)."""
+    import rclpy
+    from rosgraph_msgs.msg import Clock
+
+    from etcc_tools.episode import EpisodeConfig, specs_for
+    from etcc_tools.launcher import Launcher, ProcessSpec
+
+    sim = next(s for s in specs_for(EpisodeConfig(mode="realtime")) if s.name == "sim")
+    assert sim.params["wait_for_agents"] is True
+
+    def first_clock_after(**extra):
+        spec = ProcessSpec("sim", run=("etcc_sim", "sim_node"),
+                           params=dict(task="rotation", n_agents=3, mode="realtime", seed=3,
+                                       start_timeout=2.0, settle=0.0, **extra))
+        node = rclpy.create_node("wait_probe")
+        seen = []
+        node.create_subscription(Clock, "/clock", lambda m: seen.append(time.monotonic()), 10)
+        la = Launcher([spec], time_limit=60, grace=3.0, log_dir=tmp_path / f"logs{len(extra)}")
+        t0 = time.monotonic()
+        th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False},
+                              daemon=True)
+        th.start()
+        try:
+            assert spin_until(node, lambda: seen, 60)
+            return seen[0] - t0
+        finally:
+            node.destroy_node()
+            la.request_stop("test done")
+            th.join(20)
+
+    rclpy.init()
+    try:
+        waited, free = first_clock_after(wait_for_agents=True), first_clock_after()
+    finally:
+        rclpy.try_shutdown()
+    assert waited >= 2.0, waited            # start_timeout passed without agents
+    print(f"FIGURE realtime first /clock: {free:.2f} s free, {waited:.2f} s with "
+          "wait_for_agents and no agents (start_timeout 2 s)")

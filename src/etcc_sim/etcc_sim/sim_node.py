@@ -111,6 +111,10 @@ class SimNode(Node):
             )
         if self.mode not in ("realtime", "fast", "lockstep"):
             raise ValueError(f"mode must be realtime, fast or lockstep, got {self.mode!r}")
+        # before frame 0, wait until every robot's agent is up and knows every other robot
+        # (wait_for_start); lockstep by default. Episodes (etcc_tools.episode) ask for it in
+        # realtime too: without it the agents' discovery fell into the first second of control
+        self.wait_for_agents = bool(p("wait_for_agents", self.mode == "lockstep").value)
         if self.cmd_type not in ("Twist", "TwistStamped"):
             raise ValueError(f"cmd_vel_type must be Twist or TwistStamped, got {self.cmd_type!r}")
         if len(set(self.robots)) != len(self.robots):
@@ -462,8 +466,8 @@ class SimNode(Node):
                 {"step": k, "episode": self.episode, "dropped": sorted(why), "why": why})))
 
     def wait_for_start(self, executor) -> None:
-        """lockstep: before the first frame, wait until every robot's agent is on the graph (it
-        publishes telemetry), then `settle` more seconds so that late joiners (a recorder
+        """wait_for_agents: before the first frame, wait until every robot's agent is on the graph
+        (it publishes telemetry), then `settle` more seconds so that late joiners (a recorder
         rescanning the graph) subscribe to everything before the first control step."""
         def not_ready():
             out = [r for r in self.robots if self.count_publishers(topics.telemetry(r)) == 0]
@@ -523,7 +527,7 @@ class SimNode(Node):
 
     def run(self, executor) -> int:
         self._reset(self.seed)
-        if self.mode == "lockstep":
+        if self.wait_for_agents:
             self.wait_for_start(executor)
         steps = self.task.control.steps
         t_wall0 = time.monotonic()

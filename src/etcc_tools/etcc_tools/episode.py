@@ -47,6 +47,11 @@ def specs_for(cfg: EpisodeConfig) -> list[ProcessSpec]:
     sim = dict(task=cfg.task, robots=robots, seed=cfg.seed, mode=cfg.mode, episodes=cfg.episodes)
     if cfg.mode == "lockstep":
         sim["lockstep_timeout"] = 4.0   # longer than one agent step can take (timeouts below)
+    if cfg.mode in ("lockstep", "realtime"):
+        # frame 0 once every agent is up and knows the others (and the recorder records): in
+        # realtime, the agents' DDS discovery otherwise fell into the first control steps (300 ms
+        # steps, lost estimates; benchmarks/graph_bench.md 2026-12-24 second session)
+        sim["wait_for_agents"] = True
         sim["wait_for_recorder"] = cfg.record is not None
     sim.update(cfg.sim_params)
     specs = [ProcessSpec("sim", run=("etcc_sim", "sim_node"), params=sim, required=True)]
