@@ -70,23 +70,12 @@ class SimNode(Node):
         robots = [r for r in robots if r] or [f"tb3_{i + 1}" for i in range(n)]
         self.robots = [topics.check_name(r) for r in robots]
         self.seed = int(p("seed", 0).value)
-        self.mode = p("mode", "lockstep").value
-        self.rate = float(p("rate", 1.0).value)
-        # lockstep: at most this many times real time (0: as fast as the agents answer). 1.0 paces
-        # a lockstep run like the robots (a viewer, or a process joining at wall-clock speed)
-        self.max_rate = float(p("max_rate", 0.0).value)
-        if not (math.isfinite(self.max_rate) and self.max_rate >= 0.0):
-            raise ValueError(f"max_rate must be >= 0 (0: no cap), got {self.max_rate!r}")
+        self._timing_params()
         # events (default): rclpy's EventsExecutor, half the simulator's CPU per period
         # (benchmarks/graph_bench.md); single: the SingleThreadedExecutor
         self.executor_kind = p("executor", "events").value
         if self.executor_kind not in EXECUTORS:
             raise ValueError(f"executor must be one of {EXECUTORS}, got {self.executor_kind!r}")
-        self.cmd_timeout = float(p("cmd_timeout", 0.5).value)
-        self.lockstep_timeout = float(p("lockstep_timeout", 2.0).value)
-        self.start_timeout = float(p("start_timeout", 30.0).value)
-        # wall s after all agents are up, before frame 0
-        self.settle = float(p("settle", 1.0).value)
         self.wait_recorder = bool(p("wait_for_recorder", False).value)
         self.recorder_matched: dict[str, int] = {}
         if self.wait_recorder:
@@ -109,12 +98,6 @@ class SimNode(Node):
             raise ValueError(
                 f"truth_prefix must be empty or like /sim/truth, got {self.truth_prefix!r}"
             )
-        if self.mode not in ("realtime", "fast", "lockstep"):
-            raise ValueError(f"mode must be realtime, fast or lockstep, got {self.mode!r}")
-        # before frame 0, wait until every robot's agent is up and knows every other robot
-        # (wait_for_start); lockstep by default. Episodes (etcc_tools.episode) ask for it in
-        # realtime too: without it the agents' discovery fell into the first second of control
-        self.wait_for_agents = bool(p("wait_for_agents", self.mode == "lockstep").value)
         if self.cmd_type not in ("Twist", "TwistStamped"):
             raise ValueError(f"cmd_vel_type must be Twist or TwistStamped, got {self.cmd_type!r}")
         if len(set(self.robots)) != len(self.robots):
@@ -163,6 +146,29 @@ class SimNode(Node):
         self.get_logger().info(
             f"task {self.task.name}, robots {self.robots}, mode {self.mode}, seed {self.seed}"
         )
+
+    def _timing_params(self) -> None:
+        """The timing mode and its waits (docs/ros_graph.md, "Timing modes of the simulator")."""
+        p = self.declare_parameter
+        self.mode = p("mode", "lockstep").value
+        if self.mode not in ("realtime", "fast", "lockstep"):
+            raise ValueError(f"mode must be realtime, fast or lockstep, got {self.mode!r}")
+        self.rate = float(p("rate", 1.0).value)
+        # lockstep: at most this many times real time (0: as fast as the agents answer). 1.0 paces
+        # a lockstep run like the robots (a viewer, or a process joining at wall-clock speed)
+        self.max_rate = float(p("max_rate", 0.0).value)
+        if not (math.isfinite(self.max_rate) and self.max_rate >= 0.0):
+            raise ValueError(f"max_rate must be >= 0 (0: no cap), got {self.max_rate!r}")
+        self.cmd_timeout = float(p("cmd_timeout", 0.5).value)
+        self.lockstep_timeout = float(p("lockstep_timeout", 2.0).value)
+        # before frame 0, wait (at most start_timeout) until every robot's agent is up and knows
+        # every other robot (wait_for_start); lockstep by default. Episodes (etcc_tools.episode)
+        # ask for it in realtime too: without it the agents' discovery fell into the first
+        # control steps
+        self.wait_for_agents = bool(p("wait_for_agents", self.mode == "lockstep").value)
+        self.start_timeout = float(p("start_timeout", 30.0).value)
+        # wall s after all agents are up, before frame 0
+        self.settle = float(p("settle", 1.0).value)
 
     # ------------------------------------------------------------------ interfaces
     def _body_pubs(self, body: str) -> None:
