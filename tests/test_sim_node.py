@@ -1,5 +1,6 @@
 """The simulator node publishes the mocap contract (topics, types, frames, QoS, stamps), obeys
 cmd_vel (Twist or TwistStamped), stops a robot whose commands stop, and serves reset/add/remove."""
+import contextlib
 import math
 import threading
 import time
@@ -233,6 +234,23 @@ def test_per_body_topics_reach_a_subscriber_that_joins_late(sim):
         assert [m.pose.position.x, m.pose.position.y] == list(f.poses[7 * i: 7 * i + 2])
 
 
+@contextlib.contextmanager
+def _sim_alone(log_dir, **params):
+    """The simulator on its own (rotation, 3 robots, no agent), for the duration of the block."""
+    from etcc_tools.launcher import Launcher, ProcessSpec
+
+    spec = ProcessSpec("sim", run=("etcc_sim", "sim_node"),
+                       params=dict(task="rotation", n_agents=3, seed=3, **params))
+    la = Launcher([spec], time_limit=60, grace=3.0, log_dir=log_dir)
+    th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
+    th.start()
+    try:
+        yield
+    finally:
+        la.request_stop("test done")
+        th.join(20)
+
+
 def test_lockstep_max_rate_caps_sim_time_against_the_wall_clock(tmp_path):
     """`max_rate` caps a lockstep run at that many times real time. No agent answers here, so
     after the first step's wait the world runs as fast as it can (many times real time) unless
@@ -241,32 +259,22 @@ def test_lockstep_max_rate_caps_sim_time_against_the_wall_clock(tmp_path):
     import rclpy
     from rosgraph_msgs.msg import Clock
 
-    from etcc_tools.launcher import Launcher, ProcessSpec
-
     def sim_speed(max_rate):
-        spec = ProcessSpec("sim", run=("etcc_sim", "sim_node"),
-                           params=dict(task="rotation", n_agents=3, mode="lockstep", seed=3,
-                                       start_timeout=0.5, settle=0.0, lockstep_timeout=0.2,
-                                       max_rate=max_rate))
-        la = Launcher([spec], time_limit=60, grace=3.0, log_dir=tmp_path / f"logs{max_rate}")
-        th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False},
-                              daemon=True)
-        th.start()
         node = rclpy.create_node("max_rate_probe")
         seen = []          # (wall s, sim s)
         node.create_subscription(Clock, "/clock",
                                  lambda m: seen.append((time.monotonic(), stamp_s(m.clock))), 100)
         try:
-            # from 1 s of sim time on (past the first step's wait), for 2 wall s
-            assert spin_until(node, lambda: seen and seen[-1][1] >= 1.0, 60), seen[-3:]
-            i0 = len(seen) - 1
-            spin_until(node, lambda: time.monotonic() - seen[i0][0] >= 2.0, 10)
-            (w0, s0), (w1, s1) = seen[i0], seen[-1]
-            return (s1 - s0) / (w1 - w0)
+            with _sim_alone(tmp_path / f"logs{max_rate}", mode="lockstep", start_timeout=0.5,
+                            settle=0.0, lockstep_timeout=0.2, max_rate=max_rate):
+                # from 1 s of sim time on (past the first step's wait), for 2 wall s
+                assert spin_until(node, lambda: seen and seen[-1][1] >= 1.0, 60), seen[-3:]
+                i0 = len(seen) - 1
+                spin_until(node, lambda: time.monotonic() - seen[i0][0] >= 2.0, 10)
+                (w0, s0), (w1, s1) = seen[i0], seen[-1]
+                return (s1 - s0) / (w1 - w0)
         finally:
             node.destroy_node()
-            la.request_stop("test done")
-            th.join(20)
 
     rclpy.init()
     try:
@@ -287,30 +295,22 @@ def test_realtime_waits_for_its_agents_only_when_asked(tmp_path):
     from rosgraph_msgs.msg import Clock
 
     from etcc_tools.episode import EpisodeConfig, specs_for
-    from etcc_tools.launcher import Launcher, ProcessSpec
 
     sim = next(s for s in specs_for(EpisodeConfig(mode="realtime")) if s.name == "sim")
     assert sim.params["wait_for_agents"] is True
 
     def first_clock_after(**extra):
-        spec = ProcessSpec("sim", run=("etcc_sim", "sim_node"),
-                           params=dict(task="rotation", n_agents=3, mode="realtime", seed=3,
-                                       start_timeout=2.0, settle=0.0, **extra))
         node = rclpy.create_node("wait_probe")
         seen = []
         node.create_subscription(Clock, "/clock", lambda m: seen.append(time.monotonic()), 10)
-        la = Launcher([spec], time_limit=60, grace=3.0, log_dir=tmp_path / f"logs{len(extra)}")
         t0 = time.monotonic()
-        th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False},
-                              daemon=True)
-        th.start()
         try:
-            assert spin_until(node, lambda: seen, 60)
-            return seen[0] - t0
+            with _sim_alone(tmp_path / f"logs{len(extra)}", mode="realtime", start_timeout=2.0,
+                            settle=0.0, **extra):
+                assert spin_until(node, lambda: seen, 60)
+                return seen[0] - t0
         finally:
             node.destroy_node()
-            la.request_stop("test done")
-            th.join(20)
 
     rclpy.init()
     try:
