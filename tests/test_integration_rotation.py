@@ -38,8 +38,13 @@ def test_rotation_episode_five_agents(tmp_path):
     from etcc_tools.episode import EpisodeConfig, EpisodeRun
 
     bag = tmp_path / "bag"
+    # reliable link topics: the checks below read every estimate from the bag, and a best-effort
+    # recorder can drop some on a loaded machine. CI at 55dc5d7: tb3_1's rounds 1-2 of step 42
+    # were missing from the bag while every live link was symmetric by the telemetry; the bag was
+    # not yet checked against the telemetry first, so a recorder loss is likelier but unproven
+    # (a real one-sided exchange would still fail the round check below)
     cfg = EpisodeConfig(task="rotation", n_agents=5, policy="scripted", seed=7, record=bag,
-                        time_limit=400)
+                        time_limit=400, link_qos="reliable")
     rc, summaries = EpisodeRun(cfg, log_dir=tmp_path / "logs").run()
     assert rc == 0 and summaries, f"episode failed, logs in {tmp_path / 'logs'}"
     s = summaries[-1]
@@ -58,11 +63,7 @@ def test_rotation_episode_five_agents(tmp_path):
         asym += sum((j, i) not in live for i, j in live)
     assert live_total > 0, "no link was ever live: the test would prove nothing"
     assert asym == 0, f"{asym} directed live links without their reverse"
-    # every estimate i -> j has its j -> i in the same step and round
-    unmatched = [(k, r, i, j, c, est_pairs[(k, r, j, i)])
-                 for (k, r, i, j), c in list(est_pairs.items())
-                 if est_pairs[(k, r, j, i)] != c]
-    assert not unmatched, f"(step, round, i, j, n i->j, n j->i): {unmatched[:20]}"
+    # the bag holds what the agents say they sent (else the checks below read a lossy record)
     sent = sum(m.messages_sent for v in tel.values() for m in v.values())
     by_sender = collections.Counter()
     for (k, _r, i, _j), c in est_pairs.items():
@@ -71,6 +72,11 @@ def test_rotation_episode_five_agents(tmp_path):
             if m.messages_sent != by_sender[(k, i)]]
     assert n_est == sent, (f"{n_est} estimates in the bag, {sent} in the telemetry; "
                            f"(step, robot, telemetry, bag): {diff[:20]}")
+    # every estimate i -> j has its j -> i in the same step and round
+    unmatched = [(k, r, i, j, c, est_pairs[(k, r, j, i)])
+                 for (k, r, i, j), c in list(est_pairs.items())
+                 if est_pairs[(k, r, j, i)] != c]
+    assert not unmatched, f"(step, round, i, j, n i->j, n j->i): {unmatched[:20]}"
 
     m, _ = analyze.analyze(analyze.load_run(bag))
     assert m["success"] and m["E"] <= math.radians(10)

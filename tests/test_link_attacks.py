@@ -182,7 +182,12 @@ def _episode(tmp_path, name, attack=None, agent_params=None):
                         # the team as on robots (reliable link topics), where an intruder would
                         # be: a one-host best-effort team lets DDS drop part of a 1 kHz flood
                         # before the agents see it
-                        link_qos="reliable")
+                        link_qos="reliable",
+                        # at most 2 x real time: the attacker must be matched with the team for
+                        # most of the episode. Uncapped, a fast machine ran the 200 steps in 4 s
+                        # and the attacker, discovering the team meanwhile, saw 36 of them (CI at
+                        # 00f52dc: 650 forged estimates sent, 1000 wanted)
+                        sim_params={"max_rate": 2.0})
     logs = tmp_path / name
     atk = Attacker(attack, domain).start() if attack else None
     t0 = time.monotonic()
