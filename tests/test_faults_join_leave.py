@@ -74,14 +74,13 @@ def test_robots_leave_and_join_while_running(tmp_path):
     clients = {topics.SIM_REMOVE_ROBOT: node.create_client(RemoveRobot, topics.SIM_REMOVE_ROBOT),
                topics.SIM_ADD_ROBOT: node.create_client(AddRobot, topics.SIM_ADD_ROBOT)}
 
-    def call(srv_type, srv_name, done_already, **kw):
+    def call(srv_name, done_already, **kw):
         """One service call; a response lost on a freshly matched client (a known DDS race,
         e.g. ros2/rclcpp#2760) is retried, and a retry answered with ``done_already`` (the
         first request did land) counts as that request's success."""
         cli = clients[srv_name]
-        assert cli.wait_for_service(timeout_sec=30)
         for attempt in range(3):
-            fut = cli.call_async(srv_type.Request(**kw))
+            fut = cli.call_async(cli.srv_type.Request(**kw))
             if spin_until(fut.done, 5):
                 res = fut.result()
                 assert res.success or (attempt > 0 and done_already in res.message), res.message
@@ -98,7 +97,7 @@ def test_robots_leave_and_join_while_running(tmp_path):
             victim = next(p for p in run.launcher.procs if p.spec.name == f"agent_{r}")
             os.killpg(victim.popen.pid, signal.SIGKILL)
         for r in removed:
-            call(RemoveRobot, topics.SIM_REMOVE_ROBOT, "no robot", name=r)
+            call(topics.SIM_REMOVE_ROBOT, "no robot", name=r)
         k_removed = max(last_step.values())
         # the new robot's agent boots first (it waits, no pose of its own yet): its start-up
         # (several wall seconds on a loaded machine, while the lockstep simulator runs on faster
@@ -112,7 +111,7 @@ def test_robots_leave_and_join_while_running(tmp_path):
         assert spin_until(lambda: "tb3_6" in last_step and max(last_step.values()) >= 80, 300), \
             last_step
         k_pre_add = max(last_step.values())       # no pose of tb3_6 can exist before this step
-        call(AddRobot, topics.SIM_ADD_ROBOT, "exists already", name="tb3_6", x=3.0, y=1.0,
+        call(topics.SIM_ADD_ROBOT, "exists already", name="tb3_6", x=3.0, y=1.0,
              yaw=math.pi / 2)
         k_added = max(last_step.values())
         rc, summaries = run.wait(400)

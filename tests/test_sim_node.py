@@ -17,21 +17,13 @@ pytestmark = pytest.mark.ros
 def sim():
     import rclpy
 
-    from etcc_tools.launcher import Launcher, ProcessSpec
-
-    spec = ProcessSpec("sim", run=("etcc_sim", "sim_node"),
-                       params=dict(task="rotation", n_agents=3, mode="realtime", rate=2.0, seed=3,
-                                   cmd_vel_type="TwistStamped", cmd_timeout=0.5))
-    la = Launcher([spec], time_limit=120, grace=3.0)
-    th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
-    th.start()
-    rclpy.init()
-    node = rclpy.create_node("sim_probe")
-    yield node
-    node.destroy_node()
-    rclpy.try_shutdown()
-    la.request_stop("test done")
-    th.join(20)
+    with _sim_alone(None, time_limit=120, mode="realtime", rate=2.0,
+                    cmd_vel_type="TwistStamped", cmd_timeout=0.5) as la:
+        rclpy.init()
+        node = rclpy.create_node("sim_probe")
+        yield node
+        node.destroy_node()
+        rclpy.try_shutdown()
     assert la.failed is None
 
 
@@ -235,17 +227,18 @@ def test_per_body_topics_reach_a_subscriber_that_joins_late(sim):
 
 
 @contextlib.contextmanager
-def _sim_alone(log_dir, **params):
-    """The simulator on its own (rotation, 3 robots, no agent), for the duration of the block."""
+def _sim_alone(log_dir, time_limit=60, **params):
+    """The simulator on its own (rotation, 3 robots, no agent), for the duration of the block;
+    yields its Launcher."""
     from etcc_tools.launcher import Launcher, ProcessSpec
 
     spec = ProcessSpec("sim", run=("etcc_sim", "sim_node"),
                        params=dict(task="rotation", n_agents=3, seed=3, **params))
-    la = Launcher([spec], time_limit=60, grace=3.0, log_dir=log_dir)
+    la = Launcher([spec], time_limit=time_limit, grace=3.0, log_dir=log_dir)
     th = threading.Thread(target=la.run, kwargs={"install_signal_handlers": False}, daemon=True)
     th.start()
     try:
-        yield
+        yield la
     finally:
         la.request_stop("test done")
         th.join(20)
