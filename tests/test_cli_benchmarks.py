@@ -8,6 +8,7 @@ with monkeypatch: a stub that fails the test shows a refusal comes before any wo
 returns a fixed row lets the report be written in seconds.
 """
 import json
+from pathlib import Path
 
 import pytest
 
@@ -216,3 +217,22 @@ def test_estimator_eval_prints_a_progress_line_with_an_eta_after_each_block(caps
     assert [ln.split("]")[0] for ln in lines] == [f"etcc estimator-eval: [{k}/8"
                                                    for k in range(1, 9)]
     assert all("ETA" in ln for ln in lines[:-1]) and lines[-1].endswith("done"), lines
+
+
+def test_report_paths_keep_every_dot_of_a_stem_but_a_known_file_type():
+    from etcc_sim.reports import report_paths
+    assert report_paths("runs/floor_0.085") == (Path("runs/floor_0.085.json"),
+                                                Path("runs/floor_0.085.md"))
+    assert report_paths("runs/floor_0.085") != report_paths("runs/floor_0.07")
+    assert report_paths(Path("b/x.md")) == report_paths("b/x.json") == report_paths("b/x")
+
+
+def test_teacher_eval_two_dotted_stems_write_two_reports(tmp_path):
+    """--out floor_0.085 and --out floor_0.07 once both wrote floor_0.json / .md (the second
+    overwrote the first)."""
+    from etcc_sim import teacher_eval
+    for stem in ("floor_0.085", "floor_0.07"):
+        assert teacher_eval.main(["--schemes", "nocom", "--steps", "2", "--seeds", "0:1",
+                                  "--out", str(tmp_path / stem)]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "floor_0.07.json", "floor_0.07.md", "floor_0.085.json", "floor_0.085.md"]

@@ -110,6 +110,36 @@ def test_teacher_set_reaches_the_labels_and_a_bad_one_is_a_config_error(tmp_path
     assert not np.allclose(got, label(), atol=1e-3)
 
 
+def test_rotation_training_is_labelled_by_the_rotation_teacher(tmp_path, monkeypatch):
+    """`bc_target: teacher` on the rotation task labels with the task's own teacher
+    (dagger.make_teacher: AgreeingRotationTeacher, which a rotation DAgger student was taught
+    by), with its `teacher_set` (AgreeParams fields); a transport teacher's field is refused."""
+    from etcc_agent.core.scripted import AgreeingRotationTeacher
+    from etcc_sim.env import BatchEnv
+    over = {"task": "rotation", "scheme": "ours", "bc_target": "teacher", "guide": "teacher",
+            "guide_fraction": 0.5, "guide_episodes": 10, "obs_layout": "world", "episodes": 2,
+            "n_agents": 5, "learning_starts": 10 ** 6, "teacher_set": "talk_until_deg=5.0"}
+    buf = _train_and_keep_the_buffer(make_config("smoke", overrides=over), tmp_path / "run",
+                                     monkeypatch)
+    task = load_task("rotation")
+    assert buf.size == 2 * task.control.steps
+    env = BatchEnv(task, n_envs=1, n_agents=5, scheme="ours")
+    obs0 = env.reset([0])
+    st = env.state
+    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
+
+    def label(**kw):
+        a = AgreeingRotationTeacher(task, **kw).act(obs0, st["goal_pos"][:, None, :],
+                                                    st["goal_yaw"][:, None])[0]
+        return np.clip(a / scale, -1, 1)
+    np.testing.assert_allclose(buf.obs[0], obs0[0], atol=1e-6)
+    np.testing.assert_allclose(buf.label[0], label(talk_until_deg=5.0), atol=1e-5)
+    assert np.all(buf.guided[:buf.size] == 1.0)
+    with pytest.raises(ConfigError, match="teacher_set 'k_heading=5.0'"):
+        train(make_config("smoke", overrides={**over, "teacher_set": "k_heading=5.0"}),
+              tmp_path / "bad")
+
+
 def test_init_actor_loads_weights_and_frozen_normaliser(tmp_path):
     cfg = make_config("smoke", overrides={"task": "transport", "episodes": 2})
     train(cfg, tmp_path / "a")

@@ -45,6 +45,7 @@ from etcc_agent.core import consensus, grouping, observation, trigger
 from etcc_agent.core.scripted import ScriptedController
 from etcc_agent.core.task import load_task, task_path
 from etcc_mocap_bridge.wrench_estimator import EstimatorParams, WrenchEstimator
+from etcc_sim.reports import report_paths
 
 EVAL_SEED_BASE = 1_000_000_000          # = etcc_training.train.EVAL_SEED_BASE
 NOISE = {"none": (0.0, 0.0), "0.2mm/0.05deg": (2e-4, math.radians(0.05)),
@@ -249,7 +250,7 @@ def main(argv=None) -> int:
     ap, args = _parse(argv)
     root = Path(os.environ.get("ETCC_ROOT") or Path(__file__).resolve().parents[3])
     out = Path(args.out) if args.out else default_out(args, root)
-    have = [f.name for f in (out.with_suffix(".md"), out.with_suffix(".json")) if f.exists()]
+    have = [f.name for f in (report_paths(out)[1], report_paths(out)[0]) if f.exists()]
     if have and not args.force:
         ap.error(f"{out.parent} already holds {', '.join(have)}: add --force to replace them, or "
                  "give another --out")
@@ -300,9 +301,9 @@ def main(argv=None) -> int:
                          "loadavg_before": [round(x, 2) for x in load0],
                          "loadavg_after": [round(x, 2) for x in os.getloadavg()]}
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.with_suffix(".json").write_text(json.dumps(report, indent=1) + "\n")
-    out.with_suffix(".md").write_text(markdown(report, args))
-    print(f"wrote {out.with_suffix('.json')} and {out.with_suffix('.md')}")
+    report_paths(out)[0].write_text(json.dumps(report, indent=1) + "\n")
+    report_paths(out)[1].write_text(markdown(report, args))
+    print(f"wrote {report_paths(out)[0]} and {report_paths(out)[1]}")
     return 0
 
 

@@ -39,6 +39,7 @@ import numpy as np  # noqa: E402
 
 from etcc_agent.core.scripted import ScriptedController  # noqa: E402
 from etcc_sim.env import BatchEnv  # noqa: E402
+from etcc_sim.reports import report_paths  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[3]
 SCENES = ((2, "transport"), (5, "rotation"), (8, "rotation"))
@@ -174,9 +175,9 @@ def main(argv=None) -> int:
         python=platform.python_version(), pymunk=pymunk.version, numpy=np.__version__)
     stem = Path(args.out) if args.out else ROOT / "benchmarks" / "env_bench"
     stem.parent.mkdir(parents=True, exist_ok=True)
-    stem.with_suffix(".json").write_text(json.dumps(res, indent=2) + "\n")
-    stem.with_suffix(".md").write_text(_markdown(res))
-    print(f"wrote {stem.with_suffix('.json')} and .md")
+    report_paths(stem)[0].write_text(json.dumps(res, indent=2) + "\n")
+    report_paths(stem)[1].write_text(_markdown(res))
+    print(f"wrote {report_paths(stem)[0]} and .md")
     return 0
 
 

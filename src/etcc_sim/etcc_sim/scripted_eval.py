@@ -48,6 +48,7 @@ from etcc_agent.core import metrics
 from etcc_agent.core.scripted import AgreeingRotationTeacher, ScriptedController
 from etcc_agent.core.task import load_task
 from etcc_sim.env import BatchEnv
+from etcc_sim.reports import report_paths
 
 ROOT = Path(__file__).resolve().parents[3]
 
@@ -242,9 +243,9 @@ def main(argv=None) -> int:
     res.update(command=cmd.strip(), commit=commit, python=platform.python_version())
     stem = Path(args.out) if args.out else ROOT / "benchmarks" / f"scripted_{task.name}"
     stem.parent.mkdir(parents=True, exist_ok=True)
-    stem.with_suffix(".json").write_text(json.dumps(res, indent=2) + "\n")
-    stem.with_suffix(".md").write_text(_markdown(res, cmd.strip()))
-    print(f"wrote {stem.with_suffix('.json')} and .md")
+    report_paths(stem)[0].write_text(json.dumps(res, indent=2) + "\n")
+    report_paths(stem)[1].write_text(_markdown(res, cmd.strip()))
+    print(f"wrote {report_paths(stem)[0]} and .md")
     return 0
 
 

@@ -30,6 +30,7 @@ import numpy as np
 from etcc_agent.core.task import load_task
 from etcc_agent.core.teacher import TeacherParams, TransportTeacher, parse_overrides
 from etcc_sim.env import BatchEnv
+from etcc_sim.reports import report_paths
 
 ROOT = Path(__file__).resolve().parents[3]
 
@@ -134,7 +135,7 @@ def main(argv=None) -> int:
     res.update(command=cmd, commit=commit, python=platform.python_version())
     stem = Path(args.out) if args.out else ROOT / "benchmarks" / f"teacher_{task.name}"
     stem.parent.mkdir(parents=True, exist_ok=True)
-    stem.with_suffix(".json").write_text(json.dumps(res, indent=2) + "\n")
+    report_paths(stem)[0].write_text(json.dumps(res, indent=2) + "\n")
     lines = ["# Transport teacher (`core/teacher.py`), by scheme", "", f"Command: `{cmd}` "
              f"(commit {commit or '?'})", "",
              f"Success: final position error <= {task.success.position_tol} m; seeds "
@@ -154,8 +155,8 @@ def main(argv=None) -> int:
               "is the agent's own force/torque. alpha >= 0 share: the teacher's own trigger "
               "(near the payload, not yet pushing). condition: mass=F scales the payload's mass "
               "and moment, friction=F its floor friction.", ""]
-    stem.with_suffix(".md").write_text("\n".join(lines))
-    print(f"wrote {stem.with_suffix('.json')} and .md")
+    report_paths(stem)[1].write_text("\n".join(lines))
+    print(f"wrote {report_paths(stem)[0]} and .md")
     return 0
 
 

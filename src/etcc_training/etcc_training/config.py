@@ -105,12 +105,14 @@ class TrainConfig:
     guide_all_episodes: int = 0      # first episodes with every world driven by the pusher
     bc_pretrain_steps: int = 0       # actor-only behaviour-cloning steps on those (u_v, u_w)
     bc_target: str = "action"        # action: BC towards the guided samples' own actions;
-                                     # teacher: core.teacher labels EVERY transition (transport)
-                                     # and the BC term covers all samples (DAgger-style anchor)
+                                     # teacher: the task's teacher (dagger.make_teacher) labels
+                                     # EVERY transition and the BC term covers all samples
+                                     # (DAgger-style anchor)
     bc_alpha_weight: float = 0.0     # weight of alpha in the BC term (0: alpha never imitated)
     teacher_set: str = ""            # the teacher's parameters (guide / bc_target teacher) as
-                                     # "field=value field=value" (core.teacher.TeacherParams;
-                                     # dagger's --teacher-set); "": its defaults
+                                     # "field=value field=value" (core.teacher.TeacherParams,
+                                     # rotation: core.scripted.AgreeParams; dagger's
+                                     # --teacher-set); "": its defaults
     init_actor: str = ""             # policy dir (e.g. a DAgger run's policy/) to start the
                                      # actor from; its normaliser is kept frozen
     bc_weight: float = 0.0           # TD3+BC-style term pulling (u_v, u_w) to the pusher's on
@@ -123,10 +125,17 @@ class TrainConfig:
     progress: bool = True            # tqdm bar
 
     def validate(self) -> "TrainConfig":
+        from etcc_agent.core.scripted import AgreeParams
         from etcc_agent.core.teacher import TeacherParams, parse_overrides
         from etcc_agent.core.trigger import SCHEMES
+        # the teacher is the task's (dagger.make_teacher): transport's TeacherParams or
+        # rotation's AgreeParams; the task file is not read here, so a field of either passes
+        # and train() checks it against the task's own teacher
+        keys = {pair.partition("=")[0] for pair in self.teacher_set.split()}
+        params = (AgreeParams if keys and keys <= {f.name for f in dataclasses.fields(AgreeParams)}
+                  else TeacherParams)
         try:
-            parse_overrides(TeacherParams, self.teacher_set.split(), flag="teacher_set")
+            parse_overrides(params, self.teacher_set.split(), flag="teacher_set")
         except ValueError as e:
             raise ConfigError(str(e)) from None
         if self.scheme not in SCHEMES:

@@ -55,12 +55,12 @@ def make_teacher(task, settings: dict | None = None):
     return AgreeingRotationTeacher(task, **(settings or {}))
 
 
-def teacher_settings(task, pairs) -> dict:
+def teacher_settings(task, pairs, flag: str = "--teacher-set") -> dict:
     """``["route=1", "route_margin=0.6"]`` -> {field: value of the field's type} for the task's
-    teacher (``core.teacher.parse_overrides``); ValueError naming the teacher's fields for an
-    unknown one or a bad value."""
+    teacher (``core.teacher.parse_overrides``); ValueError naming ``flag`` and the teacher's
+    fields for an unknown one or a bad value."""
     from etcc_agent.core.teacher import parse_overrides
-    return parse_overrides(type(make_teacher(task).p), pairs)
+    return parse_overrides(type(make_teacher(task).p), pairs, flag=flag)
 
 
 def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layout: str,

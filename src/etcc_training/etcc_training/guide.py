@@ -147,10 +147,13 @@ def agree_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.nd
 #: convention every agent can read from the shared error (docs/method.md); ``agree`` reads no
 #: sign of ``e_yaw`` and needs ``c_i`` (``payload_omega`` and ``c`` among the keys it is given).
 def teacher_action(task, info: dict, rng: np.random.Generator, arms=None) -> np.ndarray:
-    """The guide ``teacher``: ``core.teacher.TransportTeacher`` on each agent's own world-layout
-    observation ``info["obs"]`` and the goal (nothing privileged), scaled to [-1, 1], its own
-    trigger as alpha. ``train.py`` passes ``obs``; the same rule labels every transition when
-    ``TrainConfig.bc_target`` is ``teacher``."""
+    """The guide ``teacher``: the task's decentralised teacher (``train.py`` registers the run's
+    own with ``use_teacher``: ``dagger.make_teacher``, transport's ``core.teacher.TransportTeacher``
+    or rotation's ``core.scripted.AgreeingRotationTeacher``; unregistered, a default
+    ``TransportTeacher``) on each agent's own world-layout observation ``info["obs"]`` and the
+    goal (nothing privileged), scaled to [-1, 1], its own trigger as alpha. ``train.py`` passes
+    ``obs``; the same rule labels every transition when ``TrainConfig.bc_target`` is
+    ``teacher``."""
     from etcc_agent.core.teacher import TransportTeacher
     t = _TEACHERS.get(id(task))
     if t is None or t.task is not task:

@@ -260,11 +260,18 @@ def _start_run(cfg, run_dir: Path, resume: bool, command: str) -> _Run:
     if cfg.init_actor and not resuming:
         init_actor_from(run.agent, cfg, Path(cfg.init_actor))
     if cfg.bc_target == "teacher" or cfg.guide == "teacher":
-        from etcc_agent.core.teacher import TeacherParams, TransportTeacher, parse_overrides
-
         from . import guide
-        run.teacher = TransportTeacher(task, **parse_overrides(
-            TeacherParams, cfg.teacher_set.split(), flag="teacher_set"))
+        from .config import ConfigError
+        from .dagger import make_teacher, teacher_settings
+
+        # the task's own decentralised teacher (dagger.make_teacher: transport's TransportTeacher,
+        # rotation's AgreeingRotationTeacher), so a DAgger student of either task is fine-tuned
+        # against the rule it was taught by
+        try:
+            settings = teacher_settings(task, cfg.teacher_set.split(), flag="teacher_set")
+        except ValueError as e:
+            raise ConfigError(str(e)) from None
+        run.teacher = make_teacher(task, settings)
         guide.use_teacher(task, run.teacher)        # the guide acts with the same parameters
     if resuming:
         _restore(run)
