@@ -8,7 +8,13 @@
 # critic alone for its first 2 000 updates. Trained at N = 5, K = 2 (the paper's), nominal bar.
 # The question (issue 11): does a trigger learnt from the reward talk where it pays, and does
 # ETC's (one exchange a period, so a link is worth less) end up sparser than Ours'?
-# Pilot first: Ours and ETC, seed 0; one grid per seed as in transport_ft.
+# Result of the pilot (Ours and ETC seed 0, stopped at ~1 260 episodes; docs/training.md, "What
+# is left"): the free trigger stops talking (C at N = 5 1 787 -> 478 Ours, 2 088 -> 59 ETC) and
+# loses the N = 3 team (99 -> 78 %, 98 -> 70 %). Not to be run further as it stands; the
+# anchored A/B is config/sweeps/rotation_ft_anchor.yaml.
+# Pilot first: Ours and ETC, seed 0; one grid per seed as in transport_ft. About 2.2 s a
+# world-episode with two runs at once on 2 cores (N = 5, 200 steps), so 1 920 episodes
+# take ~70 min: max_minutes 80 (the pilot started at 40 and was resumed).
 #
 #   ./etcc sweep config/sweeps/rotation_ft.yaml --max-concurrent 2 --only rotation_ours_s0 \
 #       --only rotation_etc_s0
@@ -40,7 +46,7 @@ grids:
       lr_actor: 1.0e-4
       critic_warmup: 2000
       episodes: 1920
-      max_minutes: 40
+      max_minutes: 80
   - trainer: train
     tasks: [rotation]
     schemes: [ours, etc, full, nocom]
