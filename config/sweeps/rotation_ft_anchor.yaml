@@ -3,6 +3,8 @@
 # world-episodes (~47 min a run, two at once). Why: the free trigger of rotation_ft learnt to
 # stop talking within ~500 actor updates and lost the N = 3 team (docs/training.md, "What is
 # left", "Rotation fine-tune"); this asks whether the transport recipe itself carries over.
+# Result (Ours and ETC seed 0, 2026-12-24; docs/training.md, "What is left"): no change past the
+# noise at N = 3 / 5 / 8, neither in success nor in C; not run further.
 #
 #   ./etcc sweep config/sweeps/rotation_ft_anchor.yaml --max-concurrent 2 --only rotation_ours_s0 \
 #       --only rotation_etc_s0
