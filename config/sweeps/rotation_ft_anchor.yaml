@@ -1,7 +1,7 @@
 # As config/sweeps/rotation_ft.yaml, but the trigger stays anchored as in transport_ft
 # (bc_alpha_weight 0.5: alpha is pulled to the teacher's at half the motion's weight) and 1 280
-# world-episodes (~47 min a run, two at once). Why: the free trigger of rotation_ft learnt to
-# stop talking within ~500 actor updates and lost the N = 3 team (docs/training.md, "What is
+# world-episodes (51 min a run, two at once). Why: the free trigger of rotation_ft learnt to
+# stop talking within ~900 actor steps and lost the N = 3 team (docs/training.md, "What is
 # left", "Rotation fine-tune"); this asks whether the transport recipe itself carries over.
 # Result (Ours and ETC seed 0, 2026-12-24; docs/training.md, "What is left"): no change past the
 # noise at N = 3 / 5 / 8, neither in success nor in C; not run further.
