@@ -53,6 +53,23 @@ def _train_and_keep_the_buffer(cfg, run_dir, monkeypatch) -> ReplayBuffer:
     return seen["buf"]
 
 
+def _first_world(task_name: str, scheme: str, n_agents=None):
+    """(task, obs0, state, label) of world seed 0 (run seed 0's episode 0): ``label(Teacher,
+    **params)`` is that teacher's first action in actor units, as the trainer stores it."""
+    from etcc_sim.env import BatchEnv
+    task = load_task(task_name)
+    env = BatchEnv(task, n_envs=1, n_agents=n_agents, scheme=scheme)
+    obs0 = env.reset([0])
+    st = env.state
+    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
+
+    def label(teacher_cls, **kw):
+        a = teacher_cls(task, **kw).act(obs0, st["goal_pos"][:, None, :],
+                                        st["goal_yaw"][:, None])[0]
+        return np.clip(a / scale, -1, 1)
+    return task, obs0, st, label
+
+
 def test_teacher_labels_every_transition(tmp_path, monkeypatch):
     cfg = make_config("smoke", overrides={"task": "transport", "scheme": "full",
                                           "bc_target": "teacher", "guide": "teacher",
@@ -94,20 +111,11 @@ def test_teacher_set_reaches_the_labels_and_a_bad_one_is_a_config_error(tmp_path
                                           "teacher_set": "k_heading=0.5 v_min_push=0.05"})
     buf = _train_and_keep_the_buffer(cfg, tmp_path / "run", monkeypatch)
     from etcc_agent.core.teacher import TransportTeacher
-    from etcc_sim.env import BatchEnv
-    task = load_task("transport")
-    env = BatchEnv(task, n_envs=1, scheme="full")
-    obs0 = env.reset([0])
-    st = env.state
-    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
-
-    def label(**kw):
-        a = TransportTeacher(task, **kw).act(obs0, st["goal_pos"][:, None, :],
-                                             st["goal_yaw"][:, None])[0]
-        return np.clip(a / scale, -1, 1)
+    _, _, _, label = _first_world("transport", "full")
     got = buf.label[0]
-    np.testing.assert_allclose(got, label(k_heading=0.5, v_min_push=0.05), atol=1e-5)
-    assert not np.allclose(got, label(), atol=1e-3)
+    np.testing.assert_allclose(got, label(TransportTeacher, k_heading=0.5, v_min_push=0.05),
+                               atol=1e-5)
+    assert not np.allclose(got, label(TransportTeacher), atol=1e-3)
 
 
 def test_rotation_training_is_labelled_by_the_rotation_teacher(tmp_path, monkeypatch):
@@ -115,25 +123,16 @@ def test_rotation_training_is_labelled_by_the_rotation_teacher(tmp_path, monkeyp
     (dagger.make_teacher: AgreeingRotationTeacher, which a rotation DAgger student was taught
     by), with its `teacher_set` (AgreeParams fields); a transport teacher's field is refused."""
     from etcc_agent.core.scripted import AgreeingRotationTeacher
-    from etcc_sim.env import BatchEnv
     over = {"task": "rotation", "scheme": "ours", "bc_target": "teacher", "guide": "teacher",
             "guide_fraction": 0.5, "guide_episodes": 10, "obs_layout": "world", "episodes": 2,
             "n_agents": 5, "learning_starts": 10 ** 6, "teacher_set": "talk_until_deg=5.0"}
     buf = _train_and_keep_the_buffer(make_config("smoke", overrides=over), tmp_path / "run",
                                      monkeypatch)
-    task = load_task("rotation")
+    task, obs0, _, label = _first_world("rotation", "ours", n_agents=5)
     assert buf.size == 2 * task.control.steps
-    env = BatchEnv(task, n_envs=1, n_agents=5, scheme="ours")
-    obs0 = env.reset([0])
-    st = env.state
-    scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
-
-    def label(**kw):
-        a = AgreeingRotationTeacher(task, **kw).act(obs0, st["goal_pos"][:, None, :],
-                                                    st["goal_yaw"][:, None])[0]
-        return np.clip(a / scale, -1, 1)
     np.testing.assert_allclose(buf.obs[0], obs0[0], atol=1e-6)
-    np.testing.assert_allclose(buf.label[0], label(talk_until_deg=5.0), atol=1e-5)
+    np.testing.assert_allclose(buf.label[0], label(AgreeingRotationTeacher, talk_until_deg=5.0),
+                               atol=1e-5)
     assert np.all(buf.guided[:buf.size] == 1.0)
     with pytest.raises(ConfigError, match="teacher_set 'k_heading=5.0'"):
         train(make_config("smoke", overrides={**over, "teacher_set": "k_heading=5.0"}),
