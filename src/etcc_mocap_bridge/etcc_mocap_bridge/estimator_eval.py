@@ -250,7 +250,8 @@ def main(argv=None) -> int:
     ap, args = _parse(argv)
     root = Path(os.environ.get("ETCC_ROOT") or Path(__file__).resolve().parents[3])
     out = Path(args.out) if args.out else default_out(args, root)
-    have = [f.name for f in (report_paths(out)[1], report_paths(out)[0]) if f.exists()]
+    json_path, md_path = report_paths(out)
+    have = [f.name for f in (md_path, json_path) if f.exists()]
     if have and not args.force:
         ap.error(f"{out.parent} already holds {', '.join(have)}: add --force to replace them, or "
                  "give another --out")
@@ -301,9 +302,9 @@ def main(argv=None) -> int:
                          "loadavg_before": [round(x, 2) for x in load0],
                          "loadavg_after": [round(x, 2) for x in os.getloadavg()]}
     out.parent.mkdir(parents=True, exist_ok=True)
-    report_paths(out)[0].write_text(json.dumps(report, indent=1) + "\n")
-    report_paths(out)[1].write_text(markdown(report, args))
-    print(f"wrote {report_paths(out)[0]} and {report_paths(out)[1]}")
+    json_path.write_text(json.dumps(report, indent=1) + "\n")
+    md_path.write_text(markdown(report, args))
+    print(f"wrote {json_path} and {md_path}")
     return 0
 
 

@@ -175,9 +175,10 @@ def main(argv=None) -> int:
         python=platform.python_version(), pymunk=pymunk.version, numpy=np.__version__)
     stem = Path(args.out) if args.out else ROOT / "benchmarks" / "env_bench"
     stem.parent.mkdir(parents=True, exist_ok=True)
-    report_paths(stem)[0].write_text(json.dumps(res, indent=2) + "\n")
-    report_paths(stem)[1].write_text(_markdown(res))
-    print(f"wrote {report_paths(stem)[0]} and .md")
+    json_path, md_path = report_paths(stem)
+    json_path.write_text(json.dumps(res, indent=2) + "\n")
+    md_path.write_text(_markdown(res))
+    print(f"wrote {json_path} and .md")
     return 0
 
 

@@ -243,9 +243,10 @@ def main(argv=None) -> int:
     res.update(command=cmd.strip(), commit=commit, python=platform.python_version())
     stem = Path(args.out) if args.out else ROOT / "benchmarks" / f"scripted_{task.name}"
     stem.parent.mkdir(parents=True, exist_ok=True)
-    report_paths(stem)[0].write_text(json.dumps(res, indent=2) + "\n")
-    report_paths(stem)[1].write_text(_markdown(res, cmd.strip()))
-    print(f"wrote {report_paths(stem)[0]} and .md")
+    json_path, md_path = report_paths(stem)
+    json_path.write_text(json.dumps(res, indent=2) + "\n")
+    md_path.write_text(_markdown(res, cmd.strip()))
+    print(f"wrote {json_path} and .md")
     return 0
 
 

@@ -135,7 +135,8 @@ def main(argv=None) -> int:
     res.update(command=cmd, commit=commit, python=platform.python_version())
     stem = Path(args.out) if args.out else ROOT / "benchmarks" / f"teacher_{task.name}"
     stem.parent.mkdir(parents=True, exist_ok=True)
-    report_paths(stem)[0].write_text(json.dumps(res, indent=2) + "\n")
+    json_path, md_path = report_paths(stem)
+    json_path.write_text(json.dumps(res, indent=2) + "\n")
     lines = ["# Transport teacher (`core/teacher.py`), by scheme", "", f"Command: `{cmd}` "
              f"(commit {commit or '?'})", "",
              f"Success: final position error <= {task.success.position_tol} m; seeds "
@@ -155,8 +156,8 @@ def main(argv=None) -> int:
               "is the agent's own force/torque. alpha >= 0 share: the teacher's own trigger "
               "(near the payload, not yet pushing). condition: mass=F scales the payload's mass "
               "and moment, friction=F its floor friction.", ""]
-    report_paths(stem)[1].write_text("\n".join(lines))
-    print(f"wrote {report_paths(stem)[0]} and .md")
+    md_path.write_text("\n".join(lines))
+    print(f"wrote {json_path} and .md")
     return 0
 
 

@@ -129,8 +129,9 @@ class TrainConfig:
         from etcc_agent.core.teacher import TeacherParams, parse_overrides
         from etcc_agent.core.trigger import SCHEMES
         # the teacher is the task's (dagger.make_teacher): transport's TeacherParams or
-        # rotation's AgreeParams; the task file is not read here, so a field of either passes
-        # and train() checks it against the task's own teacher
+        # rotation's AgreeParams; the task file is not read here, so fields that are all
+        # AgreeParams' are checked against it, any other against TeacherParams, and train()
+        # checks them again against the task's own teacher
         keys = {pair.partition("=")[0] for pair in self.teacher_set.split()}
         params = (AgreeParams if keys and keys <= {f.name for f in dataclasses.fields(AgreeParams)}
                   else TeacherParams)
