@@ -17,12 +17,13 @@ ROOT = Path(__file__).resolve().parents[1]
 # start an episode on ROS_DOMAIN_ID (or a default of their own) and probe it from this process on
 # rclpy's default domain, which without the variable is 0 - the probe then sees nothing ("the
 # episode did not reach 5 s: {}", a local run of test_faults_join_leave on 2026-12-22)
-os.environ.setdefault("ROS_DOMAIN_ID", str(10 + os.getpid() % 90))
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 for pkg in ("etcc_agent", "etcc_sim", "etcc_training", "etcc_mocap_bridge", "etcc_tools"):
     p = str(ROOT / "src" / pkg)
     if p not in sys.path:
         sys.path.insert(0, p)
+from etcc_tools.testrun import isolate_ros  # noqa: E402  (needs the src/ paths above)
+
+isolate_ros()
 
 
 def _have(mod: str) -> bool:

@@ -4,6 +4,7 @@ Each test fails if the behaviour it names is removed. Commands are called in-pro
 `etcc_tools.cli.main` (what `./etcc <command>` runs) unless the shell script itself is the subject;
 toy sizes only.
 """
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -99,6 +100,17 @@ def test_test_help_through_the_script_skips_setup():
                        timeout=60)
     assert p.returncode == 0 and p.stdout.startswith("usage: etcc test")
     assert "workspace ready" not in p.stdout
+
+
+def test_ros_isolation_picks_a_domain_from_the_pid_and_keeps_one_already_set():
+    from etcc_tools.testrun import isolate_ros
+    env = {}
+    isolate_ros(env)
+    assert env == {"ROS_DOMAIN_ID": str(10 + os.getpid() % 90),
+                   "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
+    env = {"ROS_DOMAIN_ID": "3", "ROS_AUTOMATIC_DISCOVERY_RANGE": "SUBNET"}
+    isolate_ros(env)
+    assert env == {"ROS_DOMAIN_ID": "3", "ROS_AUTOMATIC_DISCOVERY_RANGE": "SUBNET"}
 
 
 # ---- run ----------------------------------------------------------------------------------------

@@ -24,6 +24,14 @@ Every argument passes through to pytest, e.g.
 No test collected is a failure (exit status 1)."""
 
 
+def isolate_ros(env=os.environ) -> None:
+    """Give this process tree its own ROS_DOMAIN_ID (10..99, from the pid) and localhost-only
+    discovery, unless the caller set them. Used by `etcc test` and by tests/conftest.py, so a
+    plain `pytest` gets the same isolation."""
+    env.setdefault("ROS_DOMAIN_ID", str(10 + os.getpid() % 90))
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+
+
 def main(argv=None) -> int:
     args = list(argv or [])
     if args and args[0] in ("-h", "--help"):
@@ -33,8 +41,7 @@ def main(argv=None) -> int:
     import pytest
 
     root = Path(os.environ.get("ETCC_ROOT", Path.cwd()))
-    os.environ.setdefault("ROS_DOMAIN_ID", str(10 + os.getpid() % 90))
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    isolate_ros()
     os.environ["ETCC_REQUIRE_ROS"] = "1"
     os.environ.setdefault("MPLBACKEND", "Agg")
     rc = pytest.main(["-c", str(root / "pytest.ini"), "--rootdir", str(root), *args])
