@@ -10,8 +10,8 @@ definition built by etcc_mocap_bridge.natnet decodes to the right values, and wh
 escape on a few thousand mutated packets. docs/natnet.md records the results.
 """
 import collections
-import dataclasses
 import contextlib
+import dataclasses
 import io
 import random
 import resource
@@ -22,8 +22,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src" / "etcc_mocap_bridge"))
 
-from etcc_mocap_bridge import fuzz  # noqa: E402
-from etcc_mocap_bridge import natnet as nn  # noqa: E402
+from etcc_mocap_bridge import fuzz, natnet  # noqa: E402
+
+nn = natnet
 
 TESTDATA = Path(sys.argv[1]) if len(sys.argv) > 1 else fuzz.find_testdata()
 
@@ -35,14 +36,16 @@ def quiet(fn, *a):
 
 def rich_41():
     f = fuzz._rich_frame(True, True)
-    return f, nn.encode_frame(f, (4, 1)), nn.encode_model_definitions(fuzz._rich_modeldef((4, 1)), (4, 1))
+    defs = nn.encode_model_definitions(fuzz._rich_modeldef((4, 1)), (4, 1))
+    return f, nn.encode_frame(f, (4, 1)), defs
 
 
 def frames_40(frame):
     """4.0 frames without assets: without the precision timestamp (as the C++ sample reads 4.0)
     and with it (as the Python sample reads 4.0)."""
     f = dataclasses.replace(frame, assets=())
-    plain = dataclasses.replace(f, precision_timestamp_secs=None, precision_timestamp_frac_secs=None)
+    plain = dataclasses.replace(f, precision_timestamp_secs=None,
+                                precision_timestamp_frac_secs=None)
     return [("4.0 w/o precision", (4, 0), nn.encode_frame(plain, (4, 0))),
             ("4.0 with precision", (4, 0), nn.encode_frame(f, (4, 0)))]
 
@@ -62,7 +65,8 @@ def eval_natnet():
         return b
 
     print("== natnet 0.3.0")
-    si = ServerInfo.read_from_buffer(body((TESTDATA / "serverinfo_packet_v3.bin").read_bytes()), None)
+    raw_si = (TESTDATA / "serverinfo_packet_v3.bin").read_bytes()
+    si = ServerInfo.read_from_buffer(body(raw_si), None)
     print("server info:", si, "(no clock frequency / data port / multicast fields)")
     md = DataDescriptions.read_from_buffer(body((TESTDATA / "modeldef_packet_v3.bin").read_bytes()),
                                            Version(3, 0, 0, 0))
@@ -100,7 +104,7 @@ def eval_natnet():
     fuzz_lib("natnet 0.3.0", decode)
 
 
-# ------------------------------------------------------------------ natnetsdk 4.1.1 (OptiTrack sample)
+# ---------------------------------------------------------- natnetsdk 4.1.1 (OptiTrack sample)
 
 def eval_natnetsdk():
     from natnetsdk.NatNetClient import NatNetClient
@@ -112,7 +116,8 @@ def eval_natnetsdk():
     off, m = quiet(frame_fn, raw[4:], len(raw) - 4, 3, 0)
     r = m.rigid_body_data.rigid_body_list[0]
     lm = m.labeled_marker_data.labeled_marker_list[0]
-    print("frame 3.0:", m.prefix_data.frame_number, r.id_num, r.pos, r.rot, r.error, r.tracking_valid,
+    print("frame 3.0:", m.prefix_data.frame_number, r.id_num, r.pos, r.rot, r.error,
+          r.tracking_valid,
           "residual", lm.residual, "(x1000)", m.suffix_data.timestamp, m.suffix_data.stamp_transmit)
     frame, raw41, md41 = rich_41()
     for label, v, raw in [("4.1", (4, 1), raw41)] + frames_40(frame):
@@ -121,7 +126,8 @@ def eval_natnetsdk():
             s = m.suffix_data
             print(f"frame {label}: consumed {off} of {len(raw) - 4}, params {s.param} (want "
                   f"{frame.params}), prec {getattr(s, 'prec_timestamp_secs', None)}, assets "
-                  f"{m.asset_data.get_asset_count() if getattr(m, 'asset_data', None) else None}, rb "
+                  f"{m.asset_data.get_asset_count() if getattr(m, 'asset_data', None) else None}"
+                  ", rb "
                   f"{m.rigid_body_data.rigid_body_list[0].pos}")
         except Exception as exc:  # noqa: BLE001
             print(f"frame {label}: {type(exc).__name__}: {exc}")

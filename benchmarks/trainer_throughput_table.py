@@ -27,7 +27,8 @@ def row(run: Path) -> dict:
     ends = {}                                   # last row of each batch (same wall_s)
     for r in rows:
         ends[(int(r["env_steps"]), float(r["wall_s"]))] = r
-    pts = sorted((int(r["env_steps"]), int(r["updates"]), float(r["wall_s"])) for r in ends.values())
+    pts = sorted((int(r["env_steps"]), int(r["updates"]), float(r["wall_s"]))
+                 for r in ends.values())
     warm = [p for p in pts if p[1] > 0]
     steady = {}
     if len(warm) >= 3:

@@ -11,7 +11,8 @@ The update is the trainer's own call, ``agent.update(buf.sample(batch, rng))``, 
 random transitions (transport N = 2 unless ``--n-agents``), one torch thread. Per batch size it
 runs ``--warmup`` updates, then ``--chunks`` chunks of updates of about ``--chunk-s`` seconds
 each and reports the median chunk's process CPU time per update (min / max chunk; on a shared
-machine CPU time is the robust figure, the wall time is printed beside it) and per sample. ``--set key=value`` overrides training keys (e.g. ``--set adam_impl=single``).
+machine CPU time is the robust figure, the wall time is printed beside it) and per sample.
+``--set key=value`` overrides training keys (e.g. ``--set adam_impl=single``).
 """
 from __future__ import annotations
 
@@ -29,7 +30,7 @@ import torch
 def bench(preset: str, batches, n_agents: int, overrides: dict, warmup: int, chunks: int,
           chunk_s: float, buffer: int, seed: int = 0) -> list[dict]:
     from etcc_training.config import make_config
-    from etcc_training.maddpg import MADDPG, OBS_DIM, ACT_DIM, ReplayBuffer
+    from etcc_training.maddpg import ACT_DIM, MADDPG, OBS_DIM, ReplayBuffer
 
     torch.set_num_threads(1)
     rows = []

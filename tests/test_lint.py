@@ -1,4 +1,4 @@
-"""Lint and code shape over src/ and tests/ (issue 15): ``ruff check src tests`` finds nothing
+"""Lint and code shape (issue 15): ``ruff check src tests benchmarks`` finds nothing
 (config: ruff.toml, ruff pinned in requirements.lock), no function longer than MAX_FUNCTION_LINES.
 """
 import ast
@@ -43,11 +43,14 @@ def test_no_function_over_100_lines():
 
 
 def test_ruff_finds_nothing():
-    """ruff (from the venv, the pinned version) over src and tests with the repository's config."""
-    p = subprocess.run([sys.executable, "-m", "ruff", "check", "--no-cache", "src", "tests"],
+    """ruff (from the venv, the pinned version) over src, tests and the benchmark scripts with the
+    repository's config."""
+    p = subprocess.run([sys.executable, "-m", "ruff", "check", "--no-cache", "src", "tests",
+                        "benchmarks"],
                        cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert "No module named ruff" not in p.stderr, "ruff is not installed: ./etcc setup"
-    assert p.returncode == 0, f"ruff check src tests:\n{p.stdout[-6000:]}{p.stderr[-2000:]}"
+    assert p.returncode == 0, (f"ruff check src tests benchmarks:\n{p.stdout[-6000:]}"
+                               f"{p.stderr[-2000:]}")
 
 
 def test_ruff_sees_a_finding(tmp_path):

@@ -54,7 +54,7 @@ def _train_and_keep_the_buffer(cfg, run_dir, monkeypatch) -> ReplayBuffer:
 
 
 def _first_world(task_name: str, scheme: str, n_agents=None):
-    """(task, obs0, state, label) of world seed 0 (run seed 0's episode 0): ``label(Teacher,
+    """(task, obs0, label) of world seed 0 (run seed 0's episode 0): ``label(Teacher,
     **params)`` is that teacher's first action in actor units, as the trainer stores it."""
     from etcc_sim.env import BatchEnv
     task = load_task(task_name)
@@ -67,7 +67,7 @@ def _first_world(task_name: str, scheme: str, n_agents=None):
         a = teacher_cls(task, **kw).act(obs0, st["goal_pos"][:, None, :],
                                         st["goal_yaw"][:, None])[0]
         return np.clip(a / scale, -1, 1)
-    return task, obs0, st, label
+    return task, obs0, label
 
 
 def test_teacher_labels_every_transition(tmp_path, monkeypatch):
@@ -111,7 +111,7 @@ def test_teacher_set_reaches_the_labels_and_a_bad_one_is_a_config_error(tmp_path
                                           "teacher_set": "k_heading=0.5 v_min_push=0.05"})
     buf = _train_and_keep_the_buffer(cfg, tmp_path / "run", monkeypatch)
     from etcc_agent.core.teacher import TransportTeacher
-    _, _, _, label = _first_world("transport", "full")
+    _, _, label = _first_world("transport", "full")
     got = buf.label[0]
     np.testing.assert_allclose(got, label(TransportTeacher, k_heading=0.5, v_min_push=0.05),
                                atol=1e-5)
@@ -128,7 +128,7 @@ def test_rotation_training_is_labelled_by_the_rotation_teacher(tmp_path, monkeyp
             "n_agents": 5, "learning_starts": 10 ** 6, "teacher_set": "talk_until_deg=5.0"}
     buf = _train_and_keep_the_buffer(make_config("smoke", overrides=over), tmp_path / "run",
                                      monkeypatch)
-    task, obs0, _, label = _first_world("rotation", "ours", n_agents=5)
+    task, obs0, label = _first_world("rotation", "ours", n_agents=5)
     assert buf.size == 2 * task.control.steps
     np.testing.assert_allclose(buf.obs[0], obs0[0], atol=1e-6)
     np.testing.assert_allclose(buf.label[0], label(AgreeingRotationTeacher, talk_until_deg=5.0),
