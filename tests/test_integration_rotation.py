@@ -33,6 +33,21 @@ def _telemetry(bag):
     return tel, n_est, est_pairs
 
 
+def _ends(tel, unmatched) -> list:
+    """For a failure message: what each end of an unmatched link said in its telemetry that step
+    (status, its peers with gamma and rounds exchanged, messages sent, compute time), so that a
+    one-way exchange can be told from a recorder loss or an overrun without rerunning."""
+    out = []
+    for k, _r, i, j, _a, _b in unmatched:
+        for who in (i, j):
+            m = tel.get(k, {}).get(who)
+            out.append((k, who, None if m is None else {
+                "status": m.status, "peers": list(m.neighbors), "gamma": list(m.gamma),
+                "rounds": list(m.rounds_exchanged), "sent": m.messages_sent,
+                "compute_ms": round(1e3 * m.compute_time, 1)}))
+    return out
+
+
 def test_rotation_episode_five_agents(tmp_path):
     from etcc_tools import analyze
     from etcc_tools.episode import EpisodeConfig, EpisodeRun
@@ -76,7 +91,8 @@ def test_rotation_episode_five_agents(tmp_path):
     unmatched = [(k, r, i, j, c, est_pairs[(k, r, j, i)])
                  for (k, r, i, j), c in list(est_pairs.items())
                  if est_pairs[(k, r, j, i)] != c]
-    assert not unmatched, f"(step, round, i, j, n i->j, n j->i): {unmatched[:20]}"
+    assert not unmatched, (f"(step, round, i, j, n i->j, n j->i): {unmatched[:20]}; both ends' "
+                           f"telemetry: {_ends(tel, unmatched[:4])}")
 
     m, _ = analyze.analyze(analyze.load_run(bag))
     assert m["success"] and m["E"] <= math.radians(10)
