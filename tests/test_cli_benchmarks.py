@@ -236,3 +236,29 @@ def test_teacher_eval_two_dotted_stems_write_two_reports(tmp_path):
                                   "--out", str(tmp_path / stem)]) == 0
     assert sorted(p.name for p in tmp_path.iterdir()) == [
         "floor_0.07.json", "floor_0.07.md", "floor_0.085.json", "floor_0.085.md"]
+
+
+# ---- dagger_fit ---------------------------------------------------------------------------------
+def test_dagger_fit_merge_writes_one_report_of_variants_run_apart(tmp_path):
+    """`benchmarks/dagger_fit.py --merge A.json B.json --out X` (variants run as two processes)
+    writes X.json with both rows and X.md with a row each and the one command that runs both."""
+    import subprocess
+    import sys
+    row = {"variant": "trig20k", "teacher_set": ["brake_acc=0.5"], "layout": "ego_trig",
+           "fit_steps": 20000, "schedule": "cos", "loss": "mse", "teacher_success": 0.98,
+           "val_episodes": 300, "mse_u_v": 0.01, "mse_u_w": 0.02, "mse_alpha": 0.03,
+           "val_success": 0.8, "val_error_m": 0.1, "fit_s": 1}
+    (tmp_path / "a.json").write_text(json.dumps([row]))
+    (tmp_path / "b.json").write_text(json.dumps([{**row, "variant": "trig20k_l1", "loss": "l1",
+                                                  "val_success": 0.887}]))
+    out = tmp_path / "m"
+    p = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "dagger_fit.py"), "--merge",
+                        str(tmp_path / "a.json"), str(tmp_path / "b.json"), "--out", str(out)],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert [r["variant"] for r in json.loads(out.with_suffix(".json").read_text())] == [
+        "trig20k", "trig20k_l1"]
+    md = out.with_suffix(".md").read_text()
+    assert "--variants trig20k trig20k_l1 --val-episodes 300 --teacher-set brake_acc=0.5" in md
+    assert "| trig20k | ego_trig | 20000 | cos | mse |" in md
+    assert "| l1 |" in md and "88.7 %" in md

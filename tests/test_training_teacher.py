@@ -459,3 +459,55 @@ def test_fail_weight_draws_failed_episodes_rows_more_often(tmp_path, monkeypatch
     assert np.all(r1[:, 0] == 5.0) and np.all(r1[:, 1:] == 1.0)
     assert dagger.main(["--iterations", "0", "--episodes", "1", "--fail-weight", "0",
                         "--run-dir", str(tmp_path / "bad")]) == 2
+
+
+def test_l1_fit_takes_the_labels_median_where_mse_takes_their_mean():
+    """One input, labels +1 in 70 % of the rows and -1 in 30 %: the squared error's fit is their
+    mean (0.4), the absolute error's their median (+1): the stall an MSE fit makes between two
+    opposite turns on the spot (docs/training.md) is what --loss l1 is for."""
+    from types import SimpleNamespace
+
+    import torch
+    X = np.zeros((1000, 1), np.float32)
+    Y = np.zeros((1000, 3), np.float32)
+    Y[:700, 1], Y[700:, 1] = 1.0, -1.0
+    got = {}
+    for loss in ("mse", "l1"):
+        torch.manual_seed(0)
+        agent = SimpleNamespace(actor=torch.nn.Linear(1, 3))
+        dagger.fit(agent, X, Y, 1500, 256, np.random.default_rng(0), 0.01, "cos", loss=loss)
+        with torch.no_grad():
+            got[loss] = float(agent.actor(torch.zeros(1, 1))[0, 1])
+    assert got["mse"] == pytest.approx(0.4, abs=0.08)
+    assert got["l1"] == pytest.approx(1.0, abs=0.08)
+    with pytest.raises(ValueError, match="loss"):
+        dagger.fit(agent, X, Y, 1, 8, np.random.default_rng(0), 0.01, loss="huber")
+
+
+def test_a_checkpoint_from_before_the_loss_option_resumes_as_mse(tmp_path, monkeypatch):
+    """A round checkpoint whose arguments lack --loss (written before it existed) resumes with
+    the default (mse) and is refused with --loss l1."""
+    import torch
+    args = ["--scheme", "ours", "--iterations", "1", "--episodes", "2", "--val-episodes", "1",
+            "--fit-steps", "3", "--batch", "32", "--hidden", "8"]
+    real_fit, calls = dagger.fit, []
+
+    def failing_fit(*a, **kw):
+        calls.append(1)
+        if len(calls) == 2:
+            raise KeyboardInterrupt("stopped in round 1")
+        return real_fit(*a, **kw)
+
+    monkeypatch.setattr(dagger, "fit", failing_fit)
+    rd = tmp_path / "old"
+    with pytest.raises(KeyboardInterrupt):
+        dagger.main(args + ["--run-dir", str(rd)])
+    monkeypatch.setattr(dagger, "fit", real_fit)
+    path = rd / dagger.CHECKPOINT
+    st = torch.load(path, weights_only=False)
+    del st["args"]["loss"]
+    torch.save(st, path)
+    assert dagger.main(args + ["--loss", "l1", "--run-dir", str(rd)]) == 2
+    assert dagger.main(args + ["--run-dir", str(rd)]) == 0
+    assert yaml.safe_load((rd / "policy" / "manifest.yaml").read_text())["training"][
+        "fit_loss"] == "mse"

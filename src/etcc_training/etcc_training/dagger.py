@@ -105,14 +105,22 @@ def sample_rows(n: int, batch: int, rng, cdf=None) -> np.ndarray:
     return np.minimum(np.searchsorted(cdf, rng.random(batch), side="right"), n - 1)
 
 
+LOSSES = ("mse", "l1")
+
+
 def fit(agent, X, Y, steps: int, batch: int, rng, lr: float, schedule: str = "const",
-        weights=None) -> float:
-    """``steps`` Adam steps of the actor on (X, Y), squared error summed over the three outputs;
+        weights=None, loss: str = "mse") -> float:
+    """``steps`` Adam steps of the actor on (X, Y), the error summed over the three outputs:
+    squared (``loss="mse"``, a fit to the labels' conditional mean) or absolute (``"l1"``, to
+    their median: where neighbouring states carry opposite labels, a turn on the spot at +w_max
+    beside one at -w_max, the mean is a standstill and the median one of the two; docs/training.md);
     returns the last batch's loss. ``schedule``: ``const`` (lr throughout) or ``cos`` (cosine
     from lr down to lr / 100 within this fit: measured on one round of 300 teacher episodes,
     20 000 cosine steps fit u_w 3x closer than 6 000 constant ones, docs/training.md).
     ``weights`` (``[len(X)]``, >= 0): rows are drawn in proportion to them (default: alike)."""
     import torch
+    if loss not in LOSSES:
+        raise ValueError(f"loss must be one of {LOSSES}, got {loss!r}")
     opt = torch.optim.Adam(agent.actor.parameters(), lr=lr)
     sched = (torch.optim.lr_scheduler.CosineAnnealingLR(opt, steps, eta_min=lr / 100)
              if schedule == "cos" else None)
@@ -123,18 +131,19 @@ def fit(agent, X, Y, steps: int, batch: int, rng, lr: float, schedule: str = "co
         if w.shape != (len(X),) or not np.all(w >= 0) or w.sum() <= 0:
             raise ValueError("weights must be [len(X)], >= 0, not all 0")
         cdf = np.cumsum(w) / w.sum()
-    loss = float("nan")
+    last = float("nan")
     for _ in range(steps):
         j = torch.as_tensor(sample_rows(len(X), batch, rng, cdf))
         out = agent.actor(Xt[j])
-        lt = ((out - Yt[j]) ** 2).sum(-1).mean()
+        d = out - Yt[j]
+        lt = (d ** 2 if loss == "mse" else d.abs()).sum(-1).mean()
         opt.zero_grad(set_to_none=True)
         lt.backward()
         opt.step()
         if sched is not None:
             sched.step()
-        loss = float(lt.detach())
-    return loss
+        last = float(lt.detach())
+    return last
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -153,6 +162,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--schedule", default="const", choices=["const", "cos"],
                     help="learning rate within each fit: const, or cos (cosine to lr/100)")
     ap.add_argument("--beta", type=float, default=0.5, help="teacher share in iteration 1")
+    ap.add_argument("--loss", default="mse", choices=LOSSES,
+                    help="fit loss: mse (default) or l1 (the labels' median where they jump "
+                         "between neighbouring states: docs/training.md)")
     ap.add_argument("--hidden", type=int, default=256,
                     help="units per hidden layer (paper: 64; 256 fits the teacher far better: "
                          "docs/training.md)")
@@ -211,7 +223,7 @@ def _training_record(a, cmd, cfg, task, teacher, Ns, ep, t0, val_seeds, best, lo
             "teacher": {"class": type(teacher).__module__.replace("etcc_agent.", "")
                         + "." + type(teacher).__name__, "params": dict(teacher.p.__dict__)},
             "git_commit": git_commit(Path(__file__).resolve().parents[3]),
-            "selected_iteration": best[1], "select": a.select,
+            "selected_iteration": best[1], "select": a.select, "fit_loss": a.loss,
             "randomization": ({k: list(v) for k, v in
                                dataclasses.asdict(task.randomization).items()
                                if k != "enabled"} if a.randomize else None),
@@ -236,6 +248,13 @@ def _signature(a) -> dict:
     return {k: v for k, v in vars(a).items() if k not in ("run_dir", "force")}
 
 
+def _saved_signature(st: dict) -> dict:
+    """A checkpoint's arguments, an option added since it was written at its default (a run
+    checkpointed before ``--loss`` existed fitted with mse, and resumes)."""
+    defaults = _signature(_parser().parse_args(["--run-dir", "-"]))
+    return {**defaults, **st.get("args", {})}
+
+
 def _save_checkpoint(rd: Path, a, it: int, ep: int, data, log, best, agent, rng,
                      elapsed: float) -> None:
     import torch
@@ -256,9 +275,10 @@ def _resume(rd: Path, a, agent, rng):
         return None
     import torch
     st = torch.load(path, weights_only=False)
-    if st.get("args") != _signature(a):
-        diff = sorted(k for k in set(st.get("args", {})) | set(_signature(a))
-                      if st.get("args", {}).get(k) != _signature(a).get(k))
+    saved = _saved_signature(st)
+    if saved != _signature(a):
+        diff = sorted(k for k in set(saved) | set(_signature(a))
+                      if saved.get(k) != _signature(a).get(k))
         raise ValueError(f"{path} was made with other arguments ({', '.join(diff)}): run with "
                          "those, or --force to start over")
     agent.actor.load_state_dict(st["actor"])
@@ -343,7 +363,7 @@ def main(argv=None) -> int:
             agent.norm.update(Xc.reshape(-1, 1, Xc.shape[-1]))
             agent.sync_norm()
         loss = fit(agent, Xc, Yc, a.fit_steps, a.batch, rng, a.lr, a.schedule,
-                   None if a.fail_weight == 1.0 else np.concatenate(W_all))
+                   None if a.fail_weight == 1.0 else np.concatenate(W_all), a.loss)
         val = {n: rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
                           cfg.obs_layout, n) for n in Ns}
         row = {"iteration": it, "beta": beta, "samples": int(len(Xc)), "episodes": ep,
