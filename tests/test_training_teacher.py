@@ -247,14 +247,10 @@ def test_dagger_at_several_n_rolls_out_and_validates_at_each(tmp_path, monkeypat
                         str(tmp_path / "x")]) == 2
 
 
-def test_dagger_resumes_after_the_last_finished_round_as_if_never_stopped(tmp_path, monkeypatch):
-    """A run stopped in round 1 (here: its fit raises) and started again with the same arguments
-    goes on from round 1 and exports the actor an uninterrupted run exports; other arguments are
-    refused, --force starts over; the export removes the checkpoint."""
-    args = ["--scheme", "ours", "--iterations", "2", "--episodes", "2", "--val-episodes", "1",
-            "--fit-steps", "3", "--batch", "32", "--hidden", "8"]
-    assert dagger.main(args + ["--run-dir", str(tmp_path / "whole")]) == 0
-    real_fit, calls = dagger.fit, []
+def _stop_in_round_1(monkeypatch, args, rd, calls: list) -> None:
+    """Run dagger.main(args) into ``rd`` with a fit that raises at its second call (round 1), so
+    that the run dir keeps round 0's checkpoint; ``calls`` gets one entry per fit."""
+    real_fit = dagger.fit
 
     def failing_fit(*a, **kw):
         calls.append(1)
@@ -263,9 +259,20 @@ def test_dagger_resumes_after_the_last_finished_round_as_if_never_stopped(tmp_pa
         return real_fit(*a, **kw)
 
     monkeypatch.setattr(dagger, "fit", failing_fit)
-    rd = tmp_path / "cut"
     with pytest.raises(KeyboardInterrupt):
         dagger.main(args + ["--run-dir", str(rd)])
+
+
+def test_dagger_resumes_after_the_last_finished_round_as_if_never_stopped(tmp_path, monkeypatch):
+    """A run stopped in round 1 (here: its fit raises) and started again with the same arguments
+    goes on from round 1 and exports the actor an uninterrupted run exports; other arguments are
+    refused, --force starts over; the export removes the checkpoint."""
+    args = ["--scheme", "ours", "--iterations", "2", "--episodes", "2", "--val-episodes", "1",
+            "--fit-steps", "3", "--batch", "32", "--hidden", "8"]
+    assert dagger.main(args + ["--run-dir", str(tmp_path / "whole")]) == 0
+    real_fit, calls = dagger.fit, []
+    rd = tmp_path / "cut"
+    _stop_in_round_1(monkeypatch, args, rd, calls)
     assert (rd / dagger.CHECKPOINT).exists() and not (rd / "policy").exists()
     calls.clear()
     monkeypatch.setattr(dagger, "fit", lambda *a, **kw: (calls.append(1), real_fit(*a, **kw))[1])
@@ -490,18 +497,9 @@ def test_a_checkpoint_from_before_the_loss_option_resumes_as_mse(tmp_path, monke
     import torch
     args = ["--scheme", "ours", "--iterations", "1", "--episodes", "2", "--val-episodes", "1",
             "--fit-steps", "3", "--batch", "32", "--hidden", "8"]
-    real_fit, calls = dagger.fit, []
-
-    def failing_fit(*a, **kw):
-        calls.append(1)
-        if len(calls) == 2:
-            raise KeyboardInterrupt("stopped in round 1")
-        return real_fit(*a, **kw)
-
-    monkeypatch.setattr(dagger, "fit", failing_fit)
+    real_fit = dagger.fit
     rd = tmp_path / "old"
-    with pytest.raises(KeyboardInterrupt):
-        dagger.main(args + ["--run-dir", str(rd)])
+    _stop_in_round_1(monkeypatch, args, rd, [])
     monkeypatch.setattr(dagger, "fit", real_fit)
     path = rd / dagger.CHECKPOINT
     st = torch.load(path, weights_only=False)
