@@ -624,3 +624,19 @@ def test_randomization_reaches_the_training_worlds(tmp_path):
     lo, hi = run.task.randomization.mass_scale
     ms = np.array(masses[True][:env.B]) / nominal.mass
     assert ((ms >= lo) & (ms <= hi)).all() and len(set(ms)) == env.B
+
+
+def test_bc_distance_squared_or_absolute_with_alpha_weighted():
+    """By hand: error (0.5, -1, 2) on (u_v, u_w, alpha): mse 0.25 + 1 (+ 0.5 * 4 with alpha
+    weight 0.5), l1 0.5 + 1 (+ 0.5 * 2); bc_loss other than mse|l1 is a config error."""
+    import torch
+
+    from etcc_training.maddpg import bc_distance
+    own = torch.tensor([[0.5, -1.0, 2.0]])
+    label = torch.zeros(1, 3)
+    assert float(bc_distance(own, label)[0]) == pytest.approx(1.25)
+    assert float(bc_distance(own, label, 0.5)[0]) == pytest.approx(3.25)
+    assert float(bc_distance(own, label, 0.0, "l1")[0]) == pytest.approx(1.5)
+    assert float(bc_distance(own, label, 0.5, "l1")[0]) == pytest.approx(2.5)
+    with pytest.raises(ConfigError, match="bc_loss"):
+        make_config("smoke", overrides={"bc_loss": "huber"})

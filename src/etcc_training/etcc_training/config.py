@@ -117,6 +117,8 @@ class TrainConfig:
                                      # actor from; its normaliser is kept frozen
     bc_weight: float = 0.0           # TD3+BC-style term pulling (u_v, u_w) to the pusher's on
                                      # guided samples (alpha is never imitated); 0: off
+    bc_loss: str = "mse"             # the BC term's distance: mse (squared) or l1 (absolute: the
+                                     # labels' median, as dagger.py --loss l1)
     # --- bookkeeping ------------------------------------------------------------------------
     device: str = "auto"             # auto | cpu | cuda
     threads: int = 1                 # torch intra-op threads
@@ -149,6 +151,8 @@ class TrainConfig:
             raise ConfigError(f"guide: {self.guide!r} not one of {sorted(GUIDES)}")
         if self.bc_target not in ("action", "teacher"):
             raise ConfigError(f"bc_target: {self.bc_target!r} not action|teacher")
+        if self.bc_loss not in ("mse", "l1"):
+            raise ConfigError(f"bc_loss: {self.bc_loss!r} not mse|l1")
         if self.noise not in ("gaussian", "ou"):
             raise ConfigError(f"noise: {self.noise!r} not gaussian|ou")
         if self.adam not in ("fused", "foreach", "single"):

@@ -232,6 +232,18 @@ class ReplayBuffer:
         self.ptr, self.size = int(d["ptr"]), s
 
 
+
+def bc_distance(own, label, alpha_weight: float = 0.0, loss: str = "mse"):
+    """The BC term's per-agent distance ``[..., N]`` between the actor's actions and the labels
+    ``[..., N, 3]``: (u_v, u_w) squared (``mse``) or absolute (``l1``) error summed, plus
+    ``alpha_weight`` times alpha's."""
+    d = own - label
+    d = d ** 2 if loss == "mse" else d.abs()
+    out = d[..., :2].sum(-1)                                  # motion
+    if alpha_weight > 0:                                      # and the trigger
+        out = out + alpha_weight * d[..., 2]
+    return out
+
 class MADDPG:
     """Shared actor + ego-centric critic, their targets and optimisers."""
 
@@ -311,9 +323,7 @@ class MADDPG:
                 q_pi = self.critic.q1_only(self.critic.inputs(on, act, own=own))
                 if cfg.bc_weight > 0:   # TD3+BC on guided samples towards their label
                     lam = 1.0 / q_pi.abs().mean().detach().clamp_min(1e-6)
-                    d2 = ((own - label)[..., :2] ** 2).sum(-1)       # motion
-                    if cfg.bc_alpha_weight > 0:                      # and the trigger
-                        d2 = d2 + cfg.bc_alpha_weight * (own - label)[..., 2] ** 2
+                    d2 = bc_distance(own, label, cfg.bc_alpha_weight, cfg.bc_loss)
                     bc = (d2.mean(-1) * guided).sum()
                     pi_loss = (-lam * q_pi.mean()
                                + cfg.bc_weight * bc / guided.sum().clamp_min(1.0))
@@ -348,7 +358,7 @@ class MADDPG:
         the caller copies the actor into the target actor after the last one."""
         o = torch.as_tensor(obs, device=self.device)
         a = torch.as_tensor(act, device=self.device)
-        loss = ((self.actor(o)[..., :2] - a[..., :2]) ** 2).sum(-1).mean()
+        loss = bc_distance(self.actor(o), a, 0.0, self.cfg.bc_loss).mean()
         self.opt_a.zero_grad(set_to_none=True)
         loss.backward()
         self.opt_a.step()
