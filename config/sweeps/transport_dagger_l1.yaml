@@ -6,7 +6,9 @@
 # same 300 teacher episodes, 20 000 cosine steps, 300 validation episodes (python
 # benchmarks/dagger_fit.py --variants trig20k trig20k_l1 --val-episodes 300 --teacher-set ...,
 # benchmarks/dagger_fit_l1.md): mse 80.0 %, l1 88.7 %. Ours and Full of each seed first, Nocom
-# last; a run is finished when its run dir holds policy/manifest.yaml.
+# last; a run is finished when its run dir holds policy/manifest.yaml. Result (seed 0, after the
+# three rounds; benchmarks/transport_dagger_l1_s0.md): no gain over mse (nominal Ours 91.3 ->
+# 89.0 %, Full 91.0 -> 87.3 %), so seeds 1-2 and Nocom were not run (docs/training.md).
 #
 #   ./etcc sweep config/sweeps/transport_dagger_l1.yaml --max-concurrent 2
 #   ./etcc sweep config/sweeps/transport_dagger_l1.yaml --export policies/sweeps/transport_dagger_l1
