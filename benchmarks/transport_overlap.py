@@ -5,7 +5,10 @@
 
 Per policy: 300 validation worlds (run seed 99's range, episodes 1000..1299, the validation
 seeds of benchmarks/transport_finetune_*.md; never the evaluation seeds), the student and then
-the teacher (``core.teacher``, the policy's scheme) for 30 s each from the same reset. Prints
+the teacher for 30 s each from the same reset. The teacher is the policy's own: the
+``TransportTeacher`` with the parameters its manifest records (a DAgger run's
+``training.teacher.params``, a fine-tune's ``config.teacher_set``; the defaults when it records
+none), of the policy's scheme. Prints
 success at 15 s of both, the 2 x 2 table of who succeeds, and the student's success by the
 teacher's arrival time (first time within 0.1 m). Stdout only.
 """
@@ -39,14 +42,30 @@ def _run(task, seeds, scheme, act, steps):
     return e_T, arrive
 
 
+def teacher_of(manifest: dict, task) -> TransportTeacher:
+    """The teacher a policy was trained from, by its manifest (see the module docstring)."""
+    from dataclasses import fields
+
+    from etcc_agent.core.teacher import TeacherParams
+    from etcc_training.dagger import make_teacher, teacher_settings
+    tr = manifest.get("training") or {}
+    params = (tr.get("teacher") or {}).get("params")
+    if params:
+        names = {f.name for f in fields(TeacherParams)}
+        return TransportTeacher(task, TeacherParams(**{k: v for k, v in params.items()
+                                                       if k in names}))
+    ts = (tr.get("config") or {}).get("teacher_set") or ""
+    return make_teacher(task, teacher_settings(task, ts.split()))
+
+
 def main(paths) -> None:
     task = load_task("transport")
-    teacher = TransportTeacher(task)
     seeds = [world_seed(99, 1000 + i) for i in range(300)]
     tol, T = task.success.position_tol, task.control.steps
     for path in paths:
         pol = load_policy(path)
         scheme = pol.manifest["scheme"]
+        teacher = teacher_of(pol.manifest, task)
         e_s, a_s = _run(task, seeds, scheme,
                         lambda o, st: np.asarray(pol.act(o, st["goal_pos"], st["goal_yaw"])),
                         2 * T)
