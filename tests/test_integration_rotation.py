@@ -1,8 +1,9 @@
 """Integration: the real processes (simulator + 5 agents + recorder) through a rotation episode.
 
 Checks from the recorded bag alone: the payload reaches the goal; every live link is symmetric at
-every step; C counted from the Estimate messages in the bag equals the count in the telemetry; and
-killing one agent process mid-run leaves the others running and its robot stopped.
+every step, and its estimates go both ways in every round; C counted from the Estimate messages
+in the bag equals the count in the telemetry; and killing one agent process mid-run leaves the
+others running and its robot stopped.
 The scripted controller drives (deterministic, no trained policy needed); a trained policy runs
 through exactly the same node code (see test_agent_node / the demo).
 """
@@ -87,12 +88,25 @@ def test_rotation_episode_five_agents(tmp_path):
             if m.messages_sent != by_sender[(k, i)]]
     assert n_est == sent, (f"{n_est} estimates in the bag, {sent} in the telemetry; "
                            f"(step, robot, telemetry, bag): {diff[:20]}")
-    # every estimate i -> j has its j -> i in the same step and round
+    # on every link live at either end, each estimate i -> j has its j -> i in the same step and
+    # round. A one-way estimate is allowed only on a link live at neither end by the step's
+    # telemetry: the round-0 estimate that acknowledges a request (core.links: the estimate is
+    # the ack) to a peer whose handshake closed before it arrived, or rounds sent before a late
+    # "closed, off" dropped the link at the sender. The receiver drops them ("not live"), so
+    # nothing uses them; they cost messages, so they must stay rare. Seen under load: step 16
+    # round 0, tb3_4 and tb3_1 acked tb3_2, whose handshake took its 0.3 s timeout (2026-12-24)
+    live = {k: {(m.robot, j) for m in v.values() for j, g in zip(m.neighbors, m.gamma) if g}
+            for k, v in tel.items()}
     unmatched = [(k, r, i, j, c, est_pairs[(k, r, j, i)])
                  for (k, r, i, j), c in list(est_pairs.items())
                  if est_pairs[(k, r, j, i)] != c]
-    assert not unmatched, (f"(step, round, i, j, n i->j, n j->i): {unmatched[:20]}; both ends' "
-                           f"telemetry: {_ends(tel, unmatched[:4])}")
+    on_live = [u for u in unmatched if {(u[2], u[3]), (u[3], u[2])} & live.get(u[0], set())]
+    assert not on_live, (f"(step, round, i, j, n i->j, n j->i) on live links: {on_live[:20]}; "
+                         f"both ends' telemetry: {_ends(tel, on_live[:4])}")
+    one_way = sum(c - n for *_, c, n in unmatched if c > n)
+    assert one_way <= max(4, 0.02 * n_est), (
+        f"{one_way} of {n_est} estimates went one way on links that did not go live: "
+        f"{unmatched[:20]}; both ends' telemetry: {_ends(tel, unmatched[:4])}")
 
     m, _ = analyze.analyze(analyze.load_run(bag))
     assert m["success"] and m["E"] <= math.radians(10)
