@@ -3,18 +3,22 @@
 # fields as that sweep's --teacher-set; docs/method.md, "A joint search over the gains").
 # Everything else as transport_ft.yaml, so the two are an A/B of the teacher through both
 # stages. init_actor reads the exported DAgger students (./etcc sweep
-# config/sweeps/transport_dagger_v4.yaml --export policies/sweeps/transport_dagger_v4): Ours and
-# Full seed 0 are there; add the other grids below as their students are exported (the test of
-# the sweep files asks that every init_actor is a committed policy).
+# config/sweeps/transport_dagger_v4.yaml --export policies/sweeps/transport_dagger_v4); a grid
+# is added here once its students are exported (the test of the sweep files asks that every
+# init_actor is a committed policy). Ours and Full seed 0 finished on 2026-12-24 and are in
+# policies/sweeps/transport_ft_v4; run dirs do not outlive a session, so a new session names the
+# runs still to do:
 #
+#   ./etcc sweep config/sweeps/transport_ft_v4.yaml --max-concurrent 2 \
+#       --only '*_s1' --only '*_s2' --only '*nocom_s0'
 #   ./etcc sweep config/sweeps/transport_ft_v4.yaml --max-concurrent 2
 #   ./etcc sweep config/sweeps/transport_ft_v4.yaml --export policies/sweeps/transport_ft_v4
 sweep_dir: runs/sweeps/transport_ft_v4
 grids:
   - trainer: train
     tasks: [transport]
-    schemes: [ours, full]
-    seeds: [0]
+    schemes: [ours, full, nocom]
+    seeds: [0, 1]
     preset: fast_guided_ego
     set: &set
       init_actor: policies/sweeps/transport_dagger_v4/transport_{scheme}_s{seed}/policy
