@@ -18,7 +18,7 @@ grids:
   - trainer: train
     tasks: [transport]
     schemes: [ours, full, nocom]
-    seeds: [0, 1]
+    seeds: [0, 1, 2]
     preset: fast_guided_ego
     set: &set
       init_actor: policies/sweeps/transport_dagger_v4/transport_{scheme}_s{seed}/policy
