@@ -5,12 +5,11 @@
 # stages. init_actor reads the exported DAgger students (./etcc sweep
 # config/sweeps/transport_dagger_v4.yaml --export policies/sweeps/transport_dagger_v4); a grid
 # is added here once its students are exported (the test of the sweep files asks that every
-# init_actor is a committed policy). Ours and Full seed 0 finished on 2026-12-24 and are in
+# init_actor is a committed policy). Seed 0 of every scheme finished on 2026-12-24 and is in
 # policies/sweeps/transport_ft_v4; run dirs do not outlive a session, so a new session names the
 # runs still to do:
 #
-#   ./etcc sweep config/sweeps/transport_ft_v4.yaml --max-concurrent 2 \
-#       --only '*_s1' --only '*_s2' --only '*nocom_s0'
+#   ./etcc sweep config/sweeps/transport_ft_v4.yaml --max-concurrent 2 --only '*_s1' --only '*_s2'
 #   ./etcc sweep config/sweeps/transport_ft_v4.yaml --max-concurrent 2
 #   ./etcc sweep config/sweeps/transport_ft_v4.yaml --export policies/sweeps/transport_ft_v4
 sweep_dir: runs/sweeps/transport_ft_v4
