@@ -29,8 +29,11 @@ def test_lockstep_sim_reports_the_agent_it_goes_on_without(tmp_path):
     domain = int(os.environ.get("ROS_DOMAIN_ID", "0"))     # the run's own (etcc test isolates it)
     # the others' waits for the hung peer: 0.2 s a phase (<= 1.4 s a step), well below the
     # simulator's lockstep_timeout (4 s)
+    # settle: step 0 waits 4 s after the agents are up, so that this probe has found their
+    # telemetry before the episode runs (CI, 2026-12-24: with the default 1 s it first saw tb3_2
+    # at step 178 of 200, 12 ms a step, and the episode ended before the hung agent was back)
     cfg = EpisodeConfig(n_agents=3, policy="scripted", mode="lockstep", time_limit=180,
-                        domain_id=domain, estop=False,
+                        domain_id=domain, estop=False, sim_params=dict(settle=4.0),
                         agent_params=dict(frame_wait=0.2, handshake_timeout=0.2, round_timeout=0.2))
     ctx = rclpy.Context()
     rclpy.init(context=ctx, domain_id=domain)
@@ -56,6 +59,7 @@ def test_lockstep_sim_reports_the_agent_it_goes_on_without(tmp_path):
     try:
         # early in the episode (200 steps), so that it goes on long after the agent is back
         assert spin_until(lambda: steps["tb3_2"] >= 3, 120), (steps, out.getvalue()[-3000:])
+        stopped_at = steps["tb3_2"]
         hung = next(p for p in run.launcher.procs if p.spec.name == "agent_tb3_2")
         os.killpg(hung.popen.pid, signal.SIGSTOP)
         try:   # the simulator's wait for it (lockstep_timeout, 4 s), then 1 s of going on without
@@ -90,4 +94,6 @@ def test_lockstep_sim_reports_the_agent_it_goes_on_without(tmp_path):
         others = sorted(set(dropped) - {"tb3_2"})
         pytest.xfail(f"the simulator also went on without {others}: their last telemetry aged "
                      "during its own wait for tb3_2 (docs/testing.md, Bugs)")
+    assert stopped_at < 150, (f"the probe first saw tb3_2 at step {stopped_at} of 200: too late "
+                              "for it to be back before the end (discovery slower than settle)")
     assert text.count("['tb3_2'] reported again") == 1, text[-3000:]

@@ -454,8 +454,8 @@ def test_fail_weight_draws_failed_episodes_rows_more_often(tmp_path, monkeypatch
         return 0.0
 
     monkeypatch.setattr(dagger, "rollout", rollout)
-    monkeypatch.setattr(dagger, "fit", lambda agent, X, Y, steps, batch, rng, lr, sched, w=None:
-                        fit(agent, X, Y, weights=w))
+    monkeypatch.setattr(dagger, "fit", lambda agent, X, Y, steps, batch, rng, lr, sched, w=None,
+                        loss="mse": fit(agent, X, Y, weights=w))
     assert dagger.main(["--scheme", "nocom", "--iterations", "1", "--episodes", "3",
                         "--val-episodes", "1", "--hidden", "8", "--fail-weight", "5",
                         "--run-dir", str(tmp_path / "fw")]) == 0

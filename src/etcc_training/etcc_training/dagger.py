@@ -363,7 +363,7 @@ def main(argv=None) -> int:
             agent.norm.update(Xc.reshape(-1, 1, Xc.shape[-1]))
             agent.sync_norm()
         loss = fit(agent, Xc, Yc, a.fit_steps, a.batch, rng, a.lr, a.schedule,
-                   None if a.fail_weight == 1.0 else np.concatenate(W_all), a.loss)
+                   None if a.fail_weight == 1.0 else np.concatenate(W_all), loss=a.loss)
         val = {n: rollout(task, teacher, policy_fn, a.scheme, val_seeds, 0.0, rng,
                           cfg.obs_layout, n) for n in Ns}
         row = {"iteration": it, "beta": beta, "samples": int(len(Xc)), "episodes": ep,
