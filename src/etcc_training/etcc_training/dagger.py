@@ -119,6 +119,8 @@ def fit(agent, X, Y, steps: int, batch: int, rng, lr: float, schedule: str = "co
     20 000 cosine steps fit u_w 3x closer than 6 000 constant ones, docs/training.md).
     ``weights`` (``[len(X)]``, >= 0): rows are drawn in proportion to them (default: alike)."""
     import torch
+
+    from .maddpg import bc_distance
     if loss not in LOSSES:
         raise ValueError(f"loss must be one of {LOSSES}, got {loss!r}")
     opt = torch.optim.Adam(agent.actor.parameters(), lr=lr)
@@ -135,8 +137,7 @@ def fit(agent, X, Y, steps: int, batch: int, rng, lr: float, schedule: str = "co
     for _ in range(steps):
         j = torch.as_tensor(sample_rows(len(X), batch, rng, cdf))
         out = agent.actor(Xt[j])
-        d = out - Yt[j]
-        lt = (d ** 2 if loss == "mse" else d.abs()).sum(-1).mean()
+        lt = bc_distance(out, Yt[j], 1.0, loss).mean()    # all three outputs alike
         opt.zero_grad(set_to_none=True)
         lt.backward()
         opt.step()

@@ -232,7 +232,6 @@ class ReplayBuffer:
         self.ptr, self.size = int(d["ptr"]), s
 
 
-
 def bc_distance(own, label, alpha_weight: float = 0.0, loss: str = "mse"):
     """The BC term's per-agent distance ``[..., N]`` between the actor's actions and the labels
     ``[..., N, 3]``: (u_v, u_w) squared (``mse``) or absolute (``l1``) error summed, plus
@@ -243,6 +242,7 @@ def bc_distance(own, label, alpha_weight: float = 0.0, loss: str = "mse"):
     if alpha_weight > 0:                                      # and the trigger
         out = out + alpha_weight * d[..., 2]
     return out
+
 
 class MADDPG:
     """Shared actor + ego-centric critic, their targets and optimisers."""
