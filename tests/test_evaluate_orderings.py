@@ -82,3 +82,19 @@ def test_variants_from_run_dirs_are_named_by_their_run_and_a_clash_is_one_error(
     a.variants = dirs[1:]
     with pytest.raises(ev.UsageError, match="a second variant named 'transport_ours_s1'"):
         ev._load_variants(a, tmp_path)
+
+
+def test_p_orderings_give_the_difference_and_its_standard_error():
+    """ETC 11.39 +- 2.6 s over 980 settled trials against Ours 11.46 +- 2.7 s over 984: Ours is
+    not shorter, by 0.07 s, and the line says that this is inside a standard error of 0.12 s."""
+    def m(mean, std, n):
+        return {"mean": mean, "std": std, "n": n, "n_total": 1000}
+    rot = {"ours": {"3": {"P": m(11.46, 2.7, 984)}}, "etc": {"3": {"P": m(11.39, 2.6, 980)}},
+           "full": {"3": {"P": m(11.20, 2.5, 990)}}}
+    (line,) = [x for x in ev._rotation_order_targets(rot) if " P shorter" in x]
+    se = math.hypot(2.7 / math.sqrt(984), 2.6 / math.sqrt(980))
+    assert f"ours 11.46 (NOT shorter, ETC - ours -0.07 +- {se:.2f} s)" in line
+    assert "full 11.20 (shorter, ETC - full +0.19 +- " in line
+    assert ev._diff_se(rot, "etc", "ours", "3", "P") == pytest.approx(se)
+    rot["etc"]["3"]["P"]["n"] = 1                    # no spread from one trial: no error given
+    assert ev._diff_se(rot, "etc", "ours", "3", "P") is None

@@ -551,10 +551,22 @@ def _get(rot: dict, scheme: str, n: str, key: str):
     return m.get("mean") if isinstance(m, dict) else None
 
 
+def _diff_se(rot: dict, a: str, b: str, n: str, key: str):
+    """Standard error of the difference of two schemes' means of ``key`` at N = ``n``, as if their
+    trials were independent (they share the worlds, so a paired one is smaller); None without
+    each one's std and n."""
+    ma, mb = (rot.get(s, {}).get(n, {}).get(key) for s in (a, b))
+    if not all(isinstance(m, dict) and m.get("std") is not None and (m.get("n") or 0) > 1
+               for m in (ma, mb)):
+        return None
+    return float(np.hypot(ma["std"] / np.sqrt(ma["n"]), mb["std"] / np.sqrt(mb["n"])))
+
+
 def _rotation_order_targets(rot: dict) -> list[str]:
     """Issue 11's orderings against ETC and Nocom, per N: R_c at N = 5, Nocom at N = 3, ETC's C
     below Ours' (by Eq. (C) and by what is sent) and Full's and Ours' P shorter than ETC's (over
-    the settled trials and over all)."""
+    the settled trials and over all; with the difference and its standard error where the
+    summaries carry std and n: a verdict inside one or two of them is noise)."""
     lines = []
     rc = _get(rot, "ours", "5", "R_c")
     if rc is not None:
@@ -584,7 +596,10 @@ def _rotation_order_targets(rot: dict) -> list[str]:
             for s in ("full", "ours"):
                 v = _get(rot, s, n, key)
                 if v is not None:
-                    cmp.append(f"{s} {v:.2f}" + (" (shorter)" if v < e else " (NOT shorter)"))
+                    verdict = "shorter" if v < e else "NOT shorter"
+                    se = _diff_se(rot, "etc", s, n, key)
+                    cmp.append(f"{s} {v:.2f} ({verdict}" + ("" if se is None else
+                               f", ETC - {s} {e - v:+.2f} +- {se:.2f} s") + ")")
             parts.append(f"{what}: ETC {e:.2f} s, " + ", ".join(cmp))
         if parts:
             lines.append(f"- rotation N={n} Full's and Ours' P shorter than ETC's: "
