@@ -5,11 +5,10 @@
 # stages. init_actor reads the exported DAgger students (./etcc sweep
 # config/sweeps/transport_dagger_v4.yaml --export policies/sweeps/transport_dagger_v4); a grid
 # is added here once its students are exported (the test of the sweep files asks that every
-# init_actor is a committed policy). Seed 0 of every scheme finished on 2026-12-24 and is in
-# policies/sweeps/transport_ft_v4; run dirs do not outlive a session, so a new session names the
-# runs still to do:
+# init_actor is a committed policy). All nine runs finished on 2026-12-24 (seed 0 of every scheme
+# in the fifth session, seeds 1-2 in the sixth: 27.6-31.3 min a run, two at once) and are in
+# policies/sweeps/transport_ft_v4. Run dirs do not outlive a session; to run it again:
 #
-#   ./etcc sweep config/sweeps/transport_ft_v4.yaml --max-concurrent 2 --only '*_s1' --only '*_s2'
 #   ./etcc sweep config/sweeps/transport_ft_v4.yaml --max-concurrent 2
 #   ./etcc sweep config/sweeps/transport_ft_v4.yaml --export policies/sweeps/transport_ft_v4
 sweep_dir: runs/sweeps/transport_ft_v4
