@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - 0.012928016483783722
-  - -0.001313532586209476
-  - 0.011067446321249008
-  - 0.039458777755498886
-  - 0.00016235663497354835
-  - -0.0025245908182114363
-  - 0.199362114071846
-  - 0.004626053385436535
-  - 0.07332340627908707
-  - 1.4343751668930054
-  - 0.00017926395230460912
-  - -0.017587313428521156
+  - 0.01199664082378149
+  - -0.0012197395553812385
+  - -0.004584158305078745
+  - 0.03872295841574669
+  - 3.2413023291155696e-05
+  - -0.00192827801220119
+  - 0.1646069586277008
+  - 0.003654698608443141
+  - 0.04993830993771553
+  - 1.3969299793243408
+  - -0.0033872262574732304
+  - -0.011141518130898476
   std:
-  - 0.3194727301597595
-  - 0.2488488256931305
-  - 0.7394564151763916
-  - 0.1091826781630516
-  - 0.03306257352232933
-  - 0.1471516638994217
-  - 0.2860395610332489
-  - 0.3388773798942566
-  - 0.6899960041046143
-  - 3.3828999996185303
-  - 0.8691580891609192
-  - 0.5185281038284302
+  - 0.32146063446998596
+  - 0.24739153683185577
+  - 0.7393327355384827
+  - 0.10914621502161026
+  - 0.028794102370738983
+  - 0.13996432721614838
+  - 0.28576231002807617
+  - 0.3524186313152313
+  - 0.6923187971115112
+  - 3.3027117252349854
+  - 0.8093358278274536
+  - 0.477948397397995
   clip: 10.0
 action:
   layout:
@@ -68,12 +68,16 @@ network:
   inputs: 12
   outputs: 3
 training:
-  command: etcc train --task transport --scheme nocom --seed 0 --preset fast_guided_ego --run-dir runs/sweeps/transport_ft/transport_nocom_s0
-    --set init_actor=policies/sweeps/transport_dagger_rev0/transport_nocom_s0/policy --set obs_layout=ego_trig
+  command: etcc train --task transport --scheme nocom --seed 0 --preset fast_guided_ego --run-dir runs/sweeps/transport_ft_v4/transport_nocom_s0
+    --set init_actor=policies/sweeps/transport_dagger_v4/transport_nocom_s0/policy --set obs_layout=ego_trig
     --set hidden=256 --set guide=teacher --set bc_target=teacher --set bc_alpha_weight=0.5 --set bc_weight=2.5
     --set guide_episodes=10000000 --set guide_all_episodes=64 --set bc_pretrain_steps=0 --set n_envs=32
     --set batch_size=2048 --set update_every=4 --set updates_per_round=2 --set learning_starts=16384 --set
-    lr_actor=0.0001 --set critic_warmup=2000 --set episodes=2720 --set max_minutes=40
+    lr_actor=0.0001 --set critic_warmup=2000 --set episodes=2720 --set max_minutes=40 --set 'teacher_set=follow_partner_edge=true
+    k_heading=4.1361 turn_deg=106.6325 hold_deg=89.2318 cone_deg=19.8861 steer_gain=2.0492 steer_max=0.3275
+    turn_release_dist=0.134 lateral=0.083 turn_apex=0.816 turn_base=0.1115 margin=0.0342 standoff=0.0919
+    brake_acc=0.6413 stop_dist=0.0063 v_min_push=0.0998 edge_hyst_deg=42.1691 steer_vel_gain=-0.6606 stuck_speed=0.0986
+    partner_force=1.771 talk_stuck_range=0.0125'
   preset: fast_guided_ego
   config:
     task: transport
@@ -118,8 +122,13 @@ training:
     bc_pretrain_steps: 0
     bc_target: teacher
     bc_alpha_weight: 0.5
-    init_actor: policies/sweeps/transport_dagger_rev0/transport_nocom_s0/policy
+    teacher_set: follow_partner_edge=true k_heading=4.1361 turn_deg=106.6325 hold_deg=89.2318 cone_deg=19.8861
+      steer_gain=2.0492 steer_max=0.3275 turn_release_dist=0.134 lateral=0.083 turn_apex=0.816 turn_base=0.1115
+      margin=0.0342 standoff=0.0919 brake_acc=0.6413 stop_dist=0.0063 v_min_push=0.0998 edge_hyst_deg=42.1691
+      steer_vel_gain=-0.6606 stuck_speed=0.0986 partner_force=1.771 talk_stuck_range=0.0125
+    init_actor: policies/sweeps/transport_dagger_v4/transport_nocom_s0/policy
     bc_weight: 2.5
+    bc_loss: mse
     device: auto
     threads: 1
     checkpoint_minutes: 5.0
@@ -128,28 +137,28 @@ training:
   episodes: 2720
   env_steps: 408000
   gradient_updates: 6120
-  wall_time_s: 1776.0
+  wall_time_s: 1586.6
   seed: 0
   train_world_seeds:
   - 0
   - 2719
-  git_commit: bd646a332c7a4f61a48aa1217e586abe522b6148
+  git_commit: 6d2e46835e685b6c040aded93d9b536c0c7f5c3a
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_ft/transport_nocom_s0
+  run_dir: runs/sweeps/transport_ft_v4/transport_nocom_s0
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft --ship-median --seed-trials
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft_v4 --ship-median --seed-trials
     500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-23 23:17:14'
+  time: '2026-12-24 21:30:02'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.051052
+  E: 0.044315
   C: 0.0
-  success: 0.915
-  P: 7.855301
+  success: 0.922
+  P: 7.895445
   std:
-    E: 0.129812
+    E: 0.128108
     C: 0.0
-    P: 3.225711
+    P: 3.289625

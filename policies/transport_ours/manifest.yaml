@@ -20,31 +20,31 @@ observation:
   - c_Fleft
   - c_T
   mean:
-  - 0.011784948408603668
-  - 0.0020626599434763193
-  - -0.005056213587522507
-  - 0.03913380950689316
-  - 0.0001436927414033562
-  - 0.0006467782659456134
-  - 0.20215585827827454
-  - -0.00354407774284482
-  - 0.06935736536979675
-  - 1.412298321723938
-  - 0.0024205688387155533
-  - -0.005335456691682339
+  - 0.010435039177536964
+  - 0.0017898151418194175
+  - -0.011435503140091896
+  - 0.038737859576940536
+  - 0.00029014519532211125
+  - 0.0018151352414861321
+  - 0.1717134267091751
+  - -0.006403536070138216
+  - 0.050736892968416214
+  - 1.3930824995040894
+  - 0.005179964937269688
+  - 0.0021581179462373257
   std:
-  - 0.3178181052207947
-  - 0.2519772946834564
-  - 0.7412769198417664
-  - 0.10891828685998917
-  - 0.03235539421439171
-  - 0.1422388106584549
-  - 0.28114327788352966
-  - 0.3366077244281769
-  - 0.6885263323783875
-  - 3.306339979171753
-  - 0.8969545960426331
-  - 0.5025588274002075
+  - 0.317424476146698
+  - 0.24932019412517548
+  - 0.7429867386817932
+  - 0.10878327488899231
+  - 0.029199719429016113
+  - 0.14047865569591522
+  - 0.27804166078567505
+  - 0.3467074930667877
+  - 0.6882517337799072
+  - 3.251598596572876
+  - 0.8679183721542358
+  - 0.48908308148384094
   clip: 10.0
 action:
   layout:
@@ -68,12 +68,16 @@ network:
   inputs: 12
   outputs: 3
 training:
-  command: etcc train --task transport --scheme ours --preset fast_guided_ego --seed 1 --run-dir runs/exp/ft_ours_s1
-    --set obs_layout=ego_trig --set hidden=256 --set init_actor=policies/sweeps/transport_dagger_rev0/transport_ours_s1/policy
-    --set guide=teacher --set bc_target=teacher --set bc_alpha_weight=0.5 --set guide_episodes=10000000
-    --set guide_all_episodes=64 --set bc_pretrain_steps=0 --set n_envs=32 --set batch_size=2048 --set
-    update_every=4 --set updates_per_round=2 --set learning_starts=16384 --set lr_actor=1e-4 --set critic_warmup=2000
-    --set bc_weight=2.5 --set episodes=2720 --set max_minutes=40
+  command: etcc train --task transport --scheme ours --seed 1 --preset fast_guided_ego --run-dir runs/sweeps/transport_ft_v4/transport_ours_s1
+    --set init_actor=policies/sweeps/transport_dagger_v4/transport_ours_s1/policy --set obs_layout=ego_trig
+    --set hidden=256 --set guide=teacher --set bc_target=teacher --set bc_alpha_weight=0.5 --set bc_weight=2.5
+    --set guide_episodes=10000000 --set guide_all_episodes=64 --set bc_pretrain_steps=0 --set n_envs=32
+    --set batch_size=2048 --set update_every=4 --set updates_per_round=2 --set learning_starts=16384 --set
+    lr_actor=0.0001 --set critic_warmup=2000 --set episodes=2720 --set max_minutes=40 --set 'teacher_set=follow_partner_edge=true
+    k_heading=4.1361 turn_deg=106.6325 hold_deg=89.2318 cone_deg=19.8861 steer_gain=2.0492 steer_max=0.3275
+    turn_release_dist=0.134 lateral=0.083 turn_apex=0.816 turn_base=0.1115 margin=0.0342 standoff=0.0919
+    brake_acc=0.6413 stop_dist=0.0063 v_min_push=0.0998 edge_hyst_deg=42.1691 steer_vel_gain=-0.6606 stuck_speed=0.0986
+    partner_force=1.771 talk_stuck_range=0.0125'
   preset: fast_guided_ego
   config:
     task: transport
@@ -118,8 +122,13 @@ training:
     bc_pretrain_steps: 0
     bc_target: teacher
     bc_alpha_weight: 0.5
-    init_actor: policies/sweeps/transport_dagger_rev0/transport_ours_s1/policy
+    teacher_set: follow_partner_edge=true k_heading=4.1361 turn_deg=106.6325 hold_deg=89.2318 cone_deg=19.8861
+      steer_gain=2.0492 steer_max=0.3275 turn_release_dist=0.134 lateral=0.083 turn_apex=0.816 turn_base=0.1115
+      margin=0.0342 standoff=0.0919 brake_acc=0.6413 stop_dist=0.0063 v_min_push=0.0998 edge_hyst_deg=42.1691
+      steer_vel_gain=-0.6606 stuck_speed=0.0986 partner_force=1.771 talk_stuck_range=0.0125
+    init_actor: policies/sweeps/transport_dagger_v4/transport_ours_s1/policy
     bc_weight: 2.5
+    bc_loss: mse
     device: auto
     threads: 1
     checkpoint_minutes: 5.0
@@ -128,28 +137,28 @@ training:
   episodes: 2720
   env_steps: 408000
   gradient_updates: 6120
-  wall_time_s: 1903.8
+  wall_time_s: 1719.8
   seed: 1
   train_world_seeds:
   - 10000000
   - 10002719
-  git_commit: bd646a332c7a4f61a48aa1217e586abe522b6148
+  git_commit: 6e080609c23358ff46769a9956ba512345af0883
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/exp/ft_ours_s1
+  run_dir: runs/sweeps/transport_ft_v4/transport_ours_s1
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft --ship-median --seed-trials
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft_v4 --ship-median --seed-trials
     500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-23 23:17:14'
+  time: '2026-12-24 21:30:02'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.049231
-  C: 73.704
-  success: 0.912
-  P: 8.022478
+  E: 0.044546
+  C: 113.612
+  success: 0.915
+  P: 7.903497
   std:
-    E: 0.117774
-    C: 35.477359
-    P: 3.363282
+    E: 0.115301
+    C: 40.864843
+    P: 3.288131
