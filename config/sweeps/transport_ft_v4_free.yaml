@@ -6,7 +6,8 @@
 # weighs more against the teacher's labels) and every training world draws its payload from the
 # task's randomisation (mass and moment x0.7..1.3, floor friction x0.6..1.3, contact friction
 # x0.7..1.3). Everything else as transport_ft_v4.yaml, Ours only, an A/B against it on the
-# validation seeds (benchmarks/transport_randomize.py). Started 2026-12-24 (sixth session):
+# validation seeds (benchmarks/transport_randomize.py). Seeds 0-1 ran 2026-12-24 (sixth session;
+# benchmarks/transport_finetune_v4_free.md: +0.3-1.6 points, inside the noise); seed 2 not run:
 #
 #   ./etcc sweep config/sweeps/transport_ft_v4_free.yaml --max-concurrent 2
 #   ./etcc sweep config/sweeps/transport_ft_v4_free.yaml --export policies/sweeps/transport_ft_v4_free
