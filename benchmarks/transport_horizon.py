@@ -25,12 +25,14 @@ import numpy as np
 from etcc_agent.core.policy import load_policy
 from etcc_agent.core.task import load_task
 from etcc_sim.env import BatchEnv
-from etcc_training.evaluate import condition_label, scaled_task
+from etcc_training.evaluate import ROBUSTNESS, condition_label, scaled_task
 from etcc_training.train import git_commit, world_seed
 
 HORIZONS_S = (10, 15, 20, 25, 30)
-CONDITIONS = (("nominal", None, None), ("mass", "mass", 1.3),
-              ("ground_friction", "ground_friction", 1.3))
+#: (key in OUT.json, field, factor): the nominal payload and `etcc evaluate --robustness`'s
+#: transport conditions that make the push harder (factor > 1: mass x1.3, floor friction x1.3)
+CONDITIONS = (("nominal", None, None),) + tuple(
+    (f, f, x) for f, x in ROBUSTNESS["transport"]["conditions"] if x > 1)
 
 
 def errors_at(task, seeds, scheme, act, horizons_s) -> np.ndarray:
@@ -80,9 +82,9 @@ def _md(rep: dict) -> str:
          "| policy | condition | " + " | ".join(f"{h} s" for h in hs) + " |",
          "|---" * (len(hs) + 2) + "|"]
     for path, r in rep["policies"].items():
-        for label, _, _ in CONDITIONS:
+        for label, field, factor in CONDITIONS:
             cell = r[label]
-            L.append(f"| `{path}` | {_label(label)} | " + " | ".join(
+            L.append(f"| `{path}` | {_label(label, field, factor)} | " + " | ".join(
                 f"{100 * s:.1f} / {100 * t:.1f}" for s, t in zip(cell["student"], cell["teacher"]))
                 + " |")
     L += ["", "Mean over each scheme's policies (student / teacher) [%]:", "",
@@ -90,16 +92,16 @@ def _md(rep: dict) -> str:
           "|---" * (len(hs) + 2) + "|"]
     for scheme in sorted({r["scheme"] for r in rep["policies"].values()}):
         rows = [r for r in rep["policies"].values() if r["scheme"] == scheme]
-        for label, _, _ in CONDITIONS:
+        for label, field, factor in CONDITIONS:
             s = np.mean([r[label]["student"] for r in rows], 0)
             t = np.mean([r[label]["teacher"] for r in rows], 0)
-            L.append(f"| {scheme} ({len(rows)}) | {_label(label)} | " + " | ".join(
+            L.append(f"| {scheme} ({len(rows)}) | {_label(label, field, factor)} | " + " | ".join(
                 f"{100 * a:.1f} / {100 * b:.1f}" for a, b in zip(s, t)) + " |")
     return "\n".join(L) + "\n"
 
 
-def _label(label: str) -> str:
-    return label if label == "nominal" else condition_label("transport", label, 1.3)
+def _label(label: str, field, factor) -> str:
+    return label if field is None else condition_label("transport", field, factor)
 
 
 def main(argv=None) -> int:
