@@ -2,10 +2,12 @@
 analysis and the simulator report"): the step it advances without an agent's telemetry is logged
 once when it starts and once when the agent is back, published on /etcc/sim/agents_dropped (JSON),
 and counted per robot in the episode summary. Real processes: simulator + 3 agents in lockstep,
-one agent hung (SIGSTOP) until the simulator has gone on without it for 1 s, then resumed
-(SIGCONT). The hang is timed by the simulator's own report, not by the clock: without the hung
-agent a step takes 17 to 120 ms (it depends on the machine), so a fixed 6 s hang let a fast CI
-machine finish the episode before the agent was back."""
+one agent hung (SIGSTOP) until the simulator has gone on without it for 5 steps, then resumed
+(SIGCONT). The hang is timed by the simulator's own reports, in steps, not by the clock: without
+the hung agent a step takes 5 to 120 ms (it depends on the machine), so a fixed 6 s hang, and
+later a fixed 1 s of going on without it (CI, 2026-12-24: 110 steps in that second, the episode
+over 0.7 s after SIGCONT, before the agent had caught up), let a fast machine finish the episode
+before the agent was back."""
 import io
 import json
 import os
@@ -62,9 +64,8 @@ def test_lockstep_sim_reports_the_agent_it_goes_on_without(tmp_path):
         stopped_at = steps["tb3_2"]
         hung = next(p for p in run.launcher.procs if p.spec.name == "agent_tb3_2")
         os.killpg(hung.popen.pid, signal.SIGSTOP)
-        try:   # the simulator's wait for it (lockstep_timeout, 4 s), then 1 s of going on without
-            assert spin_until(lambda: reports, 30), out.getvalue()[-3000:]
-            spin_until(lambda: False, 1.0)
+        try:   # the simulator's wait for it (lockstep_timeout, 4 s), then 5 steps without it
+            assert spin_until(lambda: len(reports) >= 5, 30), out.getvalue()[-3000:]
         finally:
             os.killpg(hung.popen.pid, signal.SIGCONT)
         spin_until(lambda: not run.thread.is_alive(), 150)      # every report received meanwhile
