@@ -25,11 +25,11 @@ and spread over its seeds).
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from pathlib import Path
 
 import numpy as np
+from report_io import write_report
 
 from etcc_agent.core.policy import load_policy
 from etcc_agent.core.task import load_task
@@ -162,10 +162,7 @@ def main(argv=None) -> int:
         rep["policies"][p] = r
         print(p, {k: v for k, v in r.items() if k != "scheme"}, flush=True)
     rep["minutes"] = (time.time() - t0) / 60
-    a.out.parent.mkdir(parents=True, exist_ok=True)
-    a.out.with_suffix(".json").write_text(json.dumps(rep, indent=1) + "\n")
-    a.out.with_suffix(".md").write_text(_md(rep))
-    print(f"wrote {a.out.with_suffix('.md')}")
+    write_report(a.out, rep, _md(rep))
     return 0
 
 

@@ -19,11 +19,11 @@ also OUT.json and OUT.md.
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from pathlib import Path
 
 import numpy as np
+from report_io import write_report
 
 from etcc_agent.core.policy import load_policy
 from etcc_agent.core.task import load_task
@@ -228,10 +228,7 @@ def main(argv=None) -> int:
         _print(p, rep["policies"][p])
     rep["minutes"] = (time.time() - t0) / 60
     if a.out:
-        a.out.parent.mkdir(parents=True, exist_ok=True)
-        a.out.with_suffix(".json").write_text(json.dumps(rep, indent=1) + "\n")
-        a.out.with_suffix(".md").write_text(_md(rep))
-        print(f"wrote {a.out.with_suffix('.md')}")
+        write_report(a.out, rep, _md(rep))
     return 0
 
 

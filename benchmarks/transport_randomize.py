@@ -21,12 +21,12 @@ over its seeds. A difference of two 300-trial rates near 90 % has a standard err
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
+from report_io import write_report
 
 from etcc_agent.core.policy import load_policy
 from etcc_agent.core.task import load_task
@@ -105,9 +105,7 @@ def main(argv=None) -> int:
               "git_commit": commit, "trials": a.trials, "title": a.title,
               "episodes": [SEED_BASE % 10**7, SEED_BASE % 10**7 + a.trials - 1],
               "minutes": (time.time() - t0) / 60, "groups": groups}
-    a.out.with_suffix(".json").write_text(json.dumps(report, indent=1) + "\n")
-    a.out.with_suffix(".md").write_text(_md(report))
-    print(f"-> {a.out}.json, {a.out}.md")
+    write_report(a.out, report, _md(report))
     return 0
 
 
