@@ -25,6 +25,7 @@ and spread over its seeds).
 from __future__ import annotations
 
 import argparse
+import json
 import time
 from pathlib import Path
 
@@ -99,9 +100,25 @@ def conditions():
     return CONDITIONS
 
 
-def measure(path: str, trials: int) -> dict:
+class _TeacherActor:
+    """A policy's own teacher (``transport_overlap.teacher_of``) behind ``Policy.act``'s call."""
+
+    def __init__(self, pol, task):
+        from transport_overlap import teacher_of
+        self.manifest = {"scheme": pol.manifest["scheme"]}
+        self.t = teacher_of(pol.manifest, task)
+
+    def act(self, obs, goal_pos, goal_yaw):
+        return self.t.act(obs, goal_pos[:, None, :], np.asarray(goal_yaw)[:, None])
+
+
+def measure(path: str, trials: int, teacher: bool = False) -> dict:
+    """Success per condition and filter of the policy at ``path`` (``teacher``: of its own
+    teacher instead)."""
     base = load_task("transport")
     pol = load_policy(path)
+    if teacher:
+        pol = _TeacherActor(pol, base)
     seeds = [world_seed(99, 1000 + i) for i in range(trials)]
     out = {"scheme": pol.manifest["scheme"]}
     for label, field, factor in conditions():
@@ -123,13 +140,19 @@ def _md(rep: dict) -> str:
          "| policy | " + " | ".join(_label(*c) for c in conds) + " |",
          "|---" * (len(conds) + 1) + "|"]
     for path, r in rep["policies"].items():
-        L.append(f"| `{path}` | " + " | ".join(
+        name = (f"teacher of `{path[len('teacher of '):]}`" if path.startswith("teacher of ")
+                else f"`{path}`")
+        L.append(f"| {name} | " + " | ".join(
             " / ".join(f"{100 * r[c[0]][f]:.1f}" for f in FILTERS) for c in conds) + " |")
     L += ["", "Per scheme, mean +- sd over its seeds [%], " + " / ".join(FILTERS) + ":", "",
           "| scheme | " + " | ".join(_label(*c) for c in conds) + " |",
           "|---" * (len(conds) + 1) + "|"]
-    for scheme in sorted({r["scheme"] for r in rep["policies"].values()}):
-        rows = [r for r in rep["policies"].values() if r["scheme"] == scheme]
+    for scheme in sorted({r["scheme"] for k, r in rep["policies"].items()
+                          if not k.startswith("teacher of ")}):
+        rows = [r for k, r in rep["policies"].items()
+                if r["scheme"] == scheme and not k.startswith("teacher of ")]
+        if not rows:
+            continue
         cells = []
         for c in conds:
             cells.append(" / ".join(
@@ -142,26 +165,46 @@ def _md(rep: dict) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("policies", nargs="+")
+    ap.add_argument("policies", nargs="*")
     ap.add_argument("--trials", type=int, default=300)
     ap.add_argument("--out", type=Path, default=Path("benchmarks/transport_command_filters"))
     ap.add_argument("--workers", type=int, default=1, help="policies measured at once")
+    ap.add_argument("--teacher-of", nargs="+", default=[], metavar="POLICY",
+                    help="also measure these policies' own teachers (rows 'teacher of POLICY')")
+    ap.add_argument("--merge", action="store_true",
+                    help="keep what OUT.json holds (same --trials) and measure only the rest")
     a = ap.parse_args(argv)
     t0 = time.time()
-    rep = {"command": "python benchmarks/transport_command_filters.py " + " ".join(a.policies)
+    rows = {p: (p, False) for p in a.policies}
+    rows.update({f"teacher of {p}": (p, True) for p in a.teacher_of})
+    old = {}
+    if a.merge and a.out.with_suffix(".json").exists():
+        prev = json.loads(a.out.with_suffix(".json").read_text())
+        if prev.get("trials") == a.trials:
+            old = prev["policies"]
+    keys = list(old) + [k for k in rows if k not in old]
+    pols = [k for k in keys if not k.startswith("teacher of ")]
+    teach = [k[len("teacher of "):] for k in keys if k.startswith("teacher of ")]
+    rep = {"command": "python benchmarks/transport_command_filters.py " + " ".join(pols)
+           + (" --teacher-of " + " ".join(teach) if teach else "")
            + (f" --trials {a.trials}" if a.trials != 300 else "") + f" --out {a.out}",
            "git_commit": git_commit(Path(__file__).resolve().parents[1])[:7],
            "trials": a.trials, "filters": list(FILTERS), "policies": {}}
+    todo = [k for k in rows if k not in old]
+    jobs = [(rows[k][0], a.trials, rows[k][1]) for k in todo]
     if a.workers > 1:
         import multiprocessing as mp
         with mp.get_context("spawn").Pool(a.workers) as pool:
-            done = pool.starmap(measure, [(p, a.trials) for p in a.policies])
+            done = pool.starmap(measure, jobs)
     else:
-        done = [measure(p, a.trials) for p in a.policies]
-    for p, r in zip(a.policies, done):
-        rep["policies"][p] = r
-        print(p, {k: v for k, v in r.items() if k != "scheme"}, flush=True)
-    rep["minutes"] = (time.time() - t0) / 60
+        done = [measure(*j) for j in jobs]
+    got = dict(old, **dict(zip(todo, done)))
+    for k in keys:
+        rep["policies"][k] = got[k]
+        if k in todo:
+            print(k, {c: v for c, v in got[k].items() if c != "scheme"}, flush=True)
+    rep["minutes"] = (time.time() - t0) / 60 + sum(
+        [prev.get("minutes", 0)] if old else [])
     write_report(a.out, rep, _md(rep))
     return 0
 

@@ -46,3 +46,27 @@ def test_no_filter_is_the_policy_as_it_is():
     assert tcf.make_filter("none")(a, 0.1) is a
     assert {type(tcf.make_filter(n)).__name__ for n in tcf.FILTERS[1:]} == {"TurnLatch",
                                                                             "AccelLimit"}
+
+
+def test_merge_keeps_what_was_measured_and_the_command_names_every_row(tmp_path, monkeypatch):
+    import json
+    pol = str(ROOT / "policies" / "transport_ours")
+    out = tmp_path / "cf"
+    calls = []
+    real = tcf.measure
+
+    def counting(path, trials, teacher=False):
+        calls.append((path, teacher))
+        return real(path, trials, teacher)
+    monkeypatch.setattr(tcf, "measure", counting)
+    assert tcf.main([pol, "--trials", "1", "--out", str(out)]) == 0
+    assert tcf.main(["--teacher-of", pol, "--trials", "1", "--out", str(out), "--merge"]) == 0
+    assert calls == [(pol, False), (pol, True)]            # the policy was not measured again
+    rep = json.loads(out.with_suffix(".json").read_text())
+    assert list(rep["policies"]) == [pol, f"teacher of {pol}"]
+    assert rep["command"].endswith(f"{pol} --teacher-of {pol} --trials 1 --out {out}")
+    for r in rep["policies"].values():
+        assert set(r) == {"scheme", "nominal", "mass", "ground_friction"}
+        assert all(set(c) == set(tcf.FILTERS) for k, c in r.items() if k != "scheme")
+    md = out.with_suffix(".md").read_text()
+    assert f"| teacher of `{pol}` |" in md and "| ours (1) |" in md
