@@ -168,6 +168,12 @@ def test_teacher_eval_takes_teacher_parameters_into_its_rollouts_and_report(tmp_
     assert doc["params"]["talk_range"] == 10.0 and doc["params"]["brake_acc"] == 0.5
     assert "--teacher-set talk_range=10 brake_acc=0.5" in doc["command"]
     assert dflt["results"][0]["alpha_on_share"] < 0.5 < doc["results"][0]["alpha_on_share"]
+    # C: full keeps both directed links on at every step, rounds_for(full) rounds each
+    from etcc_agent.core.consensus import rounds_for
+    task = load_task("transport")
+    rounds = rounds_for("full", task.control.dT, task.control.dt)
+    assert dflt["results"][0]["C"] == pytest.approx(3 * 2 * rounds)
+    assert "| C |" in (tmp_path / "d.md").read_text()
 
 
 def test_route_takes_the_preferred_way_round_unless_the_other_is_shorter_by_the_margin(task):
@@ -271,6 +277,27 @@ def test_talks_while_stuck_within_its_range(task):
     assert alpha() == -1.0
     assert alpha(talk_stuck_range=0.3) == 1.0
     assert alpha(0.3, talk_stuck_range=0.3, stuck_speed=0.1) == -1.0
+
+
+def test_a_lone_push_on_a_stuck_payload_calls_the_partner_with_talk_push_stuck(task):
+    # an agent touching the base: silent by default (alpha -1 while touching); with
+    # talk_push_stuck it asks while the payload is stuck, and not once it moves
+    agent = (2.5 - 0.32659863 - task.agent.radius, 2.5 + 0.11)
+    goal = (3.3, 2.5)
+
+    def alpha(speed=0.0, **kw):
+        o = _obs((2.5, 2.5), agent, 0.0, goal)
+        o[OBS_INDEX["v_x"]] = speed
+        return TransportTeacher(task, **kw).act_one(o, goal, 0.0)[2]
+
+    assert alpha() == -1.0
+    assert alpha(talk_push_stuck=True, stuck_speed=0.1) == 1.0
+    assert alpha(0.3, talk_push_stuck=True, stuck_speed=0.1) == -1.0
+    # the push itself is the same either way
+    o = _obs((2.5, 2.5), agent, 0.0, goal)
+    assert (TransportTeacher(task).act_one(o, goal, 0.0)[:2]
+            == TransportTeacher(task, talk_push_stuck=True, stuck_speed=0.1).act_one(
+                o, goal, 0.0)[:2])
 
 
 def test_drift_steering_shifts_the_push_slots_against_the_payloads_drift(task):

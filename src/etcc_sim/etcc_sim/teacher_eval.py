@@ -54,7 +54,7 @@ def scaled(task, cond: str):
 
 def rollout(task, teacher, scheme: str, seeds, steps: int, batch: int = 50) -> dict:
     """Run the teacher on ``seeds``; per-episode final error, first arrival and talk rate."""
-    final, first, talk, both = [], [], [], []
+    final, first, talk, both, msgs = [], [], [], [], []
     for i in range(0, len(seeds), batch):
         ss = seeds[i:i + batch]
         env = BatchEnv(task, n_envs=len(ss), scheme=scheme)
@@ -63,6 +63,7 @@ def rollout(task, teacher, scheme: str, seeds, steps: int, batch: int = 50) -> d
         arrive = np.full(len(ss), np.nan)
         n_talk = np.zeros(len(ss))
         n_both = np.zeros(len(ss))
+        n_msgs = np.zeros(len(ss))
         for t in range(steps):
             a = teacher.act(obs, st["goal_pos"][:, None, :], st["goal_yaw"][:, None])
             n_talk += (a[..., 2] >= 0).mean(-1)
@@ -71,10 +72,12 @@ def rollout(task, teacher, scheme: str, seeds, steps: int, batch: int = 50) -> d
             arrive = np.where(np.isnan(arrive) & (en <= task.success.position_tol), (t + 1) *
                               task.control.dT, arrive)
             n_both += (np.linalg.norm(st["f"], axis=-1) > 1.0).all(-1)
+            n_msgs += st["messages"]
         final += list(np.linalg.norm(st["e"][:, :2], axis=-1))
         first += list(arrive)
         talk += list(n_talk / steps)
         both += list(n_both / steps)
+        msgs += list(n_msgs)
     final = np.array(final)
     ok = final <= task.success.position_tol
     return {"episodes": len(seeds), "successes": int(ok.sum()), "success_rate": float(ok.mean()),
@@ -84,6 +87,7 @@ def rollout(task, teacher, scheme: str, seeds, steps: int, batch: int = 50) -> d
             else None,
             "alpha_on_share": float(np.mean(talk)),
             "both_pushing_share": float(np.mean(both)),
+            "C": float(np.mean(msgs)),
             "failed_seeds": [s for s, k in zip(seeds, ok) if not k]}
 
 
@@ -143,19 +147,22 @@ def main(argv=None) -> int:
              f"{res['seeds']} ({len(seeds)} episodes), never tuned on "
              "(gains chosen on 1000..1099).",
              "", "| condition | scheme | horizon [s] | success | median final error [m] | median "
-             "first arrival [s] | alpha >= 0 share | both pushing share |",
-             "|---|---|---|---|---|---|---|---|"]
+             "first arrival [s] | alpha >= 0 share | both pushing share | C |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in res["results"]:
         fa = r["first_arrival_median_s"]
         horizon = r['steps'] * task.control.dT
         lines.append(f"| {r['condition']} | {r['scheme']} | {horizon:.0f} | {r['successes']}/"
                      f"{r['episodes']} = {100 * r['success_rate']:.1f} % | "
                      f"{r['final_error_median_m']:.3f} | {'-' if fa is None else f'{fa:.1f}'} | "
-                     f"{r['alpha_on_share']:.2f} | {r['both_pushing_share']:.2f} |")
+                     f"{r['alpha_on_share']:.2f} | {r['both_pushing_share']:.2f} | "
+                     f"{r['C']:.0f} |")
     lines += ["", "full: c_i is the pair's mean (the partner is visible to the rule); nocom: c_i "
               "is the agent's own force/torque. alpha >= 0 share: the teacher's own trigger "
-              "(near the payload, not yet pushing). condition: mass=F scales the payload's mass "
-              "and moment, friction=F its floor friction.", ""]
+              "(near the payload, not yet pushing). C: estimates sent in an episode (rounds x "
+              "links used, summed over its steps; `etcc evaluate`'s C for ours and full). "
+              "condition: mass=F "
+              "scales the payload's mass and moment, friction=F its floor friction.", ""]
     md_path.write_text("\n".join(lines))
     print(f"wrote {json_path} and .md")
     return 0

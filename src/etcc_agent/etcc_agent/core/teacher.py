@@ -198,6 +198,11 @@ class TeacherParams:
             the payload (not touching), if it is wider than ``talk_range``. It lets
             ``follow_partner_edge`` work under the ours scheme. 0: off. With 0.3 the teacher's
             alpha is on in about half the agent-steps.
+        talk_push_stuck: alpha = +1 also while the agent touches the payload and the payload is
+            stuck (``stuck_speed``): a lone push that does not move it calls the partner, whose
+            symmetric link then carries the pusher's force to it, so that
+            ``follow_partner_edge`` works under the ours scheme without talking all the way in.
+            False: off (the shipped teacher).
         steer_vel_gain: drift steering. The angle from the payload's velocity to the goal
             direction, times this gain, is added to the misalignment that ``steer_gain`` turns
             into a slot shift, while the payload moves faster than ``steer_vel_min`` [m/s]. It
@@ -242,6 +247,7 @@ class TeacherParams:
     steer_vel_gain: float = 0.0
     steer_vel_min: float = 0.05
     talk_stuck_range: float = 0.0
+    talk_push_stuck: bool = False
 
 
 @dataclass(slots=True)
@@ -380,7 +386,8 @@ class TransportTeacher:
         on_edge = hold and not turning and slots[pick][0] == touch_k
         hx, hy, speed, far = self._heading(sc, slots[pick], on_edge, turning)  # 5. travel
         near = gap < max(p.talk_range, p.talk_stuck_range if stuck else 0.0)
-        alpha = 1.0 if (not touching and near) else -1.0
+        alpha = 1.0 if ((not touching and near)
+                        or (p.talk_push_stuck and touching and stuck)) else -1.0
         v, w = self._command(sc, hx, hy, speed, far)
         return v, w, alpha
 
