@@ -14,7 +14,7 @@ grids:
   - trainer: train
     tasks: [transport]
     schemes: [ours]
-    seeds: [0, 1]         # seed 2 joins once transport_dagger_v5 seed 2 is exported
+    seeds: [0, 1, 2]
     preset: fast_guided_ego
     set: &set
       init_actor: policies/sweeps/transport_dagger_v5/transport_{scheme}_s{seed}/policy
