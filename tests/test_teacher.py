@@ -262,6 +262,14 @@ def test_follows_the_partners_edge_while_the_payload_is_stuck(task):
     assert t._partner_edge(sc) is None or t._partner_edge(sc) != 0
 
 
+def _alpha(task, agent, goal, speed=0.0, **kw):
+    """The teacher's alpha for an agent at ``agent`` beside the payload at (2.5, 2.5), yaw 0,
+    moving at ``speed`` along x."""
+    o = _obs((2.5, 2.5), agent, 0.0, goal)
+    o[OBS_INDEX["v_x"]] = speed
+    return TransportTeacher(task, **kw).act_one(o, goal, 0.0)[2]
+
+
 def test_talks_while_stuck_within_its_range(task):
     # talk_stuck_range widens the trigger while the payload is stuck: an agent 0.25 m from the
     # payload, not touching, asks with a 0.3 m range and not with the default (0.05 m), and not
@@ -270,9 +278,7 @@ def test_talks_while_stuck_within_its_range(task):
     goal = (3.3, 2.5)
 
     def alpha(speed=0.0, **kw):
-        o = _obs((2.5, 2.5), agent, 0.0, goal)
-        o[OBS_INDEX["v_x"]] = speed
-        return TransportTeacher(task, **kw).act_one(o, goal, 0.0)[2]
+        return _alpha(task, agent, goal, speed, **kw)
 
     assert alpha() == -1.0
     assert alpha(talk_stuck_range=0.3) == 1.0
@@ -286,9 +292,7 @@ def test_a_lone_push_on_a_stuck_payload_calls_the_partner_with_talk_push_stuck(t
     goal = (3.3, 2.5)
 
     def alpha(speed=0.0, **kw):
-        o = _obs((2.5, 2.5), agent, 0.0, goal)
-        o[OBS_INDEX["v_x"]] = speed
-        return TransportTeacher(task, **kw).act_one(o, goal, 0.0)[2]
+        return _alpha(task, agent, goal, speed, **kw)
 
     assert alpha() == -1.0
     assert alpha(talk_push_stuck=True, stuck_speed=0.1) == 1.0
