@@ -82,17 +82,14 @@ def make_filter(name: str):
             "accel_limit": AccelLimit()}[name]
 
 
-def success(task, pol, seeds, filt) -> np.ndarray:
-    """Within tolerance at the task's horizon, per world, with ``filt`` on the commands."""
-    from etcc_sim.env import BatchEnv
-    env = BatchEnv(task, n_envs=len(seeds), scheme=pol.manifest["scheme"])
-    obs = env.reset(seeds)
-    st = env.state
-    for _ in range(task.control.steps):
-        a = filt(np.asarray(pol.act(obs, st["goal_pos"], st["goal_yaw"]), float),
-                 task.control.dT)
-        obs, _, _, st = env.step(a)
-    return np.linalg.norm(st["e"][:, :2], axis=-1) <= task.success.position_tol
+def success(task, scheme: str, act, seeds, filt) -> np.ndarray:
+    """Within tolerance at the task's horizon, per world, with ``filt`` on ``act``'s commands
+    (``act(obs, state)``, ``transport_overlap.policy_act``/``teacher_act``)."""
+    from transport_horizon import errors_at
+    e = errors_at(task, seeds, scheme, lambda o, st: filt(np.asarray(act(o, st), float),
+                                                           task.control.dT),
+                  (task.control.steps * task.control.dT,))
+    return e[0] <= task.success.position_tol
 
 
 def conditions():
@@ -100,30 +97,20 @@ def conditions():
     return CONDITIONS
 
 
-class _TeacherActor:
-    """A policy's own teacher (``transport_overlap.teacher_of``) behind ``Policy.act``'s call."""
-
-    def __init__(self, pol, task):
-        from transport_overlap import teacher_of
-        self.manifest = {"scheme": pol.manifest["scheme"]}
-        self.t = teacher_of(pol.manifest, task)
-
-    def act(self, obs, goal_pos, goal_yaw):
-        return self.t.act(obs, goal_pos[:, None, :], np.asarray(goal_yaw)[:, None])
-
-
 def measure(path: str, trials: int, teacher: bool = False) -> dict:
     """Success per condition and filter of the policy at ``path`` (``teacher``: of its own
     teacher instead)."""
+    from transport_overlap import policy_act, teacher_act, teacher_of
     base = load_task("transport")
     pol = load_policy(path)
-    if teacher:
-        pol = _TeacherActor(pol, base)
+    scheme = pol.manifest["scheme"]
+    act = teacher_act(teacher_of(pol.manifest, base)) if teacher else policy_act(pol)
     seeds = [world_seed(99, 1000 + i) for i in range(trials)]
-    out = {"scheme": pol.manifest["scheme"]}
+    out = {"scheme": scheme}
     for label, field, factor in conditions():
         task = base.with_randomization(False) if field is None else scaled_task(base, field, factor)
-        out[label] = {f: float(success(task, pol, seeds, make_filter(f)).mean()) for f in FILTERS}
+        out[label] = {f: float(success(task, scheme, act, seeds, make_filter(f)).mean())
+                      for f in FILTERS}
     return out
 
 
@@ -151,8 +138,6 @@ def _md(rep: dict) -> str:
                           if not k.startswith("teacher of ")}):
         rows = [r for k, r in rep["policies"].items()
                 if r["scheme"] == scheme and not k.startswith("teacher of ")]
-        if not rows:
-            continue
         cells = []
         for c in conds:
             cells.append(" / ".join(
@@ -177,11 +162,11 @@ def main(argv=None) -> int:
     t0 = time.time()
     rows = {p: (p, False) for p in a.policies}
     rows.update({f"teacher of {p}": (p, True) for p in a.teacher_of})
-    old = {}
+    old, old_minutes = {}, 0.0
     if a.merge and a.out.with_suffix(".json").exists():
         prev = json.loads(a.out.with_suffix(".json").read_text())
         if prev.get("trials") == a.trials:
-            old = prev["policies"]
+            old, old_minutes = prev["policies"], prev.get("minutes", 0.0)
     keys = list(old) + [k for k in rows if k not in old]
     pols = [k for k in keys if not k.startswith("teacher of ")]
     teach = [k[len("teacher of "):] for k in keys if k.startswith("teacher of ")]
@@ -203,8 +188,7 @@ def main(argv=None) -> int:
         rep["policies"][k] = got[k]
         if k in todo:
             print(k, {c: v for c, v in got[k].items() if c != "scheme"}, flush=True)
-    rep["minutes"] = (time.time() - t0) / 60 + sum(
-        [prev.get("minutes", 0)] if old else [])
+    rep["minutes"] = (time.time() - t0) / 60 + old_minutes
     write_report(a.out, rep, _md(rep))
     return 0
 

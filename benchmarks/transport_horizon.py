@@ -51,7 +51,8 @@ def errors_at(task, seeds, scheme, act, horizons_s) -> np.ndarray:
 
 
 def measure(path: str, trials: int) -> dict:
-    from transport_overlap import teacher_of  # benchmarks/ is on sys.path when run as a script
+    # benchmarks/ is on sys.path when run as a script
+    from transport_overlap import policy_act, teacher_act, teacher_of
     base = load_task("transport")
     pol = load_policy(path)
     scheme = pol.manifest["scheme"]
@@ -61,12 +62,8 @@ def measure(path: str, trials: int) -> dict:
     for label, field, factor in CONDITIONS:
         task = base.with_randomization(False) if field is None else scaled_task(base, field, factor)
         tol = task.success.position_tol
-        e_s = errors_at(task, seeds, scheme,
-                        lambda o, st: np.asarray(pol.act(o, st["goal_pos"], st["goal_yaw"])),
-                        HORIZONS_S)
-        e_t = errors_at(task, seeds, scheme,
-                        lambda o, st: teacher.act(o, st["goal_pos"][:, None, :],
-                                                  st["goal_yaw"][:, None]), HORIZONS_S)
+        e_s = errors_at(task, seeds, scheme, policy_act(pol), HORIZONS_S)
+        e_t = errors_at(task, seeds, scheme, teacher_act(teacher), HORIZONS_S)
         out[label] = {"student": (e_s <= tol).mean(1).tolist(),
                       "teacher": (e_t <= tol).mean(1).tolist()}
     return out

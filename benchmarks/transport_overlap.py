@@ -96,6 +96,16 @@ def classify(student: dict, teacher: dict, tol: float) -> np.ndarray:
     return out
 
 
+def policy_act(pol):
+    """``act(obs, state)`` of a loaded policy, for the rollouts here and in the scripts beside."""
+    return lambda o, st: np.asarray(pol.act(o, st["goal_pos"], st["goal_yaw"]))
+
+
+def teacher_act(teacher):
+    """``act(obs, state)`` of a ``TransportTeacher`` (it takes the goal per agent)."""
+    return lambda o, st: teacher.act(o, st["goal_pos"][:, None, :], st["goal_yaw"][:, None])
+
+
 def teacher_of(manifest: dict, task) -> TransportTeacher:
     """The teacher a policy was trained from, by its manifest (see the module docstring)."""
     from dataclasses import fields
@@ -126,11 +136,8 @@ def measure(path: str, trials: int) -> dict:
     pol = load_policy(path)
     scheme = pol.manifest["scheme"]
     teacher = teacher_of(pol.manifest, task)
-    S = _run(task, seeds, scheme,
-             lambda o, st: np.asarray(pol.act(o, st["goal_pos"], st["goal_yaw"])), 2 * T)
-    Tt = _run(task, seeds, scheme,
-              lambda o, st: teacher.act(o, st["goal_pos"][:, None, :],
-                                        st["goal_yaw"][:, None]), 2 * T)
+    S = _run(task, seeds, scheme, policy_act(pol), 2 * T)
+    Tt = _run(task, seeds, scheme, teacher_act(teacher), 2 * T)
     kind = classify(S, Tt, tol)
     s, t = S["e"] <= tol, Tt["e"] <= tol
     ta = np.nan_to_num(Tt["arrive"], nan=np.inf)
