@@ -452,3 +452,39 @@ def test_every_shipped_sweep_file_resolves(name, tmp_path, capsys):
         init = r.overrides.get("init_actor")
         if init:
             assert (root / init / "manifest.yaml").is_file(), (r.name, init)
+
+
+def _one_seed_sweep(d, schemes):
+    runs = []
+    for scheme in schemes:
+        pol = d / f"transport_{scheme}_s0" / "policy"
+        pol.mkdir(parents=True)
+        (pol / "manifest.yaml").write_text("task: transport\n")
+        runs.append({"name": f"transport_{scheme}_s0", "task": "transport", "scheme": scheme,
+                     "seed": 0, "tag": "", "trainer": "train",
+                     "run_dir": f"transport_{scheme}_s0",
+                     "policy_dir": f"transport_{scheme}_s0/policy", "status": "done",
+                     "validation": {"metric": "m", "value": 0.5}})
+    (d / "sweep.json").write_text(json.dumps({"format": sw.SWEEP_INDEX_FORMAT, "runs": runs}))
+    return d
+
+
+def test_sweep_spec_takes_some_schemes_of_a_folder(tmp_path):
+    from etcc_training.curves import _done_runs
+    from etcc_training.evaluate import UsageError, sweep_seed_sets
+    assert sw.sweep_spec("a/b") == (Path("a/b"), None)
+    assert sw.sweep_spec("a/b:ours") == (Path("a/b"), frozenset({"ours"}))
+    assert sw.sweep_spec("a/b:full, nocom") == (Path("a/b"), frozenset({"full", "nocom"}))
+    assert sw.sweep_spec("a/b:c") == (Path("a/b:c"), None)     # not schemes: part of the path
+    new = _one_seed_sweep(tmp_path / "new", ["ours"])
+    old = _one_seed_sweep(tmp_path / "old", ["ours", "full", "nocom"])
+    both = sweep_seed_sets([str(new), str(old)], ["transport"])
+    assert len(both[("transport", "ours")]["dirs"]) == 2          # unfiltered: Ours of both
+    sets = sweep_seed_sets([str(new), f"{old}:full,nocom"], ["transport"])
+    assert sorted(sets) == [("transport", "full"), ("transport", "nocom"), ("transport", "ours")]
+    assert [p.parent.parent for p in sets[("transport", "ours")]["dirs"]] == [new.resolve()]
+    assert sets[("transport", "full")]["median"].parent.parent == old.resolve()
+    assert [s for s, _seed, _rd in _done_runs([str(new), f"{old}:full"], "transport")] \
+        == ["ours", "full"]
+    with pytest.raises(UsageError, match="no such directory"):
+        sweep_seed_sets([f"{tmp_path / 'gone'}:ours"], ["transport"])

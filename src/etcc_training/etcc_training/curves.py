@@ -35,12 +35,15 @@ COLORS = {"ours": "tab:green", "full": "tab:blue", "nocom": "tab:orange", "etc":
 
 def _done_runs(sweep_dirs, task: str):
     """``(scheme, seed, run dir)`` of every finished run of ``task`` in one sweep folder or a
-    list of them (each folder's index ``sweep.json``, by scheme and seed)."""
+    list of them (each folder's index ``sweep.json``, by scheme and seed; ``DIR:ours,full``
+    takes only those schemes, ``sweep.sweep_spec``)."""
+    from .sweep import sweep_spec
     dirs = [sweep_dirs] if isinstance(sweep_dirs, (str, Path)) else list(sweep_dirs)
-    for d in map(Path, dirs):
+    for d, only in map(sweep_spec, dirs):
         index = json.loads((d / "sweep.json").read_text())
         for r in sorted(index["runs"], key=lambda r: (r["scheme"], r["seed"])):
-            if Path(r["task"]).stem == task and r.get("status") == "done":
+            if (Path(r["task"]).stem == task and r.get("status") == "done"
+                    and (only is None or r["scheme"] in only)):
                 yield r["scheme"], int(r["seed"]), d / r["run_dir"]
 
 

@@ -766,17 +766,18 @@ def write_report(report: dict, out: Path) -> Path:
 def sweep_seed_sets(sweeps, tasks) -> dict:
     """``{(task, scheme): {"dirs": [policy dirs], "median": policy dir}}`` of the sweep folders
     (``training.sweep.seed_policies``; median by validation, ``sweep.median_seed``)."""
-    from .sweep import median_seed, seed_policies
+    from .sweep import median_seed, seed_policies, sweep_spec
     sets: dict = {}
-    for sd in sweeps:
-        if not Path(sd).is_dir():
-            raise UsageError(f"--sweep {sd}: no such directory")
+    for spec in sweeps:
+        sd, only = sweep_spec(spec)
+        if not sd.is_dir():
+            raise UsageError(f"--sweep {spec}: no such directory {sd}")
         try:
             found = seed_policies(sd)
         except (ValueError, OSError) as e:
-            raise UsageError(f"--sweep {sd}: {e}") from None
+            raise UsageError(f"--sweep {spec}: {e}") from None
         for (t, s), dirs in found.items():
-            if t in tasks:
+            if t in tasks and (only is None or s in only):
                 sets.setdefault((t, s), {"dirs": []})["dirs"] += list(dirs)
     for key, info in sets.items():
         try:
@@ -907,10 +908,11 @@ def _parser() -> argparse.ArgumentParser:
                     help="extra policy directories to compare (default: POLICIES/variants/*)")
     ap.add_argument("--update-manifests", action="store_true",
                     help="write the figures into each evaluated policy's manifest.yaml")
-    ap.add_argument("--sweep", action="append", default=[], metavar="DIR",
+    ap.add_argument("--sweep", action="append", default=[], metavar="DIR[:SCHEMES]",
                     help="a sweep folder (etcc sweep): every finished seed's policy is evaluated "
                          "at the training N and the report gives the spread over seeds and the "
-                         "median seed by validation (repeatable)")
+                         "median seed by validation (repeatable; DIR:ours or DIR:full,nocom takes "
+                         "only those schemes' runs from DIR)")
     ap.add_argument("--seed-trials", type=int, default=500,
                     help="M per seed policy of --sweep (default 500)")
     ap.add_argument("--ship-median", action="store_true",

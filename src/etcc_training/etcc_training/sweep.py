@@ -491,6 +491,21 @@ def read_index(sweep_dir) -> dict:
     return doc
 
 
+KNOWN_SCHEMES = ("ours", "full", "nocom", "etc", "random")
+
+
+def sweep_spec(spec) -> tuple[Path, frozenset | None]:
+    """``DIR`` or ``DIR:scheme[,scheme...]`` (as ``etcc evaluate --sweep`` takes it) ->
+    ``(DIR, schemes or None for all)``, so one report can take Ours from one sweep and Full and
+    Nocom from another. A suffix that is not a list of known schemes stays part of the path."""
+    text = str(spec)
+    head, sep, tail = text.rpartition(":")
+    names = [n.strip() for n in tail.split(",")] if sep else []
+    if head and names and all(n in KNOWN_SCHEMES for n in names):
+        return Path(head), frozenset(names)
+    return Path(text), None
+
+
 def seed_policies(sweep_dir, tag: str | None = None) -> dict:
     """``{(task, scheme): [policy dir, ...]}`` (absolute Paths, by seed) of the runs of a sweep
     that finished and hold a policy. ``tag``: only the runs with that tag ('' = untagged); with
