@@ -13,8 +13,9 @@ floor friction x0.6 / x1.3; `evaluate.scaled_task`, randomisation off), on valid
 run seed 99's range, episodes 1000.. (past the 100 DAgger validates on and the 100..299 of
 `transport_stalls.py`; never the evaluation seeds, so choosing a sweep by this does not tune the
 shipped evaluation). The same worlds for every policy and condition. Writes OUT.json and OUT.md:
-success within 0.1 m per policy and condition, and per group the mean and standard deviation
-over its seeds. A difference of two 300-trial rates near 90 % has a standard error of ~2.4 points.
+success within 0.1 m per policy and condition, C (Eq. (C)) on the nominal worlds, and per group
+the mean and standard deviation over its seeds. A difference of two 300-trial rates near 90 %
+has a standard error of ~2.4 points.
 `--workers 2` measures two policies at once (the same figures: each policy's worlds are fixed);
 `--title` names the comparison in OUT.md.
 """
@@ -51,6 +52,8 @@ def measure(path: str, trials: int) -> dict:
         task = base.with_randomization(False) if field is None else scaled_task(base, field, factor)
         res, _ = run_trials(task, pol, pol.manifest["scheme"], n, trials, seed_base=SEED_BASE)
         out[label] = float(res["success"].mean())
+        if field is None:                      # Eq. (C) on the nominal worlds (Full: 600)
+            out["C_nominal"] = float(np.mean(res["C"]))
     return out
 
 
@@ -61,17 +64,21 @@ def _md(report: dict) -> str:
          f"`{report['command']}` at {report['git_commit']}, {report['trials']} episodes per "
          "policy and condition on validation seeds (run 99, episodes "
          f"{report['episodes'][0]}..{report['episodes'][1]}), {report['minutes']:.0f} min.", "",
-         "Success within 0.1 m at 15 s [%]:", "",
-         "| group | policy | " + " | ".join(labels) + " |",
-         "|---" * (len(labels) + 2) + "|"]
+         "Success within 0.1 m at 15 s [%], and C (Eq. (C), the nominal worlds' mean; "
+         "Full's is 600):", "",
+         "| group | policy | " + " | ".join(labels) + " | C nominal |",
+         "|---" * (len(labels) + 3) + "|"]
     for g, rows in report["groups"].items():
         for path, r in rows.items():
+            c = f"{r['C_nominal']:.0f}" if "C_nominal" in r else "-"
             L.append(f"| {g} | `{path}` | " + " | ".join(f"{100 * r[k]:.1f}" for k in labels)
-                     + " |")
+                     + f" | {c} |")
         m = {k: np.array([r[k] for r in rows.values()]) for k in labels}
+        cs = [r["C_nominal"] for r in rows.values() if "C_nominal" in r]
+        c = f"**{np.mean(cs):.0f}** +- {np.std(cs):.0f}" if len(cs) == len(rows) else "-"
         L.append(f"| **{g}** | mean +- sd over {len(rows)} | "
                  + " | ".join(f"**{100 * v.mean():.1f}** +- {100 * v.std():.1f}"
-                              for v in m.values()) + " |")
+                              for v in m.values()) + f" | {c} |")
     return "\n".join(L) + "\n"
 
 
@@ -95,7 +102,8 @@ def main(argv=None) -> int:
         futs = [(name, p, pool.submit(measure, p, a.trials)) for name, p in jobs]
         for name, p, fut in futs:
             groups[name][p] = fut.result()
-            print(f"{name} {p}: " + ", ".join(f"{k} {100 * v:.1f} %"
+            print(f"{name} {p}: " + ", ".join(f"{k} {v:.0f}" if k == "C_nominal" else
+                                              f"{k} {100 * v:.1f} %"
                                               for k, v in groups[name][p].items()), flush=True)
     commit = git_commit(Path(__file__).resolve().parents[1])[:7]
     report = {"command": "python benchmarks/transport_randomize.py "
