@@ -297,6 +297,9 @@ def test_a_lone_push_on_a_stuck_payload_calls_the_partner_with_talk_push_stuck(t
     assert alpha() == -1.0
     assert alpha(talk_push_stuck=True, stuck_speed=0.1) == 1.0
     assert alpha(0.3, talk_push_stuck=True, stuck_speed=0.1) == -1.0
+    # talk_push_min_dist: the goal is 0.8 m away, so 0.5 keeps the call and 1.0 drops it
+    assert alpha(talk_push_stuck=True, stuck_speed=0.1, talk_push_min_dist=0.5) == 1.0
+    assert alpha(talk_push_stuck=True, stuck_speed=0.1, talk_push_min_dist=1.0) == -1.0
     # the push itself is the same either way
     o = _obs((2.5, 2.5), agent, 0.0, goal)
     assert (TransportTeacher(task).act_one(o, goal, 0.0)[:2]

@@ -203,6 +203,9 @@ class TeacherParams:
             symmetric link then carries the pusher's force to it, so that
             ``follow_partner_edge`` works under the ours scheme without talking all the way in.
             False: off (the shipped teacher).
+        talk_push_min_dist: ``talk_push_stuck`` only while the payload is farther than this
+            [m] from its goal. Near the goal the payload slows to a stop under the brake, so
+            "stuck" there is the brake, not a lone push that cannot move it. 0: anywhere.
         steer_vel_gain: drift steering. The angle from the payload's velocity to the goal
             direction, times this gain, is added to the misalignment that ``steer_gain`` turns
             into a slot shift, while the payload moves faster than ``steer_vel_min`` [m/s]. It
@@ -248,6 +251,7 @@ class TeacherParams:
     steer_vel_min: float = 0.05
     talk_stuck_range: float = 0.0
     talk_push_stuck: bool = False
+    talk_push_min_dist: float = 0.0
 
 
 @dataclass(slots=True)
@@ -387,7 +391,8 @@ class TransportTeacher:
         hx, hy, speed, far = self._heading(sc, slots[pick], on_edge, turning)  # 5. travel
         near = gap < max(p.talk_range, p.talk_stuck_range if stuck else 0.0)
         alpha = 1.0 if ((not touching and near)
-                        or (p.talk_push_stuck and touching and stuck)) else -1.0
+                        or (p.talk_push_stuck and touching and stuck
+                            and sc.dist > p.talk_push_min_dist)) else -1.0
         v, w = self._command(sc, hx, hy, speed, far)
         return v, w, alpha
 
