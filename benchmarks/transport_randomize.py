@@ -70,15 +70,13 @@ def _md(report: dict) -> str:
          "|---" * (len(labels) + 3) + "|"]
     for g, rows in report["groups"].items():
         for path, r in rows.items():
-            c = f"{r['C_nominal']:.0f}" if "C_nominal" in r else "-"
             L.append(f"| {g} | `{path}` | " + " | ".join(f"{100 * r[k]:.1f}" for k in labels)
-                     + f" | {c} |")
+                     + f" | {r['C_nominal']:.0f} |")
         m = {k: np.array([r[k] for r in rows.values()]) for k in labels}
-        cs = [r["C_nominal"] for r in rows.values() if "C_nominal" in r]
-        c = f"**{np.mean(cs):.0f}** +- {np.std(cs):.0f}" if len(cs) == len(rows) else "-"
+        cs = np.array([r["C_nominal"] for r in rows.values()])
         L.append(f"| **{g}** | mean +- sd over {len(rows)} | "
                  + " | ".join(f"**{100 * v.mean():.1f}** +- {100 * v.std():.1f}"
-                              for v in m.values()) + f" | {c} |")
+                              for v in m.values()) + f" | **{cs.mean():.0f}** +- {cs.std():.0f} |")
     return "\n".join(L) + "\n"
 
 

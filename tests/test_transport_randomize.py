@@ -25,7 +25,7 @@ def test_two_policies_five_conditions_and_C(tmp_path):
         assert set(r) == {c[0] for c in tr._conditions()} | {"C_nominal"}
         assert all(0.0 <= r[c[0]] <= 1.0 for c in tr._conditions())
     assert rows[str(nocom)]["C_nominal"] == 0.0          # Nocom never sends
-    assert rows[str(ours)]["C_nominal"] >= 0.0
+    assert rows[str(ours)]["C_nominal"] > 0.0            # Ours talks on its approach
     md = out.with_suffix(".md").read_text()
     assert "| C nominal |" in md and "mean +- sd over 2" in md
     mean_c = (rows[str(ours)]["C_nominal"] + rows[str(nocom)]["C_nominal"]) / 2

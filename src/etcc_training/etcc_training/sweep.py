@@ -491,17 +491,15 @@ def read_index(sweep_dir) -> dict:
     return doc
 
 
-KNOWN_SCHEMES = ("ours", "full", "nocom", "etc", "random")
-
-
 def sweep_spec(spec) -> tuple[Path, frozenset | None]:
     """``DIR`` or ``DIR:scheme[,scheme...]`` (as ``etcc evaluate --sweep`` takes it) ->
     ``(DIR, schemes or None for all)``, so one report can take Ours from one sweep and Full and
     Nocom from another. A suffix that is not a list of known schemes stays part of the path."""
+    from etcc_agent.core.trigger import SCHEMES
     text = str(spec)
     head, sep, tail = text.rpartition(":")
     names = [n.strip() for n in tail.split(",")] if sep else []
-    if head and names and all(n in KNOWN_SCHEMES for n in names):
+    if head and names and all(n in SCHEMES for n in names):
         return Path(head), frozenset(names)
     return Path(text), None
 
