@@ -65,11 +65,15 @@ def teacher_settings(task, pairs, flag: str = "--teacher-set") -> dict:
 
 def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layout: str,
             n_agents: int | None = None, randomize: bool = False):
-    """Episodes on ``seeds``; returns inputs [M, 12] (actor layout), labels [M, 3], success
+    """Episodes on ``seeds``; returns inputs [M, n_in] (actor layout), labels [M, 3], success
     [E] and per-episode figures: ``reward1`` (sum over steps of -||e||, Eq. (reward)'s first
     term, as train.py's progress.csv), ``error`` (final ||e||) and ``talk`` (share of
-    agent-steps whose executed alpha >= 0)."""
-    from etcc_agent.core.observation import policy_input
+    agent-steps whose executed alpha >= 0). A layout with the ``turn_latch`` memory
+    (``observation.MEMORY_LAYOUTS``) gets each agent's latch of its previous executed command,
+    and the teacher's labels (and its own actions, where it drives) keep that turn direction
+    (``teacher.hold_turn``)."""
+    from etcc_agent.core.observation import MEMORY_LAYOUTS, policy_input, turn_latch
+    from etcc_agent.core.teacher import hold_turn
     from etcc_sim.env import BatchEnv
     scale = np.array([task.agent.v_max, task.agent.w_max, 1.0])
     env = BatchEnv(task, n_envs=len(seeds), scheme=scheme, n_agents=n_agents, randomize=randomize)
@@ -79,10 +83,14 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
     use_teacher = rng.random(len(seeds)) < beta
     r1 = np.zeros(len(seeds))
     talk = np.zeros(len(seeds))
+    memory = layout in MEMORY_LAYOUTS
+    latch = np.zeros(obs.shape[:-1], np.float32) if memory else None
     for _ in range(task.control.steps):
         gp, gy = st["goal_pos"], st["goal_yaw"]
         lab = np.asarray(teacher.act(obs, gp[:, None, :], gy[:, None]), float)   # physical
-        x = policy_input(obs, gp, gy, layout)
+        if memory:
+            lab = hold_turn(lab, latch)
+        x = policy_input(obs, gp, gy, layout, latch=latch)
         X.append(x.reshape(-1, x.shape[-1]))
         Y.append((lab / scale).reshape(-1, 3))
         a = lab.copy()
@@ -91,6 +99,8 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
             a[~use_teacher] = pa[~use_teacher]
         talk += (a[..., 2] >= 0).mean(-1) / task.control.steps
         obs, _, _, st = env.step(a)
+        if memory:
+            latch = turn_latch(st["u"])
         r1 -= np.linalg.norm(st["e"], axis=-1)
     ok = np.asarray(task.success.check(st["e"]), bool)
     figs = {"reward1": r1, "error": np.linalg.norm(st["e"], axis=-1), "talk": talk}

@@ -9,7 +9,8 @@ where ``action = [u_v, u_w, alpha]`` is already scaled to the task's limits and 
 least ``e [B, 3]`` (error after the step), ``gamma [B, N, N]`` (the symmetric links that carried
 estimates this period), ``nbr [B, N, N]`` (the K-nearest mask), ``f [B, N, 2]``, ``tau [B, N]``
 (each agent's measured contact force/torque), ``c [B, N, 3]`` (the estimates after consensus),
-``payload_pos [B, 2]``, ``payload_yaw [B]``, ``agent_pos [B, N, 2]``, ``goal_pos [B, 2]``, and
+``payload_pos [B, 2]``, ``payload_yaw [B]``, ``agent_pos [B, N, 2]``, ``goal_pos [B, 2]``,
+``u [B, N, 2]`` (the executed, clipped command: what the ``turn_latch`` memory reads), and
 
     state() -> dict of the current state (``payload_pos``, ``payload_yaw``, ``goal_pos``,
                ``goal_yaw``, ``agent_pos``, ``agent_yaw``, ...) and ``e [B, 3]``

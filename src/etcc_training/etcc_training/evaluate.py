@@ -58,6 +58,7 @@ from pathlib import Path
 import numpy as np
 
 from etcc_agent.core import metrics
+from etcc_agent.core.observation import turn_latch
 from etcc_agent.core.policy import PolicyError, load_policy
 from etcc_agent.core.task import load_task
 
@@ -92,10 +93,15 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
         ok_hist = np.zeros((B, T), bool)
         rec = [] if len(recs) < record else None
         st = env.state()
+        # a policy with the turn_latch memory reads each agent's previous executed command
+        latch = np.zeros(obs.shape[:-1], np.float32) if getattr(policy, "memory", False) else None
         for t in range(T):
-            a = policy.act(obs, st["goal_pos"], st["goal_yaw"])
+            a = (policy.act(obs, st["goal_pos"], st["goal_yaw"]) if latch is None else
+                 policy.act(obs, st["goal_pos"], st["goal_yaw"], latch=latch))
             obs, _, info = env.step(a)
             st = info
+            if latch is not None:
+                latch = turn_latch(info["u"])
             g_hist[:, t] = np.asarray(info["gamma"], bool)
             ok_hist[:, t] = task.success.check(info["e"])
             if rec is not None:

@@ -81,14 +81,22 @@ def adam_kwargs(impl: str, device: torch.device) -> dict:
     raise ValueError(f"adam: {impl!r} not fused|foreach|single")
 
 
-class Actor(nn.Module):
-    """Shared actor: normalised ``o_i [.., 12] -> tanh [.., 3]``; holds the normaliser buffers."""
+def obs_dim(cfg) -> int:
+    """The actor's input length for ``cfg.obs_layout`` (``observation.LAYOUTS``; 12 if the
+    config names none)."""
+    from etcc_agent.core.observation import LAYOUTS
+    return len(LAYOUTS[getattr(cfg, "obs_layout", "world") or "world"])
 
-    def __init__(self, hidden: int = 64, layers: int = 4):
+
+class Actor(nn.Module):
+    """Shared actor: normalised ``o_i [.., n_in] -> tanh [.., 3]``; holds the normaliser buffers.
+    ``n_in``: the observation layout's length (12; 13 with the ``turn_latch`` memory)."""
+
+    def __init__(self, hidden: int = 64, layers: int = 4, n_in: int = OBS_DIM):
         super().__init__()
-        self.net = mlp(OBS_DIM, ACT_DIM, hidden, layers)
-        self.register_buffer("obs_mean", torch.zeros(OBS_DIM))
-        self.register_buffer("obs_std", torch.ones(OBS_DIM))
+        self.net = mlp(n_in, ACT_DIM, hidden, layers)
+        self.register_buffer("obs_mean", torch.zeros(n_in))
+        self.register_buffer("obs_std", torch.ones(n_in))
 
     def normalize(self, obs: torch.Tensor) -> torch.Tensor:
         return ((obs - self.obs_mean) / self.obs_std).clamp(-OBS_CLIP, OBS_CLIP)
@@ -101,9 +109,10 @@ class Actor(nn.Module):
 class Critic(nn.Module):
     """Ego-centric centralised critic for a fixed N (one or two Q heads)."""
 
-    def __init__(self, n_agents: int, hidden: int = 64, layers: int = 4, twin: bool = False):
+    def __init__(self, n_agents: int, hidden: int = 64, layers: int = 4, twin: bool = False,
+                 n_in: int = OBS_DIM):
         super().__init__()
-        d = n_agents * (OBS_DIM + ACT_DIM)
+        d = n_agents * (n_in + ACT_DIM)
         self.q1 = mlp(d, 1, hidden, layers)
         self.q2 = mlp(d, 1, hidden, layers) if twin else None
         idx = [[i] + [j for j in range(n_agents) if j != i] for i in range(n_agents)]
@@ -159,7 +168,8 @@ class RunningNorm:
 
 
 class ReplayBuffer:
-    """Joint transitions ``(o [N,12], a [N,3], r [N], o' [N,12])`` in a float32 ring buffer.
+    """Joint transitions ``(o [N,D], a [N,3], r [N], o' [N,D])`` in a float32 ring buffer
+    (``D = obs_dim``, the actor layout's length: 12, or 13 with the ``turn_latch`` memory).
 
     Episodes end by the time limit only (no terminal states), so targets always bootstrap.
     All fields live in one row store ``data [cap, D]`` (row: ``o | o' | a | r | guided |
@@ -169,9 +179,9 @@ class ReplayBuffer:
     the state (``TrainConfig.bc_target = "teacher"``: the teacher's action at every state).
     """
 
-    def __init__(self, capacity: int, n_agents: int):
-        self.cap, self.n = int(capacity), n_agents
-        n, no, na = n_agents, n_agents * OBS_DIM, n_agents * ACT_DIM
+    def __init__(self, capacity: int, n_agents: int, obs_dim: int = OBS_DIM):
+        self.cap, self.n, self.obs_dim = int(capacity), n_agents, int(obs_dim)
+        n, no, na = n_agents, n_agents * self.obs_dim, n_agents * ACT_DIM
         self.cols = {"obs": (0, no), "nxt": (no, 2 * no), "act": (2 * no, 2 * no + na),
                      "rew": (2 * no + na, 2 * no + na + n), "guided": (2 * no + na + n,
                                                                2 * no + na + n + 1),
@@ -188,8 +198,8 @@ class ReplayBuffer:
         [., N, 3])`` of the rows ``a [., D]`` (numpy or torch), without copies."""
         n, c = self.n, self.cols
         lead = tuple(a.shape[:-1])
-        return (a[..., slice(*c["obs"])].reshape(lead + (n, OBS_DIM)),
-                a[..., slice(*c["nxt"])].reshape(lead + (n, OBS_DIM)),
+        return (a[..., slice(*c["obs"])].reshape(lead + (n, self.obs_dim)),
+                a[..., slice(*c["nxt"])].reshape(lead + (n, self.obs_dim)),
                 a[..., slice(*c["act"])].reshape(lead + (n, ACT_DIM)),
                 a[..., slice(*c["rew"])],
                 a[..., c["guided"][0]],
@@ -249,8 +259,10 @@ class MADDPG:
 
     def __init__(self, n_agents: int, cfg, device: torch.device):
         self.cfg, self.n, self.device = cfg, n_agents, device
-        self.actor = Actor(cfg.hidden, cfg.layers).to(device)
-        self.critic = Critic(n_agents, cfg.hidden, cfg.layers, cfg.twin_critic).to(device)
+        self.n_in = obs_dim(cfg)
+        self.actor = Actor(cfg.hidden, cfg.layers, self.n_in).to(device)
+        self.critic = Critic(n_agents, cfg.hidden, cfg.layers, cfg.twin_critic,
+                             self.n_in).to(device)
         self.actor_t = copy.deepcopy(self.actor).requires_grad_(False)
         self.critic_t = copy.deepcopy(self.critic).requires_grad_(False)
         self.adam = adam_kwargs(getattr(cfg, "adam", "fused"), device)
@@ -259,7 +271,7 @@ class MADDPG:
         self._pa, self._pc = list(self.actor.parameters()), list(self.critic.parameters())
         self._pa_t, self._pc_t = list(self.actor_t.parameters()), list(self.critic_t.parameters())
         self._foreach = device.type in ("cpu", "cuda")
-        self.norm = RunningNorm()
+        self.norm = RunningNorm(self.n_in)
         self.n_updates = 0
         self.last = {"q_loss": float("nan"), "pi_loss": float("nan")}
 

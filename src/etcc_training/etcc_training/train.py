@@ -244,7 +244,7 @@ def _start_run(cfg, run_dir: Path, resume: bool, command: str) -> _Run:
     from etcc_agent.core.task import load_task
 
     from .envs import make_env
-    from .maddpg import MADDPG, ReplayBuffer
+    from .maddpg import MADDPG, ReplayBuffer, obs_dim
 
     run_dir.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(cfg.threads)
@@ -255,7 +255,7 @@ def _start_run(cfg, run_dir: Path, resume: bool, command: str) -> _Run:
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng([cfg.seed, 0xE7CC])
     run = _Run(cfg, run_dir, task, N, dev, rng, MADDPG(N, cfg, dev),
-               ReplayBuffer(cfg.buffer_size, N))
+               ReplayBuffer(cfg.buffer_size, N, obs_dim(cfg)))
     resuming = resume and run.ckpt_path.exists()
     if cfg.init_actor and not resuming:
         init_actor_from(run.agent, cfg, Path(cfg.init_actor))
@@ -398,11 +398,16 @@ class _Exploration:
 
 
 def _teacher_label(run: _Run, st: dict):
-    """``bc_target: teacher``: the teacher's action for every world, in actor units; else None."""
+    """``bc_target: teacher``: the teacher's action for every world, in actor units; else None.
+    With the ``turn_latch`` memory (``st["latch"]``) a turn on the spot keeps the latched
+    direction (``teacher.hold_turn``), as in DAgger."""
     if run.teacher is None or run.cfg.bc_target != "teacher":
         return None
     act = run.teacher.act(st["obs"], np.asarray(st["goal_pos"])[:, None, :],
                           np.asarray(st["goal_yaw"])[:, None])
+    if st.get("latch") is not None:
+        from etcc_agent.core.teacher import hold_turn
+        act = hold_turn(act, st["latch"])
     return np.clip(act / run.scale, -1.0, 1.0).astype(np.float32)
 
 
@@ -451,13 +456,17 @@ class _BatchStats:
 
 def _run_batch(run: _Run):
     """B episodes side by side over the task's horizon: act, step, store, learn. Returns their
-    ``_BatchStats`` and the last step's info."""
-    from etcc_agent.core.observation import policy_input
+    ``_BatchStats`` and the last step's info. A layout with the ``turn_latch`` memory gets each
+    agent's latch of its previous executed command (0 at the reset), in ``obs`` and ``nxt``
+    alike, so the replay holds what the actor read."""
+    from etcc_agent.core.observation import MEMORY_LAYOUTS, policy_input, turn_latch
     cfg, B, env = run.cfg, run.B, run.env
     t0 = time.time()
     raw = env.reset([world_seed(cfg.seed, run.episode + b) for b in range(B)])
-    st = dict(env.state(), obs=raw)
-    obs = policy_input(raw, st["goal_pos"], st["goal_yaw"], cfg.obs_layout)
+    memory = cfg.obs_layout in MEMORY_LAYOUTS
+    latch = np.zeros(raw.shape[:-1], np.float32) if memory else None
+    st = dict(env.state(), obs=raw, latch=latch)
+    obs = policy_input(raw, st["goal_pos"], st["goal_yaw"], cfg.obs_layout, latch=latch)
     run.t_env += time.time() - t0
     explore = _Exploration(cfg, run.task, run.episode, B, run.N, run.rng)
     stats = _BatchStats.zeros(B)
@@ -465,8 +474,10 @@ def _run_batch(run: _Run):
         a, label = _act(run, obs, st, explore)
         t0 = time.time()
         raw, rew, info = env.step(a * run.scale)
-        nxt = policy_input(raw, info["goal_pos"], info["goal_yaw"], cfg.obs_layout)
-        st = dict(info, obs=raw)
+        if memory:
+            latch = turn_latch(info["u"])
+        nxt = policy_input(raw, info["goal_pos"], info["goal_yaw"], cfg.obs_layout, latch=latch)
+        st = dict(info, obs=raw, latch=latch)
         run.t_env += time.time() - t0
         run.buf.add(obs, a, rew, nxt,
                     np.ones(B, np.float32) if label is not None else explore.guided, label)

@@ -50,17 +50,44 @@ EGO_ABS_LAYOUT = ("e_fwd", "e_left", "abs_e_yaw", "v_fwd", "v_left", "w",
 #: transport); ``check_layout`` refuses it elsewhere.
 EGO_TRIG_LAYOUT = ("e_fwd", "e_left", "sin_yaw_rel", "v_fwd", "v_left", "w",
                    "p_fwd", "p_left", "cos_yaw_rel", "c_Ffwd", "c_Fleft", "c_T")
+#: ``ego_trig`` plus one number of memory, ``turn_latch``: the direction of the agent's own
+#: previous *executed* command if that was a turn on the spot (``turn_latch``), else 0. The
+#: transport students stall where the teacher turns on the spot: its label is +-w_max, the fitted
+#: yaw rate has a zero between the two, and an agent that sits on it neither turns nor drives
+#: (docs/training.md, "What the students miss"). Knowing which way it was already turning lets
+#: the actor keep turning that way; the labels it is fitted to keep that direction too
+#: (``teacher.hold_turn``). Not the paper's o_i: an input of the agent's own past, nothing
+#: another agent would have to send. The caller keeps the memory (``Policy.act(..., latch=)``).
+EGO_TRIG_LATCH_LAYOUT = EGO_TRIG_LAYOUT + ("turn_latch",)
 LAYOUTS = {"world": OBS_LAYOUT, "ego": EGO_LAYOUT, "ego_abs": EGO_ABS_LAYOUT,
-           "ego_trig": EGO_TRIG_LAYOUT}
+           "ego_trig": EGO_TRIG_LAYOUT, "ego_trig_latch": EGO_TRIG_LATCH_LAYOUT}
+#: layouts with the ``turn_latch`` memory input: ``policy_input`` needs ``latch=``
+MEMORY_LAYOUTS = frozenset({"ego_trig_latch"})
+#: a command is a turn on the spot when ``|u_v| <`` this [m/s] and ``|u_w| >`` ``TURN_LATCH_W``
+TURN_LATCH_V = 0.05
+#: [rad/s], see ``TURN_LATCH_V``
+TURN_LATCH_W = 0.3
+
+
+def turn_latch(u) -> np.ndarray:
+    """The ``turn_latch`` input from the previous executed command ``u [..., >= 2]`` =
+    ``(u_v [m/s], u_w [rad/s], ...)`` in physical units: ``sign(u_w)`` where that command was a
+    turn on the spot (``|u_v| < TURN_LATCH_V`` and ``|u_w| > TURN_LATCH_W``), else 0. float32
+    ``[...]``. At the start of an episode, and after a stop, the previous command is (0, 0)."""
+    u = np.asarray(u, dtype=np.float64)
+    if u.shape[-1:] == () or u.shape[-1] < 2:
+        raise ValueError(f"turn_latch needs commands [..., >= 2], got shape {u.shape}")
+    spot = (np.abs(u[..., 0]) < TURN_LATCH_V) & (np.abs(u[..., 1]) > TURN_LATCH_W)
+    return np.where(spot, np.sign(u[..., 1]), 0.0).astype(np.float32)
 
 
 def check_layout(layout: str, task) -> None:
-    """ValueError when policy input ``layout`` cannot serve ``task`` (unknown, or ``ego_trig``
-    for a task whose goal tracks the yaw: that layout has no ``e_yaw``)."""
+    """ValueError when policy input ``layout`` cannot serve ``task`` (unknown, or ``ego_trig`` /
+    ``ego_trig_latch`` for a task whose goal tracks the yaw: they have no ``e_yaw``)."""
     if layout not in LAYOUTS:
         raise ValueError(f"unknown observation layout {layout!r} (known: {sorted(LAYOUTS)})")
-    if layout == "ego_trig" and task.goal.track_yaw:
-        raise ValueError(f"observation layout 'ego_trig' has no e_yaw, and task {task.name!r} "
+    if layout in ("ego_trig", "ego_trig_latch") and task.goal.track_yaw:
+        raise ValueError(f"observation layout {layout!r} has no e_yaw, and task {task.name!r} "
                          "controls the yaw (goal.track_yaw: true)")
 
 
@@ -73,7 +100,8 @@ def layout_name(columns) -> str | None:
     return None
 
 
-def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np.ndarray:
+def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world",
+                 latch=None) -> np.ndarray:
     """The actor's input for ``layout`` from world observations ``obs [..., N, 12]`` (or one
     ``[12]``) and the goal (``goal_pos [..., 2]``, ``goal_yaw [...]``, shared by the N agents).
 
@@ -82,7 +110,9 @@ def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np
     (payload centroid seen from the agent), ``wrap(theta - yaw_i)``, ``R_i c_F``, ``c_T``.
     ``ego_abs`` (``EGO_ABS_LAYOUT``): ``ego`` with ``|e_yaw|`` in place of ``e_yaw``. ``ego_trig``
     (``EGO_TRIG_LAYOUT``): ``ego`` with ``sin(theta - yaw_i)`` in place of ``e_yaw`` and
-    ``cos(theta - yaw_i)`` in place of ``yaw_rel``. float32.
+    ``cos(theta - yaw_i)`` in place of ``yaw_rel``. ``ego_trig_latch``: ``ego_trig`` and then
+    ``latch [..., N]`` (or ``[]`` for one ``[12]``), the agents' ``turn_latch`` of their previous
+    executed commands; required for that layout, ignored by the others. float32.
     """
     x = np.asarray(obs, dtype=np.float32)
     if x.shape[-1:] != (OBS_DIM,):
@@ -93,6 +123,16 @@ def policy_input(obs, goal_pos=None, goal_yaw=None, layout: str = "world") -> np
         raise ValueError(f"unknown observation layout {layout!r} (known: {sorted(LAYOUTS)})")
     if goal_pos is None or goal_yaw is None:
         raise ValueError(f"the {layout!r} observation layout needs the goal (goal_pos, goal_yaw)")
+    if layout in MEMORY_LAYOUTS:
+        if latch is None:
+            raise ValueError(f"the {layout!r} observation layout needs latch= (the agents' "
+                             "turn_latch of their previous executed commands; 0 at the start)")
+        lat = np.asarray(latch, dtype=np.float32)
+        if lat.shape != x.shape[:-1]:
+            raise ValueError(f"latch must have shape {x.shape[:-1]} (obs without its last "
+                             f"dimension), got {lat.shape}")
+        base = policy_input(x, goal_pos, goal_yaw, "ego_trig")
+        return np.concatenate([base, lat[..., None]], axis=-1)
     single = x.ndim == 1
     if single:
         x = x[None]

@@ -15,10 +15,13 @@ network: {hidden: [64, 64, 64, 64], activation: relu, output_activation: tanh}
 training: {...}   evaluation: {...}     # provenance, not needed for inference
 ```
 
-``Policy.act(obs[..., 12], goal_pos, goal_yaw) -> [..., 3]``: ``obs`` is always the world-frame
-observation (``OBS_LAYOUT``, what the env and the agent node build); a policy whose manifest names
-the ``ego`` layout re-expresses it first with ``observation.policy_input`` (which needs the goal).
-Then ``x = clip((input - mean) / std, -clip, clip)``, the MLP,
+``Policy.act(obs[..., 12], goal_pos, goal_yaw, latch=None) -> [..., 3]``: ``obs`` is always the
+world-frame observation (``OBS_LAYOUT``, what the env and the agent node build); a policy whose
+manifest names the ``ego`` layout re-expresses it first with ``observation.policy_input`` (which
+needs the goal). A layout with memory (``observation.MEMORY_LAYOUTS``: ``ego_trig_latch``, one
+more input than the 12) also needs ``latch``, ``observation.turn_latch`` of each agent's previous
+executed command; the caller keeps that memory (``Policy.memory``) and the policy stays a pure
+function. Then ``x = clip((input - mean) / std, -clip, clip)``, the MLP,
 ``tanh``, times ``scale``. ``load_policy`` raises ``PolicyError`` (a ``ValueError``) naming the file
 and the problem for: a missing or unreadable file, a truncated/corrupt npz, a missing array, array
 shapes that disagree with the manifest, an observation layout that is none of
@@ -35,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .observation import LAYOUTS, OBS_DIM, layout_name, policy_input
+from .observation import LAYOUTS, MEMORY_LAYOUTS, OBS_DIM, layout_name, policy_input
 
 __all__ = ["Policy", "PolicyError", "load_policy", "save_policy", "ACTION_LAYOUT", "FORMAT"]
 
@@ -67,14 +70,22 @@ class Policy:
     def scheme(self) -> str:
         return str(self.manifest.get("scheme"))
 
-    def act(self, obs, goal_pos=None, goal_yaw=None) -> np.ndarray:
+    @property
+    def memory(self) -> bool:
+        """True when ``act`` needs ``latch=`` (the layout has the ``turn_latch`` input)."""
+        return self.layout in MEMORY_LAYOUTS
+
+    def act(self, obs, goal_pos=None, goal_yaw=None, latch=None) -> np.ndarray:
         """``obs [..., 12]`` (world ``OBS_LAYOUT``) -> ``[..., 3]`` = ``(u_v, u_w, alpha)`` scaled
         to the task's limits (alpha in [-1, 1]). The goal (``goal_pos [..., 2]``, ``goal_yaw
-        [...]`` without the agent axis) is needed by ``ego`` policies only. Computed in float32."""
+        [...]`` without the agent axis) is needed by ``ego`` policies only; ``latch [...]``
+        (``observation.turn_latch`` of the previous executed commands, 0 at the start) by a
+        ``memory`` policy only, and ignored otherwise. Computed in float32."""
         x = np.asarray(obs, dtype=np.float32)
         if x.shape[-1:] != (OBS_DIM,):
             raise ValueError(f"obs must have last dimension {OBS_DIM}, got shape {x.shape}")
-        x = policy_input(x, goal_pos, goal_yaw, self.layout)
+        x = policy_input(x, goal_pos, goal_yaw, self.layout,
+                         latch=latch if self.memory else None)
         x = np.clip((x - self.obs_mean) / self.obs_std, -self.obs_clip, self.obs_clip)
         last = len(self.weights) - 1
         for i, (W, b) in enumerate(self.weights):
@@ -153,8 +164,8 @@ def load_policy(path) -> Policy:
     alay = tuple((man.get("action") or {}).get("layout") or ())
     if alay != ACTION_LAYOUT:
         _fail(man_path, f"action.layout {list(alay)} does not match {list(ACTION_LAYOUT)}")
-    mean = _vec(man_path, man, "observation", "mean", OBS_DIM)
-    std = _vec(man_path, man, "observation", "std", OBS_DIM)
+    mean = _vec(man_path, man, "observation", "mean", len(layout))
+    std = _vec(man_path, man, "observation", "std", len(layout))
     if np.any(std <= 0):
         _fail(man_path, f"observation.std: must be positive, got {std.tolist()}")
     clip = float((man.get("observation") or {}).get("clip", np.inf))
@@ -164,7 +175,7 @@ def load_policy(path) -> Policy:
     except (KeyError, TypeError, ValueError):
         _fail(man_path, "network.hidden: missing or not a list of integers")
     _check_network(man_path, man["network"], len(layout))
-    sizes = [OBS_DIM] + hidden + [len(ACTION_LAYOUT)]
+    sizes = [len(layout)] + hidden + [len(ACTION_LAYOUT)]
 
     try:
         with np.load(npz_path, allow_pickle=False) as z:

@@ -47,14 +47,32 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from .observation import OBS_INDEX
+from .observation import OBS_INDEX, TURN_LATCH_V, TURN_LATCH_W
 
-__all__ = ["TransportTeacher", "TeacherParams", "parse_overrides"]
+__all__ = ["TransportTeacher", "TeacherParams", "parse_overrides", "hold_turn"]
 
 _EX, _EY = OBS_INDEX["e_x"], OBS_INDEX["e_y"]
 _VX, _VY = OBS_INDEX["v_x"], OBS_INDEX["v_y"]
 _XI, _YI, _YAW = OBS_INDEX["x_i"], OBS_INDEX["y_i"], OBS_INDEX["yaw_i"]
 _CFX, _CFY, _CT = OBS_INDEX["c_Fx"], OBS_INDEX["c_Fy"], OBS_INDEX["c_T"]
+
+
+def hold_turn(actions, latch) -> np.ndarray:
+    """Labels for a student with the ``turn_latch`` memory (``observation.MEMORY_LAYOUTS``):
+    where a label ``actions [..., 3]`` (physical units: u_v [m/s], u_w [rad/s], alpha) is a turn
+    on the spot (``|u_v| < TURN_LATCH_V``, ``|u_w| > TURN_LATCH_W``) against the latched direction
+    ``latch [...]`` (+-1; 0: none), its yaw rate is turned round to that direction; everything
+    else is unchanged. A teacher's turn on the spot flips with the sign of a heading error near
+    180 deg; with this the labels keep one direction once a turn has begun, a function of the
+    student's input (its latch), so DAgger's and the fine-tune's labels stay consistent. The
+    teacher's own success is unchanged by it (benchmarks/dagger_turn_memory.md: 97.7 against
+    98.3 % on 300 validation worlds)."""
+    a = np.array(actions, dtype=float, copy=True)
+    d = np.broadcast_to(np.asarray(latch, dtype=float), a.shape[:-1])
+    spot = (np.abs(a[..., 0]) < TURN_LATCH_V) & (np.abs(a[..., 1]) > TURN_LATCH_W)
+    flip = spot & (d != 0) & (np.sign(a[..., 1]) != np.sign(d))
+    a[..., 1] = np.where(flip, np.sign(d) * np.abs(a[..., 1]), a[..., 1])
+    return a
 
 
 def parse_overrides(params_type, pairs, flag: str = "--teacher-set") -> dict:
