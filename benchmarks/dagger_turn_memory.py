@@ -29,8 +29,9 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from etcc_agent.core.observation import policy_input
+from etcc_agent.core.observation import policy_input, turn_latch
 from etcc_agent.core.task import load_task
+from etcc_agent.core.teacher import hold_turn
 from etcc_sim.env import BatchEnv
 from etcc_training.dagger import fit, make_teacher, teacher_settings
 from etcc_training.train import world_seed
@@ -40,21 +41,10 @@ TS = ("follow_partner_edge=true k_heading=4.1361 turn_deg=106.6325 hold_deg=89.2
       "turn_apex=0.816 turn_base=0.1115 margin=0.0342 standoff=0.0919 brake_acc=0.6413 "
       "stop_dist=0.0063 v_min_push=0.0998 edge_hyst_deg=42.1691 steer_vel_gain=-0.6606 "
       "stuck_speed=0.0986 partner_force=1.771 talk_stuck_range=0.0125").split()
-SPOT_V, SPOT_W = 0.05, 0.3
-
-
-def latch_state(prev):
-    """d [B, N] from the previous executed command [B, N, 3] (physical units)."""
-    spot = (np.abs(prev[..., 0]) < SPOT_V) & (np.abs(prev[..., 1]) > SPOT_W)
-    return np.where(spot, np.sign(prev[..., 1]), 0.0)
-
-
-def latched(lab, d):
-    lab = lab.copy()
-    spot = (np.abs(lab[..., 0]) < SPOT_V) & (np.abs(lab[..., 1]) > SPOT_W)
-    flip = spot & (d != 0) & (np.sign(lab[..., 1]) != d)
-    lab[..., 1] = np.where(flip, d * np.abs(lab[..., 1]), lab[..., 1])
-    return lab
+# The memory and the labels are the core's since the layout ego_trig_latch shipped
+# (observation.turn_latch, teacher.hold_turn: the same thresholds, 0.05 m/s and 0.3 rad/s).
+latch_state = turn_latch
+latched = hold_turn
 
 
 class Agent:

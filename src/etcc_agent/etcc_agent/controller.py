@@ -67,10 +67,19 @@ class PolicyDriver:
             raise ControllerError(f"{path}: {e}") from None
         self.name = path.name
         self.scheme = man.get("scheme")
+        #: the policy reads the turn_latch memory: the caller passes the last command it sent
+        self.memory = self._pol.memory
 
-    def act(self, obs, goal) -> np.ndarray:
-        return np.asarray(self._pol.act(np.asarray(obs, dtype=np.float32), goal[0], goal[1]),
-                          dtype=float).reshape(-1)
+    def act(self, obs, goal, prev_cmd=None) -> np.ndarray:
+        """One agent's ``(u_v, u_w, alpha)``. A ``memory`` policy also reads ``prev_cmd``, the
+        ``(u_v, u_w)`` this robot was last commanded ((0, 0) at the start and after a stop;
+        None counts as that), through ``observation.turn_latch``."""
+        latch = None
+        if self.memory:
+            from etcc_agent.core.observation import turn_latch
+            latch = turn_latch(np.zeros(2) if prev_cmd is None else prev_cmd)
+        return np.asarray(self._pol.act(np.asarray(obs, dtype=np.float32), goal[0], goal[1],
+                                        latch=latch), dtype=float).reshape(-1)
 
 
 def policy_dirs() -> list[Path]:

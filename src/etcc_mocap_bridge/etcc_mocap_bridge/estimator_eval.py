@@ -93,6 +93,7 @@ def run_episode(task, n, seed, *, policy=None, scheme="ours", feed="true", noise
     links = 0
     true_w, est_w = [], []
     ok_T = False
+    u = np.zeros((n, 2))          # the executed command, for a policy with the turn_latch memory
     for _ in range(task.control.steps):
         if policy is None:
             a = ctl.act(st.payload_pos, st.payload_yaw, st.goal_pos, st.goal_yaw, st.agent_pos,
@@ -101,7 +102,8 @@ def run_episode(task, n, seed, *, policy=None, scheme="ours", feed="true", noise
             obs = observation.build(st.payload_pos, st.payload_yaw, st.payload_vel,
                                     st.payload_omega, st.goal_pos, st.goal_yaw, st.agent_pos,
                                     st.agent_yaw, c, task.goal.yaw_symmetry)
-            a = np.asarray(policy.act(obs, st.goal_pos, st.goal_yaw), float)
+            latch = observation.turn_latch(u) if getattr(policy, "memory", False) else None
+            a = np.asarray(policy.act(obs, st.goal_pos, st.goal_yaw, latch=latch), float)
         u = world.clip(a[:, :2])
         st = world.step(u)
         f_e, tau_e, _ = est.update(st.t, *_measure(st, n, meas_rng, noise), u)

@@ -883,7 +883,11 @@ class ControlStep:
                 INVALID_INPUT, f"non-finite observation fields {observation.nonfinite_fields(obs)}"
             )
             return
-        action = np.asarray(self.controller.act(obs, goal), dtype=float).reshape(-1)
+        if getattr(self.controller, "memory", False):  # turn_latch: the last command sent
+            action = self.controller.act(obs, goal, prev_cmd=self.last_cmd)
+        else:
+            action = self.controller.act(obs, goal)
+        action = np.asarray(action, dtype=float).reshape(-1)
         if action.shape != (3,) or not np.all(np.isfinite(action)):
             self._stop(INVALID_OUTPUT, f"controller returned {action!r}")
             return
