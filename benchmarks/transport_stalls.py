@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 
 import numpy as np
+from transport_overlap import policy_act
 
 from etcc_agent.core.observation import OBS_INDEX as I
 from etcc_agent.core.policy import load_policy
@@ -37,7 +38,7 @@ def main(paths) -> None:
         e0 = np.linalg.norm(obs[:, 0, exy], axis=-1)
         diff = []
         for k in range(task.control.steps):
-            a = np.asarray(pol.act(obs, st["goal_pos"], st["goal_yaw"]))
+            a = policy_act(pol)(obs, st)
             if k >= task.control.steps - 50:
                 t = teacher.act(obs, st["goal_pos"][:, None, :], st["goal_yaw"][:, None])
                 diff.append(np.abs(a - t)[..., :2])
