@@ -1,0 +1,13 @@
+episodes: 2720
+env_steps: 408000
+gradient_updates: 6120
+wall_time_s: 1806.0
+stopped_by: episodes
+session:
+  seconds: 1.4
+  env_steps_per_s: 0.0
+  updates_per_s: 0.0
+  env_seconds: 0.0
+  update_seconds: 0.0
+  env_only_steps_per_s: 0.0
+  update_only_per_s: 0.0
