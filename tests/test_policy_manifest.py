@@ -63,5 +63,7 @@ def test_the_shipped_manifests_pass():
     dirs = [p.parent for p in root.glob("**/manifest.yaml")]
     assert dirs
     for d in dirs:
-        assert yaml.safe_load((d / "manifest.yaml").read_text())["network"]["inputs"] == 12
+        man = yaml.safe_load((d / "manifest.yaml").read_text())
+        # the layout's length: 12 inputs, 13 with the turn_latch memory (ego_trig_latch)
+        assert man["network"]["inputs"] == len(man["observation"]["layout"]), d
         load_policy(d)

@@ -147,9 +147,10 @@ training:
   device: cpu
   run_dir: runs/sweeps/transport_ft_v4/transport_full_s2
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft_v4 --ship-median --seed-trials
-    500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-24 21:30:02'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft_latch:ours --sweep policies/sweeps/transport_ft_v4:full,nocom
+    --ship-median --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers
+    2
+  time: '2026-12-25 07:43:05'
   seeds:
   - 1000000000
   - 1000000999

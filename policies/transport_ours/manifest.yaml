@@ -5,7 +5,7 @@ n_agents_trained: 2
 K_trained: 1
 task_file: transport.yaml
 observation:
-  name: ego_trig
+  name: ego_trig_latch
   layout:
   - e_fwd
   - e_left
@@ -19,32 +19,35 @@ observation:
   - c_Ffwd
   - c_Fleft
   - c_T
+  - turn_latch
   mean:
-  - 0.010435039177536964
-  - 0.0017898151418194175
-  - -0.011435503140091896
-  - 0.038737859576940536
-  - 0.00029014519532211125
-  - 0.0018151352414861321
-  - 0.1717134267091751
-  - -0.006403536070138216
-  - 0.050736892968416214
-  - 1.3930824995040894
-  - 0.005179964937269688
-  - 0.0021581179462373257
+  - 0.003759493352845311
+  - -0.0012388280592858791
+  - 0.0035653344821184874
+  - 0.03834763169288635
+  - 5.309994230628945e-05
+  - -0.001741949119605124
+  - 0.158203125
+  - 0.002595072379335761
+  - 0.0541827566921711
+  - 1.2229095697402954
+  - -0.005481166299432516
+  - -0.018266012892127037
+  - 0.007777777966111898
   std:
-  - 0.317424476146698
-  - 0.24932019412517548
-  - 0.7429867386817932
-  - 0.10878327488899231
-  - 0.029199719429016113
-  - 0.14047865569591522
-  - 0.27804166078567505
-  - 0.3467074930667877
-  - 0.6882517337799072
-  - 3.251598596572876
-  - 0.8679183721542358
-  - 0.48908308148384094
+  - 0.32478299736976624
+  - 0.25056084990501404
+  - 0.7363367676734924
+  - 0.10831397771835327
+  - 0.028266293928027153
+  - 0.13411913812160492
+  - 0.2918190062046051
+  - 0.35397499799728394
+  - 0.6951907873153687
+  - 2.8813586235046387
+  - 1.1752268075942993
+  - 0.43323206901550293
+  - 0.3724692463874817
   clip: 10.0
 action:
   layout:
@@ -65,27 +68,27 @@ network:
   - 256
   activation: relu
   output_activation: tanh
-  inputs: 12
+  inputs: 13
   outputs: 3
 training:
-  command: etcc train --task transport --scheme ours --seed 1 --preset fast_guided_ego --run-dir runs/sweeps/transport_ft_v4/transport_ours_s1
-    --set init_actor=policies/sweeps/transport_dagger_v4/transport_ours_s1/policy --set obs_layout=ego_trig
-    --set hidden=256 --set guide=teacher --set bc_target=teacher --set bc_alpha_weight=0.5 --set bc_weight=2.5
+  command: etcc train --task transport --scheme ours --seed 0 --preset fast_guided_ego --run-dir runs/sweeps/transport_ft_latch/transport_ours_s0
+    --set init_actor=policies/sweeps/transport_dagger_latch/transport_ours_s0/policy --set obs_layout=ego_trig_latch
+    --set hidden=256 --set guide=teacher --set bc_target=teacher --set bc_alpha_weight=1.0 --set bc_weight=2.5
     --set guide_episodes=10000000 --set guide_all_episodes=64 --set bc_pretrain_steps=0 --set n_envs=32
     --set batch_size=2048 --set update_every=4 --set updates_per_round=2 --set learning_starts=16384 --set
     lr_actor=0.0001 --set critic_warmup=2000 --set episodes=2720 --set max_minutes=40 --set 'teacher_set=follow_partner_edge=true
     k_heading=4.1361 turn_deg=106.6325 hold_deg=89.2318 cone_deg=19.8861 steer_gain=2.0492 steer_max=0.3275
     turn_release_dist=0.134 lateral=0.083 turn_apex=0.816 turn_base=0.1115 margin=0.0342 standoff=0.0919
     brake_acc=0.6413 stop_dist=0.0063 v_min_push=0.0998 edge_hyst_deg=42.1691 steer_vel_gain=-0.6606 stuck_speed=0.0986
-    partner_force=1.771 talk_stuck_range=0.0125'
+    partner_force=1.771 talk_stuck_range=0.0125 talk_push_stuck=true talk_push_min_dist=0.1'
   preset: fast_guided_ego
   config:
     task: transport
     scheme: ours
     n_agents: 0
     randomization: false
-    seed: 1
-    obs_layout: ego_trig
+    seed: 0
+    obs_layout: ego_trig_latch
     episodes: 2720
     max_minutes: 40.0
     hidden: 256
@@ -121,12 +124,13 @@ training:
     guide_all_episodes: 64
     bc_pretrain_steps: 0
     bc_target: teacher
-    bc_alpha_weight: 0.5
+    bc_alpha_weight: 1.0
     teacher_set: follow_partner_edge=true k_heading=4.1361 turn_deg=106.6325 hold_deg=89.2318 cone_deg=19.8861
       steer_gain=2.0492 steer_max=0.3275 turn_release_dist=0.134 lateral=0.083 turn_apex=0.816 turn_base=0.1115
       margin=0.0342 standoff=0.0919 brake_acc=0.6413 stop_dist=0.0063 v_min_push=0.0998 edge_hyst_deg=42.1691
-      steer_vel_gain=-0.6606 stuck_speed=0.0986 partner_force=1.771 talk_stuck_range=0.0125
-    init_actor: policies/sweeps/transport_dagger_v4/transport_ours_s1/policy
+      steer_vel_gain=-0.6606 stuck_speed=0.0986 partner_force=1.771 talk_stuck_range=0.0125 talk_push_stuck=true
+      talk_push_min_dist=0.1
+    init_actor: policies/sweeps/transport_dagger_latch/transport_ours_s0/policy
     bc_weight: 2.5
     bc_loss: mse
     device: auto
@@ -137,28 +141,29 @@ training:
   episodes: 2720
   env_steps: 408000
   gradient_updates: 6120
-  wall_time_s: 1719.8
-  seed: 1
+  wall_time_s: 2029.3
+  seed: 0
   train_world_seeds:
-  - 10000000
-  - 10002719
-  git_commit: 6e080609c23358ff46769a9956ba512345af0883
+  - 0
+  - 2719
+  git_commit: ae64dd9ed6bbc0cc0ac6f7822a72596eb70ebf43
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_ft_v4/transport_ours_s1
+  run_dir: runs/sweeps/transport_ft_latch/transport_ours_s0
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft_v4 --ship-median --seed-trials
-    500 --robustness --out results --force --merge --update-manifests --workers 2
-  time: '2026-12-24 21:30:02'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft_latch:ours --sweep policies/sweeps/transport_ft_v4:full,nocom
+    --ship-median --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers
+    2
+  time: '2026-12-25 07:43:05'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.044546
-  C: 113.612
-  success: 0.915
-  P: 7.903497
+  E: 0.037929
+  C: 203.916
+  success: 0.924
+  P: 7.98961
   std:
-    E: 0.115301
-    C: 40.864843
-    P: 3.288131
+    E: 0.097513
+    C: 78.426422
+    P: 3.216958
