@@ -5,8 +5,9 @@
 # teacher's +-w_max turns on the spot (docs/training.md, "What the students miss"); the pilot
 # with its own loop (benchmarks/dagger_turn_memory.md, two seeds) had 8.5 -> 3.5 stalls and
 # 91.5 -> 93.3 % after its three rounds. The recipe of transport_dagger_v5.yaml with the teacher of
-# transport_ft_v6.yaml (talk_push_min_dist=0.1), Ours seeds 0-2; the fine-tune from these students
-# is config/sweeps/transport_ft_latch.yaml.
+# transport_ft_v6.yaml (talk_push_min_dist=0.1), Ours seeds 0-2 (run 2026-12-25, exported), then
+# Full and Nocom (the last grid, not run yet); the fine-tune from these students is
+# config/sweeps/transport_ft_latch.yaml.
 #
 #   ./etcc sweep config/sweeps/transport_dagger_latch.yaml --max-concurrent 2
 #   ./etcc sweep config/sweeps/transport_dagger_latch.yaml --export policies/sweeps/transport_dagger_latch
@@ -27,4 +28,12 @@ grids:
     tasks: [transport]
     schemes: [ours]
     seeds: [2]
+    args: *args
+  # Full and Nocom with the same memory (not run yet, 2026-12-25): the shipped transport Ours
+  # reads the latch, the shipped Full and Nocom (transport_ft_v4) do not; these, then their
+  # fine-tune, make the three schemes differ in the scheme alone again.
+  - trainer: dagger
+    tasks: [transport]
+    schemes: [full, nocom]
+    seeds: [0, 1, 2]
     args: *args

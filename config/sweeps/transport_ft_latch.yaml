@@ -2,7 +2,9 @@
 # 0.1 m of the goal) from the transport_dagger_latch students: the ego_trig_latch layout, whose
 # turn_latch memory the trainer feeds from the executed command and whose teacher labels keep a
 # turn's direction (teacher.hold_turn). Everything else as v6, so the pair is an A/B of the
-# memory through both stages. Ours seeds 0-2.
+# memory through both stages. Ours seeds 0-2 (run 2026-12-25 by hand with these commands, then
+# indexed and exported; s0 is the shipped transport_ours). Full and Nocom grids come once their
+# latch students are exported (the sweep test asks every init_actor to be a committed policy).
 #
 #   ./etcc sweep config/sweeps/transport_ft_latch.yaml --max-concurrent 2
 #   ./etcc sweep config/sweeps/transport_ft_latch.yaml --export policies/sweeps/transport_ft_latch
