@@ -15,6 +15,7 @@ pytest.importorskip("pymunk")
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 import transport_horizon as th  # noqa: E402
+from transport_overlap import policy_act  # noqa: E402
 
 from etcc_agent.core.policy import load_policy  # noqa: E402
 from etcc_agent.core.task import load_task  # noqa: E402
@@ -28,7 +29,7 @@ def test_error_at_the_papers_horizon_is_evaluates_success():
     seed0 = world_seed(99, 1000)
     seeds = [seed0 + i for i in range(6)]
     e = th.errors_at(task, seeds, "ours",
-                     lambda o, st: np.asarray(pol.act(o, st["goal_pos"], st["goal_yaw"])),
+                     policy_act(pol),
                      (5, 15))
     res, _ = run_trials(task, pol, "ours", 2, 6, seed_base=seed0)
     assert e.shape == (2, 6)
