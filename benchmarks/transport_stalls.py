@@ -32,13 +32,14 @@ def main(paths) -> None:
     exy = [I["e_x"], I["e_y"]]
     for path in paths:
         pol = load_policy(path)
+        act = policy_act(pol)
         env = BatchEnv(task, n_envs=len(seeds), scheme=pol.manifest["scheme"])
         obs = env.reset(seeds)
         st = env.state
         e0 = np.linalg.norm(obs[:, 0, exy], axis=-1)
         diff = []
         for k in range(task.control.steps):
-            a = policy_act(pol)(obs, st)
+            a = act(obs, st)
             if k >= task.control.steps - 50:
                 t = teacher.act(obs, st["goal_pos"][:, None, :], st["goal_yaw"][:, None])
                 diff.append(np.abs(a - t)[..., :2])
