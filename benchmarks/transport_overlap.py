@@ -99,13 +99,13 @@ def classify(student: dict, teacher: dict, tol: float) -> np.ndarray:
 def policy_act(pol):
     """``act(obs, state)`` of a loaded policy, for the rollouts here and in the scripts beside.
     A policy with the ``turn_latch`` memory reads it from the last step's executed command
-    (``st["u"]``; none at the reset, whose state has no ``u``)."""
+    (``st["u"]``: ``BatchEnv.state`` holds zeros there after a reset, then each step's info)."""
     from etcc_agent.core.observation import turn_latch
 
     def act(o, st):
         if not pol.memory:
             return np.asarray(pol.act(o, st["goal_pos"], st["goal_yaw"]))
-        latch = turn_latch(st["u"]) if "u" in st else np.zeros(o.shape[:-1], np.float32)
+        latch = turn_latch(st["u"])          # zeros after a reset (BatchEnv.state)
         return np.asarray(pol.act(o, st["goal_pos"], st["goal_yaw"], latch=latch))
     return act
 

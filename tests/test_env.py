@@ -115,6 +115,24 @@ def test_actions_clipped_and_checked():
         env.step(np.full((2, 2, 3), np.nan))
 
 
+def test_state_carries_the_last_executed_command_from_the_reset_on():
+    """``state["u"]`` is what the turn_latch memory reads: zeros after a reset (so no caller
+    special-cases the first step), then the clipped command of the last step; a world reset
+    alone gets zeros again while the others keep theirs."""
+    env = BatchEnv("transport", n_envs=2, seed=0)
+    env.reset([1, 2])
+    assert env.state["u"].shape == (2, 2, 2) and not env.state["u"].any()
+    a = np.zeros((2, 2, 3))
+    a[..., 0], a[..., 1] = 100.0, -0.5
+    _, _, _, info = env.step(a)
+    assert np.allclose(env.state["u"], [0.4, -0.5]) and np.array_equal(info["u"], env.state["u"])
+    env.reset_world(1, seed=3)
+    assert np.allclose(env.state["u"][0], [0.4, -0.5]) and not env.state["u"][1].any()
+    assert np.allclose(info["u"][1], [0.4, -0.5])       # the step's info is not rewritten
+    env.reset([1, 2])
+    assert not env.state["u"].any()
+
+
 def test_episode_end_and_auto_reset():
     env = BatchEnv("transport", n_envs=2, seed=0, auto_reset=True)
     env.reset()

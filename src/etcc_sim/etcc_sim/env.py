@@ -14,9 +14,10 @@ period ``dT``:
    (``consensus.estimate``): the estimate the agents see in the next observation;
 5. ``obs = observation.build(...)``, ``reward = reward.compute(e, gamma, ...)``.
 
-At reset ``c = 0`` (no contact yet) and no link has been charged. Shapes: ``obs [B, N, 12]``
-(``observation.OBS_LAYOUT``), ``reward [B, N]``, ``done [B]``. Actions are physical:
-``u_v`` [m/s], ``u_w`` [rad/s], ``alpha`` in [-1, 1]; all three are clipped.
+At reset ``c = 0`` (no contact yet), no link has been charged and ``u = 0`` (the last executed
+command, in ``state`` and ``info``: what the ``turn_latch`` memory reads). Shapes:
+``obs [B, N, 12]`` (``observation.OBS_LAYOUT``), ``reward [B, N]``, ``done [B]``. Actions are
+physical: ``u_v`` [m/s], ``u_w`` [rad/s], ``alpha`` in [-1, 1]; all three are clipped.
 
 This module also satisfies ``etcc_training.envs``: ``reset(seeds=...)`` and ``step`` whose
 last return value is the info dict.
@@ -104,7 +105,10 @@ class BatchEnv:
 
     # ------------------------------------------------------------------------------------------
     def _gather(self, states) -> dict:
-        return {k: np.stack([getattr(s, k) for s in states]) for k in _FIELDS}
+        """The stacked state fields, plus ``u [B, N, 2]`` = zeros: no command executed yet."""
+        st = {k: np.stack([getattr(s, k) for s in states]) for k in _FIELDS}
+        st["u"] = np.zeros((len(states), self.n, 2))
+        return st
 
     def _obs(self, st: dict, c: np.ndarray) -> np.ndarray:
         return observation.build(st["payload_pos"], st["payload_yaw"], st["payload_vel"],
@@ -140,7 +144,7 @@ class BatchEnv:
         self.gamma[b] = False
         st = self._gather([state])
         self._st = {k: v.copy() for k, v in self._st.items()}
-        for k in _FIELDS:
+        for k in (*_FIELDS, "u"):
             self._st[k][b] = st[k][0]
         return self._obs(st, self.c[b:b + 1])[0]
 
@@ -174,6 +178,7 @@ class BatchEnv:
         batch = finish_batch(self.worlds, u)
         self.t += 1
         st = {k: batch[k] for k in _FIELDS}
+        st["u"] = u
         nbr = grouping.knn_mask(st["agent_pos"], self.K)
         gamma = trigger.links(self.scheme, a[..., 2], nbr, self.link_rng)
         c = consensus.estimate(st["f"], st["tau"], gamma, self.k, self.rounds)
@@ -186,7 +191,7 @@ class BatchEnv:
         obs = _fast_obs(e, st, c)
         done = self.t >= self.steps
         self.c, self.gamma, self._st = c, gamma, st
-        info = dict(st, e=e, gamma=gamma, nbr=nbr, c=c, u=a[..., :2], alpha=a[..., 2],
+        info = dict(st, e=e, gamma=gamma, nbr=nbr, c=c, alpha=a[..., 2],
                     messages=gamma.sum((-1, -2)) * self.rounds,
                     success=self.task.success.check(e), t=self.t.copy())
         if self.auto_reset and done.any():
@@ -198,5 +203,7 @@ class BatchEnv:
     # ------------------------------------------------------------------------------------------
     @property
     def state(self) -> dict:
-        """Stacked state fields of the latest step/reset (``payload_pos [B, 2]`` ...)."""
+        """Stacked state fields of the latest step/reset (``payload_pos [B, 2]`` ...) and ``u
+        [B, N, 2]``, the command each agent executed in the last step (clipped; zeros in a world
+        just reset): what the ``observation.turn_latch`` memory reads, from the reset on."""
         return self._st

@@ -84,9 +84,9 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
     r1 = np.zeros(len(seeds))
     talk = np.zeros(len(seeds))
     memory = layout in MEMORY_LAYOUTS
-    latch = np.zeros(obs.shape[:-1], np.float32) if memory else None
     for _ in range(task.control.steps):
         gp, gy = st["goal_pos"], st["goal_yaw"]
+        latch = turn_latch(st["u"]) if memory else None    # zeros after the reset
         lab = np.asarray(teacher.act(obs, gp[:, None, :], gy[:, None]), float)   # physical
         if memory:
             lab = hold_turn(lab, latch)
@@ -99,8 +99,6 @@ def rollout(task, teacher, policy_fn, scheme: str, seeds, beta: float, rng, layo
             a[~use_teacher] = pa[~use_teacher]
         talk += (a[..., 2] >= 0).mean(-1) / task.control.steps
         obs, _, _, st = env.step(a)
-        if memory:
-            latch = turn_latch(st["u"])
         r1 -= np.linalg.norm(st["e"], axis=-1)
     ok = np.asarray(task.success.check(st["e"]), bool)
     figs = {"reward1": r1, "error": np.linalg.norm(st["e"], axis=-1), "talk": talk}

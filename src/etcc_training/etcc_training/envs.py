@@ -13,7 +13,11 @@ estimates this period), ``nbr [B, N, N]`` (the K-nearest mask), ``f [B, N, 2]``,
 ``u [B, N, 2]`` (the executed, clipped command: what the ``turn_latch`` memory reads), and
 
     state() -> dict of the current state (``payload_pos``, ``payload_yaw``, ``goal_pos``,
-               ``goal_yaw``, ``agent_pos``, ``agent_yaw``, ...) and ``e [B, 3]``
+               ``goal_yaw``, ``agent_pos``, ``agent_yaw``, ..., ``u``: zeros after a reset)
+               and ``e [B, 3]``
+
+so a caller feeds a memory policy ``turn_latch(st["u"])`` with ``st`` the reset's ``state()``
+and then each step's ``info``, with no special case at the start.
 
 which the trainer uses for the goal of ``ego`` policy inputs and for the pusher's privileged
 state (guided exploration).

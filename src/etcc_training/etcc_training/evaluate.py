@@ -93,15 +93,14 @@ def run_trials(task, policy, scheme: str, n_agents: int, trials: int, batch: int
         ok_hist = np.zeros((B, T), bool)
         rec = [] if len(recs) < record else None
         st = env.state()
-        # a policy with the turn_latch memory reads each agent's previous executed command
-        latch = np.zeros(obs.shape[:-1], np.float32) if getattr(policy, "memory", False) else None
+        # a policy with the turn_latch memory reads each agent's previous executed command,
+        # st["u"]: zeros after the reset, then each step's info
+        memory = getattr(policy, "memory", False)
         for t in range(T):
-            a = (policy.act(obs, st["goal_pos"], st["goal_yaw"]) if latch is None else
-                 policy.act(obs, st["goal_pos"], st["goal_yaw"], latch=latch))
+            a = (policy.act(obs, st["goal_pos"], st["goal_yaw"], latch=turn_latch(st["u"]))
+                 if memory else policy.act(obs, st["goal_pos"], st["goal_yaw"]))
             obs, _, info = env.step(a)
             st = info
-            if latch is not None:
-                latch = turn_latch(info["u"])
             g_hist[:, t] = np.asarray(info["gamma"], bool)
             ok_hist[:, t] = task.success.check(info["e"])
             if rec is not None:

@@ -464,8 +464,9 @@ def _run_batch(run: _Run):
     t0 = time.time()
     raw = env.reset([world_seed(cfg.seed, run.episode + b) for b in range(B)])
     memory = cfg.obs_layout in MEMORY_LAYOUTS
-    latch = np.zeros(raw.shape[:-1], np.float32) if memory else None
-    st = dict(env.state(), obs=raw, latch=latch)
+    st = env.state()
+    latch = turn_latch(st["u"]) if memory else None      # zeros after the reset
+    st = dict(st, obs=raw, latch=latch)
     obs = policy_input(raw, st["goal_pos"], st["goal_yaw"], cfg.obs_layout, latch=latch)
     run.t_env += time.time() - t0
     explore = _Exploration(cfg, run.task, run.episode, B, run.N, run.rng)
@@ -474,8 +475,7 @@ def _run_batch(run: _Run):
         a, label = _act(run, obs, st, explore)
         t0 = time.time()
         raw, rew, info = env.step(a * run.scale)
-        if memory:
-            latch = turn_latch(info["u"])
+        latch = turn_latch(info["u"]) if memory else None
         nxt = policy_input(raw, info["goal_pos"], info["goal_yaw"], cfg.obs_layout, latch=latch)
         st = dict(info, obs=raw, latch=latch)
         run.t_env += time.time() - t0
