@@ -6,7 +6,8 @@
 # with its own loop (benchmarks/dagger_turn_memory.md, two seeds) had 8.5 -> 3.5 stalls and
 # 91.5 -> 93.3 % after its three rounds. The recipe of transport_dagger_v5.yaml with the teacher of
 # transport_ft_v6.yaml (talk_push_min_dist=0.1), Ours seeds 0-2 (run 2026-12-25, exported), then
-# Full and Nocom (the last grid, not run yet); the fine-tune from these students is
+# Full and Nocom (the last grid: Full s0 2026-12-25 ninth session, the rest tenth session,
+# exported); the fine-tune from these students is
 # config/sweeps/transport_ft_latch.yaml.
 #
 #   ./etcc sweep config/sweeps/transport_dagger_latch.yaml --max-concurrent 2
@@ -29,7 +30,8 @@ grids:
     schemes: [ours]
     seeds: [2]
     args: *args
-  # Full and Nocom with the same memory (not run yet, 2026-12-25): the shipped transport Ours
+  # Full and Nocom with the same memory (run 2026-12-25, DAgger validation 0.89 / 0.89 / 0.86,
+  # 0.91 / 0.91 / 0.89 for Full / Nocom s0-s2): the shipped transport Ours
   # reads the latch, the shipped Full and Nocom (transport_ft_v4) do not; these, then their
   # fine-tune, make the three schemes differ in the scheme alone again.
   - trainer: dagger

@@ -1,0 +1,229 @@
+format: etcc-policy-1
+task: transport
+scheme: nocom
+n_agents_trained: 2
+K_trained: 1
+task_file: transport.yaml
+observation:
+  name: ego_trig_latch
+  layout:
+  - e_fwd
+  - e_left
+  - sin_yaw_rel
+  - v_fwd
+  - v_left
+  - w
+  - p_fwd
+  - p_left
+  - cos_yaw_rel
+  - c_Ffwd
+  - c_Fleft
+  - c_T
+  - turn_latch
+  mean:
+  - 0.007813679985702038
+  - -0.0007229561451822519
+  - -0.0030866656452417374
+  - 0.03860798105597496
+  - 4.989580702385865e-05
+  - -0.0013236444210633636
+  - 0.1575770527124405
+  - 0.003613133216276765
+  - 0.05110742524266243
+  - 1.3953913450241089
+  - -0.005191116593778133
+  - -0.009776285849511623
+  - 0.004600000102072954
+  std:
+  - 0.3218526244163513
+  - 0.24805894494056702
+  - 0.7389479875564575
+  - 0.10913782566785812
+  - 0.028784768655896187
+  - 0.13860662281513214
+  - 0.2902386486530304
+  - 0.3531603217124939
+  - 0.6926516890525818
+  - 3.296581745147705
+  - 0.8050085306167603
+  - 0.48000118136405945
+  - 0.3704333007335663
+  clip: 10.0
+action:
+  layout:
+  - u_v
+  - u_w
+  - alpha
+  scale:
+  - 0.4
+  - 2.0
+  - 1.0
+  note: actor outputs tanh in [-1, 1]; multiplied by scale; alpha >= 0 triggers communication
+network:
+  type: mlp
+  hidden:
+  - 256
+  - 256
+  - 256
+  - 256
+  activation: relu
+  output_activation: tanh
+  inputs: 13
+  outputs: 3
+training:
+  method: dagger
+  command: python -m etcc_training.dagger --task transport --scheme nocom --seed 0 --run-dir runs/sweeps/transport_dagger_latch/transport_nocom_s0
+    --iterations 2 --episodes 300 --fit-steps 16000 --schedule cos --layout ego_trig_latch --teacher-set
+    follow_partner_edge=true k_heading=4.1361 turn_deg=106.6325 hold_deg=89.2318 cone_deg=19.8861 steer_gain=2.0492
+    steer_max=0.3275 turn_release_dist=0.134 lateral=0.083 turn_apex=0.816 turn_base=0.1115 margin=0.0342
+    standoff=0.0919 brake_acc=0.6413 stop_dist=0.0063 v_min_push=0.0998 edge_hyst_deg=42.1691 steer_vel_gain=-0.6606
+    stuck_speed=0.0986 partner_force=1.771 talk_stuck_range=0.0125 talk_push_stuck=true talk_push_min_dist=0.1
+  preset: fast_guided_ego
+  config:
+    task: transport
+    scheme: nocom
+    n_agents: 2
+    randomization: false
+    seed: 0
+    obs_layout: ego_trig_latch
+    episodes: 100000
+    max_minutes: 0.0
+    hidden: 256
+    layers: 4
+    twin_critic: true
+    gamma: 0.99
+    tau: 0.005
+    lr_actor: 0.001
+    lr_critic: 0.001
+    grad_clip: 1.0
+    adam: fused
+    batch_size: 512
+    buffer_size: 300000
+    learning_starts: 5000
+    update_every: 1
+    updates_per_round: 1
+    policy_delay: 2
+    critic_warmup: 0
+    target_noise: 0.2
+    target_noise_clip: 0.5
+    n_envs: 16
+    noise: ou
+    noise_std: 0.05
+    noise_std_final: 0.02
+    noise_decay_episodes: 3000
+    ou_theta: 0.05
+    random_episodes: 0
+    obs_norm: true
+    guide: pusher
+    guide_fraction: 0.25
+    guide_episodes: 1500
+    guide_noise: 0.05
+    guide_all_episodes: 128
+    bc_pretrain_steps: 5000
+    bc_target: action
+    bc_alpha_weight: 0.0
+    teacher_set: ''
+    init_actor: ''
+    bc_weight: 2.5
+    bc_loss: mse
+    device: auto
+    threads: 1
+    checkpoint_minutes: 5.0
+    checkpoint_replay: true
+    progress: true
+  episodes: 900
+  env_steps: 135000
+  gradient_updates: 48000
+  wall_time_s: 1109.8
+  seed: 0
+  n_agents:
+  - 2
+  train_world_seeds:
+  - 0
+  - 899
+  validation_world_seeds:
+  - 990000000
+  - 990000099
+  teacher:
+    class: core.teacher.TransportTeacher
+    params:
+      k_heading: 4.1361
+      turn_deg: 106.6325
+      hold_deg: 89.2318
+      cone_deg: 19.8861
+      steer_gain: 2.0492
+      steer_max: 0.3275
+      k_lateral: 2.0
+      reverse_deg: 0.0
+      far_dist: 0.1
+      turn_release_dist: 0.134
+      lateral: 0.083
+      turn_apex: 0.816
+      turn_base: 0.1115
+      margin: 0.0342
+      standoff: 0.0919
+      brake_acc: 0.6413
+      stop_dist: 0.0063
+      v_min_push: 0.0998
+      partner_force: 1.771
+      partner_torque: 0.3
+      touch_gap: 0.02
+      talk_range: 0.05
+      slow_at_goal_only: true
+      edge_hyst_deg: 42.1691
+      route: 0
+      route_margin: .inf
+      back_taper_deg: 0.0
+      partner_locate: true
+      follow_partner_edge: true
+      stuck_speed: 0.0986
+      steer_vel_gain: -0.6606
+      steer_vel_min: 0.05
+      talk_stuck_range: 0.0125
+      talk_push_stuck: true
+      talk_push_min_dist: 0.1
+  git_commit: 5fea0a5f39f71e0cabd13504cd95daabfccce208
+  selected_iteration: 2
+  select: last
+  fit_loss: mse
+  randomization: null
+  env_backend: etcc_sim.env.BatchEnv
+  device: cpu
+  run_dir: runs/sweeps/transport_dagger_latch/transport_nocom_s0
+  dagger_log:
+  - iteration: 0
+    beta: 1.0
+    samples: 90000
+    episodes: 300
+    rollout_success: 0.9666666666666667
+    rollout_reward1: -38.93256271372927
+    fit_loss: 0.03196634724736214
+    val_success: 0.68
+    val_reward1: -44.71393636630842
+    val_error: 0.09896471235643726
+    val_talk: 0.24796666666666656
+    wall_s: 326.9
+  - iteration: 1
+    beta: 0.5
+    samples: 180000
+    episodes: 600
+    rollout_success: 0.86
+    rollout_reward1: -41.25224465954175
+    fit_loss: 0.03794786334037781
+    val_success: 0.93
+    val_reward1: -39.27054194276848
+    val_error: 0.03328760537196436
+    val_talk: 0.21196666666666658
+    wall_s: 694.0
+  - iteration: 2
+    beta: 0.25
+    samples: 270000
+    episodes: 900
+    rollout_success: 0.86
+    rollout_reward1: -41.32286103674993
+    fit_loss: 0.07525116950273514
+    val_success: 0.91
+    val_reward1: -38.476276140406604
+    val_error: 0.04381195373977502
+    val_talk: 0.1907666666666666
+    wall_s: 1109.6
