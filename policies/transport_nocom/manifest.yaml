@@ -5,7 +5,7 @@ n_agents_trained: 2
 K_trained: 1
 task_file: transport.yaml
 observation:
-  name: ego_trig
+  name: ego_trig_latch
   layout:
   - e_fwd
   - e_left
@@ -19,32 +19,35 @@ observation:
   - c_Ffwd
   - c_Fleft
   - c_T
+  - turn_latch
   mean:
-  - 0.01199664082378149
-  - -0.0012197395553812385
-  - -0.004584158305078745
-  - 0.03872295841574669
-  - 3.2413023291155696e-05
-  - -0.00192827801220119
-  - 0.1646069586277008
-  - 0.003654698608443141
-  - 0.04993830993771553
-  - 1.3969299793243408
-  - -0.0033872262574732304
-  - -0.011141518130898476
+  - 0.008749348111450672
+  - 0.0026135877706110477
+  - 0.004412946291267872
+  - 0.03798432648181915
+  - 0.0001892066211439669
+  - 0.00035879050847142935
+  - 0.15828397870063782
+  - -0.010512466542422771
+  - 0.05046786740422249
+  - 1.3934016227722168
+  - 0.030442222952842712
+  - 0.00646532466635108
+  - -0.009100000374019146
   std:
-  - 0.32146063446998596
-  - 0.24739153683185577
-  - 0.7393327355384827
-  - 0.10914621502161026
-  - 0.028794102370738983
-  - 0.13996432721614838
-  - 0.28576231002807617
-  - 0.3524186313152313
-  - 0.6923187971115112
-  - 3.3027117252349854
-  - 0.8093358278274536
-  - 0.477948397397995
+  - 0.3141145408153534
+  - 0.23707053065299988
+  - 0.7334669232368469
+  - 0.10825709253549576
+  - 0.028482262045145035
+  - 0.14954370260238647
+  - 0.29161399602890015
+  - 0.35485103726387024
+  - 0.6984977722167969
+  - 3.27933669090271
+  - 0.8227595090866089
+  - 0.5109044909477234
+  - 0.37174803018569946
   clip: 10.0
 action:
   layout:
@@ -65,27 +68,27 @@ network:
   - 256
   activation: relu
   output_activation: tanh
-  inputs: 12
+  inputs: 13
   outputs: 3
 training:
-  command: etcc train --task transport --scheme nocom --seed 0 --preset fast_guided_ego --run-dir runs/sweeps/transport_ft_v4/transport_nocom_s0
-    --set init_actor=policies/sweeps/transport_dagger_v4/transport_nocom_s0/policy --set obs_layout=ego_trig
-    --set hidden=256 --set guide=teacher --set bc_target=teacher --set bc_alpha_weight=0.5 --set bc_weight=2.5
+  command: etcc train --task transport --scheme nocom --seed 2 --preset fast_guided_ego --run-dir runs/sweeps/transport_ft_latch/transport_nocom_s2
+    --set init_actor=policies/sweeps/transport_dagger_latch/transport_nocom_s2/policy --set obs_layout=ego_trig_latch
+    --set hidden=256 --set guide=teacher --set bc_target=teacher --set bc_alpha_weight=1.0 --set bc_weight=2.5
     --set guide_episodes=10000000 --set guide_all_episodes=64 --set bc_pretrain_steps=0 --set n_envs=32
     --set batch_size=2048 --set update_every=4 --set updates_per_round=2 --set learning_starts=16384 --set
     lr_actor=0.0001 --set critic_warmup=2000 --set episodes=2720 --set max_minutes=40 --set 'teacher_set=follow_partner_edge=true
     k_heading=4.1361 turn_deg=106.6325 hold_deg=89.2318 cone_deg=19.8861 steer_gain=2.0492 steer_max=0.3275
     turn_release_dist=0.134 lateral=0.083 turn_apex=0.816 turn_base=0.1115 margin=0.0342 standoff=0.0919
     brake_acc=0.6413 stop_dist=0.0063 v_min_push=0.0998 edge_hyst_deg=42.1691 steer_vel_gain=-0.6606 stuck_speed=0.0986
-    partner_force=1.771 talk_stuck_range=0.0125'
+    partner_force=1.771 talk_stuck_range=0.0125 talk_push_stuck=true talk_push_min_dist=0.1'
   preset: fast_guided_ego
   config:
     task: transport
     scheme: nocom
     n_agents: 0
     randomization: false
-    seed: 0
-    obs_layout: ego_trig
+    seed: 2
+    obs_layout: ego_trig_latch
     episodes: 2720
     max_minutes: 40.0
     hidden: 256
@@ -121,12 +124,13 @@ training:
     guide_all_episodes: 64
     bc_pretrain_steps: 0
     bc_target: teacher
-    bc_alpha_weight: 0.5
+    bc_alpha_weight: 1.0
     teacher_set: follow_partner_edge=true k_heading=4.1361 turn_deg=106.6325 hold_deg=89.2318 cone_deg=19.8861
       steer_gain=2.0492 steer_max=0.3275 turn_release_dist=0.134 lateral=0.083 turn_apex=0.816 turn_base=0.1115
       margin=0.0342 standoff=0.0919 brake_acc=0.6413 stop_dist=0.0063 v_min_push=0.0998 edge_hyst_deg=42.1691
-      steer_vel_gain=-0.6606 stuck_speed=0.0986 partner_force=1.771 talk_stuck_range=0.0125
-    init_actor: policies/sweeps/transport_dagger_v4/transport_nocom_s0/policy
+      steer_vel_gain=-0.6606 stuck_speed=0.0986 partner_force=1.771 talk_stuck_range=0.0125 talk_push_stuck=true
+      talk_push_min_dist=0.1
+    init_actor: policies/sweeps/transport_dagger_latch/transport_nocom_s2/policy
     bc_weight: 2.5
     bc_loss: mse
     device: auto
@@ -137,29 +141,28 @@ training:
   episodes: 2720
   env_steps: 408000
   gradient_updates: 6120
-  wall_time_s: 1586.6
-  seed: 0
+  wall_time_s: 1698.5
+  seed: 2
   train_world_seeds:
-  - 0
-  - 2719
-  git_commit: 6d2e46835e685b6c040aded93d9b536c0c7f5c3a
+  - 20000000
+  - 20002719
+  git_commit: 5fea0a5f39f71e0cabd13504cd95daabfccce208
   env_backend: etcc_sim.env.BatchEnv
   device: cpu
-  run_dir: runs/sweeps/transport_ft_v4/transport_nocom_s0
+  run_dir: runs/sweeps/transport_ft_latch/transport_nocom_s2
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft_latch:ours --sweep policies/sweeps/transport_ft_v4:full,nocom
-    --ship-median --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers
-    2
-  time: '2026-12-25 07:43:05'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft_latch --ship-median --seed-trials
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-25 11:00:21'
   seeds:
   - 1000000000
   - 1000000999
   trials: 1000
-  E: 0.044315
+  E: 0.030249
   C: 0.0
-  success: 0.922
-  P: 7.895445
+  success: 0.944
+  P: 7.918856
   std:
-    E: 0.128108
+    E: 0.083035
     C: 0.0
-    P: 3.289625
+    P: 3.301047

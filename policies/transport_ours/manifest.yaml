@@ -151,10 +151,9 @@ training:
   device: cpu
   run_dir: runs/sweeps/transport_ft_latch/transport_ours_s0
 evaluation:
-  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft_latch:ours --sweep policies/sweeps/transport_ft_v4:full,nocom
-    --ship-median --seed-trials 500 --robustness --out results --force --merge --update-manifests --workers
-    2
-  time: '2026-12-25 07:43:05'
+  command: etcc evaluate --tasks transport --sweep policies/sweeps/transport_ft_latch --ship-median --seed-trials
+    500 --robustness --out results --force --merge --update-manifests --workers 2
+  time: '2026-12-25 11:00:21'
   seeds:
   - 1000000000
   - 1000000999
